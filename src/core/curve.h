@@ -20,6 +20,7 @@
 #include "core/result.h"
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace curvedit::core {
@@ -60,8 +61,15 @@ public:
     /// support), clamped to the domain. Families without local control give the whole domain.
     /// Closed curves may wrap: then the support is returned as the whole domain.
     Interval support(std::size_t control) const;
-    /// The segments whose shape depends on control i: [first, last] indices, inclusive.
-    std::pair<std::size_t, std::size_t> supportSegments(std::size_t control) const;
+    /// Indices of the segments whose shape depends on control i, ascending (a closed curve's
+    /// support may wrap, e.g. {0, 1, n-1}). At most degree()+1 segments for B-splines.
+    std::vector<std::size_t> supportSegments(std::size_t control) const;
+
+    /// Moves control i (a point, or for Hermite i >= n the tangent i-n) in O(1), keeping the
+    /// wrapped copies of a closed curve in step. The knots and weights are unchanged, so the
+    /// curve stays valid; refuses non-finite values and i >= controlCount().
+    /// Only supportSegments(i) change shape: the incremental tessellation relies on it.
+    Status moveControl(std::size_t control, Vec2 value);
 
     /// Segment k as an exact (rational) Bézier segment of degree degree(), over segmentInterval(k).
     /// Cost: O(degree^2), independent of the number of controls.
