@@ -72,17 +72,18 @@ public:
     Status moveControl(std::size_t control, Vec2 value);
 
     /// Segment k as an exact (rational) Bézier segment of degree degree(), over segmentInterval(k).
-    /// Cost: O(degree^2), independent of the number of controls.
+    /// Cost: O(degree^3) (B-splines: blossoms of the span), independent of the number of controls.
     BezierSegment bezierSegment(std::size_t k) const;
     /// All segments, in order.
     std::vector<BezierSegment> bezierSegments() const;
 
     /// B-spline and NURBS: the full knot vector actually used (after wrapping closed curves).
     const std::vector<double>& knots() const { return m_knots; }
-    /// The controls the segments are built from, after wrapping a closed curve (B-spline, NURBS,
-    /// Catmull-Rom: the original points followed by the first ones again).
-    const std::vector<Vec2>& effectivePoints() const { return m_points; }
-    const std::vector<double>& effectiveWeights() const { return m_weights; }
+    /// B-spline and NURBS: the controls the knot vector refers to, after wrapping a closed curve
+    /// (the original points followed by the first `degree` ones again); others: points().
+    std::vector<Vec2> effectivePoints() const;
+    /// NURBS: the weights matching effectivePoints(); others: empty.
+    std::vector<double> effectiveWeights() const;
 
 private:
     friend Result<Curve> makeCurve(CurveSpec spec);
@@ -92,8 +93,6 @@ private:
     Interval m_domain;
     std::vector<double> m_segmentStarts;  // t0 of each segment; segment k ends at the next start
     std::vector<double> m_knots;          // B-spline / NURBS (wrapped if closed)
-    std::vector<Vec2> m_points;           // effective controls (wrapped if closed)
-    std::vector<double> m_weights;        // effective NURBS weights (wrapped if closed)
     std::vector<std::size_t> m_spanOfSegment;  // B-spline: knot span index of each segment
 };
 

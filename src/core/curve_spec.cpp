@@ -1,0 +1,44 @@
+// Names of the enumerations of a curve spec, as shown to users and written to documents.
+#include "core/curve_spec.h"
+
+namespace curvedit::core {
+
+const char* toString(CurveType t) {
+    switch (t) {
+        case CurveType::Polyline: return "polyline";
+        case CurveType::Hermite: return "hermite";
+        case CurveType::Bezier: return "bezier";
+        case CurveType::CatmullRom: return "catmull-rom";
+        case CurveType::BSpline: return "bspline";
+        case CurveType::Nurbs: return "nurbs";
+    }
+    return "unknown";
+}
+
+const char* toString(JointMode m) {
+    switch (m) {
+        case JointMode::Free: return "free";
+        case JointMode::Aligned: return "aligned";
+        case JointMode::Mirrored: return "mirrored";
+    }
+    return "unknown";
+}
+
+const char* toString(EndTangents e) {
+    switch (e) {
+        case EndTangents::Zero: return "zero";
+        case EndTangents::Extrapolate: return "extrapolate";
+    }
+    return "unknown";
+}
+
+const char* toString(KnotKind k) {
+    switch (k) {
+        case KnotKind::Clamped: return "clamped";
+        case KnotKind::Uniform: return "uniform";
+        case KnotKind::Explicit: return "explicit";
+    }
+    return "unknown";
+}
+
+}  // namespace curvedit::core

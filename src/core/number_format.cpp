@@ -1,0 +1,19 @@
+// Shortest round-trip formatting via std::to_chars.
+#include "core/number_format.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace curvedit::core {
+
+std::string formatNumber(double value) {
+    if (std::isnan(value)) return "nan";
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+std::string formatPoint(Vec2 p) { return "(" + formatNumber(p.x) + ", " + formatNumber(p.y) + ")"; }
+
+}  // namespace curvedit::core

@@ -1,0 +1,149 @@
+// One test per way a curve spec can make no sense: each returns an Error naming the culprit.
+#include "core/curve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace curvedit::core {
+namespace {
+
+CurveSpec bspline(std::size_t n, int degree) {
+    CurveSpec s;
+    s.type = CurveType::BSpline;
+    s.degree = degree;
+    for (std::size_t i = 0; i < n; ++i) s.points.push_back(Vec2(double(i), double(i % 2)));
+    return s;
+}
+
+std::string errorOf(const CurveSpec& s) {
+    auto r = makeCurve(s);
+    return r.ok() ? std::string("<no error>") : r.error().message;
+}
+
+TEST(CurveValidation, NanCoordinate) {
+    CurveSpec s = bspline(5, 3);
+    s.points[3] = Vec2(std::nan(""), 2);
+    EXPECT_EQ(errorOf(s), "points[3] = (nan, 2): coordinates must be finite numbers");
+}
+
+TEST(CurveValidation, InfiniteCoordinate) {
+    CurveSpec s = bspline(5, 3);
+    s.points[1].y = -std::numeric_limits<double>::infinity();
+    EXPECT_EQ(errorOf(s), "points[1] = (1, -inf): coordinates must be finite numbers");
+}
+
+TEST(CurveValidation, TooFewPointsForTheDegree) {
+    EXPECT_EQ(errorOf(bspline(2, 3)), "a B-spline of degree 3 needs at least 4 points, got 2");
+}
+
+TEST(CurveValidation, NegativeDegree) {
+    EXPECT_EQ(errorOf(bspline(4, -1)), "B-spline degree must be at least 0, got -1");
+}
+
+TEST(CurveValidation, WrongKnotCount) {
+    CurveSpec s = bspline(4, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, 1, 2, 2};
+    EXPECT_EQ(errorOf(s), "wrong knot count: 6 knots for 4 points of degree 2, expected n + degree + 1 = 7");
+}
+
+TEST(CurveValidation, DecreasingKnots) {
+    CurveSpec s = bspline(6, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, 1, 3, 2, 4, 4, 4};
+    EXPECT_EQ(errorOf(s), "knots[5] = 2 < knots[4] = 3: knots must not decrease");
+}
+
+TEST(CurveValidation, KnotMultiplicityAboveOrder) {
+    CurveSpec s = bspline(6, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, 0, 1, 2, 3, 3, 3};
+    EXPECT_EQ(errorOf(s), "knots[3] = 0 has multiplicity 4: at most degree + 1 = 3 equal knots are allowed");
+}
+
+TEST(CurveValidation, NonFiniteKnot) {
+    CurveSpec s = bspline(4, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, std::nan(""), 2, 2, 2};
+    EXPECT_EQ(errorOf(s), "knots[3] = nan: knots must be finite numbers");
+}
+
+TEST(CurveValidation, EmptyDomain) {
+    CurveSpec s = bspline(3, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 1, 1, 1, 2};
+    EXPECT_EQ(errorOf(s), "empty domain: knots[2] = 1 must be less than knots[3] = 1");
+}
+
+TEST(CurveValidation, NurbsWeights) {
+    CurveSpec s = bspline(4, 2);
+    s.type = CurveType::Nurbs;
+    s.weights = {1, 1, 1};
+    EXPECT_EQ(errorOf(s), "NURBS needs one weight per point: 4 points, 3 weights");
+    s.weights = {1, 0, 1, 1};
+    EXPECT_EQ(errorOf(s), "weights[1] = 0: weights must be finite and greater than 0");
+    s.weights = {1, 1, -2, 1};
+    EXPECT_EQ(errorOf(s), "weights[2] = -2: weights must be finite and greater than 0");
+    s.weights = {1, 1, 1, std::nan("")};
+    EXPECT_EQ(errorOf(s), "weights[3] = nan: weights must be finite and greater than 0");
+    s.weights = {std::numeric_limits<double>::infinity(), 1, 1, 1};
+    EXPECT_EQ(errorOf(s), "weights[0] = inf: weights must be finite and greater than 0");
+}
+
+TEST(CurveValidation, ClosedBSplineNeedsUniformKnots) {
+    CurveSpec s = bspline(5, 3);
+    s.closed = true;
+    EXPECT_EQ(errorOf(s), "a closed B-spline uses uniform (periodic) knots; got clamped knots");
+}
+
+TEST(CurveValidation, BezierPointCount) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.degree = 3;
+    s.points.assign(6, Vec2(0, 0));
+    EXPECT_EQ(errorOf(s), "a Bézier curve of degree 3 needs 3*m+1 points (4, 7, ...), got 6");
+    s.degree = 0;
+    EXPECT_EQ(errorOf(s), "Bézier degree must be at least 1, got 0");
+    s.degree = 3;
+    s.points.assign(7, Vec2(0, 0));
+    s.joints = {JointMode::Free, JointMode::Free};
+    EXPECT_EQ(errorOf(s), "a Bézier curve of 2 segments has 1 joints, got 2 joint modes");
+    s.closed = true;
+    s.joints.clear();
+    EXPECT_EQ(errorOf(s), "a closed Bézier curve of degree 3 needs a multiple of 3 points (at least 3), got 7");
+}
+
+TEST(CurveValidation, HermiteTangents) {
+    CurveSpec s;
+    s.type = CurveType::Hermite;
+    s.points = {{0, 0}, {1, 1}, {2, 0}};
+    s.tangents = {{1, 0}, {1, 0}};
+    EXPECT_EQ(errorOf(s), "a Hermite curve needs one tangent per point: 3 points, 2 tangents");
+    s.tangents.push_back(Vec2(std::nan(""), 0));
+    EXPECT_EQ(errorOf(s), "tangents[2] = (nan, 0): coordinates must be finite numbers");
+}
+
+TEST(CurveValidation, TooFewPointsForOtherFamilies) {
+    CurveSpec s;
+    s.points = {{0, 0}};
+    s.type = CurveType::Polyline;
+    EXPECT_EQ(errorOf(s), "a polyline needs at least 2 points, got 1");
+    s.type = CurveType::CatmullRom;
+    s.closed = true;
+    s.points.push_back(Vec2(1, 1));
+    EXPECT_EQ(errorOf(s), "a Catmull-Rom curve needs at least 3 points, got 2");
+}
+
+TEST(CurveValidation, MoveControlRefusesNonFiniteAndMissingControls) {
+    auto c = makeCurve(bspline(5, 3));
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->moveControl(9, Vec2(0, 0)).error().message, "control 9 does not exist: the curve has 5 controls");
+    EXPECT_EQ(c->moveControl(1, Vec2(INFINITY, 0)).error().message, "control 1 = (inf, 0): coordinates must be finite numbers");
+    EXPECT_TRUE(c->moveControl(1, Vec2(3, 4)).ok());
+    EXPECT_EQ(c->points()[1], Vec2(3, 4));
+}
+
+}  // namespace
+}  // namespace curvedit::core
