@@ -1,0 +1,57 @@
+// LinePass: one instance per polyline segment, four vertices making a quad around it, expanded
+// in pixels. The fragment stage cuts the quad at each joint's bisector so that every pixel is
+// shaded by exactly one segment: no double blending at joints, round joins and caps for free.
+uniform int u_first;        // first vertex of the polyline in u_vertices
+uniform int u_count;        // its vertex count (>= 2)
+uniform bool u_closed;      // the last vertex joins the first
+uniform float u_halfWidth;  // framebuffer pixels
+uniform bool u_useTint;
+uniform samplerBuffer u_tints;  // RGBA8 per vertex, parallel to u_vertices
+
+flat out vec2 v_a;
+flat out vec2 v_b;
+flat out vec3 v_startCut;  // xy: unit normal of the cut through v_a; z: 1 when there is a cut
+flat out vec3 v_endCut;    // the same through v_b
+flat out vec4 v_tintA;
+flat out vec4 v_tintB;
+
+int wrapped(int k) { return u_closed ? (k + u_count) % u_count : k; }
+vec2 pixelsOf(int k) { return worldToPixels(fetchVertex(u_first + wrapped(k)).xy); }
+
+// The boundary at joint `a` between segments p->a and a->b: the line through a along the
+// bisector of the turn. Both segments call this with the same three points, so they agree on it
+// to the bit. A degenerate neighbour gives no cut (a round cap).
+vec3 jointCut(vec2 p, vec2 a, vec2 b) {
+    vec2 d0 = a - p;
+    vec2 d1 = b - a;
+    float l0 = length(d0);
+    float l1 = length(d1);
+    if (l0 < 1e-4 || l1 < 1e-4) return vec3(0.0);
+    vec2 n = d0 / l0 + d1 / l1;
+    float ln = length(n);
+    if (ln < 1e-3) return vec3(d1 / l1, 1.0);  // a hairpin: cut square across
+    return vec3(n / ln, 1.0);
+}
+
+void main() {
+    int k = gl_InstanceID;
+    vec2 a = pixelsOf(k);
+    vec2 b = pixelsOf(k + 1);
+    v_a = a;
+    v_b = b;
+    v_startCut = (u_closed || k > 0) ? jointCut(pixelsOf(k - 1), a, b) : vec3(0.0);
+    v_endCut = (u_closed || k + 2 < u_count) ? jointCut(a, b, pixelsOf(k + 2)) : vec3(0.0);
+    v_tintA = u_useTint ? texelFetch(u_tints, u_first + wrapped(k)) : vec4(1.0);
+    v_tintB = u_useTint ? texelFetch(u_tints, u_first + wrapped(k + 1)) : vec4(1.0);
+
+    vec2 d = b - a;
+    float len = length(d);
+    vec2 dir = len > 1e-4 ? d / len : vec2(1.0, 0.0);
+    vec2 normal = vec2(-dir.y, dir.x);
+    float r = u_halfWidth + 1.0;  // one pixel of margin for the anti-aliased edge
+    vec2 end = gl_VertexID < 2 ? a - dir * r : b + dir * r;
+    vec2 side = ((gl_VertexID & 1) == 0 ? -normal : normal) * r;
+    // A zero-length segment collapses to nothing; its neighbours end in round caps instead.
+    vec2 corner = len > 1e-4 ? end + side : a;
+    gl_Position = pixelsToClip(corner);
+}

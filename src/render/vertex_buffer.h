@@ -1,0 +1,93 @@
+// GPU arrays the passes draw from: tessellated vertices (x, y, t) and optional per-vertex tints.
+// Edits upload only the changed sub-range (glBufferSubData); capacity grows geometrically.
+#pragma once
+#include "render/gl_objects.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace curvedit::render {
+
+/// One tessellation vertex as core produces it: float32 position in document units and the
+/// curve parameter t. 12 bytes, tightly packed.
+struct Vertex {
+    float x = 0, y = 0, t = 0;
+    bool operator==(const Vertex&) const = default;
+};
+static_assert(sizeof(Vertex) == 12);
+
+/// A per-vertex colour tint, multiplied into a line's colour.
+struct Rgba8 {
+    std::uint8_t r = 255, g = 255, b = 255, a = 255;
+    bool operator==(const Rgba8&) const = default;
+};
+static_assert(sizeof(Rgba8) == 4);
+
+/// A run of elements [first, first + count) in a buffer: one polyline, one polygon, a point set.
+struct Range {
+    std::size_t first = 0;
+    std::size_t count = 0;
+};
+
+/// Byte counts for checking that edits stay incremental (cumulative since creation).
+struct UploadStats {
+    std::size_t bytesUploaded = 0;  ///< through glBufferData and glBufferSubData
+    std::size_t reallocations = 0;  ///< times the GL storage was (re)created
+    std::size_t lastFirst = 0;      ///< element range of the most recent upload
+    std::size_t lastCount = 0;
+};
+
+namespace detail {
+/// The untyped part: one GL buffer with a texture-buffer view so shaders can fetch any element
+/// by index (GL 3.3 has no SSBOs), and a CPU copy so a splice can shift the tail.
+class RawGpuArray {
+public:
+    RawGpuArray(std::size_t elementBytes, GLenum textureFormat);
+    void upload(const std::byte* all, std::size_t size, std::size_t first, std::size_t count);
+    GLuint buffer() const { return m_buffer.get(); }
+    GLuint texture() const { return m_texture.get(); }
+    std::size_t capacity() const { return m_capacity; }
+    const UploadStats& stats() const { return m_stats; }
+
+private:
+    std::size_t m_elementBytes;
+    std::size_t m_capacity = 0;
+    Buffer m_buffer;
+    Texture m_texture;
+    UploadStats m_stats;
+};
+}  // namespace detail
+
+/// Elements of type T mirrored on the GPU. Needs a current GL context for its whole life.
+template <class T>
+class GpuArray {
+public:
+    GpuArray();
+
+    /// Replaces everything (reuses the storage when it is large enough).
+    void assign(std::span<const T> items) { replace(0, m_items.size(), items); }
+    /// Splices: elements [first, first + count) become `items`. Same length: uploads just that
+    /// range; different length: uploads from `first` to the new end (the shifted tail).
+    void replace(std::size_t first, std::size_t count, std::span<const T> items);
+    /// Overwrites elements starting at `first` (first + items.size() <= size()).
+    void update(std::size_t first, std::span<const T> items) { replace(first, items.size(), items); }
+
+    std::size_t size() const { return m_items.size(); }
+    std::span<const T> items() const { return m_items; }
+    std::size_t capacity() const { return m_raw.capacity(); }
+    const UploadStats& stats() const { return m_raw.stats(); }
+    GLuint buffer() const { return m_raw.buffer(); }
+    GLuint texture() const { return m_raw.texture(); }
+
+private:
+    std::vector<T> m_items;
+    detail::RawGpuArray m_raw;
+};
+
+/// Vertices fetched as three R32F texels each; colours as one RGBA8 texel (normalised).
+using VertexBuffer = GpuArray<Vertex>;
+using ColourBuffer = GpuArray<Rgba8>;
+
+}  // namespace curvedit::render

@@ -1,0 +1,37 @@
+// Test support: one context per process, created on first use and kept until exit (GoogleTest
+// runs each test in its own process under ctest, so this is one context per test there).
+#include "support_gl.h"
+
+#include <cstdlib>
+#include <optional>
+
+namespace curvedit::testing {
+namespace {
+
+std::optional<render::HeadlessContext> g_context;
+std::string g_failure;
+
+}  // namespace
+
+void GlTest::SetUp() {
+    if (!g_context && g_failure.empty()) {
+        // Mesa reads these when the display is initialised, so they must come first.
+        setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+        setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+        auto created = render::HeadlessContext::create();
+        if (!created) {
+            g_failure = created.error().message;
+        } else {
+            g_context.emplace(std::move(created).value());
+            const std::string renderer = g_context->renderer();
+            if (renderer.find("llvmpipe") == std::string::npos)
+                g_failure = "GL_RENDERER is \"" + renderer +
+                            "\", not llvmpipe: pixel goldens are only valid on llvmpipe";
+        }
+    }
+    ASSERT_TRUE(g_failure.empty()) << g_failure;
+}
+
+render::HeadlessContext& GlTest::context() { return *g_context; }
+
+}  // namespace curvedit::testing
