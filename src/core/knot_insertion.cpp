@@ -1,0 +1,149 @@
+// Boehm knot insertion on homogeneous controls, and Bézier decomposition by inserting every
+// domain knot to multiplicity p.
+#include "core/knot_insertion.h"
+
+#include "core/number_format.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace curvedit::core {
+
+Result<HomogeneousSpline> homogeneousSpline(const Curve& curve) {
+    if (curve.type() != CurveType::BSpline && curve.type() != CurveType::Nurbs)
+        return makeError(std::string("knot operations need a B-spline or NURBS, got ") +
+                         toString(curve.type()));
+    HomogeneousSpline s;
+    s.degree = curve.spec().degree;
+    s.knots = curve.knots();
+    s.rational = curve.type() == CurveType::Nurbs;
+    const std::vector<Vec2> pts = curve.effectivePoints();
+    const std::vector<double> w = curve.effectiveWeights();
+    s.controls.reserve(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const double wi = s.rational ? w[i] : 1.0;
+        s.controls.push_back(Vec3(pts[i] * wi, wi));
+    }
+    return s;
+}
+
+CurveSpec toSpec(const HomogeneousSpline& spline) {
+    CurveSpec spec;
+    spec.type = spline.rational ? CurveType::Nurbs : CurveType::BSpline;
+    spec.degree = spline.degree;
+    spec.knotKind = KnotKind::Explicit;
+    spec.knots = spline.knots;
+    spec.closed = false;
+    spec.points.reserve(spline.controls.size());
+    for (const Vec3& h : spline.controls) {
+        // A polynomial spline keeps w = 1 only up to rounding: ignore it rather than divide.
+        spec.points.push_back(spline.rational ? Vec2(h) / h.z : Vec2(h));
+        if (spline.rational) spec.weights.push_back(h.z);
+    }
+    return spec;
+}
+
+int knotMultiplicity(const std::vector<double>& knots, double t) {
+    return static_cast<int>(std::count(knots.begin(), knots.end(), t));
+}
+
+namespace {
+
+// One Boehm insertion of t; t must satisfy knots[p] <= t <= knots[n] and have multiplicity
+// below p, so that first <= last and every alpha's denominator u_{i+p} - u_i >= u_{k+1} - t > 0.
+void insertOnce(HomogeneousSpline& s, double t) {
+    const int p = s.degree;
+    const std::size_t n = s.controls.size();
+    // k: the last knot index with u_k <= t < u_{k+1}. t >= u_p gives k >= p; t <= u_n with
+    // multiplicity s <= p gives k - s <= n - 1, so every control read below exists.
+    const auto upper = std::upper_bound(s.knots.begin(), s.knots.end(), t);
+    const std::size_t k = static_cast<std::size_t>(upper - s.knots.begin()) - 1;
+    const int mult = knotMultiplicity(s.knots, t);
+    const std::size_t first = k + 1 - static_cast<std::size_t>(p);  // k-p+1 >= 1 since k >= p
+    const std::size_t last = k - static_cast<std::size_t>(mult);    // k-s
+    std::vector<Vec3> out;
+    out.reserve(n + 1);
+    for (std::size_t i = 0; i < first; ++i) out.push_back(s.controls[i]);
+    for (std::size_t i = first; i <= last; ++i) {
+        const double lo = s.knots[i];
+        const double hi = s.knots[i + static_cast<std::size_t>(p)];
+        const double a = (t - lo) / (hi - lo);
+        out.push_back(a * s.controls[i] + (1.0 - a) * s.controls[i - 1]);
+    }
+    for (std::size_t i = last + 1; i <= n; ++i) out.push_back(s.controls[i - 1]);
+    s.controls = std::move(out);
+    s.knots.insert(s.knots.begin() + static_cast<std::ptrdiff_t>(k) + 1, t);
+}
+
+std::string multiplicityError(double t, int have, int times, int p) {
+    return "inserting t = " + formatNumber(t) + " " + std::to_string(times) +
+           " time(s) would raise its multiplicity from " + std::to_string(have) + " to " +
+           std::to_string(have + times) + ", above the degree " + std::to_string(p);
+}
+
+}  // namespace
+
+Status insertKnot(HomogeneousSpline& spline, double t, int times) {
+    if (times < 0) return makeError("cannot insert a knot a negative number of times");
+    const std::size_t n = spline.controls.size();
+    const std::size_t pu = static_cast<std::size_t>(std::max(spline.degree, 0));
+    if (spline.degree < 0 || n < pu + 1 || spline.knots.size() != n + pu + 1)
+        return makeError("malformed spline: " + std::to_string(spline.knots.size()) + " knots for " +
+                         std::to_string(n) + " controls of degree " + std::to_string(spline.degree));
+    if (!std::isfinite(t) || t < spline.knots[pu] || t > spline.knots[n])
+        return makeError("t = " + formatNumber(t) + " is outside the domain [" +
+                         formatNumber(spline.knots[pu]) + ", " + formatNumber(spline.knots[n]) + "]");
+    const int have = knotMultiplicity(spline.knots, t);
+    if (have + times > spline.degree) return makeError(multiplicityError(t, have, times, spline.degree));
+    for (int r = 0; r < times; ++r) insertOnce(spline, t);
+    return Ok{};
+}
+
+Result<CurveSpec> insertKnot(const Curve& curve, double t, int times) {
+    Result<HomogeneousSpline> s = homogeneousSpline(curve);
+    if (!s) return s.error();
+    const Interval dom = curve.domain();
+    if (!std::isfinite(t) || !dom.contains(t))
+        return makeError("t = " + formatNumber(t) + " is outside the domain [" +
+                         formatNumber(dom.t0) + ", " + formatNumber(dom.t1) + "]");
+    if (times < 1)
+        return makeError("a knot is inserted at least once, got times = " + std::to_string(times));
+    if (Status st = insertKnot(s.value(), t, times); !st) return st.error();
+    return toSpec(*s);
+}
+
+Result<std::vector<BezierSegment>> bezierSegmentsByKnotInsertion(const Curve& curve) {
+    Result<HomogeneousSpline> r = homogeneousSpline(curve);
+    if (!r) return r.error();
+    HomogeneousSpline& s = r.value();
+    const int p = s.degree;
+    const std::size_t pu = static_cast<std::size_t>(p);
+    const Interval dom = curve.domain();
+    // The distinct knot values of the domain, ends included (unclamped ends need p copies too).
+    std::vector<double> values;
+    for (double u : s.knots)
+        if (u >= dom.t0 && u <= dom.t1 && (values.empty() || values.back() != u)) values.push_back(u);
+    for (double u : values) {
+        const int missing = p - knotMultiplicity(s.knots, u);
+        if (missing > 0) insertKnot(s, u, missing);  // cannot fail: stays at multiplicity p
+    }
+    std::vector<BezierSegment> out;
+    const std::size_t n = s.controls.size();
+    for (std::size_t j = pu; j < n; ++j) {
+        if (!(s.knots[j] < s.knots[j + 1])) continue;
+        if (s.knots[j] < dom.t0 || s.knots[j + 1] > dom.t1) continue;
+        BezierSegment seg;
+        seg.t0 = s.knots[j];
+        seg.t1 = s.knots[j + 1];
+        for (std::size_t i = j - pu; i <= j; ++i) {
+            const Vec3& h = s.controls[i];
+            seg.points.push_back(s.rational ? Vec2(h) / h.z : Vec2(h));
+            if (s.rational) seg.weights.push_back(h.z);
+        }
+        out.push_back(std::move(seg));
+    }
+    return out;
+}
+
+}  // namespace curvedit::core
