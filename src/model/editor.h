@@ -1,0 +1,202 @@
+// The editing session of one document: the document with a validated core::Curve per entry,
+// the selection, the undo history, the live drag, dirty and autosave state, and observers.
+// Every change goes through a command here; a command that would make an invalid curve is
+// refused with makeCurve's Error and changes nothing.
+#pragma once
+#include "core/curve.h"
+#include "core/result.h"
+#include "model/document.h"
+#include "model/history.h"
+#include "model/joints.h"
+#include "model/selection.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace curvedit::model {
+
+/// Told about every change, so that caches (tessellations, panels) update only what changed.
+/// Indices are positions in Document::curves after the change. Callbacks must not edit.
+class DocumentObserver {
+public:
+    virtual ~DocumentObserver() = default;
+    /// The whole document was replaced (setDocument): rebuild everything.
+    virtual void documentReset() {}
+    virtual void curveInserted(std::size_t /*index*/) {}
+    virtual void curveRemoved(std::size_t /*index*/, CurveId /*id*/) {}
+    /// Anything of the curve's spec may have changed (type, knots, point count...).
+    virtual void curveChanged(std::size_t /*index*/) {}
+    /// Only the name changed: the shape did not.
+    virtual void curveRenamed(std::size_t /*index*/) {}
+    /// Only these controls (core indices) moved; type, counts, knots and weights are unchanged,
+    /// so only Curve::supportSegments of each changed shape. Sent on every drag update and by
+    /// undo/redo of moves.
+    virtual void controlsMoved(std::size_t /*index*/, std::span<const std::size_t> /*controls*/) {}
+    virtual void selectionChanged() {}
+};
+
+/// How changeType treats the curve.
+enum class TypeChange {
+    KeepPoints,  ///< same control points read as the new family (the shape changes)
+    Convert,     ///< the same curve in the new family, exactly (core conversions), or an Error
+};
+
+class Editor {
+public:
+    Editor() = default;
+
+    // ---- document ----------------------------------------------------------------------
+    /// Replaces the document (after a load) once every curve validates; clears the history.
+    /// `unsaved`: the document is not what is on disk (a recovered autosave), so it is dirty.
+    /// Error (and nothing changes): "curves[2] \"arch\": <makeCurve's message>".
+    core::Status setDocument(Document doc, bool unsaved = false);
+    const Document& document() const { return m_doc; }
+    std::size_t curveCount() const { return m_doc.curves.size(); }
+    const CurveEntry& entry(std::size_t i) const { return m_doc.curves[i]; }
+    /// The validated curve of entry i (its spec() equals entry(i).spec).
+    const core::Curve& curve(std::size_t i) const { return m_slots[i].curve; }
+    CurveId curveId(std::size_t i) const { return m_slots[i].id; }
+    /// Index of the curve with this id, if it still exists.
+    std::optional<std::size_t> indexOf(CurveId id) const;
+    /// Changes whenever curve i's spec changes (any command, drag update, undo, redo; not a
+    /// rename). Values are unique over the session, so (id, revision) names one shape.
+    std::uint64_t curveRevision(std::size_t i) const { return m_slots[i].revision; }
+    /// Changes with every change to the document (names included).
+    std::uint64_t revision() const { return m_revision; }
+
+    void addObserver(DocumentObserver* observer);
+    void removeObserver(DocumentObserver* observer);
+
+    // ---- selection (not undo steps, but every undo step restores its selection) --------
+    const Selection& selection() const { return m_selection; }
+    /// Replaces the selection (normalized; what does not exist is dropped).
+    void setSelection(Selection selection);
+    void selectCurve(std::optional<std::size_t> curve);
+    /// Selects one control of the selected curve; `add` keeps the others (shift-click).
+    void selectControl(ControlRef ref, bool add = false);
+    /// Toggles one control of the selected curve (ctrl-click).
+    void toggleControl(ControlRef ref);
+    /// Every control of the selected curve (points and, for Hermite, tangents).
+    void selectAll();
+    void clearSelection();
+
+    // ---- undo -----------------------------------------------------------------------------
+    bool canUndo() const { return !m_drag && m_history.canUndo(); }
+    bool canRedo() const { return !m_drag && m_history.canRedo(); }
+    /// Label of what undo/redo would do, "" if nothing.
+    std::string undoLabel() const;
+    std::string redoLabel() const;
+    /// False (and nothing happens) when there is nothing to undo or a drag is going on.
+    bool undo();
+    bool redo();
+    const History& history() const { return m_history; }
+
+    // ---- dirty state and autosave -----------------------------------------------------------
+    /// Modified since the last save (undoing back to the saved state makes it clean again).
+    bool isDirty() const;
+    /// The document as it is now has been written to its file.
+    void markSaved();
+    /// Modified since the last autosave (or save), and not in the middle of a drag.
+    bool needsAutosave() const;
+    /// The document as it is now has been written to the recovery file.
+    void markAutosaved();
+
+    // ---- moving controls --------------------------------------------------------------------
+    /// A drag of controls of one curve: begin once, update every frame with the total offset
+    /// from where the drag began (so nothing drifts), end once: one undo step. Joint modes and
+    /// the other rules of DragPlan hold throughout. For a Hermite tangent the offset is added to
+    /// the tangent vector (the UI scales it as it draws the handle).
+    /// Errors: a drag already going on, no such curve, no or invalid controls.
+    core::Status beginDrag(std::size_t curve, std::vector<ControlRef> controls);
+    /// The selected controls of the selected curve.
+    core::Status beginDragSelection();
+    /// Error for a non-finite offset (the controls keep their last position) or no drag.
+    core::Status updateDrag(core::Vec2 offset);
+    /// Records the drag as one undo step ("Move 3 points"); nothing if it moved nothing.
+    core::Status endDrag();
+    /// Puts everything back where the drag began; no undo step.
+    void cancelDrag();
+    bool dragging() const { return m_drag.has_value(); }
+    /// The controls the current drag moves (core indices), including handles that follow.
+    std::vector<std::size_t> draggedControls() const;
+
+    /// The same as a whole drag, in one call (arrow-key nudges, scripted edits).
+    core::Status moveControls(std::size_t curve, std::vector<ControlRef> controls, core::Vec2 offset);
+    /// Puts one control at a value (the inspector's fields), keeping joint constraints.
+    core::Status setControl(std::size_t curve, ControlRef ref, core::Vec2 value);
+
+    // ---- commands on one curve (see curve_edits.h for what each does per family) ------------
+    /// Inserts a control at curve parameter t and selects it; `exact` (if given) tells whether
+    /// the shape stayed the same.
+    core::Status insertPointAt(std::size_t curve, double t, bool* exact = nullptr);
+    core::Status appendPoint(std::size_t curve, core::Vec2 p);
+    core::Status deletePoints(std::size_t curve, std::vector<std::size_t> points);
+    /// Deletes the selected points (Hermite tangents and Bézier handles are not deletable).
+    core::Status deleteSelection();
+    core::Status changeType(std::size_t curve, core::CurveType type, TypeChange how);
+    core::Status setDegree(std::size_t curve, int degree);
+    /// Explicit with no values starts from the knots in use.
+    core::Status setKnots(std::size_t curve, core::KnotKind kind, std::vector<double> knots = {});
+    core::Status setWeights(std::size_t curve, std::vector<double> weights);
+    core::Status setWeight(std::size_t curve, std::size_t point, double weight);
+    core::Status setJointMode(std::size_t curve, std::size_t joint, core::JointMode mode);
+    core::Status setClosed(std::size_t curve, bool closed);
+    core::Status setEndTangents(std::size_t curve, core::EndTangents ends);
+    /// Knot insertion (core::insertKnot): exact; `times` copies of t.
+    core::Status insertKnot(std::size_t curve, double t, int times = 1);
+    core::Status rename(std::size_t curve, std::string name);
+    /// Replaces the spec outright (e.g. a spec built by a tool); the generic command.
+    core::Status setSpec(std::size_t curve, core::CurveSpec spec, std::string label);
+
+    // ---- commands on the document ---------------------------------------------------------
+    /// Inserts a curve at `index` (end if past it) and selects it. An empty or taken name is
+    /// made unique ("curve", "curve 2", ...).
+    core::Status addCurve(CurveEntry entry, std::optional<std::size_t> index = std::nullopt);
+    core::Status deleteCurve(std::size_t curve);
+
+private:
+    struct Slot {
+        CurveId id = 0;
+        std::uint64_t revision = 0;
+        core::Curve curve;
+    };
+    struct Drag {
+        std::size_t curve = 0;
+        DragPlan plan;
+        std::vector<std::size_t> controls;  // core index of each plan step
+        std::vector<core::Vec2> start;      // value of each at the start
+        core::Vec2 offset{0.0};
+        Selection selection;                // when the drag began
+    };
+
+    core::Status checkCurve(std::size_t curve) const;
+    core::Status refuseDuringDrag() const;
+    /// Validates a new spec for curve i and records it as one undo step (no step if unchanged).
+    core::Status commitSpec(std::size_t i, core::CurveSpec spec, std::string label,
+                            std::optional<Selection> after = std::nullopt);
+    /// Applies an op forwards or backwards and tells the observers.
+    void apply(const CurveOp& op, bool forward);
+    void record(Edit edit);
+    void writeControls(std::size_t i, const std::vector<std::size_t>& controls,
+                       const std::vector<core::Vec2>& values);
+    CurveOp::Snapshot snapshot(std::size_t i) const;
+    void notifySelection();
+    std::uint64_t bump() { return ++m_revision; }
+
+    Document m_doc;
+    std::vector<Slot> m_slots;  // parallel to m_doc.curves
+    Selection m_selection;
+    History m_history;
+    std::optional<Drag> m_drag;
+    std::vector<DocumentObserver*> m_observers;
+    std::uint64_t m_revision = 0;
+    CurveId m_nextId = 1;
+    std::uint64_t m_savedState = 0;      // History::state() when last saved
+    std::uint64_t m_autosavedState = 0;  // History::state() when last autosaved
+};
+
+}  // namespace curvedit::model

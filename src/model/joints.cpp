@@ -1,0 +1,223 @@
+// Joint layout of composite Béziers and the drag plan that keeps aligned and mirrored joints.
+#include "model/joints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <tuple>
+
+namespace curvedit::model {
+
+using core::CurveSpec;
+using core::JointMode;
+using core::Vec2;
+
+std::size_t bezierSegmentCount(const CurveSpec& spec) {
+    if (spec.type != core::CurveType::Bezier || spec.degree < 1) return 0;
+    const std::size_t d = static_cast<std::size_t>(spec.degree);
+    const std::size_t n = spec.points.size();
+    if (spec.closed) return (n >= d && n % d == 0) ? n / d : 0;
+    return (n >= d + 1 && (n - 1) % d == 0) ? (n - 1) / d : 0;
+}
+
+std::size_t jointCount(const CurveSpec& spec) {
+    const std::size_t m = bezierSegmentCount(spec);
+    if (m == 0) return 0;
+    return spec.closed ? m : m - 1;
+}
+
+std::size_t jointAnchor(const CurveSpec& spec, std::size_t j) {
+    const std::size_t d = static_cast<std::size_t>(spec.degree);
+    if (spec.closed && j + 1 == jointCount(spec)) return 0;
+    return (j + 1) * d;
+}
+
+std::optional<BezierJoint> bezierJoint(const CurveSpec& spec, std::size_t j) {
+    if (j >= jointCount(spec) || spec.degree < 2) return std::nullopt;
+    const std::size_t n = spec.points.size();
+    const std::size_t a = jointAnchor(spec, j);
+    // Indices wrap only at a closed curve's seam; open inner joints never reach the ends.
+    BezierJoint joint{a, (a + n - 1) % n, (a + 1) % n};
+    if (joint.in == joint.out) return std::nullopt;
+    return joint;
+}
+
+JointMode jointMode(const CurveSpec& spec, std::size_t j) {
+    return j < spec.joints.size() ? spec.joints[j] : JointMode::Free;
+}
+
+bool isAnchor(const CurveSpec& spec, std::size_t i) {
+    return spec.degree >= 1 && i % static_cast<std::size_t>(spec.degree) == 0;
+}
+
+namespace {
+
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+/// The joints a Bézier handle belongs to (0, 1, or 2 of them on quadratics).
+std::vector<std::size_t> jointsOfHandle(const CurveSpec& spec, std::size_t handle) {
+    std::vector<std::size_t> result;
+    for (std::size_t j = 0; j < jointCount(spec); ++j) {
+        auto joint = bezierJoint(spec, j);
+        if (joint && (joint->in == handle || joint->out == handle)) result.push_back(j);
+    }
+    return result;
+}
+
+/// Builds dependent steps: `state[i]` is 0 (stays), 1 (translated) or 2 (follows a rule).
+class Planner {
+public:
+    Planner(const CurveSpec& spec, DragPlan& plan)
+        : m_spec(spec), m_plan(plan), m_stepOf(controlCount(spec), kNone) {}
+
+    void translate(std::size_t control) {
+        if (m_stepOf[control] != kNone) return;
+        m_stepOf[control] = m_plan.steps.size();
+        m_plan.steps.push_back({control, DragPlan::Rule::Translate, 0, 0, -1, 0.0});
+    }
+    bool moves(std::size_t control) const { return m_stepOf[control] != kNone; }
+
+    /// At joint j, `follower` obeys the mode relative to `leader`; then, on quadratics, the
+    /// follower's other joint is satisfied in turn (breadth first, each control once).
+    void follow(std::size_t j, std::size_t leader, std::size_t follower) {
+        std::deque<std::tuple<std::size_t, std::size_t, std::size_t>> queue{{j, leader, follower}};
+        while (!queue.empty()) {
+            auto [joint, lead, fol] = queue.front();
+            queue.pop_front();
+            const JointMode mode = jointMode(m_spec, joint);
+            if (mode == JointMode::Free || moves(fol)) continue;
+            const std::size_t a = jointAnchor(m_spec, joint);
+            if (moves(a)) continue;  // a moving anchor carries its handles instead
+            DragPlan::Step step;
+            step.control = fol;
+            step.anchor = a;
+            step.leader = lead;
+            step.leaderStep = m_stepOf[lead] == kNone ? -1 : static_cast<std::ptrdiff_t>(m_stepOf[lead]);
+            step.rule = mode == JointMode::Mirrored ? DragPlan::Rule::Mirror : DragPlan::Rule::Align;
+            step.length = glm::length(m_spec.points[fol] - m_spec.points[a]);
+            m_stepOf[fol] = m_plan.steps.size();
+            m_plan.steps.push_back(step);
+            for (std::size_t next : jointsOfHandle(m_spec, fol)) {
+                if (next == joint) continue;
+                auto nj = bezierJoint(m_spec, next);
+                queue.emplace_back(next, fol, nj->in == fol ? nj->out : nj->in);
+            }
+        }
+    }
+
+private:
+    const CurveSpec& m_spec;
+    DragPlan& m_plan;
+    std::vector<std::size_t> m_stepOf;  // step index of each control, kNone if it stays
+};
+
+}  // namespace
+
+DragPlan planDrag(const CurveSpec& spec, const std::vector<ControlRef>& grabbed) {
+    DragPlan plan;
+    Planner planner(spec, plan);
+    const std::size_t n = spec.points.size();
+    const bool hermite = spec.type == core::CurveType::Hermite;
+    const bool bezier = bezierSegmentCount(spec) > 0 && spec.degree >= 2;
+
+    // Rank of each point by grab order: a carried handle ranks with the anchor carrying it.
+    std::vector<std::size_t> rank(n, kNone);
+    auto grab = [&](std::size_t point, std::size_t r) {
+        if (point < n && rank[point] == kNone) rank[point] = r;
+    };
+    for (std::size_t r = 0; r < grabbed.size(); ++r) {
+        const ControlRef ref = grabbed[r];
+        if (!isValid(spec, ref)) continue;
+        if (ref.kind == ControlKind::Tangent) continue;
+        grab(ref.index, r);
+        if (bezier && isAnchor(spec, ref.index)) {
+            if (ref.index > 0 || spec.closed) grab((ref.index + n - 1) % n, r);
+            if (ref.index + 1 < n || spec.closed) grab((ref.index + 1) % n, r);
+        }
+    }
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i)
+        if (rank[i] != kNone) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
+
+    if (!bezier) {
+        for (std::size_t i : order) planner.translate(i);
+        if (hermite)
+            for (const ControlRef& ref : grabbed)
+                if (ref.kind == ControlKind::Tangent && isValid(spec, ref) &&
+                    rank[ref.index] == kNone)
+                    planner.translate(n + ref.index);
+        return plan;
+    }
+
+    // Both handles of a joint grabbed without its anchor: the later one follows the earlier.
+    std::vector<bool> demoted(n, false);
+    for (std::size_t j = 0; j < jointCount(spec); ++j) {
+        auto joint = bezierJoint(spec, j);
+        if (!joint || jointMode(spec, j) == JointMode::Free || rank[joint->anchor] != kNone) continue;
+        if (rank[joint->in] != kNone && rank[joint->out] != kNone)
+            demoted[rank[joint->in] <= rank[joint->out] ? joint->out : joint->in] = true;
+    }
+    for (std::size_t i : order)
+        if (!demoted[i]) planner.translate(i);
+    // Then each moving handle turns the other handle of its joints.
+    for (std::size_t i : order) {
+        if (demoted[i] || isAnchor(spec, i)) continue;
+        for (std::size_t j : jointsOfHandle(spec, i)) {
+            auto joint = bezierJoint(spec, j);
+            planner.follow(j, i, joint->in == i ? joint->out : joint->in);
+        }
+    }
+    return plan;
+}
+
+DragPlan planJointEnforcement(const CurveSpec& spec, std::size_t j) {
+    DragPlan plan;
+    auto joint = bezierJoint(spec, j);
+    if (!joint) return plan;
+    Planner planner(spec, plan);
+    const bool inIsZero = spec.points[joint->in] == spec.points[joint->anchor];
+    const std::size_t leader = inIsZero ? joint->out : joint->in;
+    planner.follow(j, leader, inIsZero ? joint->in : joint->out);
+    return plan;
+}
+
+std::vector<Vec2> startValues(const DragPlan& plan, const CurveSpec& spec) {
+    std::vector<Vec2> values;
+    values.reserve(plan.steps.size());
+    const std::size_t n = spec.points.size();
+    for (const DragPlan::Step& step : plan.steps)
+        values.push_back(step.control < n ? spec.points[step.control]
+                                          : spec.tangents[step.control - n]);
+    return values;
+}
+
+std::vector<Vec2> dragValues(const DragPlan& plan, const std::vector<Vec2>& start,
+                             const CurveSpec& spec, Vec2 offset) {
+    std::vector<Vec2> values;
+    values.reserve(plan.steps.size());
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+        const DragPlan::Step& step = plan.steps[i];
+        if (step.rule == DragPlan::Rule::Translate) {
+            values.push_back(start[i] + offset);
+            continue;
+        }
+        // Anchors of following handles never move (a moving anchor carries its handles).
+        const Vec2 a = spec.points[step.anchor];
+        const Vec2 lead = step.leaderStep >= 0 ? values[static_cast<std::size_t>(step.leaderStep)]
+                                               : spec.points[step.leader];
+        if (step.rule == DragPlan::Rule::Mirror) {
+            values.push_back(2.0 * a - lead);
+            continue;
+        }
+        const Vec2 dir = lead - a;
+        const double len = glm::length(dir);
+        // A leader on its anchor has no direction: the follower keeps its place.
+        values.push_back(len > 0.0 ? a - dir * (step.length / len) : start[i]);
+    }
+    return values;
+}
+
+}  // namespace curvedit::model
