@@ -194,6 +194,16 @@ Result<std::vector<BezierSegment>> toCubicBezierSegments(const Curve& curve) {
     return out;
 }
 
+JointMode jointModeOf(Vec2 in, Vec2 out, double eps) {
+    if (glm::length(in - out) <= eps) return JointMode::Mirrored;
+    const double li = glm::length(in), lo = glm::length(out);
+    // |cross| / max length is the sideways offset of the shorter handle's direction.
+    if (li > eps && lo > eps && std::fabs(cross(in, out)) <= eps * std::max(li, lo) &&
+        glm::dot(in, out) > 0.0)
+        return JointMode::Aligned;
+    return JointMode::Free;
+}
+
 Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& segs, bool closed,
                                               double scale, double relativeTolerance) {
     if (segs.empty()) return makeError("no segments to join");
@@ -224,18 +234,8 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
                              formatNumber(glm::length(gap)) + " from " + formatPoint(a.points[du]) +
                              " to " + formatPoint(b.points[0]) +
                              ": a composite Bézier curve is continuous");
-        const Vec2 in = a.points[du] - a.points[du - 1];
-        const Vec2 out = b.points[1] - b.points[0];
-        JointMode mode = JointMode::Free;
-        if (glm::length(in - out) <= eps) {
-            mode = JointMode::Mirrored;
-        } else {
-            const double li = glm::length(in), lo = glm::length(out);
-            if (li > eps && lo > eps && std::fabs(cross(in, out)) <= eps * std::max(li, lo) &&
-                glm::dot(in, out) > 0.0)
-                mode = JointMode::Aligned;
-        }
-        spec.joints.push_back(mode);
+        spec.joints.push_back(
+            jointModeOf(a.points[du] - a.points[du - 1], b.points[1] - b.points[0], eps));
     }
     return spec;
 }

@@ -49,6 +49,12 @@ Result<Controls4> segmentControls(const Curve& curve, std::size_t k);
 /// Errors: degree above 3; NURBS with unequal weights (rational: use Curve::bezierSegments).
 Result<std::vector<BezierSegment>> toCubicBezierSegments(const Curve& curve);
 
+/// How the handles at a composite Bézier anchor relate: `in` = anchor - previous point,
+/// `out` = next point - anchor (document units), compared to eps (document units).
+/// Mirrored if |in - out| <= eps (C1); Aligned if both are longer than eps, point the same
+/// way and are parallel to eps (G1); Free otherwise.
+JointMode jointModeOf(Vec2 in, Vec2 out, double eps);
+
 /// A continuous sequence of polynomial Bézier segments of one degree d >= 1 as a composite
 /// Bézier spec (closed: the last segment ends at the first point). Joint modes describe the
 /// handles in the unit parameter: Mirrored where C1, Aligned where only G1 (collinear, same

@@ -103,10 +103,8 @@ Status insertKnot(HomogeneousSpline& spline, double t, int times) {
 Result<CurveSpec> insertKnot(const Curve& curve, double t, int times) {
     Result<HomogeneousSpline> s = homogeneousSpline(curve);
     if (!s) return s.error();
-    const Interval dom = curve.domain();
-    if (!std::isfinite(t) || !dom.contains(t))
-        return makeError("t = " + formatNumber(t) + " is outside the domain [" +
-                         formatNumber(dom.t0) + ", " + formatNumber(dom.t1) + "]");
+    // pointChecked refuses a t outside the domain with the curve's own message.
+    if (Result<Vec2> inside = curve.pointChecked(t); !inside) return inside.error();
     if (times < 1)
         return makeError("a knot is inserted at least once, got times = " + std::to_string(times));
     if (Status st = insertKnot(s.value(), t, times); !st) return st.error();

@@ -1,0 +1,42 @@
+// Splitting a curve at a parameter t into the identical curve with one more joint there:
+// de Casteljau for Bézier segments, knot insertion for B-splines, a new vertex for polylines.
+//
+// What "identical" means. The point set is the same to rounding (1e-15 relative). B-splines and
+// NURBS also keep their parameter t exactly (knot insertion). The unit-segment families
+// (polyline, composite Bézier) cannot: segment k on [k, k+1] becomes two unit segments, so the
+// parameter of the split segment is stretched (t = k + u becomes k + s/u on the left, k + 1 +
+// (s-u)/(1-u) on the right) and later segments move up by one.
+//
+// Hermite and Catmull-Rom curves have no exact split in their own family: the two halves of
+// segment k run at u and 1-u times the original speed, so the new point would need two tangents
+// (u p'(t) and (1-u) p'(t)), and the tangents of p[k], p[k+1] would have to change for segment k
+// but not for its neighbours (Catmull-Rom tangents are not even free). splitCurve refuses them;
+// splitCurveAsBezier converts them to a composite cubic Bézier first, which splits exactly.
+#pragma once
+#include "core/convert.h"
+#include "core/curve.h"
+#include "core/result.h"
+
+namespace curvedit::core {
+
+/// The same curve, in its own family, with a joint at t (curve parameter, within domain()).
+///  - Bezier (single or composite, open or closed): the segment containing t is split by de
+///    Casteljau; the new anchor gets the mode its handles have (Mirrored only where they are
+///    equal, i.e. the split is at u = 1/2; Aligned otherwise; existing modes are kept).
+///  - BSpline / NURBS: t inserted until its multiplicity is the degree p (a C0 joint with a
+///    Bézier-like anchor on the curve); explicit knots, closed curves come back open
+///    (knot_insertion.h). Degree 0 is already split at every knot.
+///  - Polyline: the vertex p(t) is inserted.
+/// t at a domain end, or already a joint (for B-splines: a knot of multiplicity >= p), returns
+/// the curve's spec unchanged.
+/// Errors: t not finite or outside the domain; Hermite and Catmull-Rom (see the header
+/// comment: use splitCurveAsBezier).
+Result<CurveSpec> splitCurve(const Curve& curve, double t);
+
+/// As splitCurve, but Hermite and Catmull-Rom curves are first converted to a composite cubic
+/// Bézier (toCompositeCubicBezier: segment k stays segment k, so t keeps its value) and split
+/// there; the result is then a Bézier spec. Every other family is split as by splitCurve.
+/// Errors: those of splitCurve for t.
+Result<CurveSpec> splitCurveAsBezier(const Curve& curve, double t);
+
+}  // namespace curvedit::core

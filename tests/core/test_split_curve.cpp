@@ -1,0 +1,149 @@
+// Splitting at t: the curve is unchanged at 1000 samples (through the documented parameter
+// map for unit-segment families), the new joint is where it should be, and the refusals.
+#include "core/split_curve.h"
+
+#include "core/knot_insertion.h"
+#include "core/shape_test_support.h"
+
+namespace curvedit::core {
+namespace {
+
+using namespace curvedit::core::testing;
+
+// Original parameter -> parameter of the curve whose segment k was split at local u.
+std::function<double(double)> splitMap(double k, double u) {
+    return [k, u](double t) {
+        if (t <= k) return t;
+        if (t >= k + 1) return t + 1;
+        const double s = t - k;
+        return s <= u ? k + s / u : k + 1 + (s - u) / (1 - u);
+    };
+}
+
+std::vector<CurveSpec> bezierCurves(std::mt19937& rng) {
+    std::vector<CurveSpec> out;
+    for (int d : {1, 2, 3, 5}) {
+        out.push_back(randomSpec(rng, CurveType::Bezier, 3 * d + 1, d));  // 3 segments
+        out.push_back(randomSpec(rng, CurveType::Bezier, 3 * d, d, true));
+        out.push_back(randomSpec(rng, CurveType::Bezier, d + 1, d));  // a single segment
+    }
+    return out;
+}
+
+TEST(SplitCurve, BezierSplitKeepsTheShape) {
+    std::mt19937 rng(201);
+    for (const CurveSpec& s : bezierCurves(rng)) {
+        const Curve c = mustMake(s);
+        std::uniform_real_distribution<double> where(c.domain().t0, c.domain().t1);
+        for (int trial = 0; trial < 4; ++trial) {
+            const double t = where(rng);
+            Result<CurveSpec> r = splitCurve(c, t);
+            ASSERT_TRUE(r.ok()) << r.error().message;
+            const Curve d = mustMake(*r);
+            ASSERT_EQ(d.segmentCount(), c.segmentCount() + 1);
+            const double k = std::floor(t);
+            EXPECT_LT(glm::length(d.point(k + 1) - c.point(t)) / scaleOf(s.points), 1e-13);
+            EXPECT_LT(maxRelativeDeviation(c, d, splitMap(k, t - k)), 1e-12)
+                << "degree " << s.degree << (s.closed ? " closed" : " open") << " t " << t;
+        }
+    }
+}
+
+TEST(SplitCurve, NewJointModeAndExistingModesKept) {
+    std::mt19937 rng(202);
+    CurveSpec s = randomSpec(rng, CurveType::Bezier, 7, 3);  // 2 segments, 1 joint
+    s.joints = {JointMode::Free};
+    const Curve c = mustMake(s);
+    Result<CurveSpec> half = splitCurve(c, 1.5);  // u = 1/2: the handles are equal
+    ASSERT_TRUE(half.ok());
+    EXPECT_EQ(half->joints, (std::vector<JointMode>{JointMode::Free, JointMode::Mirrored}));
+    Result<CurveSpec> third = splitCurve(c, 0.25);  // handles in the ratio 1 : 3
+    ASSERT_TRUE(third.ok());
+    EXPECT_EQ(third->joints, (std::vector<JointMode>{JointMode::Aligned, JointMode::Free}));
+}
+
+TEST(SplitCurve, BSplineSplitKeepsCurveAndParameter) {
+    std::mt19937 rng(203);
+    for (CurveType type : {CurveType::BSpline, CurveType::Nurbs})
+        for (int p : {1, 2, 3, 4})
+            for (bool closed : {false, true}) {
+                const Curve c = mustMake(randomSpec(rng, type, 8, p, closed));
+                std::uniform_real_distribution<double> where(c.domain().t0, c.domain().t1);
+                const double t = where(rng);
+                Result<CurveSpec> r = splitCurve(c, t);
+                ASSERT_TRUE(r.ok()) << r.error().message;
+                const Curve d = mustMake(*r);
+                EXPECT_EQ(knotMultiplicity(d.knots(), t), p);
+                EXPECT_EQ(d.domain(), c.domain());
+                EXPECT_LT(maxRelativeDeviation(c, d), 1e-12) << toString(type) << " p " << p;
+                // A joint at t now: the curve passes through a control point there.
+                double nearest = 1e300;
+                for (Vec2 q : d.points()) nearest = std::min(nearest, glm::length(q - c.point(t)));
+                EXPECT_LT(nearest / scaleOf(c.points()), 1e-12);
+            }
+}
+
+TEST(SplitCurve, PolylineGainsAVertex) {
+    std::mt19937 rng(204);
+    for (bool closed : {false, true}) {
+        const Curve c = mustMake(randomSpec(rng, CurveType::Polyline, 5, 1, closed));
+        Result<CurveSpec> r = splitCurve(c, 2.3);
+        ASSERT_TRUE(r.ok());
+        EXPECT_EQ(r->points.size(), 6u);
+        EXPECT_LT(maxRelativeDeviation(c, mustMake(*r), splitMap(2.0, 0.3)), 1e-12);
+    }
+}
+
+TEST(SplitCurve, HermiteAndCatmullRomSplitAsBezier) {
+    std::mt19937 rng(205);
+    for (CurveType type : {CurveType::Hermite, CurveType::CatmullRom})
+        for (bool closed : {false, true}) {
+            const Curve c = mustMake(randomSpec(rng, type, 5, 3, closed));
+            Result<CurveSpec> r = splitCurveAsBezier(c, 1.7);
+            ASSERT_TRUE(r.ok()) << r.error().message;
+            EXPECT_EQ(r->type, CurveType::Bezier);
+            EXPECT_LT(maxRelativeDeviation(c, mustMake(*r), splitMap(1.0, 0.7)), 1e-12)
+                << toString(type);
+        }
+}
+
+TEST(SplitCurve, AtAJointOrAnEndNothingChanges) {
+    std::mt19937 rng(206);
+    const Curve bez = mustMake(randomSpec(rng, CurveType::Bezier, 7, 3));
+    for (double t : {0.0, 1.0, 2.0}) {
+        Result<CurveSpec> r = splitCurve(bez, t);
+        ASSERT_TRUE(r.ok());
+        EXPECT_EQ(r->points, bez.points());
+    }
+    const Curve clamped = mustMake(randomSpec(rng, CurveType::BSpline, 6, 3));
+    Result<CurveSpec> r = splitCurve(clamped, 0.0);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->points, clamped.points());
+}
+
+TEST(SplitCurveErrors, OutsideTheDomain) {
+    std::mt19937 rng(207);
+    const Curve c = mustMake(randomSpec(rng, CurveType::Bezier, 7, 3));
+    Result<CurveSpec> r = splitCurve(c, 2.5);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("outside the domain"), std::string::npos) << r.error().message;
+    EXPECT_FALSE(splitCurve(c, std::nan("")).ok());
+    EXPECT_FALSE(splitCurveAsBezier(mustMake(randomSpec(rng, CurveType::Hermite, 3)), -1.0).ok());
+}
+
+TEST(SplitCurveErrors, HermiteHasNoExactSplitOfItsOwn) {
+    std::mt19937 rng(208);
+    Result<CurveSpec> r = splitCurve(mustMake(randomSpec(rng, CurveType::Hermite, 4)), 1.5);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("two tangents"), std::string::npos) << r.error().message;
+}
+
+TEST(SplitCurveErrors, CatmullRomHasNoExactSplitOfItsOwn) {
+    std::mt19937 rng(209);
+    Result<CurveSpec> r = splitCurve(mustMake(randomSpec(rng, CurveType::CatmullRom, 4)), 0.5);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("splitCurveAsBezier"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace curvedit::core
