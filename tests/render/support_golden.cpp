@@ -4,24 +4,40 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
-// The render tests link libstb only once tests/CMakeLists.txt links curvedit_stb into them.
-// Until then these resolve to null and the golden check fails with that message, instead of
-// breaking the link of every render test. (ui tests get libstb through curvedit_io already.)
-#pragma weak stbi_load
-#pragma weak stbi_image_free
-#pragma weak stbi_write_png
 
 namespace curvedit::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool haveStb() { return &stbi_load != nullptr && &stbi_write_png != nullptr; }
+// The PNG codec comes from Debian's libstb.so.0, opened at run time: the render tests link only
+// curvedit_render (tests/CMakeLists.txt), and the linker's --as-needed would drop a library that
+// is only weakly referenced. Opening it here works whatever the test links.
+struct StbApi {
+    decltype(&stbi_load) load = nullptr;
+    decltype(&stbi_image_free) imageFree = nullptr;
+    decltype(&stbi_write_png) writePng = nullptr;
+};
+
+const StbApi* stb() {
+    static const StbApi api = [] {
+        StbApi a;
+        void* lib = dlopen("libstb.so.0", RTLD_NOW | RTLD_LOCAL);
+        if (lib == nullptr) return a;
+        a.load = reinterpret_cast<decltype(&stbi_load)>(dlsym(lib, "stbi_load"));
+        a.imageFree = reinterpret_cast<decltype(&stbi_image_free)>(dlsym(lib, "stbi_image_free"));
+        a.writePng = reinterpret_cast<decltype(&stbi_write_png)>(dlsym(lib, "stbi_write_png"));
+        return a;
+    }();
+    return api.load && api.imageFree && api.writePng ? &api : nullptr;
+}
 
 bool updateRequested() {
     const char* v = std::getenv("UPDATE_GOLDENS");
@@ -57,31 +73,30 @@ ImageDifference compareImages(const render::Image& expected, const render::Image
 }
 
 bool readPng(const std::string& path, render::Image& out) {
-    if (!haveStb()) return false;
+    if (stb() == nullptr) return false;
     int w = 0, h = 0, channels = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    unsigned char* data = stb()->load(path.c_str(), &w, &h, &channels, 4);
     if (data == nullptr) return false;
     out.width = w;
     out.height = h;
     out.rgba.assign(data, data + static_cast<std::size_t>(w) * h * 4);
-    stbi_image_free(data);
+    stb()->imageFree(data);
     return true;
 }
 
 bool writePng(const std::string& path, const render::Image& image) {
-    if (!haveStb()) return false;
+    if (stb() == nullptr) return false;
     std::error_code ec;
     fs::create_directories(fs::path(path).parent_path(), ec);
-    return stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(),
+    return stb()->writePng(path.c_str(), image.width, image.height, 4, image.rgba.data(),
                           image.width * 4) != 0;
 }
 
 ::testing::AssertionResult matchesGolden(const std::string& suite, const std::string& name,
                                          const render::Image& image) {
-    if (!haveStb())
+    if (stb() == nullptr)
         return ::testing::AssertionFailure()
-               << "PNG support (libstb) is not linked into this test: tests/CMakeLists.txt must "
-                  "link curvedit_stb into the render tests";
+               << "cannot load libstb.so.0 (Debian package libstb0) to read and write PNG files";
     const std::string relative = "tests/golden/" + suite + "/" + name + ".png";
     const std::string goldenPath = std::string(CURVEDIT_SOURCE_DIR) + "/" + relative;
     const fs::path outDir = fs::path(CURVEDIT_BINARY_DIR) / "golden_output" / suite / name;
