@@ -1,0 +1,671 @@
+// Adaptive flattening (see flatten.h for the method and its guarantee) and the dense-sample
+// measurement of a polyline's two-sided deviation.
+#include "core/flatten.h"
+
+#include "core/flatten_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace curvedit::core {
+namespace flat {
+
+Result<Prepared> prepare(std::span<const BezierSegment> segments) {
+    Prepared p;
+    p.first.reserve(segments.size() + 1);
+    p.first.push_back(0);
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+        const BezierSegment& seg = segments[s];
+        if (seg.points.empty())
+            return makeError("segment " + std::to_string(s) + " has no control points");
+        if (seg.rational() && seg.weights.size() != seg.points.size())
+            return makeError("segment " + std::to_string(s) + " has " + std::to_string(seg.weights.size()) +
+                             " weights for " + std::to_string(seg.points.size()) + " points");
+        if (!std::isfinite(seg.t0) || !std::isfinite(seg.t1) || seg.t1 < seg.t0)
+            return makeError("segment " + std::to_string(s) + " has a bad parameter interval");
+        for (std::size_t i = 0; i < seg.points.size(); ++i) {
+            const double w = seg.rational() ? seg.weights[i] : 1.0;
+            if (!isFinite(seg.points[i]))
+                return makeError("segment " + std::to_string(s) + " point " + std::to_string(i) +
+                                 " is not finite");
+            if (!(w > 0.0) || !std::isfinite(w))
+                return makeError("segment " + std::to_string(s) + " weight " + std::to_string(i) +
+                                 " must be a finite number > 0");
+            p.scale = std::max({p.scale, std::abs(seg.points[i].x), std::abs(seg.points[i].y)});
+            p.ctrl.push_back(Vec3(seg.points[i] * w, w));
+        }
+        p.first.push_back(p.ctrl.size());
+        p.t0.push_back(seg.t0);
+        p.t1.push_back(seg.t1);
+    }
+    std::size_t maxN = 0;
+    for (std::size_t s = 0; s + 1 < p.first.size(); ++s) maxN = std::max(maxN, p.first[s + 1] - p.first[s]);
+    p.maxControls = maxN;
+    return p;
+}
+
+Vec3 pointAt(const Vec3* h, std::size_t n, double u, Vec3* scratch) {
+    if (u <= 0.0) return h[0];
+    if (u >= 1.0) return h[n - 1];
+    std::copy(h, h + n, scratch);
+    const double v = 1.0 - u;
+    for (std::size_t level = n - 1; level > 0; --level)
+        for (std::size_t i = 0; i < level; ++i) scratch[i] = v * scratch[i] + u * scratch[i + 1];
+    return scratch[0];
+}
+
+Jet jetAt(const Vec3* h, std::size_t n, double u, Vec3* scratch) {
+    Jet j;
+    const double d = static_cast<double>(n - 1);
+    if (n == 1) {
+        j.h = h[0];
+        return j;
+    }
+    std::copy(h, h + n, scratch);
+    const double v = 1.0 - u;
+    // Collapse to the last three de Casteljau points (two for a line), whose differences are
+    // the first and second derivatives.
+    for (std::size_t level = n - 1; level > 2; --level)
+        for (std::size_t i = 0; i < level; ++i) scratch[i] = v * scratch[i] + u * scratch[i + 1];
+    if (n == 2) {
+        j.h = v * scratch[0] + u * scratch[1];
+        j.d1 = d * (scratch[1] - scratch[0]);
+        return j;
+    }
+    const Vec3 l = v * scratch[0] + u * scratch[1];
+    const Vec3 r = v * scratch[1] + u * scratch[2];
+    j.h = v * l + u * r;
+    j.d1 = d * (r - l);
+    j.d2 = d * (d - 1.0) * (scratch[0] - 2.0 * scratch[1] + scratch[2]);
+    return j;
+}
+
+double sqrtCurvatureDensity(const Jet& j) {
+    // For a rational curve p = (X, Y)/W: p' x p'' = det(H, H', H'') / W^3 (the polynomial case
+    // is W = 1), and sqrt(|kappa|) ds/du = sqrt(|p' x p''| / |p'|).
+    const double w = j.h.z;
+    const Vec2 d1 = (Vec2(j.d1) * w - Vec2(j.h) * j.d1.z) / (w * w);
+    const double speed = glm::length(d1);
+    if (!(speed > 0.0)) return 0.0;  // a cusp: the density tends to 0 there
+    const double det = glm::dot(j.h, glm::cross(j.d1, j.d2)) / (w * w * w);
+    const double f = std::sqrt(std::abs(det) / speed);
+    return std::isfinite(f) ? f : 0.0;
+}
+
+namespace {
+
+struct SimpsonCtx {
+    const Vec3* h;
+    std::size_t n;
+    Vec3* scratch;
+    double tol;
+    int maxDepth;
+    bool richardson;
+    std::vector<double>* us;
+    std::vector<double>* is;
+    double acc;
+};
+
+double density(SimpsonCtx& c, double u) { return sqrtCurvatureDensity(jetAt(c.h, c.n, u, c.scratch)); }
+
+void simpson(SimpsonCtx& c, double a, double b, double fa, double fm, double fb, double whole, double tol,
+             int depth, int minDepth) {
+    const double m = 0.5 * (a + b);
+    const double lm = 0.5 * (a + m), rm = 0.5 * (m + b);
+    const double flm = density(c, lm), frm = density(c, rm);
+    const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+    const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+    const double diff = left + right - whole;
+    if (depth >= minDepth && (std::abs(diff) <= 15.0 * tol || depth >= c.maxDepth)) {
+        if (c.richardson) {
+            c.acc += left + right + diff / 15.0;
+        } else {
+            c.acc += left;
+            if (c.us) c.us->push_back(m), c.is->push_back(c.acc);
+            c.acc += right;
+            if (c.us) c.us->push_back(b), c.is->push_back(c.acc);
+        }
+        return;
+    }
+    simpson(c, a, m, fa, flm, fm, left, 0.5 * tol, depth + 1, minDepth);
+    simpson(c, m, b, fm, frm, fb, right, 0.5 * tol, depth + 1, minDepth);
+}
+
+}  // namespace
+
+double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, std::vector<double>* us,
+                        std::vector<double>* is, double start, bool richardson) {
+    if (n <= 2) {  // lines have no curvature; keep only the end of the table
+        if (us) us->push_back(1.0), is->push_back(start);
+        return 0.0;
+    }
+    SimpsonCtx c{h, n, scratch, tol, richardson ? 40 : 18, richardson, us, is, start};
+    const double f0 = density(c, 0.0), fm = density(c, 0.5), f1 = density(c, 1.0);
+    const int minDepth = n <= 4 ? 1 : 3;  // higher degrees wiggle more between samples
+    simpson(c, 0.0, 1.0, f0, fm, f1, (f0 + 4.0 * fm + f1) / 6.0, tol, 0, richardson ? 4 : minDepth);
+    return c.acc - start;
+}
+
+Vec2 segmentStartTangent(const Vec3* h, std::size_t n) {
+    const Vec2 q0 = project(h[0]);
+    for (std::size_t i = 1; i < n; ++i) {
+        const Vec2 d = project(h[i]) - q0;
+        if (d.x != 0.0 || d.y != 0.0) return d;
+    }
+    return Vec2(0.0);
+}
+
+Vec2 segmentEndTangent(const Vec3* h, std::size_t n) {
+    const Vec2 qn = project(h[n - 1]);
+    for (std::size_t i = n - 1; i-- > 0;) {
+        const Vec2 d = qn - project(h[i]);
+        if (d.x != 0.0 || d.y != 0.0) return d;
+    }
+    return Vec2(0.0);
+}
+
+double distanceToSegment(Vec2 q, Vec2 a, Vec2 b) {
+    const Vec2 v = b - a;
+    const double l2 = glm::dot(v, v);
+    double s = l2 > 0.0 ? glm::dot(q - a, v) / l2 : 0.0;
+    s = std::clamp(s, 0.0, 1.0);
+    return glm::length(q - (a + s * v));
+}
+
+void keepLeft(Vec3* h, std::size_t n, double u) {
+    const double v = 1.0 - u;
+    for (std::size_t r = 1; r < n; ++r)
+        for (std::size_t i = n - 1; i >= r; --i) h[i] = v * h[i - 1] + u * h[i];
+}
+
+void keepRight(Vec3* h, std::size_t n, double u) {
+    const double v = 1.0 - u;
+    for (std::size_t r = 1; r < n; ++r)
+        for (std::size_t i = 0; i + r < n; ++i) h[i] = v * h[i] + u * h[i + 1];
+}
+
+namespace {
+
+// Is every point of the Bézier piece at slots[depth*n .. +n) within eps of the segment ab?
+// Proven by the convex hull of the piece's controls, halving the piece where that bound is too
+// loose. Level d+1 works in slots[(d+1)*n ..); the right half waits in a per-level save area.
+bool pieceWithin(Vec3* slots, std::size_t n, int depth, Vec2 a, Vec2 b, double eps) {
+    const Vec3* h = slots + static_cast<std::size_t>(depth) * n;
+    double bound = 0.0;
+    for (std::size_t i = 0; i < n; ++i) bound = std::max(bound, distanceToSegment(project(h[i]), a, b));
+    if (bound <= eps) return true;
+    // Its end points are curve points: beyond eps there means the chord fails for certain.
+    if (distanceToSegment(project(h[0]), a, b) > eps || distanceToSegment(project(h[n - 1]), a, b) > eps)
+        return false;
+    if (depth >= kMaxProofDepth) return false;  // too close to call: treat as a failure
+    Vec3* child = slots + static_cast<std::size_t>(depth + 1) * n;
+    Vec3* saved = slots + static_cast<std::size_t>(kMaxProofDepth + 2 + depth) * n;
+    std::copy(h, h + n, child);
+    std::copy(h, h + n, saved);
+    keepLeft(child, n, 0.5);
+    keepRight(saved, n, 0.5);
+    if (distanceToSegment(project(child[n - 1]), a, b) > eps) return false;
+    if (!pieceWithin(slots, n, depth + 1, a, b, eps)) return false;
+    std::copy(saved, saved + n, child);
+    return pieceWithin(slots, n, depth + 1, a, b, eps);
+}
+
+}  // namespace
+
+bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Vec2 b, double eps,
+                  std::vector<Vec3>& work) {
+    const std::size_t need = (2 * static_cast<std::size_t>(kMaxProofDepth) + 3) * n;
+    if (work.size() < need) work.resize(need);
+    Vec3* piece = work.data();
+    std::copy(h, h + n, piece);
+    if (ub < 1.0) keepLeft(piece, n, ub);
+    if (ua > 0.0) keepRight(piece, n, ub > 0.0 ? ua / ub : 0.0);
+    return pieceWithin(piece, n, 0, a, b, eps);
+}
+
+Status checkTolerance(double tolerance, double scale) {
+    if (!std::isfinite(tolerance) || !(tolerance > 0.0))
+        return makeError("tolerance " + std::to_string(tolerance) + " must be a finite number > 0");
+    if (tolerance < 1e-9 * scale)
+        return makeError("tolerance " + std::to_string(tolerance) + " is below what double precision can prove "
+                         "at coordinates up to " + std::to_string(scale) + " (needs >= 1e-9 of them)");
+    return Ok{};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The adaptive method over a Prepared span.
+
+namespace {
+
+struct Vertex {
+    std::size_t seg = 0;
+    double u = 0.0;
+    double measure = 0.0;  // cumulative I along the run
+    Vec2 p;
+};
+
+class RunFlattener {
+public:
+    RunFlattener(const Prepared& prep, double eps, FlattenOptions options)
+        : m_prep(prep), m_eps(eps), m_certify(eps * kCertifyFraction), m_options(options) {
+        m_scratch.resize(prep.maxControls + 1);
+    }
+
+    // Flattens segments [sb, se) (G1 inside) and appends vertices (the first one too).
+    Status run(std::size_t sb, std::size_t se, Polyline& out) {
+        buildTable(sb, se);
+        const double total = m_is.back();
+        const double step = std::sqrt(8.0 * m_eps * m_options.placementFraction);
+        if (!(total / step <= 1e8)) return makeError("flattening would need more than 1e8 chords at this tolerance");
+        Vertex cur = at(0);
+        const Vertex last = at(m_is.size() - 1);
+        append(cur, out);
+        double ratio = 1.0;  // length of the last chord in units of step: the next first guess
+        while (cur.seg != last.seg || cur.u < last.u) {
+            const Vertex next = reach(cur, last, total, step, ratio);
+            if (next.measure > cur.measure) ratio = std::clamp((next.measure - cur.measure) / step, 0.05, 20.0);
+            m_pending.clear();
+            m_pending.push_back(next);
+            while (!m_pending.empty()) {
+                const Vertex end = m_pending.back();
+                if (chordOk(cur, end)) {
+                    append(end, out);
+                    cur = end;
+                    m_pending.pop_back();
+                } else {
+                    m_pending.push_back(middle(cur, end));
+                }
+            }
+        }
+        return Ok{};
+    }
+
+private:
+    // The greedy step: from `from`, the farthest vertex (in the run's measure I) whose chord's
+    // sampled deviation stays within placementFraction * eps. The parabola estimate gives the
+    // first guess (the previous chord's length); each further guess rescales the length by the
+    // deviation found, as deviation grows like length^2 on arcs (length^3 across inflections),
+    // kept inside the bracket of lengths already known to pass and to fail.
+    Vertex reach(const Vertex& from, const Vertex& last, double total, double step, double ratio) {
+        const double target = m_eps * m_options.placementFraction;
+        const double room = total - from.measure;
+        double pass = 0.0, fail = std::numeric_limits<double>::infinity();
+        Vertex best = from;
+        bool found = false;
+        double len = ratio * step;
+        for (int it = 0; it < 8; ++it) {
+            const bool toEnd = len >= room;
+            const Vertex v = toEnd ? last : byMeasure(from.measure + len);
+            if (toEnd) len = room;
+            const double e = sampledDeviation(from, v);
+            if (e <= target) {
+                pass = len;
+                best = v;
+                found = true;
+                if (toEnd || e >= 0.95 * target) break;
+            } else {
+                fail = len;
+            }
+            double next = e > 0.0 ? len * (e > target ? std::sqrt(target / e) : std::cbrt(target / e)) : 4.0 * len;
+            next = std::min(next, 4.0 * len);
+            if (!(next > pass && next < fail)) next = std::isfinite(fail) ? 0.5 * (pass + fail) : 2.0 * len;
+            len = next;
+        }
+        if (found) return best;
+        // Nothing passed: shrink until something does (the proof and split below still decide).
+        for (int it = 0; it < 60 && len > 0.0; ++it) {
+            len *= 0.5;
+            const Vertex v = byMeasure(from.measure + len);
+            if (sampledDeviation(from, v) <= target || it == 59) return v.measure > from.measure ? v : middle(from, last);
+        }
+        return middle(from, last);
+    }
+
+    const Vec3* ctrl(std::size_t s) const { return m_prep.ctrl.data() + m_prep.first[s]; }
+    std::size_t count(std::size_t s) const { return m_prep.first[s + 1] - m_prep.first[s]; }
+
+    // The run's table of (segment, u, I): I from the run's start, adaptive in each segment.
+    void buildTable(std::size_t sb, std::size_t se) {
+        m_us.clear();
+        m_is.clear();
+        m_seg.clear();
+        const double tol = 0.01 * std::sqrt(8.0 * m_eps);
+        double acc = 0.0;
+        for (std::size_t s = sb; s < se; ++s) {
+            m_us.push_back(0.0);
+            m_is.push_back(acc);
+            acc += integrateDensity(ctrl(s), count(s), tol, m_scratch.data(), &m_us, &m_is, acc, false);
+            m_seg.resize(m_us.size(), s);
+        }
+    }
+
+    // Largest distance from the chord ab of a few samples of its sub-arc (an estimate).
+    double sampledDeviation(const Vertex& a, const Vertex& b) {
+        constexpr int kSamples = 7;
+        double worst = 0.0;
+        for (std::size_t s = a.seg; s <= b.seg; ++s) {
+            const double ua = s == a.seg ? a.u : 0.0;
+            const double ub = s == b.seg ? b.u : 1.0;
+            if (!(ub > ua)) continue;
+            for (int j = 1; j <= kSamples; ++j) {
+                const double u = ua + (ub - ua) * j / (kSamples + 1.0);
+                const Vec2 q = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
+                worst = std::max(worst, distanceToSegment(q, a.p, b.p));
+            }
+        }
+        return worst;
+    }
+
+    Vertex make(std::size_t s, double u, double measure) {
+        Vertex v;
+        v.seg = s;
+        v.u = u;
+        v.measure = measure;
+        v.p = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
+        return v;
+    }
+
+    Vertex at(std::size_t entry) { return make(m_seg[entry], m_us[entry], m_is[entry]); }
+
+    // The position where the run's measure reaches `target` (linear between table entries).
+    Vertex byMeasure(double target) {
+        auto it = std::upper_bound(m_is.begin(), m_is.end(), target);
+        if (it == m_is.end()) return at(m_is.size() - 1);
+        std::size_t e = static_cast<std::size_t>(it - m_is.begin());
+        if (e == 0) return at(0);
+        const std::size_t a = e - 1;
+        if (m_seg[a] != m_seg[e]) return at(e);
+        const double span = m_is[e] - m_is[a];
+        const double f = span > 0.0 ? (target - m_is[a]) / span : 0.0;
+        return make(m_seg[e], m_us[a] + f * (m_us[e] - m_us[a]), target);
+    }
+
+    // The measure at a position (the same linear table, forwards).
+    double measureAt(std::size_t s, double u) const {
+        // Entries of segment s are contiguous and sorted by u.
+        auto first = std::lower_bound(m_seg.begin(), m_seg.end(), s);
+        auto last = std::upper_bound(m_seg.begin(), m_seg.end(), s);
+        const std::size_t b = static_cast<std::size_t>(first - m_seg.begin());
+        const std::size_t e = static_cast<std::size_t>(last - m_seg.begin());
+        auto it = std::upper_bound(m_us.begin() + static_cast<std::ptrdiff_t>(b), m_us.begin() + static_cast<std::ptrdiff_t>(e), u);
+        std::size_t k = static_cast<std::size_t>(it - m_us.begin());
+        if (k >= e) return m_is[e - 1];
+        if (k == b) return m_is[b];
+        const double f = (u - m_us[k - 1]) / (m_us[k] - m_us[k - 1]);
+        return m_is[k - 1] + f * (m_is[k] - m_is[k - 1]);
+    }
+
+    static double position(const Vertex& v) { return static_cast<double>(v.seg) + v.u; }
+
+    Vertex middle(const Vertex& a, const Vertex& b) {
+        if (b.measure - a.measure > 1e-12 * (1.0 + b.measure)) {
+            Vertex m = byMeasure(0.5 * (a.measure + b.measure));
+            if (position(m) > position(a) && position(m) < position(b)) return m;
+        }
+        // No curvature to go by (a straight but non-monotone stretch): halve the parameter.
+        double pos = 0.5 * (position(a) + position(b));
+        std::size_t s = std::min(static_cast<std::size_t>(pos), b.seg);
+        s = std::max(s, a.seg);
+        const double u = std::clamp(pos - static_cast<double>(s), 0.0, 1.0);
+        return make(s, u, measureAt(s, u));
+    }
+
+    bool chordOk(const Vertex& a, const Vertex& b) {
+        // Below ~1e-13 of a segment's parameter there is nothing left to split.
+        if (position(b) - position(a) < 1e-13 * (1.0 + position(b))) return true;
+        for (std::size_t s = a.seg; s <= b.seg; ++s) {
+            const double ua = s == a.seg ? a.u : 0.0;
+            const double ub = s == b.seg ? b.u : 1.0;
+            if (!(ub > ua)) continue;
+            if (!subArcWithin(ctrl(s), count(s), ua, ub, a.p, b.p, m_certify, m_work)) return false;
+        }
+        return true;
+    }
+
+    void append(const Vertex& v, Polyline& out) {
+        out.points.push_back(v.p);
+        out.params.push_back(m_prep.t0[v.seg] + v.u * (m_prep.t1[v.seg] - m_prep.t0[v.seg]));
+    }
+
+    const Prepared& m_prep;
+    double m_eps;
+    double m_certify;
+    FlattenOptions m_options;
+    std::vector<Vec3> m_scratch;
+    std::vector<Vec3> m_work;
+    std::vector<double> m_us, m_is;
+    std::vector<std::size_t> m_seg;
+    std::vector<Vertex> m_pending;
+    };
+
+}  // namespace
+
+std::vector<Run> splitRuns(const Prepared& p) {
+    std::vector<Run> runs;
+    const std::size_t count = p.t0.size();
+    std::size_t begin = 0;
+    for (std::size_t s = 1; s <= count; ++s) {
+        if (s < count) {
+            const Vec3* prev = p.ctrl.data() + p.first[s - 1];
+            const std::size_t np = p.first[s] - p.first[s - 1];
+            const Vec3* next = p.ctrl.data() + p.first[s];
+            const std::size_t nn = p.first[s + 1] - p.first[s];
+            const Vec2 end = project(prev[np - 1]), start = project(next[0]);
+            const bool jump = glm::length(end - start) > 1e-12 * (1.0 + p.scale);
+            const Vec2 ta = segmentEndTangent(prev, np), tb = segmentStartTangent(next, nn);
+            const double la = glm::length(ta), lb = glm::length(tb);
+            // A G1 joint: same direction up to rounding. Anything else is a corner and gets a vertex.
+            const bool smooth = la > 0.0 && lb > 0.0 && glm::dot(ta, tb) > 0.0 &&
+                                std::abs(cross(ta, tb)) <= 1e-10 * la * lb;
+            if (smooth && !jump) continue;
+            runs.push_back({begin, s, false});
+            runs.back().jumpAfter = jump;
+            begin = s;
+            continue;
+        }
+        runs.push_back({begin, s, false});
+    }
+    return runs;
+}
+
+Result<Polyline> flattenPrepared(const Prepared& prep, double tolerance, FlattenOptions options) {
+    Polyline out;
+    if (prep.t0.empty()) return out;
+    if (Status ok = checkTolerance(tolerance, prep.scale); !ok) return ok.error();
+    RunFlattener flattener(prep, tolerance, options);
+    Polyline run;
+    bool jumpBefore = false;
+    for (const Run& r : splitRuns(prep)) {
+        run.points.clear();
+        run.params.clear();
+        if (Status ok = flattener.run(r.begin, r.end, run); !ok) return ok.error();
+        // Consecutive runs share their joint vertex unless the curve jumps there.
+        std::size_t from = 0;
+        if (!out.points.empty()) {
+            if (jumpBefore) out.jumps.push_back(out.points.size() - 1);
+            else from = 1;
+        }
+        out.points.insert(out.points.end(), run.points.begin() + static_cast<std::ptrdiff_t>(from), run.points.end());
+        out.params.insert(out.params.end(), run.params.begin() + static_cast<std::ptrdiff_t>(from), run.params.end());
+        jumpBefore = r.jumpAfter;
+    }
+    return out;
+}
+
+}  // namespace flat
+
+Result<Polyline> flatten(std::span<const BezierSegment> segments, double tolerance, FlattenOptions options) {
+    Result<flat::Prepared> prep = flat::prepare(segments);
+    if (!prep) return prep.error();
+    return flat::flattenPrepared(*prep, tolerance, options);
+}
+
+Result<Polyline> flatten(const Curve& curve, double tolerance, FlattenOptions options) {
+    const std::vector<BezierSegment> segments = curve.bezierSegments();
+    return flatten(std::span<const BezierSegment>(segments), tolerance, options);
+}
+
+double sqrtCurvatureIntegral(const BezierSegment& segment) {
+    Result<flat::Prepared> prep = flat::prepare(std::span<const BezierSegment>(&segment, 1));
+    if (!prep) return 0.0;
+    std::vector<Vec3> scratch(prep->maxControls + 1);
+    const Vec3* h = prep->ctrl.data();
+    const std::size_t n = prep->ctrl.size();
+    // A coarse pass sets the scale for the accurate one.
+    const double rough = flat::integrateDensity(h, n, 1e-3, scratch.data(), nullptr, nullptr, 0.0, false);
+    if (!(rough > 0.0)) return 0.0;
+    return flat::integrateDensity(h, n, 1e-10 * rough, scratch.data(), nullptr, nullptr, 0.0, true);
+}
+
+double optimalSegmentCount(std::span<const BezierSegment> segments, double tolerance) {
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance)) return 0.0;
+    double total = 0.0;
+    for (const BezierSegment& s : segments) total += sqrtCurvatureIntegral(s);
+    return total / std::sqrt(8.0 * tolerance);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Measurement against dense samples.
+
+namespace {
+
+struct Sample {
+    double t;
+    std::size_t seg;
+    double u;
+    Vec2 p;
+};
+
+// Golden-section search of |s(u) - x| over [lo, hi] of one segment (unimodal near a nearest point).
+double nearestOn(const BezierSegment& s, double lo, double hi, Vec2 x) {
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = lo, b = hi;
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double fc = glm::length(evaluate(s, c) - x), fd = glm::length(evaluate(s, d) - x);
+    for (int it = 0; it < 30; ++it) {
+        if (fc < fd) {
+            b = d, d = c, fd = fc;
+            c = b - g * (b - a);
+            fc = glm::length(evaluate(s, c) - x);
+        } else {
+            a = c, c = d, fc = fd;
+            d = a + g * (b - a);
+            fd = glm::length(evaluate(s, d) - x);
+        }
+    }
+    return std::min({fc, fd, glm::length(evaluate(s, lo) - x), glm::length(evaluate(s, hi) - x)});
+}
+
+}  // namespace
+
+Deviation measureDeviation(std::span<const BezierSegment> segments, const Polyline& poly, std::size_t samples) {
+    Deviation dev;
+    if (segments.empty() || poly.points.size() < 2) return dev;
+    double totalT = 0.0;
+    for (const BezierSegment& s : segments) totalT += s.t1 - s.t0;
+    std::vector<Sample> dense;
+    dense.reserve(samples + 9 * segments.size());
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        const BezierSegment& s = segments[k];
+        const double share = totalT > 0.0 ? (s.t1 - s.t0) / totalT : 1.0 / static_cast<double>(segments.size());
+        const std::size_t m = std::max<std::size_t>(8, static_cast<std::size_t>(std::ceil(share * static_cast<double>(samples))));
+        for (std::size_t j = 0; j <= m; ++j) {
+            const double u = static_cast<double>(j) / static_cast<double>(m);
+            dense.push_back({s.t0 + u * (s.t1 - s.t0), k, u, evaluate(s, u)});
+        }
+    }
+    std::vector<bool> isJump(poly.points.size(), false);
+    for (std::size_t j : poly.jumps)
+        if (j < isJump.size()) isJump[j] = true;
+    const std::size_t chords = poly.points.size() - 1;
+
+    // Curve to polyline: each sample against the chords whose parameter range holds it.
+    for (const Sample& s : dense) {
+        auto lo = std::lower_bound(poly.params.begin(), poly.params.end(), s.t);
+        auto hi = std::upper_bound(poly.params.begin(), poly.params.end(), s.t);
+        std::size_t first = lo == poly.params.begin() ? 0 : static_cast<std::size_t>(lo - poly.params.begin()) - 1;
+        std::size_t last = std::min(static_cast<std::size_t>(hi - poly.params.begin()), chords - 1);
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t c = first; c <= last && c < chords; ++c) {
+            if (isJump[c]) continue;
+            if (poly.params[c] > s.t || poly.params[c + 1] < s.t) continue;
+            best = std::min(best, flat::distanceToSegment(s.p, poly.points[c], poly.points[c + 1]));
+        }
+        if (std::isfinite(best)) dev.curveToPolyline = std::max(dev.curveToPolyline, best);
+        else dev.curveToPolyline = std::numeric_limits<double>::infinity();  // not covered at all
+    }
+
+    // Polyline to curve: points along each chord against that chord's sub-arc.
+    std::vector<std::pair<double, std::size_t>> byProjection;
+    for (std::size_t c = 0; c < chords; ++c) {
+        if (isJump[c]) continue;
+        const Vec2 a = poly.points[c], b = poly.points[c + 1];
+        const double ta = poly.params[c], tb = poly.params[c + 1];
+        auto first = std::lower_bound(dense.begin(), dense.end(), ta, [](const Sample& s, double t) { return s.t < t; });
+        auto last = std::upper_bound(dense.begin(), dense.end(), tb, [](double t, const Sample& s) { return t < s.t; });
+        const std::size_t fi = static_cast<std::size_t>(first - dense.begin());
+        const std::size_t li = static_cast<std::size_t>(last - dense.begin());
+        if (fi >= li) {
+            // A chord shorter than the sample spacing: search its sub-arc directly.
+            const std::size_t k = static_cast<std::size_t>(
+                std::upper_bound(dense.begin(), dense.end(), ta, [](double t, const Sample& s) { return t < s.t; }) -
+                dense.begin());
+            const std::size_t segIdx = dense[std::min(k, dense.size() - 1)].seg;
+            const BezierSegment& seg = segments[segIdx];
+            const double ua = std::clamp(seg.localU(ta), 0.0, 1.0), ub = std::clamp(seg.localU(tb), 0.0, 1.0);
+            for (int j = 0; j <= 8 && ub > ua; ++j)
+                dev.polylineToCurve = std::max(dev.polylineToCurve, nearestOn(seg, ua, ub, a + (j / 8.0) * (b - a)));
+            continue;
+        }
+        const Vec2 v = b - a;
+        const double len = glm::length(v);
+        byProjection.clear();
+        for (std::size_t i = fi; i < li; ++i)
+            byProjection.push_back({len > 0.0 ? glm::dot(dense[i].p - a, v) / len : 0.0, i});
+        std::sort(byProjection.begin(), byProjection.end());
+        const double share = totalT > 0.0 ? (tb - ta) / totalT : 0.0;
+        const std::size_t m = std::max<std::size_t>(8, static_cast<std::size_t>(std::ceil(share * static_cast<double>(samples))));
+        for (std::size_t j = 0; j <= m; ++j) {
+            const double lambda = static_cast<double>(j) / static_cast<double>(m);
+            const Vec2 x = a + lambda * v;
+            // Nearest sample: scan outwards in projection order while the projection gap alone
+            // is below the best distance so far.
+            const double px = lambda * len;
+            auto it = std::lower_bound(byProjection.begin(), byProjection.end(), std::make_pair(px, std::size_t{0}));
+            double best = std::numeric_limits<double>::infinity();
+            std::size_t bestIdx = fi;
+            for (auto r = it; r != byProjection.end() && r->first - px < best; ++r) {
+                const double d = glm::length(dense[r->second].p - x);
+                if (d < best) best = d, bestIdx = r->second;
+            }
+            for (auto l = it; l != byProjection.begin();) {
+                --l;
+                if (px - l->first >= best) break;
+                const double d = glm::length(dense[l->second].p - x);
+                if (d < best) best = d, bestIdx = l->second;
+            }
+            // The sampled distance bounds the true one from above: refining can only lower
+            // it, so it is needed only where it could still raise the maximum.
+            if (best <= dev.polylineToCurve) continue;
+            // Refine on the sample intervals either side (within one segment each), clipped
+            // to the chord's own parameter range.
+            const Sample& s = dense[bestIdx];
+            const BezierSegment& seg = segments[s.seg];
+            const double ua = seg.localU(std::max(ta, seg.t0)), ub = seg.localU(std::min(tb, seg.t1));
+            if (bestIdx > 0 && dense[bestIdx - 1].seg == s.seg) {
+                const double lo = std::max(dense[bestIdx - 1].u, ua);
+                if (lo < s.u) best = std::min(best, nearestOn(seg, lo, s.u, x));
+            }
+            if (bestIdx + 1 < dense.size() && dense[bestIdx + 1].seg == s.seg) {
+                const double hi = std::min(dense[bestIdx + 1].u, ub);
+                if (hi > s.u) best = std::min(best, nearestOn(seg, s.u, hi, x));
+            }
+            dev.polylineToCurve = std::max(dev.polylineToCurve, best);
+        }
+    }
+    return dev;
+}
+
+}  // namespace curvedit::core

@@ -1,0 +1,104 @@
+// Adaptive flattening: the shortest polyline we can find that is provably within a tolerance of
+// a curve, in both directions, and the measurements that check such claims.
+//
+// The problem. Given a curve and eps > 0 (document units), find a polyline P with
+//     every curve point within eps of P   and   every point of P within eps of the curve
+// (the two-sided Hausdorff distance is at most eps) and with as few chords as possible.
+//
+// The target. A chord of length L across an arc of curvature kappa deviates from it by about
+// kappa L^2 / 8 (the parabola estimate), so a chord may span sqrt(kappa) L = sqrt(8 eps) of the
+// measure  I = integral of sqrt(|kappa|) ds  and no polyline with its vertices on the curve does
+// much better than
+//     N_opt = I / sqrt(8 eps)  chords                         (optimalSegmentCount below).
+// This is the estimate of R. Levien's flattening work. It is parameter-free: I does not depend
+// on how the curve is parameterised. Corners (tangent jumps at joints) are free in this count.
+//
+// The method (flatten):
+//  1. Split the curve into runs at corners, cusp joints and gaps; a run is G1 inside.
+//  2. Integrate sqrt(|kappa|) ds over each Bézier segment of a run by adaptive Simpson
+//     quadrature (accuracy tied to eps, so coarse tolerances cost little), giving a table I(t).
+//  3. Place chords greedily: from the last vertex, the farthest end (searched in I, starting at
+//     the parabola estimate's step sqrt(8 eps)) whose sub-arc, sampled at a few points, stays
+//     within placementFraction * eps. Measuring rather than trusting the estimate matters where
+//     curvature changes fast within a chord (C1 joints, the shoulders of a tall arch): there a
+//     chord of the estimated length can be off by 2x either way.
+//  4. Prove every chord: the sub-arc is cut out exactly by de Casteljau, and by the convex hull
+//     property (positive weights included) its distance to the chord *segment* is at most the
+//     largest distance of its control points; where that bound is too loose the sub-arc is
+//     halved (branch and bound) until every piece is proven within eps or a curve point is found
+//     beyond eps. Since the sub-arc runs from one end of the chord to the other, every chord
+//     point has a curve point at the same projection no farther than eps: the bound covers both
+//     directions.
+//  5. A chord that fails is split at its middle of I and both halves are proven again.
+// Every vertex lies on the curve (evaluated in double by de Casteljau).
+#pragma once
+#include "core/bezier_segment.h"
+#include "core/curve.h"
+#include "core/result.h"
+#include "core/vec.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace curvedit::core {
+
+/// A polyline with the curve parameter of each vertex.
+struct Polyline {
+    std::vector<Vec2> points;   ///< vertices in curve order, document units
+    std::vector<double> params; ///< curve parameter t of each vertex, non-decreasing
+    /// Indices i at which the chord points[i] -> points[i+1] is not part of the curve but bridges
+    /// a jump of a discontinuous curve (degree 0, or a knot of full multiplicity). Usually empty.
+    std::vector<std::size_t> jumps;
+
+    std::size_t chordCount() const { return points.empty() ? 0 : points.size() - 1 - jumps.size(); }
+};
+
+/// Options of the adaptive method; the defaults are what the benchmark measures.
+struct FlattenOptions {
+    /// Chords are placed for a sampled deviation of this fraction of eps (step 3 above). Lower
+    /// means fewer failed proofs but more chords; the proof in step 4 always uses eps itself.
+    double placementFraction = 0.98;
+};
+
+/// Adaptive flattening of a whole curve (any family, any degree, rational too).
+/// tolerance: eps in document units, finite and > 0, and at least 1e-9 times the largest control
+/// coordinate (below that double precision cannot prove anything).
+/// Returns the polyline from domain().t0 to domain().t1, or an Error naming the bad tolerance.
+/// Cost: about O(N + segments) evaluations, N the number of chords.
+Result<Polyline> flatten(const Curve& curve, double tolerance, FlattenOptions options = {});
+
+/// The same for consecutive Bézier segments (each starting at the parameter where the previous
+/// ends). Segments whose start point differs from the previous end point produce a jump.
+/// An empty span gives an empty polyline.
+Result<Polyline> flatten(std::span<const BezierSegment> segments, double tolerance,
+                         FlattenOptions options = {});
+
+/// N_opt = (integral of sqrt(|kappa|) ds) / sqrt(8 eps) over all segments, by adaptive quadrature
+/// to a relative accuracy of about 1e-9. tolerance > 0 (document units); returns 0 for an empty
+/// span or a bad tolerance.
+double optimalSegmentCount(std::span<const BezierSegment> segments, double tolerance);
+
+/// The integral of sqrt(|kappa|) ds of one segment (units: sqrt(document units)), to about 1e-9
+/// relative. Cusps (s'(u) = 0) contribute their finite limit.
+double sqrtCurvatureIntegral(const BezierSegment& segment);
+
+/// Two-sided deviation of a polyline from the curve it approximates, measured, not proven.
+struct Deviation {
+    double curveToPolyline = 0.0;  ///< max over dense curve samples of the distance to the polyline
+    double polylineToCurve = 0.0;  ///< max over dense chord samples of the distance to the curve
+    double max() const { return curveToPolyline > polylineToCurve ? curveToPolyline : polylineToCurve; }
+};
+
+/// Measures a polyline of `segments` (its params must name the curve parameter of each vertex)
+/// against at least `samples` curve points in double, spread over the segments in proportion to
+/// their parameter length and at least 8 per segment. Curve to polyline: each sample's distance
+/// to the chord whose parameter range holds it (an upper bound of the distance to the polyline).
+/// Polyline to curve: points along each chord (at least 8 per chord, samples in total), each
+/// projected onto the sub-arc of that chord by a local search from the nearest sample (an upper
+/// bound of the distance to the curve, up to the search's 1e-12 relative accuracy).
+/// Jump chords are skipped. Cost: O(samples * log N).
+Deviation measureDeviation(std::span<const BezierSegment> segments, const Polyline& polyline,
+                           std::size_t samples);
+
+}  // namespace curvedit::core

@@ -1,0 +1,232 @@
+// Adaptive flattening: the two-sided tolerance on the corpus and on random curves of every family,
+// near-minimal segment counts, the measuring tool itself, and the errors.
+#include "core/curve.h"
+#include "core/flatten.h"
+#include "core/flatten_corpus.h"
+#include "core/curve_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace curvedit::core {
+namespace {
+
+using testing::mustMake;
+
+CurveSpec corpusSpec(const std::string& name) {
+    for (const CorpusCurve& c : flattenCorpus())
+        if (c.name == name) return c.spec;
+    ADD_FAILURE() << "no corpus curve " << name;
+    return {};
+}
+
+void expectEndsOnCurve(const Curve& c, const Polyline& p) {
+    ASSERT_GE(p.points.size(), 2u);
+    EXPECT_EQ(p.params.front(), c.domain().t0);
+    EXPECT_EQ(p.params.back(), c.domain().t1);
+    EXPECT_TRUE(std::is_sorted(p.params.begin(), p.params.end()));
+    for (std::size_t i = 0; i < p.points.size(); i += std::max<std::size_t>(1, p.points.size() / 16))
+        EXPECT_LT(glm::length(p.points[i] - c.point(p.params[i])), 1e-9 * (1.0 + testing::curveSize(c)));
+}
+
+class CorpusTest : public ::testing::TestWithParam<std::string> {};
+
+// The acceptance: max error / eps <= 1 against >= 20,000 samples, segments / N_opt <= 1.25.
+TEST_P(CorpusTest, WithinToleranceAndNearOptimal) {
+    const Curve c = mustMake(corpusSpec(GetParam()));
+    const auto segs = c.bezierSegments();
+    for (double eps : corpusTolerances()) {
+        SCOPED_TRACE(eps);
+        Result<Polyline> p = flatten(c, eps);
+        ASSERT_TRUE(p.ok()) << p.error().message;
+        expectEndsOnCurve(c, *p);
+        const Deviation d = measureDeviation(segs, *p, 20000);
+        EXPECT_LE(d.curveToPolyline, eps);
+        EXPECT_LE(d.polylineToCurve, eps);
+        // Not trivially loose either: a near-minimal polyline uses most of its tolerance.
+        EXPECT_GT(d.max(), 0.5 * eps);
+        const double nopt = optimalSegmentCount(segs, eps);
+        EXPECT_LE(static_cast<double>(p->chordCount()), 1.25 * nopt);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, CorpusTest,
+                         ::testing::Values("s-curve", "nurbs-quarter-circle", "cubic-loop", "tall-arch", "near-cusp",
+                                           "bspline-3", "bspline-7", "catmull-rom-50", "nurbs-circle"),
+                         [](const auto& info) {
+                             std::string n = info.param;
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
+
+TEST(Flatten, CorpusMedianRatio) {
+    std::vector<double> ratios;
+    for (const CorpusCurve& cc : flattenCorpus()) {
+        const Curve c = mustMake(cc.spec);
+        const auto segs = c.bezierSegments();
+        for (double eps : corpusTolerances()) {
+            Result<Polyline> p = flatten(c, eps);
+            ASSERT_TRUE(p.ok());
+            ratios.push_back(static_cast<double>(p->chordCount()) / optimalSegmentCount(segs, eps));
+        }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    EXPECT_LE(ratios[ratios.size() / 2], 1.10);
+    EXPECT_LE(ratios.back(), 1.25);
+}
+
+// Seeded random curves of every family, open and closed, in both directions.
+TEST(Flatten, RandomCurvesOfEveryFamilyStayWithinTolerance) {
+    std::mt19937 rng(20261213);
+    struct Case {
+        CurveType type;
+        int degree;
+        bool closed;
+    };
+    const Case cases[] = {{CurveType::Polyline, 1, false}, {CurveType::Polyline, 1, true},
+                          {CurveType::Hermite, 3, false},  {CurveType::Hermite, 3, true},
+                          {CurveType::Bezier, 2, false},   {CurveType::Bezier, 3, false},
+                          {CurveType::Bezier, 5, true},    {CurveType::Bezier, 9, false},
+                          {CurveType::CatmullRom, 3, false}, {CurveType::CatmullRom, 3, true},
+                          {CurveType::BSpline, 1, false},  {CurveType::BSpline, 2, false},
+                          {CurveType::BSpline, 3, true},   {CurveType::BSpline, 5, false},
+                          {CurveType::Nurbs, 2, false},    {CurveType::Nurbs, 3, true},
+                          {CurveType::Nurbs, 4, false}};
+    for (const Case& k : cases) {
+        for (int rep = 0; rep < 2; ++rep) {
+            CurveSpec spec = testing::randomSpec(rng, k.type, 6 + static_cast<std::size_t>(rep) * 3, k.degree, k.closed);
+            if (k.type == CurveType::CatmullRom && rep == 1) spec.endTangents = EndTangents::Zero;
+            if (k.type == CurveType::BSpline && !k.closed && rep == 1) {
+                spec.knotKind = KnotKind::Explicit;
+                spec.knots = testing::randomKnots(rng, spec.points.size(), k.degree);
+            }
+            Result<Curve> c = makeCurve(spec);
+            ASSERT_TRUE(c.ok()) << c.error().message;
+            const auto segs = c->bezierSegments();
+            for (double eps : {0.5, 0.02}) {
+                SCOPED_TRACE(::testing::Message() << toString(k.type) << " degree " << k.degree << " closed "
+                                                  << k.closed << " rep " << rep << " eps " << eps);
+                Result<Polyline> p = flatten(*c, eps);
+                ASSERT_TRUE(p.ok()) << p.error().message;
+                expectEndsOnCurve(*c, *p);
+                const Deviation d = measureDeviation(segs, *p, 10000);
+                EXPECT_LE(d.curveToPolyline, eps);
+                EXPECT_LE(d.polylineToCurve, eps);
+            }
+        }
+    }
+}
+
+TEST(Flatten, PolylineKeepsItsCornersAndNothingElse) {
+    CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{0, 0}, {100, 0}, {100, 50}, {300, 50}, {300, 50.5}};
+    const Curve c = mustMake(s);
+    Result<Polyline> p = flatten(c, 0.1);
+    ASSERT_TRUE(p.ok());
+    ASSERT_EQ(p->points.size(), s.points.size());
+    for (std::size_t i = 0; i < s.points.size(); ++i) EXPECT_EQ(p->points[i], s.points[i]);
+}
+
+TEST(Flatten, StraightCubicIsOneChord) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.points = {{0, 0}, {10, 10}, {20, 20}, {30, 30}};
+    Result<Polyline> p = flatten(mustMake(s), 0.01);
+    ASSERT_TRUE(p.ok());
+    EXPECT_EQ(p->chordCount(), 1u);
+}
+
+TEST(Flatten, BackAndForthLineIsSplitAtItsTurn) {
+    // Collinear controls that run out and come back: no curvature, yet one chord is not enough.
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.points = {{0, 0}, {100, 0}, {100, 0}, {50, 0}};
+    const Curve c = mustMake(s);
+    Result<Polyline> p = flatten(c, 0.1);
+    ASSERT_TRUE(p.ok());
+    EXPECT_GE(p->chordCount(), 2u);
+    EXPECT_LE(measureDeviation(c.bezierSegments(), *p, 20000).max(), 0.1);
+}
+
+TEST(Flatten, ExactCuspIsHandled) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.points = {{0, 0}, {1000, 1000}, {0, 1000}, {1000, 0}};  // cusp at u = 1/2
+    const Curve c = mustMake(s);
+    for (double eps : {1.0, 0.01}) {
+        Result<Polyline> p = flatten(c, eps);
+        ASSERT_TRUE(p.ok());
+        EXPECT_LE(measureDeviation(c.bezierSegments(), *p, 20000).max(), eps);
+        EXPECT_LE(static_cast<double>(p->chordCount()), 1.25 * optimalSegmentCount(c.bezierSegments(), eps) + 2.0);
+    }
+}
+
+TEST(Flatten, DiscontinuousCurveReportsItsJumps) {
+    CurveSpec s;
+    s.type = CurveType::BSpline;
+    s.degree = 0;
+    s.knotKind = KnotKind::Clamped;
+    s.points = {{0, 0}, {10, 0}, {10, 10}};
+    const Curve c = mustMake(s);
+    Result<Polyline> p = flatten(c, 0.1);
+    ASSERT_TRUE(p.ok());
+    EXPECT_EQ(p->jumps.size(), 2u);
+    EXPECT_EQ(p->chordCount(), 3u);  // each constant piece is a zero-length chord
+    EXPECT_EQ(measureDeviation(c.bezierSegments(), *p, 1000).max(), 0.0);
+}
+
+TEST(Flatten, RefusesBadTolerances) {
+    const Curve c = mustMake(corpusSpec("s-curve"));
+    for (double eps : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity(), 1e-9}) {
+        Result<Polyline> p = flatten(c, eps);
+        ASSERT_FALSE(p.ok()) << eps;
+        EXPECT_NE(p.error().message.find("tolerance"), std::string::npos);
+    }
+    EXPECT_TRUE(flatten(std::span<const BezierSegment>(), 1.0)->points.empty());
+}
+
+TEST(Flatten, RefusesBadSegments) {
+    BezierSegment s;
+    s.points = {{0, 0}, {1, std::nan("")}, {2, 0}};
+    EXPECT_FALSE(flatten(std::span<const BezierSegment>(&s, 1), 0.1).ok());
+    s.points = {{0, 0}, {1, 1}, {2, 0}};
+    s.weights = {1.0, -1.0, 1.0};
+    EXPECT_FALSE(flatten(std::span<const BezierSegment>(&s, 1), 0.1).ok());
+}
+
+// N_opt has closed forms on circles: integral of sqrt(1/R) ds over a quarter is (pi/2) sqrt(R).
+TEST(Flatten, SqrtCurvatureIntegralOfCircles) {
+    const Curve quarter = mustMake(corpusSpec("nurbs-quarter-circle"));
+    EXPECT_NEAR(sqrtCurvatureIntegral(quarter.bezierSegment(0)), std::numbers::pi / 2 * std::sqrt(1000.0), 1e-6);
+    const Curve circle = mustMake(corpusSpec("nurbs-circle"));
+    EXPECT_NEAR(optimalSegmentCount(circle.bezierSegments(), 0.25), 2 * std::numbers::pi * std::sqrt(500.0) / std::sqrt(2.0),
+                1e-6);
+    BezierSegment line;
+    line.points = {{0, 0}, {5, 5}, {10, 10}};
+    EXPECT_EQ(sqrtCurvatureIntegral(line), 0.0);
+}
+
+// The measuring tool must see a deviation that is there: one chord across a quarter circle is
+// off by its sagitta R (1 - cos 45deg) at the middle.
+TEST(Flatten, MeasureDeviationSeesTheSagitta) {
+    const Curve quarter = mustMake(corpusSpec("nurbs-quarter-circle"));
+    Polyline chord;
+    chord.points = {quarter.point(0.0), quarter.point(1.0)};
+    chord.params = {0.0, 1.0};
+    const Deviation d = measureDeviation(quarter.bezierSegments(), chord, 4000);
+    const double sagitta = 1000.0 * (1.0 - std::cos(std::numbers::pi / 4));
+    EXPECT_NEAR(d.curveToPolyline, sagitta, 1e-3);
+    EXPECT_NEAR(d.polylineToCurve, sagitta, 1e-3);
+    // A chord shifted off the curve is seen from the polyline side too.
+    Polyline shifted = chord;
+    for (Vec2& v : shifted.points) v += Vec2(-3.0, -3.0);
+    EXPECT_GT(measureDeviation(quarter.bezierSegments(), shifted, 4000).polylineToCurve, sagitta);
+}
+
+}  // namespace
+}  // namespace curvedit::core
