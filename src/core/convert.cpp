@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace curvedit::core {
 namespace {
@@ -78,6 +79,15 @@ Status checkTangentContinuity(const std::vector<BezierSegment>& segs, bool close
     return Ok{};
 }
 
+
+// A converted spec is valid by construction except when the numbers overflow or a closed
+// curve is too short for its new family; makeCurve says which.
+Result<CurveSpec> validated(CurveSpec spec) {
+    if (Result<Curve> c = makeCurve(spec); !c)
+        return makeError(std::string("the converted ") + toString(spec.type) +
+                         " curve is not valid: " + c.error().message);
+    return spec;
+}
 
 // The curve's composite cubic segments (unit-spaced: the exactness checks compare handles
 // there), checked to be C1 at every joint, which every way back requires.
@@ -206,6 +216,10 @@ JointMode jointModeOf(Vec2 in, Vec2 out, double eps) {
 
 Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& segs, bool closed,
                                               double scale, double relativeTolerance) {
+    if (!std::isfinite(relativeTolerance) || relativeTolerance < 0.0 || !std::isfinite(scale) ||
+        scale < 0.0)
+        return makeError("tolerance " + formatNumber(relativeTolerance) + " times scale " +
+                         formatNumber(scale) + ": both must be finite and not negative");
     if (segs.empty()) return makeError("no segments to join");
     const int d = segs[0].degree();
     if (d < 1) return makeError("a composite Bézier needs degree at least 1, got " + std::to_string(d));
@@ -216,6 +230,10 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
         if (segs[j].rational() && !equalWeights(segs[j].weights))
             return makeError("segment " + std::to_string(j) + " is rational: a composite Bézier "
                              "curve has no weights");
+        for (Vec2 q : segs[j].points)
+            if (!isFinite(q))
+                return makeError("segment " + std::to_string(j) + " has a control " + formatPoint(q) +
+                                 ": coordinates must be finite numbers");
     }
     const double eps = relativeTolerance * scale;
     CurveSpec spec;
@@ -237,7 +255,7 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
         spec.joints.push_back(
             jointModeOf(a.points[du] - a.points[du - 1], b.points[1] - b.points[0], eps));
     }
-    return spec;
+    return validated(std::move(spec));
 }
 
 Result<CurveSpec> toCompositeCubicBezier(const Curve& curve, double relativeTolerance) {
@@ -269,7 +287,7 @@ Result<CurveSpec> toCompositeBezier(const Curve& curve, double relativeTolerance
 }
 
 Result<CurveSpec> toHermite(const Curve& curve, double relativeTolerance) {
-    Result<C1Segments> r = c1Segments(curve, relativeTolerance, "Hermite curve", 1,
+    Result<C1Segments> r = c1Segments(curve, relativeTolerance, "Hermite curve", 2,
                                       "a Hermite curve has one tangent per point (C1 needed)");
     if (!r) return r.error();
     const std::vector<BezierSegment>& segs = r->segs;
@@ -290,7 +308,7 @@ Result<CurveSpec> toHermite(const Curve& curve, double relativeTolerance) {
         spec.points.push_back(segs[m - 1].points[3]);
         spec.tangents.push_back(firstDerivativeAtEnd(segs[m - 1]));
     }
-    return spec;
+    return validated(std::move(spec));
 }
 
 Result<CurveSpec> toUniformBSpline(const Curve& curve, double relativeTolerance) {
@@ -323,7 +341,7 @@ Result<CurveSpec> toUniformBSpline(const Curve& curve, double relativeTolerance)
     for (std::size_t j = 0; j < m; ++j) spec.points.push_back(d[j][0]);
     if (!closed)
         for (int i = 1; i < 4; ++i) spec.points.push_back(d[m - 1][i]);
-    return spec;
+    return validated(std::move(spec));
 }
 
 Result<CurveSpec> toCatmullRom(const Curve& curve, double relativeTolerance) {
@@ -369,7 +387,7 @@ Result<CurveSpec> toCatmullRom(const Curve& curve, double relativeTolerance) {
                              formatPoint(e0) + " and " + formatPoint(e1));
         }
     }
-    return spec;
+    return validated(std::move(spec));
 }
 
 }  // namespace curvedit::core

@@ -361,6 +361,29 @@ TEST(ConvertErrors, DiscontinuousBSplineIsNoCompositeBezier) {
     EXPECT_NE(b.error().message.find("jumps by"), std::string::npos) << b.error().message;
 }
 
+TEST(ConvertErrors, ToleranceMustBeAFiniteNumber) {
+    std::mt19937 rng(118);
+    const Curve c = curveOf(hermite(rng, 4));
+    for (double tol : {std::nan(""), -1e-9, HUGE_VAL}) {
+        Result<CurveSpec> r = toCompositeCubicBezier(c, tol);
+        ASSERT_FALSE(r.ok()) << tol;
+        EXPECT_NE(r.error().message.find("finite and not negative"), std::string::npos);
+    }
+    // A NaN tolerance must not let a corner pass as C1.
+    const CurveSpec corner = spec(CurveType::Bezier, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}, {3, 3}});
+    EXPECT_FALSE(toHermite(curveOf(corner), std::nan("")).ok());
+}
+
+TEST(ConvertErrors, ClosedHermiteNeedsTwoSegments) {
+    // One closed cubic segment from p0 around to p0: C1 at its seam, but a closed Hermite
+    // curve needs two points.
+    CurveSpec b = spec(CurveType::Bezier, {{0, 0}, {3, 3}, {-3, 3}}, true);
+    b.degree = 3;
+    Result<CurveSpec> h = toHermite(curveOf(b));
+    ASSERT_FALSE(h.ok());
+    EXPECT_NE(h.error().message.find("at least 2"), std::string::npos) << h.error().message;
+}
+
 TEST(ConvertErrors, SegmentControlsOnlyForMatrixFamilies) {
     std::mt19937 rng(117);
     EXPECT_FALSE(segmentControls(curveOf(bezier(rng, 3, 2)), 0).ok());
