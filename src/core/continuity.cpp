@@ -1,0 +1,134 @@
+// Continuity at joints: one-sided derivatives for Cn, directions of travel from the Bézier
+// controls next to the joint for G1 (see continuity.h for the tolerances).
+#include "core/continuity.h"
+
+#include "core/bounds.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+namespace curvedit::core {
+
+namespace {
+
+// Direction of travel leaving a segment's start: towards the first control that differs from
+// q_0 (the direction of the first non-vanishing derivative). False if all coincide.
+bool leavingDirection(const BezierSegment& s, double posTol, Vec2& dir) {
+    for (std::size_t j = 1; j < s.points.size(); ++j) {
+        const Vec2 d = s.points[j] - s.points.front();
+        if (glm::length(d) > posTol) {
+            dir = glm::normalize(d);
+            return true;
+        }
+    }
+    return false;
+}
+
+// Direction of travel arriving at a segment's end: from the last control that differs from q_d.
+bool arrivingDirection(const BezierSegment& s, double posTol, Vec2& dir) {
+    for (std::size_t j = s.points.size() - 1; j-- > 0;) {
+        const Vec2 d = s.points.back() - s.points[j];
+        if (glm::length(d) > posTol) {
+            dir = glm::normalize(d);
+            return true;
+        }
+    }
+    return false;
+}
+
+struct Sides {
+    Vec2 d1Left, d1Right, d2Left, d2Right;
+};
+
+JointContinuity measure(const Curve& c, std::size_t left, std::size_t right, double t, bool seam,
+                        const Sides& sides, double size, ContinuityTolerances tol) {
+    const BezierSegment a = c.bezierSegment(left);
+    const BezierSegment b = c.bezierSegment(right);
+    JointContinuity j;
+    j.t = t;
+    j.seam = seam;
+    j.leftSegment = left;
+    j.rightSegment = right;
+
+    const double h = 0.5 * (a.interval().length() + b.interval().length());
+    const double posTol = tol.relative * size;
+    const double d1Tol = posTol / h;
+    const double d2Tol = d1Tol / h;
+
+    const Vec2 pLeft = evaluate(a, 1.0);
+    j.point = evaluate(b, 0.0);
+    j.positionJump = glm::length(j.point - pLeft);
+    j.firstDerivativeJump = glm::length(sides.d1Right - sides.d1Left);
+    j.secondDerivativeJump = glm::length(sides.d2Right - sides.d2Left);
+    j.leftSpeed = glm::length(sides.d1Left);
+    j.rightSpeed = glm::length(sides.d1Right);
+    const bool leftHalts = j.leftSpeed <= d1Tol;
+    const bool rightHalts = j.rightSpeed <= d1Tol;
+    j.halts = leftHalts || rightHalts;
+    if (leftHalts && rightHalts) {
+        j.tangentLengthRatio = 1.0;
+    } else if (leftHalts) {
+        j.tangentLengthRatio = std::numeric_limits<double>::infinity();
+    } else {
+        j.tangentLengthRatio = j.rightSpeed / j.leftSpeed;
+    }
+
+    Vec2 in{0.0};
+    Vec2 out{0.0};
+    j.tangentDefined = arrivingDirection(a, posTol, in) && leavingDirection(b, posTol, out);
+    j.tangentAngle = j.tangentDefined ? std::atan2(std::abs(cross(in, out)), glm::dot(in, out))
+                                      : std::numbers::pi;
+
+    j.c0 = j.positionJump <= posTol;
+    j.c1 = j.c0 && j.firstDerivativeJump <= d1Tol;
+    j.c2 = j.c1 && j.secondDerivativeJump <= d2Tol;
+    j.g1 = j.c0 && j.tangentDefined && j.tangentAngle <= tol.angle;
+    return j;
+}
+
+}  // namespace
+
+std::vector<JointContinuity> analyzeContinuity(const Curve& curve, ContinuityTolerances tol) {
+    std::vector<JointContinuity> out;
+    const std::size_t n = curve.segmentCount();
+    if (n == 0) return out;
+    double size = controlBox(std::span<const Vec2>(curve.points())).diagonal();
+    if (!(size > 0.0)) size = 1.0;
+
+    const std::vector<double> joints = curve.joints();
+    for (double t : joints) {
+        const std::size_t right = curve.segmentAt(t);  // a joint belongs to the segment after it
+        if (right == 0) continue;                      // cannot happen for an inner joint
+        Sides s{curve.derivativeSided(t, 1, -1), curve.derivativeSided(t, 1, +1),
+                curve.derivativeSided(t, 2, -1), curve.derivativeSided(t, 2, +1)};
+        out.push_back(measure(curve, right - 1, right, t, false, s, size, tol));
+    }
+    if (curve.closed()) {
+        const Interval d = curve.domain();
+        Sides s{curve.derivativeSided(d.t1, 1, -1), curve.derivativeSided(d.t0, 1, +1),
+                curve.derivativeSided(d.t1, 2, -1), curve.derivativeSided(d.t0, 2, +1)};
+        out.push_back(measure(curve, n - 1, 0, d.t1, true, s, size, tol));
+    }
+    return out;
+}
+
+std::string continuityLabel(const JointContinuity& j) {
+    if (!j.c0) return "gap";
+    std::string label = j.c2 ? "C2" : j.c1 ? "C1" : j.g1 ? "G1" : "C0";
+    if (j.c1 && !j.g1) label += " !G1";
+    if (j.g1 && j.halts) label += " halt";
+    return label;
+}
+
+std::string describeContinuity(const JointContinuity& j) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "t=%.6g%s %s: dp=%.3g dp'=%.3g dp''=%.3g angle=%.6g ratio=%.6g%s",
+                  j.t, j.seam ? " (seam)" : "", continuityLabel(j).c_str(), j.positionJump,
+                  j.firstDerivativeJump, j.secondDerivativeJump, j.tangentAngle, j.tangentLengthRatio,
+                  j.halts ? " (halts)" : "");
+    return buf;
+}
+
+}  // namespace curvedit::core

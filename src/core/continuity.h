@@ -1,0 +1,82 @@
+// The continuity class at every joint of a curve (and at the seam of a closed one), measured
+// from the one-sided derivatives: C0, C1, C2 (parametric) and G1 (geometric).
+//
+// Parametric continuity Cn compares the derivatives p^(k)(t-) and p^(k)(t+), k <= n, as vectors.
+// Geometric continuity G1 compares only the direction of travel. The lecture's point is that
+// neither implies the other:
+//  - C1 but not G1: p'(t) = 0 on both sides. The derivatives agree (both vanish) but the curve
+//    halts, and it may leave in another direction than it came (a cusp). The direction of travel
+//    is then that of the first non-vanishing derivative; on a Bézier segment this is the
+//    direction to the first control point that differs from the end point, which is what is used
+//    here (exact, and it needs no sampling).
+//  - G1 but not C1: the direction matches but the length of p' jumps (aligned handles of
+//    different lengths).
+//
+// Tolerances are relative to the size of the curve, so that the verdict does not change when the
+// drawing is scaled. With S the diagonal of the control points' bounding box (1 if they all
+// coincide) and h the mean parameter length of the two segments meeting at the joint, a jump
+// counts as zero when it is at most
+//     relative * S          for positions,
+//     relative * S / h      for first derivatives (also the speed below which the curve "halts"),
+//     relative * S / h^2    for second derivatives,
+// and two directions count as equal when they differ by at most `angle` radians.
+#pragma once
+#include "core/curve.h"
+#include "core/vec.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace curvedit::core {
+
+struct ContinuityTolerances {
+    double relative = 1e-9;  ///< see the header comment; rounding is ~1e-15, edits are far coarser
+    double angle = 1e-8;     ///< radians
+};
+
+/// What was measured at one joint. All jumps are magnitudes of (right side - left side).
+struct JointContinuity {
+    double t = 0.0;             ///< the joint's parameter (the seam: domain().t1, meeting t0)
+    bool seam = false;          ///< the seam of a closed curve (last segment into the first)
+    std::size_t leftSegment = 0;   ///< segment ending at the joint
+    std::size_t rightSegment = 0;  ///< segment starting at the joint
+    Vec2 point{0.0, 0.0};       ///< p(t+), where a UI badge goes
+
+    double positionJump = 0.0;          ///< |p(t+) - p(t-)|, document units
+    double firstDerivativeJump = 0.0;   ///< |p'(t+) - p'(t-)|, document units per unit t
+    double secondDerivativeJump = 0.0;  ///< |p''(t+) - p''(t-)|, document units per unit t^2
+    double leftSpeed = 0.0;             ///< |p'(t-)|
+    double rightSpeed = 0.0;            ///< |p'(t+)|
+    /// Angle between the arriving and the leaving direction of travel, radians in [0, pi]
+    /// (0: smooth, pi: the curve turns back). pi when a side has no direction at all.
+    double tangentAngle = 0.0;
+    /// |p'(t+)| / |p'(t-)|; 1 when both sides halt, +infinity when only the left side halts.
+    double tangentLengthRatio = 1.0;
+
+    bool halts = false;           ///< p' vanishes (within tolerance) on at least one side
+    bool tangentDefined = true;   ///< both sides have a direction (false only for a segment
+                                  ///< collapsed to a point)
+    bool c0 = false;  ///< positions agree
+    bool c1 = false;  ///< C0 and first derivatives agree
+    bool c2 = false;  ///< C1 and second derivatives agree
+    bool g1 = false;  ///< C0 and the directions of travel agree
+};
+
+/// The joints in order of t (curve.joints()), then the seam if the curve is closed. Polylines,
+/// composite Bézier curves, Hermite and Catmull-Rom have a joint at every inner integer t,
+/// B-splines at every inner knot that bounds a non-empty span. A curve of one open segment has
+/// none. Cn includes C0: a degree 0 B-spline (piecewise constant) jumps, so its joints are gaps
+/// although its derivatives (all zero) agree.
+std::vector<JointContinuity> analyzeContinuity(const Curve& curve, ContinuityTolerances tol = {});
+
+/// A compact badge: "C2", "C1", "G1" (G1 not C1), "C0" (a corner), "gap" (not even C0), with
+/// " !G1" appended when C1 or C2 holds but the direction flips or is undefined (the curve halts
+/// at a cusp), and " halt" when it holds G1 while halting (p' = 0, the curve stops and goes on).
+std::string continuityLabel(const JointContinuity& j);
+
+/// One line for `curvedit check`, e.g.
+/// "t=2 C1 !G1: dp=0 dp'=0 dp''=12 angle=3.14159 ratio=1 (halts)".
+std::string describeContinuity(const JointContinuity& j);
+
+}  // namespace curvedit::core

@@ -1,0 +1,202 @@
+// Continuity classes at joints: C2 for cubic B-splines, C1 for Catmull-Rom, Hermite and mirrored
+// Bézier joints, the lecture's G1-not-C1 and C1-not-G1 cases, corners, gaps, knot multiplicity,
+// closed seams, and invariance under scaling of the drawing.
+#include "core/continuity.h"
+
+#include "analysis_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace curvedit::core {
+namespace {
+using testing::bezierSpec;
+using testing::mustMake;
+using testing::randomPoints;
+using testing::randomSpec;
+
+std::vector<JointContinuity> analyze(const CurveSpec& s) { return analyzeContinuity(mustMake(s)); }
+
+// Two cubic Bézier segments q0..q6 meeting at q3.
+CurveSpec twoCubics(std::mt19937& rng) { return bezierSpec(randomPoints(rng, 7), 3); }
+
+CurveSpec scaled(CurveSpec s, double f) {
+    for (Vec2& p : s.points) p *= f;
+    for (Vec2& v : s.tangents) v *= f;
+    return s;
+}
+
+TEST(Continuity, CubicBSplineJointsAreC2) {
+    std::mt19937 rng(71);
+    for (KnotKind kind : {KnotKind::Uniform, KnotKind::Clamped}) {
+        CurveSpec s = randomSpec(rng, CurveType::BSpline, 9, 3);
+        s.knotKind = kind;
+        const auto joints = analyze(s);
+        ASSERT_FALSE(joints.empty());
+        for (const JointContinuity& j : joints) {
+            EXPECT_TRUE(j.c2 && j.g1) << describeContinuity(j);
+            EXPECT_EQ(continuityLabel(j), "C2");
+            EXPECT_FALSE(j.seam);
+        }
+    }
+    // Closed: the seam is reported and is C2 too.
+    const auto closed = analyze(randomSpec(rng, CurveType::BSpline, 7, 3, true));
+    ASSERT_FALSE(closed.empty());
+    EXPECT_TRUE(closed.back().seam);
+    for (const JointContinuity& j : closed) EXPECT_EQ(continuityLabel(j), "C2") << describeContinuity(j);
+}
+
+TEST(Continuity, KnotMultiplicityLowersTheClass) {
+    std::mt19937 rng(72);
+    CurveSpec s = randomSpec(rng, CurveType::BSpline, 8, 3);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, 0, 1, 2, 2, 3, 4, 4, 4, 4};  // double knot at 2
+    auto j = analyze(s);
+    ASSERT_EQ(j.size(), 3u);
+    EXPECT_EQ(continuityLabel(j[0]), "C2");
+    EXPECT_EQ(j[1].t, 2.0);
+    EXPECT_TRUE(j[1].c1);
+    EXPECT_FALSE(j[1].c2);
+    EXPECT_EQ(continuityLabel(j[1]), "C1");
+    s.knots = {0, 0, 0, 0, 1, 2, 2, 2, 3, 3, 3, 3};  // triple knot at 2: the curve goes through a control
+    j = analyze(s);
+    ASSERT_EQ(j.size(), 2u);
+    EXPECT_EQ(continuityLabel(j[1]), "C0");
+    // Degree 1 with a double inner knot: the curve jumps from points[1] to points[2].
+    CurveSpec g = randomSpec(rng, CurveType::BSpline, 4, 1);
+    g.knotKind = KnotKind::Explicit;
+    g.knots = {0, 0, 1, 1, 2, 2};
+    j = analyze(g);
+    ASSERT_EQ(j.size(), 1u);
+    EXPECT_FALSE(j[0].c0);
+    EXPECT_EQ(continuityLabel(j[0]), "gap");
+    EXPECT_NEAR(j[0].positionJump, glm::length(g.points[2] - g.points[1]), 1e-12);
+}
+
+TEST(Continuity, CatmullRomAndHermiteAreC1) {
+    std::mt19937 rng(73);
+    for (bool closed : {false, true}) {
+        for (CurveType type : {CurveType::CatmullRom, CurveType::Hermite}) {
+            const Curve c = mustMake(randomSpec(rng, type, 7, 3, closed));
+            const auto joints = analyzeContinuity(c);
+            EXPECT_EQ(joints.size(), c.joints().size() + (closed ? 1 : 0));
+            for (const JointContinuity& j : joints) {
+                EXPECT_EQ(continuityLabel(j), "C1") << toString(type) << " " << describeContinuity(j);
+                EXPECT_NEAR(j.tangentAngle, 0.0, 1e-12);
+                EXPECT_NEAR(j.tangentLengthRatio, 1.0, 1e-12);
+            }
+            if (closed) EXPECT_TRUE(joints.back().seam);
+        }
+    }
+}
+
+TEST(Continuity, MirroredBezierJointIsC1) {
+    std::mt19937 rng(74);
+    for (int trial = 0; trial < 10; ++trial) {
+        CurveSpec s = twoCubics(rng);
+        s.points[4] = 2.0 * s.points[3] - s.points[2];
+        const auto j = analyze(s);
+        ASSERT_EQ(j.size(), 1u);
+        EXPECT_EQ(continuityLabel(j[0]), "C1") << describeContinuity(j[0]);
+        EXPECT_NEAR(j[0].tangentLengthRatio, 1.0, 1e-12);
+    }
+}
+
+TEST(Continuity, AlignedHandlesOfDifferentLengthsAreG1NotC1) {
+    std::mt19937 rng(75);
+    for (int trial = 0; trial < 10; ++trial) {
+        CurveSpec s = twoCubics(rng);
+        s.points[4] = s.points[3] + 2.5 * (s.points[3] - s.points[2]);
+        const auto j = analyze(s);
+        ASSERT_EQ(j.size(), 1u);
+        EXPECT_TRUE(j[0].g1);
+        EXPECT_FALSE(j[0].c1);
+        EXPECT_EQ(continuityLabel(j[0]), "G1") << describeContinuity(j[0]);
+        EXPECT_NEAR(j[0].tangentLengthRatio, 2.5, 1e-12);
+        EXPECT_NEAR(j[0].tangentAngle, 0.0, 1e-12);
+        EXPECT_GT(j[0].firstDerivativeJump, 0.0);
+    }
+}
+
+TEST(Continuity, TheLecturesC1NotG1HaltingJoint) {
+    // Both handles pulled onto the joint: p'(t) = 0 from both sides, so the derivatives agree
+    // (C1), but the curve stops and leaves in another direction (a cusp): not G1.
+    CurveSpec s = bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3);
+    const auto j = analyze(s);
+    ASSERT_EQ(j.size(), 1u);
+    EXPECT_TRUE(j[0].c1);
+    EXPECT_FALSE(j[0].g1);
+    EXPECT_TRUE(j[0].halts);
+    EXPECT_EQ(j[0].leftSpeed, 0.0);
+    EXPECT_EQ(j[0].rightSpeed, 0.0);
+    EXPECT_EQ(continuityLabel(j[0]), "C1 !G1") << describeContinuity(j[0]);
+    // Arriving along (3,3)-(1,2), leaving along (5,3)-(3,3).
+    const double expected = std::acos(glm::dot(glm::normalize(Vec2(2, 1)), Vec2(1, 0)));
+    EXPECT_NEAR(j[0].tangentAngle, expected, 1e-12);
+    EXPECT_EQ(j[0].tangentLengthRatio, 1.0);
+    // Turning right back on itself, symmetrically: p(1 - s) = p(1 + s), so even the second
+    // derivatives agree (C2), yet the direction flips by pi.
+    const auto back = analyze(bezierSpec({{0, 0}, {1, 0}, {2, 0}, {2, 0}, {2, 0}, {1, 0}, {0, 0}}, 3));
+    EXPECT_NEAR(back[0].tangentAngle, std::numbers::pi, 1e-12);
+    EXPECT_EQ(continuityLabel(back[0]), "C2 !G1");
+    // Halting but going straight on: C1 and G1, flagged as a halt.
+    const auto straight = analyze(bezierSpec({{0, 0}, {1, 0}, {2, 0}, {2, 0}, {2, 0}, {3, 0}, {4, 0}}, 3));
+    EXPECT_TRUE(straight[0].g1);
+    EXPECT_EQ(continuityLabel(straight[0]), "C1 halt") << describeContinuity(straight[0]);
+}
+
+TEST(Continuity, FreeJointsAreCorners) {
+    std::mt19937 rng(76);
+    for (int trial = 0; trial < 10; ++trial) {
+        const auto j = analyze(twoCubics(rng));
+        ASSERT_EQ(j.size(), 1u);
+        EXPECT_EQ(continuityLabel(j[0]), "C0") << describeContinuity(j[0]);
+        EXPECT_GT(j[0].tangentAngle, 1e-6);
+    }
+    CurveSpec poly;
+    poly.type = CurveType::Polyline;
+    poly.points = {{0, 0}, {1, 0}, {1, 1}, {2, 1}, {3, 1}};
+    const auto p = analyze(poly);
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_EQ(continuityLabel(p[0]), "C0");
+    EXPECT_NEAR(p[0].tangentAngle, std::numbers::pi / 2, 1e-15);
+    EXPECT_EQ(continuityLabel(p[2]), "C2");  // straight on at equal spacing
+}
+
+TEST(Continuity, VerdictsDoNotChangeWhenTheDrawingIsScaled) {
+    std::mt19937 rng(77);
+    std::vector<CurveSpec> specs;
+    CurveSpec mirrored = twoCubics(rng);
+    mirrored.points[4] = 2.0 * mirrored.points[3] - mirrored.points[2];
+    specs.push_back(mirrored);
+    CurveSpec aligned = twoCubics(rng);
+    aligned.points[4] = aligned.points[3] + 0.4 * (aligned.points[3] - aligned.points[2]);
+    specs.push_back(aligned);
+    specs.push_back(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3));
+    specs.push_back(twoCubics(rng));
+    specs.push_back(randomSpec(rng, CurveType::BSpline, 8, 3));
+    specs.push_back(randomSpec(rng, CurveType::CatmullRom, 6, 3, true));
+    for (const CurveSpec& s : specs) {
+        const auto base = analyze(s);
+        for (double f : {1e-6, 1e6}) {
+            const auto other = analyze(scaled(s, f));
+            ASSERT_EQ(other.size(), base.size());
+            for (std::size_t i = 0; i < base.size(); ++i)
+                EXPECT_EQ(continuityLabel(other[i]), continuityLabel(base[i])) << "scale " << f;
+        }
+    }
+}
+
+TEST(Continuity, SingleSegmentHasNoJointsAndDescribeNamesTheFigures) {
+    EXPECT_TRUE(analyze(bezierSpec({{0, 0}, {1, 2}, {3, 2}, {4, 0}}, 3)).empty());
+    const auto j = analyze(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3));
+    const std::string line = describeContinuity(j[0]);
+    EXPECT_NE(line.find("t=1 C1 !G1"), std::string::npos) << line;
+    EXPECT_NE(line.find("(halts)"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace curvedit::core
