@@ -1,0 +1,127 @@
+// The GLFW window and the editor's event loop, in the order of Dear ImGui's examples:
+// poll (or wait), new frame, build the UI, render, swap; cleanup in reverse.
+#include "app/window_glfw.h"
+
+#include "ui/editor.h"
+#include "ui/frame.h"
+#include "ui/imgui_setup.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cstdio>
+#include <string>
+
+namespace curvedit::app {
+
+namespace {
+
+void printGlfwError(int code, const char* message) {
+    std::fprintf(stderr, "curvedit: GLFW error 0x%x: %s\n", code, message);
+}
+
+ui::UiScale scaleOf(GLFWwindow* window) {
+    float cx = 1.0f, cy = 1.0f;
+    glfwGetWindowContentScale(window, &cx, &cy);
+    int ww = 0, wh = 0, fw = 0, fh = 0;
+    glfwGetWindowSize(window, &ww, &wh);
+    glfwGetFramebufferSize(window, &fw, &fh);
+    float fb = ww > 0 && fw > 0 ? static_cast<float>(fw) / static_cast<float>(ww) : 1.0f;
+    return {cx > 0.0f ? cx : 1.0f, fb};
+}
+
+// ImGui settles layout changes (a menu opening, a popup appearing) over a couple of frames, so a
+// few frames follow every event before the loop sleeps again.
+constexpr int kFramesAfterEvent = 3;
+
+}  // namespace
+
+int runWindow(const WindowOptions& options) {
+    glfwSetErrorCallback(printGlfwError);
+    if (!glfwInit()) {
+        std::fprintf(stderr,
+                     "curvedit: cannot open a window (no display?); `curvedit render FILE -o OUT.png` "
+                     "works without one\n");
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(options.width, options.height, "curvedit", nullptr, nullptr);
+    if (!window) {
+        std::fprintf(stderr, "curvedit: cannot create a window with an OpenGL 3.3 core context\n");
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(options.vsync ? 1 : 0);
+
+    ui::UiScale scale = scaleOf(window);
+    ui::createImGui(scale);
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    int exitCode = 0;
+    {
+        ui::Editor editor;
+        if (options.file) {
+            if (auto status = editor.openFile(*options.file); !status) {
+                std::fprintf(stderr, "curvedit: %s\n", status.error().message.c_str());
+            }
+        } else {
+            editor.openBuiltInSample();
+        }
+        std::string title = editor.windowTitle();
+        glfwSetWindowTitle(window, title.c_str());
+
+        int framesLeft = kFramesAfterEvent;
+        while (!editor.quitConfirmed()) {
+            if (framesLeft > 0 || editor.wantsAnimation()) {
+                glfwPollEvents();
+            } else {
+                glfwWaitEvents();  // idle: no redraw until the user does something
+                framesLeft = kFramesAfterEvent;
+            }
+            --framesLeft;
+            if (glfwWindowShouldClose(window)) {
+                // The editor decides: it may first ask about unsaved changes.
+                glfwSetWindowShouldClose(window, GLFW_FALSE);
+                editor.requestQuit();
+                framesLeft = kFramesAfterEvent;
+            }
+            if (ui::UiScale now = scaleOf(window); !(now == scale)) {
+                scale = now;
+                ui::applyUiScale(scale);
+                ImGui_ImplOpenGL3_DestroyFontsTexture();
+                ImGui_ImplOpenGL3_CreateFontsTexture();
+            }
+            int fbWidth = 0, fbHeight = 0;
+            glfwGetFramebufferSize(window, &fbWidth, &fbHeight);
+            if (fbWidth == 0 || fbHeight == 0) continue;  // minimised: nothing to draw
+
+            ImGui_ImplGlfw_NewFrame();
+            ui::runFrame(editor, {fbWidth, fbHeight, ImGui::GetIO().DisplayFramebufferScale.x, 0});
+            glfwSwapBuffers(window);
+            if (editor.windowTitle() != title) {
+                title = editor.windowTitle();
+                glfwSetWindowTitle(window, title.c_str());
+            }
+        }
+        exitCode = editor.exitCode();
+    }
+
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ui::destroyImGui();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return exitCode;
+}
+
+}  // namespace curvedit::app

@@ -1,0 +1,168 @@
+// The canvas rules: what a press, a drag, a double-click, the wheel and the keys do.
+#include "ui/canvas.h"
+
+#include "core/nearest.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace curvedit::ui {
+
+namespace {
+
+constexpr int kLeft = 0;
+constexpr int kMiddle = 2;
+
+}  // namespace
+
+std::optional<Handle> CanvasController::pickHandle(const CanvasScene& scene, const render::Camera2D& camera,
+                                                   core::Vec2 screen, const model::Selection& selection) const {
+    std::optional<Handle> best;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (const Handle& h : scene.handles) {
+        double d = glm::length(camera.worldToScreen(h.world) - screen);
+        if (d > m_settings.pointHitRadius) continue;
+        // The selected curve's handles win ties and near-ties: they are what the user works on.
+        if (selection.curve && *selection.curve == h.curve) d -= 0.5;
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = h;
+        }
+    }
+    return best;
+}
+
+std::optional<CurveHit> CanvasController::pickCurve(const CanvasScene& scene, const render::Camera2D& camera,
+                                                    core::Vec2 screen) const {
+    // Exact nearest points (core), with the radius converted to document units: a hit is the
+    // same number of pixels away at every zoom, and an inserted point lies on the curve itself.
+    const core::Vec2 world = camera.screenToWorld(screen);
+    const double radius = camera.pixelsToWorld(m_settings.curveHitRadius);
+    std::optional<CurveHit> best;
+    for (std::size_t c = 0; c < scene.curves.size(); ++c) {
+        if (!scene.curves[c]) continue;
+        auto hit = core::nearestWithin(*scene.curves[c], world, radius);
+        if (!hit) continue;
+        const double pixels = hit->distance * camera.zoom;
+        if (best && pixels >= best->distancePixels) continue;
+        best = CurveHit{c, hit->t, hit->point, pixels};
+    }
+    return best;
+}
+
+core::Vec2 CanvasController::snap(core::Vec2 world) const {
+    const double g = m_settings.gridSpacing;
+    if (!(g > 0.0) || !std::isfinite(g)) return world;
+    return {std::round(world.x / g) * g, std::round(world.y / g) * g};
+}
+
+void CanvasController::startPress(const CanvasInput& input, const CanvasScene& scene,
+                                  const model::Selection& selection, const render::Camera2D& camera,
+                                  CanvasTarget& target) {
+    const core::Vec2 world = camera.screenToWorld(input.mouse);
+    m_pressMouse = input.mouse;
+    m_pressWorld = world;
+
+    if (input.doubleClicked) {
+        // The first click of the pair already selected the curve; the second inserts a point.
+        if (auto hit = pickCurve(scene, camera, input.mouse); hit && !pickHandle(scene, camera, input.mouse, selection)) {
+            target.insertPoint(hit->curve, hit->t);
+            return;
+        }
+    }
+    if (input.ctrl && selection.curve && !pickHandle(scene, camera, input.mouse, selection)) {
+        target.appendPoint(*selection.curve, input.shift ? snap(world) : world);
+        return;
+    }
+    if (auto handle = pickHandle(scene, camera, input.mouse, selection)) {
+        std::vector<model::ControlRef> grabbed;
+        const bool inSelection = selection.curve == handle->curve && selection.contains(handle->control);
+        if (inSelection && handle->control.kind == model::ControlKind::Point) {
+            // Dragging one of several selected points moves them all, as in every drawing tool;
+            // tangent handles only ever move alone.
+            for (const model::ControlRef& r : selection.controls) {
+                if (r.kind == model::ControlKind::Point) grabbed.push_back(r);
+            }
+            // The grabbed handle leads (joint rules follow the first grabbed control).
+            std::stable_partition(grabbed.begin(), grabbed.end(),
+                                  [&](const model::ControlRef& r) { return r == handle->control; });
+        } else {
+            grabbed = {handle->control};
+            target.select(model::Selection{handle->curve, {handle->control}});
+        }
+        m_grabbed = handle;
+        m_mode = Mode::Pressed;
+        target.beginDrag(handle->curve, grabbed);
+        return;
+    }
+    if (auto hit = pickCurve(scene, camera, input.mouse)) {
+        target.select(model::Selection{hit->curve, {}});
+        return;
+    }
+    target.select(model::Selection{});
+}
+
+void CanvasController::update(const CanvasInput& input, const CanvasScene& scene,
+                              const model::Selection& selection, render::Camera2D& camera,
+                              CanvasTarget& target) {
+    const core::Vec2 mouseDelta = input.mouse - m_lastMouse;
+    m_lastMouse = input.mouse;
+
+    // Zoom about the cursor: the document point under it stays under it.
+    if (input.mouseInside && input.wheel != 0.0f && m_mode != Mode::Dragging) {
+        camera.zoomAbout(input.mouse, std::pow(m_settings.zoomStep, static_cast<double>(input.wheel)));
+    }
+
+    switch (m_mode) {
+        case Mode::Idle:
+            if (input.mouseInside && (input.pressed[kMiddle] || (input.space && input.pressed[kLeft]))) {
+                m_mode = Mode::Panning;
+                m_panButton = input.pressed[kMiddle] ? kMiddle : kLeft;
+            } else if (input.mouseInside && input.pressed[kLeft]) {
+                startPress(input, scene, selection, camera, target);
+            }
+            break;
+        case Mode::Panning:
+            camera.panByPixels(mouseDelta);
+            if (!input.down[m_panButton]) m_mode = Mode::Idle;
+            break;
+        case Mode::Pressed:
+        case Mode::Dragging: {
+            if (m_mode == Mode::Pressed &&
+                glm::length(input.mouse - m_pressMouse) > m_settings.dragThreshold) {
+                m_mode = Mode::Dragging;
+            }
+            if (m_mode == Mode::Dragging && m_grabbed) {
+                core::Vec2 handle = m_grabbed->world + (camera.screenToWorld(input.mouse) - m_pressWorld);
+                if (input.shift) handle = snap(handle);
+                target.updateDrag(handle - m_grabbed->world);
+            }
+            if (!input.down[kLeft]) {
+                // A press that never moved is a click: it selected, and changes nothing.
+                if (m_mode == Mode::Dragging) target.endDrag(); else target.cancelDrag();
+                m_mode = Mode::Idle;
+                m_grabbed.reset();
+            }
+            break;
+        }
+    }
+
+    if (m_mode == Mode::Idle && input.deletePressed && !selection.empty()) target.deleteSelection();
+
+    if (m_mode == Mode::Dragging || m_mode == Mode::Pressed) {
+        m_hovered = m_grabbed;
+        m_hoveredCurve.reset();
+    } else if (input.mouseInside) {
+        m_hovered = pickHandle(scene, camera, input.mouse, selection);
+        m_hoveredCurve.reset();
+        if (!m_hovered) {
+            if (auto hit = pickCurve(scene, camera, input.mouse)) m_hoveredCurve = hit->curve;
+        }
+    } else {
+        m_hovered.reset();
+        m_hoveredCurve.reset();
+    }
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,119 @@
+// Canvas interaction: turns the mouse and keys over the canvas into camera moves, selection and
+// edits. Pure logic over plain inputs (no ImGui, no GL), so every rule here is testable directly
+// and the editor feeds it from ImGui's IO.
+#pragma once
+#include "core/curve.h"
+#include "core/vec.h"
+#include "model/selection.h"
+#include "render/camera.h"
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace curvedit::ui {
+
+/// The mouse and keys as the canvas sees them this frame (screen = ImGui logical pixels).
+struct CanvasInput {
+    core::Vec2 mouse{0, 0};
+    bool mouseInside = false;  ///< over the canvas and not over a panel or popup
+    bool down[3] = {false, false, false};       ///< left, right, middle held
+    bool pressed[3] = {false, false, false};    ///< went down this frame
+    bool released[3] = {false, false, false};   ///< went up this frame
+    bool doubleClicked = false;                 ///< left, this frame
+    float wheel = 0.0f;
+    bool ctrl = false, shift = false, alt = false;
+    bool space = false;           ///< held (Space+drag pans)
+    bool deletePressed = false;   ///< Delete or Backspace, and no text field has the keyboard
+};
+
+/// Something that can be grabbed: a point, a Hermite tangent handle, drawn at `screen`.
+struct Handle {
+    std::size_t curve = 0;
+    model::ControlRef control;
+    core::Vec2 world{0, 0};  ///< where it is drawn, document units
+};
+
+/// What the canvas can hit, rebuilt by the editor when the document changes.
+struct CanvasScene {
+    std::vector<Handle> handles;
+    std::vector<const core::Curve*> curves;  ///< one per document curve (owned by the model)
+};
+
+/// What the canvas asks of the document. The editor turns these into model commands.
+class CanvasTarget {
+public:
+    virtual ~CanvasTarget() = default;
+    virtual void select(const model::Selection& selection) = 0;
+    /// A drag of these controls of one curve starts (one undo step until endDrag).
+    virtual void beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) = 0;
+    /// The grabbed handle is now at `handleWorld`; `offset` is the total move of every grabbed
+    /// point since beginDrag (tangent handles: the move of the handle).
+    virtual void updateDrag(core::Vec2 offset) = 0;
+    virtual void endDrag() = 0;
+    virtual void cancelDrag() = 0;
+    /// Inserts a point on curve `curve` at its parameter t.
+    virtual void insertPoint(std::size_t curve, double t) = 0;
+    /// Appends a point at `world` to the end of curve `curve`.
+    virtual void appendPoint(std::size_t curve, core::Vec2 world) = 0;
+    virtual void deleteSelection() = 0;
+};
+
+/// Tuning, in logical pixels so that picking feels the same at every zoom.
+struct CanvasSettings {
+    double pointHitRadius = 8.0;
+    double curveHitRadius = 6.0;
+    double dragThreshold = 0.0;    ///< a press turns into a drag after moving this far
+    double zoomStep = 1.15;        ///< zoom factor per wheel notch
+    double gridSpacing = 0.0;      ///< snap step, document units (0: no snapping)
+};
+
+/// The point of a curve nearest to the mouse: its parameter, position and distance in pixels.
+struct CurveHit {
+    std::size_t curve = 0;
+    double t = 0.0;
+    core::Vec2 world{0, 0};
+    double distancePixels = 0.0;
+};
+
+class CanvasController {
+public:
+    /// One frame: zoom, pan, hover, click, drag. `selection` is the document's current selection.
+    void update(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
+                render::Camera2D& camera, CanvasTarget& target);
+
+    /// The handle under the mouse (or being dragged), for highlighting.
+    std::optional<Handle> hovered() const { return m_hovered; }
+    /// The curve under the mouse when no handle is.
+    std::optional<std::size_t> hoveredCurve() const { return m_hoveredCurve; }
+    bool dragging() const { return m_mode == Mode::Dragging; }
+    bool panning() const { return m_mode == Mode::Panning; }
+    CanvasSettings& settings() { return m_settings; }
+    const CanvasSettings& settings() const { return m_settings; }
+
+    /// Nearest handle within the hit radius, preferring the selected curve's when two overlap.
+    std::optional<Handle> pickHandle(const CanvasScene& scene, const render::Camera2D& camera,
+                                     core::Vec2 screen, const model::Selection& selection) const;
+    /// Nearest curve within the hit radius.
+    std::optional<CurveHit> pickCurve(const CanvasScene& scene, const render::Camera2D& camera,
+                                      core::Vec2 screen) const;
+    /// p rounded to the nearest grid point (when snapping is possible).
+    core::Vec2 snap(core::Vec2 world) const;
+
+private:
+    enum class Mode { Idle, Pressed, Dragging, Panning };
+    void startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
+                    const render::Camera2D& camera, CanvasTarget& target);
+
+    CanvasSettings m_settings;
+    Mode m_mode = Mode::Idle;
+    int m_panButton = -1;
+    core::Vec2 m_lastMouse{0, 0};
+    core::Vec2 m_pressWorld{0, 0};
+    core::Vec2 m_pressMouse{0, 0};
+    std::optional<Handle> m_grabbed;
+    std::optional<Handle> m_hovered;
+    std::optional<std::size_t> m_hoveredCurve;
+};
+
+}  // namespace curvedit::ui

@@ -1,0 +1,190 @@
+// Document -> vertex arrays -> renderer calls. The tessellation of every curve shares one GPU
+// buffer; a changed curve splices only its own range (the renderer uploads from there on).
+#include "ui/canvas_painter.h"
+
+#include "core/flatten.h"
+#include "core/hull.h"
+#include "model/joints.h"
+#include "render/palette.h"
+
+#include <cmath>
+
+namespace curvedit::ui {
+
+namespace {
+
+using render::Vertex;
+
+Vertex vertexOf(core::Vec2 p, double t = 0.0) {
+    return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(t)};
+}
+
+bool drawsControlPolygon(core::CurveType type) {
+    // A Hermite curve's points are not a control polygon: its tangent handles are drawn instead.
+    return type != core::CurveType::Hermite;
+}
+
+}  // namespace
+
+CanvasPainter::CanvasPainter(model::Editor& model) : m_model(model) {
+    m_model.addObserver(this);
+    documentReset();
+}
+
+CanvasPainter::~CanvasPainter() { m_model.removeObserver(this); }
+
+double CanvasPainter::toleranceForZoom(double zoom) {
+    const double wanted = 0.25 / zoom;  // document units that are 0.25 px on screen
+    return std::exp2(std::floor(std::log2(wanted)));
+}
+
+void CanvasPainter::documentReset() {
+    m_curves.assign(m_model.curveCount(), CurveGeometry{});
+    m_vertices.assign({});
+}
+
+void CanvasPainter::curveInserted(std::size_t index) {
+    const std::size_t first = index < m_curves.size() ? m_curves[index].range.first : m_vertices.size();
+    m_curves.insert(m_curves.begin() + static_cast<std::ptrdiff_t>(index), CurveGeometry{{first, 0}, 0, true});
+}
+
+void CanvasPainter::curveRemoved(std::size_t index, model::CurveId) {
+    if (index >= m_curves.size()) return;
+    const render::Range gone = m_curves[index].range;
+    m_vertices.replace(gone.first, gone.count, {});
+    m_curves.erase(m_curves.begin() + static_cast<std::ptrdiff_t>(index));
+    for (std::size_t i = index; i < m_curves.size(); ++i) m_curves[i].range.first -= gone.count;
+}
+
+void CanvasPainter::curveChanged(std::size_t index) {
+    if (index < m_curves.size()) m_curves[index].dirty = true;
+}
+
+void CanvasPainter::controlsMoved(std::size_t index, std::span<const std::size_t>) {
+    // The moved curve is re-flattened whole (core's flatten works per curve); the buffer splice
+    // uploads only from this curve's range on, and the other curves are not touched.
+    if (index < m_curves.size()) m_curves[index].dirty = true;
+}
+
+void CanvasPainter::reflatten(std::size_t index) {
+    CurveGeometry& g = m_curves[index];
+    std::vector<Vertex> verts;
+    auto poly = core::flatten(m_model.curve(index), m_tolerance);
+    if (poly) {
+        verts.reserve(poly->points.size());
+        for (std::size_t k = 0; k < poly->points.size(); ++k) verts.push_back(vertexOf(poly->points[k], poly->params[k]));
+        g.chords = poly->chordCount();
+    } else {
+        g.chords = 0;  // a tolerance below what double precision can prove: nothing to draw
+    }
+    const std::size_t oldCount = g.range.count;
+    m_vertices.replace(g.range.first, oldCount, verts);
+    g.range.count = verts.size();
+    for (std::size_t i = index + 1; i < m_curves.size(); ++i) {
+        m_curves[i].range.first = m_curves[i].range.first + verts.size() - oldCount;
+    }
+    g.dirty = false;
+    m_lastUpdateVertices += verts.size();
+}
+
+void CanvasPainter::update(double zoom) {
+    m_lastUpdateVertices = 0;
+    if (m_curves.size() != m_model.curveCount()) documentReset();
+    const double tolerance = toleranceForZoom(zoom);
+    if (tolerance != m_tolerance) {
+        m_tolerance = tolerance;
+        for (CurveGeometry& g : m_curves) g.dirty = true;
+    }
+    for (std::size_t i = 0; i < m_curves.size(); ++i) {
+        if (m_curves[i].dirty) reflatten(i);
+    }
+}
+
+std::size_t CanvasPainter::chordCount(std::size_t curve) const {
+    return curve < m_curves.size() ? m_curves[curve].chords : 0;
+}
+
+std::vector<Handle> CanvasPainter::handles() const {
+    std::vector<Handle> out;
+    for (std::size_t c = 0; c < m_model.curveCount(); ++c) {
+        const core::CurveSpec& spec = m_model.entry(c).spec;
+        for (std::size_t i = 0; i < spec.points.size(); ++i) out.push_back({c, model::pointRef(i), spec.points[i]});
+        if (spec.type == core::CurveType::Hermite) {
+            for (std::size_t i = 0; i < spec.tangents.size() && i < spec.points.size(); ++i) {
+                out.push_back({c, model::tangentRef(i), spec.points[i] + kTangentHandleScale * spec.tangents[i]});
+            }
+        }
+    }
+    return out;
+}
+
+std::vector<const core::Curve*> CanvasPainter::curves() const {
+    std::vector<const core::Curve*> out;
+    for (std::size_t c = 0; c < m_model.curveCount(); ++c) out.push_back(&m_model.curve(c));
+    return out;
+}
+
+void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
+    const render::Palette& pal = render::kDarkPalette;
+    const model::Selection& sel = m_model.selection();
+    if (o.grid) r.drawGrid();
+
+    if (o.hull) {
+        std::vector<Vertex> verts;
+        std::vector<render::Range> polygons;
+        for (std::size_t c = 0; c < m_model.curveCount(); ++c) {
+            const auto hull = core::convexHull(m_model.entry(c).spec.points);
+            if (hull.size() < 3) continue;
+            polygons.push_back({verts.size(), hull.size()});
+            for (core::Vec2 p : hull) verts.push_back(vertexOf(p));
+        }
+        if (!polygons.empty()) r.drawHull(verts, polygons);
+    }
+
+    for (std::size_t c = 0; c < m_model.curveCount(); ++c) {
+        const core::CurveSpec& spec = m_model.entry(c).spec;
+        if (o.controlPolygon && drawsControlPolygon(spec.type) && spec.points.size() >= 2) {
+            std::vector<Vertex> polygon;
+            for (core::Vec2 p : spec.points) polygon.push_back(vertexOf(p));
+            r.drawLine(polygon, render::LineStyle{pal.controlPolygon, 1.25f, spec.closed});
+        }
+        if (spec.type == core::CurveType::Hermite) {
+            for (std::size_t i = 0; i < spec.tangents.size() && i < spec.points.size(); ++i) {
+                const Vertex seg[2] = {vertexOf(spec.points[i]),
+                                       vertexOf(spec.points[i] + kTangentHandleScale * spec.tangents[i])};
+                r.drawLine(seg, render::LineStyle{pal.handle, 1.25f, false});
+            }
+        }
+    }
+
+    for (std::size_t c = 0; c < m_curves.size() && c < m_model.curveCount(); ++c) {
+        const bool selected = sel.curve == c;
+        const bool hovered = o.hoveredCurve == c;
+        render::LineStyle style{selected ? pal.curveSelected : pal.curve, hovered ? 3.5f : 2.5f, false};
+        if (m_curves[c].range.count >= 2) r.drawLine(m_vertices, m_curves[c].range, style);
+        if (o.tessellation && m_curves[c].range.count > 0) {
+            r.drawPoints(m_vertices, m_curves[c].range,
+                         render::PointStyle{pal.tessellationVertex, pal.tessellationVertex, 3.5f, 0.0f});
+        }
+    }
+
+    // Markers last, so that they sit on top of every line. Grouped by style: one draw each.
+    std::vector<Vertex> plain, handleMarks, selectedMarks, hoveredMarks;
+    for (const Handle& h : handles()) {
+        const core::CurveSpec& spec = m_model.entry(h.curve).spec;
+        const bool isHandle = h.control.kind == model::ControlKind::Tangent ||
+                              (spec.type == core::CurveType::Bezier && !model::isAnchor(spec, h.control.index));
+        const bool isHovered = o.hovered && o.hovered->curve == h.curve && o.hovered->control == h.control;
+        const bool isSelected = sel.curve == h.curve && sel.contains(h.control);
+        if (isHovered) hoveredMarks.push_back(vertexOf(h.world));
+        else if (isSelected) selectedMarks.push_back(vertexOf(h.world));
+        else if (isHandle) handleMarks.push_back(vertexOf(h.world));
+        else plain.push_back(vertexOf(h.world));
+    }
+    if (!handleMarks.empty()) r.drawPoints(handleMarks, render::PointStyle{pal.handle, pal.pointOutline, 7.0f, 1.25f});
+    if (!plain.empty()) r.drawPoints(plain, render::PointStyle{pal.pointFill, pal.pointOutline, 9.0f, 1.5f});
+    if (!selectedMarks.empty()) r.drawPoints(selectedMarks, render::PointStyle{pal.pointSelected, pal.pointOutline, 10.0f, 1.5f});
+    if (!hoveredMarks.empty()) r.drawPoints(hoveredMarks, render::PointStyle{pal.pointHovered, pal.curveSelected, 12.0f, 2.0f});
+}
+
+}  // namespace curvedit::ui

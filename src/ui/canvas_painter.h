@@ -1,0 +1,81 @@
+// What the canvas shows, turned into vertex arrays for the renderer: each curve's tessellation
+// (kept in one GPU buffer and re-flattened only for the curves that changed), control polygons,
+// hulls, handles and point markers with their hover and selection states.
+#pragma once
+#include "model/editor.h"
+#include "render/renderer.h"
+#include "render/vertex_buffer.h"
+#include "ui/canvas.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace curvedit::ui {
+
+/// A Hermite tangent m is drawn as a handle at p + m / 3: the inner control of the equivalent
+/// cubic Bézier, which is where users of drawing tools expect a tangent handle.
+inline constexpr double kTangentHandleScale = 1.0 / 3.0;
+
+struct PaintOptions {
+    bool controlPolygon = true;
+    bool hull = false;
+    bool tessellation = false;
+    bool grid = true;
+    std::optional<Handle> hovered;
+    std::optional<std::size_t> hoveredCurve;
+};
+
+class CanvasPainter : public model::DocumentObserver {
+public:
+    /// Needs a current GL context (it owns a vertex buffer). Observes `model` until destroyed.
+    explicit CanvasPainter(model::Editor& model);
+    ~CanvasPainter() override;
+    CanvasPainter(const CanvasPainter&) = delete;
+    CanvasPainter& operator=(const CanvasPainter&) = delete;
+
+    /// The tessellation tolerance for a zoom: 0.25 px on screen, rounded down to a power of two
+    /// of document units so that small zoom changes keep the tessellation (error 0.125-0.25 px).
+    static double toleranceForZoom(double zoom);
+
+    /// Re-flattens what changed (or everything, if the zoom asks for another tolerance).
+    void update(double zoom);
+    /// Draws grid, hulls, control polygons, curves, handles and points. Call between
+    /// Renderer::beginFrame and endFrame.
+    void paint(render::Renderer& renderer, const PaintOptions& options) const;
+
+    /// Everything that can be grabbed, in document units (points and Hermite tangent handles).
+    std::vector<Handle> handles() const;
+    /// The curves for picking (owned by the model).
+    std::vector<const core::Curve*> curves() const;
+
+    double tolerance() const { return m_tolerance; }
+    /// Chords of curve i's tessellation (0 before the first update).
+    std::size_t chordCount(std::size_t curve) const;
+    /// Vertices re-flattened by the last update (what a drag costs).
+    std::size_t lastUpdateVertices() const { return m_lastUpdateVertices; }
+
+    // DocumentObserver
+    void documentReset() override;
+    void curveInserted(std::size_t index) override;
+    void curveRemoved(std::size_t index, model::CurveId id) override;
+    void curveChanged(std::size_t index) override;
+    void controlsMoved(std::size_t index, std::span<const std::size_t> controls) override;
+
+private:
+    struct CurveGeometry {
+        render::Range range;
+        std::size_t chords = 0;
+        bool dirty = true;
+    };
+    void reflatten(std::size_t index);
+
+    model::Editor& m_model;
+    render::VertexBuffer m_vertices;
+    std::vector<CurveGeometry> m_curves;
+    double m_tolerance = 0.0;
+    std::size_t m_lastUpdateVertices = 0;
+};
+
+}  // namespace curvedit::ui

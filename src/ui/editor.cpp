@@ -1,0 +1,553 @@
+// The editor's frame: menus and shortcuts become actions, the canvas's gestures become model
+// commands, and the panels show and edit the selection.
+//
+// [SECTION] construction and documents
+// [SECTION] actions (menus, shortcuts)
+// [SECTION] canvas gestures (CanvasTarget)
+// [SECTION] frame: layout, panels, dialogs
+// [SECTION] canvas drawing
+#include "ui/editor.h"
+
+#include "core/bounds.h"
+#include "io/json_format.h"
+#include "render/grid_spacing.h"
+#include "render/renderer.h"
+#include "render/view.h"
+#include "ui/canvas_painter.h"
+#include "ui/inspector.h"
+#include "ui/keys.h"
+#include "ui/status_bar.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace curvedit::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kMaxRecent = 8;
+constexpr double kFitMarginPixels = 48.0;
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] construction and documents
+// ---------------------------------------------------------------------------------------------
+
+Editor::Editor() {
+    auto renderer = render::Renderer::create();
+    if (renderer) {
+        m_renderer = std::make_unique<render::Renderer>(std::move(renderer).value());
+    } else {
+        // The UI still works (menus, files); the canvas stays empty and says why.
+        message("canvas unavailable: " + renderer.error().message, true);
+    }
+    m_painter = std::make_unique<CanvasPainter>(m_model);
+    m_camera.zoom = 1.0;
+}
+
+Editor::~Editor() = default;
+
+void Editor::setDocument(model::Document doc, std::optional<fs::path> path) {
+    if (auto status = m_model.setDocument(std::move(doc)); !status) {
+        message(status.error().message, true);
+        return;
+    }
+    m_path = std::move(path);
+    m_fitPending = true;
+    if (m_model.curveCount() > 0) m_model.selectCurve(0);
+}
+
+core::Status Editor::openFile(const fs::path& path) {
+    auto doc = io::loadDocument(path);
+    if (!doc) {
+        message(doc.error().message, true);
+        return doc.error();
+    }
+    setDocument(std::move(doc).value(), path);
+    addRecent(path);
+    message("opened " + path.filename().string(), false);
+    return core::Ok{};
+}
+
+void Editor::openBuiltInSample() {
+    model::Document doc;
+    model::CurveEntry entry;
+    entry.name = "s-curve";
+    entry.spec.type = core::CurveType::BSpline;
+    entry.spec.degree = 3;
+    entry.spec.knotKind = core::KnotKind::Clamped;
+    entry.spec.points = {{0, 0}, {120, 220}, {300, 240}, {380, 40}, {520, -60}, {640, 160}};
+    doc.curves.push_back(entry);
+    setDocument(std::move(doc), std::nullopt);
+}
+
+core::Status Editor::saveFile(const fs::path& path) {
+    auto status = io::saveDocument(m_model.document(), path);
+    if (!status) {
+        message(status.error().message, true);
+        return status;
+    }
+    m_model.markSaved();
+    m_path = path;
+    addRecent(path);
+    message("saved " + path.filename().string(), false);
+    return status;
+}
+
+void Editor::newDocument() {
+    setDocument(model::Document{}, std::nullopt);
+    m_camera.center = {0, 0};
+    m_camera.zoom = 1.0;
+    m_fitPending = false;
+    message("new document: Ctrl+click on the canvas to add points", false);
+}
+
+void Editor::addRecent(const fs::path& path) {
+    std::error_code ec;
+    fs::path absolute = fs::absolute(path, ec);
+    const std::string p = (ec ? path : absolute).string();
+    m_recent.erase(std::remove(m_recent.begin(), m_recent.end(), p), m_recent.end());
+    m_recent.insert(m_recent.begin(), p);
+    if (m_recent.size() > kMaxRecent) m_recent.resize(kMaxRecent);
+}
+
+std::string Editor::windowTitle() const {
+    std::string name = m_path ? m_path->filename().string() : std::string("untitled");
+    return name + (m_model.isDirty() ? " *" : "") + " - curvedit";
+}
+
+void Editor::message(std::string text, bool error) {
+    m_message = std::move(text);
+    m_messageIsError = error;
+}
+
+void Editor::report(const core::Status& status, const std::string& success) {
+    if (!status) message(status.error().message, true);
+    else if (!success.empty()) message(success, false);
+}
+
+void Editor::zoomToFit() {
+    if (m_model.curveCount() == 0) return;
+    core::BoundingBox box = core::boundingBox(m_model.curve(0));
+    for (std::size_t i = 0; i < m_model.curveCount(); ++i) {
+        box.include(core::boundingBox(m_model.curve(i)));
+        // Control points too: they are drawn and must be reachable.
+        for (core::Vec2 p : m_model.entry(i).spec.points) box.include(p);
+    }
+    m_camera.fit(box.min, box.max, kFitMarginPixels);
+}
+
+core::Vec2 Editor::screenOf(std::size_t curve, model::ControlRef control) const {
+    const core::CurveSpec& spec = m_model.entry(curve).spec;
+    core::Vec2 world = spec.points[control.index];
+    if (control.kind == model::ControlKind::Tangent) world += kTangentHandleScale * spec.tangents[control.index];
+    return m_camera.worldToScreen(world);
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] actions (menus, shortcuts)
+// ---------------------------------------------------------------------------------------------
+
+MenuState Editor::menuState() const {
+    MenuState s;
+    s.canUndo = m_model.canUndo();
+    s.canRedo = m_model.canRedo();
+    s.hasSelection = !m_model.selection().empty();
+    const auto& curve = m_model.selection().curve;
+    s.hasCurve = curve && *curve < m_model.curveCount();
+    if (s.hasCurve) s.curve = m_model.entry(*curve).spec;
+    s.controlPolygon = m_view.controlPolygon;
+    s.hull = m_view.hull;
+    s.basisPanel = m_view.basisPanel;
+    s.tessellation = m_view.tessellation;
+    s.grid = m_view.grid;
+    s.recentFiles = m_recent;
+    return s;
+}
+
+void Editor::perform(const MenuChoice& choice) {
+    const auto selected = m_model.selection().curve;
+    auto onCurve = [&](auto&& command) {
+        if (!selected) {
+            message("select a curve first", true);
+            return;
+        }
+        report(command(*selected));
+    };
+    switch (choice.action) {
+        case Action::New: guardUnsaved(Pending::New); break;
+        case Action::Open: guardUnsaved(Pending::Open); break;
+        case Action::OpenRecent: guardUnsaved(Pending::OpenRecent, choice.argument); break;
+        case Action::Save:
+            if (m_path) saveFile(*m_path); else openDialog(Dialog::SaveAs);
+            break;
+        case Action::SaveAs: openDialog(Dialog::SaveAs); break;
+        case Action::ImportSvg: openDialog(Dialog::ImportSvg); break;
+        case Action::ExportSvg: openDialog(Dialog::ExportSvg); break;
+        case Action::ExportPng: openDialog(Dialog::ExportPng); break;
+        case Action::Quit: requestQuit(); break;
+        case Action::Undo:
+            if (std::string label = m_model.undoLabel(); m_model.undo()) message("undid " + label, false);
+            break;
+        case Action::Redo:
+            if (std::string label = m_model.redoLabel(); m_model.redo()) message("redid " + label, false);
+            break;
+        case Action::Delete: deleteSelection(); break;
+        case Action::SelectAll:
+            if (!selected && m_model.curveCount() > 0) m_model.selectCurve(0);
+            m_model.selectAll();
+            break;
+        case Action::SetType:
+            onCurve([&](std::size_t c) {
+                return m_model.changeType(c, static_cast<core::CurveType>(choice.argument), model::TypeChange::KeepPoints);
+            });
+            break;
+        case Action::SetDegree:
+            onCurve([&](std::size_t c) { return m_model.setDegree(c, choice.argument); });
+            break;
+        case Action::SetKnots:
+            onCurve([&](std::size_t c) { return m_model.setKnots(c, static_cast<core::KnotKind>(choice.argument)); });
+            break;
+        case Action::ToggleClosed:
+            onCurve([&](std::size_t c) { return m_model.setClosed(c, !m_model.entry(c).spec.closed); });
+            break;
+        case Action::SetEndTangents:
+            onCurve([&](std::size_t c) {
+                return m_model.setEndTangents(c, static_cast<core::EndTangents>(choice.argument));
+            });
+            break;
+        case Action::ToggleControlPolygon: m_view.controlPolygon = !m_view.controlPolygon; break;
+        case Action::ToggleHull: m_view.hull = !m_view.hull; break;
+        case Action::ToggleBasisPanel: m_view.basisPanel = !m_view.basisPanel; break;
+        case Action::ToggleTessellation: m_view.tessellation = !m_view.tessellation; break;
+        case Action::ToggleGrid: m_view.grid = !m_view.grid; break;
+        case Action::ZoomToFit: zoomToFit(); break;
+    }
+}
+
+void Editor::handleShortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    // Text fields keep their own Ctrl+Z and Ctrl+A; a modal dialog owns the keyboard.
+    if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    auto pressed = [](int k) { return ImGui::IsKeyPressed(k, false); };
+    if (io.KeyCtrl) {
+        if (pressed(key::Z)) perform({io.KeyShift ? Action::Redo : Action::Undo});
+        if (pressed(key::Y)) perform({Action::Redo});
+        if (pressed(key::S)) perform({io.KeyShift ? Action::SaveAs : Action::Save});
+        if (pressed(key::O)) perform({Action::Open});
+        if (pressed(key::N)) perform({Action::New});
+        if (pressed(key::A)) perform({Action::SelectAll});
+        if (pressed('Q')) perform({Action::Quit});
+    } else if (!io.KeyAlt) {
+        if (pressed(key::F)) perform({Action::ZoomToFit});
+    }
+}
+
+void Editor::requestQuit() { guardUnsaved(Pending::Quit); }
+
+void Editor::guardUnsaved(Pending pending, int argument) {
+    if (m_model.isDirty()) {
+        m_pending = pending;
+        m_pendingArgument = argument;
+        m_confirmRequested = true;
+        return;
+    }
+    runPending(pending, argument);
+}
+
+void Editor::runPending(Pending pending, int argument) {
+    switch (pending) {
+        case Pending::None: break;
+        case Pending::Quit: m_quitConfirmed = true; break;
+        case Pending::New: newDocument(); break;
+        case Pending::Open: openDialog(Dialog::Open); break;
+        case Pending::OpenRecent:
+            if (argument >= 0 && static_cast<std::size_t>(argument) < m_recent.size()) {
+                const fs::path path = m_recent[static_cast<std::size_t>(argument)];
+                openFile(path);
+            }
+            break;
+    }
+}
+
+void Editor::openDialog(Dialog dialog) {
+    const fs::path start = m_path ? *m_path : fs::current_path();
+    m_dialog = dialog;
+    switch (dialog) {
+        case Dialog::None: break;
+        case Dialog::Open: m_fileDialog.open(FileDialog::Mode::Open, "Open", ".json", start.parent_path()); break;
+        case Dialog::SaveAs: m_fileDialog.open(FileDialog::Mode::Save, "Save As", ".json", start); break;
+        case Dialog::ImportSvg: m_fileDialog.open(FileDialog::Mode::Open, "Import SVG", ".svg", start.parent_path()); break;
+        case Dialog::ExportSvg: {
+            fs::path svg = start;
+            svg.replace_extension(".svg");
+            m_fileDialog.open(FileDialog::Mode::Save, "Export SVG", ".svg", svg);
+            break;
+        }
+        case Dialog::ExportPng: {
+            fs::path png = start;
+            png.replace_extension(".png");
+            m_fileDialog.open(FileDialog::Mode::Save, "Export PNG", ".png", png);
+            break;
+        }
+    }
+}
+
+void Editor::fileChosen(Dialog dialog, const fs::path& path) {
+    switch (dialog) {
+        case Dialog::None: break;
+        case Dialog::Open:
+            if (!openFile(path)) m_fileDialog.reopenWithError(m_message);
+            break;
+        case Dialog::SaveAs:
+            if (!saveFile(path)) m_fileDialog.reopenWithError(m_message);
+            break;
+        case Dialog::ImportSvg:
+        case Dialog::ExportSvg:
+        case Dialog::ExportPng:
+            message("not available in this build: " + path.filename().string(), true);
+            break;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] canvas gestures (CanvasTarget)
+// ---------------------------------------------------------------------------------------------
+
+void Editor::select(const model::Selection& selection) { m_model.setSelection(selection); }
+
+void Editor::beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) {
+    m_dragTangent = controls.size() == 1 && controls.front().kind == model::ControlKind::Tangent;
+    report(m_model.beginDrag(curve, controls));
+}
+
+void Editor::updateDrag(core::Vec2 offset) {
+    if (!m_model.dragging()) return;
+    // A tangent handle is drawn at p + m/3, so moving it by d changes the tangent by 3d.
+    report(m_model.updateDrag(m_dragTangent ? offset / kTangentHandleScale : offset));
+}
+
+void Editor::endDrag() {
+    if (!m_model.dragging()) return;
+    report(m_model.endDrag());
+}
+
+void Editor::cancelDrag() {
+    if (m_model.dragging()) m_model.cancelDrag();
+}
+
+void Editor::insertPoint(std::size_t curve, double t) {
+    bool exact = false;
+    auto status = m_model.insertPointAt(curve, t, &exact);
+    report(status, exact ? "inserted a point (the curve is unchanged)" : "inserted a point on the curve");
+}
+
+void Editor::appendPoint(std::size_t curve, core::Vec2 world) {
+    report(m_model.appendPoint(curve, world), "appended a point");
+}
+
+void Editor::deleteSelection() {
+    const model::Selection& sel = m_model.selection();
+    if (sel.empty()) return;
+    if (sel.controls.empty()) {
+        report(m_model.deleteCurve(*sel.curve), "deleted the curve");
+    } else {
+        report(m_model.deleteSelection(), "deleted");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] frame: layout, panels, dialogs
+// ---------------------------------------------------------------------------------------------
+
+void Editor::buildUi() {
+    m_locator.beginFrame();
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    if (m_view.canvasOnly) {
+        m_canvasRect = {{vp->Pos.x, vp->Pos.y}, {vp->Pos.x + vp->Size.x, vp->Pos.y + vp->Size.y}};
+    } else {
+        MenuBarResult bar = drawMenuBar(menuState(), m_locator);
+        layoutAndPanels(bar.height);
+        if (bar.choice) perform(*bar.choice);
+    }
+    m_camera.viewportOrigin = m_canvasRect.min;
+    m_camera.viewportSize = glm::max(m_canvasRect.size(), core::Vec2(1.0));
+    if (m_fitPending) {
+        zoomToFit();
+        m_fitPending = false;
+    }
+    canvasInput();
+    if (!m_view.canvasOnly) {
+        handleShortcuts();
+        drawDialogs();
+        drawConfirmUnsaved();
+    }
+}
+
+void Editor::layoutAndPanels(float menuHeight) {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float unit = ImGui::GetFontSize() / 13.0f;  // 1 at the default scale
+    const float panelWidth = std::min(320.0f * unit, vp->Size.x * 0.4f);
+
+    StatusInfo info;
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (m_canvasRect.contains({mouse.x, mouse.y})) info.cursor = m_camera.screenToWorld({mouse.x, mouse.y});
+    if (auto c = m_model.selection().curve; c && *c < m_model.curveCount()) {
+        info.curveType = typeLabel(m_model.entry(*c).spec.type);
+        info.segments = m_model.curve(*c).segmentCount();
+        info.chords = m_painter->chordCount(*c);
+    }
+    info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom);
+    info.zoom = m_camera.zoom;
+    info.message = m_message;
+    info.messageIsError = m_messageIsError;
+    const float statusHeight = drawStatusBar(info);
+
+    const float top = vp->Pos.y + menuHeight;
+    const float bottom = vp->Pos.y + vp->Size.y - statusHeight;
+    const float right = vp->Pos.x + vp->Size.x;
+    m_canvasRect = {{vp->Pos.x, top}, {right - panelWidth, bottom}};
+
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    ImGui::SetNextWindowPos(ImVec2(right - panelWidth, top));
+    ImGui::SetNextWindowSize(ImVec2(panelWidth, bottom - top));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    if (ImGui::Begin("Inspector", nullptr, fixed)) {
+        InspectorInput input;
+        input.doc = &m_model.document();
+        input.curves = m_painter->curves();
+        input.selection = &m_model.selection();
+        if (auto edit = drawInspector(input, m_locator)) {
+            const std::size_t c = edit->curve;
+            switch (edit->kind) {
+                using K = InspectorEdit::Kind;
+                case K::SelectCurve: m_model.selectCurve(c); break;
+                case K::Rename: report(m_model.rename(c, edit->text)); break;
+                case K::SetType: perform({Action::SetType, edit->integer}); break;
+                case K::SetDegree: report(m_model.setDegree(c, edit->integer)); break;
+                case K::SetKnotKind:
+                    report(m_model.setKnots(c, static_cast<core::KnotKind>(edit->integer)));
+                    break;
+                case K::SetKnots: report(m_model.setKnots(c, core::KnotKind::Explicit, edit->values)); break;
+                case K::SetClosed: report(m_model.setClosed(c, edit->integer != 0)); break;
+                case K::SetEndTangents:
+                    report(m_model.setEndTangents(c, static_cast<core::EndTangents>(edit->integer)));
+                    break;
+                case K::SetJointMode:
+                    report(m_model.setJointMode(c, edit->index, static_cast<core::JointMode>(edit->integer)));
+                    break;
+                case K::SetControl: report(m_model.setControl(c, edit->control, edit->value)); break;
+                case K::SetWeight: report(m_model.setWeight(c, edit->index, edit->values.at(0))); break;
+            }
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+}
+
+void Editor::canvasInput() {
+    const ImGuiIO& io = ImGui::GetIO();
+    CanvasInput in;
+    in.mouse = {io.MousePos.x, io.MousePos.y};
+    const bool overUi = io.WantCaptureMouse || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+    in.mouseInside = m_canvasRect.contains(in.mouse) && !overUi;
+    for (int b = 0; b < 3; ++b) {
+        in.down[b] = io.MouseDown[b];
+        in.pressed[b] = ImGui::IsMouseClicked(b);
+        in.released[b] = ImGui::IsMouseReleased(b);
+    }
+    in.doubleClicked = ImGui::IsMouseDoubleClicked(0);
+    in.wheel = io.MouseWheel;
+    in.ctrl = io.KeyCtrl;
+    in.shift = io.KeyShift;
+    in.alt = io.KeyAlt;
+    const bool keyboardFree = !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+    in.space = keyboardFree && ImGui::IsKeyDown(key::Space);
+    in.deletePressed = keyboardFree && (ImGui::IsKeyPressed(key::Delete, false) || ImGui::IsKeyPressed(key::Backspace, false));
+
+    m_canvas.settings().gridSpacing = render::gridSpacing(m_camera.zoom).minor;
+    CanvasScene scene;
+    scene.handles = m_painter->handles();
+    scene.curves = m_painter->curves();
+    m_canvas.update(in, scene, m_model.selection(), m_camera, *this);
+    if (m_canvas.panning()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+    else if (m_canvas.hovered() || m_canvas.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+}
+
+void Editor::drawDialogs() {
+    if (auto chosen = m_fileDialog.draw(m_locator)) {
+        const Dialog dialog = m_dialog;
+        fileChosen(dialog, *chosen);
+    }
+}
+
+void Editor::drawConfirmUnsaved() {
+    const char* id = "Unsaved changes";
+    if (m_confirmRequested) {
+        ImGui::OpenPopup(id);
+        m_confirmRequested = false;
+    }
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+        return;
+    }
+    std::string name = m_path ? m_path->filename().string() : std::string("untitled");
+    ImGui::Text("%s has unsaved changes.", name.c_str());
+    ImGui::Spacing();
+    const Pending pending = m_pending;
+    const int argument = m_pendingArgument;
+    bool close = false;
+    if (ImGui::Button("Save", ImVec2(110, 0))) {
+        close = true;
+        if (m_path && saveFile(*m_path)) runPending(pending, argument);
+        else if (!m_path) openDialog(Dialog::SaveAs);
+    }
+    m_locator.recordLastItem("Unsaved changes/Save");
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(110, 0))) {
+        close = true;
+        runPending(pending, argument);
+    }
+    m_locator.recordLastItem("Unsaved changes/Discard");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(key::Escape, false)) close = true;
+    m_locator.recordLastItem("Unsaved changes/Cancel");
+    if (close) {
+        m_pending = Pending::None;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] canvas drawing
+// ---------------------------------------------------------------------------------------------
+
+void Editor::renderCanvas(const FrameTarget& target) {
+    if (!m_renderer) return;
+    render::View view;
+    view.camera = m_camera;
+    view.pixelScale = target.pixelScale;
+    view.framebufferWidth = target.width;
+    view.framebufferHeight = target.height;
+    m_painter->update(m_camera.zoom);
+    m_renderer->beginFrame(view);
+    PaintOptions options;
+    options.controlPolygon = m_view.controlPolygon;
+    options.hull = m_view.hull;
+    options.tessellation = m_view.tessellation;
+    options.grid = m_view.grid;
+    options.hovered = m_canvas.hovered();
+    options.hoveredCurve = m_canvas.hoveredCurve();
+    m_painter->paint(*m_renderer, options);
+    m_renderer->endFrame();
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,150 @@
+// The editor as a person sees it: menu bar, canvas, inspector, basis panel, status bar, dialogs.
+// It owns the editing session (model::Editor), the camera and the canvas drawing, and turns menu
+// choices, shortcuts and canvas gestures into model commands. Platform-free: the window, the
+// headless runner and the tests all drive it through ui::runFrame.
+#pragma once
+#include "core/result.h"
+#include "model/editor.h"
+#include "render/camera.h"
+#include "ui/canvas.h"
+#include "ui/file_dialog.h"
+#include "ui/frame.h"
+#include "ui/item_locator.h"
+#include "ui/menus.h"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace curvedit::render {
+class Renderer;
+}
+
+namespace curvedit::ui {
+
+class CanvasPainter;
+
+struct ViewOptions {
+    bool controlPolygon = true;
+    bool hull = false;
+    bool basisPanel = true;
+    bool tessellation = false;
+    bool grid = true;
+    bool canvasOnly = false;  ///< no menus or panels: the canvas fills the frame
+};
+
+/// A rectangle in ImGui units (logical pixels, y down).
+struct Rect {
+    core::Vec2 min{0, 0};
+    core::Vec2 max{0, 0};
+    core::Vec2 size() const { return max - min; }
+    bool contains(core::Vec2 p) const { return p.x >= min.x && p.y >= min.y && p.x < max.x && p.y < max.y; }
+};
+
+class Editor : private CanvasTarget {
+public:
+    /// Needs a current OpenGL 3.3 core context (it compiles the renderer's shaders) and a current
+    /// ImGui context. Starts with an empty document.
+    Editor();
+    ~Editor() override;
+    Editor(const Editor&) = delete;
+    Editor& operator=(const Editor&) = delete;
+
+    // ---- documents -------------------------------------------------------------------------
+    /// Loads a document; on failure the current document stays and the status bar says why.
+    core::Status openFile(const std::filesystem::path& path);
+    /// A small built-in document (an S-shaped cubic B-spline), for a start without files.
+    void openBuiltInSample();
+    core::Status saveFile(const std::filesystem::path& path);
+    const std::optional<std::filesystem::path>& filePath() const { return m_path; }
+
+    // ---- frame (ui::runFrame calls these) --------------------------------------------------
+    /// Builds this frame's UI and handles its input. Between ImGui::NewFrame and ImGui::Render.
+    void buildUi();
+    /// Draws the canvas into the bound framebuffer. After ImGui::Render, before ImGui's draw data.
+    void renderCanvas(const FrameTarget& target);
+
+    // ---- application -----------------------------------------------------------------------
+    /// The window's close button: asks about unsaved changes first.
+    void requestQuit();
+    bool quitConfirmed() const { return m_quitConfirmed; }
+    int exitCode() const { return 0; }
+    /// True while something changes without input (none yet: the loop may sleep).
+    bool wantsAnimation() const { return false; }
+    /// "name.json - curvedit", with a * when modified.
+    std::string windowTitle() const;
+
+    // ---- state, for the panels' owners and for tests ---------------------------------------
+    model::Editor& model() { return m_model; }
+    const model::Editor& model() const { return m_model; }
+    render::Camera2D& camera() { return m_camera; }
+    ViewOptions& viewOptions() { return m_view; }
+    ItemLocator& locator() { return m_locator; }
+    const CanvasController& canvas() const { return m_canvas; }
+    /// The canvas area of the last frame, ImGui units.
+    Rect canvasRect() const { return m_canvasRect; }
+    /// Screen position (ImGui units) where a control is drawn (a Hermite tangent: its handle).
+    core::Vec2 screenOf(std::size_t curve, model::ControlRef control) const;
+    /// Frames the whole document in the canvas.
+    void zoomToFit();
+    const std::string& statusMessage() const { return m_message; }
+    bool statusIsError() const { return m_messageIsError; }
+    /// Applies a menu action as if chosen (the menus and the shortcuts call this too).
+    void perform(const MenuChoice& choice);
+
+private:
+    enum class Dialog { None, Open, SaveAs, ImportSvg, ExportSvg, ExportPng };
+    enum class Pending { None, Quit, New, Open, OpenRecent };
+
+    // CanvasTarget
+    void select(const model::Selection& selection) override;
+    void beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) override;
+    void updateDrag(core::Vec2 offset) override;
+    void endDrag() override;
+    void cancelDrag() override;
+    void insertPoint(std::size_t curve, double t) override;
+    void appendPoint(std::size_t curve, core::Vec2 world) override;
+    void deleteSelection() override;
+
+    void report(const core::Status& status, const std::string& success = {});
+    void message(std::string text, bool error);
+    MenuState menuState() const;
+    void handleShortcuts();
+    void layoutAndPanels(float menuHeight);
+    void canvasInput();
+    void drawDialogs();
+    void drawConfirmUnsaved();
+    /// Runs `pending` now if the document is clean, else asks first.
+    void guardUnsaved(Pending pending, int argument = 0);
+    void runPending(Pending pending, int argument);
+    void newDocument();
+    void openDialog(Dialog dialog);
+    void fileChosen(Dialog dialog, const std::filesystem::path& path);
+    void addRecent(const std::filesystem::path& path);
+    void setDocument(model::Document doc, std::optional<std::filesystem::path> path);
+
+    model::Editor m_model;
+    std::unique_ptr<render::Renderer> m_renderer;
+    std::unique_ptr<CanvasPainter> m_painter;
+    render::Camera2D m_camera;
+    CanvasController m_canvas;
+    ItemLocator m_locator;
+    FileDialog m_fileDialog;
+    ViewOptions m_view;
+    Rect m_canvasRect;
+    Dialog m_dialog = Dialog::None;
+    Pending m_pending = Pending::None;
+    int m_pendingArgument = 0;
+    bool m_confirmRequested = false;
+    bool m_quitConfirmed = false;
+    bool m_fitPending = true;
+    bool m_dragTangent = false;  // the current drag moves a Hermite tangent handle
+    std::optional<std::filesystem::path> m_path;
+    std::vector<std::string> m_recent;
+    std::string m_message;
+    bool m_messageIsError = false;
+};
+
+}  // namespace curvedit::ui

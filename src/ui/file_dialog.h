@@ -1,0 +1,46 @@
+// An in-window file dialog: a path field, the folder's listing, OK/Cancel, and a message when the
+// path cannot be used. Made with ImGui alone so that it works headless and looks the same anywhere.
+#pragma once
+#include "ui/item_locator.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace curvedit::ui {
+
+class FileDialog {
+public:
+    enum class Mode { Open, Save };
+
+    /// Shows the dialog from the next draw() on. extension (".json", ".svg", ".png") filters the
+    /// listing and is appended to a saved name that has none.
+    void open(Mode mode, std::string title, std::string extension, const std::filesystem::path& start);
+    bool isOpen() const { return m_open; }
+    /// Draws the dialog when open. Returns the chosen path once, when the user confirms a usable one.
+    std::optional<std::filesystem::path> draw(ItemLocator& locator);
+    /// Shows a message in the dialog and keeps it open (e.g. the chosen file failed to load).
+    void reopenWithError(std::string message);
+    const std::string& error() const { return m_error; }
+
+private:
+    struct Entry {
+        std::string name;
+        bool directory = false;
+    };
+    void list(const std::filesystem::path& folder);
+    std::optional<std::filesystem::path> validate();
+
+    Mode m_mode = Mode::Open;
+    bool m_open = false;
+    bool m_popupRequested = false;
+    std::string m_title;
+    std::string m_extension;
+    std::filesystem::path m_folder;
+    std::string m_pathField;
+    std::string m_error;
+    std::vector<Entry> m_entries;
+};
+
+}  // namespace curvedit::ui

@@ -1,0 +1,253 @@
+// The inspector's widgets. Numbers are edited in place and committed when the field is left or
+// Enter is pressed, so that typing "12.5" is one undo step and not four.
+#include "ui/inspector.h"
+
+#include "model/joints.h"
+#include "ui/menus.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <cstdio>
+#include <string>
+
+namespace curvedit::ui {
+
+namespace {
+
+using core::CurveType;
+
+constexpr CurveType kTypes[] = {CurveType::Polyline, CurveType::Hermite, CurveType::Bezier,
+                                CurveType::CatmullRom, CurveType::BSpline, CurveType::Nurbs};
+
+// An editable double: returns true when the edit is finished with a new value.
+bool numberField(const char* label, double& value, ItemLocator& locator, const char* format = "%.4g") {
+    double v = value;
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputDouble(label, &v, 0.0, 0.0, format);
+    locator.recordLastItem(std::string("Inspector/") + label);
+    // Commit on deactivation (Enter, Tab, click elsewhere); ImGui keeps the text while typing.
+    if (ImGui::IsItemDeactivatedAfterEdit() && v != value) {
+        value = v;
+        return true;
+    }
+    return false;
+}
+
+bool vec2Field(const char* label, core::Vec2& value, ItemLocator& locator) {
+    bool changed = false;
+    ImGui::PushID(label);
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label);
+    ImGui::SameLine(90);
+    const float w = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+    const char* names[2] = {"x", "y"};
+    for (int k = 0; k < 2; ++k) {
+        if (k > 0) ImGui::SameLine();
+        ImGui::SetNextItemWidth(w);
+        double v = value[k];
+        ImGui::InputDouble(k == 0 ? "##x" : "##y", &v, 0.0, 0.0, "%.4g");
+        locator.recordLastItem(std::string("Inspector/") + label + "/" + names[k]);
+        if (ImGui::IsItemDeactivatedAfterEdit() && v != value[k]) {
+            value[k] = v;
+            changed = true;
+        }
+    }
+    ImGui::PopID();
+    return changed;
+}
+
+void labelColumn(const char* label) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label);
+    ImGui::SameLine(90);
+    ImGui::SetNextItemWidth(-FLT_MIN);
+}
+
+std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveEntry& entry,
+                                          const core::Curve* curve, ItemLocator& locator) {
+    std::optional<InspectorEdit> edit;
+    const core::CurveSpec& spec = entry.spec;
+    auto make = [&](InspectorEdit::Kind kind) {
+        InspectorEdit e;
+        e.kind = kind;
+        e.curve = index;
+        return e;
+    };
+
+    std::string name = entry.name;
+    labelColumn("Name");
+    if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) || ImGui::IsItemDeactivatedAfterEdit()) {
+        if (name != entry.name && !name.empty()) {
+            edit = make(InspectorEdit::Kind::Rename);
+            edit->text = name;
+        }
+    }
+    locator.recordLastItem("Inspector/Name");
+
+    labelColumn("Type");
+    if (ImGui::BeginCombo("##type", typeLabel(spec.type))) {
+        for (CurveType t : kTypes) {
+            if (ImGui::Selectable(typeLabel(t), t == spec.type) && t != spec.type) {
+                edit = make(InspectorEdit::Kind::SetType);
+                edit->integer = static_cast<int>(t);
+            }
+            locator.recordLastItem(std::string("Inspector/Type/") + typeLabel(t));
+        }
+        ImGui::EndCombo();
+    }
+    locator.recordLastItem("Inspector/Type");
+
+    const bool hasDegree = spec.type == CurveType::Bezier || spec.type == CurveType::BSpline ||
+                           spec.type == CurveType::Nurbs;
+    if (hasDegree) {
+        labelColumn("Degree");
+        int degree = spec.degree;
+        if (ImGui::InputInt("##degree", &degree, 1, 1) && degree != spec.degree && degree >= 1) {
+            edit = make(InspectorEdit::Kind::SetDegree);
+            edit->integer = degree;
+        }
+        locator.recordLastItem("Inspector/Degree");
+    }
+
+    bool closed = spec.closed;
+    if (ImGui::Checkbox("Closed", &closed)) {
+        edit = make(InspectorEdit::Kind::SetClosed);
+        edit->integer = closed ? 1 : 0;
+    }
+    locator.recordLastItem("Inspector/Closed");
+
+    if (spec.type == CurveType::CatmullRom && !spec.closed) {
+        labelColumn("Ends");
+        const char* ends[] = {"zero tangent", "extrapolate"};
+        int current = spec.endTangents == core::EndTangents::Zero ? 0 : 1;
+        if (ImGui::Combo("##ends", &current, ends, 2)) {
+            edit = make(InspectorEdit::Kind::SetEndTangents);
+            edit->integer = static_cast<int>(current == 0 ? core::EndTangents::Zero : core::EndTangents::Extrapolate);
+        }
+        locator.recordLastItem("Inspector/Ends");
+    }
+
+    if (spec.type == CurveType::Bezier) {
+        const std::size_t joints = model::jointCount(spec);
+        const char* modes[] = {"free", "aligned", "mirrored"};
+        for (std::size_t j = 0; j < joints; ++j) {
+            char label[32];
+            std::snprintf(label, sizeof label, "Joint %zu", j + 1);
+            labelColumn(label);
+            int mode = static_cast<int>(model::jointMode(spec, j));
+            ImGui::PushID(static_cast<int>(j));
+            if (ImGui::Combo("##joint", &mode, modes, 3)) {
+                edit = make(InspectorEdit::Kind::SetJointMode);
+                edit->index = j;
+                edit->integer = mode;
+            }
+            ImGui::PopID();
+            locator.recordLastItem(std::string("Inspector/") + label);
+        }
+    }
+
+    if ((spec.type == CurveType::BSpline || spec.type == CurveType::Nurbs) && curve) {
+        labelColumn("Knots");
+        const char* kinds[] = {"clamped", "uniform", "explicit"};
+        int kind = static_cast<int>(spec.knotKind);
+        if (ImGui::Combo("##knotkind", &kind, kinds, 3) && kind != static_cast<int>(spec.knotKind)) {
+            edit = make(InspectorEdit::Kind::SetKnotKind);
+            edit->integer = kind;
+        }
+        locator.recordLastItem("Inspector/Knots");
+        if (ImGui::TreeNode("Knot values")) {
+            // Editing any knot makes the vector explicit; the model refuses invalid vectors
+            // (decreasing, multiplicity above the order) with a message.
+            std::vector<double> knots = curve->knots();
+            for (std::size_t i = 0; i < knots.size(); ++i) {
+                char label[32];
+                std::snprintf(label, sizeof label, "u%zu", i);
+                labelColumn(label);
+                char id[32];
+                std::snprintf(id, sizeof id, "##knot%zu", i);
+                double v = knots[i];
+                if (numberField(id, v, locator)) {
+                    knots[i] = v;
+                    edit = make(InspectorEdit::Kind::SetKnots);
+                    edit->values = knots;
+                }
+            }
+            ImGui::TreePop();
+        }
+    }
+    ImGui::TextDisabled("%zu points, %zu segments", spec.points.size(), curve ? curve->segmentCount() : 0u);
+    return edit;
+}
+
+std::optional<InspectorEdit> controlSection(std::size_t curveIndex, const core::CurveSpec& spec,
+                                            const model::Selection& selection, ItemLocator& locator) {
+    std::optional<InspectorEdit> edit;
+    if (selection.controls.size() != 1) {
+        if (selection.controls.size() > 1) ImGui::TextDisabled("%zu controls selected", selection.controls.size());
+        return edit;
+    }
+    model::ControlRef ref = selection.controls.front();
+    if (!model::isValid(spec, ref)) return edit;
+    const std::size_t i = ref.index;
+    if (ref.kind == model::ControlKind::Point) {
+        ImGui::Text("Point %zu", i);
+        core::Vec2 p = spec.points[i];
+        if (vec2Field("Position", p, locator)) {
+            edit = InspectorEdit{InspectorEdit::Kind::SetControl, curveIndex, i, 0, ref, p, {}, {}};
+        }
+    } else {
+        ImGui::Text("Tangent of point %zu", i);
+    }
+    if (spec.type == CurveType::Hermite && i < spec.tangents.size()) {
+        core::Vec2 m = spec.tangents[i];
+        if (vec2Field("Tangent", m, locator)) {
+            edit = InspectorEdit{InspectorEdit::Kind::SetControl, curveIndex, i, 0, model::tangentRef(i), m, {}, {}};
+        }
+    }
+    if (spec.type == CurveType::Nurbs && i < spec.weights.size()) {
+        labelColumn("Weight");
+        double w = spec.weights[i];
+        if (numberField("##weight", w, locator)) {
+            edit = InspectorEdit{InspectorEdit::Kind::SetWeight, curveIndex, i, 0, ref, {}, {w}, {}};
+        }
+    }
+    if (spec.type == CurveType::Bezier) {
+        ImGui::TextDisabled(model::isAnchor(spec, i) ? "anchor (on the curve)" : "handle");
+    }
+    return edit;
+}
+
+}  // namespace
+
+std::optional<InspectorEdit> drawInspector(const InspectorInput& input, ItemLocator& locator) {
+    std::optional<InspectorEdit> edit;
+    if (!input.doc || !input.selection) return edit;
+    const model::Document& doc = *input.doc;
+    const model::Selection& selection = *input.selection;
+
+    if (ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+            ImGui::PushID(static_cast<int>(i));
+            std::string label = doc.curves[i].name + "  (" + typeLabel(doc.curves[i].spec.type) + ")";
+            if (ImGui::Selectable(label.c_str(), selection.curve == i)) {
+                edit = InspectorEdit{InspectorEdit::Kind::SelectCurve, i, 0, 0, {}, {}, {}, {}};
+            }
+            locator.recordLastItem("Inspector/Curves/" + doc.curves[i].name);
+            ImGui::PopID();
+        }
+        if (doc.curves.empty()) ImGui::TextDisabled("No curves. File > Open... or Ctrl+click to draw.");
+    }
+    if (!selection.curve || *selection.curve >= doc.curves.size()) return edit;
+    const std::size_t c = *selection.curve;
+    const core::Curve* curve = c < input.curves.size() ? input.curves[c] : nullptr;
+    if (ImGui::CollapsingHeader("Curve", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (auto e = curveSection(c, doc.curves[c], curve, locator)) edit = e;
+    }
+    if (!selection.controls.empty() && ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (auto e = controlSection(c, doc.curves[c].spec, selection, locator)) edit = e;
+    }
+    return edit;
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,54 @@
+// The menu bar: File, Edit, Spline, View. It only reports what was chosen; the editor acts on it,
+// so the same actions serve menu clicks, keyboard shortcuts and tests.
+#pragma once
+#include "core/curve_spec.h"
+#include "ui/item_locator.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace curvedit::ui {
+
+enum class Action {
+    New, Open, OpenRecent, Save, SaveAs, ImportSvg, ExportSvg, ExportPng, Quit,
+    Undo, Redo, Delete, SelectAll,
+    SetType, SetDegree, SetKnots, ToggleClosed, SetEndTangents,
+    ToggleControlPolygon, ToggleHull, ToggleBasisPanel, ToggleTessellation, ToggleGrid, ZoomToFit,
+};
+
+/// A chosen action and its argument (the type, degree, knot kind, end tangents or recent index).
+struct MenuChoice {
+    Action action;
+    int argument = 0;
+    bool operator==(const MenuChoice&) const = default;
+};
+
+/// What the menus show: check marks, enabled items, recent files.
+struct MenuState {
+    bool canUndo = false;
+    bool canRedo = false;
+    bool hasSelection = false;
+    bool hasCurve = false;      ///< a curve is selected: the Spline menu applies to it
+    core::CurveSpec curve;      ///< the selected curve's spec (valid when hasCurve)
+    bool controlPolygon = true;
+    bool hull = false;
+    bool basisPanel = true;
+    bool tessellation = false;
+    bool grid = true;
+    std::vector<std::string> recentFiles;
+};
+
+/// Labels as the menus show them (also used by the status bar and the inspector).
+const char* typeLabel(core::CurveType type);
+
+struct MenuBarResult {
+    std::optional<MenuChoice> choice;  ///< the item chosen this frame, if any
+    float height = 0.0f;               ///< the bar's height in ImGui units
+};
+
+/// Draws the main menu bar. Records every item in the locator as "Menu/Item"
+/// ("Spline/Degree/3" for submenus).
+MenuBarResult drawMenuBar(const MenuState& state, ItemLocator& locator);
+
+}  // namespace curvedit::ui

@@ -1,0 +1,48 @@
+// The status bar window.
+#include "ui/status_bar.h"
+
+#include <imgui.h>
+
+namespace curvedit::ui {
+
+float drawStatusBar(const StatusInfo& info) {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float height = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
+    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - height));
+    ImGui::SetNextWindowSize(ImVec2(vp->Size.x, height));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f, ImGui::GetStyle().WindowPadding.y * 0.5f));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
+    if (ImGui::Begin("##status", nullptr, flags)) {
+        ImGui::AlignTextToFramePadding();
+        if (info.cursor) {
+            ImGui::Text("x %9.3f  y %9.3f", info.cursor->x, info.cursor->y);
+        } else {
+            ImGui::TextDisabled("x          -  y          -");
+        }
+        ImGui::SameLine(0, 24);
+        if (!info.curveType.empty()) {
+            ImGui::Text("%s, %zu segment%s, %zu chords", info.curveType.c_str(), info.segments,
+                        info.segments == 1 ? "" : "s", info.chords);
+        } else {
+            ImGui::TextDisabled("no curve selected");
+        }
+        ImGui::SameLine(0, 24);
+        ImGui::Text("tolerance %.3g  zoom %.3g px/unit", info.tolerance, info.zoom);
+        if (!info.message.empty()) {
+            ImGui::SameLine(0, 24);
+            if (info.messageIsError) {
+                ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.message.c_str());
+            } else {
+                ImGui::TextUnformatted(info.message.c_str());
+            }
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+    return height;
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,25 @@
+// The status bar along the bottom: cursor position in document units, the selected curve's type
+// and segment count, the tessellation tolerance, and the latest message (errors in red).
+#pragma once
+#include "core/vec.h"
+
+#include <optional>
+#include <string>
+
+namespace curvedit::ui {
+
+struct StatusInfo {
+    std::optional<core::Vec2> cursor;  ///< document units, when the mouse is over the canvas
+    std::string curveType;             ///< "" when no curve is selected
+    std::size_t segments = 0;          ///< segments of the selected curve
+    std::size_t chords = 0;            ///< chords of its tessellation
+    double tolerance = 0.0;            ///< document units
+    double zoom = 1.0;                 ///< pixels per unit
+    std::string message;
+    bool messageIsError = false;
+};
+
+/// Draws the bar as a window docked at the bottom of the viewport; returns its height.
+float drawStatusBar(const StatusInfo& info);
+
+}  // namespace curvedit::ui
