@@ -95,6 +95,28 @@ TEST(Bounds, TightAgainstRefinedSamplingForEveryFamily) {
     }
 }
 
+TEST(Bounds, HighDegreeAndStronglyRationalCurves) {
+    std::mt19937 rng(22);
+    CurveSpec high = testing::randomSpec(rng, CurveType::Bezier, 31, 30);  // degree 30
+    CurveSpec heavy = testing::randomSpec(rng, CurveType::Nurbs, 9, 4);
+    std::uniform_real_distribution<double> logw(-4.0, 4.0);
+    for (double& w : heavy.weights) w = std::exp(logw(rng));
+    for (const CurveSpec& s : {high, heavy}) {
+        const Curve c = mustMake(s);
+        const BoundingBox box = boundingBox(c);
+        BoundingBox sampled = BoundingBox::of(c.point(c.domain().t0));
+        for (double t : denseParameters(c, 100000)) sampled.include(c.point(t));
+        const double size = curveSize(c);
+        // Contains every sample, and the samples reach it to within the sampling step.
+        EXPECT_LE(box.min.x, sampled.min.x + 1e-12 * size);
+        EXPECT_LE(box.min.y, sampled.min.y + 1e-12 * size);
+        EXPECT_GE(box.max.x, sampled.max.x - 1e-12 * size);
+        EXPECT_GE(box.max.y, sampled.max.y - 1e-12 * size);
+        EXPECT_NEAR(glm::length(box.min - sampled.min) + glm::length(box.max - sampled.max), 0.0, 1e-6 * size)
+            << toString(c.type()) << " degree " << c.degree();
+    }
+}
+
 TEST(Bounds, RationalSegmentsAgreeWithTheirPolynomialReparameterisation) {
     // The same straight quadratic with and without weights has the same box (the ends).
     BezierSegment s;

@@ -17,6 +17,7 @@ using testing::denseParameters;
 using testing::mustMake;
 using testing::nurbsCircleSpec;
 using testing::randomCurvesOfEveryFamily;
+using testing::randomSpec;
 
 double bruteForce(const Curve& c, Vec2 p, int perSegment) {
     double best = INFINITY;
@@ -81,6 +82,23 @@ TEST(Nearest, CuspAndLoop) {
     for (int k = 0; k < 200; ++k) {
         const Vec2 p(q(rng), q(rng));
         EXPECT_LE(nearestPoint(loop, p)->distance, bruteForce(loop, p, 20000) + 1e-13);
+    }
+}
+
+TEST(Nearest, HighDegreeAndStronglyRationalSegments) {
+    std::mt19937 rng(34);
+    std::uniform_real_distribution<double> q(-120.0, 120.0);
+    CurveSpec high = randomSpec(rng, CurveType::Bezier, 26, 25);  // one segment of degree 25
+    CurveSpec heavy = randomSpec(rng, CurveType::Nurbs, 9, 4);
+    std::uniform_real_distribution<double> logw(-4.0, 4.0);
+    for (double& w : heavy.weights) w = std::exp(logw(rng));  // weights from 0.02 to 55
+    for (const CurveSpec& s : {high, heavy}) {
+        const Curve c = mustMake(s);
+        for (int k = 0; k < 20; ++k) {
+            const Vec2 p(q(rng), q(rng));
+            EXPECT_LE(nearestPoint(c, p)->distance, bruteForce(c, p, 20000) + 1e-11 * curveSize(c))
+                << toString(c.type()) << " degree " << c.degree();
+        }
     }
 }
 
