@@ -3,9 +3,11 @@
 
 #include "core/curve.h"
 #include "core/flatten.h"
+#include "core/flatten_baselines.h"
 #include "core/flatten_corpus.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <vector>
 
@@ -13,36 +15,63 @@ namespace curvedit::bench {
 
 using namespace curvedit::core;
 
-void printCorpusTable() {
+namespace {
+
+struct Method {
+    const char* name;
+    Result<Polyline> (*run)(const Curve&, double);
     std::vector<double> ratios;
     double worstError = 0.0;
-    std::printf("%-22s %6s | %9s %8s %7s\n", "curve", "eps", "N_opt", "adaptive", "err/eps");
+};
+
+Result<Polyline> adaptive(const Curve& c, double eps) { return flatten(c, eps); }
+Result<Polyline> wang(const Curve& c, double eps) { return flattenWang(c, eps); }
+Result<Polyline> subdivision(const Curve& c, double eps) { return flattenSubdivision(c, eps); }
+
+}  // namespace
+
+void printCorpusTable() {
+    std::array<Method, 3> methods{{{"adaptive", adaptive, {}, 0.0},
+                                   {"wang", wang, {}, 0.0},
+                                   {"subdivision", subdivision, {}, 0.0}}};
+    std::printf("Corpus: segments / N_opt (N_opt = integral sqrt(|kappa|/(8 eps)) ds) and max error / eps\n"
+                "against 20,000 dense samples in double, both directions.\n\n");
+    std::printf("%-21s %5s %8s |", "curve", "eps", "N_opt");
+    for (const Method& m : methods) std::printf(" %11s %5s %5s |", m.name, "ratio", "err");
+    std::printf("\n");
     for (const CorpusCurve& c : flattenCorpus()) {
         Result<Curve> curve = makeCurve(c.spec);
         if (!curve) {
-            std::printf("%-22s: %s\n", c.name.c_str(), curve.error().message.c_str());
+            std::printf("%-21s: %s\n", c.name.c_str(), curve.error().message.c_str());
             continue;
         }
         const std::vector<BezierSegment> segs = curve->bezierSegments();
         for (double eps : corpusTolerances()) {
             const double nopt = optimalSegmentCount(segs, eps);
-            Result<Polyline> poly = flatten(*curve, eps);
-            if (!poly) {
-                std::printf("%-22s %6g | %s\n", c.name.c_str(), eps, poly.error().message.c_str());
-                continue;
+            std::printf("%-21s %5g %8.2f |", c.name.c_str(), eps, nopt);
+            for (Method& m : methods) {
+                Result<Polyline> poly = m.run(*curve, eps);
+                if (!poly) {
+                    std::printf(" %s |", poly.error().message.c_str());
+                    continue;
+                }
+                const double err = measureDeviation(segs, *poly, 20000).max() / eps;
+                const double ratio = static_cast<double>(poly->chordCount()) / nopt;
+                m.ratios.push_back(ratio);
+                m.worstError = std::max(m.worstError, err);
+                std::printf(" %11zu %5.3f %5.3f |", poly->chordCount(), ratio, err);
             }
-            const Deviation dev = measureDeviation(segs, *poly, 20000);
-            const double ratio = static_cast<double>(poly->chordCount()) / nopt;
-            ratios.push_back(ratio);
-            worstError = std::max(worstError, dev.max() / eps);
-            std::printf("%-22s %6g | %9.2f %8zu %5.3f %7.4f\n", c.name.c_str(), eps, nopt, poly->chordCount(), ratio,
-                        dev.max() / eps);
+            std::printf("\n");
         }
     }
-    std::sort(ratios.begin(), ratios.end());
-    if (!ratios.empty())
-        std::printf("adaptive: segments/N_opt median %.3f worst %.3f, max err/eps %.4f\n", ratios[ratios.size() / 2],
-                    ratios.back(), worstError);
+    std::printf("\n");
+    for (Method& m : methods) {
+        std::sort(m.ratios.begin(), m.ratios.end());
+        if (m.ratios.empty()) continue;
+        std::printf("%-11s segments/N_opt: median %.3f, worst %.3f; max error/eps %.4f\n", m.name,
+                    m.ratios[m.ratios.size() / 2], m.ratios.back(), m.worstError);
+    }
+    std::printf("\n");
 }
 
 }  // namespace curvedit::bench

@@ -2,6 +2,7 @@
 // near-minimal segment counts, the measuring tool itself, and the errors.
 #include "core/curve.h"
 #include "core/flatten.h"
+#include "core/flatten_baselines.h"
 #include "core/flatten_corpus.h"
 #include "core/curve_fixtures.h"
 
@@ -51,6 +52,15 @@ TEST_P(CorpusTest, WithinToleranceAndNearOptimal) {
         EXPECT_GT(d.max(), 0.5 * eps);
         const double nopt = optimalSegmentCount(segs, eps);
         EXPECT_LE(static_cast<double>(p->chordCount()), 1.25 * nopt);
+        // The baselines keep the tolerance too, with more chords.
+        using Method = Result<Polyline> (*)(const Curve&, double);
+        for (Method baseline : {Method{&flattenWang}, Method{&flattenSubdivision}}) {
+            Result<Polyline> b = baseline(c, eps);
+            ASSERT_TRUE(b.ok()) << b.error().message;
+            expectEndsOnCurve(c, *b);
+            EXPECT_LE(measureDeviation(segs, *b, 20000).max(), eps);
+            EXPECT_GT(b->chordCount(), p->chordCount());
+        }
     }
 }
 
@@ -197,6 +207,39 @@ TEST(Flatten, RefusesBadSegments) {
     s.points = {{0, 0}, {1, 1}, {2, 0}};
     s.weights = {1.0, -1.0, 1.0};
     EXPECT_FALSE(flatten(std::span<const BezierSegment>(&s, 1), 0.1).ok());
+}
+
+// On a parabola Wang's bound is exact: q = (0,0) (1,2) (2,0) has s'' = 2 (0,-4) everywhere, so
+// n steps deviate (along the axis) by exactly 1/n^2: eps = 0.01 needs n = 10. With n = 9 the
+// middle chord is horizontal and its perpendicular deviation is the whole 1/81.
+TEST(FlattenBaselines, WangIsExactOnAParabola) {
+    BezierSegment s;
+    s.points = {{0, 0}, {1, 2}, {2, 0}};
+    EXPECT_EQ(wangSegmentCount(s, 0.01), 10u);
+    EXPECT_EQ(wangSegmentCount(s, 0.0101), 10u);
+    EXPECT_EQ(wangSegmentCount(s, 0.0099), 11u);
+    const double eps = 1.0 / 81.0 + 1e-15;
+    EXPECT_EQ(wangSegmentCount(s, eps), 9u);
+    Result<Polyline> p = flattenWang(std::span<const BezierSegment>(&s, 1), eps);
+    ASSERT_TRUE(p.ok());
+    EXPECT_NEAR(measureDeviation(std::span<const BezierSegment>(&s, 1), *p, 20000).max(), 1.0 / 81.0, 1e-9);
+    EXPECT_EQ(wangSegmentCount(s, 0.0), 0u);
+}
+
+TEST(FlattenBaselines, RationalWangBoundHoldsOnRandomNurbs) {
+    std::mt19937 rng(7);
+    for (int rep = 0; rep < 6; ++rep) {
+        const Curve c = mustMake(testing::randomSpec(rng, CurveType::Nurbs, 6, 2 + rep % 3));
+        Result<Polyline> p = flattenWang(c, 0.05);
+        ASSERT_TRUE(p.ok());
+        EXPECT_LE(measureDeviation(c.bezierSegments(), *p, 10000).max(), 0.05);
+    }
+}
+
+TEST(FlattenBaselines, SubdivisionAndWangRefuseBadTolerances) {
+    const Curve c = mustMake(corpusSpec("s-curve"));
+    EXPECT_FALSE(flattenWang(c, 0.0).ok());
+    EXPECT_FALSE(flattenSubdivision(c, std::nan("")).ok());
 }
 
 // N_opt has closed forms on circles: integral of sqrt(1/R) ds over a quarter is (pi/2) sqrt(R).
