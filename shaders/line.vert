@@ -15,18 +15,24 @@ flat out vec3 v_endCut;    // the same through v_b
 flat out vec4 v_tintA;
 flat out vec4 v_tintB;
 
+// Points closer than this (framebuffer pixels) are one point: a segment between them draws
+// nothing, and its neighbours join across it.
+const float kSamePointPx = 1e-3;
+
 int wrapped(int k) { return u_closed ? (k + u_count) % u_count : k; }
+bool exists(int k) { return u_closed || (k >= 0 && k < u_count); }
 vec2 pixelsOf(int k) { return worldToPixels(fetchVertex(u_first + wrapped(k)).xy); }
+bool samePoint(vec2 p, vec2 q) { return distance(p, q) < kSamePointPx; }
 
 // The boundary at joint `a` between segments p->a and a->b: the line through a along the
 // bisector of the turn. Both segments call this with the same three points, so they agree on it
-// to the bit. A degenerate neighbour gives no cut (a round cap).
+// to the bit. Without a usable neighbour there is no cut (a round cap).
 vec3 jointCut(vec2 p, vec2 a, vec2 b) {
     vec2 d0 = a - p;
     vec2 d1 = b - a;
     float l0 = length(d0);
     float l1 = length(d1);
-    if (l0 < 1e-4 || l1 < 1e-4) return vec3(0.0);
+    if (l0 < kSamePointPx || l1 < kSamePointPx) return vec3(0.0);
     vec2 n = d0 / l0 + d1 / l1;
     float ln = length(n);
     if (ln < 1e-3) return vec3(d1 / l1, 1.0);  // a hairpin: cut square across
@@ -39,19 +45,30 @@ void main() {
     vec2 b = pixelsOf(k + 1);
     v_a = a;
     v_b = b;
-    v_startCut = (u_closed || k > 0) ? jointCut(pixelsOf(k - 1), a, b) : vec3(0.0);
-    v_endCut = (u_closed || k + 2 < u_count) ? jointCut(a, b, pixelsOf(k + 2)) : vec3(0.0);
+    // Tessellations may repeat a vertex (a joint, a closed curve's seam): look past one repeat,
+    // so that both neighbours of the empty segment compute the same cut from the same points.
+    v_startCut = vec3(0.0);
+    if (exists(k - 1)) {
+        vec2 p = pixelsOf(k - 1);
+        if (samePoint(p, a) && exists(k - 2)) p = pixelsOf(k - 2);
+        v_startCut = jointCut(p, a, b);
+    }
+    v_endCut = vec3(0.0);
+    if (exists(k + 2)) {
+        vec2 n = pixelsOf(k + 2);
+        if (samePoint(n, b) && exists(k + 3)) n = pixelsOf(k + 3);
+        v_endCut = jointCut(a, b, n);
+    }
     v_tintA = u_useTint ? texelFetch(u_tints, u_first + wrapped(k)) : vec4(1.0);
     v_tintB = u_useTint ? texelFetch(u_tints, u_first + wrapped(k + 1)) : vec4(1.0);
 
     vec2 d = b - a;
     float len = length(d);
-    vec2 dir = len > 1e-4 ? d / len : vec2(1.0, 0.0);
+    vec2 dir = len >= kSamePointPx ? d / len : vec2(1.0, 0.0);
     vec2 normal = vec2(-dir.y, dir.x);
     float r = u_halfWidth + 1.0;  // one pixel of margin for the anti-aliased edge
     vec2 end = gl_VertexID < 2 ? a - dir * r : b + dir * r;
     vec2 side = ((gl_VertexID & 1) == 0 ? -normal : normal) * r;
-    // A zero-length segment collapses to nothing; its neighbours end in round caps instead.
-    vec2 corner = len > 1e-4 ? end + side : a;
+    vec2 corner = len >= kSamePointPx ? end + side : a;  // an empty segment collapses
     gl_Position = pixelsToClip(corner);
 }

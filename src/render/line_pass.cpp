@@ -29,12 +29,8 @@ LinePass::LinePass(Program program, VertexBuffer scratch)
 
 void LinePass::draw(const View& view, const VertexBuffer& vertices, Range range,
                     const LineStyle& style, const ColourBuffer* tint) {
-    std::size_t count = std::min(range.count, vertices.size() - std::min(range.first, vertices.size()));
-    if (style.closed && count >= 3 && vertices.items()[range.first] ==
-                                          vertices.items()[range.first + count - 1]) {
-        // A closed tessellation may repeat its first vertex; the shader wraps on its own.
-        --count;
-    }
+    const std::size_t count =
+        std::min(range.count, vertices.size() - std::min(range.first, vertices.size()));
     if (count < 2) return;
     const std::size_t segments = style.closed ? count : count - 1;
     // Strokes under a pixel are drawn one pixel wide and faded, which reads as thinner and
