@@ -1,0 +1,39 @@
+// SVG 1.1 export: each curve as one <path>, exact (C and L commands through the core conversion)
+// for polynomial curves of degree <= 3, cubic Béziers within a stated tolerance for the others.
+#pragma once
+#include "core/bezier_segment.h"
+#include "core/curve.h"
+#include "core/result.h"
+#include "model/document.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace curvedit::io {
+
+struct SvgExportOptions {
+    double tolerance = 0.01;      ///< document units: how far approximated curves may stray
+    bool controlPolygons = false;  ///< a layer with each curve's control polygon (and tangents)
+    bool controlPoints = false;    ///< a layer with a dot at each control point
+    /// The editor's canvas, always inside the picture so that it frames the curves as the editor
+    /// does; curves beyond it widen the picture.
+    double canvasWidth = 1000.0;
+    double canvasHeight = 700.0;
+};
+
+/// The curve as cubic (or, for polylines and degree 1, linear) polynomial Bézier segments:
+/// exact for polynomial curves of degree <= 3, else within tolerance (measured at 16 parameters
+/// per piece against the curve at the same parameter, which bounds the distance from above).
+/// Degree 0 B-splines come back as degree-0 segments (single points).
+core::Result<std::vector<core::BezierSegment>> svgSegments(const core::Curve& curve, double tolerance);
+
+/// The whole document as an SVG file's text. The y axis is flipped (SVG's points down) so that
+/// the picture looks as in the editor: y_svg = y0 + y1 - y for the picture's box [y0, y1].
+core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportOptions& options = {});
+
+/// exportSvg written atomically to path.
+core::Status exportSvgFile(const model::Document& doc, const std::filesystem::path& path,
+                           const SvgExportOptions& options = {});
+
+}  // namespace curvedit::io

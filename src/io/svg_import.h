@@ -1,0 +1,37 @@
+// SVG import: every <path> of an SVG file becomes curves, one per subpath: straight runs as
+// polylines, the rest as composite cubic Béziers, arcs exactly as NURBS or as cubics.
+#pragma once
+#include "core/result.h"
+#include "io/svg_path.h"
+#include "model/document.h"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace curvedit::io {
+
+struct SvgImportOptions {
+    /// true: a subpath with an elliptical arc becomes one NURBS (exact: rational quadratic arc
+    /// pieces, other pieces degree-elevated, full-multiplicity inner knots). false: arcs become
+    /// cubic Béziers within tolerance and the subpath a composite Bézier.
+    bool arcsAsNurbs = true;
+    double tolerance = 0.01;  ///< document units; only for arcs as cubics
+};
+
+/// One subpath as a curve spec, its coordinates taken as they are (no transform, no flip).
+core::Result<core::CurveSpec> curveFromSubpath(const Subpath& subpath, const SvgImportOptions& options);
+
+/// Parses an SVG document: <path d> elements outside <defs> and similar non-rendered containers,
+/// with the transform attributes of the path and its ancestors applied, and y flipped so that
+/// the picture keeps its look with the document's y axis pointing up (y_doc = minY + maxY - y
+/// of the viewBox; without one, of height, else of the paths' own extent). Curves are named after
+/// the path's inkscape:label or id. Errors name the source and the path: "in.svg: path 'logo'
+/// (line 12): path data at offset 17: expected a number after 'C', found 'x'".
+core::Result<model::Document> importSvg(std::string_view svg, const std::string& sourceName,
+                                        const SvgImportOptions& options = {});
+
+/// Reads (at most 256 MiB) and imports an SVG file.
+core::Result<model::Document> importSvgFile(const std::filesystem::path& path, const SvgImportOptions& options = {});
+
+}  // namespace curvedit::io

@@ -1,0 +1,206 @@
+// SVG export: exact commands for polynomial curves of degree <= 3, cubics within the stated
+// tolerance for the others, the y flip, the picture's box, and the optional layers.
+#include "io/svg_export.h"
+
+#include "io/svg_path.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+namespace curvedit::io {
+namespace {
+
+using core::CurveType;
+using core::Vec2;
+
+#define EXPECT_CONTAINS(haystack, needle) \
+    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
+
+model::Document one(core::CurveSpec s, const std::string& name = "c") {
+    model::Document d;
+    d.curves.push_back({name, std::move(s), ""});
+    return d;
+}
+
+std::string svgOf(const model::Document& d, const SvgExportOptions& o = {}) {
+    auto r = exportSvg(d, o);
+    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
+    return r.ok() ? r.value() : "";
+}
+
+/// The d attribute of the path with the given id.
+std::string pathOf(const std::string& svg, const std::string& id) {
+    std::smatch m;
+    const std::regex re("id=\"" + id + "\"[^>]* d=\"([^\"]*)\"");
+    return std::regex_search(svg, m, re) ? m[1].str() : "";
+}
+
+core::Curve curveOf(const core::CurveSpec& s) {
+    auto c = core::makeCurve(s);
+    EXPECT_TRUE(c.ok());
+    return c.value();
+}
+
+TEST(SvgExport, PolylineAsLinesWithYFlippedInTheCanvas) {
+    core::CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{0, 0}, {100, 200}, {300.5, 700}};
+    const std::string svg = svgOf(one(s));
+    EXPECT_CONTAINS(svg, "viewBox=\"0 0 1000 700\"");
+    EXPECT_CONTAINS(svg, "width=\"1000\" height=\"700\"");
+    EXPECT_EQ(pathOf(svg, "curve-0"), "M0,700 L100,500 L300.5,0");
+}
+
+TEST(SvgExport, CubicBezierIsExactWithShortestNumbers) {
+    core::CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.degree = 3;
+    s.points = {{0.1, 0.2}, {1.0 / 3.0, 100}, {200, 100}, {300, 0}};
+    EXPECT_EQ(pathOf(svgOf(one(s)), "curve-0"), "M0.1,699.8 C0.3333333333333333,600 200,600 300,700");
+}
+
+TEST(SvgExport, ClosedCurvesEndWithZ) {
+    core::CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{0, 0}, {100, 0}, {100, 100}};
+    s.closed = true;
+    EXPECT_EQ(pathOf(svgOf(one(s)), "curve-0"), "M0,700 L100,700 L100,600 L0,700 Z");
+}
+
+/// Checks that the exported path data traces the curve: exact (to rounding) for polynomial
+/// degree <= 3, else within tolerance, comparing piece by piece at the curve's own parameters.
+double worstDeviation(const core::Curve& c, const std::string& d, double ySum) {
+    auto paths = parsePathData(d);
+    EXPECT_TRUE(paths.ok()) << d;
+    if (!paths.ok()) return INFINITY;
+    std::vector<Vec2> samples;
+    for (const auto& sub : paths.value())
+        for (const auto& seg : sub.segments) {
+            EXPECT_NE(seg.kind, PathSegment::Kind::Arc);
+            for (int i = 0; i <= 10; ++i) {
+                const double u = i / 10.0, v = 1 - u;
+                const auto& p = seg.points;
+                Vec2 q = seg.kind == PathSegment::Kind::Line ? v * p[0] + u * p[1]
+                         : v * v * v * p[0] + 3 * v * v * u * p[1] + 3 * v * u * u * p[2] + u * u * u * p[3];
+                samples.push_back({q.x, ySum - q.y});
+            }
+        }
+    // Distance from each exported sample to the curve (dense sampling of the curve).
+    std::vector<Vec2> dense;
+    const auto dom = c.domain();
+    for (int i = 0; i <= 20000; ++i) dense.push_back(c.point(dom.t0 + dom.length() * i / 20000.0));
+    double worst = 0;
+    for (const Vec2 q : samples) {
+        double best = INFINITY;
+        for (std::size_t k = 0; k + 1 < dense.size(); ++k) {
+            const Vec2 a = dense[k], b = dense[k + 1];
+            const double t = std::clamp(glm::dot(q - a, b - a) / std::max(glm::dot(b - a, b - a), 1e-300), 0.0, 1.0);
+            best = std::min(best, glm::length(q - (a + t * (b - a))));
+        }
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+TEST(SvgExport, EveryCubicFamilyIsExact) {
+    core::CurveSpec hermite;
+    hermite.type = CurveType::Hermite;
+    hermite.points = {{100, 100}, {400, 300}, {700, 100}};
+    hermite.tangents = {{300, 300}, {300, 0}, {300, -300}};
+    core::CurveSpec cr;
+    cr.type = CurveType::CatmullRom;
+    cr.points = {{100, 100}, {300, 500}, {600, 200}, {900, 600}};
+    core::CurveSpec bs;
+    bs.type = CurveType::BSpline;
+    bs.degree = 2;
+    bs.points = {{100, 100}, {300, 600}, {500, 100}, {700, 600}, {900, 100}};
+    for (const auto& s : {hermite, cr, bs}) {
+        const std::string d = pathOf(svgOf(one(s)), "curve-0");
+        EXPECT_EQ(std::count(d.begin(), d.end(), 'C'), static_cast<long>(curveOf(s).segmentCount())) << d;
+        EXPECT_LE(worstDeviation(curveOf(s), d, 700), 1e-3) << core::toString(s.type);  // sampling-limited
+    }
+}
+
+TEST(SvgExport, NurbsCircleWithinTolerance) {
+    core::CurveSpec circle;
+    circle.type = CurveType::Nurbs;
+    circle.degree = 2;
+    circle.knotKind = core::KnotKind::Explicit;
+    circle.knots = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    const double w = std::sqrt(0.5);
+    circle.points = {{600, 350}, {600, 450}, {500, 450}, {400, 450}, {400, 350}, {400, 250}, {500, 250}, {600, 250}, {600, 350}};
+    circle.weights = {1, w, 1, w, 1, w, 1, w, 1};
+    std::size_t previous = 0;
+    for (const double tolerance : {1.0, 0.01, 1e-4}) {
+        SvgExportOptions o;
+        o.tolerance = tolerance;
+        const std::string d = pathOf(svgOf(one(circle), o), "curve-0");
+        auto paths = parsePathData(d);
+        ASSERT_TRUE(paths.ok());
+        double worst = 0;
+        for (const auto& seg : paths.value()[0].segments) {
+            ASSERT_EQ(seg.kind, PathSegment::Kind::Cubic);
+            const auto& p = seg.points;
+            for (int i = 0; i <= 50; ++i) {
+                const double u = i / 50.0, v = 1 - u;
+                const Vec2 q = v * v * v * p[0] + 3 * v * v * u * p[1] + 3 * v * u * u * p[2] + u * u * u * p[3];
+                worst = std::max(worst, std::abs(glm::length(q - Vec2(500, 350)) - 100));
+            }
+        }
+        EXPECT_LE(worst, tolerance) << tolerance;
+        EXPECT_GE(paths.value()[0].segments.size(), previous);
+        previous = paths.value()[0].segments.size();
+    }
+    EXPECT_GT(previous, 4u);
+}
+
+TEST(SvgExport, HighDegreeBezierWithinTolerance) {
+    core::CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.degree = 6;
+    s.points = {{100, 100}, {200, 600}, {300, 0}, {500, 700}, {700, 0}, {800, 600}, {900, 100}};
+    const auto segments = svgSegments(curveOf(s), 0.01);
+    ASSERT_TRUE(segments.ok());
+    const core::Curve c = curveOf(s);
+    for (const auto& piece : segments.value()) {
+        EXPECT_EQ(piece.degree(), 3);
+        for (int i = 0; i <= 40; ++i) {
+            const double u = i / 40.0;
+            EXPECT_LE(glm::length(core::evaluate(piece, u) - c.point(piece.t0 + u * (piece.t1 - piece.t0))), 0.01);
+        }
+    }
+    EXPECT_FALSE(svgSegments(c, 0.0).ok());
+    EXPECT_FALSE(svgSegments(c, NAN).ok());
+}
+
+TEST(SvgExport, PictureGrowsBeyondTheCanvasAndLayersAreOptional) {
+    core::CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{-100, -50}, {1200, 300}};
+    const std::string plain = svgOf(one(s, "a<b>&\"c\""));
+    EXPECT_CONTAINS(plain, "viewBox=\"-100 -50 1300 750\"");
+    EXPECT_EQ(pathOf(plain, "curve-0"), "M-100,700 L1200,350");  // y = (-50 + 700) - y
+    EXPECT_CONTAINS(plain, "inkscape:label=\"a&lt;b&gt;&amp;&quot;c&quot;\"");
+    EXPECT_EQ(plain.find("control-polygons"), std::string::npos);
+    EXPECT_EQ(plain.find("<circle"), std::string::npos);
+    SvgExportOptions o;
+    o.controlPolygons = true;
+    o.controlPoints = true;
+    const std::string layered = svgOf(one(s), o);
+    EXPECT_CONTAINS(layered, "<g id=\"control-polygons\" inkscape:groupmode=\"layer\"");
+    EXPECT_CONTAINS(layered, "<circle cx=\"-100\" cy=\"700\"");
+}
+
+TEST(SvgExport, RefusesInvalidCurves) {
+    core::CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{0, 0}};
+    auto r = exportSvg(one(s, "lonely"));
+    ASSERT_FALSE(r.ok());
+    EXPECT_CONTAINS(r.error().message, "curves[0] (lonely): ");
+}
+
+}  // namespace
+}  // namespace curvedit::io
