@@ -5,6 +5,7 @@
 #include "core/knot_insertion.h"
 #include "core/number_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,6 +44,73 @@ Result<CurveSpec> splitSpline(const Curve& curve, double t) {
     return insertKnot(curve, t, p - have);
 }
 
+
+using Parts = std::pair<CurveSpec, CurveSpec>;
+
+// The two sides of a spline that has t at multiplicity p (a C0 joint, the curve point there
+// is a control) or p+1 (a jump): each side is clamped at t.
+Parts cutSpline(const Curve& curve, double t) {
+    HomogeneousSpline h = homogeneousSpline(curve).value();  // the caller checked the family
+    const int p = h.degree;
+    const int have = knotMultiplicity(h.knots, t);
+    if (have < p) insertKnot(h, t, p - have);  // cannot fail: t inside, multiplicity <= p
+    const int mult = knotMultiplicity(h.knots, t);
+    const std::size_t r = static_cast<std::size_t>(
+        std::lower_bound(h.knots.begin(), h.knots.end(), t) - h.knots.begin());
+    const std::size_t pu = static_cast<std::size_t>(p);
+    // Multiplicity p: control r-1 is the curve point at t and both sides share it; p+1: the
+    // sides are already separate (controls r-1 and r are the two limits).
+    const std::size_t rightFirst = mult > p ? r : r - 1;
+    HomogeneousSpline left = h, right = h;
+    left.controls.assign(h.controls.begin(), h.controls.begin() + at(r));
+    // knots r .. r+p-1 are t; one more makes the left side end clamped (p+1 copies).
+    left.knots.assign(h.knots.begin(), h.knots.begin() + at(r + pu));
+    left.knots.push_back(t);
+    right.controls.assign(h.controls.begin() + at(rightFirst), h.controls.end());
+    right.knots.assign(h.knots.begin() + at(r), h.knots.end());
+    if (mult == p) right.knots.insert(right.knots.begin(), t);
+    return {toSpec(left), toSpec(right)};
+}
+
+Parts cutPolyline(const Curve& curve, std::size_t k, bool atJoint, Vec2 q) {
+    const std::vector<Vec2>& pts = curve.points();
+    CurveSpec left = curve.spec(), right = curve.spec();
+    left.points.assign(pts.begin(), pts.begin() + at(k + 1));
+    right.points.assign(pts.begin() + at(k + (atJoint ? 0 : 1)), pts.end());
+    if (!atJoint) {
+        left.points.push_back(q);
+        right.points.insert(right.points.begin(), q);
+    }
+    return {left, right};
+}
+
+Parts cutBezier(const Curve& curve, std::size_t k, double u, bool atJoint) {
+    const CurveSpec& spec = curve.spec();
+    const std::size_t d = static_cast<std::size_t>(spec.degree);
+    const std::vector<Vec2>& pts = spec.points;
+    CurveSpec left = spec, right = spec;
+    if (atJoint) {
+        // t is the anchor d k between segments k-1 and k; joint k-1 becomes two ends.
+        left.points.assign(pts.begin(), pts.begin() + at(d * k + 1));
+        right.points.assign(pts.begin() + at(d * k), pts.end());
+        if (!spec.joints.empty()) {
+            left.joints.assign(spec.joints.begin(), spec.joints.begin() + at(k - 1));
+            right.joints.assign(spec.joints.begin() + at(k), spec.joints.end());
+        }
+        return {left, right};
+    }
+    const auto [a, b] = split(curve.bezierSegment(k), u);
+    left.points.assign(pts.begin(), pts.begin() + at(d * k));
+    left.points.insert(left.points.end(), a.points.begin(), a.points.end());
+    right.points = b.points;
+    right.points.insert(right.points.end(), pts.begin() + at(d * (k + 1) + 1), pts.end());
+    if (!spec.joints.empty()) {
+        left.joints.assign(spec.joints.begin(), spec.joints.begin() + at(k));
+        right.joints.assign(spec.joints.begin() + at(k), spec.joints.end());
+    }
+    return {left, right};
+}
+
 }  // namespace
 
 Result<CurveSpec> splitCurve(const Curve& curve, double t) {
@@ -78,6 +146,30 @@ Result<CurveSpec> splitCurveAsBezier(const Curve& curve, double t) {
     Result<Curve> c = makeCurve(*bezier);
     if (!c) return c.error();
     return splitCurve(*c, t);  // the same unit segments: t keeps its value
+}
+
+Result<std::pair<CurveSpec, CurveSpec>> cutCurve(const Curve& curve, double t) {
+    if (Result<Vec2> inside = curve.pointChecked(t); !inside) return inside.error();
+    const Interval dom = curve.domain();
+    if (t == dom.t0 || t == dom.t1)
+        return makeError("cutting at t = " + formatNumber(t) +
+                         ", an end of the domain, leaves nothing on one side");
+    if (curve.closed())
+        return makeError("a closed curve has one side only: it cannot be cut in two");
+    const CurveType type = curve.type();
+    if (type == CurveType::Hermite || type == CurveType::CatmullRom) {
+        Result<CurveSpec> bezier = toCompositeCubicBezier(curve);
+        if (!bezier) return bezier.error();
+        Result<Curve> c = makeCurve(*bezier);
+        if (!c) return c.error();
+        return cutCurve(*c, t);  // same unit segments: t keeps its value
+    }
+    if (type == CurveType::BSpline || type == CurveType::Nurbs) return cutSpline(curve, t);
+    const std::size_t k = curve.segmentAt(t);
+    const Interval iv = curve.segmentInterval(k);
+    const bool atJoint = t == iv.t0;
+    if (type == CurveType::Polyline) return cutPolyline(curve, k, atJoint, curve.point(t));
+    return cutBezier(curve, k, (t - iv.t0) / iv.length(), atJoint);
 }
 
 }  // namespace curvedit::core

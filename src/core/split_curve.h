@@ -17,6 +17,8 @@
 #include "core/curve.h"
 #include "core/result.h"
 
+#include <utility>
+
 namespace curvedit::core {
 
 /// The same curve, in its own family, with a joint at t (curve parameter, within domain()).
@@ -38,5 +40,20 @@ Result<CurveSpec> splitCurve(const Curve& curve, double t);
 /// there; the result is then a Bézier spec. Every other family is split as by splitCurve.
 /// Errors: those of splitCurve for t.
 Result<CurveSpec> splitCurveAsBezier(const Curve& curve, double t);
+
+/// Cuts an open curve at t into two curves, the part before t and the part after it, each
+/// exactly that piece of the original:
+///  - BSpline / NURBS: t inserted to multiplicity p, then each side gets p+1 copies of t
+///    (explicit knots); both keep the original parameter: domains [t0, t] and [t, t1].
+///  - Bezier: the segment holding t is split (de Casteljau); the joint modes are shared out
+///    (the joint at t, if t was one, becomes an end and its mode is dropped).
+///  - Polyline: both parts get the vertex p(t).
+///  - Hermite and Catmull-Rom: converted to a composite cubic Bézier first (they have no exact
+///    split of their own, see above), so both parts are Bézier specs.
+/// Unit-segment results start at t = 0 again (the split segment is stretched as for
+/// splitCurve).
+/// Errors: t not strictly inside the domain (one part would be empty); a closed curve (it has
+/// one side only).
+Result<std::pair<CurveSpec, CurveSpec>> cutCurve(const Curve& curve, double t);
 
 }  // namespace curvedit::core

@@ -145,5 +145,128 @@ TEST(SplitCurveErrors, CatmullRomHasNoExactSplitOfItsOwn) {
     EXPECT_NE(r.error().message.find("splitCurveAsBezier"), std::string::npos);
 }
 
+// --- Cutting into two curves ---------------------------------------------------------------
+
+// Checks that the two parts trace the curve before and after t, through the given maps from
+// each part's parameter to the original's, at 1000 samples each. `jump`: the curve is
+// discontinuous at t, so the left part's end is the left limit there, not c.point(t).
+void expectParts(const Curve& c, const std::pair<CurveSpec, CurveSpec>& parts,
+                 const std::function<double(double)>& leftMap,
+                 const std::function<double(double)>& rightMap, const std::string& what,
+                 bool jump = false) {
+    const Curve left = mustMake(parts.first), right = mustMake(parts.second);
+    const double scale = scaleOf(c.points());
+    double worst = 0.0;
+    for (int i = 0; i < 1000; ++i) {
+        const double f = i / 999.0;
+        const Interval l = left.domain(), r = right.domain();
+        if (!(jump && i == 999)) {
+            const double s = l.t0 + f * l.length();
+            worst = std::max(worst, glm::length(left.point(s) - c.point(leftMap(s))));
+        }
+        const double s = r.t0 + f * r.length();
+        worst = std::max(worst, glm::length(right.point(s) - c.point(rightMap(s))));
+    }
+    EXPECT_LT(worst / scale, 1e-12) << what;
+    if (!jump) {
+        EXPECT_LT(glm::length(left.point(left.domain().t1) - right.point(right.domain().t0)) / scale,
+                  1e-13)
+            << what;
+    }
+}
+
+TEST(CutCurve, SplinePartsKeepTheirParameter) {
+    std::mt19937 rng(210);
+    const auto same = [](double t) { return t; };
+    for (CurveType type : {CurveType::BSpline, CurveType::Nurbs})
+        for (int p : {0, 1, 2, 3, 5})
+            for (KnotKind kind : {KnotKind::Clamped, KnotKind::Uniform, KnotKind::Explicit}) {
+                CurveSpec s = randomSpec(rng, type, 9, p);
+                s.knotKind = kind;
+                if (kind == KnotKind::Explicit) s.knots = randomKnots(rng, 9, p);
+                const Curve c = mustMake(s);
+                std::uniform_real_distribution<double> where(c.domain().t0, c.domain().t1);
+                // A random t and an existing inner knot.
+                const double knot = c.knots()[c.knots().size() / 2];
+                for (double t : {where(rng), knot}) {
+                    if (t <= c.domain().t0 || t >= c.domain().t1) continue;
+                    Result<std::pair<CurveSpec, CurveSpec>> r = cutCurve(c, t);
+                    ASSERT_TRUE(r.ok()) << r.error().message;
+                    EXPECT_EQ(mustMake(r->first).domain(), (Interval{c.domain().t0, t}));
+                    EXPECT_EQ(mustMake(r->second).domain(), (Interval{t, c.domain().t1}));
+                    // Degree 0 jumps at its knots.
+                    const bool jump = knotMultiplicity(c.knots(), t) > p;
+                    expectParts(c, *r, same, same,
+                                std::string(toString(type)) + " p " + std::to_string(p) + " " +
+                                    toString(kind) + " t " + std::to_string(t),
+                                jump);
+                }
+            }
+}
+
+TEST(CutCurve, BezierAndPolylineParts) {
+    std::mt19937 rng(211);
+    for (int d : {1, 2, 3, 4}) {
+        CurveSpec s = randomSpec(rng, CurveType::Bezier, 3 * d + 1, d);  // 3 segments
+        s.joints = {JointMode::Aligned, JointMode::Mirrored};
+        const Curve c = mustMake(s);
+        for (double t : {1.25, 1.0, 0.5, 2.75}) {
+            const double k = std::floor(t), u = t - k;
+            Result<std::pair<CurveSpec, CurveSpec>> r = cutCurve(c, t);
+            ASSERT_TRUE(r.ok()) << r.error().message;
+            const auto leftMap = [k, u](double s) { return s < k ? s : k + (s - k) * (u > 0 ? u : 1); };
+            const auto rightMap = [k, u](double s) { return s < 1 ? k + u + s * (1 - u) : k + s; };
+            const auto rightAtJoint = [k](double s) { return k + s; };
+            expectParts(c, *r, leftMap, u > 0 ? std::function<double(double)>(rightMap) : rightAtJoint,
+                        "degree " + std::to_string(d) + " t " + std::to_string(t));
+        }
+        Result<std::pair<CurveSpec, CurveSpec>> mid = cutCurve(c, 1.5);
+        ASSERT_TRUE(mid.ok());
+        EXPECT_EQ(mid->first.joints, std::vector<JointMode>{JointMode::Aligned});
+        EXPECT_EQ(mid->second.joints, std::vector<JointMode>{JointMode::Mirrored});
+        Result<std::pair<CurveSpec, CurveSpec>> atJoint = cutCurve(c, 1.0);
+        ASSERT_TRUE(atJoint.ok());
+        EXPECT_TRUE(atJoint->first.joints.empty());
+        EXPECT_EQ(atJoint->second.joints, std::vector<JointMode>{JointMode::Mirrored});
+    }
+    const Curve line = mustMake(randomSpec(rng, CurveType::Polyline, 5, 1));
+    Result<std::pair<CurveSpec, CurveSpec>> r = cutCurve(line, 2.5);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->first.points.size(), 4u);
+    EXPECT_EQ(r->second.points.size(), 3u);
+    expectParts(line, *r, [](double s) { return s < 2 ? s : 2 + (s - 2) * 0.5; },
+                [](double s) { return s < 1 ? 2.5 + s * 0.5 : 2 + s; }, "polyline");
+}
+
+TEST(CutCurve, HermiteAndCatmullRomAreCutAsBezier) {
+    std::mt19937 rng(212);
+    for (CurveType type : {CurveType::Hermite, CurveType::CatmullRom}) {
+        const Curve c = mustMake(randomSpec(rng, type, 5));
+        Result<std::pair<CurveSpec, CurveSpec>> r = cutCurve(c, 2.4);
+        ASSERT_TRUE(r.ok()) << r.error().message;
+        EXPECT_EQ(r->first.type, CurveType::Bezier);
+        expectParts(c, *r, [](double s) { return s < 2 ? s : 2 + (s - 2) * 0.4; },
+                    [](double s) { return s < 1 ? 2.4 + s * 0.6 : 2 + s; }, toString(type));
+    }
+}
+
+TEST(CutCurveErrors, ClosedCurvesHaveOneSide) {
+    std::mt19937 rng(213);
+    Result<std::pair<CurveSpec, CurveSpec>> r =
+        cutCurve(mustMake(randomSpec(rng, CurveType::Bezier, 6, 3, true)), 0.5);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("closed"), std::string::npos);
+}
+
+TEST(CutCurveErrors, AtTheEndsNothingIsLeft) {
+    std::mt19937 rng(214);
+    const Curve c = mustMake(randomSpec(rng, CurveType::BSpline, 6, 3));
+    EXPECT_FALSE(cutCurve(c, c.domain().t0).ok());
+    Result<std::pair<CurveSpec, CurveSpec>> r = cutCurve(c, c.domain().t1);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("leaves nothing"), std::string::npos);
+    EXPECT_FALSE(cutCurve(c, 99.0).ok());
+}
+
 }  // namespace
 }  // namespace curvedit::core
