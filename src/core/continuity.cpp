@@ -4,6 +4,7 @@
 
 #include "core/bounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -54,8 +55,12 @@ JointContinuity measure(const Curve& c, std::size_t left, std::size_t right, dou
 
     const double h = 0.5 * (a.interval().length() + b.interval().length());
     const double posTol = tol.relative * size;
-    const double d1Tol = posTol / h;
-    const double d2Tol = d1Tol / h;
+    const double haltSpeed = posTol / h;
+    // Derivative jumps are also judged against the derivatives themselves, so that rounding in
+    // a very large p' (a Hermite tangent far longer than the drawing) does not break C1.
+    const double d1Tol = tol.relative * std::max({size / h, glm::length(sides.d1Left), glm::length(sides.d1Right)});
+    const double d2Tol =
+        tol.relative * std::max({size / (h * h), glm::length(sides.d2Left), glm::length(sides.d2Right)});
 
     const Vec2 pLeft = evaluate(a, 1.0);
     j.point = evaluate(b, 0.0);
@@ -64,8 +69,8 @@ JointContinuity measure(const Curve& c, std::size_t left, std::size_t right, dou
     j.secondDerivativeJump = glm::length(sides.d2Right - sides.d2Left);
     j.leftSpeed = glm::length(sides.d1Left);
     j.rightSpeed = glm::length(sides.d1Right);
-    const bool leftHalts = j.leftSpeed <= d1Tol;
-    const bool rightHalts = j.rightSpeed <= d1Tol;
+    const bool leftHalts = j.leftSpeed <= haltSpeed;
+    const bool rightHalts = j.rightSpeed <= haltSpeed;
     j.halts = leftHalts || rightHalts;
     if (leftHalts && rightHalts) {
         j.tangentLengthRatio = 1.0;

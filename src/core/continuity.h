@@ -16,10 +16,12 @@
 // drawing is scaled. With S the diagonal of the control points' bounding box (1 if they all
 // coincide) and h the mean parameter length of the two segments meeting at the joint, a jump
 // counts as zero when it is at most
-//     relative * S          for positions,
-//     relative * S / h      for first derivatives (also the speed below which the curve "halts"),
-//     relative * S / h^2    for second derivatives,
-// and two directions count as equal when they differ by at most `angle` radians.
+//     relative * S                                  for positions,
+//     relative * max(S / h, |p'(t-)|, |p'(t+)|)        for first derivatives,
+//     relative * max(S / h^2, |p''(t-)|, |p''(t+)|)    for second derivatives
+// (the derivatives' own size enters so that rounding in a huge p' cannot break C1); the curve
+// "halts" on a side where |p'| <= relative * S / h; and two directions of travel count as equal
+// when they differ by at most `angle` radians.
 #pragma once
 #include "core/curve.h"
 #include "core/vec.h"

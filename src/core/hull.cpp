@@ -157,7 +157,7 @@ HullContainment checkCurveInHull(const Curve& curve, double tolerance) {
         for (double u : critical) {
             const double d = distanceToHull(out.hull, evaluate(seg, u));
             const double t = toT(u);
-            if (d > out.maxOutsideDistance || (d == out.maxOutsideDistance && d > 0.0 && t < out.maxOutsideT)) {
+            if (d > out.maxOutsideDistance) {
                 out.maxOutsideDistance = d;
                 out.maxOutsideT = t;
             }

@@ -36,12 +36,14 @@ double distanceToHull(std::span<const Vec2> hull, Vec2 p);
 struct HullContainment {
     std::vector<Vec2> hull;  ///< hull of the curve's control points (convexHull of points())
     bool inside = true;      ///< no curve point lies more than `tolerance` outside the hull
-    /// The largest distance (document units) of a curve point from the hull, and where it is
-    /// reached (the smallest such t among equal maxima found). 0 and domain().t0 if none is outside.
+    /// The largest distance (document units) of a curve point from the hull, and a t where it is
+    /// reached (one of them when several maxima are equal to rounding). 0 and domain().t0 when
+    /// the curve is exactly inside. Reported even when it is below the tolerance.
     double maxOutsideDistance = 0.0;
     double maxOutsideT = 0.0;
     /// The smallest t at which the curve is more than `tolerance` outside the hull (where a UI
-    /// puts its marker), accurate to ~1e-12 in t; empty when inside.
+    /// puts its marker), found by bisection to ~1e-16 of its segment's parameter length; empty
+    /// when inside.
     std::optional<double> firstExitT;
 };
 

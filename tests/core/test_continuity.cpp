@@ -93,6 +93,13 @@ TEST(Continuity, CatmullRomAndHermiteAreC1) {
     }
 }
 
+TEST(Continuity, HermiteTangentsFarLongerThanTheDrawingStayC1) {
+    std::mt19937 rng(78);
+    CurveSpec s = randomSpec(rng, CurveType::Hermite, 6);
+    for (Vec2& v : s.tangents) v *= 1e9;
+    for (const JointContinuity& j : analyze(s)) EXPECT_EQ(continuityLabel(j), "C1") << describeContinuity(j);
+}
+
 TEST(Continuity, MirroredBezierJointIsC1) {
     std::mt19937 rng(74);
     for (int trial = 0; trial < 10; ++trial) {
