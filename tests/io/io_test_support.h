@@ -13,6 +13,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+/// Substring check that prints both strings on failure.
+#define EXPECT_CONTAINS(haystack, needle) \
+    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
+
 namespace curvedit::io::test {
 
 /// A fresh folder below the system temp folder, removed with everything in it at scope exit.

@@ -21,9 +21,6 @@ using test::readText;
 using test::TempDir;
 using test::writeText;
 
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
-
 /// A document of n points in one polyline; different seeds give different numbers.
 model::Document bigDocument(int n, double seed) {
     model::Document d;

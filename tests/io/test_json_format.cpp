@@ -36,9 +36,6 @@ std::string errorOf(const std::string& text, const LoadLimits& limits = {}) {
     return m;
 }
 
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
-
 const char* kArch = R"({"name": "arch", "type": "bspline", "degree": 3, "knots": "clamped",
                         "points": [[0,0],[100,200],[300,200],[400,0]]})";
 

@@ -4,6 +4,8 @@
 
 #include "io/svg_path.h"
 
+#include "io_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,9 +16,6 @@ namespace {
 
 using core::CurveType;
 using core::Vec2;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 model::Document one(core::CurveSpec s, const std::string& name = "c") {
     model::Document d;

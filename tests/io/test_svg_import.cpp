@@ -5,6 +5,8 @@
 
 #include "core/curve.h"
 
+#include "io_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,9 +16,6 @@ namespace {
 
 using core::CurveType;
 using core::Vec2;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 std::string svgWith(const std::string& body, const std::string& viewBox = "0 0 1000 700") {
     return "<?xml version=\"1.0\"?>\n<!-- a comment with <path d=\"M0 0 L9 9\"/> inside -->\n"

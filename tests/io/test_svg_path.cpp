@@ -2,6 +2,8 @@
 // forms real files use, strict errors, and the exactness of the elliptical arc conversions.
 #include "io/svg_path.h"
 
+#include "io_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,9 +13,6 @@ namespace {
 
 using core::Vec2;
 using Kind = PathSegment::Kind;
-
-#define EXPECT_CONTAINS(haystack, needle) \
-    EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "'" << (haystack) << "' lacks '" << (needle) << "'"
 
 std::vector<Subpath> parsed(const std::string& d) {
     auto r = parsePathData(d);
