@@ -2,6 +2,7 @@
 // runs each test in its own process under ctest, so this is one context per test there).
 #include "support_gl.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 
@@ -33,5 +34,34 @@ void GlTest::SetUp() {
 }
 
 render::HeadlessContext& GlTest::context() { return *g_context; }
+
+void RendererTest::SetUp() {
+    GlTest::SetUp();
+    if (HasFatalFailure()) return;
+    auto created = render::Renderer::create();
+    ASSERT_TRUE(created) << created.error().message;
+    m_renderer.emplace(std::move(created).value());
+}
+
+void RendererTest::TearDown() {
+    m_target.reset();
+    m_renderer.reset();
+}
+
+render::OffscreenTarget& RendererTest::target(int width, int height) {
+    if (!m_target || m_target->width() != width || m_target->height() != height) {
+        m_target.reset();
+        auto created = render::OffscreenTarget::create(width, height, 4);
+        // Without GL objects nothing below can run; stop the test here, loudly.
+        if (!created) {
+            std::fprintf(stderr, "cannot make an offscreen target: %s\n",
+                         created.error().message.c_str());
+            std::abort();
+        }
+        m_target.emplace(std::move(created).value());
+    }
+    m_target->bind();
+    return *m_target;
+}
 
 }  // namespace curvedit::testing

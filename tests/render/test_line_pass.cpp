@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <optional>
 
 namespace curvedit {
 namespace {
@@ -18,34 +17,18 @@ namespace r = render;
 const r::Rgba kBlack{0, 0, 0, 1};
 const r::Rgba kHalfWhite{1, 1, 1, 0.5f};
 
-class LinePassTest : public GlTest {
+class LinePassTest : public RendererTest {
 protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        auto created = r::Renderer::create();
-        ASSERT_TRUE(created) << created.error().message;
-        m_renderer.emplace(std::move(created).value());
-        auto target = r::OffscreenTarget::create(160, 120, 4);
-        ASSERT_TRUE(target) << target.error().message;
-        m_target.emplace(std::move(target).value());
-    }
-    void TearDown() override {
-        m_target.reset();
-        m_renderer.reset();
-    }
     // One pixel per document unit, origin at the centre, on black.
     r::View view() const { return r::fullView({0, 0}, 1.0, 160, 120); }
 
     r::Image drawLines(std::initializer_list<std::pair<std::vector<r::Vertex>, r::LineStyle>> lines) {
-        m_target->bind();
-        m_renderer->beginFrame(view(), kBlack);
-        for (const auto& [vertices, style] : lines) m_renderer->drawLine(vertices, style);
-        m_renderer->endFrame();
-        return m_target->read();
+        r::OffscreenTarget& t = target(160, 120);
+        renderer().beginFrame(view(), kBlack);
+        for (const auto& [vertices, style] : lines) renderer().drawLine(vertices, style);
+        renderer().endFrame();
+        return t.read();
     }
-
-    std::optional<r::Renderer> m_renderer;
-    std::optional<r::OffscreenTarget> m_target;
 };
 
 std::vector<r::Vertex> subdivided(core::Vec2 a, core::Vec2 b, int pieces) {
@@ -125,11 +108,11 @@ TEST_F(LinePassTest, PerVertexTintIsInterpolatedAlongTheLine) {
     r::ColourBuffer tint;
     const std::vector<r::Rgba8> colours{{255, 0, 0, 255}, {128, 0, 128, 255}, {0, 0, 255, 255}};
     tint.assign(colours);
-    m_target->bind();
-    m_renderer->beginFrame(view(), kBlack);
-    m_renderer->drawLine(vertices, {0, line.size()}, {{1, 1, 1, 1}, 5.0f, false}, &tint);
-    m_renderer->endFrame();
-    const r::Image image = m_target->read();
+    r::OffscreenTarget& t = target(160, 120);
+    renderer().beginFrame(view(), kBlack);
+    renderer().drawLine(vertices, {0, line.size()}, {{1, 1, 1, 1}, 5.0f, false}, &tint);
+    renderer().endFrame();
+    const r::Image image = t.read();
     EXPECT_TRUE(pixelNear(pixelAtWorld(image, view(), {-59.5, 0.5}), {253, 0, 2, 255}, 2));
     EXPECT_TRUE(pixelNear(pixelAtWorld(image, view(), {0.5, 0.5}), {128, 0, 128, 255}, 2));
     EXPECT_TRUE(pixelNear(pixelAtWorld(image, view(), {30.5, 0.5}), {63, 0, 191, 255}, 2));

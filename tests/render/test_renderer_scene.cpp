@@ -13,20 +13,7 @@ namespace {
 using namespace testing;
 namespace r = render;
 
-class RendererScene : public GlTest {
-protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        auto created = r::Renderer::create();
-        ASSERT_TRUE(created) << created.error().message;
-        m_renderer.emplace(std::move(created).value());
-    }
-    void TearDown() override { m_renderer.reset(); }
-    r::Renderer& renderer() { return *m_renderer; }
-
-private:
-    std::optional<r::Renderer> m_renderer;
-};
+using RendererScene = RendererTest;
 
 const r::Palette& pal = r::kDarkPalette;
 

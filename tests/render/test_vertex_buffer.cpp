@@ -5,45 +5,26 @@
 
 #include "render/renderer.h"
 
-#include <optional>
-
 namespace curvedit {
 namespace {
 
 using namespace testing;
 namespace r = render;
 
-class VertexBufferTest : public GlTest {
+class VertexBufferTest : public RendererTest {
 protected:
-    void SetUp() override {
-        GlTest::SetUp();
-        auto created = r::Renderer::create();
-        ASSERT_TRUE(created) << created.error().message;
-        m_renderer.emplace(std::move(created).value());
-        auto target = r::OffscreenTarget::create(200, 150, 4);
-        ASSERT_TRUE(target) << target.error().message;
-        m_target.emplace(std::move(target).value());
-    }
-    void TearDown() override {
-        m_target.reset();
-        m_renderer.reset();
-    }
-
     // Draws each range of `buffer` as its own polyline, with markers on its vertices.
     r::Image draw(const r::VertexBuffer& buffer, std::initializer_list<r::Range> ranges) {
         const r::View view = r::fullView({0, 0}, 12.0, 200, 150);
-        m_target->bind();
-        m_renderer->beginFrame(view);
+        r::OffscreenTarget& t = target(200, 150);
+        renderer().beginFrame(view);
         for (const r::Range& range : ranges) {
-            m_renderer->drawLine(buffer, range, {r::kDarkPalette.curve, 3.0f, false});
-            m_renderer->drawPoints(buffer, range, {.diameterPx = 4.0f, .outlineWidthPx = 0.0f});
+            renderer().drawLine(buffer, range, {r::kDarkPalette.curve, 3.0f, false});
+            renderer().drawPoints(buffer, range, {.diameterPx = 4.0f, .outlineWidthPx = 0.0f});
         }
-        m_renderer->endFrame();
-        return m_target->read();
+        renderer().endFrame();
+        return t.read();
     }
-
-    std::optional<r::Renderer> m_renderer;
-    std::optional<r::OffscreenTarget> m_target;
 };
 
 const std::array<core::Vec2, 4> kBefore{{{-6, -4}, {-3, 4.5}, {2, -4.5}, {6, 3}}};
@@ -143,14 +124,14 @@ TEST_F(VertexBufferTest, SeveralPolylinesInOneBufferDrawLikeSeparateBuffers) {
     const r::Image together = draw(shared, {{0, a.size()}, {a.size(), b.size()}});
     // Drawing the two separately into one frame needs one frame with two buffers.
     const r::View view = r::fullView({0, 0}, 12.0, 200, 150);
-    m_target->bind();
-    m_renderer->beginFrame(view);
+    r::OffscreenTarget& t = target(200, 150);
+    renderer().beginFrame(view);
     for (const r::VertexBuffer* buf : {&onlyA, &onlyB}) {
-        m_renderer->drawLine(*buf, {0, buf->size()}, {r::kDarkPalette.curve, 3.0f, false});
-        m_renderer->drawPoints(*buf, {0, buf->size()}, {.diameterPx = 4.0f, .outlineWidthPx = 0.0f});
+        renderer().drawLine(*buf, {0, buf->size()}, {r::kDarkPalette.curve, 3.0f, false});
+        renderer().drawPoints(*buf, {0, buf->size()}, {.diameterPx = 4.0f, .outlineWidthPx = 0.0f});
     }
-    m_renderer->endFrame();
-    EXPECT_EQ(countDifferentPixels(together, m_target->read()), 0u);
+    renderer().endFrame();
+    EXPECT_EQ(countDifferentPixels(together, t.read()), 0u);
 }
 
 }  // namespace
