@@ -1,0 +1,152 @@
+// Forward differencing and Horner evaluation of a segment's power form (see forward_difference.h).
+#include "core/forward_difference.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace curvedit::core {
+namespace {
+
+constexpr std::size_t kMaxCoeffs = static_cast<std::size_t>(kMaxForwardDifferenceDegree) + 1;
+constexpr std::size_t kBlock = 256;
+
+double binomial(int n, int k) {
+    double r = 1.0;
+    for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+    return r;
+}
+
+Vec2 finish(const PowerForm& f, Vec3 h) {
+    return f.rational ? f.origin + Vec2(h) / h.z : f.origin + Vec2(h);
+}
+
+// D^k p(u0) for step h: shift the power form to u0 (c'_m = sum_j C(j,m) c_j u0^(j-m)), then
+// D^k = sum_j c'_j h^j k! S(j, k), with S by S(j,k) = k S(j-1,k) + S(j-1,k-1).
+void differencesAt(const PowerForm& f, double u0, double h, Vec3* diff) {
+    const std::size_t n = f.coeffs.size();
+    std::array<Vec3, kMaxCoeffs> c{};
+    for (std::size_t m = 0; m < n; ++m) {
+        Vec3 acc(0.0);
+        for (std::size_t j = n; j-- > m;) acc = acc * u0 + f.coeffs[j] * binomial(static_cast<int>(j), static_cast<int>(m));
+        c[m] = acc;
+    }
+    std::array<std::array<double, kMaxCoeffs>, kMaxCoeffs> s{};
+    s[0][0] = 1.0;
+    for (std::size_t j = 1; j < n; ++j)
+        for (std::size_t k = 1; k <= j; ++k) s[j][k] = static_cast<double>(k) * s[j - 1][k] + s[j - 1][k - 1];
+    double kFactorial = 1.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (k > 0) kFactorial *= static_cast<double>(k);
+        Vec3 d(0.0);
+        double hj = std::pow(h, static_cast<double>(k));
+        for (std::size_t j = k; j < n; ++j, hj *= h) d += c[j] * (hj * kFactorial * s[j][k]);
+        diff[k] = d;
+    }
+}
+
+Status checkOut(std::size_t steps, std::span<Vec2> out) {
+    if (steps == 0) return makeError("steps must be >= 1");
+    if (out.size() != steps + 1)
+        return makeError("output holds " + std::to_string(out.size()) + " points, " + std::to_string(steps + 1) +
+                         " needed");
+    return Ok{};
+}
+
+}  // namespace
+
+Result<PowerForm> powerForm(const BezierSegment& segment) {
+    const int d = segment.degree();
+    if (d < 0) return makeError("segment has no control points");
+    if (d > kMaxForwardDifferenceDegree)
+        return makeError("degree " + std::to_string(d) + " is above " + std::to_string(kMaxForwardDifferenceDegree) +
+                         ": its power form is too ill-conditioned to difference");
+    PowerForm f;
+    f.rational = segment.rational();
+    f.origin = segment.points[0];
+    std::vector<Vec3> h(segment.points.size());
+    for (std::size_t i = 0; i < h.size(); ++i) {
+        const double w = f.rational ? segment.weights[i] : 1.0;
+        // Relative to the origin: (w (q - o), w).
+        h[i] = Vec3((segment.points[i] - f.origin) * w, w);
+        if (!std::isfinite(h[i].x) || !std::isfinite(h[i].y) || !std::isfinite(h[i].z))
+            return makeError("control " + std::to_string(i) + " is not finite");
+    }
+    f.coeffs.resize(h.size());
+    for (int k = 0; k <= d; ++k) {
+        Vec3 c(0.0);
+        for (int i = 0; i <= k; ++i) c += h[static_cast<std::size_t>(i)] * (((k - i) % 2 ? -1.0 : 1.0) * binomial(k, i));
+        f.coeffs[static_cast<std::size_t>(k)] = c * binomial(d, k);
+    }
+    return f;
+}
+
+Vec2 hornerPoint(const PowerForm& f, double u) {
+    Vec3 acc(0.0);
+    for (std::size_t k = f.coeffs.size(); k-- > 0;) acc = acc * u + f.coeffs[k];
+    return finish(f, acc);
+}
+
+Status hornerSamples(const PowerForm& f, std::size_t steps, std::span<Vec2> out) {
+    if (Status ok = checkOut(steps, out); !ok) return ok;
+    for (std::size_t j = 0; j <= steps; ++j)
+        out[j] = hornerPoint(f, static_cast<double>(j) / static_cast<double>(steps));
+    return Ok{};
+}
+
+Status forwardDifferences(const PowerForm& f, std::size_t steps, std::span<Vec2> out) {
+    if (Status ok = checkOut(steps, out); !ok) return ok;
+    const std::size_t n = f.coeffs.size();
+    const double h = 1.0 / static_cast<double>(steps);
+    std::array<Vec3, kMaxCoeffs> diff{};
+    // Restarting from the power form every kBlock steps caps the accumulated rounding at a
+    // block's worth (about kBlock ulps of the curve's extent) for O(d^2) per block.
+    for (std::size_t j0 = 0; j0 <= steps; j0 += kBlock) {
+        const std::size_t end = std::min(steps + 1, j0 + kBlock);
+        differencesAt(f, static_cast<double>(j0) / static_cast<double>(steps), h, diff.data());
+        if (!f.rational && n == 4) {
+            // The cubic case, unrolled: three independent add chains per coordinate.
+            double px = diff[0].x, py = diff[0].y, ax = diff[1].x, ay = diff[1].y;
+            double bx = diff[2].x, by = diff[2].y;
+            const double cx = diff[3].x, cy = diff[3].y, ox = f.origin.x, oy = f.origin.y;
+            Vec2* o = out.data();
+            for (std::size_t j = j0; j < end; ++j) {
+                o[j] = Vec2(ox + px, oy + py);
+                px += ax, py += ay;
+                ax += bx, ay += by;
+                bx += cx, by += cy;
+            }
+            continue;
+        }
+        for (std::size_t j = j0; j < end; ++j) {
+            out[j] = finish(f, diff[0]);
+            for (std::size_t k = 0; k + 1 < n; ++k) diff[k] += diff[k + 1];
+        }
+    }
+    return Ok{};
+}
+
+Result<std::vector<Vec2>> sampleCurve(const Curve& curve, std::size_t stepsPerSegment) {
+    if (stepsPerSegment == 0) return makeError("stepsPerSegment must be >= 1");
+    const std::size_t segs = curve.segmentCount();
+    if (static_cast<double>(segs) * static_cast<double>(stepsPerSegment) > 1e9)
+        return makeError("sampling would produce more than 1e9 points");
+    std::vector<Vec2> out(segs * stepsPerSegment + 1);
+    for (std::size_t k = 0; k < segs; ++k) {
+        const BezierSegment s = curve.bezierSegment(k);
+        std::span<Vec2> dst(out.data() + k * stepsPerSegment, stepsPerSegment + 1);
+        Result<PowerForm> f = powerForm(s);
+        if (f) {
+            // Writes this segment's end point, which the next segment overwrites with its own
+            // (equal) start: joints appear once.
+            if (Status ok = forwardDifferences(*f, stepsPerSegment, dst); !ok) return ok.error();
+        } else {
+            for (std::size_t j = 0; j <= stepsPerSegment; ++j)
+                dst[j] = evaluate(s, static_cast<double>(j) / static_cast<double>(stepsPerSegment));
+        }
+    }
+    return out;
+}
+
+}  // namespace curvedit::core
