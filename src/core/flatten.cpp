@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace curvedit::core {
@@ -14,7 +15,16 @@ namespace flat {
 
 Result<Prepared> prepare(std::span<const BezierSegment> segments) {
     Prepared p;
-    p.first.reserve(segments.size() + 1);
+    if (Status ok = prepareInto(segments, p); !ok) return ok.error();
+    return p;
+}
+
+Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
+    p.ctrl.clear();
+    p.first.clear();
+    p.t0.clear();
+    p.t1.clear();
+    p.scale = 0.0;
     p.first.push_back(0);
     for (std::size_t s = 0; s < segments.size(); ++s) {
         const BezierSegment& seg = segments[s];
@@ -43,7 +53,7 @@ Result<Prepared> prepare(std::span<const BezierSegment> segments) {
     std::size_t maxN = 0;
     for (std::size_t s = 0; s + 1 < p.first.size(); ++s) maxN = std::max(maxN, p.first[s + 1] - p.first[s]);
     p.maxControls = maxN;
-    return p;
+    return Ok{};
 }
 
 Vec3 pointAt(const Vec3* h, std::size_t n, double u, Vec3* scratch) {
@@ -237,8 +247,6 @@ Status checkTolerance(double tolerance, double scale) {
 // ---------------------------------------------------------------------------------------------
 // The adaptive method over a Prepared span.
 
-namespace {
-
 struct Vertex {
     std::size_t seg = 0;
     double u = 0.0;
@@ -248,9 +256,12 @@ struct Vertex {
 
 class RunFlattener {
 public:
-    RunFlattener(const Prepared& prep, double eps, FlattenOptions options)
-        : m_prep(prep), m_eps(eps), m_certify(eps * kCertifyFraction), m_options(options) {
-        m_scratch.resize(prep.maxControls + 1);
+    void reset(const Prepared& prep, double eps, FlattenOptions options) {
+        m_prep = &prep;
+        m_eps = eps;
+        m_certify = eps * kCertifyFraction;
+        m_options = options;
+        if (m_scratch.size() < prep.maxControls + 1) m_scratch.resize(prep.maxControls + 1);
     }
 
     // Flattens segments [sb, se) (G1 inside) and appends vertices (the first one too).
@@ -323,8 +334,8 @@ private:
         return middle(from, last);
     }
 
-    const Vec3* ctrl(std::size_t s) const { return m_prep.ctrl.data() + m_prep.first[s]; }
-    std::size_t count(std::size_t s) const { return m_prep.first[s + 1] - m_prep.first[s]; }
+    const Vec3* ctrl(std::size_t s) const { return m_prep->ctrl.data() + m_prep->first[s]; }
+    std::size_t count(std::size_t s) const { return m_prep->first[s + 1] - m_prep->first[s]; }
 
     // The run's table of (segment, u, I): I from the run's start, adaptive in each segment.
     void buildTable(std::size_t sb, std::size_t se) {
@@ -426,21 +437,19 @@ private:
 
     void append(const Vertex& v, Polyline& out) {
         out.points.push_back(v.p);
-        out.params.push_back(m_prep.t0[v.seg] + v.u * (m_prep.t1[v.seg] - m_prep.t0[v.seg]));
+        out.params.push_back(m_prep->t0[v.seg] + v.u * (m_prep->t1[v.seg] - m_prep->t0[v.seg]));
     }
 
-    const Prepared& m_prep;
-    double m_eps;
-    double m_certify;
+    const Prepared* m_prep = nullptr;
+    double m_eps = 1.0;
+    double m_certify = 1.0;
     FlattenOptions m_options;
     std::vector<Vec3> m_scratch;
     std::vector<Vec3> m_work;
     std::vector<double> m_us, m_is;
     std::vector<std::size_t> m_seg;
     std::vector<Vertex> m_pending;
-    };
-
-}  // namespace
+};
 
 std::vector<Run> splitRuns(const Prepared& p) {
     std::vector<Run> runs;
@@ -470,36 +479,45 @@ std::vector<Run> splitRuns(const Prepared& p) {
     return runs;
 }
 
-Result<Polyline> flattenPrepared(const Prepared& prep, double tolerance, FlattenOptions options) {
-    Polyline out;
-    if (prep.t0.empty()) return out;
-    if (Status ok = checkTolerance(tolerance, prep.scale); !ok) return ok.error();
-    RunFlattener flattener(prep, tolerance, options);
-    Polyline run;
+Flattener::Flattener() : m_runs(std::make_unique<RunFlattener>()) {}
+Flattener::~Flattener() = default;
+Flattener::Flattener(Flattener&&) noexcept = default;
+Flattener& Flattener::operator=(Flattener&&) noexcept = default;
+
+Status Flattener::flatten(std::span<const BezierSegment> segments, double tolerance, FlattenOptions options,
+                          Polyline& out) {
+    out.points.clear();
+    out.params.clear();
+    out.jumps.clear();
+    if (Status ok = prepareInto(segments, m_prep); !ok) return ok;
+    if (m_prep.t0.empty()) return Ok{};
+    if (Status ok = checkTolerance(tolerance, m_prep.scale); !ok) return ok;
+    m_runs->reset(m_prep, tolerance, options);
     bool jumpBefore = false;
-    for (const Run& r : splitRuns(prep)) {
-        run.points.clear();
-        run.params.clear();
-        if (Status ok = flattener.run(r.begin, r.end, run); !ok) return ok.error();
+    for (const Run& r : splitRuns(m_prep)) {
+        m_run.points.clear();
+        m_run.params.clear();
+        if (Status ok = m_runs->run(r.begin, r.end, m_run); !ok) return ok;
         // Consecutive runs share their joint vertex unless the curve jumps there.
         std::size_t from = 0;
         if (!out.points.empty()) {
             if (jumpBefore) out.jumps.push_back(out.points.size() - 1);
             else from = 1;
         }
-        out.points.insert(out.points.end(), run.points.begin() + static_cast<std::ptrdiff_t>(from), run.points.end());
-        out.params.insert(out.params.end(), run.params.begin() + static_cast<std::ptrdiff_t>(from), run.params.end());
+        out.points.insert(out.points.end(), m_run.points.begin() + static_cast<std::ptrdiff_t>(from), m_run.points.end());
+        out.params.insert(out.params.end(), m_run.params.begin() + static_cast<std::ptrdiff_t>(from), m_run.params.end());
         jumpBefore = r.jumpAfter;
     }
-    return out;
+    return Ok{};
 }
 
 }  // namespace flat
 
 Result<Polyline> flatten(std::span<const BezierSegment> segments, double tolerance, FlattenOptions options) {
-    Result<flat::Prepared> prep = flat::prepare(segments);
-    if (!prep) return prep.error();
-    return flat::flattenPrepared(*prep, tolerance, options);
+    flat::Flattener flattener;
+    Polyline out;
+    if (Status ok = flattener.flatten(segments, tolerance, options, out); !ok) return ok.error();
+    return out;
 }
 
 Result<Polyline> flatten(const Curve& curve, double tolerance, FlattenOptions options) {

@@ -8,6 +8,7 @@
 #include "core/vec.h"
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct Prepared {
 
 /// Checks finiteness, weights > 0 and intervals; returns the homogeneous form.
 Result<Prepared> prepare(std::span<const BezierSegment> segments);
+/// The same into an existing Prepared, reusing its memory.
+Status prepareInto(std::span<const BezierSegment> segments, Prepared& p);
 /// eps finite, > 0 and >= 1e-9 * scale.
 Status checkTolerance(double tolerance, double scale);
 
@@ -72,7 +75,24 @@ struct Run {
 };
 std::vector<Run> splitRuns(const Prepared& p);
 
-/// The adaptive method on prepared segments (flatten() without the validation of segments).
-Result<Polyline> flattenPrepared(const Prepared& prep, double tolerance, FlattenOptions options);
+class RunFlattener;
+
+/// The adaptive method with its working memory kept between calls, for callers that flatten
+/// many small pieces (the incremental tessellation re-flattens a few segments per drag).
+class Flattener {
+public:
+    Flattener();
+    ~Flattener();
+    Flattener(Flattener&&) noexcept;
+    Flattener& operator=(Flattener&&) noexcept;
+
+    /// As core::flatten(segments, tolerance, options), into out (cleared first).
+    Status flatten(std::span<const BezierSegment> segments, double tolerance, FlattenOptions options, Polyline& out);
+
+private:
+    Prepared m_prep;
+    Polyline m_run;
+    std::unique_ptr<RunFlattener> m_runs;
+};
 
 }  // namespace curvedit::core::flat

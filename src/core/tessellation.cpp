@@ -1,0 +1,131 @@
+// The renderer's vertex array of one curve and its incremental update (see tessellation.h).
+#include "core/tessellation.h"
+
+#include "core/flatten_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace curvedit::core {
+
+struct TessellatedCurve::Scratch {
+    flat::Flattener flattener;
+    std::vector<Polyline> polys;  // one per segment being updated
+};
+
+namespace {
+
+// Slack slots a block gets when it is (re)sized: a drag's count changes then rarely shift.
+std::uint32_t slack(std::size_t count) { return static_cast<std::uint32_t>(std::max<std::size_t>(4, count / 4)); }
+
+// Largest float32 rounding of any point in the hull of the segment's controls (both axes).
+double floatRounding(const BezierSegment& s) {
+    double m = 0.0;
+    for (Vec2 p : s.points) m = std::max({m, std::abs(p.x), std::abs(p.y)});
+    return std::sqrt(2.0) * std::ldexp(m, -24);
+}
+
+}  // namespace
+
+TessellatedCurve::TessellatedCurve(Curve curve, double tolerance, FlattenOptions options)
+    : m_curve(std::move(curve)), m_tolerance(tolerance), m_options(options), m_scratch(std::make_unique<Scratch>()) {}
+
+TessellatedCurve::TessellatedCurve(TessellatedCurve&&) noexcept = default;
+TessellatedCurve& TessellatedCurve::operator=(TessellatedCurve&&) noexcept = default;
+TessellatedCurve::~TessellatedCurve() = default;
+
+Result<TessellatedCurve> TessellatedCurve::make(Curve curve, double tolerance, FlattenOptions options) {
+    if (Status ok = flat::checkTolerance(tolerance, 0.0); !ok) return ok.error();
+    TessellatedCurve tc(std::move(curve), tolerance, options);
+    const std::size_t n = tc.m_curve.segmentCount();
+    tc.m_blocks.resize(n);
+    tc.m_scratch->polys.resize(1);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (Status ok = tc.flattenSegment(k, tc.m_scratch->polys[0]); !ok) return ok.error();
+        Block& b = tc.m_blocks[k];
+        b.first = tc.m_vertices.size();
+        b.count = 0;
+        b.capacity = static_cast<std::uint32_t>(tc.m_scratch->polys[0].points.size()) +
+                     slack(tc.m_scratch->polys[0].points.size());
+        tc.m_vertices.resize(b.first + b.capacity);
+        tc.writeBlock(k, tc.m_scratch->polys[0]);
+    }
+    tc.m_lastChange = {0, tc.m_vertices.size()};
+    return tc;
+}
+
+VertexRange TessellatedCurve::segmentRange(std::size_t k) const {
+    if (k >= m_blocks.size()) return {m_vertices.size(), 0};
+    return {m_blocks[k].first, m_blocks[k].count};
+}
+
+Status TessellatedCurve::flattenSegment(std::size_t k, Polyline& out) {
+    const BezierSegment s = m_curve.bezierSegment(k);
+    const double eps = m_tolerance - floatRounding(s);
+    if (eps < 0.5 * m_tolerance)
+        return makeError("tolerance " + std::to_string(m_tolerance) + " is below float32 resolution at the " +
+                         "coordinates of segment " + std::to_string(k));
+    return m_scratch->flattener.flatten(std::span<const BezierSegment>(&s, 1), eps, m_options, out);
+}
+
+void TessellatedCurve::writeBlock(std::size_t k, const Polyline& poly) {
+    Block& b = m_blocks[k];
+    m_vertexCount -= b.count;
+    b.count = static_cast<std::uint32_t>(poly.points.size());
+    m_vertexCount += b.count;
+    TessVertex* v = m_vertices.data() + b.first;
+    for (std::size_t i = 0; i < poly.points.size(); ++i)
+        v[i] = {static_cast<float>(poly.points[i].x), static_cast<float>(poly.points[i].y),
+                static_cast<float>(poly.params[i])};
+    std::fill(v + b.count, v + b.capacity, v[b.count - 1]);
+}
+
+Status TessellatedCurve::moveControl(std::size_t control, Vec2 value) {
+    const CurveSpec& spec = m_curve.spec();
+    const std::size_t n = spec.points.size();
+    if (control >= m_curve.controlCount())
+        return m_curve.moveControl(control, value);  // the Curve's own error message
+    const Vec2 old = control < n ? spec.points[control] : spec.tangents[control - n];
+    if (Status ok = m_curve.moveControl(control, value); !ok) return ok;
+
+    // Flatten everything first, so that a failure changes nothing.
+    const std::vector<std::size_t> segs = m_curve.supportSegments(control);
+    if (m_scratch->polys.size() < segs.size()) m_scratch->polys.resize(segs.size());
+    for (std::size_t j = 0; j < segs.size(); ++j) {
+        if (Status ok = flattenSegment(segs[j], m_scratch->polys[j]); !ok) {
+            (void)m_curve.moveControl(control, old);
+            return ok;
+        }
+    }
+
+    bool shifted = false;
+    for (std::size_t j = 0; j < segs.size(); ++j) {
+        const std::size_t k = segs[j];
+        const std::size_t count = m_scratch->polys[j].points.size();
+        Block& b = m_blocks[k];
+        if (count > b.capacity) {
+            // Outgrown: give the block new slack and shift the tail (the one O(n) step).
+            const std::uint32_t grown = static_cast<std::uint32_t>(count) + slack(count);
+            const std::size_t delta = grown - b.capacity;
+            m_vertices.insert(m_vertices.begin() + static_cast<std::ptrdiff_t>(b.first + b.capacity), delta, TessVertex{});
+            for (std::size_t later = k + 1; later < m_blocks.size(); ++later) m_blocks[later].first += delta;
+            b.capacity = grown;
+            shifted = true;
+        }
+        writeBlock(k, m_scratch->polys[j]);
+    }
+
+    m_lastShifted = shifted;
+    if (segs.empty()) {
+        m_lastChange = {0, 0};
+    } else {
+        const std::size_t lo = m_blocks[segs.front()].first;  // segs ascend
+        const Block& last = m_blocks[segs.back()];
+        const std::size_t hi = shifted ? m_vertices.size() : last.first + last.capacity;
+        m_lastChange = {lo, hi - lo};
+    }
+    return Ok{};
+}
+
+}  // namespace curvedit::core

@@ -1,0 +1,108 @@
+// What the renderer uploads for one curve: float32 vertices (x, y, t) in one contiguous array,
+// with a vertex range per segment, kept up to date incrementally while a control is dragged.
+//
+// Layout. Segment k owns a block of slots [first_k, first_k + capacity_k). Its polyline (the
+// adaptive flattening of that segment alone, flatten.h, both end points included) fills the
+// first count_k >= 2 slots; the rest of the block repeats the last vertex. So the whole array is
+// one valid line strip (repeated vertices draw nothing), and segmentRange(k) names the exact
+// vertices of segment k for multi-draw or highlighting. Blocks are consecutive and in order.
+//
+// Incremental update. moveControl(i) moves the control (Curve::moveControl, O(1)), re-extracts
+// and re-flattens only Curve::supportSegments(i) (at most degree+1 segments for B-splines) and
+// rewrites only their blocks. A block whose new count fits its capacity changes in place; one
+// that outgrows it gets a larger capacity (its new count plus a quarter, at least 4 slots of
+// slack) and the tail of the array is shifted: the only O(n) step, and rare, because a block's
+// slack absorbs the count changes of a drag. lastChange() tells the renderer which slots to
+// re-upload.
+//
+// Tolerance. Vertices are computed in double and proven within eps there; rounding to float32
+// moves a vertex by up to |coordinate| 2^-24 per axis. That rounding is taken out of the budget:
+// each segment is flattened to eps - sqrt(2) 2^-24 max|control coordinate|, so the uploaded
+// polyline keeps eps too. If that leaves less than half of eps (coordinates beyond ~2.9e6 eps),
+// the tolerance is refused.
+//
+// The t of a vertex is the float32 of the curve parameter (exact to 2^-24 relative).
+#pragma once
+#include "core/curve.h"
+#include "core/flatten.h"
+#include "core/result.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace curvedit::core {
+
+/// One vertex as uploaded: position in document units and the curve parameter.
+struct TessVertex {
+    float x = 0.0f;
+    float y = 0.0f;
+    float t = 0.0f;
+    bool operator==(const TessVertex&) const = default;
+};
+static_assert(sizeof(TessVertex) == 12, "three packed floats, the renderer's vertex layout");
+
+/// A range of vertex slots [first, first + count).
+struct VertexRange {
+    std::size_t first = 0;
+    std::size_t count = 0;
+    bool operator==(const VertexRange&) const = default;
+};
+
+class TessellatedCurve {
+public:
+    /// Flattens every segment of `curve` to `tolerance` (document units, > 0; see the header
+    /// comment for the float32 budget). Errors: a bad tolerance, as flatten() reports it.
+    static Result<TessellatedCurve> make(Curve curve, double tolerance, FlattenOptions options = {});
+
+    TessellatedCurve(TessellatedCurve&&) noexcept;
+    TessellatedCurve& operator=(TessellatedCurve&&) noexcept;
+    ~TessellatedCurve();
+
+    const Curve& curve() const { return m_curve; }
+    double tolerance() const { return m_tolerance; }
+    std::size_t segmentCount() const { return m_blocks.size(); }
+
+    /// Every slot, padding included: one line strip.
+    std::span<const TessVertex> vertices() const { return m_vertices; }
+    /// The vertices of segment k (k < segmentCount()): count >= 2, from its start to its end.
+    VertexRange segmentRange(std::size_t k) const;
+    /// Total number of real vertices (the sum of the segment ranges' counts).
+    std::size_t vertexCount() const { return m_vertexCount; }
+
+    /// Moves control i to `value` and re-flattens the segments it shapes. Errors (nothing is
+    /// changed then): as Curve::moveControl (bad index, non-finite value), or coordinates too
+    /// large for the float32 budget.
+    Status moveControl(std::size_t control, Vec2 value);
+    /// Slots written by the last successful moveControl() (the whole array after make()).
+    VertexRange lastChange() const { return m_lastChange; }
+    /// Whether the last moveControl() shifted the tail (some block outgrew its capacity).
+    bool lastChangeShifted() const { return m_lastShifted; }
+
+private:
+    struct Block {
+        std::size_t first = 0;
+        std::uint32_t count = 0;
+        std::uint32_t capacity = 0;
+    };
+
+    TessellatedCurve(Curve curve, double tolerance, FlattenOptions options);
+    Status flattenSegment(std::size_t k, Polyline& out);
+    void writeBlock(std::size_t k, const Polyline& poly);  // poly must fit block k's capacity
+
+    Curve m_curve;
+    double m_tolerance;
+    FlattenOptions m_options;
+    std::vector<TessVertex> m_vertices;
+    std::vector<Block> m_blocks;
+    std::size_t m_vertexCount = 0;
+    VertexRange m_lastChange;
+    bool m_lastShifted = false;
+    // Working memory reused by every update.
+    struct Scratch;
+    std::unique_ptr<Scratch> m_scratch;
+};
+
+}  // namespace curvedit::core

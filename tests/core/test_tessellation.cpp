@@ -1,0 +1,177 @@
+// The renderer's vertex array: layout, the float32 tolerance, and incremental updates that equal
+// a full re-flatten vertex for vertex while touching only the moved control's segments.
+#include "core/flatten.h"
+#include "core/tessellation.h"
+#include "core/curve_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace curvedit::core {
+namespace {
+
+using testing::mustMake;
+
+TessellatedCurve mustTessellate(const Curve& c, double eps) {
+    Result<TessellatedCurve> t = TessellatedCurve::make(c, eps);
+    if (!t) throw std::runtime_error(t.error().message);
+    return std::move(t).value();
+}
+
+std::vector<TessVertex> segmentVertices(const TessellatedCurve& t, std::size_t k) {
+    const VertexRange r = t.segmentRange(k);
+    return {t.vertices().begin() + static_cast<std::ptrdiff_t>(r.first),
+            t.vertices().begin() + static_cast<std::ptrdiff_t>(r.first + r.count)};
+}
+
+void expectLayout(const TessellatedCurve& t) {
+    std::size_t expectedFirst = 0, total = 0;
+    for (std::size_t k = 0; k < t.segmentCount(); ++k) {
+        const VertexRange r = t.segmentRange(k);
+        ASSERT_GE(r.count, 2u);
+        ASSERT_GE(r.first, expectedFirst);
+        // Padding between blocks repeats the previous block's last vertex: one valid strip.
+        for (std::size_t i = expectedFirst; i < r.first; ++i) ASSERT_EQ(t.vertices()[i], t.vertices()[expectedFirst - 1]);
+        const BezierSegment s = t.curve().bezierSegment(k);
+        EXPECT_EQ(t.vertices()[r.first].x, static_cast<float>(s.points.front().x));
+        EXPECT_EQ(t.vertices()[r.first + r.count - 1].y, static_cast<float>(s.points.back().y));
+        EXPECT_EQ(t.vertices()[r.first].t, static_cast<float>(s.t0));
+        expectedFirst = r.first + r.count;
+        total += r.count;
+    }
+    EXPECT_EQ(total, t.vertexCount());
+    for (std::size_t i = expectedFirst; i < t.vertices().size(); ++i) ASSERT_EQ(t.vertices()[i], t.vertices()[expectedFirst - 1]);
+}
+
+// Every segment's float32 polyline, read back as double, keeps the tolerance (both directions).
+void expectWithinTolerance(const TessellatedCurve& t, double eps) {
+    for (std::size_t k = 0; k < t.segmentCount(); ++k) {
+        Polyline p;
+        for (const TessVertex& v : segmentVertices(t, k)) {
+            p.points.push_back(Vec2(v.x, v.y));
+            p.params.push_back(v.t);
+        }
+        BezierSegment s = t.curve().bezierSegment(k);
+        // The float t of the ends may round; measure against the segment's own float interval.
+        s.t0 = p.params.front();
+        s.t1 = p.params.back();
+        for (double& q : p.params) q = std::clamp(q, s.t0, s.t1);
+        EXPECT_LE(measureDeviation(std::span<const BezierSegment>(&s, 1), p, 4000).max(), eps) << "segment " << k;
+    }
+}
+
+TEST(Tessellation, LayoutOfEveryFamily) {
+    std::mt19937 rng(11);
+    for (CurveType type : {CurveType::Polyline, CurveType::Hermite, CurveType::Bezier, CurveType::CatmullRom,
+                           CurveType::BSpline, CurveType::Nurbs}) {
+        for (bool closed : {false, true}) {
+            const Curve c = mustMake(testing::randomSpec(rng, type, 8, 3, closed));
+            const TessellatedCurve t = mustTessellate(c, 0.05);
+            SCOPED_TRACE(::testing::Message() << toString(type) << " closed " << closed);
+            EXPECT_EQ(t.segmentCount(), c.segmentCount());
+            expectLayout(t);
+            expectWithinTolerance(t, 0.05);
+            EXPECT_EQ(t.lastChange(), (VertexRange{0, t.vertices().size()}));
+        }
+    }
+}
+
+// Far from the origin float32 rounding is a sizeable part of eps (1e4 * 2^-24 = 6e-4 = 6% of
+// 0.01); the budget keeps the uploaded vertices within eps anyway.
+TEST(Tessellation, Float32RoundingIsInTheBudget) {
+    std::mt19937 rng(12);
+    CurveSpec s = testing::randomSpec(rng, CurveType::BSpline, 12, 3);
+    for (Vec2& p : s.points) p += Vec2(1e4, -1e4);
+    const TessellatedCurve t = mustTessellate(mustMake(s), 0.01);
+    expectWithinTolerance(t, 0.01);
+    // And where the budget cannot be met the tolerance is refused.
+    for (Vec2& p : s.points) p *= 1e4;
+    Result<TessellatedCurve> far = TessellatedCurve::make(mustMake(s), 0.01);
+    ASSERT_FALSE(far.ok());
+    EXPECT_NE(far.error().message.find("float32"), std::string::npos);
+}
+
+// The contract: after any sequence of moves, the array equals a full re-flatten of the
+// moved curve vertex for vertex, and only lastChange() differs from before each move.
+TEST(Tessellation, IncrementalUpdateEqualsFullReflatten) {
+    std::mt19937 rng(13);
+    struct Case {
+        CurveType type;
+        int degree;
+        bool closed;
+    };
+    for (const Case& k : {Case{CurveType::BSpline, 3, false}, Case{CurveType::BSpline, 5, false},
+                          Case{CurveType::BSpline, 3, true}, Case{CurveType::Nurbs, 2, false},
+                          Case{CurveType::CatmullRom, 3, false}, Case{CurveType::CatmullRom, 3, true},
+                          Case{CurveType::Hermite, 3, false}, Case{CurveType::Bezier, 3, false},
+                          Case{CurveType::Polyline, 1, true}}) {
+        SCOPED_TRACE(::testing::Message() << toString(k.type) << " degree " << k.degree << " closed " << k.closed);
+        const Curve c = mustMake(testing::randomSpec(rng, k.type, 24, k.degree, k.closed));
+        TessellatedCurve t = mustTessellate(c, 0.1);
+        std::uniform_int_distribution<std::size_t> pick(0, c.controlCount() - 1);
+        std::normal_distribution<double> small(0.0, 3.0);
+        std::uniform_real_distribution<double> far(-400.0, 400.0);
+        bool sawShift = false;
+        for (int move = 0; move < 24; ++move) {
+            const std::size_t i = pick(rng);
+            const CurveSpec& spec = t.curve().spec();
+            const Vec2 old = i < spec.points.size() ? spec.points[i] : spec.tangents[i - spec.points.size()];
+            // Mostly drag-sized steps, sometimes a jump that makes a segment much longer.
+            const Vec2 to = move % 6 == 5 ? Vec2(far(rng), far(rng)) : old + Vec2(small(rng), small(rng));
+            const std::vector<TessVertex> before(t.vertices().begin(), t.vertices().end());
+            ASSERT_TRUE(t.moveControl(i, to).ok());
+            const VertexRange ch = t.lastChange();
+            sawShift = sawShift || t.lastChangeShifted();
+            if (!t.lastChangeShifted()) {
+                ASSERT_EQ(before.size(), t.vertices().size());
+                for (std::size_t s = 0; s < before.size(); ++s)
+                    if (s < ch.first || s >= ch.first + ch.count) ASSERT_EQ(before[s], t.vertices()[s]) << "slot " << s;
+            } else {
+                for (std::size_t s = 0; s < ch.first; ++s) ASSERT_EQ(before[s], t.vertices()[s]) << "slot " << s;
+            }
+            // Full re-flatten of the same curve.
+            const TessellatedCurve fresh = mustTessellate(mustMake(t.curve().spec()), 0.1);
+            ASSERT_EQ(fresh.segmentCount(), t.segmentCount());
+            for (std::size_t s = 0; s < t.segmentCount(); ++s)
+                ASSERT_EQ(segmentVertices(t, s), segmentVertices(fresh, s)) << "segment " << s << " after move " << move;
+            EXPECT_EQ(fresh.vertexCount(), t.vertexCount());
+            expectLayout(t);
+        }
+        // The long jumps grow some block beyond its slack at least once per curve family here.
+        if (k.type != CurveType::Polyline) EXPECT_TRUE(sawShift);
+    }
+}
+
+TEST(Tessellation, OnlyTheSupportIsRewritten) {
+    std::mt19937 rng(14);
+    const Curve c = mustMake(testing::randomSpec(rng, CurveType::BSpline, 200, 3));
+    TessellatedCurve t = mustTessellate(c, 0.1);
+    const std::size_t i = 100;
+    ASSERT_TRUE(t.moveControl(i, c.points()[i] + Vec2(0.5, -0.5)).ok());
+    const std::vector<std::size_t> segs = c.supportSegments(i);
+    ASSERT_FALSE(t.lastChangeShifted());
+    const VertexRange expected{t.segmentRange(segs.front()).first,
+                               t.segmentRange(segs.back() + 1).first - t.segmentRange(segs.front()).first};
+    EXPECT_EQ(t.lastChange(), expected);
+    EXPECT_LT(t.lastChange().count, t.vertices().size() / 20);
+}
+
+TEST(Tessellation, ErrorsChangeNothing) {
+    std::mt19937 rng(15);
+    const Curve c = mustMake(testing::randomSpec(rng, CurveType::BSpline, 10, 3));
+    EXPECT_FALSE(TessellatedCurve::make(c, 0.0).ok());
+    EXPECT_FALSE(TessellatedCurve::make(c, std::nan("")).ok());
+    TessellatedCurve t = mustTessellate(c, 0.1);
+    const std::vector<TessVertex> before(t.vertices().begin(), t.vertices().end());
+    EXPECT_FALSE(t.moveControl(10, Vec2(0, 0)).ok());
+    EXPECT_FALSE(t.moveControl(3, Vec2(std::nan(""), 0)).ok());
+    // Too far for float32 at this tolerance: refused, and the control stays where it was.
+    Status far = t.moveControl(3, Vec2(1e9, 0));
+    EXPECT_FALSE(far.ok());
+    EXPECT_EQ(t.curve().points()[3], c.points()[3]);
+    EXPECT_EQ(before, std::vector<TessVertex>(t.vertices().begin(), t.vertices().end()));
+}
+
+}  // namespace
+}  // namespace curvedit::core
