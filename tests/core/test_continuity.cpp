@@ -88,7 +88,9 @@ TEST(Continuity, CatmullRomAndHermiteAreC1) {
                 EXPECT_NEAR(j.tangentAngle, 0.0, 1e-12);
                 EXPECT_NEAR(j.tangentLengthRatio, 1.0, 1e-12);
             }
-            if (closed) EXPECT_TRUE(joints.back().seam);
+            if (closed) {
+                EXPECT_TRUE(joints.back().seam);
+            }
         }
     }
 }
