@@ -6,27 +6,38 @@
 #include "core/bounds.h"
 #include "core/number_format.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <limits>
 
 namespace curvedit::core {
 
 namespace {
 
-// Best point over all segments whose control box is within `limit` of p.
+// Best point over all segments whose control box is within `limit` of p. Segments are solved
+// nearest box first, so that the best distance found early prunes the others.
 std::optional<NearestPoint> searchSegments(const Curve& curve, Vec2 p, double limit) {
-    std::optional<NearestPoint> best;
+    struct Candidate {
+        double boxDistance;
+        std::size_t index;
+        BezierSegment segment;
+    };
+    std::vector<Candidate> candidates;
     for (std::size_t k = 0; k < curve.segmentCount(); ++k) {
-        const BezierSegment seg = curve.bezierSegment(k);
-        const double bound = best ? best->distance : limit;
-        if (controlBox(seg).distanceTo(p) > bound) continue;
-        NearestPoint n = nearestOnSegment(seg, p);
+        BezierSegment seg = curve.bezierSegment(k);
+        const double d = controlBox(seg).distanceTo(p);
+        if (d <= limit) candidates.push_back({d, k, std::move(seg)});
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.boxDistance < b.boxDistance; });
+    std::optional<NearestPoint> best;
+    for (const Candidate& c : candidates) {
+        if (best && c.boxDistance > best->distance) break;  // this and every later box is farther
+        NearestPoint n = nearestOnSegment(c.segment, p);
         if (n.distance > limit) continue;
-        // Strictly nearer only: among equal distances the earlier segment (smaller t) stays.
-        if (!best || n.distance < best->distance) {
-            n.segment = k;
-            best = n;
-        }
+        n.segment = c.index;
+        if (!best || n.distance < best->distance || (n.distance == best->distance && n.t < best->t)) best = n;
     }
     return best;
 }

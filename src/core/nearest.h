@@ -6,7 +6,8 @@
 // polynomial equation in u (degree 2d-1, or 3d-1 for rational segments), solved for all its roots
 // in [0, 1] by Bernstein subdivision (bernstein_poly.h), so loops, cusps (s' = 0) and several
 // equally near points cannot hide the global minimum. Segments whose control box is farther than
-// the best distance so far are skipped: the segment lies inside its control box.
+// the best distance so far are skipped (the segment lies inside its control box); the nearest
+// boxes are solved first.
 // Accuracy: t to ~1e-14 of the segment's parameter length at a simple minimum; the distance to
 // rounding (~1e-15 relative to the coordinates). Ties go to the smallest t.
 #pragma once
