@@ -148,7 +148,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
     svg += " version=\"1.1\" width=\"" + num(width) + "\" height=\"" + num(height) + "\" viewBox=\"" + num(lo.x) + " " +
            num(lo.y) + " " + num(width) + " " + num(height) + "\">\n";
     if (options.controlPolygons) {
-        svg += "  <g id=\"control-polygons\" inkscape:groupmode=\"layer\" inkscape:label=\"Control polygons\" fill=\"none\" "
+        svg += "  <g id=\"control-polygons\" class=\"curvedit-helper\" inkscape:groupmode=\"layer\" inkscape:label=\"Control polygons\" fill=\"none\" "
                "stroke=\"#9a9a9a\" stroke-width=\"" + num(stroke / 2) + "\" stroke-dasharray=\"" + num(stroke * 2) + "," + num(stroke * 2) + "\">\n";
         for (const Item& item : items) {
             const auto& s = item.entry->spec;
@@ -172,7 +172,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
     }
     svg += "  </g>\n";
     if (options.controlPoints) {
-        svg += "  <g id=\"control-points\" inkscape:groupmode=\"layer\" inkscape:label=\"Control points\" fill=\"#ffffff\" "
+        svg += "  <g id=\"control-points\" class=\"curvedit-helper\" inkscape:groupmode=\"layer\" inkscape:label=\"Control points\" fill=\"#ffffff\" "
                "stroke=\"#333333\" stroke-width=\"" + num(stroke / 2) + "\">\n";
         for (const Item& item : items)
             for (const Vec2 p : item.entry->spec.points)

@@ -402,6 +402,9 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
             Frame frame{tag->name, stack.empty() ? Affine{} : stack.back().transform, !stack.empty() && stack.back().hidden};
             static const std::vector<std::string> hiddenContainers = {"defs", "clipPath", "mask", "symbol", "marker", "pattern", "metadata"};
             if (std::find(hiddenContainers.begin(), hiddenContainers.end(), tag->name) != hiddenContainers.end()) frame.hidden = true;
+            // The control polygon and point layers of our own export are pictures of controls,
+            // not curves: importing them would add a curve per control polygon.
+            if (const std::string* cls = attr("class"); cls && cls->find("curvedit-helper") != std::string::npos) frame.hidden = true;
             if (const std::string* t = attr("transform")) {
                 const auto m = parseTransform(*t);
                 if (!m) throw Failure{sourceName + ":" + std::to_string(line) + ": <" + tag->name + "> transform=\"" + *t + "\": not an SVG transform list"};

@@ -22,7 +22,8 @@ struct SvgImportOptions {
 /// One subpath as a curve spec, its coordinates taken as they are (no transform, no flip).
 core::Result<core::CurveSpec> curveFromSubpath(const Subpath& subpath, const SvgImportOptions& options);
 
-/// Parses an SVG document: <path d> elements outside <defs> and similar non-rendered containers,
+/// Parses an SVG document: <path d> elements outside <defs> and similar non-rendered containers
+/// (and outside the class="curvedit-helper" layers of our own export: control polygons),
 /// with the transform attributes of the path and its ancestors applied, and y flipped so that
 /// the picture keeps its look with the document's y axis pointing up (y_doc = minY + maxY - y
 /// of the viewBox; without one, of height, else of the paths' own extent). Curves are named after

@@ -188,7 +188,7 @@ TEST(SvgExport, PictureGrowsBeyondTheCanvasAndLayersAreOptional) {
     o.controlPolygons = true;
     o.controlPoints = true;
     const std::string layered = svgOf(one(s), o);
-    EXPECT_CONTAINS(layered, "<g id=\"control-polygons\" inkscape:groupmode=\"layer\"");
+    EXPECT_CONTAINS(layered, "<g id=\"control-polygons\" class=\"curvedit-helper\" inkscape:groupmode=\"layer\"");
     EXPECT_CONTAINS(layered, "<circle cx=\"-100\" cy=\"700\"");
 }
 
