@@ -22,6 +22,9 @@ struct View {
     }
     /// Device pixels per document unit.
     double framebufferZoom() const { return camera.zoom * pixelScale; }
+    /// Document-unit tolerance for tessellating so that the error is `pixels` device pixels on
+    /// screen (issue: 0.25 px), whatever the zoom and HiDPI scale.
+    double tessellationTolerance(double pixels = 0.25) const { return pixels / framebufferZoom(); }
     /// Framebuffer position of the camera centre (where document point camera.center lands).
     core::Vec2 centerOnFramebuffer() const { return worldToFramebuffer(camera.center); }
 
