@@ -1,0 +1,54 @@
+// Recovery files for autosave: where they live, writing them atomically, finding them after a
+// crash. The model decides when to autosave; this file only knows how and where.
+//
+// A recovery file is an ordinary curvedit document (it opens as one) with one more top-level
+// key, "curveditRecovery": {"document": "/abs/path.json" or null, "savedAt": unix seconds}.
+// It lives next to its document as ".<file name>.recovery", or, for untitled documents and
+// folders we may not write to, in $XDG_STATE_HOME/curvedit (default ~/.local/state/curvedit).
+#pragma once
+#include "core/result.h"
+#include "model/document.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+namespace curvedit::io {
+
+/// $XDG_STATE_HOME/curvedit if that is an absolute path, else $HOME/.local/state/curvedit.
+std::filesystem::path stateDirectory();
+
+/// The recovery file of a document: next to it if its folder is writable, else in the state
+/// directory under a name made unique by a hash of the document's absolute path.
+std::filesystem::path recoveryPathFor(const std::filesystem::path& document);
+
+/// A fresh recovery file name for an untitled document of this process, in the state directory.
+std::filesystem::path untitledRecoveryPath();
+
+/// Writes the document with its recovery metadata atomically (temp, fsync, rename) to
+/// recoveryPath, creating the state directory if needed (mode 0700: documents are private).
+core::Status writeRecovery(const model::Document& doc, const std::optional<std::filesystem::path>& document,
+                           const std::filesystem::path& recoveryPath);
+
+struct RecoveryFile {
+    std::filesystem::path path;                     ///< the recovery file itself
+    std::optional<std::filesystem::path> document;  ///< what it recovers; none for untitled
+    std::int64_t savedAt = 0;                       ///< unix seconds, as written
+};
+
+/// Loads a recovery file as the document it holds (the metadata key removed), validated like
+/// any document; also gives its metadata.
+core::Result<model::Document> readRecovery(const std::filesystem::path& recoveryPath, RecoveryFile* info = nullptr);
+
+/// The recovery file left for this document (in either place), if any.
+std::optional<RecoveryFile> findRecovery(const std::filesystem::path& document);
+
+/// Recovery files of untitled documents in the state directory, newest first.
+std::vector<RecoveryFile> findUntitledRecoveries();
+
+/// Deletes a recovery file (after a successful save, or when the user declines it); a missing
+/// file is fine.
+core::Status removeRecovery(const std::filesystem::path& recoveryPath);
+
+}  // namespace curvedit::io
