@@ -33,8 +33,8 @@ CanvasPainter::CanvasPainter(model::Editor& model) : m_model(model) {
 
 CanvasPainter::~CanvasPainter() { m_model.removeObserver(this); }
 
-double CanvasPainter::toleranceForZoom(double zoom) {
-    const double wanted = 0.25 / zoom;  // document units that are 0.25 px on screen
+double CanvasPainter::toleranceForZoom(double deviceZoom) {
+    const double wanted = 0.25 / deviceZoom;  // document units that are 0.25 px on screen
     return std::exp2(std::floor(std::log2(wanted)));
 }
 
@@ -87,10 +87,10 @@ void CanvasPainter::reflatten(std::size_t index) {
     m_lastUpdateVertices += verts.size();
 }
 
-void CanvasPainter::update(double zoom) {
+void CanvasPainter::update(double deviceZoom) {
     m_lastUpdateVertices = 0;
     if (m_curves.size() != m_model.curveCount()) documentReset();
-    const double tolerance = toleranceForZoom(zoom);
+    const double tolerance = toleranceForZoom(deviceZoom);
     if (tolerance != m_tolerance) {
         m_tolerance = tolerance;
         for (CurveGeometry& g : m_curves) g.dirty = true;

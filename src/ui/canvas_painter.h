@@ -35,12 +35,13 @@ public:
     CanvasPainter(const CanvasPainter&) = delete;
     CanvasPainter& operator=(const CanvasPainter&) = delete;
 
-    /// The tessellation tolerance for a zoom: 0.25 px on screen, rounded down to a power of two
-    /// of document units so that small zoom changes keep the tessellation (error 0.125-0.25 px).
-    static double toleranceForZoom(double zoom);
+    /// The tessellation tolerance for a zoom in device pixels per unit: 0.25 device pixels,
+    /// rounded down to a power of two of document units so that small zoom changes keep the
+    /// tessellation (the error on screen stays between 0.125 and 0.25 px).
+    static double toleranceForZoom(double deviceZoom);
 
     /// Re-flattens what changed (or everything, if the zoom asks for another tolerance).
-    void update(double zoom);
+    void update(double deviceZoom);
     /// Draws grid, hulls, control polygons, curves, handles and points. Call between
     /// Renderer::beginFrame and endFrame.
     void paint(render::Renderer& renderer, const PaintOptions& options) const;

@@ -402,7 +402,7 @@ void Editor::layoutAndPanels(float menuHeight) {
         info.segments = m_model.curve(*c).segmentCount();
         info.chords = m_painter->chordCount(*c);
     }
-    info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom);
+    info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom * m_pixelScale);
     info.zoom = m_camera.zoom;
     info.message = m_message;
     info.messageIsError = m_messageIsError;
@@ -537,7 +537,8 @@ void Editor::renderCanvas(const FrameTarget& target) {
     view.pixelScale = target.pixelScale;
     view.framebufferWidth = target.width;
     view.framebufferHeight = target.height;
-    m_painter->update(m_camera.zoom);
+    m_pixelScale = target.pixelScale;
+    m_painter->update(m_camera.zoom * target.pixelScale);  // 0.25 device pixels
     m_renderer->beginFrame(view);
     PaintOptions options;
     options.controlPolygon = m_view.controlPolygon;

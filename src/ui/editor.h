@@ -83,6 +83,7 @@ public:
     ViewOptions& viewOptions() { return m_view; }
     ItemLocator& locator() { return m_locator; }
     const CanvasController& canvas() const { return m_canvas; }
+    const FileDialog& fileDialog() const { return m_fileDialog; }
     /// The canvas area of the last frame, ImGui units.
     Rect canvasRect() const { return m_canvasRect; }
     /// Screen position (ImGui units) where a control is drawn (a Hermite tangent: its handle).
@@ -140,7 +141,8 @@ private:
     bool m_confirmRequested = false;
     bool m_quitConfirmed = false;
     bool m_fitPending = true;
-    bool m_dragTangent = false;  // the current drag moves a Hermite tangent handle
+    bool m_dragTangent = false;
+    double m_pixelScale = 1.0;  // device pixels per ImGui unit, of the last frame drawn  // the current drag moves a Hermite tangent handle
     std::optional<std::filesystem::path> m_path;
     std::vector<std::string> m_recent;
     std::string m_message;

@@ -1,0 +1,354 @@
+// The "B-spline patch" window: widgets, pointer gestures (pick, drag in the view plane, orbit,
+// pan, zoom) and the offscreen render shown as an image.
+#include "ui/patch_view.h"
+
+#include "render/texture_target.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+namespace curvedit::ui {
+namespace {
+
+constexpr int kBezierSizes[] = {4, 7, 10, 13, 16};
+constexpr const char* kTypeLabels[] = {"B-spline", "B\xC3\xA9zier"};  // UTF-8, in the built-in font
+constexpr glm::dvec2 kDefaultViewport{560.0, 420.0};
+// A click that moves less than this is a click, not an orbit (it clears the selection).
+constexpr double kClickSlop = 3.0;
+
+int nearestBezierSize(int n) {
+    int best = kBezierSizes[0];
+    for (int s : kBezierSizes)
+        if (std::abs(s - n) < std::abs(best - n)) best = s;
+    return best;
+}
+
+core::PatchGrid makeWave(core::PatchType type, int rows, int cols) {
+    // The sizes are checked by the callers, so the wave cannot fail; a 4x4 B-spline is the last
+    // resort should that ever change.
+    auto grid = render::wavePatchGrid(type, rows, cols);
+    if (grid) return std::move(grid).value();
+    return render::wavePatchGrid(core::PatchType::BSpline, 4, 4).value();
+}
+
+// Saves and restores what the 3D render changes that the rest of the frame relies on.
+class GlStateGuard {
+public:
+    GlStateGuard() {
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_drawFbo);
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &m_readFbo);
+        glGetIntegerv(GL_VIEWPORT, m_viewport);
+        glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &m_vao);
+        m_blend = glIsEnabled(GL_BLEND);
+        m_scissor = glIsEnabled(GL_SCISSOR_TEST);
+        m_depth = glIsEnabled(GL_DEPTH_TEST);
+        m_cull = glIsEnabled(GL_CULL_FACE);
+    }
+    ~GlStateGuard() {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m_drawFbo));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(m_readFbo));
+        glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
+        glUseProgram(static_cast<GLuint>(m_program));
+        glBindVertexArray(static_cast<GLuint>(m_vao));
+        enable(GL_BLEND, m_blend);
+        enable(GL_SCISSOR_TEST, m_scissor);
+        enable(GL_DEPTH_TEST, m_depth);
+        enable(GL_CULL_FACE, m_cull);
+    }
+    GlStateGuard(const GlStateGuard&) = delete;
+    GlStateGuard& operator=(const GlStateGuard&) = delete;
+
+private:
+    static void enable(GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); }
+    GLint m_drawFbo = 0, m_readFbo = 0, m_viewport[4] = {0, 0, 0, 0}, m_program = 0, m_vao = 0;
+    GLboolean m_blend = GL_FALSE, m_scissor = GL_FALSE, m_depth = GL_FALSE, m_cull = GL_FALSE;
+};
+
+}  // namespace
+
+/// GL objects, made on the first render (the rest of the view works without a context).
+struct PatchView::Gpu {
+    render::SurfacePass pass;
+    std::optional<render::TextureTarget> target;
+};
+
+PatchView::PatchView() : m_grid(makeWave(core::PatchType::BSpline, 6, 6)) {
+    m_camera.viewportSize = kDefaultViewport;
+    rebuild();
+    resetCamera();
+}
+
+PatchView::~PatchView() = default;
+
+void PatchView::rebuild() {
+    m_scene = render::buildPatchScene(m_grid, m_resolution);
+    m_sceneStale = true;
+}
+
+void PatchView::resetCamera() {
+    const render::OrbitCamera defaults;
+    m_camera.yaw = defaults.yaw;
+    m_camera.pitch = defaults.pitch;
+    m_camera.frame(m_scene.centre, m_scene.radius);
+}
+
+void PatchView::setViewportSize(glm::dvec2 size) { m_camera.viewportSize = glm::max(size, glm::dvec2(1.0)); }
+
+void PatchView::setType(core::PatchType type) {
+    int rows = m_grid.rows(), cols = m_grid.cols();
+    if (type == core::PatchType::Bezier) {
+        rows = nearestBezierSize(rows);
+        cols = nearestBezierSize(cols);
+    }
+    m_grid = makeWave(type, rows, cols);
+    m_hovered = m_selected = -1;
+    m_gesture = Gesture::None;
+    rebuild();
+}
+
+void PatchView::setSize(int rows, int cols) {
+    rows = std::clamp(rows, kMinSize, kMaxSize);
+    cols = std::clamp(cols, kMinSize, kMaxSize);
+    if (m_grid.type() == core::PatchType::Bezier) {
+        rows = nearestBezierSize(rows);
+        cols = nearestBezierSize(cols);
+    }
+    if (rows == m_grid.rows() && cols == m_grid.cols()) return;
+    m_grid = makeWave(m_grid.type(), rows, cols);
+    m_hovered = m_selected = -1;
+    m_gesture = Gesture::None;
+    rebuild();
+}
+
+void PatchView::setResolution(int resolution) {
+    resolution = std::clamp(resolution, kMinResolution, kMaxResolution);
+    if (resolution == m_resolution) return;
+    m_resolution = resolution;
+    rebuild();
+}
+
+void PatchView::setControl(int index, const core::Vec3d& position) {
+    if (index < 0 || index >= m_grid.rows() * m_grid.cols()) return;
+    if (!std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(position.z)) return;
+    m_grid.setControl(index / m_grid.cols(), index % m_grid.cols(), position);
+    rebuild();
+}
+
+bool PatchView::handleInput(const PatchPointer& pointer) {
+    const bool pressed = pointer.left && !m_wasLeft;
+    const bool released = !pointer.left && m_wasLeft;
+    const bool panPressed = pointer.pan && !m_wasPan;
+    m_wasLeft = pointer.left;
+    m_wasPan = pointer.pan;
+    const glm::dvec2 delta = pointer.position - m_last;
+    m_last = pointer.position;
+    bool changed = false;
+    const auto& controls = m_grid.controls();
+
+    switch (m_gesture) {
+    case Gesture::None:
+        if (pressed && pointer.hovered) {
+            m_pressAt = pointer.position;
+            if (auto hit = m_camera.pick(controls, pointer.position, kPickRadius)) {
+                m_gesture = Gesture::DragPoint;
+                m_selected = static_cast<int>(*hit);
+                m_dragAnchor = controls[*hit];
+                m_grabOffset = m_camera.project(m_dragAnchor)->pixel - pointer.position;
+            } else {
+                m_gesture = Gesture::Orbit;
+            }
+            changed = true;
+        } else if (panPressed && pointer.hovered) {
+            m_gesture = Gesture::Pan;
+        }
+        break;
+    case Gesture::DragPoint:
+        if (delta != glm::dvec2(0.0)) {
+            // The plane through the grabbed point facing the camera: it keeps its depth and stays
+            // exactly under the mouse.
+            setControl(m_selected, m_camera.onViewPlane(pointer.position + m_grabOffset, m_dragAnchor));
+            changed = true;
+        }
+        if (released) m_gesture = Gesture::None;
+        break;
+    case Gesture::Orbit:
+        if (delta != glm::dvec2(0.0)) {
+            m_camera.orbitByPixels(delta);
+            changed = true;
+        }
+        if (released) {
+            if (glm::length(pointer.position - m_pressAt) < kClickSlop) m_selected = -1;
+            m_gesture = Gesture::None;
+        }
+        break;
+    case Gesture::Pan:
+        if (delta != glm::dvec2(0.0)) {
+            m_camera.panByPixels(delta);
+            changed = true;
+        }
+        if (!pointer.pan) m_gesture = Gesture::None;
+        break;
+    }
+
+    if (pointer.hovered && pointer.wheel != 0.0 && m_gesture != Gesture::DragPoint) {
+        m_camera.zoomBySteps(pointer.wheel);
+        changed = true;
+    }
+    // The hovered marker: the dragged one during a drag, else whatever is under the mouse.
+    int hovered = -1;
+    if (m_gesture == Gesture::DragPoint) hovered = m_selected;
+    else if (m_gesture == Gesture::None && pointer.hovered)
+        if (auto hit = m_camera.pick(controls, pointer.position, kPickRadius)) hovered = static_cast<int>(*hit);
+    changed = changed || hovered != m_hovered;
+    m_hovered = hovered;
+    return changed;
+}
+
+core::Result<unsigned> PatchView::render(float pixelScale) {
+    if (!m_gpu) {
+        if (!m_gpuError.empty()) return core::makeError(m_gpuError);
+        auto pass = render::SurfacePass::create();
+        if (!pass) {
+            m_gpuError = pass.error().message;
+            return pass.error();
+        }
+        m_gpu = std::make_unique<Gpu>(Gpu{std::move(pass).value(), std::nullopt});
+        m_sceneStale = true;
+    }
+    const GlStateGuard guard;
+    pixelScale = pixelScale > 0.0f ? pixelScale : 1.0f;
+    const int width = std::max(1, static_cast<int>(std::lround(m_camera.viewportSize.x * pixelScale)));
+    const int height = std::max(1, static_cast<int>(std::lround(m_camera.viewportSize.y * pixelScale)));
+    if (!m_gpu->target || m_gpu->target->width() != width || m_gpu->target->height() != height) {
+        m_gpu->target.reset();  // free the old one before asking for the new
+        auto target = render::TextureTarget::create(width, height, 4);
+        if (!target) return target.error();
+        m_gpu->target.emplace(std::move(target).value());
+    }
+    if (m_sceneStale) {
+        m_gpu->pass.setScene(m_scene);
+        m_gpu->pass.setNet(m_grid.controls(), m_grid.rows(), m_grid.cols());
+        m_sceneStale = false;
+    }
+    m_gpu->target->bind();
+    m_gpu->pass.draw(m_camera, {width, height, pixelScale, true}, m_style, {m_hovered, m_selected});
+    m_gpu->target->resolve();
+    return static_cast<unsigned>(m_gpu->target->texture());
+}
+
+render::Image PatchView::readback() const {
+    if (!m_gpu || !m_gpu->target) return {};
+    const GlStateGuard guard;
+    return m_gpu->target->read();
+}
+
+void PatchView::drawControls() {
+    int type = m_grid.type() == core::PatchType::BSpline ? 0 : 1;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    if (ImGui::Combo("Type", &type, kTypeLabels, 2))
+        setType(type == 0 ? core::PatchType::BSpline : core::PatchType::Bezier);
+
+    ImGui::SameLine();
+    int size[2] = {m_grid.rows(), m_grid.cols()};
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
+    if (m_grid.type() == core::PatchType::BSpline) {
+        if (ImGui::SliderInt2("Rows x cols", size, kMinSize, kMaxSize)) setSize(size[0], size[1]);
+    } else {
+        // Bézier grids come in 3k+1 sizes: the slider moves k.
+        int k[2] = {(size[0] - 1) / 3, (size[1] - 1) / 3};
+        char label[32];
+        std::snprintf(label, sizeof label, "%d x %d", size[0], size[1]);
+        if (ImGui::SliderInt2("Patches", k, 1, (kMaxSize - 1) / 3, "%d")) setSize(3 * k[0] + 1, 3 * k[1] + 1);
+        ImGui::SameLine();
+        ImGui::TextDisabled("(%s controls)", label);
+    }
+
+    ImGui::SameLine();
+    int resolution = m_resolution;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
+    if (ImGui::SliderInt("Resolution", &resolution, kMinResolution, kMaxResolution)) setResolution(resolution);
+
+    ImGui::Checkbox("Surface", &m_style.showSurface);
+    ImGui::SameLine();
+    ImGui::Checkbox("Isolines", &m_style.showIsolines);
+    ImGui::SameLine();
+    ImGui::Checkbox("Control net", &m_style.showNet);
+    ImGui::SameLine();
+    ImGui::Checkbox("Floor", &m_style.showFloor);
+    ImGui::SameLine();
+    if (ImGui::Button("Reset view")) resetCamera();
+    ImGui::SameLine();
+    if (ImGui::Button("Reset shape")) {
+        m_grid = makeWave(m_grid.type(), m_grid.rows(), m_grid.cols());
+        rebuild();
+    }
+    drawSelectedControl();
+}
+
+void PatchView::drawSelectedControl() {
+    if (m_selected < 0 || m_selected >= m_grid.rows() * m_grid.cols()) {
+        ImGui::TextDisabled("%d x %d patches, %zu triangles. Drag a control point to move it.",
+                            m_grid.patchesU(), m_grid.patchesV(), m_scene.mesh.indices.size() / 3);
+        return;
+    }
+    const int row = m_selected / m_grid.cols(), col = m_selected % m_grid.cols();
+    const core::Vec3d p = m_grid.control(row, col);
+    double xyz[3] = {p.x, p.y, p.z};
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 18.0f);
+    char label[48];
+    std::snprintf(label, sizeof label, "P[%d][%d]", row, col);
+    if (ImGui::DragScalarN(label, ImGuiDataType_Double, xyz, 3, 0.01f, nullptr, nullptr, "%.3f"))
+        setControl(m_selected, {xyz[0], xyz[1], xyz[2]});
+}
+
+void PatchView::draw(bool* open) {
+    ImGui::SetNextWindowSize(ImVec2(620.0f, 560.0f), ImGuiCond_FirstUseEver);
+    // No scrolling: the wheel zooms the view, and the view takes whatever room is left.
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+    if (!ImGui::Begin("B-spline patch", open, flags)) {
+        ImGui::End();
+        return;
+    }
+    drawControls();
+
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 size(std::max(avail.x, 64.0f), std::max(avail.y, 64.0f));
+    // An invisible button takes the clicks so that a drag in the view never moves the window.
+    ImGui::InvisibleButton("##patch-view", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
+                               ImGuiButtonFlags_MouseButtonRight);
+    const bool hovered = ImGui::IsItemHovered();
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 max = ImGui::GetItemRectMax();
+    const ImGuiIO& io = ImGui::GetIO();
+    setViewportSize({size.x, size.y});
+    m_viewOrigin = {min.x, min.y};
+    handleInput({{io.MousePos.x - min.x, io.MousePos.y - min.y},
+                 io.MouseDown[0],
+                 io.MouseDown[1] || io.MouseDown[2],
+                 hovered ? io.MouseWheel : 0.0f,
+                 hovered});
+
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    auto texture = render(io.DisplayFramebufferScale.x);
+    if (texture) {
+        // GL textures start at the bottom row: flip v.
+        list->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(*texture)), min, max,
+                       ImVec2(0.0f, 1.0f), ImVec2(1.0f, 0.0f));
+    } else {
+        list->AddRectFilled(min, max, IM_COL32(27, 30, 36, 255));
+        list->AddText(ImVec2(min.x + 8.0f, min.y + 8.0f), IM_COL32(224, 108, 117, 255),
+                      texture.error().message.c_str());
+    }
+    const char* hint = "drag a point: move it   drag: orbit   wheel: zoom   right drag: pan";
+    const float h = ImGui::GetTextLineHeight();
+    list->AddText(ImVec2(min.x + 8.0f, max.y - h - 6.0f), IM_COL32(141, 150, 168, 200), hint);
+    ImGui::End();
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,111 @@
+// The "B-spline patch" window: a bicubic B-spline or Bézier patch over a 4x4 .. 16x16 control
+// grid in a 3D view (orbit, zoom, pan) whose control points can be dragged, the surface following.
+#pragma once
+#include "core/patch.h"
+#include "core/result.h"
+#include "render/offscreen.h"
+#include "render/orbit_camera.h"
+#include "render/patch_scene.h"
+#include "render/surface_pass.h"
+
+#include <glm/vec2.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace curvedit::ui {
+
+/// One frame of mouse input to the 3D view: logical pixels relative to the view's top-left
+/// corner, buttons as they are now (presses and releases are found by comparing with the frame
+/// before, as ImGui 1.86 reports them).
+struct PatchPointer {
+    glm::dvec2 position{0.0};
+    bool left = false;    ///< drags a control point, or orbits when pressed on empty space
+    bool pan = false;     ///< the middle or right button: moves the target
+    double wheel = 0.0;   ///< notches this frame, positive zooms in
+    bool hovered = false; ///< over the view and not behind another window
+};
+
+class PatchView {
+public:
+    static constexpr int kMinSize = 4;
+    static constexpr int kMaxSize = 16;
+    static constexpr int kMinResolution = 2;
+    static constexpr int kMaxResolution = 32;
+    /// How near (logical pixels) the mouse must be to a marker to hover or grab it.
+    static constexpr double kPickRadius = 9.0;
+
+    /// The default: a 6x6 B-spline grid over a wave, framed for a 560 x 420 view. No GL needed
+    /// until draw() or render().
+    PatchView();
+    ~PatchView();
+    PatchView(const PatchView&) = delete;
+    PatchView& operator=(const PatchView&) = delete;
+
+    /// The ImGui window (between NewFrame and Render; needs GL). `open` is its close box (may be
+    /// null). Draws the 3D view into its own texture and shows it with the widgets above it.
+    void draw(bool* open);
+
+    /// Handles one frame of input, as draw() does with ImGui's mouse. True when something changed.
+    bool handleInput(const PatchPointer& pointer);
+    /// The view's size in logical pixels (draw() sets it from the window every frame).
+    void setViewportSize(glm::dvec2 size);
+
+    // ---- the patch ---------------------------------------------------------------------------
+    /// Switching type or size starts again from the wave at that size; Bézier sizes are rounded
+    /// to the nearest 3k+1 (4, 7, 10, 13, 16).
+    void setType(core::PatchType type);
+    void setSize(int rows, int cols);
+    void setResolution(int resolution);
+    /// Moves one control (as a drag does) and re-tessellates.
+    void setControl(int index, const core::Vec3d& position);
+    /// Frames the controls with the default angles.
+    void resetCamera();
+
+    const core::PatchGrid& grid() const { return m_grid; }
+    const render::PatchScene& scene() const { return m_scene; }
+    int resolution() const { return m_resolution; }
+    render::OrbitCamera& camera() { return m_camera; }
+    const render::OrbitCamera& camera() const { return m_camera; }
+    render::SurfaceStyle& style() { return m_style; }
+    int hovered() const { return m_hovered; }
+    int selected() const { return m_selected; }
+    bool dragging() const { return m_gesture == Gesture::DragPoint; }
+    /// Top-left corner of the 3D view in the last draw(), ImGui units (for tests and tooltips).
+    glm::dvec2 viewOrigin() const { return m_viewOrigin; }
+
+    /// Renders the view at `pixelScale` device pixels per logical pixel into its texture (what
+    /// draw() shows); returns the GL texture name. Needs a current GL context.
+    core::Result<unsigned> render(float pixelScale);
+    /// The last render's pixels, top row first (for tests).
+    render::Image readback() const;
+
+private:
+    enum class Gesture { None, Orbit, Pan, DragPoint };
+    struct Gpu;
+
+    void rebuild();  // the scene from the grid, and mark the GPU copy stale
+    void drawControls();
+    void drawSelectedControl();
+
+    core::PatchGrid m_grid;
+    int m_resolution = 12;
+    render::PatchScene m_scene;
+    render::OrbitCamera m_camera;
+    render::SurfaceStyle m_style;
+    int m_hovered = -1;
+    int m_selected = -1;
+    Gesture m_gesture = Gesture::None;
+    bool m_wasLeft = false, m_wasPan = false;
+    glm::dvec2 m_last{0.0};
+    glm::dvec2 m_pressAt{0.0};
+    glm::dvec2 m_grabOffset{0.0};  // marker minus mouse at the press, so the point does not jump
+    core::Vec3d m_dragAnchor{0.0};
+    glm::dvec2 m_viewOrigin{0.0};
+    bool m_sceneStale = true;       // the GPU copy lags behind m_scene
+    std::unique_ptr<Gpu> m_gpu;
+    std::string m_gpuError;
+};
+
+}  // namespace curvedit::ui
