@@ -160,6 +160,15 @@ CurveOp::Snapshot Editor::snapshot(std::size_t i) const {
     return CurveOp::Snapshot{m_doc.curves[i].name, m_doc.curves[i].extraJson, m_slots[i].curve};
 }
 
+CurveOp Editor::replaceOp(std::size_t i, core::Curve curve) const {
+    CurveOp op;
+    op.kind = CurveOp::Kind::Replace;
+    op.index = i;
+    op.before = snapshot(i);
+    op.after = CurveOp::Snapshot{m_doc.curves[i].name, m_doc.curves[i].extraJson, std::move(curve)};
+    return op;
+}
+
 void Editor::writeControls(std::size_t i, const std::vector<std::size_t>& controls,
                            const std::vector<Vec2>& values) {
     CurveSpec& spec = m_doc.curves[i].spec;
@@ -238,12 +247,7 @@ Status Editor::commitSpec(std::size_t i, CurveSpec spec, std::string label,
     if (sameSpec(spec, m_doc.curves[i].spec)) return core::Ok{};  // nothing to undo
     auto curve = core::makeCurve(std::move(spec));
     if (!curve) return curve.error();
-    CurveOp op;
-    op.kind = CurveOp::Kind::Replace;
-    op.index = i;
-    op.before = snapshot(i);
-    op.after = CurveOp::Snapshot{m_doc.curves[i].name, m_doc.curves[i].extraJson,
-                                 std::move(curve.value())};
+    CurveOp op = replaceOp(i, std::move(curve.value()));
     Edit edit{std::move(label), {}, m_selection, {}, 0};
     apply(op, true);
     edit.ops.push_back(std::move(op));
@@ -295,6 +299,7 @@ Status Editor::updateDrag(Vec2 offset) {
     for (const Vec2& v : values)
         if (!core::isFinite(v)) return core::makeError("the drag would move a control past the finite range");
     m_drag->offset = offset;
+    m_drag->moved = true;
     writeControls(i, m_drag->controls, values);
     return core::Ok{};
 }
@@ -329,7 +334,7 @@ void Editor::cancelDrag() {
     if (!m_drag) return;
     Drag drag = std::move(*m_drag);
     m_drag.reset();
-    writeControls(drag.curve, drag.controls, drag.start);
+    if (drag.moved) writeControls(drag.curve, drag.controls, drag.start);
 }
 
 std::vector<std::size_t> Editor::draggedControls() const {
@@ -337,6 +342,7 @@ std::vector<std::size_t> Editor::draggedControls() const {
 }
 
 Status Editor::moveControls(std::size_t curve, std::vector<ControlRef> controls, Vec2 offset) {
+    if (!core::isFinite(offset)) return core::makeError("the offset must be finite");
     if (auto st = beginDrag(curve, std::move(controls)); !st) return st;
     if (auto st = updateDrag(offset); !st) {
         cancelDrag();

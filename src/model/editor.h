@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+namespace curvedit::core {
+struct Affine2;  // core/transform.h
+}
+
 namespace curvedit::model {
 
 /// Told about every change, so that caches (tessellations, panels) update only what changed.
@@ -149,6 +153,13 @@ public:
     /// Knot insertion (core::insertKnot): exact; `times` copies of t.
     core::Status insertKnot(std::size_t curve, double t, int times = 1);
     core::Status rename(std::size_t curve, std::string name);
+    /// Cuts the curve in two at t, exactly (split_edits.h): the first piece keeps the curve's
+    /// place and name, the second follows it as "<name> 2"; a closed polyline or Bézier is
+    /// opened at t instead.
+    core::Status splitCurve(std::size_t curve, double t);
+    /// Degree elevation (core::elevateDegree): the same curve `times` degrees higher. Bézier,
+    /// B-spline, NURBS only.
+    core::Status elevateDegree(std::size_t curve, int times = 1);
     /// Replaces the spec outright (e.g. a spec built by a tool); the generic command.
     core::Status setSpec(std::size_t curve, core::CurveSpec spec, std::string label);
 
@@ -157,6 +168,9 @@ public:
     /// made unique ("curve", "curve 2", ...).
     core::Status addCurve(CurveEntry entry, std::optional<std::size_t> index = std::nullopt);
     core::Status deleteCurve(std::size_t curve);
+    /// Maps the curves (indices; duplicates ignored) by an affine map: one undo step.
+    /// Exact: points A p + b, Hermite tangents A v, everything else kept (core::transformSpec).
+    core::Status transformCurves(std::vector<std::size_t> curves, const core::Affine2& map);
 
 private:
     struct Slot {
@@ -170,6 +184,7 @@ private:
         std::vector<std::size_t> controls;  // core index of each plan step
         std::vector<core::Vec2> start;      // value of each at the start
         core::Vec2 offset{0.0};
+        bool moved = false;                 // some update wrote the controls
         Selection selection;                // when the drag began
     };
 
@@ -184,6 +199,8 @@ private:
     void writeControls(std::size_t i, const std::vector<std::size_t>& controls,
                        const std::vector<core::Vec2>& values);
     CurveOp::Snapshot snapshot(std::size_t i) const;
+    /// The op that replaces curve i's shape by `curve`, keeping its name and extra JSON.
+    CurveOp replaceOp(std::size_t i, core::Curve curve) const;
     void notifySelection();
     std::uint64_t bump() { return ++m_revision; }
 

@@ -130,4 +130,14 @@ inline void expectRefused(Editor& ed, const std::function<core::Status(Editor&)>
     EXPECT_EQ(ed.history().redoCount(), redo);
 }
 
+/// a on [a0, a1] and b on [b0, b1] trace the same points under the linear map of parameters.
+inline void expectSameTrace(const core::Curve& a, double a0, double a1, const core::Curve& b, double b0,
+                            double b1, double tolerance = 1e-9) {
+    for (int i = 0; i <= 64; ++i) {
+        const double s = i / 64.0;
+        const Vec2 pa = a.point(a0 + s * (a1 - a0)), pb = b.point(b0 + s * (b1 - b0));
+        EXPECT_NEAR(glm::length(pa - pb), 0.0, tolerance) << "at s = " << s << " a(" << a0 + s * (a1 - a0) << ")";
+    }
+}
+
 }  // namespace curvedit::model::test

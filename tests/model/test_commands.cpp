@@ -1,0 +1,186 @@
+// What each command does to the curve: exact where it says exact, refusals that change nothing.
+#include "model/joints.h"
+#include "model_fixtures.h"
+
+#include <cmath>
+
+namespace curvedit::model::test {
+namespace {
+
+using core::JointMode;
+using core::KnotKind;
+
+constexpr std::size_t kPoly = 0, kHerm = 1, kBez = 2, kCr = 3, kBsp = 4, kNrb = 5;
+
+TEST(InsertPoint, PolylineAndBezierAreExactSplits) {
+    Editor ed = sampleEditor();
+    for (std::size_t c : {kPoly, kBez}) {
+        const core::Curve before = ed.curve(c);
+        const double t = 1.3;  // segment 1, u = 0.3
+        bool exact = false;
+        ASSERT_TRUE(ed.insertPointAt(c, t, &exact).ok());
+        EXPECT_TRUE(exact);
+        const core::Curve& after = ed.curve(c);
+        EXPECT_EQ(after.segmentCount(), before.segmentCount() + 1);
+        expectSameTrace(before, 0.0, 1.0, after, 0.0, 1.0);
+        expectSameTrace(before, 1.0, 1.3, after, 1.0, 2.0);
+        expectSameTrace(before, 1.3, 2.0, after, 2.0, 3.0);
+        const std::size_t point = ed.selection().controls.at(0).index;
+        EXPECT_NEAR(glm::length(ed.entry(c).spec.points[point] - before.point(t)), 0.0, 1e-12);
+    }
+    // The Bézier's new joint is aligned (G1: the halves run at different speeds).
+    EXPECT_EQ(ed.entry(kBez).spec.joints, (std::vector<JointMode>{JointMode::Mirrored, JointMode::Aligned}));
+}
+
+TEST(InsertPoint, BSplinesKeepShapeAndParameter) {
+    Editor ed = sampleEditor();
+    for (std::size_t c : {kBsp, kNrb}) {
+        const core::Curve before = ed.curve(c);
+        bool exact = false;
+        ASSERT_TRUE(ed.insertPointAt(c, 1.7, &exact).ok());
+        EXPECT_TRUE(exact);
+        EXPECT_EQ(ed.entry(c).spec.points.size(), before.points().size() + 1);
+        EXPECT_EQ(ed.entry(c).spec.knotKind, KnotKind::Explicit);
+        expectSameTrace(before, before.domain().t0, before.domain().t1, ed.curve(c),
+                        before.domain().t0, before.domain().t1);
+    }
+}
+
+TEST(InsertPoint, HermiteAndCatmullRomPassThroughTheCurvePoint) {
+    Editor ed = sampleEditor();
+    const core::Curve hermite = ed.curve(kHerm);
+    for (std::size_t c : {kHerm, kCr}) {
+        const core::Curve before = ed.curve(c);
+        bool exact = true;
+        ASSERT_TRUE(ed.insertPointAt(c, 0.4, &exact).ok());
+        EXPECT_FALSE(exact);
+        EXPECT_EQ(ed.entry(c).spec.points[1], before.point(0.4));
+        EXPECT_EQ(ed.curve(c).point(1.0), before.point(0.4));
+    }
+    // The new tangent: the curve's direction there, at half speed (each half spans about half).
+    EXPECT_EQ(ed.entry(kHerm).spec.tangents[1], hermite.derivative(0.4, 1) * 0.5);
+}
+
+TEST(InsertPoint, ClosedBSplineStaysClosed) {
+    CurveSpec s = bspline();
+    s.closed = true;
+    s.knotKind = KnotKind::Uniform;
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(Document{{{"loop", s, ""}}, ""}).ok());
+    const core::Curve before = ed.curve(0);
+    const double t = before.domain().t0 + 2.5;
+    bool exact = true;
+    ASSERT_TRUE(ed.insertPointAt(0, t, &exact).ok());
+    EXPECT_FALSE(exact);
+    EXPECT_TRUE(ed.entry(0).spec.closed);
+    EXPECT_EQ(ed.entry(0).spec.points.size(), 7u);
+}
+
+TEST(DeletePoints, BezierAnchorsMergeSegments) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.points = {{0, 0}, {1, 1}, {2, 1}, {3, 0}, {4, -1}, {5, -1}, {6, 0}, {7, 1}, {8, 1}, {9, 0}};
+    s.joints = {JointMode::Aligned, JointMode::Mirrored};
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(Document{{{"b", s, ""}}, ""}).ok());
+    ASSERT_TRUE(ed.deletePoints(0, {3, 4}).ok());  // the handle 4 is ignored, anchor 3 goes
+    const CurveSpec& r = ed.entry(0).spec;
+    EXPECT_EQ(r.points, (std::vector<Vec2>{{0, 0}, {1, 1}, {5, -1}, {6, 0}, {7, 1}, {8, 1}, {9, 0}}));
+    EXPECT_EQ(r.joints, (std::vector<JointMode>{JointMode::Mirrored}));
+    EXPECT_FALSE(ed.deletePoints(0, {1, 2}).ok());  // handles only
+    ASSERT_TRUE(ed.deletePoints(0, {0}).ok());      // first anchor: the first segment goes
+    EXPECT_EQ(ed.entry(0).spec.points, (std::vector<Vec2>{{6, 0}, {7, 1}, {8, 1}, {9, 0}}));
+    EXPECT_TRUE(ed.entry(0).spec.joints.empty());
+    EXPECT_FALSE(ed.deletePoints(0, {3}).ok());     // the last segment stays
+}
+
+TEST(DeletePoints, ClosedBezierSeamMovesToTheNextAnchor) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.closed = true;
+    s.points = {{0, 0}, {1, 1}, {2, 1}, {3, 0}, {4, -1}, {5, -1}, {6, 0}, {5, 3}, {1, 3}};
+    s.joints = {JointMode::Aligned, JointMode::Mirrored, JointMode::Free};  // anchors 3, 6, seam 0
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(Document{{{"b", s, ""}}, ""}).ok());
+    ASSERT_TRUE(ed.deletePoints(0, {0}).ok());
+    const CurveSpec& r = ed.entry(0).spec;
+    EXPECT_EQ(r.points, (std::vector<Vec2>{{3, 0}, {4, -1}, {5, -1}, {6, 0}, {5, 3}, {2, 1}}));
+    EXPECT_EQ(r.joints, (std::vector<JointMode>{JointMode::Mirrored, JointMode::Aligned}));
+}
+
+TEST(DeletePoints, ExplicitKnotsStayValidAndClamped) {
+    Editor ed = sampleEditor();
+    ASSERT_TRUE(ed.setKnots(kBsp, KnotKind::Explicit, {0, 0, 0, 0, 1, 2, 3, 3, 3, 3}).ok());
+    ASSERT_TRUE(ed.deletePoints(kBsp, {2}).ok());
+    // Point 2's support is [u2, u6] = [0, 3]: its middle knot u4 = 1 goes.
+    EXPECT_EQ(ed.entry(kBsp).spec.knots, (std::vector<double>{0, 0, 0, 0, 2, 3, 3, 3, 3}));
+    ASSERT_TRUE(ed.appendPoint(kBsp, {70, 0}).ok());
+    EXPECT_EQ(ed.entry(kBsp).spec.knots, (std::vector<double>{0, 0, 0, 0, 2, 3, 4, 4, 4, 4}));
+    EXPECT_EQ(ed.curve(kBsp).point(4.0), Vec2(70, 0));  // still clamped at the end
+}
+
+TEST(DeletePoints, NurbsWeightsAndHermiteTangentsGoWithTheirPoints) {
+    Editor ed = sampleEditor();
+    ASSERT_TRUE(ed.deletePoints(kNrb, {1}).ok());
+    EXPECT_EQ(ed.entry(kNrb).spec.weights, (std::vector<double>{1, 0.5, 1, 3, 1}));
+    ASSERT_TRUE(ed.deletePoints(kHerm, {0}).ok());
+    EXPECT_EQ(ed.entry(kHerm).spec.tangents, (std::vector<Vec2>{{10, 0}, {5, -5}}));
+}
+
+TEST(ChangeType, KeepPointsReinterpretsThem) {
+    Editor ed = sampleEditor();
+    const std::vector<Vec2> points = ed.entry(kCr).spec.points;
+    ASSERT_TRUE(ed.changeType(kCr, CurveType::Bezier, TypeChange::KeepPoints).ok());
+    EXPECT_EQ(ed.entry(kCr).spec.points, points);
+    EXPECT_EQ(ed.entry(kCr).spec.degree, 4);  // 5 points fit no cubic: one quartic
+    ASSERT_TRUE(ed.changeType(kCr, CurveType::Hermite, TypeChange::KeepPoints).ok());
+    EXPECT_EQ(ed.entry(kCr).spec.tangents.size(), 5u);
+    EXPECT_EQ(ed.entry(kCr).spec.tangents[2], (points[3] - points[1]) * 0.5);
+    ASSERT_TRUE(ed.changeType(kCr, CurveType::Nurbs, TypeChange::KeepPoints).ok());
+    EXPECT_EQ(ed.entry(kCr).spec.weights, std::vector<double>(5, 1.0));
+    EXPECT_TRUE(ed.entry(kCr).spec.tangents.empty());  // what the family ignores is dropped
+    ASSERT_TRUE(ed.changeType(kCr, CurveType::Polyline, TypeChange::KeepPoints).ok());
+    EXPECT_TRUE(sameSpec(ed.entry(kCr).spec, [&] { CurveSpec s; s.type = CurveType::Polyline; s.points = points; return s; }()));
+}
+
+TEST(ChangeType, ConvertIsExact) {
+    Editor ed = sampleEditor();
+    const core::Curve cr = ed.curve(kCr), poly = ed.curve(kPoly), bsp = ed.curve(kBsp), bez = ed.curve(kBez);
+    ASSERT_TRUE(ed.changeType(kCr, CurveType::Bezier, TypeChange::Convert).ok());
+    EXPECT_EQ(ed.entry(kCr).spec.type, CurveType::Bezier);
+    expectSameTrace(cr, 0, 4, ed.curve(kCr), 0, 4);
+    ASSERT_TRUE(ed.changeType(kCr, CurveType::CatmullRom, TypeChange::Convert).ok());  // and back
+    expectSameTrace(cr, 0, 4, ed.curve(kCr), 0, 4);
+    ASSERT_TRUE(ed.changeType(kPoly, CurveType::BSpline, TypeChange::Convert).ok());
+    expectSameTrace(poly, 0, 3, ed.curve(kPoly), 0, 3);
+    expectRefused(ed, [](Editor& e) { return e.changeType(kPoly, CurveType::Polyline, TypeChange::Convert); },
+                  "a cubic is no polyline");
+    ASSERT_TRUE(ed.changeType(kBsp, CurveType::Nurbs, TypeChange::Convert).ok());
+    expectSameTrace(bsp, 0, 3, ed.curve(kBsp), 0, 3);
+    ASSERT_TRUE(ed.changeType(kBez, CurveType::Nurbs, TypeChange::Convert).ok());
+    expectSameTrace(bez, 0, 2, ed.curve(kBez), 0, 2);
+    ASSERT_TRUE(ed.setWeight(kBsp, 1, 2.0).ok());  // rational now: no polynomial form
+    expectRefused(ed, [](Editor& e) { return e.changeType(kBsp, CurveType::Bezier, TypeChange::Convert); }, "rational to Bézier");
+    expectRefused(ed, [](Editor& e) { return e.changeType(kBsp, CurveType::BSpline, TypeChange::Convert); }, "rational to B-spline");
+    ASSERT_TRUE(ed.setWeight(kBsp, 1, 1.0).ok());
+    ASSERT_TRUE(ed.changeType(kBsp, CurveType::BSpline, TypeChange::Convert).ok());  // equal weights
+    ASSERT_TRUE(ed.changeType(kBsp, CurveType::Bezier, TypeChange::Convert).ok());
+    // Span by span: the clamped knots 0,0,0,0,1,2,3,3,3,3 are unit spans, so t is kept.
+    expectSameTrace(bsp, 0, 3, ed.curve(kBsp), 0, 3);
+}
+
+TEST(Closed, BezierOpensAndClosesWithoutChangingShape) {
+    Editor ed = sampleEditor();
+    ASSERT_TRUE(ed.setClosed(kBez, true).ok());
+    const core::Curve closed = ed.curve(kBez);
+    EXPECT_EQ(closed.segmentCount(), 3u);  // a straight closing segment was added
+    EXPECT_EQ(ed.entry(kBez).spec.joints.size(), 3u);
+    ASSERT_TRUE(ed.setClosed(kBez, false).ok());
+    expectSameTrace(closed, 0, 3, ed.curve(kBez), 0, 3);
+    ASSERT_TRUE(ed.setClosed(kBez, true).ok());  // last point on the first: it becomes the seam
+    expectSameTrace(closed, 0, 3, ed.curve(kBez), 0, 3);
+    EXPECT_EQ(ed.entry(kBez).spec.points.size(), 9u);
+}
+
+}  // namespace
+}  // namespace curvedit::model::test

@@ -1,0 +1,108 @@
+// Commands that would make an invalid curve (or make no sense) are refused and change nothing.
+#include "model_fixtures.h"
+
+#include <cmath>
+
+namespace curvedit::model::test {
+namespace {
+
+using core::JointMode;
+using core::KnotKind;
+
+constexpr std::size_t kPoly = 0, kHerm = 1, kBez = 2, kCr = 3, kBsp = 4, kNrb = 5;
+
+struct Case {
+    const char* what;
+    std::function<core::Status(Editor&)> command;
+};
+
+TEST(Refused, InvalidCurvesAndNonsense) {
+    const std::vector<Case> cases = {
+        {"degree above the point count", [](Editor& e) { return e.setDegree(kBsp, 6); }},
+        {"negative degree", [](Editor& e) { return e.setDegree(kNrb, -1); }},
+        {"Bézier degree that does not fit the points", [](Editor& e) { return e.setDegree(kBez, 4); }},
+        {"degree of a polyline", [](Editor& e) { return e.setDegree(kPoly, 2); }},
+        {"zero weight", [](Editor& e) { return e.setWeight(kNrb, 2, 0.0); }},
+        {"negative weight", [](Editor& e) { return e.setWeight(kNrb, 2, -1.0); }},
+        {"NaN weight", [](Editor& e) { return e.setWeight(kNrb, 0, NAN); }},
+        {"weight past the end", [](Editor& e) { return e.setWeight(kNrb, 6, 1.0); }},
+        {"wrong weight count", [](Editor& e) { return e.setWeights(kNrb, {1, 1}); }},
+        {"weights of a B-spline", [](Editor& e) { return e.setWeight(kBsp, 0, 1.0); }},
+        {"decreasing knots", [](Editor& e) { return e.setKnots(kBsp, KnotKind::Explicit, {0, 0, 0, 0, 2, 1, 3, 3, 3, 3}); }},
+        {"wrong knot count", [](Editor& e) { return e.setKnots(kBsp, KnotKind::Explicit, {0, 1, 2}); }},
+        {"knots of a Hermite curve", [](Editor& e) { return e.setKnots(kHerm, KnotKind::Uniform); }},
+        {"joint mode of a B-spline", [](Editor& e) { return e.setJointMode(kBsp, 0, JointMode::Aligned); }},
+        {"joint past the end", [](Editor& e) { return e.setJointMode(kBez, 1, JointMode::Aligned); }},
+        {"end tangents of a Bézier", [](Editor& e) { return e.setEndTangents(kBez, core::EndTangents::Zero); }},
+        {"too few points left", [](Editor& e) { return e.deletePoints(kPoly, {0, 1, 2}); }},
+        {"B-spline below its order", [](Editor& e) { return e.deletePoints(kBsp, {0, 1, 2}); }},
+        {"delete nothing", [](Editor& e) { return e.deletePoints(kPoly, {17}); }},
+        {"append NaN", [](Editor& e) { return e.appendPoint(kCr, {NAN, 0}); }},
+        {"insert outside the domain", [](Editor& e) { return e.insertPointAt(kPoly, 3.5); }},
+        {"insert at the start", [](Editor& e) { return e.insertPointAt(kBsp, 0.0); }},
+        {"insert NaN", [](Editor& e) { return e.insertPointAt(kHerm, NAN); }},
+        {"insert on a polyline joint", [](Editor& e) { return e.insertPointAt(kPoly, 1.0); }},
+        {"knot above the degree's multiplicity", [](Editor& e) { return e.insertKnot(kBsp, 1.0, 3); }},
+        {"convert a corner to Hermite", [](Editor& e) {
+             return e.changeType(kPoly, core::CurveType::Hermite, TypeChange::Convert);
+         }},
+        {"empty name", [](Editor& e) { return e.rename(kHerm, ""); }},
+        {"taken name", [](Editor& e) { return e.rename(kHerm, "bez"); }},
+        {"invalid new curve", [](Editor& e) {
+             CurveSpec s = bspline();
+             s.points.resize(2);
+             return e.addCurve({"short", s, ""});
+         }},
+        {"no such curve", [](Editor& e) { return e.deleteCurve(6); }},
+        {"no such curve to move", [](Editor& e) { return e.moveControls(9, {pointRef(0)}, {1, 1}); }},
+        {"non-finite move", [](Editor& e) { return e.moveControls(kPoly, {pointRef(0)}, {INFINITY, 1}); }},
+        {"non-finite set", [](Editor& e) { return e.setControl(kPoly, pointRef(0), {NAN, 1}); }},
+        {"replace with nonsense", [](Editor& e) { return e.setSpec(kBez, CurveSpec{}, "x"); }},
+    };
+    for (const Case& c : cases) {
+        Editor ed = sampleEditor();
+        ASSERT_TRUE(ed.moveControls(kCr, {pointRef(0)}, {1, 1}).ok());  // a history to keep
+        ASSERT_TRUE(ed.moveControls(kCr, {pointRef(1)}, {1, 1}).ok());
+        ASSERT_TRUE(ed.undo());
+        ed.selectCurve(kBez);
+        ed.selectControl(pointRef(3));
+        expectRefused(ed, c.command, c.what);
+    }
+}
+
+TEST(Refused, ClosingNeedsEnoughPoints) {
+    Editor ed;
+    CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{0, 0}, {1, 0}};
+    ASSERT_TRUE(ed.setDocument(Document{{{"seg", s, ""}}, ""}).ok());
+    expectRefused(ed, [](Editor& e) { return e.setClosed(0, true); }, "closed polyline of 2 points");
+}
+
+TEST(Refused, InvalidDocumentsAreNotTaken) {
+    Editor ed = sampleEditor();
+    ASSERT_TRUE(ed.moveControls(0, {pointRef(0)}, {1, 1}).ok());
+    Document bad = sampleDocument();
+    bad.curves[3].spec.points[2] = {NAN, 0};
+    const Document before = ed.document();
+    auto st = ed.setDocument(bad);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("curves[3] \"cr\""), std::string::npos) << st.error().message;
+    EXPECT_TRUE(ed.document() == before);
+    EXPECT_TRUE(ed.canUndo());
+}
+
+TEST(Refused, CommandsThatChangeNothingRecordNothing) {
+    Editor ed = sampleEditor();
+    ASSERT_TRUE(ed.setClosed(kPoly, false).ok());
+    ASSERT_TRUE(ed.rename(kPoly, "poly").ok());
+    ASSERT_TRUE(ed.setDegree(kBsp, 3).ok());
+    ASSERT_TRUE(ed.moveControls(kPoly, {pointRef(0)}, {0, 0}).ok());
+    ASSERT_TRUE(ed.changeType(kBsp, core::CurveType::BSpline, TypeChange::Convert).ok());
+    EXPECT_FALSE(ed.canUndo());
+    EXPECT_FALSE(ed.isDirty());
+    EXPECT_TRUE(ed.document() == sampleDocument());
+}
+
+}  // namespace
+}  // namespace curvedit::model::test
