@@ -261,8 +261,12 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
 Result<CurveSpec> toCompositeCubicBezier(const Curve& curve, double relativeTolerance) {
     Result<std::vector<BezierSegment>> segs = toCubicBezierSegments(curve);
     if (!segs) return segs.error();
-    return compositeBezierFromSegments(*segs, curve.closed(), controlScale(curve.spec()),
-                                       relativeTolerance);
+    Result<CurveSpec> out = compositeBezierFromSegments(*segs, curve.closed(),
+                                                        controlScale(curve.spec()), relativeTolerance);
+    // A Bézier source keeps the modes its user chose (elevation keeps them valid): a Free
+    // joint that happens to look aligned must not become constrained.
+    if (out && curve.type() == CurveType::Bezier) out.value().joints = curve.spec().joints;
+    return out;
 }
 
 Result<CurveSpec> toCompositeBezier(const Curve& curve, double relativeTolerance) {

@@ -67,6 +67,8 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
 
 /// The curve as a composite cubic Bézier (type Bezier, degree 3), segment j of the result on
 /// [j, j+1] being segment j of the source (see the header comment). Closed curves stay closed.
+/// Joint modes as compositeBezierFromSegments classifies them, except that a Bézier source
+/// (degree <= 3, elevated) keeps its own joint modes.
 /// Errors: those of toCubicBezierSegments and compositeBezierFromSegments (a B-spline with a
 /// knot of multiplicity p+1 inside its domain is discontinuous there).
 Result<CurveSpec> toCompositeCubicBezier(const Curve& curve,

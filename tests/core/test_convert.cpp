@@ -180,6 +180,20 @@ TEST(Convert, JointModesReflectContinuity) {
     EXPECT_EQ(straight->joints, std::vector<JointMode>{JointMode::Mirrored});
 }
 
+TEST(Convert, BezierSourceKeepsItsJointModes) {
+    // Collinear handles at a Free joint: a user's corner that happens to look smooth.
+    CurveSpec s = spec(CurveType::Bezier, {{0, 0}, {1, 0}, {2, 0}, {4, 0}, {5, 1}});
+    s.degree = 2;
+    s.joints = {JointMode::Free};
+    Result<CurveSpec> b = toCompositeCubicBezier(curveOf(s));
+    ASSERT_TRUE(b.ok());
+    EXPECT_EQ(b->joints, std::vector<JointMode>{JointMode::Free});
+    // The same segments without the Bézier spec classify the joint as aligned.
+    Result<CurveSpec> classified = compositeBezierFromSegments(curveOf(*b).bezierSegments(), false, 5.0);
+    ASSERT_TRUE(classified.ok());
+    EXPECT_EQ(classified->joints, std::vector<JointMode>{JointMode::Aligned});
+}
+
 void expectSamePoints(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double scale,
                       const std::string& what) {
     ASSERT_EQ(a.size(), b.size()) << what;
