@@ -39,36 +39,56 @@ vec3 jointCut(vec2 p, vec2 a, vec2 b) {
     return vec3(n / ln, 1.0);
 }
 
+// The nearest vertex before k that is not the same point as `a` (vertex k), looking past runs
+// of repeats: core's tessellation pads each segment's block by repeating its last vertex. Both
+// neighbours of a run therefore join across it with the same cut. False at an open end.
+bool previousDistinct(int k, vec2 a, out vec2 p) {
+    p = a;
+    for (int j = k - 1, steps = 0; steps < u_count; --j, ++steps) {
+        if (!exists(j)) return false;
+        p = pixelsOf(j);
+        if (!samePoint(p, a)) return true;
+    }
+    return false;
+}
+
+// The same after vertex k + 1 (which is `b`).
+bool nextDistinct(int k, vec2 b, out vec2 n) {
+    n = b;
+    for (int j = k + 2, steps = 0; steps < u_count; ++j, ++steps) {
+        if (!exists(j)) return false;
+        n = pixelsOf(j);
+        if (!samePoint(n, b)) return true;
+    }
+    return false;
+}
+
 void main() {
     int k = gl_InstanceID;
     vec2 a = pixelsOf(k);
     vec2 b = pixelsOf(k + 1);
     v_a = a;
     v_b = b;
-    // Tessellations may repeat a vertex (a joint, a closed curve's seam): look past one repeat,
-    // so that both neighbours of the empty segment compute the same cut from the same points.
     v_startCut = vec3(0.0);
-    if (exists(k - 1)) {
-        vec2 p = pixelsOf(k - 1);
-        if (samePoint(p, a) && exists(k - 2)) p = pixelsOf(k - 2);
-        v_startCut = jointCut(p, a, b);
-    }
     v_endCut = vec3(0.0);
-    if (exists(k + 2)) {
-        vec2 n = pixelsOf(k + 2);
-        if (samePoint(n, b) && exists(k + 3)) n = pixelsOf(k + 3);
-        v_endCut = jointCut(a, b, n);
+    v_tintA = vec4(1.0);
+    v_tintB = vec4(1.0);
+    if (samePoint(a, b)) {  // an empty segment collapses; its neighbours join across it
+        gl_Position = pixelsToClip(a);
+        return;
     }
-    v_tintA = u_useTint ? texelFetch(u_tints, u_first + wrapped(k)) : vec4(1.0);
-    v_tintB = u_useTint ? texelFetch(u_tints, u_first + wrapped(k + 1)) : vec4(1.0);
+    vec2 p, n;
+    if (previousDistinct(k, a, p)) v_startCut = jointCut(p, a, b);
+    if (nextDistinct(k, b, n)) v_endCut = jointCut(a, b, n);
+    if (u_useTint) {
+        v_tintA = texelFetch(u_tints, u_first + wrapped(k));
+        v_tintB = texelFetch(u_tints, u_first + wrapped(k + 1));
+    }
 
-    vec2 d = b - a;
-    float len = length(d);
-    vec2 dir = len >= kSamePointPx ? d / len : vec2(1.0, 0.0);
+    vec2 dir = normalize(b - a);
     vec2 normal = vec2(-dir.y, dir.x);
     float r = u_halfWidth + 1.0;  // one pixel of margin for the anti-aliased edge
     vec2 end = gl_VertexID < 2 ? a - dir * r : b + dir * r;
     vec2 side = ((gl_VertexID & 1) == 0 ? -normal : normal) * r;
-    vec2 corner = len >= kSamePointPx ? end + side : a;  // an empty segment collapses
-    gl_Position = pixelsToClip(corner);
+    gl_Position = pixelsToClip(end + side);
 }

@@ -1,6 +1,7 @@
 // GPU arrays the passes draw from: tessellated vertices (x, y, t) and optional per-vertex tints.
 // Edits upload only the changed sub-range (glBufferSubData); capacity grows geometrically.
 #pragma once
+#include "core/tessellation.h"
 #include "render/gl_objects.h"
 
 #include <cstddef>
@@ -10,13 +11,9 @@
 
 namespace curvedit::render {
 
-/// One tessellation vertex as core produces it: float32 position in document units and the
-/// curve parameter t. 12 bytes, tightly packed.
-struct Vertex {
-    float x = 0, y = 0, t = 0;
-    bool operator==(const Vertex&) const = default;
-};
-static_assert(sizeof(Vertex) == 12);
+/// One tessellation vertex exactly as core uploads it (core/tessellation.h): float32 position
+/// in document units and the curve parameter t, 12 bytes, tightly packed.
+using Vertex = core::TessVertex;
 
 /// A per-vertex colour tint, multiplied into a line's colour.
 struct Rgba8 {
@@ -25,11 +22,9 @@ struct Rgba8 {
 };
 static_assert(sizeof(Rgba8) == 4);
 
-/// A run of elements [first, first + count) in a buffer: one polyline, one polygon, a point set.
-struct Range {
-    std::size_t first = 0;
-    std::size_t count = 0;
-};
+/// A run of elements [first, first + count) in a buffer: one polyline, one polygon, a point set
+/// (core's VertexRange, so TessellatedCurve::segmentRange and lastChange pass straight in).
+using Range = core::VertexRange;
 
 /// Byte counts for checking that edits stay incremental (cumulative since creation).
 struct UploadStats {

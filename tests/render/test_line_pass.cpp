@@ -119,6 +119,25 @@ TEST_F(LinePassTest, PerVertexTintIsInterpolatedAlongTheLine) {
     EXPECT_TRUE(pixelNear(pixelAtWorld(image, view(), {59.5, 0.5}), {2, 0, 253, 255}, 2));
 }
 
+TEST_F(LinePassTest, RunsOfRepeatsLikeCoresBlockPaddingAreJoinedAcross) {
+    // core's tessellation repeats the last vertex of each segment's block to fill its slack.
+    std::vector<r::Vertex> plain, padded;
+    for (int i = 0; i <= 12; ++i) {
+        const double a = 0.25 * i;
+        const r::Vertex v{static_cast<float>(50 * std::cos(a) - 20), static_cast<float>(40 * std::sin(a) - 10),
+                          static_cast<float>(i)};
+        plain.push_back(v);
+        for (int repeat = 0; repeat <= i % 6; ++repeat) padded.push_back(v);
+    }
+    const r::LineStyle style{kHalfWhite, 6.0f, false};
+    const r::Image a = drawLines({{plain, style}});
+    const r::Image b = drawLines({{padded, style}});
+    EXPECT_EQ(maxRed(b), 128);
+    int worst = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(int(a.rgba[i]) - int(b.rgba[i])));
+    EXPECT_LE(worst, 1);
+}
+
 TEST_F(LinePassTest, HairlinesFadeInsteadOfVanishing) {
     const r::Image image = drawLines({{subdivided({-60, 0.5}, {60, 0.5}, 1), {{1, 1, 1, 1}, 0.5f, false}}});
     // A half-pixel-wide line through pixel centres: one row at half strength.

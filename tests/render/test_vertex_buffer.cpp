@@ -3,6 +3,8 @@
 #include "support_gl.h"
 #include "support_scene.h"
 
+#include "core/curve.h"
+#include "core/tessellation.h"
 #include "render/renderer.h"
 
 namespace curvedit {
@@ -61,6 +63,43 @@ TEST_F(VertexBufferTest, SameLengthUpdateUploadsOnlyTheRangeAndDrawsLikeAFreshUp
     EXPECT_EQ(countDifferentPixels(afterUpdate, afterFresh), 0u);
     // And the edit is visible at all (the test would pass vacuously otherwise).
     EXPECT_GT(countDifferentPixels(before, afterUpdate), 100u);
+}
+
+TEST_F(VertexBufferTest, DraggingACoreTessellationUploadsItsLastChangeOnly) {
+    core::CurveSpec spec;
+    spec.type = core::CurveType::BSpline;
+    spec.degree = 3;
+    spec.points = {{-7, -3}, {-5, 4}, {-2, -4}, {0, 5}, {2, -5}, {4, 4}, {6, -2}, {7, 3}};
+    auto curve = core::makeCurve(spec);
+    ASSERT_TRUE(curve) << curve.error().message;
+    const r::View view = r::fullView({0, 0}, 12.0, 200, 150);
+    auto tess = core::TessellatedCurve::make(curve.value(), view.tessellationTolerance());
+    ASSERT_TRUE(tess) << tess.error().message;
+
+    r::VertexBuffer buffer;
+    buffer.assign(tess->vertices());
+    std::size_t partialUploads = 0;
+    for (int step = 1; step <= 12; ++step) {
+        // Control 3 is dragged a little further each frame, as a mouse drag does.
+        ASSERT_TRUE(tess->moveControl(3, {0.3 * step, 5.0 - 0.6 * step}).ok());
+        const auto all = tess->vertices();
+        const r::Range change = tess->lastChange();
+        const std::size_t before = buffer.stats().bytesUploaded;
+        if (all.size() == buffer.size()) {
+            buffer.update(change.first, all.subspan(change.first, change.count));
+        } else {
+            buffer.replace(change.first, buffer.size() - change.first, all.subspan(change.first));
+        }
+        ASSERT_TRUE(std::ranges::equal(buffer.items(), all)) << "step " << step;
+        if (buffer.stats().bytesUploaded - before < all.size() * sizeof(r::Vertex)) ++partialUploads;
+    }
+    // A B-spline control shapes 4 of the 5 spans here; the others were never re-sent.
+    EXPECT_GT(partialUploads, 6u);
+
+    r::VertexBuffer fresh;
+    fresh.assign(tess->vertices());
+    EXPECT_EQ(countDifferentPixels(draw(buffer, {{0, buffer.size()}}), draw(fresh, {{0, fresh.size()}})),
+              0u);
 }
 
 TEST_F(VertexBufferTest, SpliceOfADifferentLengthShiftsTheTailAndDrawsLikeAFreshUpload) {
