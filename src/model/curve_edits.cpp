@@ -3,6 +3,7 @@
 
 #include "core/convert.h"
 #include "core/knot_insertion.h"
+#include "core/split_curve.h"
 #include "model/joints.h"
 
 #include <algorithm>
@@ -124,34 +125,26 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
     const auto at = [&](std::size_t i) { return static_cast<std::ptrdiff_t>(i); };
     switch (spec.type) {
     case CurveType::Polyline:
+    case CurveType::Bezier: {
+        // core::splitCurve: a vertex p(t), or de Casteljau with the new anchor's mode set from
+        // its handles (aligned; mirrored only at u = 1/2 where they are equal).
+        auto split = core::splitCurve(curve, t);
+        if (!split) return split.error();
+        s = std::move(split.value());
+        const std::size_t d = spec.type == CurveType::Bezier ? static_cast<std::size_t>(spec.degree) : 1;
+        out.point = (k + 1) * d;
+        out.exact = true;
+        return out;
+    }
     case CurveType::CatmullRom:
         s.points.insert(s.points.begin() + at(k + 1), curve.point(t));
         out.point = k + 1;
-        out.exact = spec.type == CurveType::Polyline;
         return out;
     case CurveType::Hermite:
         s.points.insert(s.points.begin() + at(k + 1), curve.point(t));
         s.tangents.insert(s.tangents.begin() + at(k + 1), curve.derivative(t, 1) * 0.5);
         out.point = k + 1;
         return out;
-    case CurveType::Bezier: {
-        const std::size_t d = static_cast<std::size_t>(spec.degree);
-        const core::BezierSegment seg = curve.bezierSegment(k);
-        const auto [left, right] = core::split(seg, seg.localU(t));
-        // Segment k's inner points k*d+1 .. k*d+d-1 become left's inner points, the new anchor
-        // and right's inner points; its end anchor (k+1)*d (0 when closed at the seam) stays.
-        std::vector<Vec2> middle(left.points.begin() + 1, left.points.end());
-        middle.insert(middle.end(), right.points.begin() + 1, right.points.end() - 1);
-        const auto first = s.points.begin() + at(k * d + 1);
-        s.points.erase(first, first + at(d - 1));
-        s.points.insert(s.points.begin() + at(k * d + 1), middle.begin(), middle.end());
-        std::vector<JointMode> joints = fullJoints(spec);
-        joints.insert(joints.begin() + at(k), d >= 2 ? JointMode::Aligned : JointMode::Free);
-        s.joints = std::move(joints);
-        out.point = (k + 1) * d;
-        out.exact = true;
-        return out;
-    }
     default:
         return core::makeError("cannot insert a point into this curve");
     }

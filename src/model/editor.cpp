@@ -6,6 +6,7 @@
 #include "model/curve_edits.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace curvedit::model {
@@ -266,8 +267,10 @@ Status Editor::setSpec(std::size_t curve, CurveSpec spec, std::string label) {
 
 // ---- moving controls --------------------------------------------------------------------------
 
-Status Editor::beginDrag(std::size_t curve, std::vector<ControlRef> controls) {
+Status Editor::beginDrag(std::size_t curve, std::vector<ControlRef> controls, double tangentScale) {
     if (auto st = checkCurve(curve); !st) return st;
+    if (!std::isfinite(tangentScale) || tangentScale == 0.0)
+        return core::makeError("the tangent scale must be a finite number other than 0");
     const CurveSpec& spec = m_doc.curves[curve].spec;
     for (const ControlRef& ref : controls)
         if (!isValid(spec, ref))
@@ -281,13 +284,14 @@ Status Editor::beginDrag(std::size_t curve, std::vector<ControlRef> controls) {
     for (const DragPlan::Step& step : drag.plan.steps) drag.controls.push_back(step.control);
     drag.start = startValues(drag.plan, spec);
     drag.selection = m_selection;
+    drag.tangentScale = tangentScale;
     m_drag = std::move(drag);
     return core::Ok{};
 }
 
-Status Editor::beginDragSelection() {
+Status Editor::beginDragSelection(double tangentScale) {
     if (!m_selection.curve) return core::makeError("nothing to drag: no curve selected");
-    return beginDrag(*m_selection.curve, m_selection.controls);
+    return beginDrag(*m_selection.curve, m_selection.controls, tangentScale);
 }
 
 Status Editor::updateDrag(Vec2 offset) {
@@ -295,7 +299,7 @@ Status Editor::updateDrag(Vec2 offset) {
     if (!core::isFinite(offset)) return core::makeError("the drag offset must be finite");
     const std::size_t i = m_drag->curve;
     const std::vector<Vec2> values =
-        dragValues(m_drag->plan, m_drag->start, m_doc.curves[i].spec, offset);
+        dragValues(m_drag->plan, m_drag->start, m_doc.curves[i].spec, offset, m_drag->tangentScale);
     for (const Vec2& v : values)
         if (!core::isFinite(v)) return core::makeError("the drag would move a control past the finite range");
     m_drag->offset = offset;

@@ -112,12 +112,15 @@ public:
     // ---- moving controls --------------------------------------------------------------------
     /// A drag of controls of one curve: begin once, update every frame with the total offset
     /// from where the drag began (so nothing drifts), end once: one undo step. Joint modes and
-    /// the other rules of DragPlan hold throughout. For a Hermite tangent the offset is added to
-    /// the tangent vector (the UI scales it as it draws the handle).
-    /// Errors: a drag already going on, no such curve, no or invalid controls.
-    core::Status beginDrag(std::size_t curve, std::vector<ControlRef> controls);
+    /// the other rules of DragPlan hold throughout. A dragged Hermite tangent changes by
+    /// offset * tangentScale: a UI that draws the tangent handle at p + m/3 passes 3, so that
+    /// points and tangent handles dragged together all follow the mouse.
+    /// Errors: a drag already going on, no such curve, no or invalid controls, a non-finite or
+    /// zero tangentScale.
+    core::Status beginDrag(std::size_t curve, std::vector<ControlRef> controls,
+                           double tangentScale = 1.0);
     /// The selected controls of the selected curve.
-    core::Status beginDragSelection();
+    core::Status beginDragSelection(double tangentScale = 1.0);
     /// Error for a non-finite offset (the controls keep their last position) or no drag.
     core::Status updateDrag(core::Vec2 offset);
     /// Records the drag as one undo step ("Move 3 points"); nothing if it moved nothing.
@@ -184,6 +187,7 @@ private:
         std::vector<std::size_t> controls;  // core index of each plan step
         std::vector<core::Vec2> start;      // value of each at the start
         core::Vec2 offset{0.0};
+        double tangentScale = 1.0;
         bool moved = false;                 // some update wrote the controls
         Selection selection;                // when the drag began
     };

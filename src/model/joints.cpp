@@ -195,13 +195,14 @@ std::vector<Vec2> startValues(const DragPlan& plan, const CurveSpec& spec) {
 }
 
 std::vector<Vec2> dragValues(const DragPlan& plan, const std::vector<Vec2>& start,
-                             const CurveSpec& spec, Vec2 offset) {
+                             const CurveSpec& spec, Vec2 offset, double tangentScale) {
     std::vector<Vec2> values;
     values.reserve(plan.steps.size());
+    const std::size_t n = spec.points.size();
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {
         const DragPlan::Step& step = plan.steps[i];
         if (step.rule == DragPlan::Rule::Translate) {
-            values.push_back(start[i] + offset);
+            values.push_back(start[i] + (step.control < n ? offset : offset * tangentScale));
             continue;
         }
         // Anchors of following handles never move (a moving anchor carries its handles).

@@ -66,8 +66,10 @@ DragPlan planJointEnforcement(const core::CurveSpec& spec, std::size_t j);
 std::vector<core::Vec2> startValues(const DragPlan& plan, const core::CurveSpec& spec);
 /// New values of the plan's controls, in step order, for a total offset from `start` (the
 /// values the plan's controls had when it was made). `spec` supplies the controls the plan does
-/// not move, so it may already hold earlier results of this plan.
+/// not move, so it may already hold earlier results of this plan. A translated Hermite tangent
+/// changes by offset * tangentScale (a UI drawing the handle at p + m/3 passes 3).
 std::vector<core::Vec2> dragValues(const DragPlan& plan, const std::vector<core::Vec2>& start,
-                                   const core::CurveSpec& spec, core::Vec2 offset);
+                                   const core::CurveSpec& spec, core::Vec2 offset,
+                                   double tangentScale = 1.0);
 
 }  // namespace curvedit::model

@@ -144,6 +144,20 @@ TEST(Drag, HermiteTangentFollowsItsPoint) {
     EXPECT_EQ(ed.undoLabel(), "Move tangent");
 }
 
+TEST(Drag, TangentScaleKeepsMixedDragsUnderTheMouse) {
+    Editor ed = sampleEditor();
+    const CurveSpec before = ed.entry(1).spec;
+    // Point 0 and the tangent handle of point 2 (drawn at p + m/3) dragged together by (1, 2).
+    ASSERT_TRUE(ed.beginDrag(1, {pointRef(0), tangentRef(2)}, 3.0).ok());
+    ASSERT_TRUE(ed.updateDrag({1, 2}).ok());
+    ASSERT_TRUE(ed.endDrag().ok());
+    EXPECT_EQ(ed.entry(1).spec.points[0], before.points[0] + Vec2(1, 2));
+    EXPECT_EQ(ed.entry(1).spec.tangents[2], before.tangents[2] + Vec2(3, 6));
+    EXPECT_EQ(ed.entry(1).spec.tangents[0], before.tangents[0]);
+    EXPECT_FALSE(ed.beginDrag(1, {tangentRef(0)}, 0.0).ok());
+    EXPECT_FALSE(ed.beginDrag(1, {tangentRef(0)}, NAN).ok());
+}
+
 TEST(Joints, MirroredHandleFollowsUnderADrag) {
     Editor ed = editorWith(threeSegments(JointMode::Mirrored, JointMode::Free));
     ASSERT_TRUE(ed.beginDrag(0, {pointRef(2)}).ok());
