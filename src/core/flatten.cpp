@@ -21,6 +21,8 @@ Result<Prepared> prepare(std::span<const BezierSegment> segments) {
 
 Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
     p.ctrl.clear();
+    p.closed.clear();
+    p.hasClosed.clear();
     p.first.clear();
     p.t0.clear();
     p.t1.clear();
@@ -47,6 +49,26 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
             p.ctrl.push_back(Vec3(seg.points[i] * w, w));
         }
         p.first.push_back(p.ctrl.size());
+        // Homogeneous power form of the low degrees: from the controls P_i = (w q, w),
+        // h_k = C(d,k) sum_i (-1)^(k-i) C(k,i) P_i.
+        const std::size_t n = seg.points.size();
+        const bool closed = n >= 2 && (seg.rational() ? n <= 3 : n <= 4);
+        ClosedForm c;
+        if (closed) {
+            const Vec3* q = p.ctrl.data() + p.first[s];
+            if (n == 2) {
+                c.h[0] = q[0], c.h[1] = q[1] - q[0];
+            } else if (n == 3) {
+                c.h[0] = q[0], c.h[1] = 2.0 * (q[1] - q[0]), c.h[2] = q[2] - 2.0 * q[1] + q[0];
+            } else {
+                c.h[0] = q[0];
+                c.h[1] = 3.0 * (q[1] - q[0]);
+                c.h[2] = 3.0 * (q[2] - 2.0 * q[1] + q[0]);
+                c.h[3] = q[3] - 3.0 * q[2] + 3.0 * q[1] - q[0];
+            }
+        }
+        p.closed.push_back(c);
+        p.hasClosed.push_back(closed ? 1 : 0);
         p.t0.push_back(seg.t0);
         p.t1.push_back(seg.t1);
     }
@@ -107,6 +129,7 @@ double sqrtCurvatureDensity(const Jet& j) {
 namespace {
 
 struct SimpsonCtx {
+    const ClosedForm* closed;  // used instead of h when given
     const Vec3* h;
     std::size_t n;
     Vec3* scratch;
@@ -118,7 +141,17 @@ struct SimpsonCtx {
     double acc;
 };
 
-double density(SimpsonCtx& c, double u) { return sqrtCurvatureDensity(jetAt(c.h, c.n, u, c.scratch)); }
+double density(SimpsonCtx& c, double u) {
+    if (c.closed) {  // the power form: H, H', H'' by Horner, no de Casteljau triangle
+        const Vec3* h = c.closed->h;
+        Jet j;
+        j.h = ((h[3] * u + h[2]) * u + h[1]) * u + h[0];
+        j.d1 = (3.0 * h[3] * u + 2.0 * h[2]) * u + h[1];
+        j.d2 = 6.0 * h[3] * u + 2.0 * h[2];
+        return sqrtCurvatureDensity(j);
+    }
+    return sqrtCurvatureDensity(jetAt(c.h, c.n, u, c.scratch));
+}
 
 void simpson(SimpsonCtx& c, double a, double b, double fa, double fm, double fb, double whole, double tol,
              int depth, int minDepth) {
@@ -146,12 +179,12 @@ void simpson(SimpsonCtx& c, double a, double b, double fa, double fm, double fb,
 }  // namespace
 
 double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, std::vector<double>* us,
-                        std::vector<double>* is, double start, bool richardson) {
+                        std::vector<double>* is, double start, bool richardson, const ClosedForm* closed) {
     if (n <= 2) {  // lines have no curvature; keep only the end of the table
         if (us) us->push_back(1.0), is->push_back(start);
         return 0.0;
     }
-    SimpsonCtx c{h, n, scratch, tol, richardson ? 40 : 18, richardson, us, is, start};
+    SimpsonCtx c{closed, h, n, scratch, tol, richardson ? 40 : 18, richardson, us, is, start};
     const double f0 = density(c, 0.0), fm = density(c, 0.5), f1 = density(c, 1.0);
     const int minDepth = n <= 4 ? 1 : 3;  // higher degrees wiggle more between samples
     simpson(c, 0.0, 1.0, f0, fm, f1, (f0 + 4.0 * fm + f1) / 6.0, tol, 0, richardson ? 4 : minDepth);
@@ -224,6 +257,63 @@ bool pieceWithin(Vec3* slots, std::size_t n, int depth, Vec2 a, Vec2 b, double e
 
 }  // namespace
 
+namespace {
+
+// Roots of k2 u^2 + k1 u + k0 inside (lo, hi), appended to r (at most two).
+int rootsInside(double k2, double k1, double k0, double lo, double hi, double* r) {
+    int count = 0;
+    auto keep = [&](double u) {
+        if (u > lo && u < hi) r[count++] = u;
+    };
+    const double scale = std::max({std::abs(k2), std::abs(k1), std::abs(k0)});
+    if (!(scale > 0.0)) return 0;
+    if (std::abs(k2) <= 1e-14 * scale) {
+        if (k1 != 0.0) keep(-k0 / k1);
+        return count;
+    }
+    const double disc = k1 * k1 - 4.0 * k2 * k0;
+    if (disc < 0.0) return 0;
+    const double q = -0.5 * (k1 + std::copysign(std::sqrt(disc), k1));
+    keep(q / k2);
+    if (q != 0.0) keep(k0 / q);
+    return count;
+}
+
+}  // namespace
+
+double closedChordDeviation(const ClosedForm& c, double ua, double ub, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double l2 = glm::dot(d, d);
+    if (!(l2 > 0.0)) return -1.0;
+    // Signed distance to the line times |d| and projection times |d|^2: N/W and S/W with
+    // N = cross(d, (X, Y) - a W), S = dot(d, (X, Y) - a W).
+    double n[4], sp[4], w[4];
+    for (int k = 0; k < 4; ++k) {
+        const Vec2 v = Vec2(c.h[k]) - a * c.h[k].z;
+        n[k] = cross(d, v), sp[k] = glm::dot(d, v), w[k] = c.h[k].z;
+    }
+    auto horner = [](const double* f, double u) { return ((f[3] * u + f[2]) * u + f[1]) * u + f[0]; };
+    // F'W - FW' = sum over i + j - 1 = m of (i - j) f_i w_j; of degree <= 2 here (see ClosedForm).
+    auto derivative = [&](const double* f, double* g) {
+        g[0] = g[1] = g[2] = 0.0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                if (i + j >= 1 && i + j <= 3) g[i + j - 1] += (i - j) * f[i] * w[j];
+    };
+    double g[3], roots[2];
+    derivative(sp, g);
+    const double slack = 1e-12 * l2;
+    for (int i = 0, m = rootsInside(g[2], g[1], g[0], ua, ub, roots); i < m; ++i) {
+        const double s = horner(sp, roots[i]) / horner(w, roots[i]);
+        if (s < -slack || s > l2 + slack) return -1.0;
+    }
+    auto dist = [&](double u) { return std::abs(horner(n, u) / horner(w, u)); };
+    double worst = std::max(dist(ua), dist(ub));
+    derivative(n, g);
+    for (int i = 0, m = rootsInside(g[2], g[1], g[0], ua, ub, roots); i < m; ++i) worst = std::max(worst, dist(roots[i]));
+    return worst / std::sqrt(l2);
+}
+
 bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Vec2 b, double eps,
                   std::vector<Vec3>& work) {
     const std::size_t need = (2 * static_cast<std::size_t>(kMaxProofDepth) + 3) * n;
@@ -275,13 +365,15 @@ public:
         append(cur, out);
         double ratio = 1.0;  // length of the last chord in units of step: the next first guess
         while (cur.seg != last.seg || cur.u < last.u) {
-            const Vertex next = reach(cur, last, total, step, ratio);
+            bool proven = false;
+            const Vertex next = reach(cur, last, total, step, ratio, proven);
             if (next.measure > cur.measure) ratio = std::clamp((next.measure - cur.measure) / step, 0.05, 20.0);
             m_pending.clear();
             m_pending.push_back(next);
             while (!m_pending.empty()) {
                 const Vertex end = m_pending.back();
-                if (chordOk(cur, end)) {
+                // A chord that reach() measured exactly (closed forms only) is proven already.
+                if ((proven && m_pending.size() == 1) || chordOk(cur, end)) {
                     append(end, out);
                     cur = end;
                     m_pending.pop_back();
@@ -299,27 +391,39 @@ private:
     // first guess (the previous chord's length); each further guess rescales the length by the
     // deviation found, as deviation grows like length^2 on arcs (length^3 across inflections),
     // kept inside the bracket of lengths already known to pass and to fail.
-    Vertex reach(const Vertex& from, const Vertex& last, double total, double step, double ratio) {
+    Vertex reach(const Vertex& from, const Vertex& last, double total, double step, double ratio, bool& proven) {
         const double target = m_eps * m_options.placementFraction;
         const double room = total - from.measure;
         double pass = 0.0, fail = std::numeric_limits<double>::infinity();
         Vertex best = from;
         bool found = false;
         double len = ratio * step;
+        double prevLen = 0.0, prevE = 0.0;
         for (int it = 0; it < 8; ++it) {
             const bool toEnd = len >= room;
             const Vertex v = toEnd ? last : byMeasure(from.measure + len);
             if (toEnd) len = room;
-            const double e = sampledDeviation(from, v);
+            bool exact = false;
+            const double e = sampledDeviation(from, v, &exact);
             if (e <= target) {
                 pass = len;
                 best = v;
                 found = true;
+                proven = exact && e <= m_certify;
                 if (toEnd || e >= 0.95 * target) break;
             } else {
                 fail = len;
             }
-            double next = e > 0.0 ? len * (e > target ? std::sqrt(target / e) : std::cbrt(target / e)) : 4.0 * len;
+            // Aim inside the window. The growth exponent is fitted to the last two
+            // measurements once there are two (secant in log-log), else assumed: 2 when
+            // shrinking, 3 (cautious) when growing.
+            double power = e > target ? 2.0 : 3.0;
+            if (prevLen > 0.0 && prevE > 0.0 && e > 0.0 && prevLen != len) {
+                const double fitted = std::log(e / prevE) / std::log(len / prevLen);
+                if (std::isfinite(fitted)) power = std::clamp(fitted, 1.5, 4.0);
+            }
+            double next = e > 0.0 ? len * std::pow(0.975 * target / e, 1.0 / power) : 4.0 * len;
+            prevLen = len, prevE = e;
             next = std::min(next, 4.0 * len);
             if (!(next > pass && next < fail)) next = std::isfinite(fail) ? 0.5 * (pass + fail) : 2.0 * len;
             len = next;
@@ -329,7 +433,7 @@ private:
         for (int it = 0; it < 60 && len > 0.0; ++it) {
             len *= 0.5;
             const Vertex v = byMeasure(from.measure + len);
-            if (sampledDeviation(from, v) <= target || it == 59) return v.measure > from.measure ? v : middle(from, last);
+            if (sampledDeviation(from, v, nullptr) <= target || it == 59) return v.measure > from.measure ? v : middle(from, last);
         }
         return middle(from, last);
     }
@@ -347,19 +451,30 @@ private:
         for (std::size_t s = sb; s < se; ++s) {
             m_us.push_back(0.0);
             m_is.push_back(acc);
-            acc += integrateDensity(ctrl(s), count(s), tol, m_scratch.data(), &m_us, &m_is, acc, false);
+            acc += integrateDensity(ctrl(s), count(s), tol, m_scratch.data(), &m_us, &m_is, acc, false,
+                                    m_prep->hasClosed[s] ? &m_prep->closed[s] : nullptr);
             m_seg.resize(m_us.size(), s);
         }
     }
 
     // Largest distance from the chord ab of a few samples of its sub-arc (an estimate).
-    double sampledDeviation(const Vertex& a, const Vertex& b) {
+    // (Exact on polynomial parts of degree <= 3 whose projection stays on the chord.)
+    double sampledDeviation(const Vertex& a, const Vertex& b, bool* exact) {
         constexpr int kSamples = 7;
         double worst = 0.0;
+        if (exact) *exact = true;
         for (std::size_t s = a.seg; s <= b.seg; ++s) {
             const double ua = s == a.seg ? a.u : 0.0;
             const double ub = s == b.seg ? b.u : 1.0;
             if (!(ub > ua)) continue;
+            if (m_prep->hasClosed[s]) {
+                const double e = closedChordDeviation(m_prep->closed[s], ua, ub, a.p, b.p);
+                if (e >= 0.0) {
+                    worst = std::max(worst, e);
+                    continue;
+                }
+            }
+            if (exact) *exact = false;
             for (int j = 1; j <= kSamples; ++j) {
                 const double u = ua + (ub - ua) * j / (kSamples + 1.0);
                 const Vec2 q = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
@@ -374,7 +489,11 @@ private:
         v.seg = s;
         v.u = u;
         v.measure = measure;
-        v.p = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
+        if (m_prep->hasClosed[s] && u > 0.0 && u < 1.0) {
+            v.p = m_prep->closed[s].at(u);
+        } else {
+            v.p = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
+        }
         return v;
     }
 
@@ -430,6 +549,11 @@ private:
             const double ua = s == a.seg ? a.u : 0.0;
             const double ub = s == b.seg ? b.u : 1.0;
             if (!(ub > ua)) continue;
+            if (m_prep->hasClosed[s]) {
+                const double e = closedChordDeviation(m_prep->closed[s], ua, ub, a.p, b.p);
+                if (e > m_certify) return false;
+                if (e >= 0.0) continue;
+            }
             if (!subArcWithin(ctrl(s), count(s), ua, ub, a.p, b.p, m_certify, m_work)) return false;
         }
         return true;

@@ -16,12 +16,27 @@ namespace curvedit::core::flat {
 
 /// How deep a chord proof halves a sub-arc before calling it a failure (2^-30 of the sub-arc).
 inline constexpr int kMaxProofDepth = 30;
-/// Proofs use eps times this, so that rounding in a later evaluation cannot tip a proven 1.0 over.
-inline constexpr double kCertifyFraction = 1.0 - 1e-9;
+/// Proofs use eps times this, so that rounding (here or in a later evaluation, about 1e-16 of
+/// the coordinates) cannot tip a proven 1.0 over.
+inline constexpr double kCertifyFraction = 1.0 - 1e-7;
+
+/// A segment in homogeneous powers of u, H(u) = h[0] + h[1] u + h[2] u^2 + h[3] u^3, point
+/// (H.x, H.y) / H.z, kept for polynomial segments of degree <= 3 and rational ones of degree
+/// <= 2 (conics). For these, nearly every curve an editor draws, the derivative of the distance
+/// to a line, N'W - NW', is at most quadratic: chord deviations have closed forms.
+struct ClosedForm {
+    Vec3 h[4]{Vec3(0.0), Vec3(0.0), Vec3(0.0), Vec3(0.0)};
+    Vec2 at(double u) const {
+        const Vec3 v = ((h[3] * u + h[2]) * u + h[1]) * u + h[0];
+        return Vec2(v) / v.z;
+    }
+};
 
 /// Validated segments, their homogeneous controls (w x, w y, w) back to back.
 struct Prepared {
     std::vector<Vec3> ctrl;
+    std::vector<ClosedForm> closed;   ///< power form of each segment (valid where hasClosed)
+    std::vector<char> hasClosed;      ///< polynomial of degree 1..3 or rational of degree 1..2
     std::vector<std::size_t> first;  ///< segment s owns ctrl[first[s] .. first[s+1])
     std::vector<double> t0, t1;      ///< parameter interval of each segment
     double scale = 0.0;              ///< largest |coordinate| of any control
@@ -51,9 +66,11 @@ double sqrtCurvatureDensity(const Jet& j);
 
 /// Adaptive Simpson of the density over u in [0,1], to absolute accuracy ~tol. When us/is are
 /// given, appends table entries (u, start + integral up to u) in increasing u (u = 0 excluded).
-/// richardson: extrapolate for accuracy (no table then). Returns the integral.
+/// richardson: extrapolate for accuracy (no table then). closed: the same segment's power form,
+/// evaluated instead of h when given (cheaper). Returns the integral.
+struct ClosedForm;
 double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, std::vector<double>* us,
-                        std::vector<double>* is, double start, bool richardson);
+                        std::vector<double>* is, double start, bool richardson, const ClosedForm* closed = nullptr);
 
 Vec2 segmentStartTangent(const Vec3* h, std::size_t n);
 Vec2 segmentEndTangent(const Vec3* h, std::size_t n);
@@ -67,6 +84,13 @@ void keepRight(Vec3* h, std::size_t n, double u);
 /// eps of the segment ab (see flatten.h, step 4). work: reused scratch.
 bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Vec2 b, double eps,
                   std::vector<Vec3>& work);
+
+/// The largest distance of c(u), u in [ua, ub], from the segment ab, exactly (the extrema of the
+/// signed distance to the line ab, from the roots of its quadratic N'W - NW'), provided
+/// the sub-arc's projection onto the line stays within ab (checked the same way). Returns -1
+/// when it does not (a loop or cusp reaching past an end), or when a == b: then only the
+/// subdivision proof applies.
+double closedChordDeviation(const ClosedForm& c, double ua, double ub, Vec2 a, Vec2 b);
 
 /// A maximal G1 stretch of segments [begin, end); jumpAfter: the curve jumps at its end.
 struct Run {

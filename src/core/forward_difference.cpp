@@ -127,12 +127,14 @@ Status forwardDifferences(const PowerForm& f, std::size_t steps, std::span<Vec2>
     return Ok{};
 }
 
-Result<std::vector<Vec2>> sampleCurve(const Curve& curve, std::size_t stepsPerSegment) {
+Status sampleCurveInto(const Curve& curve, std::size_t stepsPerSegment, std::span<Vec2> out) {
     if (stepsPerSegment == 0) return makeError("stepsPerSegment must be >= 1");
     const std::size_t segs = curve.segmentCount();
     if (static_cast<double>(segs) * static_cast<double>(stepsPerSegment) > 1e9)
         return makeError("sampling would produce more than 1e9 points");
-    std::vector<Vec2> out(segs * stepsPerSegment + 1);
+    if (out.size() != segs * stepsPerSegment + 1)
+        return makeError("output holds " + std::to_string(out.size()) + " points, " +
+                         std::to_string(segs * stepsPerSegment + 1) + " needed");
     for (std::size_t k = 0; k < segs; ++k) {
         const BezierSegment s = curve.bezierSegment(k);
         std::span<Vec2> dst(out.data() + k * stepsPerSegment, stepsPerSegment + 1);
@@ -140,12 +142,21 @@ Result<std::vector<Vec2>> sampleCurve(const Curve& curve, std::size_t stepsPerSe
         if (f) {
             // Writes this segment's end point, which the next segment overwrites with its own
             // (equal) start: joints appear once.
-            if (Status ok = forwardDifferences(*f, stepsPerSegment, dst); !ok) return ok.error();
+            if (Status ok = forwardDifferences(*f, stepsPerSegment, dst); !ok) return ok;
         } else {
             for (std::size_t j = 0; j <= stepsPerSegment; ++j)
                 dst[j] = evaluate(s, static_cast<double>(j) / static_cast<double>(stepsPerSegment));
         }
     }
+    return Ok{};
+}
+
+Result<std::vector<Vec2>> sampleCurve(const Curve& curve, std::size_t stepsPerSegment) {
+    if (stepsPerSegment == 0) return makeError("stepsPerSegment must be >= 1");
+    if (static_cast<double>(curve.segmentCount()) * static_cast<double>(stepsPerSegment) > 1e9)
+        return makeError("sampling would produce more than 1e9 points");
+    std::vector<Vec2> out(curve.segmentCount() * stepsPerSegment + 1);
+    if (Status ok = sampleCurveInto(curve, stepsPerSegment, out); !ok) return ok.error();
     return out;
 }
 

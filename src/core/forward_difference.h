@@ -61,5 +61,8 @@ Status hornerSamples(const PowerForm& form, std::size_t steps, std::span<Vec2> o
 /// Segments above kMaxForwardDifferenceDegree are evaluated by de Casteljau instead.
 /// Errors: stepsPerSegment == 0, or more than 1e9 points.
 Result<std::vector<Vec2>> sampleCurve(const Curve& curve, std::size_t stepsPerSegment);
+/// The same into `out`, which must hold exactly segmentCount() * stepsPerSegment + 1 points
+/// (for callers that sample again and again into one buffer).
+Status sampleCurveInto(const Curve& curve, std::size_t stepsPerSegment, std::span<Vec2> out);
 
 }  // namespace curvedit::core
