@@ -37,10 +37,12 @@ Result<CurveSpec> splitBezier(const Curve& curve, std::size_t k, double u) {
     return out;
 }
 
+// Always the explicit open form, even when t is already of multiplicity p: a closed curve
+// then still comes back opened, so that a caller can rely on the seam being gone.
 Result<CurveSpec> splitSpline(const Curve& curve, double t) {
     const int p = curve.spec().degree;
     const int have = knotMultiplicity(curve.knots(), t);
-    if (have >= p) return curve.spec();  // already a C0 (or weaker) joint
+    if (have >= p) return toSpec(homogeneousSpline(curve).value());
     return insertKnot(curve, t, p - have);
 }
 
@@ -122,8 +124,8 @@ Result<CurveSpec> splitCurve(const Curve& curve, double t) {
                          " curve cannot be split exactly in its own family: the halves of a "
                          "segment run at different speeds, so the new point would need two "
                          "tangents; split it as a composite Bézier (splitCurveAsBezier)");
-    if (t == curve.domain().t0 || t == curve.domain().t1) return curve.spec();
     if (type == CurveType::BSpline || type == CurveType::Nurbs) return splitSpline(curve, t);
+    if (t == curve.domain().t0 || t == curve.domain().t1) return curve.spec();
     const std::size_t k = curve.segmentAt(t);
     const Interval iv = curve.segmentInterval(k);
     if (t == iv.t0) return curve.spec();  // already a joint

@@ -26,11 +26,11 @@ namespace curvedit::core {
 ///    Casteljau; the new anchor gets the mode its handles have (Mirrored only where they are
 ///    equal, i.e. the split is at u = 1/2; Aligned otherwise; existing modes are kept).
 ///  - BSpline / NURBS: t inserted until its multiplicity is the degree p (a C0 joint with a
-///    Bézier-like anchor on the curve); explicit knots, closed curves come back open
-///    (knot_insertion.h). Degree 0 is already split at every knot.
+///    Bézier-like anchor on the curve), domain ends included. The result is always the
+///    explicit-knot open form, even if nothing needed inserting, so a closed curve always comes
+///    back opened (knot_insertion.h). Degree 0 is already split at every knot.
 ///  - Polyline: the vertex p(t) is inserted.
-/// t at a domain end, or already a joint (for B-splines: a knot of multiplicity >= p), returns
-/// the curve's spec unchanged.
+/// For the unit-segment families, t at a domain end or at a joint returns the spec unchanged.
 /// Errors: t not finite or outside the domain; Hermite and Catmull-Rom (see the header
 /// comment: use splitCurveAsBezier).
 Result<CurveSpec> splitCurve(const Curve& curve, double t);

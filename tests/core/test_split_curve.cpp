@@ -119,6 +119,20 @@ TEST(SplitCurve, AtAJointOrAnEndNothingChanges) {
     Result<CurveSpec> r = splitCurve(clamped, 0.0);
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r->points, clamped.points());
+    EXPECT_EQ(r->knots, clamped.knots());
+}
+
+TEST(SplitCurve, ClosedSplineComesBackOpenEvenWithoutInsertion) {
+    std::mt19937 rng(215);
+    // Degree 1 on uniform knots: every knot already has multiplicity p = 1.
+    const Curve c = mustMake(randomSpec(rng, CurveType::BSpline, 5, 1, true));
+    for (double t : {2.0, c.domain().t0, 2.5}) {
+        Result<CurveSpec> r = splitCurve(c, t);
+        ASSERT_TRUE(r.ok());
+        EXPECT_FALSE(r->closed);
+        EXPECT_EQ(r->knotKind, KnotKind::Explicit);
+        EXPECT_LT(maxRelativeDeviation(c, mustMake(*r)), 1e-12);
+    }
 }
 
 TEST(SplitCurveErrors, OutsideTheDomain) {
