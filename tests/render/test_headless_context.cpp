@@ -5,6 +5,9 @@
 
 #include <epoxy/gl.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace curvedit {
 namespace {
 
@@ -72,6 +75,22 @@ TEST_F(GlTest, BadSizesAreErrors) {
     ASSERT_FALSE(huge);
     EXPECT_NE(huge.error().message.find("GL_MAX_RENDERBUFFER_SIZE"), std::string::npos)
         << huge.error().message;
+}
+
+TEST(HeadlessContextDeathTest, NoEglDriverGivesAClearError) {
+    // In a fresh process (threadsafe style re-runs this test alone), with glvnd pointed at no
+    // vendor, there is no EGL implementation: create() must say so and not crash.
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    EXPECT_EXIT(
+        {
+            setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/none.json", 1);
+            setenv("__EGL_VENDOR_LIBRARY_DIRS", "/nonexistent", 1);
+            auto created = render::HeadlessContext::create();
+            if (created) std::_Exit(3);
+            std::fprintf(stderr, "%s\n", created.error().message.c_str());
+            std::_Exit(1);
+        },
+        ::testing::ExitedWithCode(1), "no headless OpenGL: ");
 }
 
 }  // namespace

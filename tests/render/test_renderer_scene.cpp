@@ -88,5 +88,50 @@ TEST_F(RendererScene, ScaleTwoDoublesPixelSizes) {
     EXPECT_TRUE(pixelNear(pixelAtWorld(two, ReferenceScene::view(2.0), {6, 3}), bytesOf(pal.pointFill), 0));
 }
 
+TEST_F(RendererScene, CanvasInAPartOfTheWindowLeavesTheRestAloneAndRestoresState) {
+    // A 200 x 150 window at HiDPI scale 2 whose canvas sits below a 20 px menu bar and right of a
+    // 50 px panel, as the editor lays it out; the ui draws ImGui over it afterwards.
+    r::OffscreenTarget& t = target(400, 300);
+    glClearColor(1, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    r::View v;
+    v.pixelScale = 2.0;
+    v.framebufferWidth = 400;
+    v.framebufferHeight = 300;
+    v.camera.viewportOrigin = {50, 20};
+    v.camera.viewportSize = {150, 130};
+    v.camera.zoom = 10;
+    renderer().beginFrame(v);
+    renderer().drawGrid();
+    const r::Vertex dot{0, 0, 0};
+    renderer().drawPoints(std::span(&dot, 1), {});
+    renderer().endFrame();
+    const bool scissorAfterEnd = glIsEnabled(GL_SCISSOR_TEST);
+    const bool stencilAfterEnd = glIsEnabled(GL_STENCIL_TEST);
+    GLint viewportAfterEnd[4] = {};
+    glGetIntegerv(GL_VIEWPORT, viewportAfterEnd);
+    r::Image image = t.read();
+    const Rgba8Pixel magenta{255, 0, 255, 255};
+    EXPECT_TRUE(pixelNear(pixelAt(image, 99, 200), magenta, 0));   // the panel
+    EXPECT_TRUE(pixelNear(pixelAt(image, 300, 39), magenta, 0));   // the menu bar
+    EXPECT_TRUE(pixelNear(pixelAt(image, 100, 40), bytesOf(pal.background), 0));
+    // The document origin is the canvas centre: logical (125, 85), device (250, 170).
+    EXPECT_TRUE(pixelNear(pixelAt(image, 250, 170), bytesOf(pal.pointFill), 0));
+
+    // After endFrame (checked before read(), which changes state itself) nothing clipped or
+    // tested any more, and the viewport was the whole framebuffer again: a clear then reaches
+    // every pixel.
+    EXPECT_FALSE(scissorAfterEnd);
+    EXPECT_FALSE(stencilAfterEnd);
+    EXPECT_EQ(viewportAfterEnd[2], 400);
+    EXPECT_EQ(viewportAfterEnd[3], 300);
+    glClearColor(0, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    image = t.read();
+    EXPECT_TRUE(pixelNear(pixelAt(image, 250, 170), {0, 255, 0, 255}, 0));
+    EXPECT_TRUE(pixelNear(pixelAt(image, 0, 0), {0, 255, 0, 255}, 0));
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 }  // namespace
 }  // namespace curvedit
