@@ -3,12 +3,13 @@
 // B-spline or Catmull-Rom where that is exact.
 //
 // Parameter mapping. A composite Bézier has segment j on [j, j+1]; the conversions keep the
-// segment order, so segment j of the result is segment j of the source (Curve::segmentInterval
-// (j) of the source, mapped affinely onto [j, j+1]). Families whose segments are already unit
-// intervals starting at 0 (polyline, Hermite, Catmull-Rom, composite Bézier) keep their exact
-// parameter; a uniform B-spline of degree p is shifted by p (its domain starts at knot p); a
-// B-spline on other knots is reparameterised span by span: the same point set, but handles
-// that were C1 in t may become merely aligned (G1) in the unit parameter.
+// segment order, so segment j of the result is segment j of the source (the source's
+// Curve::segmentInterval(j), mapped affinely onto [j, j+1]). Families whose segments are
+// already unit intervals starting at 0 (polyline, Hermite, Catmull-Rom, composite Bézier) keep
+// their exact parameter; a uniform B-spline of degree p is shifted by p (its domain [p, n]
+// starts at knot p: B-spline t is Bézier t - p); a B-spline on other knots is reparameterised
+// span by span: the same point set, but handles that were C1 in t may become merely aligned
+// (G1) in the unit parameter.
 //
 // Exactness checks (is the Bézier C1, C2, Catmull-Rom-like?) compare vectors to
 // `relativeTolerance * controlScale(source)`, so that rounding (about 1e-15 relative) passes
@@ -59,8 +60,11 @@ JointMode jointModeOf(Vec2 in, Vec2 out, double eps);
 /// Bézier spec (closed: the last segment ends at the first point). Joint modes describe the
 /// handles in the unit parameter: Mirrored where C1, Aligned where only G1 (collinear, same
 /// direction, different lengths), Free otherwise (corners, and zero-length handles).
-/// Errors: no segments, mixed degrees, degree 0, rational segments, a gap between segments
-/// (a jump above the tolerance: "joint 2 (t = 2): the curve jumps by ...").
+/// `scale` (document units, e.g. controlScale of the source) times relativeTolerance is the
+/// absolute tolerance of the gap and joint checks. Segments' t0, t1 are ignored.
+/// Errors: a negative or non-finite tolerance or scale; no segments, mixed degrees, degree 0,
+/// rational segments with unequal weights, non-finite controls; a gap between segments
+/// ("joint 2 (t = 2): the curve jumps by ..."); a result makeCurve refuses.
 Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& segments,
                                               bool closed, double scale,
                                               double relativeTolerance = kExactnessTolerance);
@@ -70,7 +74,7 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
 /// Joint modes as compositeBezierFromSegments classifies them, except that a Bézier source
 /// (degree <= 3, elevated) keeps its own joint modes.
 /// Errors: those of toCubicBezierSegments and compositeBezierFromSegments (a B-spline with a
-/// knot of multiplicity p+1 inside its domain is discontinuous there).
+/// knot of multiplicity p+1 inside its domain is discontinuous there, and so is degree 0).
 Result<CurveSpec> toCompositeCubicBezier(const Curve& curve,
                                          double relativeTolerance = kExactnessTolerance);
 
@@ -86,8 +90,9 @@ Result<CurveSpec> toCompositeBezier(const Curve& curve,
 /// with the same segments; tangent at point k = 3 (q1 - q0) of the segment starting there.
 /// Exact whenever the curve is C1 at every joint, which Hermite, Catmull-Rom and cubic
 /// B-splines always are. Error: a joint where the tangent jumps (a corner or a G1-only joint
-/// of a composite Bézier): "joint 1 (t = 1): tangent jumps from (..) to (..)", because a
-/// Hermite curve has one tangent per point.
+/// of a composite Bézier): "joint 1 (t = 1): the tangent jumps from (..) to (..)", because a
+/// Hermite curve has one tangent per point; a closed curve of one segment; those of
+/// toCompositeCubicBezier.
 Result<CurveSpec> toHermite(const Curve& curve, double relativeTolerance = kExactnessTolerance);
 
 /// Back to a uniform cubic B-spline (open: m segments give m+3 points, KnotKind::Uniform;
@@ -95,15 +100,17 @@ Result<CurveSpec> toHermite(const Curve& curve, double relativeTolerance = kExac
 /// the curve. Exact only if the curve is C2 with uniform spacing, i.e. its composite cubic
 /// Bézier is C1 and C2 in the unit parameter at every joint.
 /// Errors: the joint that breaks it and which derivative jumps by how much; a closed curve of
-/// fewer than 4 segments (a closed cubic B-spline needs 4 points).
+/// fewer than 4 segments (a closed cubic B-spline needs 4 points); those of
+/// toCompositeCubicBezier.
 Result<CurveSpec> toUniformBSpline(const Curve& curve,
                                    double relativeTolerance = kExactnessTolerance);
 
 /// Back to Catmull-Rom: exact only if the composite cubic Bézier interpolates points p[k] at
 /// its joints with tangent (p[k+1] - p[k-1]) / 2 there, and (open curves) the end tangents are
 /// both zero (EndTangents::Zero) or both p[1]-p[0], p[n-1]-p[n-2] (EndTangents::Extrapolate).
-/// Errors: the first point whose tangent does not match, or the ends matching neither
-/// condition; a closed curve of fewer than 3 segments.
+/// Errors: a joint where the tangent jumps; the first point whose tangent does not match, or
+/// the ends matching neither condition; a closed curve of fewer than 3 segments; those of
+/// toCompositeCubicBezier.
 Result<CurveSpec> toCatmullRom(const Curve& curve, double relativeTolerance = kExactnessTolerance);
 
 }  // namespace curvedit::core

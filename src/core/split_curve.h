@@ -3,9 +3,9 @@
 //
 // What "identical" means. The point set is the same to rounding (1e-15 relative). B-splines and
 // NURBS also keep their parameter t exactly (knot insertion). The unit-segment families
-// (polyline, composite Bézier) cannot: segment k on [k, k+1] becomes two unit segments, so the
-// parameter of the split segment is stretched (t = k + u becomes k + s/u on the left, k + 1 +
-// (s-u)/(1-u) on the right) and later segments move up by one.
+// (polyline, composite Bézier) cannot: segment k on [k, k+1], split at t = k + u, becomes two
+// unit segments, so t = k + s maps to k + s/u for s <= u and to k + 1 + (s-u)/(1-u) for s >= u,
+// and later segments move up by one.
 //
 // Hermite and Catmull-Rom curves have no exact split in their own family: the two halves of
 // segment k run at u and 1-u times the original speed, so the new point would need two tangents
@@ -24,7 +24,7 @@ namespace curvedit::core {
 /// The same curve, in its own family, with a joint at t (curve parameter, within domain()).
 ///  - Bezier (single or composite, open or closed): the segment containing t is split by de
 ///    Casteljau; the new anchor gets the mode its handles have (Mirrored only where they are
-///    equal, i.e. the split is at u = 1/2; Aligned otherwise; existing modes are kept).
+///    equal, i.e. the split is at u = 1/2 or p'(t) = 0; Aligned otherwise; existing modes kept).
 ///  - BSpline / NURBS: t inserted until its multiplicity is the degree p (a C0 joint with a
 ///    Bézier-like anchor on the curve), domain ends included. The result is always the
 ///    explicit-knot open form, even if nothing needed inserting, so a closed curve always comes
