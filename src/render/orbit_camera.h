@@ -119,6 +119,39 @@ struct OrbitCamera {
         distance = std::clamp(std::max(radius, 1e-6) / std::sin(halfFov), kMinDistance, kMaxDistance);
     }
 
+    /// Looks at the middle of `points`' bounding box from the current angles, as close as it can
+    /// while every point stays within `fill` (0..1] of the way from the centre to the viewport's
+    /// edges. A tighter fit than frame(): the view fills with what is there, not with its sphere.
+    void fit(std::span<const glm::dvec3> points, double fill = 0.9) {
+        if (points.empty()) return;
+        glm::dvec3 lo = points.front(), hi = points.front();
+        for (const auto& p : points) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
+        frame(0.5 * (lo + hi), radius);  // everything inside: an upper bound on the distance
+        // The extent on screen shrinks as the eye backs away, so bisect the distance.
+        const auto extent = [&](double d) {
+            OrbitCamera probe = *this;
+            probe.distance = d;
+            const glm::dmat4 vp = probe.viewProjection();
+            double e = 0.0;
+            for (const auto& p : points) {
+                const glm::dvec4 c = vp * glm::dvec4(p, 1.0);
+                if (c.w <= 1e-12) return std::numeric_limits<double>::infinity();
+                e = std::max({e, std::abs(c.x / c.w), std::abs(c.y / c.w)});
+            }
+            return e;
+        };
+        double near = radius * 1e-3, far = distance;
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (near + far);
+            (extent(mid) > fill ? near : far) = mid;
+        }
+        distance = std::clamp(far, kMinDistance, kMaxDistance);
+    }
+
     /// The point whose marker is under `pixel`: the nearest on screen within `radiusPx`, the one
     /// nearest the eye when markers overlap (within 1 px of each other's distance). nullopt if none.
     std::optional<std::size_t> pick(std::span<const glm::dvec3> points, const glm::dvec2& pixel,

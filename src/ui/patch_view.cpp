@@ -94,7 +94,7 @@ void PatchView::resetCamera() {
     const render::OrbitCamera defaults;
     m_camera.yaw = defaults.yaw;
     m_camera.pitch = defaults.pitch;
-    m_camera.frame(m_scene.centre, m_scene.radius);
+    m_camera.fit(m_grid.controls(), 0.88);
 }
 
 void PatchView::setViewportSize(glm::dvec2 size) { m_camera.viewportSize = glm::max(size, glm::dvec2(1.0)); }

@@ -158,5 +158,22 @@ TEST(OrbitCamera, FrameFitsASphereInsideTheView) {
     }
 }
 
+TEST(OrbitCamera, FitBringsTheFarthestPointToTheRequestedFill) {
+    OrbitCamera c = squareCamera();
+    const std::vector<glm::dvec3> points{{-3, -3, 0}, {3, -3, 1}, {3, 3, -1}, {-3, 3, 0.5}, {0, 0, 2}};
+    c.fit(points, 0.8);
+    double extent = 0.0;
+    for (const auto& p : points) {
+        const auto s = c.project(p);
+        ASSERT_TRUE(s);
+        // As a fraction of the half-viewport, the larger of the two directions.
+        extent = std::max({extent, std::abs(s->pixel.x / 200.0 - 1.0), std::abs(s->pixel.y / 150.0 - 1.0)});
+    }
+    EXPECT_NEAR(extent, 0.8, 1e-6);
+    EXPECT_NEAR(c.target.x, 0.0, 1e-12);
+    EXPECT_NEAR(c.target.z, 0.5, 1e-12);
+    EXPECT_NEAR(c.yaw, glm::radians(30.0), 1e-12);  // the angles are kept
+}
+
 }  // namespace
 }  // namespace curvedit

@@ -24,10 +24,10 @@ struct Rendered {
     render::OrbitCamera camera;
 };
 
-render::OrbitCamera framedCamera(const render::PatchScene& scene) {
+render::OrbitCamera framedCamera(const core::PatchGrid& grid) {
     render::OrbitCamera camera;
     camera.viewportSize = {kWidth, kHeight};
-    camera.frame(scene.centre, scene.radius);
+    camera.fit(grid.controls(), 0.88);  // as the patch view frames it
     return camera;
 }
 
@@ -41,7 +41,7 @@ Rendered renderGrid(const core::PatchGrid& grid, const render::SurfaceStyle& sty
     const render::PatchScene scene = render::buildPatchScene(grid, 12);
     pass->setScene(scene);
     pass->setNet(grid.controls(), grid.rows(), grid.cols());
-    Rendered out{{}, camera ? *camera : framedCamera(scene)};
+    Rendered out{{}, camera ? *camera : framedCamera(grid)};
     target->bind();
     pass->draw(out.camera, {kWidth, kHeight, 1.0f, true}, style, marks);
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));

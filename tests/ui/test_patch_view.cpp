@@ -1,0 +1,271 @@
+// The "B-spline patch" window: control-point drags, orbit and zoom through its input function,
+// then the same gestures through ImGui's IO on a headless llvmpipe frame, with a golden.
+#include "render/support_golden.h"
+
+#include "render/headless_context.h"
+#include "ui/imgui_setup.h"
+#include "ui/patch_view.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <optional>
+
+namespace curvedit {
+namespace {
+
+using ui::PatchPointer;
+using ui::PatchView;
+
+constexpr glm::dvec2 kViewport{480.0, 360.0};
+
+glm::dvec2 screenOf(const PatchView& view, int index) {
+    const auto s = view.camera().project(view.grid().controls()[static_cast<std::size_t>(index)]);
+    EXPECT_TRUE(s);
+    return s ? s->pixel : glm::dvec2(-1e9);
+}
+
+// Feeds what a person does, one change a frame: move there, press, move in steps, release.
+void dragThrough(PatchView& view, glm::dvec2 from, glm::dvec2 to, int steps = 6) {
+    view.handleInput({from, false, false, 0.0, true});
+    view.handleInput({from, true, false, 0.0, true});
+    for (int i = 1; i <= steps; ++i) view.handleInput({from + (to - from) * (double(i) / steps), true, false, 0.0, true});
+    view.handleInput({to, false, false, 0.0, true});
+}
+
+TEST(PatchView, DefaultIsASixBySixBSplineWave) {
+    PatchView view;
+    EXPECT_EQ(view.grid().type(), core::PatchType::BSpline);
+    EXPECT_EQ(view.grid().rows(), 6);
+    EXPECT_EQ(view.grid().cols(), 6);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : view.grid().controls()) {
+        lo = std::min(lo, p.z);
+        hi = std::max(hi, p.z);
+    }
+    EXPECT_GT(hi - lo, 1.0);  // a wave, not a flat sheet
+    EXPECT_FALSE(view.scene().mesh.positions.empty());
+}
+
+TEST(PatchView, DraggingAControlMovesItUnderTheMouseAndReshapesOnlyNearbyPatches) {
+    PatchView view;
+    view.setViewportSize(kViewport);
+    view.resetCamera();
+    const int index = 1 * 6 + 1;  // P[1][1]: B-spline support is patches (0..1, 0..1) of 3x3
+    const core::Vec3d before = view.grid().controls()[index];
+    const auto meshBefore = view.scene().mesh.positions;
+    const glm::dvec2 from = screenOf(view, index) + glm::dvec2(2.0, -1.0);  // grabbed a little off-centre
+    const glm::dvec2 to = from + glm::dvec2(40.0, -30.0);
+
+    view.handleInput({from, false, false, 0.0, true});
+    EXPECT_EQ(view.hovered(), index);
+    dragThrough(view, from, to);
+    EXPECT_FALSE(view.dragging());
+    EXPECT_EQ(view.selected(), index);
+
+    const core::Vec3d after = view.grid().controls()[index];
+    EXPECT_GT(glm::length(after - before), 0.2);
+    // It followed the mouse exactly (keeping the grab offset) and stayed at its depth.
+    const glm::dvec2 landed = screenOf(view, index);
+    EXPECT_NEAR(landed.x, to.x - 2.0, 1e-6);
+    EXPECT_NEAR(landed.y, to.y + 1.0, 1e-6);
+    EXPECT_NEAR(glm::dot(after - before, view.camera().forward()), 0.0, 1e-9);
+
+    // The surface changed where the control reaches and nowhere else (local control): vertices of
+    // patch (2, 2), u and v in [2, 3], stay bit for bit.
+    const auto& meshAfter = view.scene().mesh.positions;
+    ASSERT_EQ(meshAfter.size(), meshBefore.size());
+    const int res = view.resolution();
+    const int stride = 3 * res + 1;
+    std::size_t moved = 0, movedFar = 0;
+    for (std::size_t i = 0; i < meshAfter.size(); ++i) {
+        if (meshAfter[i] == meshBefore[i]) continue;
+        ++moved;
+        const int iu = static_cast<int>(i) % stride, iv = static_cast<int>(i) / stride;
+        if (iu > 2 * res && iv > 2 * res) ++movedFar;
+    }
+    EXPECT_GT(moved, 100u);
+    EXPECT_EQ(movedFar, 0u);
+}
+
+TEST(PatchView, DragOnEmptySpaceOrbitsAndAClickThereClearsTheSelection) {
+    PatchView view;
+    view.setViewportSize(kViewport);
+    view.resetCamera();
+    const auto controls = view.grid().controls();
+    const double yaw = view.camera().yaw, pitch = view.camera().pitch;
+    dragThrough(view, {10.0, 10.0}, {70.0, 30.0});  // the top-left corner is empty
+    EXPECT_NEAR(view.camera().yaw, yaw - 60.0 * 3.0 / kViewport.y, 1e-12);
+    EXPECT_NEAR(view.camera().pitch, pitch + 20.0 * 3.0 / kViewport.y, 1e-12);
+    EXPECT_EQ(view.grid().controls(), controls);
+
+    dragThrough(view, screenOf(view, 0), screenOf(view, 0) + glm::dvec2(5.0, 5.0));
+    EXPECT_EQ(view.selected(), 0);
+    dragThrough(view, {10.0, 10.0}, {10.0, 10.0});
+    EXPECT_EQ(view.selected(), -1);
+}
+
+TEST(PatchView, WheelZoomsOnlyOverTheView) {
+    PatchView view;
+    view.setViewportSize(kViewport);
+    const double distance = view.camera().distance;
+    view.handleInput({{200.0, 200.0}, false, false, 2.0, false});
+    EXPECT_EQ(view.camera().distance, distance);
+    view.handleInput({{200.0, 200.0}, false, false, 2.0, true});
+    EXPECT_NEAR(view.camera().distance, distance * 0.85 * 0.85, 1e-12);
+}
+
+TEST(PatchView, PressOutsideThenMovingInDoesNotGrab) {
+    PatchView view;
+    view.setViewportSize(kViewport);
+    view.resetCamera();
+    const glm::dvec2 p = screenOf(view, 14);
+    view.handleInput({p, true, false, 0.0, false});  // pressed elsewhere (over a slider, say)
+    view.handleInput({p, true, false, 0.0, true});
+    view.handleInput({p + glm::dvec2(30.0, 0.0), true, false, 0.0, true});
+    EXPECT_FALSE(view.dragging());
+    EXPECT_EQ(view.selected(), -1);
+}
+
+TEST(PatchView, TypeAndSizeFollowTheFamilyRules) {
+    PatchView view;
+    view.setType(core::PatchType::Bezier);
+    EXPECT_EQ(view.grid().type(), core::PatchType::Bezier);
+    EXPECT_EQ(view.grid().rows(), 7);  // 6 is not 3k+1: the nearest is 7
+    EXPECT_EQ(view.grid().patchesU(), 2);
+    view.setSize(11, 16);
+    EXPECT_EQ(view.grid().rows(), 10);
+    EXPECT_EQ(view.grid().cols(), 16);
+    view.setType(core::PatchType::BSpline);
+    view.setSize(2, 40);
+    EXPECT_EQ(view.grid().rows(), 4);
+    EXPECT_EQ(view.grid().cols(), 16);
+    EXPECT_EQ(view.grid().patchesU(), 13);
+    view.setResolution(100);
+    EXPECT_EQ(view.resolution(), PatchView::kMaxResolution);
+    EXPECT_EQ(view.scene().mesh.positions.size(),
+              static_cast<std::size_t>((13 * 32 + 1) * (1 * 32 + 1)));
+}
+
+// ---- through ImGui ---------------------------------------------------------------------------
+
+// One headless ImGui frame loop around the window alone, on llvmpipe.
+class ImGuiPatchHarness {
+public:
+    static constexpr int kWidth = 720;
+    static constexpr int kHeight = 600;
+
+    ImGuiPatchHarness() {
+        setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+        setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+        auto context = render::HeadlessContext::create();
+        if (!context) {
+            m_error = context.error().message;
+            return;
+        }
+        m_context.emplace(std::move(context).value());
+        if (m_context->renderer().find("llvmpipe") == std::string::npos) {
+            m_error = "GL_RENDERER is " + m_context->renderer() + ", not llvmpipe";
+            return;
+        }
+        auto target = render::OffscreenTarget::create(kWidth, kHeight, 4);
+        if (!target) {
+            m_error = target.error().message;
+            return;
+        }
+        m_target.emplace(std::move(target).value());
+        ui::createImGui(ui::UiScale{1.0f, 1.0f});
+        m_imgui = ImGui_ImplOpenGL3_Init("#version 330 core");
+        if (!m_imgui) m_error = "ImGui's OpenGL3 backend did not start";
+        m_view = std::make_unique<PatchView>();
+    }
+    ~ImGuiPatchHarness() {
+        m_view.reset();  // its GL objects go while the context lives
+        if (m_imgui) ImGui_ImplOpenGL3_Shutdown();
+        if (m_target) ui::destroyImGui();
+    }
+
+    bool ok() const { return m_error.empty(); }
+    const std::string& error() const { return m_error; }
+    PatchView& view() { return *m_view; }
+
+    void frame() {
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(float(kWidth), float(kHeight));
+        io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+        io.DeltaTime = 1.0f / 60.0f;
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui::NewFrame();
+        ImGui::SetNextWindowPos(ImVec2(20.0f, 20.0f), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(680.0f, 560.0f), ImGuiCond_Always);
+        bool open = true;
+        m_view->draw(&open);
+        ImGui::Render();
+        m_target->bind();
+        glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+    void moveTo(glm::dvec2 p) {
+        ImGui::GetIO().MousePos = ImVec2(float(p.x), float(p.y));
+        frame();
+    }
+    void button(bool down) {
+        ImGui::GetIO().MouseDown[0] = down;
+        frame();
+    }
+    render::Image capture() const { return m_target->read(); }
+
+private:
+    std::string m_error;
+    std::optional<render::HeadlessContext> m_context;
+    std::optional<render::OffscreenTarget> m_target;
+    bool m_imgui = false;
+    std::unique_ptr<PatchView> m_view;
+};
+
+TEST(PatchViewWindow, DragsAControlThroughImGuiAndShowsIt) {
+    ImGuiPatchHarness h;
+    ASSERT_TRUE(h.ok()) << h.error();
+    for (int i = 0; i < 3; ++i) h.frame();  // layout settles: the view knows its size and place
+    EXPECT_TRUE(testing::matchesGolden("patch", "window_default", h.capture()));
+
+    const int index = 2 * 6 + 3;
+    const core::Vec3d before = h.view().grid().controls()[index];
+    const auto meshBefore = h.view().scene().mesh.positions;
+    // ImGui reports float positions: grab at the marker's centre rounded to a pixel.
+    const glm::dvec2 at = glm::round(h.view().viewOrigin() + screenOf(h.view(), index));
+    const glm::dvec2 delta{40.0, -30.0};
+    h.moveTo(at);
+    EXPECT_EQ(h.view().hovered(), index);
+    h.button(true);
+    for (int i = 1; i <= 5; ++i) h.moveTo(at + delta * (i / 5.0));
+    h.button(false);
+    h.frame();
+
+    EXPECT_EQ(h.view().selected(), index);
+    const core::Vec3d after = h.view().grid().controls()[index];
+    EXPECT_GT(glm::length(after - before), 0.2);
+    const glm::dvec2 landed = h.view().viewOrigin() + screenOf(h.view(), index);
+    EXPECT_NEAR(landed.x, at.x + delta.x, 0.51);  // the marker's centre sat within half a pixel
+    EXPECT_NEAR(landed.y, at.y + delta.y, 0.51);
+    EXPECT_NE(h.view().scene().mesh.positions, meshBefore);
+    EXPECT_TRUE(testing::matchesGolden("patch", "window_dragged", h.capture()));
+
+    // A drag on empty space (the view's top-left) turns the camera and moves no control.
+    const auto controls = h.view().grid().controls();
+    const double yaw = h.view().camera().yaw;
+    const glm::dvec2 corner = h.view().viewOrigin() + glm::dvec2(12.0, 12.0);
+    h.moveTo(corner);
+    h.button(true);
+    h.moveTo(corner + glm::dvec2(60.0, 0.0));
+    h.button(false);
+    EXPECT_LT(h.view().camera().yaw, yaw - 0.1);
+    EXPECT_EQ(h.view().grid().controls(), controls);
+}
+
+}  // namespace
+}  // namespace curvedit
