@@ -111,36 +111,50 @@ Result<CurveSpec> insertKnot(const Curve& curve, double t, int times) {
     return toSpec(*s);
 }
 
+namespace {
+
+// The Bézier segment of span j: the span's own window (controls j-p..j, knots j-p..j+p+1) is
+// a spline whose domain is exactly that span; inserting both span ends to multiplicity p
+// there leaves p+1 controls between them, the Bézier controls. Knot insertion is local, so
+// this is the global refinement done one span at a time, O(p^2) per span instead of O(n).
+BezierSegment spanSegment(const HomogeneousSpline& s, std::size_t j) {
+    const std::size_t pu = static_cast<std::size_t>(s.degree);
+    HomogeneousSpline w;
+    w.degree = s.degree;
+    w.rational = s.rational;
+    w.controls.assign(s.controls.begin() + static_cast<std::ptrdiff_t>(j - pu),
+                      s.controls.begin() + static_cast<std::ptrdiff_t>(j + 1));
+    w.knots.assign(s.knots.begin() + static_cast<std::ptrdiff_t>(j - pu),
+                   s.knots.begin() + static_cast<std::ptrdiff_t>(j + pu + 2));
+    const double a = s.knots[j], b = s.knots[j + 1];
+    for (double u : {a, b}) {
+        const int missing = s.degree - knotMultiplicity(w.knots, u);
+        if (missing > 0) insertKnot(w, u, missing);  // cannot fail: u is a window end, mult <= p
+    }
+    // The window's span [a, b] now has a (p times) before it and b (p times) after it.
+    const std::size_t last = static_cast<std::size_t>(
+        std::upper_bound(w.knots.begin(), w.knots.end(), a) - w.knots.begin()) - 1;
+    BezierSegment seg;
+    seg.t0 = a;
+    seg.t1 = b;
+    for (std::size_t i = last - pu; i <= last; ++i) {
+        const Vec3& h = w.controls[i];
+        seg.points.push_back(s.rational ? Vec2(h) / h.z : Vec2(h));
+        if (s.rational) seg.weights.push_back(h.z);
+    }
+    return seg;
+}
+
+}  // namespace
+
 Result<std::vector<BezierSegment>> bezierSegmentsByKnotInsertion(const Curve& curve) {
     Result<HomogeneousSpline> r = homogeneousSpline(curve);
     if (!r) return r.error();
-    HomogeneousSpline& s = r.value();
-    const int p = s.degree;
-    const std::size_t pu = static_cast<std::size_t>(p);
-    const Interval dom = curve.domain();
-    // The distinct knot values of the domain, ends included (unclamped ends need p copies too).
-    std::vector<double> values;
-    for (double u : s.knots)
-        if (u >= dom.t0 && u <= dom.t1 && (values.empty() || values.back() != u)) values.push_back(u);
-    for (double u : values) {
-        const int missing = p - knotMultiplicity(s.knots, u);
-        if (missing > 0) insertKnot(s, u, missing);  // cannot fail: stays at multiplicity p
-    }
+    const HomogeneousSpline& s = *r;
+    const std::size_t pu = static_cast<std::size_t>(s.degree);
     std::vector<BezierSegment> out;
-    const std::size_t n = s.controls.size();
-    for (std::size_t j = pu; j < n; ++j) {
-        if (!(s.knots[j] < s.knots[j + 1])) continue;
-        if (s.knots[j] < dom.t0 || s.knots[j + 1] > dom.t1) continue;
-        BezierSegment seg;
-        seg.t0 = s.knots[j];
-        seg.t1 = s.knots[j + 1];
-        for (std::size_t i = j - pu; i <= j; ++i) {
-            const Vec3& h = s.controls[i];
-            seg.points.push_back(s.rational ? Vec2(h) / h.z : Vec2(h));
-            if (s.rational) seg.weights.push_back(h.z);
-        }
-        out.push_back(std::move(seg));
-    }
+    for (std::size_t j = pu; j < s.controls.size(); ++j)
+        if (s.knots[j] < s.knots[j + 1]) out.push_back(spanSegment(s, j));
     return out;
 }
 

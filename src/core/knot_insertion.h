@@ -55,9 +55,10 @@ Status insertKnot(HomogeneousSpline& spline, double t, int times);
 
 /// The exact Bézier segments of a B-spline or NURBS, of its own degree (rational for NURBS),
 /// by inserting every knot of the domain up to multiplicity p: one segment per non-empty knot
-/// span, covering that span's [t0, t1] of the curve parameter. The global alternative to
-/// Curve::bezierSegments() (which uses blossoms span by span); both give the same segments.
-/// Error: not a B-spline/NURBS.
+/// span, covering that span's [t0, t1] of the curve parameter. The knot-insertion alternative
+/// to Curve::bezierSegments() (which uses blossoms); both give the same segments. Since an
+/// insertion only touches p controls, each span is refined within its own window of p+1
+/// controls: O(n p^2) in all. Error: not a B-spline/NURBS.
 Result<std::vector<BezierSegment>> bezierSegmentsByKnotInsertion(const Curve& curve);
 
 }  // namespace curvedit::core
