@@ -135,7 +135,7 @@ int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
                 std::to_string(segments) + (segments == 1 ? " segment\n" : " segments\n");
         const auto joints = core::analyzeContinuity(c);
         if (joints.empty()) text += "  joints: none\n";
-        for (const auto& j : joints) text += "  joint " + core::describeContinuity(j) + (j.seam ? " (seam)" : "") + "\n";
+        for (const auto& j : joints) text += "  joint " + core::describeContinuity(j) + "\n";
         // Rounding tolerance: 1e-9 of the curve's size, as hull.h suggests.
         double size = 0.0;
         for (const core::Vec2 p : entry.spec.points) size = std::max({size, std::abs(p.x), std::abs(p.y)});

@@ -1,5 +1,6 @@
 // curvedit's entry point: the command line (CLI11). No subcommand opens the editor window;
 // `render` draws it headless; the document commands come from io's cli_document_commands.
+#include "app/cli_document_commands.h"
 #include "app/render_command.h"
 #include "app/window_glfw.h"
 
@@ -62,6 +63,9 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.5f, 4.0f));
     renderCmd->add_flag("--canvas-only", render.canvasOnly, "Only the canvas, without menus and panels");
 
+    int documentExit = -1;  // set by sample/export/import/check when one of them ran
+    app::addDocumentCommands(cli, documentExit);
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -70,6 +74,7 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
 
+    if (documentExit >= 0) return documentExit;
     if (*renderCmd) {
         if (!app::parseSize(size, render.width, render.height)) {
             std::fprintf(stderr, "curvedit render: --size %s: expected WxH, e.g. 1280x800 (16 to 8192)\n",

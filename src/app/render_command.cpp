@@ -3,7 +3,7 @@
 
 #include "ui/headless_runner.h"
 
-#include <stb_image_write.h>
+#include "io/png_writer.h"
 
 #include <imgui.h>
 
@@ -38,6 +38,7 @@ int runRender(const RenderOptions& options) {
         return 1;
     }
     ui::Editor& editor = (*runner)->editor();
+    editor.setRecoveryEnabled(false);
     if (auto status = editor.openFile(options.input); !status) {
         std::fprintf(stderr, "curvedit render: %s\n", status.error().message.c_str());
         return 1;
@@ -47,9 +48,8 @@ int runRender(const RenderOptions& options) {
     ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     for (int i = 0; i < options.frames; ++i) (*runner)->frame();
     render::Image image = (*runner)->capture();
-    const std::string out = options.output.string();
-    if (!stbi_write_png(out.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-        std::fprintf(stderr, "curvedit render: cannot write %s\n", out.c_str());
+    if (auto status = io::writePng(options.output, image.width, image.height, image.rgba); !status) {
+        std::fprintf(stderr, "curvedit render: %s\n", status.error().message.c_str());
         return 1;
     }
     return 0;

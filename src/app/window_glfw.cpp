@@ -76,6 +76,7 @@ int runWindow(const WindowOptions& options) {
             }
         } else {
             editor.openBuiltInSample();
+            editor.offerUntitledRecovery();
         }
         std::string title = editor.windowTitle();
         glfwSetWindowTitle(window, title.c_str());

@@ -9,7 +9,12 @@
 #include "ui/editor.h"
 
 #include "core/bounds.h"
+#include "io/autosave.h"
 #include "io/json_format.h"
+#include "io/png_writer.h"
+#include "io/svg_export.h"
+#include "io/svg_import.h"
+#include "render/offscreen.h"
 #include "render/grid_spacing.h"
 #include "render/renderer.h"
 #include "render/view.h"
@@ -68,10 +73,45 @@ core::Status Editor::openFile(const fs::path& path) {
         message(doc.error().message, true);
         return doc.error();
     }
+    dropRecovery();
     setDocument(std::move(doc).value(), path);
     addRecent(path);
     message("opened " + path.filename().string(), false);
+    // A recovery file beside it means the editor did not close normally with unsaved changes.
+    if (auto recovery = m_recoveryEnabled ? io::findRecovery(path) : std::nullopt) {
+        m_recoveryOffer = *recovery;
+        m_recoveryRequested = true;
+    }
     return core::Ok{};
+}
+
+void Editor::offerUntitledRecovery() {
+    if (!m_recoveryEnabled) return;
+    auto found = io::findUntitledRecoveries();
+    if (found.empty()) return;
+    m_recoveryOffer = found.front();
+    m_recoveryRequested = true;
+}
+
+void Editor::dropRecovery() {
+    if (m_recoveryPath) io::removeRecovery(*m_recoveryPath);
+    m_recoveryPath.reset();
+}
+
+void Editor::autosave() {
+    if (!m_recoveryEnabled) return;
+    m_sinceAutosave += ImGui::GetIO().DeltaTime;
+    // At most once a second: a drag's end and the edits after it come in quick runs.
+    if (!m_model.needsAutosave() || m_sinceAutosave < 1.0) return;
+    m_sinceAutosave = 0.0;
+    if (!m_recoveryPath) m_recoveryPath = m_path ? io::recoveryPathFor(*m_path) : io::untitledRecoveryPath();
+    auto status = io::writeRecovery(m_model.document(), m_path, *m_recoveryPath);
+    if (status) {
+        m_model.markAutosaved();
+    } else {
+        message("autosave failed: " + status.error().message, true);
+        m_model.markAutosaved();  // do not retry every second; the next edit tries again
+    }
 }
 
 void Editor::openBuiltInSample() {
@@ -93,6 +133,7 @@ core::Status Editor::saveFile(const fs::path& path) {
         return status;
     }
     m_model.markSaved();
+    dropRecovery();  // the file itself is newer now
     m_path = path;
     addRecent(path);
     message("saved " + path.filename().string(), false);
@@ -100,6 +141,7 @@ core::Status Editor::saveFile(const fs::path& path) {
 }
 
 void Editor::newDocument() {
+    dropRecovery();
     setDocument(model::Document{}, std::nullopt);
     m_camera.center = {0, 0};
     m_camera.zoom = 1.0;
@@ -263,7 +305,10 @@ void Editor::guardUnsaved(Pending pending, int argument) {
 void Editor::runPending(Pending pending, int argument) {
     switch (pending) {
         case Pending::None: break;
-        case Pending::Quit: m_quitConfirmed = true; break;
+        case Pending::Quit:
+            dropRecovery();  // saved, or the user chose to discard the changes
+            m_quitConfirmed = true;
+            break;
         case Pending::New: newDocument(); break;
         case Pending::Open: openDialog(Dialog::Open); break;
         case Pending::OpenRecent:
@@ -307,12 +352,61 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
         case Dialog::SaveAs:
             if (!saveFile(path)) m_fileDialog.reopenWithError(m_message);
             break;
-        case Dialog::ImportSvg:
-        case Dialog::ExportSvg:
-        case Dialog::ExportPng:
-            message("not available in this build: " + path.filename().string(), true);
+        case Dialog::ImportSvg: {
+            auto doc = io::importSvgFile(path);
+            if (!doc) {
+                message(doc.error().message, true);
+                m_fileDialog.reopenWithError(m_message);
+                break;
+            }
+            // Imported curves join the open document, each as an undoable step.
+            std::size_t added = 0;
+            for (model::CurveEntry& entry : doc->curves) {
+                if (auto status = m_model.addCurve(std::move(entry)); !status) {
+                    message(status.error().message, true);
+                    break;
+                }
+                ++added;
+            }
+            if (added > 0) message("imported " + std::to_string(added) + " curve(s) from " + path.filename().string(), false);
             break;
+        }
+        case Dialog::ExportSvg: {
+            io::SvgExportOptions options;
+            options.canvasWidth = m_canvasRect.size().x / m_camera.zoom;
+            options.canvasHeight = m_canvasRect.size().y / m_camera.zoom;
+            report(io::exportSvgFile(m_model.document(), path, options), "exported " + path.filename().string());
+            if (m_messageIsError) m_fileDialog.reopenWithError(m_message);
+            break;
+        }
+        case Dialog::ExportPng: {
+            auto image = renderCanvasImage();
+            core::Status status = image ? io::writePng(path, image->width, image->height, image->rgba)
+                                        : core::Status(image.error());
+            report(status, "exported " + path.filename().string());
+            if (m_messageIsError) m_fileDialog.reopenWithError(m_message);
+            break;
+        }
     }
+}
+
+core::Result<render::Image> Editor::renderCanvasImage() {
+    if (!m_renderer) return core::makeError("the canvas cannot be drawn: " + m_message);
+    const double scale = m_pixelScale;
+    const int w = std::max(1, static_cast<int>(std::lround(m_canvasRect.size().x * scale)));
+    const int h = std::max(1, static_cast<int>(std::lround(m_canvasRect.size().y * scale)));
+    auto target = render::OffscreenTarget::create(w, h, 4);
+    if (!target) return target.error();
+    // The GL state ImGui's backend relies on is restored by Renderer::endFrame; the window's
+    // framebuffer is bound again by the next frame.
+    target->bind();
+    const render::Camera2D saved = m_camera;
+    m_camera.viewportOrigin = {0.0, 0.0};
+    renderCanvas({w, h, static_cast<float>(scale), target->drawFramebuffer()});
+    m_camera = saved;
+    render::Image image = target->read();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return image;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -386,7 +480,59 @@ void Editor::buildUi() {
         handleShortcuts();
         drawDialogs();
         drawConfirmUnsaved();
+        drawRecoveryOffer();
     }
+    autosave();
+}
+
+void Editor::drawRecoveryOffer() {
+    const char* id = "Recover unsaved changes";
+    if (m_recoveryRequested) {
+        ImGui::OpenPopup(id);
+        m_recoveryRequested = false;
+    }
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(id, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+        return;
+    }
+    if (!m_recoveryOffer) {
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return;
+    }
+    const io::RecoveryFile offer = *m_recoveryOffer;
+    const std::string name = offer.document ? offer.document->filename().string() : std::string("an untitled document");
+    ImGui::Text("curvedit did not close normally while %s had unsaved changes.", name.c_str());
+    ImGui::Text("Recover them from %s?", offer.path.filename().string().c_str());
+    ImGui::Spacing();
+    bool close = false;
+    if (ImGui::Button("Recover", ImVec2(110, 0))) {
+        close = true;
+        auto doc = io::readRecovery(offer.path);
+        if (!doc) {
+            message(doc.error().message, true);
+        } else if (auto status = m_model.setDocument(std::move(doc).value(), /*unsaved=*/true); !status) {
+            message(status.error().message, true);
+        } else {
+            m_path = offer.document;
+            m_recoveryPath = offer.path;  // keep autosaving there until the user saves
+            m_fitPending = true;
+            if (m_model.curveCount() > 0) m_model.selectCurve(0);
+            message("recovered unsaved changes", false);
+        }
+    }
+    m_locator.recordLastItem("Recover/Recover");
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(110, 0))) {
+        close = true;
+        io::removeRecovery(offer.path);
+    }
+    m_locator.recordLastItem("Recover/Discard");
+    if (close) {
+        m_recoveryOffer.reset();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
 }
 
 void Editor::layoutAndPanels(float menuHeight) {

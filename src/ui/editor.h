@@ -4,8 +4,10 @@
 // headless runner and the tests all drive it through ui::runFrame.
 #pragma once
 #include "core/result.h"
+#include "io/autosave.h"
 #include "model/editor.h"
 #include "render/camera.h"
+#include "render/offscreen.h"
 #include "ui/canvas.h"
 #include "ui/file_dialog.h"
 #include "ui/frame.h"
@@ -71,8 +73,15 @@ public:
     void requestQuit();
     bool quitConfirmed() const { return m_quitConfirmed; }
     int exitCode() const { return 0; }
-    /// True while something changes without input (none yet: the loop may sleep).
-    bool wantsAnimation() const { return false; }
+    /// True while frames must run without input: an autosave is due.
+    bool wantsAnimation() const { return m_model.needsAutosave(); }
+    /// Autosave and recovery offers (on by default). `curvedit render` turns them off: a
+    /// picture must not depend on, or leave, recovery files.
+    void setRecoveryEnabled(bool enabled) { m_recoveryEnabled = enabled; }
+    /// At a start without a file: offers the newest recovered untitled document, if any.
+    void offerUntitledRecovery();
+    /// The recovery file offered in the "Recover" dialog, if one is being offered.
+    const std::optional<io::RecoveryFile>& recoveryOffer() const { return m_recoveryOffer; }
     /// "name.json - curvedit", with a * when modified.
     std::string windowTitle() const;
 
@@ -92,6 +101,8 @@ public:
     void zoomToFit();
     const std::string& statusMessage() const { return m_message; }
     bool statusIsError() const { return m_messageIsError; }
+    /// The canvas alone as File > Export PNG... writes it: the canvas's size at the screen's scale.
+    core::Result<render::Image> renderCanvasImage();
     /// Applies a menu action as if chosen (the menus and the shortcuts call this too).
     void perform(const MenuChoice& choice);
 
@@ -117,6 +128,10 @@ private:
     void canvasInput();
     void drawDialogs();
     void drawConfirmUnsaved();
+    void drawRecoveryOffer();
+    void autosave();
+    /// Forgets this document's recovery file (its changes were saved or discarded).
+    void dropRecovery();
     /// Runs `pending` now if the document is clean, else asks first.
     void guardUnsaved(Pending pending, int argument = 0);
     void runPending(Pending pending, int argument);
@@ -144,6 +159,11 @@ private:
     bool m_dragTangent = false;
     double m_pixelScale = 1.0;  // device pixels per ImGui unit, of the last frame drawn  // the current drag moves a Hermite tangent handle
     std::optional<std::filesystem::path> m_path;
+    std::optional<std::filesystem::path> m_recoveryPath;  // where autosaves of this document go
+    std::optional<io::RecoveryFile> m_recoveryOffer;
+    bool m_recoveryRequested = false;
+    bool m_recoveryEnabled = true;
+    double m_sinceAutosave = 0.0;  // seconds of ImGui time since the last autosave
     std::vector<std::string> m_recent;
     std::string m_message;
     bool m_messageIsError = false;

@@ -135,8 +135,27 @@ void PatchView::setResolution(int resolution) {
 void PatchView::setControl(int index, const core::Vec3d& position) {
     if (index < 0 || index >= m_grid.rows() * m_grid.cols()) return;
     if (!std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(position.z)) return;
-    m_grid.setControl(index / m_grid.cols(), index % m_grid.cols(), position);
-    rebuild();
+    const int row = index / m_grid.cols(), col = index % m_grid.cols();
+    m_grid.setControl(row, col, position);
+    // Local control: only the patches this control weighs on are evaluated again and uploaded.
+    const render::VertexRange range = render::updatePatchScene(m_scene, m_grid, row, col);
+    if (range.count > 0) {
+        if (m_dirtyVertices.count == 0) {
+            m_dirtyVertices = range;
+        } else {
+            const std::size_t first = std::min(m_dirtyVertices.first, range.first);
+            const std::size_t end = std::max(m_dirtyVertices.first + m_dirtyVertices.count, range.first + range.count);
+            m_dirtyVertices = {first, end - first};
+        }
+    }
+    m_netStale = true;
+    // The ground stays put under a drag in the view and catches up when it ends.
+    if (m_gesture != Gesture::DragPoint) refreshFloor();
+}
+
+void PatchView::refreshFloor() {
+    render::refreshPatchFloor(m_scene, m_grid);
+    m_floorStale = true;
 }
 
 bool PatchView::handleInput(const PatchPointer& pointer) {
@@ -174,7 +193,10 @@ bool PatchView::handleInput(const PatchPointer& pointer) {
             setControl(m_selected, m_camera.onViewPlane(pointer.position + m_grabOffset, m_dragAnchor));
             changed = true;
         }
-        if (released) m_gesture = Gesture::None;
+        if (released) {
+            m_gesture = Gesture::None;
+            refreshFloor();
+        }
         break;
     case Gesture::Orbit:
         if (delta != glm::dvec2(0.0)) {
@@ -230,11 +252,18 @@ core::Result<unsigned> PatchView::render(float pixelScale) {
         if (!target) return target.error();
         m_gpu->target.emplace(std::move(target).value());
     }
+    const bool meshSent = m_sceneStale || m_dirtyVertices.count > 0;
     if (m_sceneStale) {
         m_gpu->pass.setScene(m_scene);
-        m_gpu->pass.setNet(m_grid.controls(), m_grid.rows(), m_grid.cols());
-        m_sceneStale = false;
+        m_netStale = true;
+    } else {
+        if (m_dirtyVertices.count > 0) m_gpu->pass.updateScene(m_scene, m_dirtyVertices);
+        if (m_floorStale) m_gpu->pass.setLines(render::SurfaceLines::Floor, m_scene.floor);
     }
+    if (m_netStale) m_gpu->pass.setNet(m_grid.controls(), m_grid.rows(), m_grid.cols());
+    m_sceneStale = m_netStale = m_floorStale = false;
+    m_dirtyVertices = {};
+    m_lastUpload = meshSent ? m_gpu->pass.lastSurfaceUploadBytes() : 0;
     m_gpu->target->bind();
     m_gpu->pass.draw(m_camera, {width, height, pixelScale, true}, m_style, {m_hovered, m_selected});
     m_gpu->target->resolve();

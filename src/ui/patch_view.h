@@ -80,12 +80,15 @@ public:
     core::Result<unsigned> render(float pixelScale);
     /// The last render's pixels, top row first (for tests).
     render::Image readback() const;
+    /// Bytes of mesh vertices the last render uploaded (0 when the mesh had not changed).
+    std::size_t lastMeshUploadBytes() const { return m_lastUpload; }
 
 private:
     enum class Gesture { None, Orbit, Pan, DragPoint };
     struct Gpu;
 
     void rebuild();  // the scene from the grid, and mark the GPU copy stale
+    void refreshFloor();
     void drawControls();
     void drawSelectedControl();
 
@@ -103,7 +106,12 @@ private:
     glm::dvec2 m_grabOffset{0.0};  // marker minus mouse at the press, so the point does not jump
     core::Vec3d m_dragAnchor{0.0};
     glm::dvec2 m_viewOrigin{0.0};
-    bool m_sceneStale = true;       // the GPU copy lags behind m_scene
+    // What the GPU copy lacks: everything, or some mesh rows, the net, the floor.
+    bool m_sceneStale = true;
+    render::VertexRange m_dirtyVertices;
+    bool m_netStale = true;
+    bool m_floorStale = true;
+    std::size_t m_lastUpload = 0;
     std::unique_ptr<Gpu> m_gpu;
     std::string m_gpuError;
 };
