@@ -5,6 +5,7 @@
 #include "core/flatten.h"
 #include "core/flatten_baselines.h"
 #include "core/flatten_corpus.h"
+#include "core/tessellation.h"
 
 #include <algorithm>
 #include <array>
@@ -31,6 +32,7 @@ Result<Polyline> subdivision(const Curve& c, double eps) { return flattenSubdivi
 }  // namespace
 
 void printCorpusTable() {
+    std::vector<double> tessRatios;
     std::array<Method, 3> methods{{{"adaptive", adaptive, {}, 0.0},
                                    {"wang", wang, {}, 0.0},
                                    {"subdivision", subdivision, {}, 0.0}}};
@@ -48,6 +50,9 @@ void printCorpusTable() {
         const std::vector<BezierSegment> segs = curve->bezierSegments();
         for (double eps : corpusTolerances()) {
             const double nopt = optimalSegmentCount(segs, eps);
+            // The renderer's per-segment blocks (tessellation.h) pay a vertex at every joint.
+            Result<TessellatedCurve> tess = TessellatedCurve::make(*curve, eps);
+            if (tess) tessRatios.push_back(static_cast<double>(tess->vertexCount() - tess->segmentCount()) / nopt);
             std::printf("%-21s %5g %8.2f |", c.name.c_str(), eps, nopt);
             for (Method& m : methods) {
                 Result<Polyline> poly = m.run(*curve, eps);
@@ -71,6 +76,10 @@ void printCorpusTable() {
         std::printf("%-11s segments/N_opt: median %.3f, worst %.3f; max error/eps %.4f\n", m.name,
                     m.ratios[m.ratios.size() / 2], m.ratios.back(), m.worstError);
     }
+    std::sort(tessRatios.begin(), tessRatios.end());
+    if (!tessRatios.empty())
+        std::printf("renderer blocks (TessellatedCurve, one block per segment, float32 budget) segments/N_opt: "
+                    "median %.3f, worst %.3f\n", tessRatios[tessRatios.size() / 2], tessRatios.back());
     std::printf("\n");
 }
 

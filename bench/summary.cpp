@@ -9,12 +9,16 @@ void CollectingReporter::ReportRuns(const std::vector<Run>& runs) {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
         if (r.run_type != Run::RT_Iteration) continue;
-        Result& out = m_results[r.benchmark_name()];
+        // Names as registered, without the "/min_time:..." the library appends.
+        std::string name = r.benchmark_name();
+        if (const auto cut = name.find("/min_time:"); cut != std::string::npos) name.erase(cut);
+        Result& out = m_results[name];
         const double toNs = r.time_unit == benchmark::kNanosecond    ? 1.0
                             : r.time_unit == benchmark::kMicrosecond ? 1e3
                             : r.time_unit == benchmark::kMillisecond ? 1e6
                                                                      : 1e9;
         out.realTimeNs = r.GetAdjustedRealTime() * toNs;
+        out.cpuTimeNs = r.GetAdjustedCPUTime() * toNs;
         for (const auto& [name, counter] : r.counters) out.counters[name] = counter.value;
     }
 }
@@ -56,14 +60,15 @@ void printSummary(const CollectingReporter& rep) {
         std::printf("%-16s %14.3e %14.3e %10.0f\n", c, fd, cdb, cdb > 0 ? fd / cdb : 0.0);
     }
 
-    std::printf("\nDrag update (move one control of a cubic B-spline, re-flatten its support):\n");
+    std::printf("\nDrag update (move one control of a cubic B-spline, re-flatten its support), CPU time\n"
+                "(wall time in brackets; rates above are per CPU second too):\n");
     double base = 0.0;
     for (const char* n : {"100", "10000", "1000000"}) {
         const auto* r = find(rep, std::string("drag/points:") + n);
         if (!r) continue;
-        if (base == 0.0) base = r->realTimeNs;
-        std::printf("%9s points: %9.2f us per update (x%.2f of 100 points)\n", n, r->realTimeNs / 1e3,
-                    base > 0 ? r->realTimeNs / base : 0.0);
+        if (base == 0.0) base = r->cpuTimeNs;
+        std::printf("%9s points: %9.2f us per update (x%.2f of 100 points) [wall %.2f us]\n", n, r->cpuTimeNs / 1e3,
+                    base > 0 ? r->cpuTimeNs / base : 0.0, r->realTimeNs / 1e3);
     }
 }
 

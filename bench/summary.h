@@ -16,6 +16,7 @@ public:
 
     struct Result {
         double realTimeNs = 0.0;
+        double cpuTimeNs = 0.0;
         std::map<std::string, double> counters;
     };
     const std::map<std::string, Result>& results() const { return m_results; }

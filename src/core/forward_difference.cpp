@@ -22,26 +22,51 @@ Vec2 finish(const PowerForm& f, Vec3 h) {
     return f.rational ? f.origin + Vec2(h) / h.z : f.origin + Vec2(h);
 }
 
+// Binomials C(j, m) and k! S(j, k) (S: Stirling numbers of the second kind, by
+// S(j,k) = k S(j-1,k) + S(j-1,k-1)) up to the largest degree, computed once.
+struct Tables {
+    double binomial[kMaxCoeffs][kMaxCoeffs]{};
+    double factorialStirling[kMaxCoeffs][kMaxCoeffs]{};
+    Tables() {
+        double stirling[kMaxCoeffs][kMaxCoeffs]{};
+        stirling[0][0] = 1.0;
+        for (std::size_t j = 0; j < kMaxCoeffs; ++j) {
+            binomial[j][0] = 1.0;
+            for (std::size_t m = 1; m <= j; ++m) binomial[j][m] = binomial[j - 1][m - 1] + (m < j ? binomial[j - 1][m] : 0.0);
+            for (std::size_t k = 1; k <= j && j > 0; ++k)
+                stirling[j][k] = static_cast<double>(k) * stirling[j - 1][k] + stirling[j - 1][k - 1];
+        }
+        for (std::size_t j = 0; j < kMaxCoeffs; ++j) {
+            double factorial = 1.0;
+            for (std::size_t k = 0; k <= j; ++k) {
+                if (k > 0) factorial *= static_cast<double>(k);
+                factorialStirling[j][k] = factorial * stirling[j][k];
+            }
+        }
+    }
+};
+const Tables& tables() {
+    static const Tables t;
+    return t;
+}
+
 // D^k p(u0) for step h: shift the power form to u0 (c'_m = sum_j C(j,m) c_j u0^(j-m)), then
-// D^k = sum_j c'_j h^j k! S(j, k), with S by S(j,k) = k S(j-1,k) + S(j-1,k-1).
+// D^k = sum_j c'_j h^j k! S(j, k).
 void differencesAt(const PowerForm& f, double u0, double h, Vec3* diff) {
-    const std::size_t n = f.coeffs.size();
+    const Tables& t = tables();
+    const std::size_t n = f.count;
     std::array<Vec3, kMaxCoeffs> c{};
     for (std::size_t m = 0; m < n; ++m) {
         Vec3 acc(0.0);
-        for (std::size_t j = n; j-- > m;) acc = acc * u0 + f.coeffs[j] * binomial(static_cast<int>(j), static_cast<int>(m));
+        for (std::size_t j = n; j-- > m;) acc = acc * u0 + f.coeffs[j] * t.binomial[j][m];
         c[m] = acc;
     }
-    std::array<std::array<double, kMaxCoeffs>, kMaxCoeffs> s{};
-    s[0][0] = 1.0;
-    for (std::size_t j = 1; j < n; ++j)
-        for (std::size_t k = 1; k <= j; ++k) s[j][k] = static_cast<double>(k) * s[j - 1][k] + s[j - 1][k - 1];
-    double kFactorial = 1.0;
+    std::array<double, kMaxCoeffs> hp{};
+    hp[0] = 1.0;
+    for (std::size_t j = 1; j < n; ++j) hp[j] = hp[j - 1] * h;
     for (std::size_t k = 0; k < n; ++k) {
-        if (k > 0) kFactorial *= static_cast<double>(k);
         Vec3 d(0.0);
-        double hj = std::pow(h, static_cast<double>(k));
-        for (std::size_t j = k; j < n; ++j, hj *= h) d += c[j] * (hj * kFactorial * s[j][k]);
+        for (std::size_t j = k; j < n; ++j) d += c[j] * (hp[j] * t.factorialStirling[j][k]);
         diff[k] = d;
     }
 }
@@ -65,15 +90,15 @@ Result<PowerForm> powerForm(const BezierSegment& segment) {
     PowerForm f;
     f.rational = segment.rational();
     f.origin = segment.points[0];
-    std::vector<Vec3> h(segment.points.size());
-    for (std::size_t i = 0; i < h.size(); ++i) {
+    std::array<Vec3, kMaxCoeffs> h{};
+    f.count = segment.points.size();
+    for (std::size_t i = 0; i < f.count; ++i) {
         const double w = f.rational ? segment.weights[i] : 1.0;
         // Relative to the origin: (w (q - o), w).
         h[i] = Vec3((segment.points[i] - f.origin) * w, w);
         if (!std::isfinite(h[i].x) || !std::isfinite(h[i].y) || !std::isfinite(h[i].z))
             return makeError("control " + std::to_string(i) + " is not finite");
     }
-    f.coeffs.resize(h.size());
     for (int k = 0; k <= d; ++k) {
         Vec3 c(0.0);
         for (int i = 0; i <= k; ++i) c += h[static_cast<std::size_t>(i)] * (((k - i) % 2 ? -1.0 : 1.0) * binomial(k, i));
@@ -84,7 +109,7 @@ Result<PowerForm> powerForm(const BezierSegment& segment) {
 
 Vec2 hornerPoint(const PowerForm& f, double u) {
     Vec3 acc(0.0);
-    for (std::size_t k = f.coeffs.size(); k-- > 0;) acc = acc * u + f.coeffs[k];
+    for (std::size_t k = f.count; k-- > 0;) acc = acc * u + f.coeffs[k];
     return finish(f, acc);
 }
 
@@ -97,28 +122,37 @@ Status hornerSamples(const PowerForm& f, std::size_t steps, std::span<Vec2> out)
 
 Status forwardDifferences(const PowerForm& f, std::size_t steps, std::span<Vec2> out) {
     if (Status ok = checkOut(steps, out); !ok) return ok;
-    const std::size_t n = f.coeffs.size();
+    const std::size_t n = f.count;
     const double h = 1.0 / static_cast<double>(steps);
     std::array<Vec3, kMaxCoeffs> diff{};
     // Restarting from the power form every kBlock steps caps the accumulated rounding at a
     // block's worth (about kBlock ulps of the curve's extent) for O(d^2) per block.
-    for (std::size_t j0 = 0; j0 <= steps; j0 += kBlock) {
-        const std::size_t end = std::min(steps + 1, j0 + kBlock);
-        differencesAt(f, static_cast<double>(j0) / static_cast<double>(steps), h, diff.data());
+    for (std::size_t j0 = 0, end = 0; j0 <= steps; j0 = end) {
+        // The last block takes the end point too, rather than a block of its own.
+        end = steps - j0 <= kBlock ? steps + 1 : j0 + kBlock;
         if (!f.rational && n == 4) {
-            // The cubic case, unrolled: three independent add chains per coordinate.
-            double px = diff[0].x, py = diff[0].y, ax = diff[1].x, ay = diff[1].y;
-            double bx = diff[2].x, by = diff[2].y;
-            const double cx = diff[3].x, cy = diff[3].y, ox = f.origin.x, oy = f.origin.y;
+            // The cubic case: the even and the odd samples as two interleaved sequences of
+            // step 2h, so that two independent add chains per coordinate fill the pipeline.
+            const double u0 = static_cast<double>(j0) / static_cast<double>(steps);
+            std::array<Vec3, kMaxCoeffs> odd{};
+            differencesAt(f, u0, 2.0 * h, diff.data());
+            differencesAt(f, u0 + h, 2.0 * h, odd.data());
+            double ex = diff[0].x, ey = diff[0].y, eax = diff[1].x, eay = diff[1].y, ebx = diff[2].x, eby = diff[2].y;
+            double ox = odd[0].x, oy = odd[0].y, oax = odd[1].x, oay = odd[1].y, obx = odd[2].x, oby = odd[2].y;
+            const double cx = diff[3].x, cy = diff[3].y, dx = odd[3].x, dy = odd[3].y;
+            const double gx = f.origin.x, gy = f.origin.y;
             Vec2* o = out.data();
-            for (std::size_t j = j0; j < end; ++j) {
-                o[j] = Vec2(ox + px, oy + py);
-                px += ax, py += ay;
-                ax += bx, ay += by;
-                bx += cx, by += cy;
+            std::size_t j = j0;
+            for (; j + 1 < end; j += 2) {
+                o[j] = Vec2(gx + ex, gy + ey);
+                o[j + 1] = Vec2(gx + ox, gy + oy);
+                ex += eax, ey += eay, eax += ebx, eay += eby, ebx += cx, eby += cy;
+                ox += oax, oy += oay, oax += obx, oay += oby, obx += dx, oby += dy;
             }
+            if (j < end) o[j] = Vec2(gx + ex, gy + ey);
             continue;
         }
+        differencesAt(f, static_cast<double>(j0) / static_cast<double>(steps), h, diff.data());
         for (std::size_t j = j0; j < end; ++j) {
             out[j] = finish(f, diff[0]);
             for (std::size_t k = 0; k + 1 < n; ++k) diff[k] += diff[k + 1];

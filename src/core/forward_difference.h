@@ -22,6 +22,7 @@
 #include "core/result.h"
 #include "core/vec.h"
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -36,10 +37,13 @@ inline constexpr int kMaxForwardDifferenceDegree = 12;
 ///     X(u) - origin.x W(u), Y(u) - origin.y W(u), W(u)  =  sum_k coeffs[k] u^k,
 /// so that p(u) = origin + (x, y) / w of that sum. Polynomial segments have W = 1.
 struct PowerForm {
-    std::vector<Vec3> coeffs;  ///< d+1 coefficients, lowest power first
-    Vec2 origin{0.0};          ///< p(0), document units
+    /// The first degree()+1 are the coefficients, lowest power first (fixed storage: sampling
+    /// many segments allocates nothing).
+    std::array<Vec3, kMaxForwardDifferenceDegree + 1> coeffs{};
+    std::size_t count = 0;  ///< degree + 1
+    Vec2 origin{0.0};       ///< p(0), document units
     bool rational = false;
-    int degree() const { return static_cast<int>(coeffs.size()) - 1; }
+    int degree() const { return static_cast<int>(count) - 1; }
 };
 
 /// Converts a Bézier segment (c_k = C(d,k) sum_i (-1)^(k-i) C(k,i) q_i, homogeneous).
