@@ -44,6 +44,16 @@ inline std::vector<double> denseParameters(const Curve& c, int perSegment) {
     return ts;
 }
 
+/// Points at denseParameters(c, perSegment), from the exact segments built once (Curve::point
+/// rebuilds its segment on every call, which makes brute force slow under sanitizers).
+inline std::vector<Vec2> densePoints(const Curve& c, int perSegment) {
+    std::vector<Vec2> pts;
+    for (const BezierSegment& s : c.bezierSegments()) {
+        for (int i = 0; i <= perSegment; ++i) pts.push_back(evaluate(s, static_cast<double>(i) / perSegment));
+    }
+    return pts;
+}
+
 /// Every family with its usual options, open and closed, from seeded random controls.
 inline std::vector<Curve> randomCurvesOfEveryFamily(std::mt19937& rng, std::size_t n) {
     std::vector<Curve> out;

@@ -63,8 +63,8 @@ TEST(ArcLength, MatchesFineChordSumsOnEveryFamily) {
     for (const Curve& c : randomCurvesOfEveryFamily(rng, 7)) {
         const double len = *arcLength(c, 1e-9);
         double chords = 0.0;
-        const std::vector<double> ts = testing::denseParameters(c, 20000);
-        for (std::size_t i = 0; i + 1 < ts.size(); ++i) chords += glm::length(c.point(ts[i + 1]) - c.point(ts[i]));
+        const std::vector<Vec2> ps = testing::densePoints(c, 20000);  // joints twice: a zero chord
+        for (std::size_t i = 0; i + 1 < ps.size(); ++i) chords += glm::length(ps[i + 1] - ps[i]);
         // Chords are shorter by about L h^2 kappa^2 / 24: well below 1e-6 relative here.
         EXPECT_LE(chords, len + 1e-9) << toString(c.type());
         EXPECT_NEAR(chords, len, 1e-6 * len) << toString(c.type()) << " closed=" << c.closed();

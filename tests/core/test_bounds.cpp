@@ -70,11 +70,10 @@ TEST(Bounds, TightAgainstRefinedSamplingForEveryFamily) {
             const BoundingBox box = boundingBox(c);
             const double size = curveSize(c);
             const std::vector<double> ts = denseParameters(c, 200);
+            const std::vector<Vec2> ps = testing::densePoints(c, 200);
             // Every sample inside (contains).
-            for (double t : ts) {
-                const Vec2 p = c.point(t);
-                ASSERT_LE(box.distanceTo(p), 1e-12 * size) << toString(c.type()) << " t=" << t;
-            }
+            for (std::size_t i = 0; i < ts.size(); ++i)
+                ASSERT_LE(box.distanceTo(ps[i]), 1e-12 * size) << toString(c.type()) << " t=" << ts[i];
             // Every side reached (tight): refine the best sample of each side to its extreme.
             const std::function<double(Vec2)> sides[4] = {[](Vec2 p) { return p.x; }, [](Vec2 p) { return p.y; },
                                                           [](Vec2 p) { return -p.x; }, [](Vec2 p) { return -p.y; }};
@@ -82,9 +81,9 @@ TEST(Bounds, TightAgainstRefinedSamplingForEveryFamily) {
             for (int side = 0; side < 4; ++side) {
                 std::size_t best = 0;
                 for (std::size_t i = 0; i < ts.size(); ++i)
-                    if (sides[side](c.point(ts[i])) > sides[side](c.point(ts[best]))) best = i;
+                    if (sides[side](ps[i]) > sides[side](ps[best])) best = i;
                 const Interval d = c.domain();
-                const double step = d.length() / (200.0 * c.segmentCount());
+                const double step = c.segmentInterval(best / 201).length() / 200.0;
                 const double a = std::max(d.t0, ts[best] - step), b = std::min(d.t1, ts[best] + step);
                 // A segment's extreme can sit at a joint with a kink: try both sides' pieces.
                 const double reached = refineMax(c, sides[side], a, b);
@@ -105,7 +104,7 @@ TEST(Bounds, HighDegreeAndStronglyRationalCurves) {
         const Curve c = mustMake(s);
         const BoundingBox box = boundingBox(c);
         BoundingBox sampled = BoundingBox::of(c.point(c.domain().t0));
-        for (double t : denseParameters(c, 100000)) sampled.include(c.point(t));
+        for (Vec2 p : testing::densePoints(c, 100000)) sampled.include(p);
         const double size = curveSize(c);
         // Contains every sample, and the samples reach it to within the sampling step.
         EXPECT_LE(box.min.x, sampled.min.x + 1e-12 * size);

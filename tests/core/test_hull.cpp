@@ -132,7 +132,7 @@ TEST(HullContainment, FamiliesWithNonNegativeBasesStayInside) {
             EXPECT_TRUE(h.inside) << toString(c.type()) << " closed=" << c.closed() << " degree " << c.degree();
             EXPECT_LE(h.maxOutsideDistance, 1e-9 * size);
             EXPECT_FALSE(h.firstExitT.has_value());
-            for (double t : denseParameters(c, 50)) EXPECT_LE(distanceToHull(h.hull, c.point(t)), 1e-9 * size);
+            for (Vec2 p : testing::densePoints(c, 50)) EXPECT_LE(distanceToHull(h.hull, p), 1e-9 * size);
         }
     }
 }
@@ -172,8 +172,11 @@ TEST(HullContainment, MatchesDenseSamplingOnRandomCatmullRom) {
         const HullContainment h = checkCurveInHull(c, tol);
         double sampledMax = 0.0;
         std::optional<double> sampledExit;
-        for (double t : denseParameters(c, 4000)) {
-            const double d = distanceToHull(h.hull, c.point(t));
+        const std::vector<double> ts = denseParameters(c, 4000);
+        const std::vector<Vec2> ps = testing::densePoints(c, 4000);
+        for (std::size_t i = 0; i < ts.size(); ++i) {
+            const double t = ts[i];
+            const double d = distanceToHull(h.hull, ps[i]);
             sampledMax = std::max(sampledMax, d);
             if (d > tol && !sampledExit) sampledExit = t;
         }

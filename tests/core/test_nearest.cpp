@@ -13,15 +13,15 @@ namespace curvedit::core {
 namespace {
 using testing::bezierSpec;
 using testing::curveSize;
-using testing::denseParameters;
+using testing::densePoints;
 using testing::mustMake;
 using testing::nurbsCircleSpec;
 using testing::randomCurvesOfEveryFamily;
 using testing::randomSpec;
 
-double bruteForce(const Curve& c, Vec2 p, int perSegment) {
+double bruteForce(const std::vector<Vec2>& samples, Vec2 p) {
     double best = INFINITY;
-    for (double t : denseParameters(c, perSegment)) best = std::min(best, glm::length(c.point(t) - p));
+    for (Vec2 q : samples) best = std::min(best, glm::length(q - p));
     return best;
 }
 
@@ -31,11 +31,12 @@ TEST(Nearest, NeverWorseThanDenseSamplingOnEveryFamily) {
     for (int trial = 0; trial < 3; ++trial) {
         for (const Curve& c : randomCurvesOfEveryFamily(rng, 6 + trial)) {
             const double size = curveSize(c);
+            const std::vector<Vec2> samples = densePoints(c, 2000);
             for (int k = 0; k < 8; ++k) {
                 const Vec2 p(q(rng), q(rng));
                 const Result<NearestPoint> n = nearestPoint(c, p);
                 ASSERT_TRUE(n.ok());
-                const double brute = bruteForce(c, p, 2000);
+                const double brute = bruteForce(samples, p);
                 EXPECT_LE(n->distance, brute + 1e-12 * size) << toString(c.type()) << " closed=" << c.closed();
                 // The reported point is the curve's point at t, at the reported distance.
                 const Vec2 at = c.point(n->t);
@@ -79,9 +80,10 @@ TEST(Nearest, CuspAndLoop) {
     const Curve loop = mustMake(bezierSpec({{0, 0}, {4, 3}, {-3, 3}, {1, 0}}, 3));
     std::mt19937 rng(33);
     std::uniform_real_distribution<double> q(-1.0, 2.0);
+    const std::vector<Vec2> loopSamples = densePoints(loop, 20000);
     for (int k = 0; k < 200; ++k) {
         const Vec2 p(q(rng), q(rng));
-        EXPECT_LE(nearestPoint(loop, p)->distance, bruteForce(loop, p, 20000) + 1e-13);
+        EXPECT_LE(nearestPoint(loop, p)->distance, bruteForce(loopSamples, p) + 1e-13);
     }
 }
 
@@ -94,9 +96,10 @@ TEST(Nearest, HighDegreeAndStronglyRationalSegments) {
     for (double& w : heavy.weights) w = std::exp(logw(rng));  // weights from 0.02 to 55
     for (const CurveSpec& s : {high, heavy}) {
         const Curve c = mustMake(s);
+        const std::vector<Vec2> samples = densePoints(c, 20000);
         for (int k = 0; k < 20; ++k) {
             const Vec2 p(q(rng), q(rng));
-            EXPECT_LE(nearestPoint(c, p)->distance, bruteForce(c, p, 20000) + 1e-11 * curveSize(c))
+            EXPECT_LE(nearestPoint(c, p)->distance, bruteForce(samples, p) + 1e-11 * curveSize(c))
                 << toString(c.type()) << " degree " << c.degree();
         }
     }
