@@ -30,6 +30,17 @@ void pushPoint(std::vector<float>& out, const core::Vec3d& p) {
     out.push_back(static_cast<float>(p.z));
 }
 
+// Mesh vertices [first, first + count) interleaved as the vertex array reads them.
+std::vector<float> interleave(const core::SurfaceMesh& mesh, std::size_t first, std::size_t count) {
+    std::vector<float> out;
+    out.reserve(count * 6);
+    for (std::size_t i = first; i < first + count; ++i) {
+        pushPoint(out, mesh.positions[i]);
+        pushPoint(out, i < mesh.normals.size() ? mesh.normals[i] : core::Vec3d(0.0));
+    }
+    return out;
+}
+
 // Segments of polylines as (start, end) pairs: each segment is one instance of a quad.
 std::size_t appendSegments(std::vector<float>& out, std::span<const core::Vec3d> line) {
     for (std::size_t i = 1; i < line.size(); ++i) {
@@ -120,12 +131,7 @@ void SurfacePass::upload(Instances& target, const std::vector<float>& data, std:
 }
 
 void SurfacePass::setSurface(const core::SurfaceMesh& mesh) {
-    std::vector<float> vertices;
-    vertices.reserve(mesh.positions.size() * 6);
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        pushPoint(vertices, mesh.positions[i]);
-        pushPoint(vertices, i < mesh.normals.size() ? mesh.normals[i] : core::Vec3d(0.0));
-    }
+    const std::vector<float> vertices = interleave(mesh, 0, mesh.positions.size());
     // The element buffer belongs to the VAO: bind it first so the binding is not disturbed.
     glBindVertexArray(m_meshVao.get());
     uploadBytes(GL_ARRAY_BUFFER, m_meshVertices.get(), m_meshVertexBytes, vertices.data(),
@@ -135,6 +141,30 @@ void SurfacePass::setSurface(const core::SurfaceMesh& mesh) {
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     m_indexCount = mesh.indices.size();
+    m_vertexCount = mesh.positions.size();
+    m_lastSurfaceUpload = vertices.size() * sizeof(float);
+}
+
+void SurfacePass::updateSurface(const core::SurfaceMesh& mesh, VertexRange range) {
+    if (mesh.positions.size() != m_vertexCount) {  // not the layout uploaded: start afresh
+        setSurface(mesh);
+        return;
+    }
+    range.first = std::min(range.first, m_vertexCount);
+    range.count = std::min(range.count, m_vertexCount - range.first);
+    const std::vector<float> vertices = interleave(mesh, range.first, range.count);
+    glBindBuffer(GL_ARRAY_BUFFER, m_meshVertices.get());
+    if (!vertices.empty())
+        glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(range.first * 6 * sizeof(float)),
+                        static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data());
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    m_lastSurfaceUpload = vertices.size() * sizeof(float);
+}
+
+void SurfacePass::updateScene(const PatchScene& scene, VertexRange range) {
+    updateSurface(scene.mesh, range);
+    setLines(SurfaceLines::Isolines, scene.isolines);
+    setLines(SurfaceLines::PatchBorders, scene.patchBorders);
 }
 
 void SurfacePass::setLines(SurfaceLines which, std::span<const std::vector<core::Vec3d>> polylines) {

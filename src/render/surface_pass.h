@@ -65,9 +65,14 @@ public:
 
     /// Uploads the mesh (positions and normals as float; storage reused when it is big enough).
     void setSurface(const core::SurfaceMesh& mesh);
+    /// Re-uploads just the vertices in `range` after updatePatchScene (same mesh layout as the
+    /// last setSurface); the indices stay.
+    void updateSurface(const core::SurfaceMesh& mesh, VertexRange range);
     void setLines(SurfaceLines which, std::span<const std::vector<core::Vec3d>> polylines);
     /// The mesh and the three line sets of a scene (the net is set apart: it changes alone).
     void setScene(const PatchScene& scene);
+    /// After updatePatchScene: the changed vertices and the isolines (the floor stays).
+    void updateScene(const PatchScene& scene, VertexRange range);
     /// The control net: rows x cols points, row-major, drawn as row and column polylines.
     void setNet(std::span<const core::Vec3d> controls, int rows, int cols);
 
@@ -81,6 +86,8 @@ public:
     std::size_t triangleCount() const { return m_indexCount / 3; }
     std::size_t segmentCount(SurfaceLines which) const { return m_lines[static_cast<int>(which)].count; }
     std::size_t netPointCount() const { return m_netPoints.count; }
+    /// Bytes of mesh vertices sent by the last setSurface or updateSurface.
+    std::size_t lastSurfaceUploadBytes() const { return m_lastSurfaceUpload; }
 
 private:
     /// Instanced geometry in one buffer: per instance a segment (two vec3) or a point (one vec3).
@@ -111,7 +118,8 @@ private:
     VertexArray m_meshVao;
     Buffer m_meshVertices;
     Buffer m_meshIndices;
-    std::size_t m_meshVertexBytes = 0, m_meshIndexBytes = 0, m_indexCount = 0;
+    std::size_t m_meshVertexBytes = 0, m_meshIndexBytes = 0, m_indexCount = 0, m_vertexCount = 0;
+    std::size_t m_lastSurfaceUpload = 0;
 
     Instances m_lines[static_cast<int>(SurfaceLines::Count)];
     Instances m_netLines;

@@ -267,5 +267,30 @@ TEST(PatchViewWindow, DragsAControlThroughImGuiAndShowsIt) {
     EXPECT_EQ(h.view().grid().controls(), controls);
 }
 
+TEST(PatchViewWindow, ADragUploadsOnlyTheMeshRowsTheControlReaches) {
+    ImGuiPatchHarness h;
+    ASSERT_TRUE(h.ok()) << h.error();
+    PatchView& view = h.view();
+    view.setSize(16, 16);
+    view.setViewportSize(kViewport);
+    view.resetCamera();
+    ASSERT_TRUE(view.render(1.0f));
+    const std::size_t vertices = view.scene().mesh.positions.size();
+    EXPECT_EQ(view.lastMeshUploadBytes(), vertices * 6 * sizeof(float));
+    const render::Image before = view.readback();
+    ASSERT_TRUE(view.render(1.0f));
+    EXPECT_EQ(view.lastMeshUploadBytes(), 0u);  // nothing changed, nothing sent
+
+    const glm::dvec2 p = screenOf(view, 0);
+    dragThrough(view, p, p + glm::dvec2(0.0, -40.0));
+    ASSERT_EQ(view.selected(), 0);
+    ASSERT_TRUE(view.render(1.0f));
+    // P[0][0] reaches patch (0, 0) only: rows 0..12 of the 13 * 12 + 1 = 157-vertex-wide mesh.
+    EXPECT_EQ(view.lastMeshUploadBytes(), 13u * 157u * 6u * sizeof(float));
+    const render::Image after = view.readback();
+    ASSERT_EQ(after.rgba.size(), before.rgba.size());
+    EXPECT_NE(after.rgba, before.rgba);
+}
+
 }  // namespace
 }  // namespace curvedit
