@@ -91,6 +91,62 @@ TEST_F(GlTest, DefaultPatchMatchesItsGolden) {
         EXPECT_TRUE(near(rgbAt(r.image, x, y), bg, 0)) << "corner " << x << "," << y;
 }
 
+TEST_F(GlTest, BezierPatchMatchesItsGoldenAndPassesThroughItsCorners) {
+    auto grid = render::wavePatchGrid(core::PatchType::Bezier, 7, 7);  // 2 x 2 Bézier patches
+    ASSERT_TRUE(grid) << grid.error().message;
+    const Rendered r = renderGrid(*grid);
+    EXPECT_TRUE(testing::matchesGolden("patch", "bezier", r.image));
+    // A Bézier patch interpolates its corner controls: with the net hidden, the pixel under each
+    // corner (a step inside) is surface.
+    render::SurfaceStyle style;
+    style.showNet = false;
+    style.showFloor = false;
+    const Rendered bare = renderGrid(*grid, style);
+    for (auto [row, col] : {std::pair{0, 0}, {0, 6}, {6, 0}, {6, 6}, {3, 3}}) {
+        const core::Vec3d p = grid->control(row, col);
+        EXPECT_LT(glm::length(grid->point(col / 3.0, row / 3.0) - p), 1e-12);
+        const auto towardsMiddle = bare.camera.project(grid->point(1.0 + (col / 3.0 - 1.0) * 0.97,
+                                                                   1.0 + (row / 3.0 - 1.0) * 0.97));
+        ASSERT_TRUE(towardsMiddle);
+        const auto c = rgbAt(bare.image, int(towardsMiddle->pixel.x), int(towardsMiddle->pixel.y));
+        EXPECT_FALSE(near(c, style.background, 6)) << "corner " << row << "," << col;
+    }
+}
+
+TEST_F(GlTest, HiDpiDoublesThePixelsNotTheScene) {
+    // The same view at pixel scale 2 into a target twice the size: a marker covers four times
+    // the pixels, and the surface lands at the doubled positions.
+    const core::PatchGrid grid = defaultGrid();
+    auto pass = render::SurfacePass::create();
+    ASSERT_TRUE(pass) << pass.error().message;
+    pass->setScene(render::buildPatchScene(grid, 12));
+    pass->setNet(grid.controls(), grid.rows(), grid.cols());
+    const render::OrbitCamera camera = framedCamera(grid);  // logical 480 x 360
+    std::array<render::Image, 2> images;
+    for (int scale : {1, 2}) {
+        auto target = render::OffscreenTarget::create(kWidth * scale, kHeight * scale, 4);
+        ASSERT_TRUE(target) << target.error().message;
+        pass->draw(camera, {kWidth * scale, kHeight * scale, float(scale), true}, {}, {});
+        images[scale - 1] = target->read();
+    }
+    const render::Rgba bg = render::SurfaceStyle{}.background;
+    const auto countNonBackground = [&](const render::Image& image) {
+        std::size_t n = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) n += !near(rgbAt(image, x, y), bg, 3);
+        return n;
+    };
+    const double ratio = double(countNonBackground(images[1])) / double(countNonBackground(images[0]));
+    EXPECT_NEAR(ratio, 4.0, 0.4);
+    const auto mid = camera.project(grid.point(1.5, 1.5));
+    ASSERT_TRUE(mid);
+    int front = 0;
+    for (int dy = -4; dy <= 4; ++dy)
+        for (int dx = -4; dx <= 4; ++dx)
+            front += looksFront(rgbAt(images[1], int(2 * mid->pixel.x) + dx, int(2 * mid->pixel.y) + dy));
+    EXPECT_GT(front, 81 / 2);
+}
+
 TEST_F(GlTest, SurfaceCoversThePixelsItProjectsTo) {
     const core::PatchGrid grid = defaultGrid();
     render::SurfaceStyle style;
