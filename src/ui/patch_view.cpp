@@ -377,6 +377,12 @@ void PatchView::draw(bool* open) {
     const char* hint = "drag a point: move it   drag: orbit   wheel: zoom   right drag: pan";
     const float h = ImGui::GetTextLineHeight();
     list->AddText(ImVec2(min.x + 8.0f, max.y - h - 6.0f), IM_COL32(141, 150, 168, 200), hint);
+    // Which control is under the mouse, and where it is: the net alone does not say.
+    if (m_hovered >= 0 && (hovered || dragging())) {
+        const core::Vec3d p = m_grid.controls()[static_cast<std::size_t>(m_hovered)];
+        ImGui::SetTooltip("P[%d][%d]  (%.3f, %.3f, %.3f)", m_hovered / m_grid.cols(), m_hovered % m_grid.cols(),
+                          p.x, p.y, p.z);
+    }
     ImGui::End();
 }
 
