@@ -96,6 +96,9 @@ JointContinuity measure(const Curve& c, std::size_t left, std::size_t right, dou
 }  // namespace
 
 std::vector<JointContinuity> analyzeContinuity(const Curve& curve, ContinuityTolerances tol) {
+    const ContinuityTolerances defaults;
+    if (!(tol.relative >= 0.0) || !std::isfinite(tol.relative)) tol.relative = defaults.relative;
+    if (!(tol.angle >= 0.0) || !std::isfinite(tol.angle)) tol.angle = defaults.angle;
     std::vector<JointContinuity> out;
     const std::size_t n = curve.segmentCount();
     if (n == 0) return out;

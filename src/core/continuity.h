@@ -32,6 +32,7 @@
 
 namespace curvedit::core {
 
+/// A negative or non-finite value is replaced by its default.
 struct ContinuityTolerances {
     double relative = 1e-9;  ///< see the header comment; rounding is ~1e-15, edits are far coarser
     double angle = 1e-8;     ///< radians

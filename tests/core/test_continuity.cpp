@@ -199,6 +199,19 @@ TEST(Continuity, VerdictsDoNotChangeWhenTheDrawingIsScaled) {
     }
 }
 
+TEST(Continuity, TolerancesAreOptionsWithSaneFallbacks) {
+    // Aligned handles 1 + 1e-6 apart in length: C1 only for a coarse relative tolerance.
+    std::mt19937 rng(79);
+    CurveSpec s = twoCubics(rng);
+    s.points[4] = s.points[3] + (1.0 + 1e-6) * (s.points[3] - s.points[2]);
+    const Curve c = mustMake(s);
+    EXPECT_EQ(continuityLabel(analyzeContinuity(c)[0]), "G1");
+    EXPECT_EQ(continuityLabel(analyzeContinuity(c, {1e-3, 1e-8})[0]), "C1");
+    // Nonsense tolerances fall back to the defaults instead of poisoning every comparison.
+    EXPECT_EQ(continuityLabel(analyzeContinuity(c, {NAN, -1.0})[0]), "G1");
+    EXPECT_EQ(continuityLabel(analyzeContinuity(c, {INFINITY, NAN})[0]), "G1");
+}
+
 TEST(Continuity, SingleSegmentHasNoJointsAndDescribeNamesTheFigures) {
     EXPECT_TRUE(analyze(bezierSpec({{0, 0}, {1, 2}, {3, 2}, {4, 0}}, 3)).empty());
     const auto j = analyze(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3));
