@@ -98,6 +98,22 @@ TEST(DegreeElevation, InteriorContinuityIsKept) {
     }
 }
 
+TEST(DegreeElevation, AJumpStaysAJump) {
+    // Multiplicity p+1 inside the domain: the curve jumps at t = 1, on both sides of which the
+    // elevated curve must still agree.
+    std::mt19937 rng(408);
+    CurveSpec s = randomSpec(rng, CurveType::Nurbs, 6, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, 1, 1, 1, 2, 2, 2};
+    const Curve c = mustMake(s);
+    Result<CurveSpec> r = elevateDegree(c, 1);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->knots, (std::vector<double>{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2}));
+    const Curve e = mustMake(*r);
+    EXPECT_LT(maxRelativeDeviation(c, e), 1e-12);  // 1000 samples, t = 1 itself not among them
+    EXPECT_LT(glm::length(e.point(1.0) - c.point(1.0)) / scaleOf(s.points), 1e-12);
+}
+
 TEST(DegreeElevation, ZeroTimesIsTheSameSpec) {
     std::mt19937 rng(405);
     const CurveSpec s = randomSpec(rng, CurveType::Nurbs, 5, 2);
