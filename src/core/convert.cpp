@@ -79,7 +79,6 @@ Status checkTangentContinuity(const std::vector<BezierSegment>& segs, bool close
     return Ok{};
 }
 
-
 // A converted spec is valid by construction except when the numbers overflow or a closed
 // curve is too short for its new family; makeCurve says which.
 Result<CurveSpec> validated(CurveSpec spec) {
