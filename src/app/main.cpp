@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--scale", render.scale, "Pixels per unit, e.g. 2 for HiDPI (default 1)")
         ->check(CLI::Range(0.5f, 4.0f));
     renderCmd->add_flag("--canvas-only", render.canvasOnly, "Only the canvas, without menus and panels");
+    renderCmd->add_flag("--print-handles", render.printHandles,
+                        "Print the zoom and where each control point is drawn (for scripted clicks)");
 
     int documentExit = -1;  // set by sample/export/import/check when one of them ran
     app::addDocumentCommands(cli, documentExit);

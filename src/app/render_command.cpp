@@ -48,6 +48,18 @@ int runRender(const RenderOptions& options) {
     ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     for (int i = 0; i < options.frames; ++i) (*runner)->frame();
     render::Image image = (*runner)->capture();
+    if (options.printHandles) {
+        const auto& model = editor.model();
+        std::printf("zoom %.17g\n", editor.camera().zoom);
+        for (std::size_t c = 0; c < model.curveCount(); ++c) {
+            const auto& points = model.entry(c).spec.points;
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const core::Vec2 s = editor.screenOf(c, model::pointRef(i));
+                std::printf("curve %zu point %zu screen %.3f %.3f doc %.17g %.17g\n", c, i, s.x, s.y,
+                            points[i].x, points[i].y);
+            }
+        }
+    }
     if (auto status = io::writePng(options.output, image.width, image.height, image.rgba); !status) {
         std::fprintf(stderr, "curvedit render: %s\n", status.error().message.c_str());
         return 1;

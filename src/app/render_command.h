@@ -14,6 +14,10 @@ struct RenderOptions {
     float scale = 1.0f;  ///< framebuffer pixels per unit (2 = HiDPI); the PNG is width*scale wide
     bool canvasOnly = false;
     int frames = 4;      ///< frames run before the capture, so that ImGui's layout has settled
+    /// Also print where each control is drawn, for scripts that click on them (e.g. with
+    /// xdotool): "zoom Z" then "curve C point P screen X Y doc X Y" per point, X Y of the screen in
+    /// logical pixels from the top-left corner.
+    bool printHandles = false;
 };
 
 /// Parses "WxH" (e.g. "1280x800") into width and height; false if malformed or out of range.

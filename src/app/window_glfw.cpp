@@ -2,6 +2,8 @@
 // poll (or wait), new frame, build the UI, render, swap; cleanup in reverse.
 #include "app/window_glfw.h"
 
+#include "app/glfw_input.h"
+
 #include "ui/editor.h"
 #include "ui/frame.h"
 #include "ui/imgui_setup.h"
@@ -37,6 +39,11 @@ ui::UiScale scaleOf(GLFWwindow* window) {
 // few frames follow every event before the loop sleeps again.
 constexpr int kFramesAfterEvent = 3;
 
+// Set by GLFW when the window's contents were lost (mapped, exposed, resized): the events that
+// polling processes in the middle of the active frames must still lead to fresh frames.
+bool g_refreshRequested = false;
+void requestRefresh(GLFWwindow*) { g_refreshRequested = true; }
+
 }  // namespace
 
 int runWindow(const WindowOptions& options) {
@@ -61,10 +68,14 @@ int runWindow(const WindowOptions& options) {
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(options.vsync ? 1 : 0);
+    glfwSetWindowRefreshCallback(window, requestRefresh);
 
     ui::UiScale scale = scaleOf(window);
     ui::createImGui(scale);
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    // Our queue takes GLFW's input events (ImGui 1.86 would drop presses shorter than a frame).
+    GlfwInputQueue input;
+    ImGui_ImplGlfw_InitForOpenGL(window, false);
+    input.install(window);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
     int exitCode = 0;
@@ -83,13 +94,17 @@ int runWindow(const WindowOptions& options) {
 
         int framesLeft = kFramesAfterEvent;
         while (!editor.quitConfirmed()) {
-            if (framesLeft > 0 || editor.wantsAnimation()) {
+            if (framesLeft > 0 || editor.wantsAnimation() || input.pending()) {
                 glfwPollEvents();
             } else {
                 glfwWaitEvents();  // idle: no redraw until the user does something
                 framesLeft = kFramesAfterEvent;
             }
             --framesLeft;
+            if (g_refreshRequested) {
+                g_refreshRequested = false;
+                framesLeft = kFramesAfterEvent;
+            }
             if (glfwWindowShouldClose(window)) {
                 // The editor decides: it may first ask about unsaved changes.
                 glfwSetWindowShouldClose(window, GLFW_FALSE);
@@ -107,6 +122,8 @@ int runWindow(const WindowOptions& options) {
             if (fbWidth == 0 || fbHeight == 0) continue;  // minimised: nothing to draw
 
             ImGui_ImplGlfw_NewFrame();
+            input.apply(ImGui::GetIO());
+            if (input.pending()) framesLeft = kFramesAfterEvent;
             ui::runFrame(editor, {fbWidth, fbHeight, ImGui::GetIO().DisplayFramebufferScale.x, 0});
             glfwSwapBuffers(window);
             if (editor.windowTitle() != title) {

@@ -21,6 +21,7 @@
 #include "ui/canvas_painter.h"
 #include "ui/inspector.h"
 #include "ui/keys.h"
+#include "ui/lecture_tools.h"
 #include "ui/status_bar.h"
 
 #include <imgui.h>
@@ -52,6 +53,7 @@ Editor::Editor() {
         message("canvas unavailable: " + renderer.error().message, true);
     }
     m_painter = std::make_unique<CanvasPainter>(m_model);
+    m_lecture = std::make_unique<LectureTools>(m_model);
     m_camera.zoom = 1.0;
 }
 
@@ -176,11 +178,9 @@ void Editor::report(const core::Status& status, const std::string& success) {
 void Editor::zoomToFit() {
     if (m_model.curveCount() == 0) return;
     core::BoundingBox box = core::boundingBox(m_model.curve(0));
-    for (std::size_t i = 0; i < m_model.curveCount(); ++i) {
-        box.include(core::boundingBox(m_model.curve(i)));
-        // Control points too: they are drawn and must be reachable.
-        for (core::Vec2 p : m_model.entry(i).spec.points) box.include(p);
-    }
+    for (std::size_t i = 0; i < m_model.curveCount(); ++i) box.include(core::boundingBox(m_model.curve(i)));
+    // Every handle too (control points, Hermite tangent handles): they must be reachable.
+    for (const Handle& h : m_painter->handles()) box.include(h.world);
     m_camera.fit(box.min, box.max, kFitMarginPixels);
 }
 
@@ -467,6 +467,7 @@ void Editor::buildUi() {
     } else {
         MenuBarResult bar = drawMenuBar(menuState(), m_locator);
         layoutAndPanels(bar.height);
+        m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_locator);
         if (bar.choice) perform(*bar.choice);
     }
     m_camera.viewportOrigin = m_canvasRect.min;
@@ -558,6 +559,7 @@ void Editor::layoutAndPanels(float menuHeight) {
     const float bottom = vp->Pos.y + vp->Size.y - statusHeight;
     const float right = vp->Pos.x + vp->Size.x;
     m_canvasRect = {{vp->Pos.x, top}, {right - panelWidth, bottom}};
+    if (m_view.basisPanel) m_canvasRect.max.y -= LectureTools::panelHeight();  // the panel lies below
 
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
@@ -694,6 +696,8 @@ void Editor::renderCanvas(const FrameTarget& target) {
     options.hovered = m_canvas.hovered();
     options.hoveredCurve = m_canvas.hoveredCurve();
     m_painter->paint(*m_renderer, options);
+    m_lecture->paintCanvas(*m_renderer, m_camera, m_view.basisPanel && !m_view.canvasOnly,
+                           m_canvas.dragging() ? m_canvas.hovered() : std::nullopt);
     m_renderer->endFrame();
 }
 

@@ -27,6 +27,7 @@ class Renderer;
 namespace curvedit::ui {
 
 class CanvasPainter;
+class LectureTools;
 
 struct ViewOptions {
     bool controlPolygon = true;
@@ -91,6 +92,8 @@ public:
     render::Camera2D& camera() { return m_camera; }
     ViewOptions& viewOptions() { return m_view; }
     ItemLocator& locator() { return m_locator; }
+    /// The lecture panel and overlays (issue 6, lecture_tools.h).
+    LectureTools& lecture() { return *m_lecture; }
     const CanvasController& canvas() const { return m_canvas; }
     const FileDialog& fileDialog() const { return m_fileDialog; }
     /// The canvas area of the last frame, ImGui units.
@@ -144,6 +147,7 @@ private:
     model::Editor m_model;
     std::unique_ptr<render::Renderer> m_renderer;
     std::unique_ptr<CanvasPainter> m_painter;
+    std::unique_ptr<LectureTools> m_lecture;
     render::Camera2D m_camera;
     CanvasController m_canvas;
     ItemLocator m_locator;

@@ -75,6 +75,15 @@ private:
 struct PatchView::Gpu {
     render::SurfacePass pass;
     std::optional<render::TextureTarget> target;
+    // What the texture shows, so that an unchanged view is not drawn again.
+    struct Shown {
+        render::OrbitCamera camera;
+        render::SurfaceStyle style;
+        render::NetMarks marks;
+        float pixelScale = 0.0f;
+        bool operator==(const Shown&) const = default;
+    };
+    std::optional<Shown> shown;
 };
 
 PatchView::PatchView() : m_grid(makeWave(core::PatchType::BSpline, 6, 6)) {
@@ -248,11 +257,13 @@ core::Result<unsigned> PatchView::render(float pixelScale) {
     const int height = std::max(1, static_cast<int>(std::lround(m_camera.viewportSize.y * pixelScale)));
     if (!m_gpu->target || m_gpu->target->width() != width || m_gpu->target->height() != height) {
         m_gpu->target.reset();  // free the old one before asking for the new
+        m_gpu->shown.reset();
         auto target = render::TextureTarget::create(width, height, 4);
         if (!target) return target.error();
         m_gpu->target.emplace(std::move(target).value());
     }
     const bool meshSent = m_sceneStale || m_dirtyVertices.count > 0;
+    const bool anythingSent = meshSent || m_netStale || m_floorStale;
     if (m_sceneStale) {
         m_gpu->pass.setScene(m_scene);
         m_netStale = true;
@@ -264,9 +275,14 @@ core::Result<unsigned> PatchView::render(float pixelScale) {
     m_sceneStale = m_netStale = m_floorStale = false;
     m_dirtyVertices = {};
     m_lastUpload = meshSent ? m_gpu->pass.lastSurfaceUploadBytes() : 0;
-    m_gpu->target->bind();
-    m_gpu->pass.draw(m_camera, {width, height, pixelScale, true}, m_style, {m_hovered, m_selected});
-    m_gpu->target->resolve();
+    const Gpu::Shown now{m_camera, m_style, {m_hovered, m_selected}, pixelScale};
+    if (anythingSent || m_gpu->shown != now) {
+        m_gpu->target->bind();
+        m_gpu->pass.draw(m_camera, {width, height, pixelScale, true}, m_style, now.marks);
+        m_gpu->target->resolve();
+        m_gpu->shown = now;
+        ++m_renders;
+    }
     return static_cast<unsigned>(m_gpu->target->texture());
 }
 

@@ -82,6 +82,8 @@ public:
     render::Image readback() const;
     /// Bytes of mesh vertices the last render uploaded (0 when the mesh had not changed).
     std::size_t lastMeshUploadBytes() const { return m_lastUpload; }
+    /// How many times render() actually drew (an unchanged view is not drawn again).
+    std::size_t renderCount() const { return m_renders; }
 
 private:
     enum class Gesture { None, Orbit, Pan, DragPoint };
@@ -112,6 +114,7 @@ private:
     bool m_netStale = true;
     bool m_floorStale = true;
     std::size_t m_lastUpload = 0;
+    std::size_t m_renders = 0;
     std::unique_ptr<Gpu> m_gpu;
     std::string m_gpuError;
 };

@@ -1,0 +1,297 @@
+// The basis panel: graphs from core::plotBasisFunctions drawn by render::Renderer into a
+// TextureTarget that ImGui shows as an image; the marker t is dragged on that image.
+#include "ui/basis_panel.h"
+
+#include "core/basis_plot.h"
+#include "render/gl_objects.h"
+#include "render/renderer.h"
+#include "render/texture_target.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+namespace curvedit::ui {
+
+namespace {
+
+// Ten hues that stay apart on the dark background; neighbours differ most.
+constexpr std::uint32_t kHues[] = {0xe06c75, 0xe5c07b, 0x98c379, 0x56b6c2, 0x61afef,
+                                   0xc678dd, 0xd19a66, 0xff79c6, 0x4fd6be, 0xb8e986};
+
+// The panel draws into its own texture in the middle of ImGui's frame: put back the
+// framebuffers and viewport the frame was using.
+class FramebufferGuard {
+public:
+    FramebufferGuard() {
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_draw);
+        glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &m_read);
+        glGetIntegerv(GL_VIEWPORT, m_viewport);
+    }
+    ~FramebufferGuard() {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m_draw));
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(m_read));
+        glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
+    }
+    FramebufferGuard(const FramebufferGuard&) = delete;
+    FramebufferGuard& operator=(const FramebufferGuard&) = delete;
+
+private:
+    GLint m_draw = 0, m_read = 0, m_viewport[4] = {0, 0, 0, 0};
+};
+
+render::Vertex vertex(double x, double y) { return {static_cast<float>(x), static_cast<float>(y), 0.0f}; }
+
+ImU32 imColour(render::Rgba c) {
+    return IM_COL32(static_cast<int>(c.r * 255.0f + 0.5f), static_cast<int>(c.g * 255.0f + 0.5f),
+                    static_cast<int>(c.b * 255.0f + 0.5f), static_cast<int>(c.a * 255.0f + 0.5f));
+}
+
+bool contains(const std::vector<std::size_t>& v, std::size_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
+
+// Knot values in the domain with their multiplicities (B-spline, NURBS); the segment ends of
+// every other family, each once.
+std::vector<std::pair<double, int>> knotMarks(const core::Curve& curve) {
+    std::vector<std::pair<double, int>> marks;
+    const core::Interval d = curve.domain();
+    if (curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs) {
+        for (double k : curve.knots()) {
+            if (k < d.t0 || k > d.t1) continue;
+            if (!marks.empty() && marks.back().first == k) ++marks.back().second;
+            else marks.push_back({k, 1});
+        }
+    } else {
+        marks.push_back({d.t0, 1});
+        for (double j : curve.joints()) marks.push_back({j, 1});
+        marks.push_back({d.t1, 1});
+    }
+    return marks;
+}
+
+std::string controlName(const core::Curve& curve, std::size_t i) {
+    const std::size_t n = curve.points().size();
+    char buf[32];
+    if (i < n) std::snprintf(buf, sizeof buf, "P%zu", i);
+    else std::snprintf(buf, sizeof buf, "m%zu", i - n);  // a Hermite tangent
+    return buf;
+}
+
+}  // namespace
+
+render::Rgba basisColour(std::size_t control, std::size_t points) {
+    const bool tangent = points > 0 && control >= points;
+    const std::size_t k = tangent ? control - points : control;
+    render::Rgba c = render::rgb(kHues[k % std::size(kHues)]);
+    if (tangent) c = {c.r * 0.62f, c.g * 0.62f, c.b * 0.62f, 1.0f};
+    return c;
+}
+
+struct BasisPanel::Gpu {
+    render::Renderer renderer;
+    std::optional<render::TextureTarget> target;
+};
+
+BasisPanel::BasisPanel() = default;
+BasisPanel::~BasisPanel() = default;
+
+render::Image BasisPanel::readback() const {
+    if (!m_gpu || !m_gpu->target) return {};
+    const FramebufferGuard guard;
+    return m_gpu->target->read();
+}
+
+BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<std::size_t>& highlighted,
+                                   ImVec2 min, ImVec2 max, ItemLocator& locator) {
+    BasisPanelRequest request = BasisPanelRequest::None;
+    ImGui::SetNextWindowPos(min);
+    ImGui::SetNextWindowSize(ImVec2(max.x - min.x, max.y - min.y));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    if (!ImGui::Begin("Basis functions", nullptr, flags) || !curve) {
+        if (!curve) ImGui::TextDisabled("Select a curve to see its basis functions.");
+        ImGui::End();
+        ImGui::PopStyleVar();
+        return request;
+    }
+    const core::Interval dom = curve->domain();
+    m_t = std::clamp(m_t, dom.t0, dom.t1);
+
+    ImGui::Text("t = %.4f", m_t);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(drag in the plot)   p(t) = (%.2f, %.2f)", curve->point(m_t).x, curve->point(m_t).y);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Split at t")) request = BasisPanelRequest::SplitAtT;
+    locator.recordLastItem("Basis/Split at t");
+    if (!m_note.empty()) {
+        ImGui::SameLine();
+        if (m_noteIsError) ImGui::TextColored(ImVec4(0.88f, 0.42f, 0.46f, 1.0f), "%s", m_note.c_str());
+        else ImGui::TextDisabled("%s", m_note.c_str());
+    }
+
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float unit = ImGui::GetFontSize() / 13.0f;
+    const ImVec2 size(std::max(40.0f, avail.x - kListWidth * unit - ImGui::GetStyle().ItemSpacing.x),
+                      std::max(30.0f, avail.y));
+    ImGui::InvisibleButton("##basis plot", size);
+    locator.recordLastItem("Basis/plot");
+    const ImVec2 pmin = ImGui::GetItemRectMin();
+    m_plotRect = {pmin, ImGui::GetItemRectMax()};
+    // Drag (or click) the marker: x maps linearly onto the domain between the margins.
+    if (ImGui::IsItemActive()) {
+        const double inner = std::max(1.0f, size.x - kMarginLeft - kMarginRight);
+        const double u = (ImGui::GetIO().MousePos.x - pmin.x - kMarginLeft) / inner;
+        m_t = dom.t0 + std::clamp(u, 0.0, 1.0) * (dom.t1 - dom.t0);
+    }
+    m_values = curve->basis(m_t);
+
+    const ImGuiIO& io = ImGui::GetIO();
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    if (auto status = render(*curve, highlighted, size, io.DisplayFramebufferScale.x); status) {
+        m_error.clear();
+        list->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(m_gpu->target->texture())), pmin,
+                       m_plotRect.max, ImVec2(0.0f, 1.0f), ImVec2(1.0f, 0.0f));
+        // Labels: b = 0 and b = 1 at the left, the multiplicity of repeated knots under them.
+        const float plotH = size.y - kMarginTop - kMarginBottom;
+        auto yOf = [&](double b) {
+            return pmin.y + size.y - kMarginBottom - static_cast<float>((b - m_yMin) / (m_yMax - m_yMin)) * plotH;
+        };
+        const float h = ImGui::GetTextLineHeight();
+        const ImU32 grey = IM_COL32(141, 150, 168, 255);
+        list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
+        list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
+        const double inner = size.x - kMarginLeft - kMarginRight;
+        for (const auto& [k, mult] : knotMarks(*curve)) {
+            if (mult < 2) continue;
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "x%d", mult);
+            const float x = pmin.x + kMarginLeft + static_cast<float>((k - dom.t0) / (dom.t1 - dom.t0) * inner);
+            list->AddText(ImVec2(x + 3.0f, pmin.y + size.y - h - 1.0f), grey, buf);
+        }
+    } else {
+        m_error = status.error().message;
+        list->AddRectFilled(pmin, m_plotRect.max, IM_COL32(27, 30, 36, 255));
+        list->AddText(ImVec2(pmin.x + 8.0f, pmin.y + 8.0f), IM_COL32(224, 108, 117, 255), m_error.c_str());
+    }
+
+    ImGui::SameLine();
+    ImGui::BeginChild("##basis values", ImVec2(0.0f, size.y), false);
+    drawList(*curve, highlighted);
+    ImGui::EndChild();
+    ImGui::End();
+    ImGui::PopStyleVar();
+    return request;
+}
+
+void BasisPanel::drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted) {
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const float h = ImGui::GetTextLineHeight();
+    double sum = 0.0;
+    const std::size_t n = curve.points().size();
+    for (std::size_t i = 0; i < m_values.size(); ++i) {
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        list->AddRectFilled(ImVec2(at.x, at.y + 2.0f), ImVec2(at.x + h - 4.0f, at.y + h - 2.0f),
+                            imColour(basisColour(i, n)));
+        ImGui::Dummy(ImVec2(h, h));
+        ImGui::SameLine();
+        const std::string name = controlName(curve, i);
+        const bool hi = contains(highlighted, i);
+        if (hi) ImGui::TextColored(ImVec4(0.95f, 0.71f, 0.31f, 1.0f), "%s  %.4f  <", name.c_str(), m_values[i]);
+        else ImGui::Text("%s  %.4f", name.c_str(), m_values[i]);
+        if (i < n) sum += m_values[i];
+    }
+    ImGui::Separator();
+    // Affine invariance needs the point weights to sum to 1 (Hermite tangents are vectors).
+    ImGui::TextDisabled("sum of point weights %.4f", sum);
+}
+
+core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std::size_t>& highlighted, ImVec2 size,
+                                float pixelScale) {
+    const FramebufferGuard guard;
+    if (!m_gpu) {
+        auto renderer = render::Renderer::create();
+        if (!renderer) return renderer.error();
+        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt});
+    }
+    const double s = pixelScale > 0.0f ? pixelScale : 1.0;
+    const int w = std::max(1, static_cast<int>(std::lround(size.x * s)));
+    const int h = std::max(1, static_cast<int>(std::lround(size.y * s)));
+    if (!m_gpu->target || m_gpu->target->width() != w || m_gpu->target->height() != h) {
+        m_gpu->target.reset();
+        auto target = render::TextureTarget::create(w, h, 4);
+        if (!target) return target.error();
+        m_gpu->target.emplace(std::move(target).value());
+    }
+
+    // The b range: [0, 1] widened to what the functions reach (Hermite tangent functions and
+    // Catmull-Rom's go below 0), sampled densely enough for a frame, padded a little.
+    const core::Interval dom = curve.domain();
+    double lo = 0.0, hi = 1.0;
+    constexpr int kRangeSamples = 256;
+    for (int k = 0; k <= kRangeSamples; ++k) {
+        for (double b : curve.basis(dom.t0 + (dom.t1 - dom.t0) * k / kRangeSamples)) {
+            lo = std::min(lo, b);
+            hi = std::max(hi, b);
+        }
+    }
+    const double pad = 0.04 * (hi - lo);
+    m_yMin = lo < 0.0 ? lo - pad : 0.0;
+    m_yMax = hi + pad;
+
+    // Plot units = logical pixels of the image, y up, origin at its bottom-left corner.
+    const double W = size.x, H = size.y;
+    const double sx = (W - kMarginLeft - kMarginRight) / (dom.t1 - dom.t0);
+    const double sy = (H - kMarginTop - kMarginBottom) / (m_yMax - m_yMin);
+    core::PlotFrame frame;
+    frame.origin = {kMarginLeft - dom.t0 * sx, kMarginBottom - m_yMin * sy};
+    frame.scale = {sx, sy};
+    auto plots = core::plotBasisFunctions(curve, frame, 0.2 / s);
+    if (!plots) return plots.error();
+    auto X = [&](double t) { return frame.origin.x + sx * t; };
+    auto Y = [&](double b) { return frame.origin.y + sy * b; };
+
+    m_gpu->target->bind();
+    render::Renderer& r = m_gpu->renderer;
+    r.beginFrame(render::fullView({W * 0.5, H * 0.5}, 1.0, w, h, s), render::kDarkPalette.background);
+    const render::Palette& pal = render::kDarkPalette;
+    // The lines b = 0 and b = 1, and the knots as vertical lines with a mark sized by multiplicity.
+    for (double b : {0.0, 1.0}) {
+        const render::Vertex line[] = {vertex(X(dom.t0), Y(b)), vertex(X(dom.t1), Y(b))};
+        r.drawLine(line, {pal.gridMajor, 1.0f});
+    }
+    for (const auto& [k, mult] : knotMarks(curve)) {
+        const render::Vertex line[] = {vertex(X(k), Y(m_yMin)), vertex(X(k), Y(m_yMax))};
+        r.drawLine(line, {pal.gridMinor, 1.0f});
+        const render::Vertex mark[] = {vertex(X(k), kMarginBottom * 0.5)};
+        r.drawPoints(mark, {pal.controlPolygon, pal.pointOutline, 5.0f + 2.0f * static_cast<float>(mult - 1), 1.0f});
+    }
+    // The graphs: the highlighted ones last and wider, so they stay on top.
+    const std::size_t n = curve.points().size();
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t i = 0; i < plots->size(); ++i) {
+            const bool hiLight = contains(highlighted, i);
+            if (hiLight != (pass == 1)) continue;
+            std::vector<render::Vertex> v;
+            v.reserve((*plots)[i].points.size());
+            for (const core::Vec2& p : (*plots)[i].points) v.push_back(vertex(p.x, p.y));
+            r.drawLine(v, {basisColour(i, n), hiLight ? 4.0f : 1.75f});
+        }
+    }
+    // The marker: a vertical line at t and a dot on every graph at b_i(t).
+    const render::Vertex marker[] = {vertex(X(m_t), Y(m_yMin)), vertex(X(m_t), Y(m_yMax))};
+    r.drawLine(marker, {render::withAlpha(pal.pointFill, 0.7f), 1.5f});
+    const std::vector<double> values = curve.basis(m_t);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const render::Vertex dot[] = {vertex(X(m_t), Y(values[i]))};
+        r.drawPoints(dot, {basisColour(i, n), pal.pointOutline, contains(highlighted, i) ? 9.0f : 7.0f, 1.0f});
+    }
+    r.endFrame();
+    m_gpu->target->resolve();
+    return core::Ok{};
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,76 @@
+// The basis-function panel (issue 6 item 1): every b_i(t) of the selected curve drawn by our
+// renderer into a texture, coloured like its control, with knots marked and a parameter marker t
+// that the user drags; the values b_i(t) are listed beside the plot.
+#pragma once
+#include "core/curve.h"
+#include "core/result.h"
+#include "render/offscreen.h"
+#include "render/palette.h"
+#include "ui/item_locator.h"
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace curvedit::ui {
+
+/// The colour of control `control` of a curve with `points` points (Hermite tangents, indices
+/// points.., take their point's hue, darker), shared by the panel's graphs and the canvas rings.
+render::Rgba basisColour(std::size_t control, std::size_t points);
+
+/// What the user asked of the panel this frame.
+enum class BasisPanelRequest { None, SplitAtT };
+
+class BasisPanel {
+public:
+    // Layout, ImGui units at the default font size.
+    static constexpr float kHeight = 210.0f;
+    static constexpr float kListWidth = 190.0f;
+    /// Inside the plot image: room for the axis labels and the knot marks.
+    static constexpr float kMarginLeft = 30.0f;
+    static constexpr float kMarginRight = 12.0f;
+    static constexpr float kMarginTop = 10.0f;
+    static constexpr float kMarginBottom = 20.0f;
+
+    BasisPanel();
+    ~BasisPanel();
+    BasisPanel(const BasisPanel&) = delete;
+    BasisPanel& operator=(const BasisPanel&) = delete;
+
+    /// The panel as an ImGui window at [min, max] (ImGui units). `curve` is the selected curve
+    /// (none: the panel says so); `highlighted` its selected controls (core indices). Needs GL.
+    BasisPanelRequest draw(const core::Curve* curve, const std::vector<std::size_t>& highlighted,
+                           ImVec2 min, ImVec2 max, ItemLocator& locator);
+
+    /// The marker's parameter (clamped into the curve's domain by every draw).
+    double parameter() const { return m_t; }
+    void setParameter(double t) { m_t = t; }
+    /// b_i(t) of the last draw, one per control.
+    const std::vector<double>& values() const { return m_values; }
+    /// The plot image of the last draw, ImGui units (also recorded as "Basis/plot").
+    ItemRect plotRect() const { return m_plotRect; }
+    /// The last rendered plot, top row first (for tests).
+    render::Image readback() const;
+    const std::string& error() const { return m_error; }
+    /// A line shown beside the marker's value (what the last lecture action said).
+    void setNote(std::string note, bool isError) { m_note = std::move(note); m_noteIsError = isError; }
+
+private:
+    struct Gpu;
+    core::Status render(const core::Curve& curve, const std::vector<std::size_t>& highlighted, ImVec2 size,
+                        float pixelScale);
+    void drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted);
+
+    double m_t = 0.0;
+    std::vector<double> m_values;
+    ItemRect m_plotRect{};
+    double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
+    std::unique_ptr<Gpu> m_gpu;
+    std::string m_error;
+    std::string m_note;
+    bool m_noteIsError = false;
+};
+
+}  // namespace curvedit::ui

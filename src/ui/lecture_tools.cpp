@@ -1,0 +1,262 @@
+// The lecture overlays and menu: core's constructions, continuity, curvature, supports and hulls
+// turned into canvas drawing, and the lecture's edits turned into model commands at the panel's t.
+//
+// [SECTION] actions and menu
+// [SECTION] panel and badges
+// [SECTION] canvas overlays
+#include "ui/lecture_tools.h"
+
+#include "core/construction.h"
+#include "core/continuity.h"
+#include "core/curvature.h"
+#include "core/flatten.h"
+#include "core/hull.h"
+#include "render/renderer.h"
+#include "ui/canvas_painter.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace curvedit::ui {
+
+namespace {
+
+render::Vertex vertex(core::Vec2 p) { return {static_cast<float>(p.x), static_cast<float>(p.y), 0.0f}; }
+
+std::vector<render::Vertex> vertices(const std::vector<core::Vec2>& points) {
+    std::vector<render::Vertex> v;
+    v.reserve(points.size());
+    for (const core::Vec2& p : points) v.push_back(vertex(p));
+    return v;
+}
+
+// Construction levels fade from the polygon's grey to the selection's amber at the curve point.
+render::Rgba levelColour(std::size_t level, std::size_t levels) {
+    const render::Rgba a = render::kDarkPalette.controlPolygon;
+    const render::Rgba b = render::rgb(0xf2b450);
+    const float u = levels > 1 ? static_cast<float>(level) / static_cast<float>(levels - 1) : 1.0f;
+    return {a.r + (b.r - a.r) * u, a.g + (b.g - a.g) * u, a.b + (b.b - a.b) * u, 1.0f};
+}
+
+ImU32 badgeColour(const core::JointContinuity& j) {
+    if (!j.c0) return IM_COL32(224, 108, 117, 255);   // a gap
+    if (j.c2) return IM_COL32(152, 195, 121, 255);
+    if (j.c1) return IM_COL32(86, 182, 194, 255);
+    if (j.g1) return IM_COL32(229, 192, 123, 255);
+    return IM_COL32(209, 154, 102, 255);              // a corner
+}
+
+// Hull fills alternate between two tints so that neighbouring segments' hulls are told apart.
+constexpr render::Rgba kSegmentHullFill[2] = {render::rgb(0x61afef, 0.12f), render::rgb(0xc678dd, 0.12f)};
+constexpr render::Rgba kSegmentHullOutline[2] = {render::rgb(0x61afef, 0.6f), render::rgb(0xc678dd, 0.6f)};
+
+}  // namespace
+
+LectureTools::LectureTools(model::Editor& model) : m_model(model) {}
+LectureTools::~LectureTools() = default;
+
+const core::Curve* LectureTools::selectedCurve() const {
+    const auto c = m_model.selection().curve;
+    return c && *c < m_model.curveCount() ? &m_model.curve(*c) : nullptr;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] actions and menu
+// ---------------------------------------------------------------------------------------------
+
+void LectureTools::report(const core::Status& status, const std::string& success) {
+    m_message = status ? success : status.error().message;
+    m_panel.setNote(m_message, !status);
+}
+
+core::Status LectureTools::splitAtT() {
+    const auto c = m_model.selection().curve;
+    if (!selectedCurve()) return core::makeError("select a curve first");
+    auto status = m_model.splitCurve(*c, parameter());
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "split at t = %.4f", parameter());
+    report(status, buf);
+    return status;
+}
+
+core::Status LectureTools::insertKnotAtT() {
+    const auto c = m_model.selection().curve;
+    if (!selectedCurve()) return core::makeError("select a curve first");
+    auto status = m_model.insertKnot(*c, parameter());
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "inserted knot %.4f (the curve is unchanged)", parameter());
+    report(status, buf);
+    return status;
+}
+
+core::Status LectureTools::elevateDegree() {
+    const auto c = m_model.selection().curve;
+    if (!selectedCurve()) return core::makeError("select a curve first");
+    auto status = m_model.elevateDegree(*c);
+    report(status, status ? "degree " + std::to_string(m_model.curve(*c).degree()) + " (the curve is unchanged)" : "");
+    return status;
+}
+
+void LectureTools::drawMenu(ItemLocator& locator) {
+    // A second BeginMainMenuBar appends to the bar the editor drew this frame.
+    if (!ImGui::BeginMainMenuBar()) return;
+    const bool open = ImGui::BeginMenu("Lecture");
+    locator.recordLastItem("Lecture");
+    if (open) {
+        const bool hasCurve = selectedCurve() != nullptr;
+        auto item = [&](const char* label, bool* toggle, bool enabled = true) {
+            const bool chosen = ImGui::MenuItem(label, nullptr, toggle ? *toggle : false, enabled);
+            locator.recordLastItem(std::string("Lecture/") + label);
+            if (chosen && toggle) *toggle = !*toggle;
+            return chosen;
+        };
+        item("Construction at t", &m_options.construction);
+        if (item("Split at t", nullptr, hasCurve)) splitAtT();
+        if (item("Insert knot at t", nullptr, hasCurve)) insertKnotAtT();
+        if (item("Elevate degree", nullptr, hasCurve)) elevateDegree();
+        ImGui::Separator();
+        item("Continuity badges", &m_options.continuity);
+        item("Curvature comb", &m_options.comb);
+        item("Local control tint", &m_options.supportTint);
+        item("Segment hulls and exit", &m_options.segmentHulls);
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] panel and badges
+// ---------------------------------------------------------------------------------------------
+
+float LectureTools::panelHeight() { return BasisPanel::kHeight * ImGui::GetFontSize() / 13.0f; }
+
+void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,
+                          bool basisPanel, ItemLocator& locator) {
+    drawMenu(locator);
+    if (basisPanel) {
+        std::vector<std::size_t> highlighted;
+        const auto c = m_model.selection().curve;
+        if (selectedCurve()) {
+            for (const model::ControlRef& ref : m_model.selection().controls)
+                highlighted.push_back(model::coreIndex(m_model.entry(*c).spec, ref));
+        }
+        const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
+        const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + panelHeight());
+        if (m_panel.draw(selectedCurve(), highlighted, min, max, locator) == BasisPanelRequest::SplitAtT) splitAtT();
+    }
+    if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
+}
+
+void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const {
+    const core::Curve* curve = selectedCurve();
+    if (!curve) return;
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
+                       ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
+    for (const core::JointContinuity& j : core::analyzeContinuity(*curve)) {
+        std::string text = core::continuityLabel(j);
+        // Below C1 the jump says how far from smooth the joint is.
+        if (!j.c1) {
+            char buf[48];
+            std::snprintf(buf, sizeof buf, j.c0 ? " |dp'|=%.3g" : " |dp|=%.3g",
+                          j.c0 ? j.firstDerivativeJump : j.positionJump);
+            text += buf;
+        }
+        const core::Vec2 s = camera.worldToScreen(j.point);
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        const ImVec2 at(static_cast<float>(std::round(s.x + 8.0)), static_cast<float>(std::round(s.y - 10.0 - size.y)));
+        list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
+                            IM_COL32(21, 23, 28, 220), 3.0f);
+        list->AddRect(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
+                      badgeColour(j), 3.0f);
+        list->AddText(at, badgeColour(j), text.c_str());
+    }
+    list->PopClipRect();
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] canvas overlays
+// ---------------------------------------------------------------------------------------------
+
+void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& camera, bool basisPanel,
+                               const std::optional<Handle>& dragged) const {
+    const core::Curve* curve = selectedCurve();
+    if (!curve) return;
+    const render::Palette& pal = render::kDarkPalette;
+    const double tolerance = 0.25 / (camera.zoom * r.view().pixelScale);
+
+    if (m_options.segmentHulls) {
+        const auto hulls = core::segmentControlHulls(*curve);
+        for (std::size_t k = 0; k < hulls.size(); ++k) {
+            const auto v = vertices(hulls[k]);
+            const render::Range range{0, v.size()};
+            r.drawHull(v, std::span(&range, 1), {kSegmentHullFill[k % 2], kSegmentHullOutline[k % 2], 1.0f});
+        }
+    }
+    // The support of the dragged control, under the curve's own line: what may change.
+    if (m_options.supportTint && dragged) {
+        const std::size_t control = model::coreIndex(curve->spec(), dragged->control);
+        if (control < curve->controlCount()) {
+            for (std::size_t k : curve->supportSegments(control)) {
+                const core::BezierSegment seg = curve->bezierSegment(k);
+                if (auto line = core::flatten(std::span(&seg, 1), tolerance))
+                    r.drawLine(vertices(line->points), {render::rgb(0xf2b450, 0.35f), 10.0f});
+            }
+        }
+    }
+    if (m_options.comb) {
+        auto teeth = core::curvatureComb(*curve, kCombSamplesPerSegment, 1.0);
+        double most = 0.0;
+        for (const core::CombTooth& tooth : teeth) most = std::max(most, std::abs(tooth.curvature));
+        if (most > 0.0) {
+            // Scaled so that the largest tooth is kCombPixels long whatever the zoom.
+            const double scale = kCombPixels / camera.zoom / most;
+            std::vector<render::Vertex> tips;
+            for (const core::CombTooth& tooth : teeth) {
+                const core::Vec2 tip = tooth.base + (tooth.tip - tooth.base) * scale;
+                const render::Vertex line[] = {vertex(tooth.base), vertex(tip)};
+                r.drawLine(line, {render::rgb(0x56b6c2, 0.55f), 1.0f});
+                tips.push_back(vertex(tip));
+            }
+            r.drawLine(tips, {render::rgb(0x56b6c2, 0.9f), 1.5f});
+        }
+    }
+    if (m_options.segmentHulls) {
+        // Where the curve first leaves the hull of its points (Catmull-Rom overshoots it).
+        const auto box = curve->points();
+        double extent = 1.0;
+        for (const core::Vec2& p : box) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+        const core::HullContainment inHull = core::checkCurveInHull(*curve, 1e-9 * extent);
+        if (inHull.firstExitT) {
+            const render::Vertex mark[] = {vertex(curve->point(*inHull.firstExitT))};
+            r.drawPoints(mark, {render::withAlpha(pal.tessellationVertex, 0.0f), pal.tessellationVertex, 16.0f, 2.5f});
+        }
+    }
+    if (m_options.construction) {
+        const core::Construction c = core::constructionAt(*curve, parameter());
+        for (std::size_t level = 0; level < c.levels.size(); ++level) {
+            const auto v = vertices(c.levels[level]);
+            const render::Rgba colour = levelColour(level, c.levels.size());
+            if (v.size() >= 2) r.drawLine(v, {colour, level == 0 ? 2.0f : 1.5f});
+            r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
+        }
+    }
+    if (basisPanel) {
+        // Each control ringed in its basis function's colour, and the panel's t on the curve.
+        const std::size_t n = curve->points().size();
+        for (std::size_t i = 0; i < curve->controlCount(); ++i) {
+            const model::ControlRef ref = model::refOfCoreIndex(curve->spec(), i);
+            core::Vec2 at = curve->spec().points[ref.index];
+            if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
+            const render::Vertex ring[] = {vertex(at)};
+            r.drawPoints(ring, {render::withAlpha(basisColour(i, n), 0.0f), basisColour(i, n), 17.0f, 2.5f});
+        }
+        const render::Vertex marker[] = {vertex(curve->point(parameter()))};
+        r.drawPoints(marker, {pal.pointHovered, pal.pointOutline, 11.0f, 2.0f});
+    }
+}
+
+}  // namespace curvedit::ui

@@ -1,0 +1,14 @@
+# Tests of the curvedit executable: its command line, and the real window under Xvfb.
+if(NOT TARGET curvedit)
+  return()
+endif()
+set(_example ${PROJECT_SOURCE_DIR}/assets/examples/bspline.json)
+add_test(NAME app_cli_render
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:curvedit> ${_example}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_render)
+set_tests_properties(app_cli_render PROPERTIES TIMEOUT 120)
+# Needs xvfb, xdotool and imagemagick (Debian packages); exits 77 (skipped) without them.
+add_test(NAME app_smoke_xvfb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_xvfb.sh $<TARGET_FILE:curvedit> ${_example}
+          ${CMAKE_CURRENT_BINARY_DIR}/smoke_xvfb)
+set_tests_properties(app_smoke_xvfb PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Smoke test of the real window under Xvfb: opens the GLFW window on an example, drags control
+# point 2 by (+40, -30) pixels with real X input events (xdotool, through the XTEST extension:
+# X server -> GLFW's event path -> ImGui's GLFW backend -> the canvas), saves with Ctrl+S, quits
+# with Ctrl+Q, and checks the saved document. It also captures the window (import -window root)
+# and compares its canvas with `curvedit render` of the same document at the same size.
+# Usage: smoke_xvfb.sh CURVEDIT EXAMPLE.json OUTDIR      (exit 77: skipped, tools missing)
+set -u
+BIN=$1 EXAMPLE=$2 OUT=$3
+W=1280 H=800
+for tool in xvfb-run xdotool import compare; do
+    command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install xvfb xdotool imagemagick)"; exit 77; }
+done
+mkdir -p "$OUT"
+export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe XDG_STATE_HOME="$OUT/state"
+
+if [ "${1:-}" != "--inside" ] && [ "${SMOKE_INSIDE:-}" != 1 ]; then
+    DOC="$OUT/smoke.json"
+    cp "$EXAMPLE" "$DOC"
+    rm -f "$OUT"/.smoke.json.recovery "$OUT"/window_*.png
+    "$BIN" render "$DOC" -o "$OUT/render.png" --size ${W}x${H} --print-handles > "$OUT/handles_before.txt" || exit 1
+    SMOKE_INSIDE=1 timeout 120 xvfb-run -a -s "-screen 0 ${W}x${H}x24" "$0" "$BIN" "$DOC" "$OUT"
+    status=$?
+    [ "$status" = 0 ] || { echo "FAIL: the session under Xvfb failed ($status)"; cat "$OUT/app.log"; exit 1; }
+
+    # The drag moved point 2 by (+40, -30) px = (+40, +30) / zoom document units (y is up).
+    read -r ZOOM < <(awk '/^zoom /{print $2}' "$OUT/handles_before.txt")
+    read -r X0 Y0 < <(awk '/^curve 0 point 2 /{print $9, $10}' "$OUT/handles_before.txt")
+    "$BIN" render "$DOC" -o "$OUT/render_after.png" --size ${W}x${H} --print-handles > "$OUT/handles_after.txt" || exit 1
+    read -r X1 Y1 < <(awk '/^curve 0 point 2 /{print $9, $10}' "$OUT/handles_after.txt")
+    echo "point 2: ($X0, $Y0) -> ($X1, $Y1) at zoom $ZOOM"
+    awk -v x0="$X0" -v y0="$Y0" -v x1="$X1" -v y1="$Y1" -v z="$ZOOM" 'BEGIN {
+        dx = (x1 - x0) * z; dy = (y1 - y0) * z;
+        printf "moved by (%.3f, %.3f) px on screen, expected (40, 30)\n", dx, dy;
+        # One pixel of slack: X delivers whole-pixel pointer positions.
+        exit !((dx - 40) ^ 2 < 1 && (dy - 30) ^ 2 < 1) }' || { echo "FAIL: the drag did not move the point by (+40, -30) px"; exit 1; }
+    diff <(grep -v "point 2 " "$OUT/handles_before.txt" | awk '{print $2, $4, $9, $10}' | grep -v '^ ') \
+         <(grep -v "point 2 " "$OUT/handles_after.txt" | awk '{print $2, $4, $9, $10}' | grep -v '^ ') > /dev/null \
+        || { echo "FAIL: other points moved too"; exit 1; }
+
+    # The window shows what `curvedit render` draws: same layout, same canvas pixels.
+    crop="960x740+0+24"
+    convert "$OUT/window_before.png" -alpha off -crop $crop +repage "$OUT/canvas_window.png"
+    convert "$OUT/render.png" -alpha off -crop $crop +repage "$OUT/canvas_render.png"
+    differing=$(compare -metric AE -fuzz 1% "$OUT/canvas_window.png" "$OUT/canvas_render.png" "$OUT/canvas_diff.png" 2>&1)
+    echo "window canvas vs curvedit render: $differing of $((960 * 740)) pixels differ by more than 1%"
+    [ "${differing%%.*}" -le 200 ] 2>/dev/null || { echo "FAIL: the window's canvas does not look like curvedit render's"; exit 1; }
+    echo "smoke_xvfb: passed"
+    exit 0
+fi
+
+# ---- inside Xvfb ---------------------------------------------------------------------------
+DOC=$2
+"$BIN" "$DOC" > "$OUT/app.log" 2>&1 &
+APP=$!
+trap 'kill $APP 2> /dev/null' EXIT
+WID=$(timeout 30 xdotool search --sync --onlyvisible --name 'curvedit' | head -1)
+[ -n "$WID" ] || { echo "FAIL: no curvedit window appeared"; exit 1; }
+xdotool getwindowgeometry "$WID" > "$OUT/geometry.txt"
+xdotool mousemove $((W - 1)) $((H - 1))  # park the pointer on the status bar: nothing hovered
+sleep 2
+import -window root "$OUT/window_before.png"
+
+read -r SX SY < <(awk '/^curve 0 point 2 /{printf "%.0f %.0f\n", $6, $7}' "$OUT/handles_before.txt")
+xdotool mousemove "$SX" "$SY"
+sleep 0.5
+xdotool mousedown 1
+sleep 0.3
+for i in 1 2 3 4 5 6 7 8 9 10; do
+    xdotool mousemove $((SX + 4 * i)) $((SY - 3 * i))
+    sleep 0.05
+done
+sleep 0.3
+xdotool mouseup 1
+sleep 0.5
+import -window root "$OUT/window_dragged.png"
+xdotool key ctrl+s
+sleep 1
+import -window root "$OUT/window_saved.png"
+xdotool key ctrl+q
+for _ in $(seq 50); do kill -0 $APP 2> /dev/null || break; sleep 0.1; done
+if kill -0 $APP 2> /dev/null; then echo "FAIL: Ctrl+Q did not quit"; exit 1; fi
+wait $APP
+code=$?
+trap - EXIT
+[ "$code" = 0 ] || { echo "FAIL: curvedit exited with $code"; exit 1; }
+exit 0
