@@ -6,6 +6,8 @@
 #include <deque>
 #include <limits>
 #include <tuple>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace curvedit::model {
 
@@ -53,30 +55,47 @@ bool isAnchor(const CurveSpec& spec, std::size_t i) {
 
 namespace {
 
-constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+/// The joint whose anchor is point a, if any.
+std::optional<std::size_t> jointOfAnchor(const CurveSpec& spec, std::size_t a) {
+    const std::size_t count = jointCount(spec);
+    if (count == 0 || !isAnchor(spec, a)) return std::nullopt;
+    if (a == 0) return spec.closed ? std::optional<std::size_t>(count - 1) : std::nullopt;
+    const std::size_t j = a / static_cast<std::size_t>(spec.degree) - 1;
+    return j < count ? std::optional<std::size_t>(j) : std::nullopt;
+}
 
-/// The joints a Bézier handle belongs to (0, 1, or 2 of them on quadratics).
+/// The joints a Bézier handle belongs to (0, 1, or 2 of them on quadratics): those of the
+/// anchors next to it. O(1), so that planning a drag does not grow with the curve.
 std::vector<std::size_t> jointsOfHandle(const CurveSpec& spec, std::size_t handle) {
     std::vector<std::size_t> result;
-    for (std::size_t j = 0; j < jointCount(spec); ++j) {
-        auto joint = bezierJoint(spec, j);
-        if (joint && (joint->in == handle || joint->out == handle)) result.push_back(j);
+    const std::size_t n = spec.points.size();
+    std::vector<std::size_t> anchors;  // the neighbours; an open curve does not wrap
+    if (handle > 0) anchors.push_back(handle - 1);
+    else if (spec.closed) anchors.push_back(n - 1);
+    if (handle + 1 < n) anchors.push_back(handle + 1);
+    else if (spec.closed) anchors.push_back(0);
+    for (std::size_t a : anchors) {
+        auto j = jointOfAnchor(spec, a);
+        if (!j) continue;
+        auto joint = bezierJoint(spec, *j);
+        if (joint && (joint->in == handle || joint->out == handle) &&
+            std::find(result.begin(), result.end(), *j) == result.end())
+            result.push_back(*j);
     }
     return result;
 }
 
-/// Builds dependent steps: `state[i]` is 0 (stays), 1 (translated) or 2 (follows a rule).
+/// Builds the steps; remembers which controls already move (a map: plans stay O(grabbed)).
 class Planner {
 public:
-    Planner(const CurveSpec& spec, DragPlan& plan)
-        : m_spec(spec), m_plan(plan), m_stepOf(controlCount(spec), kNone) {}
+    Planner(const CurveSpec& spec, DragPlan& plan) : m_spec(spec), m_plan(plan) {}
 
     void translate(std::size_t control) {
-        if (m_stepOf[control] != kNone) return;
+        if (moves(control)) return;
         m_stepOf[control] = m_plan.steps.size();
         m_plan.steps.push_back({control, DragPlan::Rule::Translate, 0, 0, -1, 0.0});
     }
-    bool moves(std::size_t control) const { return m_stepOf[control] != kNone; }
+    bool moves(std::size_t control) const { return m_stepOf.count(control) != 0; }
 
     /// At joint j, `follower` obeys the mode relative to `leader`; then, on quadratics, the
     /// follower's other joint is satisfied in turn (breadth first, each control once).
@@ -93,7 +112,8 @@ public:
             step.control = fol;
             step.anchor = a;
             step.leader = lead;
-            step.leaderStep = m_stepOf[lead] == kNone ? -1 : static_cast<std::ptrdiff_t>(m_stepOf[lead]);
+            const auto leadStep = m_stepOf.find(lead);
+            step.leaderStep = leadStep == m_stepOf.end() ? -1 : static_cast<std::ptrdiff_t>(leadStep->second);
             step.rule = mode == JointMode::Mirrored ? DragPlan::Rule::Mirror : DragPlan::Rule::Align;
             step.length = glm::length(m_spec.points[fol] - m_spec.points[a]);
             m_stepOf[fol] = m_plan.steps.size();
@@ -109,7 +129,7 @@ public:
 private:
     const CurveSpec& m_spec;
     DragPlan& m_plan;
-    std::vector<std::size_t> m_stepOf;  // step index of each control, kNone if it stays
+    std::unordered_map<std::size_t, std::size_t> m_stepOf;  // control -> its step
 };
 
 }  // namespace
@@ -121,50 +141,49 @@ DragPlan planDrag(const CurveSpec& spec, const std::vector<ControlRef>& grabbed)
     const bool hermite = spec.type == core::CurveType::Hermite;
     const bool bezier = bezierSegmentCount(spec) > 0 && spec.degree >= 2;
 
-    // Rank of each point by grab order: a carried handle ranks with the anchor carrying it.
-    std::vector<std::size_t> rank(n, kNone);
+    // Points in grab order (a carried handle right after the anchor carrying it), with the
+    // rank of the grab that brought each in.
+    std::unordered_map<std::size_t, std::size_t> rank;
+    std::vector<std::size_t> order;
     auto grab = [&](std::size_t point, std::size_t r) {
-        if (point < n && rank[point] == kNone) rank[point] = r;
+        if (point < n && rank.emplace(point, r).second) order.push_back(point);
     };
     for (std::size_t r = 0; r < grabbed.size(); ++r) {
         const ControlRef ref = grabbed[r];
-        if (!isValid(spec, ref)) continue;
-        if (ref.kind == ControlKind::Tangent) continue;
+        if (!isValid(spec, ref) || ref.kind == ControlKind::Tangent) continue;
         grab(ref.index, r);
         if (bezier && isAnchor(spec, ref.index)) {
             if (ref.index > 0 || spec.closed) grab((ref.index + n - 1) % n, r);
             if (ref.index + 1 < n || spec.closed) grab((ref.index + 1) % n, r);
         }
     }
-    std::vector<std::size_t> order;
-    for (std::size_t i = 0; i < n; ++i)
-        if (rank[i] != kNone) order.push_back(i);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return rank[a] < rank[b]; });
+    auto ranked = [&](std::size_t point) { return rank.find(point) != rank.end(); };
 
     if (!bezier) {
         for (std::size_t i : order) planner.translate(i);
         if (hermite)
             for (const ControlRef& ref : grabbed)
-                if (ref.kind == ControlKind::Tangent && isValid(spec, ref) &&
-                    rank[ref.index] == kNone)
+                if (ref.kind == ControlKind::Tangent && isValid(spec, ref) && !ranked(ref.index))
                     planner.translate(n + ref.index);
         return plan;
     }
 
     // Both handles of a joint grabbed without its anchor: the later one follows the earlier.
-    std::vector<bool> demoted(n, false);
-    for (std::size_t j = 0; j < jointCount(spec); ++j) {
-        auto joint = bezierJoint(spec, j);
-        if (!joint || jointMode(spec, j) == JointMode::Free || rank[joint->anchor] != kNone) continue;
-        if (rank[joint->in] != kNone && rank[joint->out] != kNone)
-            demoted[rank[joint->in] <= rank[joint->out] ? joint->out : joint->in] = true;
+    std::unordered_set<std::size_t> demoted;
+    for (std::size_t i : order) {
+        if (isAnchor(spec, i)) continue;
+        for (std::size_t j : jointsOfHandle(spec, i)) {
+            auto joint = bezierJoint(spec, j);
+            if (jointMode(spec, j) == JointMode::Free || ranked(joint->anchor)) continue;
+            if (ranked(joint->in) && ranked(joint->out))
+                demoted.insert(rank[joint->in] <= rank[joint->out] ? joint->out : joint->in);
+        }
     }
     for (std::size_t i : order)
-        if (!demoted[i]) planner.translate(i);
+        if (!demoted.count(i)) planner.translate(i);
     // Then each moving handle turns the other handle of its joints.
     for (std::size_t i : order) {
-        if (demoted[i] || isAnchor(spec, i)) continue;
+        if (demoted.count(i) || isAnchor(spec, i)) continue;
         for (std::size_t j : jointsOfHandle(spec, i)) {
             auto joint = bezierJoint(spec, j);
             planner.follow(j, i, joint->in == i ? joint->out : joint->in);
