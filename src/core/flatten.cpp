@@ -680,24 +680,25 @@ struct Sample {
     Vec2 p;
 };
 
-// Golden-section search of |s(u) - x| over [lo, hi] of one segment (unimodal near a nearest point).
+// The distance from x to the segment's arc over u in [lo, hi], by Newton's method on
+// (s(u) - x) . s'(u) = 0 from the middle, clamped to the interval; every iterate is a curve
+// point, so the smallest distance seen bounds the true one from above.
 double nearestOn(const BezierSegment& s, double lo, double hi, Vec2 x) {
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double a = lo, b = hi;
-    double c = b - g * (b - a), d = a + g * (b - a);
-    double fc = glm::length(evaluate(s, c) - x), fd = glm::length(evaluate(s, d) - x);
-    for (int it = 0; it < 30; ++it) {
-        if (fc < fd) {
-            b = d, d = c, fd = fc;
-            c = b - g * (b - a);
-            fc = glm::length(evaluate(s, c) - x);
-        } else {
-            a = c, c = d, fc = fd;
-            d = a + g * (b - a);
-            fd = glm::length(evaluate(s, d) - x);
-        }
+    const double dt = s.t1 - s.t0;
+    double best = std::min(glm::length(evaluate(s, lo) - x), glm::length(evaluate(s, hi) - x));
+    double u = 0.5 * (lo + hi);
+    for (int it = 0; it < 6; ++it) {
+        const Vec2 r = evaluate(s, u) - x;
+        best = std::min(best, glm::length(r));
+        // Derivatives in u: d/du = dt d/dt.
+        const Vec2 d1 = derivative(s, u, 1) * dt, d2 = derivative(s, u, 2) * (dt * dt);
+        const double g = glm::dot(r, d1), dg = glm::dot(d1, d1) + glm::dot(r, d2);
+        if (!(dg > 0.0)) break;
+        const double next = std::clamp(u - g / dg, lo, hi);
+        if (next == u) break;
+        u = next;
     }
-    return std::min({fc, fd, glm::length(evaluate(s, lo) - x), glm::length(evaluate(s, hi) - x)});
+    return std::min(best, glm::length(evaluate(s, u) - x));
 }
 
 }  // namespace
@@ -740,6 +741,12 @@ Deviation measureDeviation(std::span<const BezierSegment> segments, const Polyli
     }
 
     // Polyline to curve: points along each chord against that chord's sub-arc.
+    struct Candidate {
+        double coarse;  // distance to the nearest dense sample
+        Vec2 x;
+        std::size_t sample, chord;
+    };
+    std::vector<Candidate> candidates;
     std::vector<std::pair<double, std::size_t>> byProjection;
     for (std::size_t c = 0; c < chords; ++c) {
         if (isJump[c]) continue;
@@ -788,24 +795,30 @@ Deviation measureDeviation(std::span<const BezierSegment> segments, const Polyli
                 const double d = glm::length(dense[l->second].p - x);
                 if (d < best) best = d, bestIdx = l->second;
             }
-            // The sampled distance bounds the true one from above: refining can only lower
-            // it, so it is needed only where it could still raise the maximum.
-            if (best <= dev.polylineToCurve) continue;
-            // Refine on the sample intervals either side (within one segment each), clipped
-            // to the chord's own parameter range.
-            const Sample& s = dense[bestIdx];
-            const BezierSegment& seg = segments[s.seg];
-            const double ua = seg.localU(std::max(ta, seg.t0)), ub = seg.localU(std::min(tb, seg.t1));
-            if (bestIdx > 0 && dense[bestIdx - 1].seg == s.seg) {
-                const double lo = std::max(dense[bestIdx - 1].u, ua);
-                if (lo < s.u) best = std::min(best, nearestOn(seg, lo, s.u, x));
-            }
-            if (bestIdx + 1 < dense.size() && dense[bestIdx + 1].seg == s.seg) {
-                const double hi = std::min(dense[bestIdx + 1].u, ub);
-                if (hi > s.u) best = std::min(best, nearestOn(seg, s.u, hi, x));
-            }
-            dev.polylineToCurve = std::max(dev.polylineToCurve, best);
+            candidates.push_back({best, x, bestIdx, c});
         }
+    }
+    // The sampled distance bounds the true one from above, so refining can only lower it: refine
+    // the largest first and stop once no coarse distance could raise the maximum any more.
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& l, const Candidate& r) { return l.coarse > r.coarse; });
+    for (const Candidate& cand : candidates) {
+        if (cand.coarse <= dev.polylineToCurve) break;
+        double best = cand.coarse;
+        const double ta = poly.params[cand.chord], tb = poly.params[cand.chord + 1];
+        // Refine on the sample intervals either side (within one segment each), clipped to the
+        // chord's own parameter range.
+        const Sample& s = dense[cand.sample];
+        const BezierSegment& seg = segments[s.seg];
+        const double ua = seg.localU(std::max(ta, seg.t0)), ub = seg.localU(std::min(tb, seg.t1));
+        if (cand.sample > 0 && dense[cand.sample - 1].seg == s.seg) {
+            const double lo = std::max(dense[cand.sample - 1].u, ua);
+            if (lo < s.u) best = std::min(best, nearestOn(seg, lo, s.u, cand.x));
+        }
+        if (cand.sample + 1 < dense.size() && dense[cand.sample + 1].seg == s.seg) {
+            const double hi = std::min(dense[cand.sample + 1].u, ub);
+            if (hi > s.u) best = std::min(best, nearestOn(seg, s.u, hi, cand.x));
+        }
+        dev.polylineToCurve = std::max(dev.polylineToCurve, best);
     }
     return dev;
 }

@@ -18,19 +18,27 @@
 //  2. Integrate sqrt(|kappa|) ds over each Bézier segment of a run by adaptive Simpson
 //     quadrature (accuracy tied to eps, so coarse tolerances cost little), giving a table I(t).
 //  3. Place chords greedily: from the last vertex, the farthest end (searched in I, starting at
-//     the parabola estimate's step sqrt(8 eps)) whose sub-arc, sampled at a few points, stays
-//     within placementFraction * eps. Measuring rather than trusting the estimate matters where
-//     curvature changes fast within a chord (C1 joints, the shoulders of a tall arch): there a
-//     chord of the estimated length can be off by 2x either way.
-//  4. Prove every chord: the sub-arc is cut out exactly by de Casteljau, and by the convex hull
-//     property (positive weights included) its distance to the chord *segment* is at most the
-//     largest distance of its control points; where that bound is too loose the sub-arc is
-//     halved (branch and bound) until every piece is proven within eps or a curve point is found
-//     beyond eps. Since the sub-arc runs from one end of the chord to the other, every chord
-//     point has a curve point at the same projection no farther than eps: the bound covers both
-//     directions.
+//     the previous chord's length, refined by a secant on log(deviation) vs log(length)) whose
+//     deviation stays within placementFraction * eps. Measuring rather than trusting the
+//     estimate matters where curvature changes fast within a chord (C1 joints, the shoulders of
+//     a tall arch): there a chord of the estimated length can be off by 2x either way.
+//  4. Prove every chord, in one of two ways.
+//     Closed form (polynomial segments up to degree 3 and rational ones up to degree 2, i.e.
+//     every cubic and every conic): the signed distance to the chord's line is N(u)/W(u), and
+//     the numerator of its derivative, N'W - NW', is at most quadratic, so its extrema on the
+//     sub-arc are exact; the same for the projection onto the chord, which must stay between
+//     its ends (else the general proof is used).
+//     General (higher degrees, rational cubics and up): the sub-arc is cut out exactly by de
+//     Casteljau, and by the convex hull property (positive weights included) its distance to the
+//     chord *segment* is at most the largest distance of its control points; where that bound is
+//     too loose the sub-arc is halved (branch and bound) until every piece is proven within eps
+//     or a curve point is found beyond eps.
+//     Both bound the distance to the chord segment; since the sub-arc runs from one end of the
+//     chord to the other, every chord point has a curve point at the same projection no farther
+//     than that: the bound covers both directions. Proofs use eps (1 - 1e-7) against rounding.
 //  5. A chord that fails is split at its middle of I and both halves are proven again.
-// Every vertex lies on the curve (evaluated in double by de Casteljau).
+// Every vertex lies on the curve (evaluated in double: Horner on the closed forms, de Casteljau
+// otherwise, segment end points exactly).
 #pragma once
 #include "core/bezier_segment.h"
 #include "core/curve.h"
@@ -56,8 +64,9 @@ struct Polyline {
 
 /// Options of the adaptive method; the defaults are what the benchmark measures.
 struct FlattenOptions {
-    /// Chords are placed for a sampled deviation of this fraction of eps (step 3 above). Lower
-    /// means fewer failed proofs but more chords; the proof in step 4 always uses eps itself.
+    /// Chords are placed for a deviation of this fraction of eps (step 3 above; measured exactly
+    /// on closed forms, at 7 samples per segment otherwise). Lower means fewer failed proofs but
+    /// more chords; the proof in step 4 always uses eps itself.
     double placementFraction = 0.98;
 };
 
@@ -65,7 +74,8 @@ struct FlattenOptions {
 /// tolerance: eps in document units, finite and > 0, and at least 1e-9 times the largest control
 /// coordinate (below that double precision cannot prove anything).
 /// Returns the polyline from domain().t0 to domain().t1, or an Error naming the bad tolerance.
-/// Cost: about O(N + segments) evaluations, N the number of chords.
+/// Cost: O(segments) for the I tables plus about 2 deviation measurements per chord (each O(1)
+/// on closed forms, O(degree^2) samples and a subdivision proof otherwise).
 Result<Polyline> flatten(const Curve& curve, double tolerance, FlattenOptions options = {});
 
 /// The same for consecutive Bézier segments (each starting at the parameter where the previous

@@ -76,7 +76,9 @@ public:
     /// changed then): as Curve::moveControl (bad index, non-finite value), or coordinates too
     /// large for the float32 budget.
     Status moveControl(std::size_t control, Vec2 value);
-    /// Slots written by the last successful moveControl() (the whole array after make()).
+    /// Slots written by the last successful moveControl() (the whole array after make()): the
+    /// smallest range holding every rewritten block, to the end of the array if the tail was
+    /// shifted. A closed curve's support wrapping around the seam makes it span nearly all.
     VertexRange lastChange() const { return m_lastChange; }
     /// Whether the last moveControl() shifted the tail (some block outgrew its capacity).
     bool lastChangeShifted() const { return m_lastShifted; }

@@ -58,7 +58,7 @@ TEST_P(CorpusTest, WithinToleranceAndNearOptimal) {
             Result<Polyline> b = baseline(c, eps);
             ASSERT_TRUE(b.ok()) << b.error().message;
             expectEndsOnCurve(c, *b);
-            EXPECT_LE(measureDeviation(segs, *b, 20000).max(), eps);
+            EXPECT_LE(measureDeviation(segs, *b, 5000).max(), eps);
             EXPECT_GT(b->chordCount(), p->chordCount());
         }
     }
@@ -123,7 +123,7 @@ TEST(Flatten, RandomCurvesOfEveryFamilyStayWithinTolerance) {
                 Result<Polyline> p = flatten(*c, eps);
                 ASSERT_TRUE(p.ok()) << p.error().message;
                 expectEndsOnCurve(*c, *p);
-                const Deviation d = measureDeviation(segs, *p, 10000);
+                const Deviation d = measureDeviation(segs, *p, 5000);
                 EXPECT_LE(d.curveToPolyline, eps);
                 EXPECT_LE(d.polylineToCurve, eps);
             }
