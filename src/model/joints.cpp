@@ -97,10 +97,14 @@ public:
     }
     bool moves(std::size_t control) const { return m_stepOf.count(control) != 0; }
 
-    /// At joint j, `follower` obeys the mode relative to `leader`; then, on quadratics, the
-    /// follower's other joint is satisfied in turn (breadth first, each control once).
-    void follow(std::size_t j, std::size_t leader, std::size_t follower) {
-        std::deque<std::tuple<std::size_t, std::size_t, std::size_t>> queue{{j, leader, follower}};
+    using Rule = std::tuple<std::size_t, std::size_t, std::size_t>;  // joint, leader, follower
+
+    /// At each seed's joint the follower obeys the mode relative to the leader; then, on
+    /// quadratics, each follower's other joint is satisfied in turn. Breadth first over all
+    /// seeds together, so the joints next to what was grabbed are served before any chain
+    /// comes round a closed loop to them; each control moves by one rule only.
+    void follow(const std::vector<Rule>& seeds) {
+        std::deque<Rule> queue(seeds.begin(), seeds.end());
         while (!queue.empty()) {
             auto [joint, lead, fol] = queue.front();
             queue.pop_front();
@@ -182,13 +186,15 @@ DragPlan planDrag(const CurveSpec& spec, const std::vector<ControlRef>& grabbed)
     for (std::size_t i : order)
         if (!demoted.count(i)) planner.translate(i);
     // Then each moving handle turns the other handle of its joints.
+    std::vector<Planner::Rule> seeds;
     for (std::size_t i : order) {
         if (demoted.count(i) || isAnchor(spec, i)) continue;
         for (std::size_t j : jointsOfHandle(spec, i)) {
             auto joint = bezierJoint(spec, j);
-            planner.follow(j, i, joint->in == i ? joint->out : joint->in);
+            seeds.emplace_back(j, i, joint->in == i ? joint->out : joint->in);
         }
     }
+    planner.follow(seeds);
     return plan;
 }
 
@@ -199,7 +205,7 @@ DragPlan planJointEnforcement(const CurveSpec& spec, std::size_t j) {
     Planner planner(spec, plan);
     const bool inIsZero = spec.points[joint->in] == spec.points[joint->anchor];
     const std::size_t leader = inIsZero ? joint->out : joint->in;
-    planner.follow(j, leader, inIsZero ? joint->in : joint->out);
+    planner.follow({{j, leader, inIsZero ? joint->in : joint->out}});
     return plan;
 }
 

@@ -43,7 +43,8 @@ bool isAnchor(const core::CurveSpec& spec, std::size_t i);
 ///    mirrored puts it opposite at the same distance, aligned opposite keeping its own length.
 ///    If both handles are grabbed, the one grabbed first leads. On quadratic curves a handle is
 ///    shared by two joints, so the rule propagates along the curve until a free joint, an end,
-///    or a control that is itself grabbed.
+///    or a control that moves already (grabbed, or reached the other way round a closed loop:
+///    that one joint then cannot hold too).
 struct DragPlan {
     enum class Rule { Translate, Mirror, Align };
     struct Step {

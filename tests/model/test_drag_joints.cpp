@@ -232,6 +232,38 @@ TEST(Joints, QuadraticChainsPropagate) {
     EXPECT_EQ(ed.history().undoCount(), 1u);
 }
 
+TEST(Joints, ClosedQuadraticLoopStopsWhereItStarted) {
+    // Every handle of a closed all-mirrored quadratic is tied to the next one around the loop:
+    // the grabbed handle turns both its neighbours (its two joints hold), and the joint between
+    // those two, where the rule meets itself coming round the other way, cannot hold as well.
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.degree = 2;
+    s.closed = true;
+    s.points = {{0, 0}, {5, 5}, {10, 0}, {5, -5}, {0, -8}, {-5, -5}};
+    s.joints = {JointMode::Mirrored, JointMode::Mirrored, JointMode::Mirrored};
+    Editor ed = editorWith(s);
+    ASSERT_TRUE(ed.beginDrag(0, {pointRef(1)}).ok());
+    EXPECT_EQ(ed.draggedControls(), (std::vector<std::size_t>{1, 5, 3}));
+    ASSERT_TRUE(ed.updateDrag({1, 2}).ok());
+    ASSERT_TRUE(ed.endDrag().ok());
+    const CurveSpec& r = ed.entry(0).spec;
+    EXPECT_EQ(r.points[1], Vec2(6, 7));
+    expectMirrored(r, *bezierJoint(r, 0));  // anchor 2: handles 1 and 3
+    expectMirrored(r, *bezierJoint(r, 2));  // the seam, anchor 0: handles 5 and 1
+    EXPECT_EQ(ed.history().undoCount(), 1u);
+}
+
+TEST(Joints, InspectorValuesKeepTheConstraintToo) {
+    Editor ed = editorWith(threeSegments(JointMode::Mirrored, JointMode::Aligned));
+    ASSERT_TRUE(ed.setControl(0, pointRef(4), {22, 14}).ok());
+    expectMirrored(ed.entry(0).spec, *bezierJoint(ed.entry(0).spec, 0));
+    EXPECT_EQ(ed.entry(0).spec.points[2], Vec2(18, 6));
+    ASSERT_TRUE(ed.setControl(0, pointRef(7), {35, -5}).ok());
+    expectAligned(ed.entry(0).spec, *bezierJoint(ed.entry(0).spec, 1));
+    EXPECT_EQ(ed.history().undoCount(), 2u);
+}
+
 TEST(Joints, ClosedSeamJointHolds) {
     CurveSpec s;
     s.type = CurveType::Bezier;
