@@ -46,6 +46,8 @@ struct OrbitCamera {
     static constexpr double kMinDistance = 1e-3;
     static constexpr double kMaxDistance = 1e6;
 
+    bool operator==(const OrbitCamera&) const = default;
+
     /// Unit vector from the target towards the eye.
     glm::dvec3 backward() const {
         return {std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};

@@ -39,6 +39,7 @@ struct SurfaceStyle {
     bool showIsolines = true;
     bool showFloor = true;
     bool showNet = true;
+    bool operator==(const SurfaceStyle&) const = default;
 };
 
 /// The framebuffer drawn into (bound by the caller): device pixels and the HiDPI scale.
@@ -53,6 +54,7 @@ struct SurfaceFrame {
 struct NetMarks {
     int hovered = -1;
     int selected = -1;
+    bool operator==(const NetMarks&) const = default;
 };
 
 /// The line sets the pass keeps, each a list of polylines.

@@ -248,7 +248,7 @@ core::Result<unsigned> PatchView::render(float pixelScale) {
             m_gpuError = pass.error().message;
             return pass.error();
         }
-        m_gpu = std::make_unique<Gpu>(Gpu{std::move(pass).value(), std::nullopt});
+        m_gpu = std::make_unique<Gpu>(Gpu{std::move(pass).value(), std::nullopt, std::nullopt});
         m_sceneStale = true;
     }
     const GlStateGuard guard;

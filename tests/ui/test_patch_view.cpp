@@ -278,8 +278,17 @@ TEST(PatchViewWindow, ADragUploadsOnlyTheMeshRowsTheControlReaches) {
     const std::size_t vertices = view.scene().mesh.positions.size();
     EXPECT_EQ(view.lastMeshUploadBytes(), vertices * 6 * sizeof(float));
     const render::Image before = view.readback();
+    const std::size_t renders = view.renderCount();
     ASSERT_TRUE(view.render(1.0f));
-    EXPECT_EQ(view.lastMeshUploadBytes(), 0u);  // nothing changed, nothing sent
+    EXPECT_EQ(view.lastMeshUploadBytes(), 0u);  // nothing changed: nothing sent, nothing drawn
+    EXPECT_EQ(view.renderCount(), renders);
+    const render::OrbitCamera saved = view.camera();
+    view.camera().zoomBySteps(0.5);
+    ASSERT_TRUE(view.render(1.0f));
+    EXPECT_EQ(view.renderCount(), renders + 1);
+    view.camera() = saved;
+    ASSERT_TRUE(view.render(1.0f));
+    EXPECT_EQ(view.readback().rgba, before.rgba);
 
     const glm::dvec2 p = screenOf(view, 0);
     dragThrough(view, p, p + glm::dvec2(0.0, -40.0));
