@@ -7,12 +7,17 @@
 #include "ui/lecture_tools.h"
 
 #include "core/construction.h"
+#include "core/basis_demo.h"
+#include "core/bounds.h"
 #include "core/continuity.h"
+#include "core/convert.h"
 #include "core/curvature.h"
 #include "core/flatten.h"
+#include "core/forward_difference.h"
 #include "core/hull.h"
 #include "render/renderer.h"
 #include "ui/canvas_painter.h"
+#include "ui/menus.h"
 
 #include <imgui.h>
 
@@ -33,9 +38,9 @@ std::vector<render::Vertex> vertices(const std::vector<core::Vec2>& points) {
     return v;
 }
 
-// Construction levels fade from the polygon's grey to the selection's amber at the curve point.
+// Construction levels fade from cyan (the polygon it starts from) to amber at the curve point.
 render::Rgba levelColour(std::size_t level, std::size_t levels) {
-    const render::Rgba a = render::kDarkPalette.controlPolygon;
+    const render::Rgba a = render::rgb(0x56b6c2);
     const render::Rgba b = render::rgb(0xf2b450);
     const float u = levels > 1 ? static_cast<float>(level) / static_cast<float>(levels - 1) : 1.0f;
     return {a.r + (b.r - a.r) * u, a.g + (b.g - a.g) * u, a.b + (b.b - a.b) * u, 1.0f};
@@ -100,6 +105,51 @@ core::Status LectureTools::elevateDegree() {
     return status;
 }
 
+core::Status LectureTools::seeBasisFunction() {
+    const auto c = m_model.selection().curve;
+    const core::Curve* curve = selectedCurve();
+    if (!curve) return core::makeError("select a curve first");
+    const auto& controls = m_model.selection().controls;
+    const std::size_t lifted = controls.empty() ? 0 : model::coreIndex(curve->spec(), controls.front());
+    // Lay the line over the curve's own extent, so the picture stays where the user looks.
+    const core::BoundingBox box = core::boundingBox(*curve);
+    core::BasisDemoLayout layout;
+    layout.x0 = box.min.x;
+    layout.width = std::max(box.max.x - box.min.x, 100.0);
+    layout.y0 = box.min.y;
+    layout.lift = 0.5 * layout.width;
+    auto spec = core::basisDemoSpec(*curve, lifted, layout);
+    if (!spec) {
+        report(spec.error(), "");
+        return spec.error();
+    }
+    auto status = m_model.setSpec(*c, std::move(spec).value(), "seeing the basis functions");
+    report(status, "the curve now traces the basis function of control " + std::to_string(lifted));
+    return status;
+}
+
+core::Status LectureTools::convertTo(core::CurveType type) {
+    const auto c = m_model.selection().curve;
+    if (!selectedCurve()) return core::makeError("select a curve first");
+    auto status = m_model.changeType(*c, type, model::TypeChange::Convert);
+    report(status, std::string("converted to ") + typeLabel(type) + " (the same curve)");
+    return status;
+}
+
+std::size_t LectureTools::uniformSteps(const core::Curve& curve, double tolerance) {
+    double steps = 1.0;
+    for (const core::BezierSegment& seg : curve.bezierSegments()) {
+        const int d = seg.degree();
+        if (d < 2) continue;
+        double second = 0.0;
+        for (std::size_t i = 0; i + 2 < seg.points.size(); ++i)
+            second = std::max(second, glm::length(seg.points[i + 2] - 2.0 * seg.points[i + 1] + seg.points[i]));
+        const double bound = d * (d - 1) * second;  // max |p''(u)|
+        steps = std::max(steps, std::ceil(std::sqrt(bound / (8.0 * tolerance))));
+    }
+    return static_cast<std::size_t>(std::min(steps, 1e5));
+}
+
 void LectureTools::drawMenu(ItemLocator& locator) {
     // A second BeginMainMenuBar appends to the bar the editor drew this frame.
     if (!ImGui::BeginMainMenuBar()) return;
@@ -117,7 +167,25 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         if (item("Split at t", nullptr, hasCurve)) splitAtT();
         if (item("Insert knot at t", nullptr, hasCurve)) insertKnotAtT();
         if (item("Elevate degree", nullptr, hasCurve)) elevateDegree();
+        if (item("Seeing the basis functions", nullptr, hasCurve)) seeBasisFunction();
+        const bool convertOpen = ImGui::BeginMenu("Convert to", hasCurve);
+        locator.recordLastItem("Lecture/Convert to");
+        if (convertOpen) {
+            for (core::CurveType type : {core::CurveType::Bezier, core::CurveType::BSpline,
+                                         core::CurveType::CatmullRom, core::CurveType::Hermite}) {
+                const bool chosen = ImGui::MenuItem(typeLabel(type));
+                locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(type));
+                if (chosen) convertTo(type);
+            }
+            ImGui::EndMenu();
+        }
         ImGui::Separator();
+        item("Equivalent Bezier controls", &m_options.bezierControls);
+        item("Tessellation view", &m_options.tessellation);
+        item("Uniform steps (forward differencing)", &m_options.uniform);
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+        ImGui::SliderFloat("Tolerance (px)", &m_options.tolerancePx, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+        locator.recordLastItem("Lecture/Tolerance (px)");
         item("Continuity badges", &m_options.continuity);
         item("Curvature comb", &m_options.comb);
         item("Local control tint", &m_options.supportTint);
@@ -136,6 +204,13 @@ float LectureTools::panelHeight() { return BasisPanel::kHeight * ImGui::GetFontS
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,
                           bool basisPanel, ItemLocator& locator) {
     drawMenu(locator);
+    if (m_options.tessellation) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "%s: adaptive %zu chords, uniform %zu chords at %.2f px",
+                      m_options.uniform ? "uniform shown" : "adaptive shown", m_adaptiveChords, m_uniformChords,
+                      m_options.tolerancePx);
+        m_panel.setNote(buf, false);
+    }
     if (basisPanel) {
         std::vector<std::size_t> highlighted;
         const auto c = m_model.selection().curve;
@@ -232,7 +307,34 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         const core::HullContainment inHull = core::checkCurveInHull(*curve, 1e-9 * extent);
         if (inHull.firstExitT) {
             const render::Vertex mark[] = {vertex(curve->point(*inHull.firstExitT))};
-            r.drawPoints(mark, {render::withAlpha(pal.tessellationVertex, 0.0f), pal.tessellationVertex, 16.0f, 2.5f});
+            const render::Rgba red = render::rgb(kHullExitColour);
+            r.drawPoints(mark, {render::withAlpha(red, 0.0f), red, 22.0f, 3.0f});
+        }
+    }
+    if (m_options.bezierControls) {
+        // Polynomial curves of degree <= 3 as cubic Béziers; anything else as its own segments.
+        auto cubic = core::toCubicBezierSegments(*curve);
+        const std::vector<core::BezierSegment> segments = cubic ? std::move(cubic).value() : curve->bezierSegments();
+        for (const core::BezierSegment& seg : segments) {
+            const auto v = vertices(seg.points);
+            r.drawLine(v, {render::rgb(0xc678dd, 0.8f), 1.25f});
+            r.drawPoints(v, {render::rgb(0xc678dd), pal.pointOutline, 7.0f, 1.0f});
+        }
+    }
+    m_adaptiveChords = m_uniformChords = 0;
+    if (m_options.tessellation) {
+        // Both methods at the same tolerance, for the counts; the chosen one drawn.
+        const double tol = std::max(0.01f, m_options.tolerancePx) / (camera.zoom * r.view().pixelScale);
+        auto adaptive = core::flatten(*curve, tol);
+        auto uniform = core::sampleCurve(*curve, uniformSteps(*curve, tol));
+        if (adaptive) m_adaptiveChords = adaptive->points.size() - 1;
+        if (uniform) m_uniformChords = uniform->size() - 1;
+        const std::vector<core::Vec2>* shown = m_options.uniform ? (uniform ? &uniform.value() : nullptr)
+                                                                 : (adaptive ? &adaptive->points : nullptr);
+        if (shown) {
+            const auto v = vertices(*shown);
+            r.drawLine(v, {render::rgb(0x98c379), 1.25f});
+            r.drawPoints(v, {pal.tessellationVertex, pal.tessellationVertex, 4.0f, 0.0f});
         }
     }
     if (m_options.construction) {
@@ -240,7 +342,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         for (std::size_t level = 0; level < c.levels.size(); ++level) {
             const auto v = vertices(c.levels[level]);
             const render::Rgba colour = levelColour(level, c.levels.size());
-            if (v.size() >= 2) r.drawLine(v, {colour, level == 0 ? 2.0f : 1.5f});
+            if (v.size() >= 2) r.drawLine(v, {colour, 2.0f});
             r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
         }
     }

@@ -11,6 +11,7 @@
 #include "ui/canvas.h"
 #include "ui/item_locator.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -26,6 +27,10 @@ struct LectureOptions {
     bool comb = false;           ///< the curvature comb
     bool supportTint = true;     ///< tint the part of the curve a dragged control can change
     bool segmentHulls = false;   ///< the hull of each segment's Bézier controls, and the hull exit
+    bool bezierControls = false; ///< the equivalent cubic Bézier controls of every segment
+    bool tessellation = false;   ///< the selected curve's tessellation, vertices shown
+    bool uniform = false;        ///< ...by forward differencing at uniform steps, not adaptive
+    float tolerancePx = 0.25f;   ///< the tessellation view's tolerance, device pixels
 };
 
 class LectureTools {
@@ -33,6 +38,8 @@ public:
     /// Teeth of the curvature comb reach this far (logical pixels) where the curvature is largest.
     static constexpr double kCombPixels = 60.0;
     static constexpr int kCombSamplesPerSegment = 24;
+    /// The ring where the curve first leaves its hull (0xRRGGBB): a red no control point uses.
+    static constexpr std::uint32_t kHullExitColour = 0xff4040;
 
     explicit LectureTools(model::Editor& model);
     ~LectureTools();
@@ -53,6 +60,14 @@ public:
     BasisPanel& basisPanel() { return m_panel; }
     /// The panel's parameter t (of the selected curve).
     double parameter() const { return m_panel.parameter(); }
+    /// Chords of the tessellation view's two methods at its tolerance (last paint; 0 when off).
+    std::size_t adaptiveChords() const { return m_adaptiveChords; }
+    std::size_t uniformChords() const { return m_uniformChords; }
+    /// Uniform steps per segment that keep every chord within `tolerance` of a polynomial
+    /// segment: a chord over h of u is off by at most h^2/8 max|p''|, and |p''| <= d(d-1)
+    /// max|second difference of the controls| (rational segments: of their projected controls,
+    /// an estimate). At least 1.
+    static std::size_t uniformSteps(const core::Curve& curve, double tolerance);
     /// What the last lecture action said (an error or what it did).
     const std::string& message() const { return m_message; }
 
@@ -60,6 +75,11 @@ public:
     core::Status splitAtT();
     core::Status insertKnotAtT();
     core::Status elevateDegree();
+    /// "Seeing the basis functions": the controls on a constant-speed line, the selected one
+    /// (or the first) lifted, so the curve traces its basis function. One undo step.
+    core::Status seeBasisFunction();
+    /// Convert to...: the same curve in another family, exactly, or an error saying why not.
+    core::Status convertTo(core::CurveType type);
 
 private:
     const core::Curve* selectedCurve() const;
@@ -71,6 +91,7 @@ private:
     BasisPanel m_panel;
     LectureOptions m_options;
     std::string m_message;
+    mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
 };
 
 }  // namespace curvedit::ui

@@ -1,0 +1,319 @@
+// Issue 6 through the real input path: the basis panel's marker dragged with the mouse, the
+// Lecture menu's construction, split, knot insertion and degree elevation, continuity badges,
+// the curvature comb, the local-control tint of a drag and the segment hulls, checked on the
+// document, on pixels at computed positions and against goldens in tests/golden/lecture/.
+#include "core/construction.h"
+#include "core/hull.h"
+#include "render/support_golden.h"
+#include "ui/keys.h"
+#include "ui/lecture_tools.h"
+#include "ui/menus.h"
+#include "ui/support_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace curvedit::testing {
+namespace {
+
+using core::Vec2;
+using model::pointRef;
+
+const Vec2 kAway{-500, -500};
+
+Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
+
+// The largest channel difference between the pixel at screen position p and `rgb`.
+int distanceTo(const render::Image& image, Vec2 p, std::uint32_t rgb) {
+    const std::uint8_t* px = image.pixel(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    const int want[3] = {static_cast<int>(rgb >> 16) & 0xff, static_cast<int>(rgb >> 8) & 0xff, static_cast<int>(rgb) & 0xff};
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
+    return worst;
+}
+
+model::Document hermiteDocument() {
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = "hermite";
+    e.spec.type = core::CurveType::Hermite;
+    e.spec.points = {{0, 0}, {200, 150}, {420, 20}};
+    e.spec.tangents = {{300, 0}, {200, -200}, {300, 100}};
+    doc.curves.push_back(e);
+    return doc;
+}
+
+class LectureTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(d.ok()) << d.error();
+        d.load(sampleDocument());
+    }
+    ui::LectureTools& lecture() { return d.editor().lecture(); }
+    /// Screen x in the plot image for parameter t of a curve with the given domain.
+    float plotX(double t, core::Interval dom) {
+        const ui::ItemRect r = lecture().basisPanel().plotRect();
+        const double inner = (r.max.x - r.min.x) - ui::BasisPanel::kMarginLeft - ui::BasisPanel::kMarginRight;
+        return static_cast<float>(r.min.x + ui::BasisPanel::kMarginLeft + (t - dom.t0) / dom.length() * inner);
+    }
+    Vec2 plotPoint(double t, core::Interval dom) {
+        const ui::ItemRect r = lecture().basisPanel().plotRect();
+        return {std::round(plotX(t, dom)), std::round(r.center().y)};
+    }
+    UiDriver d;
+};
+
+// ---- item 1: the basis panel ------------------------------------------------------------------
+
+TEST_F(LectureTest, DraggingInTheBasisPanelMovesTheMarkerAndListsEveryBasisValue) {
+    ASSERT_TRUE(d.editor().locator().find("Basis/plot")) << "the panel is shown by default";
+    // Select control point 2 (its function is highlighted), then drag the marker to t ~ 1.5.
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    ASSERT_EQ(d.model().selection().controls.size(), 1u);
+    const core::Interval dom = d.model().curve(0).domain();
+    ASSERT_EQ(dom.t1, 2.0);
+    d.drag(plotPoint(0.25, dom), plotPoint(1.5, dom));
+    const double t = lecture().parameter();
+    const ui::ItemRect r = lecture().basisPanel().plotRect();
+    const double pixelInT = dom.length() / (r.max.x - r.min.x - ui::BasisPanel::kMarginLeft - ui::BasisPanel::kMarginRight);
+    EXPECT_NEAR(t, 1.5, pixelInT) << "the marker follows the mouse to a pixel";
+    EXPECT_EQ(d.model().selection().controls.size(), 1u) << "a drag in the panel leaves the canvas selection";
+
+    d.moveTo(kAway);
+    d.frames(2);
+    const std::vector<double> listed = lecture().basisPanel().values();
+    EXPECT_EQ(listed, d.model().curve(0).basis(t));
+    double sum = 0;
+    for (double b : listed) sum += b;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+
+    // The marker on the curve: a white disc centred on p(t).
+    const render::Image shot = d.capture();
+    const Vec2 onCurve = d.editor().camera().worldToScreen(d.model().curve(0).point(t));
+    EXPECT_LE(distanceTo(shot, onCurve, 0xffffff), 2) << "marker at p(t) = " << onCurve.x << "," << onCurve.y;
+    EXPECT_TRUE(matchesGolden("lecture", "basis_panel_bspline", shot));
+}
+
+TEST_F(LectureTest, HermitePanelShowsTheTangentFunctionsToo) {
+    d.load(hermiteDocument());
+    d.moveTo(kAway);
+    d.frames(2);
+    const core::Curve& c = d.model().curve(0);
+    EXPECT_EQ(lecture().basisPanel().values().size(), 6u) << "3 point and 3 tangent functions";
+    // Drag the marker to the middle of the first segment: h10(0.5) = 1/8, h11(0.5) = -1/8.
+    d.drag(plotPoint(0.2, c.domain()), plotPoint(0.5, c.domain()));
+    d.moveTo(kAway);
+    d.frames(2);
+    const auto& v = lecture().basisPanel().values();
+    ASSERT_EQ(v.size(), 6u);
+    EXPECT_NEAR(lecture().parameter(), 0.5, 0.01);
+    EXPECT_NEAR(v[3], 0.125, 0.02);
+    EXPECT_NEAR(v[4], -0.125, 0.02);
+    EXPECT_TRUE(matchesGolden("lecture", "basis_panel_hermite", d.capture()));
+}
+
+TEST_F(LectureTest, TheBasisPanelCanBeHiddenFromTheViewMenu) {
+    const double canvasBottom = d.editor().canvasRect().max.y;
+    ASSERT_TRUE(d.chooseMenu("View/Basis Functions"));
+    d.frames(2);
+    EXPECT_FALSE(d.editor().locator().find("Basis/plot"));
+    EXPECT_GT(d.editor().canvasRect().max.y, canvasBottom) << "the canvas takes the panel's room";
+}
+
+// ---- item 3: construction and split -----------------------------------------------------------
+
+TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
+    const core::Interval dom = d.model().curve(0).domain();
+    d.drag(plotPoint(0.2, dom), plotPoint(0.8, dom));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
+    EXPECT_TRUE(lecture().options().construction);
+    d.moveTo(kAway);
+    d.frames(2);
+    const double t = lecture().parameter();
+    const core::Construction c = core::constructionAt(d.model().curve(0), t);
+    ASSERT_EQ(c.levels.size(), 4u) << "de Boor of a cubic: 4, 3, 2, 1 points";
+    const render::Image shot = d.capture();
+    // The middle of a level-2 chord is drawn in the construction's colour, not the background.
+    const Vec2 mid = d.editor().camera().worldToScreen(0.5 * (c.levels[2][0] + c.levels[2][1]));
+    EXPECT_GT(distanceTo(shot, mid, 0x1b1e24), 40) << "a level-2 line at " << mid.x << "," << mid.y;
+    EXPECT_TRUE(matchesGolden("lecture", "construction_bspline", shot));
+
+    const Vec2 cut = d.model().curve(0).point(t);
+    ASSERT_TRUE(d.clickItem("Basis/Split at t"));
+    ASSERT_EQ(d.model().curveCount(), 3u);
+    const Vec2 end = d.model().curve(0).point(d.model().curve(0).domain().t1);
+    EXPECT_NEAR(end.x, cut.x, 1e-9);
+    EXPECT_NEAR(end.y, cut.y, 1e-9);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
+}
+
+// ---- item 12: knot insertion and degree elevation ----------------------------------------------
+
+TEST_F(LectureTest, KnotInsertionAndDegreeElevationFromTheMenuLeaveTheCurveUnchanged) {
+    const core::Curve before = d.model().curve(0);
+    const core::Interval dom = before.domain();
+    d.drag(plotPoint(0.1, dom), plotPoint(1.3, dom));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
+    EXPECT_EQ(d.model().curve(0).knots().size(), before.knots().size() + 1);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Elevate degree"));
+    EXPECT_EQ(d.model().curve(0).degree(), 4);
+    for (int k = 0; k <= 20; ++k) {
+        const double t = dom.t0 + dom.length() * k / 20.0;
+        const Vec2 a = before.point(t), b = d.model().curve(0).point(t);
+        EXPECT_NEAR(a.x, b.x, 1e-9);
+        EXPECT_NEAR(a.y, b.y, 1e-9);
+    }
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "knot_and_elevation", d.capture()));
+}
+
+// ---- item 2: seeing the basis functions -------------------------------------------------------
+
+TEST_F(LectureTest, SeeingTheBasisFunctionsMakesTheCurveTraceTheLiftedPointsFunction) {
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Seeing the basis functions"));
+    const core::Curve& c = d.model().curve(0);
+    const core::CurveSpec& spec = c.spec();
+    // Every control but P2 lies on one line y = y0; P2 is lifted by h above it.
+    const double y0 = spec.points[0].y;
+    const double h = spec.points[2].y - y0;
+    ASSERT_GT(h, 0.0);
+    for (int k = 0; k <= 16; ++k) {
+        const double t = c.domain().t0 + c.domain().length() * k / 16.0;
+        EXPECT_NEAR(c.point(t).y, y0 + h * c.basis(t)[2], 1e-9) << "t = " << t;
+    }
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "seeing_basis_p2", d.capture()));
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.points[2], (Vec2{300, 200})) << "one undo step brings the arch back";
+}
+
+// ---- item 7: conversion -----------------------------------------------------------------------
+
+TEST_F(LectureTest, ConvertCatmullRomToBezierKeepsTheCurveAndShowsTheControls) {
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
+    const core::Curve before = d.model().curve(1);
+    ASSERT_TRUE(d.chooseMenu(std::string("Lecture/Convert to/") + ui::typeLabel(core::CurveType::Bezier)));
+    ASSERT_EQ(d.model().curve(1).type(), core::CurveType::Bezier) << lecture().message();
+    EXPECT_EQ(d.model().curve(1).points().size(), 3 * before.segmentCount() + 1);
+    for (int k = 0; k <= 16; ++k) {
+        const double t = before.domain().length() * k / 16.0;
+        const Vec2 a = before.point(t), b = d.model().curve(1).point(t);
+        EXPECT_NEAR(a.x, b.x, 1e-9);
+        EXPECT_NEAR(a.y, b.y, 1e-9);
+    }
+    d.tap(ui::key::Z, true);
+    ASSERT_EQ(d.model().curve(1).type(), core::CurveType::CatmullRom);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Equivalent Bezier controls"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "equivalent_bezier_catmull_rom", d.capture()));
+}
+
+// ---- items 4-6: continuity, comb, local control, hulls -----------------------------------------
+
+TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
+    ASSERT_TRUE(d.chooseMenu("Lecture/Continuity badges"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Curvature comb"));
+    EXPECT_TRUE(lecture().options().continuity);
+    EXPECT_TRUE(lecture().options().comb);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "continuity_comb", d.capture()));
+}
+
+TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
+    // P0 of the clamped cubic arch reaches only the span [0, 1].
+    const core::Curve& c = d.model().curve(0);
+    ASSERT_EQ(c.supportSegments(0), (std::vector<std::size_t>{0}));
+    const Vec2 start = rounded(d.screenOf(0, pointRef(0)));
+    d.moveTo(start);
+    d.press();
+    d.moveTo(start + Vec2(0, 6));
+    d.moveTo(start + Vec2(0, 12));
+    d.frames(1);
+    ASSERT_TRUE(d.editor().canvas().dragging());
+    const render::Image shot = d.capture();
+    // 4 px beside the curve (inside the 10 px tint, outside the 2 px line): tinted in the
+    // support, plain background elsewhere.
+    auto beside = [&](double t) {
+        const core::Curve& now = d.model().curve(0);
+        const Vec2 p = d.editor().camera().worldToScreen(now.point(t));
+        const Vec2 tangent = glm::normalize(d.editor().camera().worldToScreen(now.point(t + 1e-3)) - p);
+        return p + 4.0 * Vec2(-tangent.y, tangent.x);
+    };
+    EXPECT_GT(distanceTo(shot, beside(0.5), 0x1b1e24), 30) << "inside the support";
+    EXPECT_LE(distanceTo(shot, beside(1.6), 0x1b1e24), 20) << "outside the support";
+    EXPECT_TRUE(matchesGolden("lecture", "support_tint_drag", shot));
+    d.release();
+}
+
+TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
+    // A peak: between the two top points the Catmull-Rom bulges over the hull's top edge.
+    model::Document doc;
+    model::CurveEntry peak;
+    peak.name = "peak";
+    peak.spec.type = core::CurveType::CatmullRom;
+    peak.spec.endTangents = core::EndTangents::Zero;
+    peak.spec.points = {{0, 0}, {150, 220}, {260, 220}, {420, 0}};
+    doc.curves.push_back(peak);
+    d.load(doc);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
+    EXPECT_TRUE(lecture().options().segmentHulls);
+    d.moveTo(kAway);
+    d.frames(2);
+    const core::HullContainment h = core::checkCurveInHull(d.model().curve(0), 1e-6);
+    ASSERT_TRUE(h.firstExitT) << "this Catmull-Rom overshoots the hull of its points";
+    const render::Image shot = d.capture();
+    // The exit marker is a ring (outer radius 11 px, 3 px wide) in its own red.
+    const Vec2 exit = d.editor().camera().worldToScreen(d.model().curve(0).point(*h.firstExitT));
+    EXPECT_LE(distanceTo(shot, exit + Vec2(0, 9.5), ui::LectureTools::kHullExitColour), 24)
+        << "exit ring at " << exit.x << "," << exit.y;
+    EXPECT_TRUE(matchesGolden("lecture", "segment_hulls_catmull_rom", shot));
+}
+
+// ---- item 10: tessellation view -----------------------------------------------------------------
+
+TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlider) {
+    ASSERT_TRUE(d.chooseMenu("Lecture/Tessellation view"));
+    d.moveTo(kAway);
+    d.frames(2);
+    const std::size_t adaptive = lecture().adaptiveChords(), uniform = lecture().uniformChords();
+    EXPECT_GT(adaptive, 2u);
+    EXPECT_GE(uniform, adaptive) << "uniform steps need at least as many chords for the same tolerance";
+    // A click on the slider (log scale 0.05..16 px) sets a coarser tolerance: fewer chords.
+    ASSERT_TRUE(d.chooseMenu("Lecture/Tolerance (px)"));
+    d.tap(ui::key::Escape);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_GT(lecture().options().tolerancePx, 0.5f);
+    EXPECT_LT(lecture().adaptiveChords(), adaptive);
+    EXPECT_LT(lecture().uniformChords(), uniform);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Uniform steps (forward differencing)"));
+    EXPECT_TRUE(lecture().options().uniform);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "tessellation_uniform", d.capture()));
+
+    // The uniform step count keeps every chord within the tolerance (checked at chord middles).
+    const core::Curve& c = d.model().curve(0);
+    const double tol = 0.5;
+    const std::size_t steps = ui::LectureTools::uniformSteps(c, tol);
+    for (std::size_t k = 0; k < c.segmentCount(); ++k) {
+        const core::Interval seg = c.segmentInterval(k);
+        for (std::size_t j = 0; j < steps; ++j) {
+            const double a = seg.t0 + seg.length() * j / steps, b = seg.t0 + seg.length() * (j + 1) / steps;
+            const Vec2 mid = 0.5 * (c.point(a) + c.point(b));
+            EXPECT_LE(glm::length(c.point(0.5 * (a + b)) - mid), tol);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace curvedit::testing
