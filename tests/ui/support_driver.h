@@ -1,0 +1,74 @@
+// Test support: drives the editor headless through ImGui's IO the way a person would, one change
+// per frame (ImGui 1.86 has no input queue), with a fixed clock, no imgui.ini and the built-in
+// font, on Mesa's llvmpipe. Menu items and fields are found by label through ui::ItemLocator.
+#pragma once
+#include "ui/headless_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+namespace curvedit::testing {
+
+class UiDriver {
+public:
+    /// Forces llvmpipe (LIBGL_ALWAYS_SOFTWARE, GALLIUM_DRIVER) and creates the headless editor.
+    /// ok() is false (with the reason in error()) when no context could be made or GL_RENDERER is
+    /// not llvmpipe: tests assert on it, so they fail loudly instead of comparing other pixels.
+    explicit UiDriver(ui::HeadlessOptions options = defaultOptions());
+    static ui::HeadlessOptions defaultOptions() { return {960, 600, 1.0f, 4}; }
+
+    bool ok() const { return m_runner != nullptr; }
+    const std::string& error() const { return m_error; }
+    ui::Editor& editor() { return m_runner->editor(); }
+    model::Editor& model() { return m_runner->editor().model(); }
+
+    /// Replaces the document (selecting its first curve) and lets the layout and zoom-to-fit settle.
+    void load(model::Document doc);
+    /// Runs n frames with the input as it stands.
+    void frames(int n = 1);
+
+    // ---- mouse (ImGui units) -------------------------------------------------------------
+    void moveTo(core::Vec2 p);                       ///< one frame
+    void press(int button = 0);                      ///< one frame
+    void release(int button = 0);                    ///< one frame
+    void click(core::Vec2 p, int button = 0);        ///< move, press, release
+    void doubleClick(core::Vec2 p);                  ///< move, press, release, press, release
+    /// move to from, press, `steps` moves along the straight line, release.
+    void drag(core::Vec2 from, core::Vec2 to, int steps = 8, int button = 0);
+    /// Wheel notches (positive zooms in) with the mouse at p, for one frame.
+    void wheel(core::Vec2 p, float notches);
+
+    // ---- keys (ui::key codes) ----------------------------------------------------------------
+    void keyDown(int key);   ///< one frame
+    void keyUp(int key);     ///< one frame
+    /// Presses and releases key with the given modifiers held (Ctrl+Shift+Z: tap(Z, true, true)).
+    void tap(int key, bool ctrl = false, bool shift = false);
+
+    // ---- widgets by label ------------------------------------------------------------------
+    /// Opens each menu of "Spline/Degree/3" in turn with the mouse and clicks the last item.
+    ::testing::AssertionResult chooseMenu(const std::string& path);
+    /// Clicks the widget recorded under this path (e.g. "Inspector/Curves/arch").
+    ::testing::AssertionResult clickItem(const std::string& path);
+
+    /// The last frame's pixels.
+    render::Image capture() const { return m_runner->capture(); }
+    /// Screen position of a control of a curve, ImGui units.
+    core::Vec2 screenOf(std::size_t curve, model::ControlRef control) { return editor().screenOf(curve, control); }
+
+private:
+    void applyInput();
+
+    std::unique_ptr<ui::HeadlessRunner> m_runner;
+    std::string m_error;
+    core::Vec2 m_mouse{-1e6, -1e6};
+    bool m_buttons[3] = {false, false, false};
+    bool m_keys[512] = {};
+    float m_wheel = 0.0f;
+};
+
+/// A small document for tests: an open cubic B-spline "arch" of 5 points and a Catmull-Rom "wave".
+model::Document sampleDocument();
+
+}  // namespace curvedit::testing

@@ -1,0 +1,179 @@
+// Canvas interaction through the real input path: mouse and keys into ImGui's IO, frames run
+// headless, then the document, the camera and the pixels are checked.
+#include "core/nearest.h"
+#include "render/support_golden.h"
+#include "ui/keys.h"
+#include "ui/support_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace curvedit::testing {
+namespace {
+
+using core::Vec2;
+using model::pointRef;
+
+Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
+// Where the pointer rests for screenshots: outside the window, so nothing is hovered.
+const Vec2 kAway{-500, -500};
+
+class CanvasTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(d.ok()) << d.error();
+        // The canvas alone with its panels: the lecture's basis panel has goldens of its own.
+        d.editor().viewOptions().basisPanel = false;
+        d.load(sampleDocument());
+    }
+    UiDriver d;
+};
+
+TEST_F(CanvasTest, DraggingControlPointTwoMovesItByThePixelOffset) {
+    const Vec2 before = d.model().entry(0).spec.points[2];
+    const double zoom = d.editor().camera().zoom;
+    const Vec2 start = rounded(d.screenOf(0, pointRef(2)));
+    d.drag(start, start + Vec2(40, -30));
+    const Vec2 after = d.model().entry(0).spec.points[2];
+    // Screen y grows downwards, document y upwards.
+    EXPECT_NEAR(after.x, before.x + 40.0 / zoom, 1e-9);
+    EXPECT_NEAR(after.y, before.y + 30.0 / zoom, 1e-9);
+    EXPECT_EQ(d.model().entry(0).spec.points[1], (Vec2{100, 200})) << "only the grabbed point moves";
+    EXPECT_EQ(d.model().history().undoCount(), 1u) << "a whole drag is one undo step";
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("ui", "drag_point2", d.capture()));
+
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.points[2], before);
+    d.tap(ui::key::Z, true, true);
+    EXPECT_EQ(d.model().entry(0).spec.points[2], after) << "Ctrl+Shift+Z redoes";
+}
+
+TEST_F(CanvasTest, TheCurveFollowsTheDragEveryFrame) {
+    const Vec2 start = rounded(d.screenOf(0, pointRef(2)));
+    d.moveTo(start);
+    d.press();
+    d.moveTo(start + Vec2(10, 0));
+    const double x1 = d.model().entry(0).spec.points[2].x;
+    d.moveTo(start + Vec2(20, 0));
+    const double x2 = d.model().entry(0).spec.points[2].x;
+    EXPECT_LT(x1, x2) << "the point moves while the button is still held";
+    EXPECT_TRUE(d.model().dragging());
+    EXPECT_EQ(d.model().history().undoCount(), 0u) << "nothing is recorded before the release";
+    d.release();
+    EXPECT_FALSE(d.model().dragging());
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+}
+
+TEST_F(CanvasTest, HoverHighlightsThePointWithinTheHitRadiusAtAnyZoom) {
+    for (float notches : {0.0f, 4.0f, -8.0f}) {
+        d.wheel(rounded(d.screenOf(0, pointRef(3))), notches);
+        const Vec2 p = d.screenOf(0, pointRef(3));
+        d.moveTo(p + Vec2(5, 3));  // 5.8 px away: inside the 8 px radius
+        ASSERT_TRUE(d.editor().canvas().hovered()) << "zoom " << d.editor().camera().zoom;
+        EXPECT_EQ(d.editor().canvas().hovered()->control, pointRef(3));
+        d.moveTo(p + Vec2(9, 0));  // 9 px away: outside
+        EXPECT_FALSE(d.editor().canvas().hovered() && d.editor().canvas().hovered()->control == pointRef(3));
+    }
+}
+
+TEST_F(CanvasTest, WheelZoomKeepsThePointUnderTheCursorFixed) {
+    const Vec2 cursor = rounded(d.screenOf(0, pointRef(1)));
+    const double zoomBefore = d.editor().camera().zoom;
+    const Vec2 worldBefore = d.editor().camera().screenToWorld(cursor);
+    d.wheel(cursor, 3.0f);
+    EXPECT_NEAR(d.editor().camera().zoom, zoomBefore * std::pow(1.15, 3.0), 1e-9 * zoomBefore);
+    const Vec2 worldAfter = d.editor().camera().screenToWorld(cursor);
+    EXPECT_NEAR(worldAfter.x, worldBefore.x, 1e-9);
+    EXPECT_NEAR(worldAfter.y, worldBefore.y, 1e-9);
+    // The control point that was under the cursor is still drawn there (it was within half a
+    // pixel of it, the rounding of the cursor).
+    EXPECT_LT(glm::length(d.screenOf(0, pointRef(1)) - cursor), 0.75);
+    d.wheel(cursor, -5.0f);
+    const Vec2 worldOut = d.editor().camera().screenToWorld(cursor);
+    EXPECT_NEAR(worldOut.x, worldBefore.x, 1e-9);
+    EXPECT_NEAR(worldOut.y, worldBefore.y, 1e-9);
+}
+
+TEST_F(CanvasTest, DoubleClickOnTheCurveInsertsAPointOnIt) {
+    d.model().selectCurve(1);
+    const core::Curve wave = d.model().curve(1);
+    const Vec2 onCurve = wave.point(1.4);
+    const Vec2 clickAt = rounded(d.editor().camera().worldToScreen(onCurve));
+    const std::size_t count = d.model().entry(1).spec.points.size();
+    d.doubleClick(clickAt);
+    ASSERT_EQ(d.model().entry(1).spec.points.size(), count + 1) << d.editor().statusMessage();
+    const auto& sel = d.model().selection();
+    ASSERT_EQ(sel.curve, std::optional<std::size_t>(1));
+    ASSERT_EQ(sel.controls.size(), 1u);
+    const Vec2 inserted = d.model().entry(1).spec.points[sel.controls[0].index];
+    auto nearOld = core::nearestPoint(wave, inserted);
+    ASSERT_TRUE(nearOld.ok());
+    EXPECT_LT(nearOld->distance, 1e-9) << "the new point lies on the curve that was clicked";
+    auto nearNew = core::nearestPoint(d.model().curve(1), inserted);
+    ASSERT_TRUE(nearNew.ok());
+    EXPECT_LT(nearNew->distance, 1e-9) << "and on the curve it is now part of";
+    EXPECT_LT(glm::length(d.editor().camera().worldToScreen(inserted) - clickAt), 6.0)
+        << "where the user double-clicked";
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("ui", "double_click_insert", d.capture()));
+}
+
+TEST_F(CanvasTest, ClickSelectsCurveAndEmptyClickClears) {
+    const core::Curve& wave = d.model().curve(1);
+    d.click(rounded(d.editor().camera().worldToScreen(wave.point(2.5))));
+    EXPECT_EQ(d.model().selection().curve, std::optional<std::size_t>(1));
+    EXPECT_TRUE(d.model().selection().controls.empty());
+    d.click(d.editor().canvasRect().min + Vec2(8, 8));  // empty canvas, top-left corner
+    EXPECT_TRUE(d.model().selection().empty());
+}
+
+TEST_F(CanvasTest, CtrlClickAppendsAndDeleteRemoves) {
+    const std::size_t count = d.model().entry(0).spec.points.size();
+    const Vec2 at{600, 150};
+    d.keyDown(ui::key::LeftControl);
+    d.click(at);
+    d.keyUp(ui::key::LeftControl);
+    ASSERT_EQ(d.model().entry(0).spec.points.size(), count + 1) << d.editor().statusMessage();
+    const Vec2 appended = d.model().entry(0).spec.points.back();
+    const Vec2 expected = d.editor().camera().screenToWorld(at);
+    EXPECT_NEAR(appended.x, expected.x, 1e-9);
+    EXPECT_NEAR(appended.y, expected.y, 1e-9);
+
+    d.click(rounded(d.screenOf(0, pointRef(count))));
+    d.tap(ui::key::Delete);
+    EXPECT_EQ(d.model().entry(0).spec.points.size(), count);
+}
+
+TEST_F(CanvasTest, ShiftSnapsTheDraggedPointToTheGrid) {
+    const Vec2 start = rounded(d.screenOf(0, pointRef(2)));
+    d.keyDown(ui::key::LeftShift);
+    d.drag(start, start + Vec2(23, -17));
+    d.keyUp(ui::key::LeftShift);
+    const Vec2 p = d.model().entry(0).spec.points[2];
+    const double step = d.editor().canvas().settings().gridSpacing;
+    ASSERT_GT(step, 0.0);
+    EXPECT_NEAR(std::remainder(p.x, step), 0.0, 1e-9 * step) << p.x << " on a grid of " << step;
+    EXPECT_NEAR(std::remainder(p.y, step), 0.0, 1e-9 * step) << p.y;
+    EXPECT_NE(p, (Vec2{300, 200}));
+}
+
+TEST_F(CanvasTest, MiddleDragAndSpaceDragPan) {
+    const Vec2 centre = d.editor().camera().center;
+    const double zoom = d.editor().camera().zoom;
+    d.drag({300, 300}, {350, 280}, 5, 2);
+    EXPECT_NEAR(d.editor().camera().center.x, centre.x - 50.0 / zoom, 1e-9);
+    EXPECT_NEAR(d.editor().camera().center.y, centre.y - 20.0 / zoom, 1e-9);
+    const Vec2 after = d.editor().camera().center;
+    d.keyDown(ui::key::Space);
+    d.drag({300, 300}, {280, 300}, 4);
+    d.keyUp(ui::key::Space);
+    EXPECT_NEAR(d.editor().camera().center.x, after.x + 20.0 / zoom, 1e-9);
+    EXPECT_EQ(d.model().history().undoCount(), 0u) << "panning edits nothing";
+}
+
+}  // namespace
+}  // namespace curvedit::testing

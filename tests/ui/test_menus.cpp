@@ -1,0 +1,164 @@
+// Menus, shortcuts, undo and the whole editor's pixels, driven by the mouse through ImGui's IO.
+#include "render/support_golden.h"
+#include "ui/keys.h"
+#include "ui/support_driver.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <filesystem>
+
+namespace curvedit::testing {
+namespace {
+
+using core::CurveType;
+using core::Vec2;
+
+const Vec2 kAway{-500, -500};
+
+render::Image topRows(const render::Image& image, int rows) {
+    render::Image out{image.width, rows, {}};
+    out.rgba.assign(image.rgba.begin(), image.rgba.begin() + static_cast<std::ptrdiff_t>(image.width) * rows * 4);
+    return out;
+}
+
+class MenuTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(d.ok()) << d.error();
+        d.editor().viewOptions().basisPanel = false;  // it has goldens of its own (lecture tests)
+        d.load(sampleDocument());
+        d.model().selectCurve(1);  // the Catmull-Rom "wave"
+        d.moveTo(kAway);
+        d.frames(2);
+    }
+    UiDriver d;
+};
+
+TEST_F(MenuTest, SplineBSplineChangesTheTypeAndUndoBringsBackThePicture) {
+    const render::Image before = d.capture();
+    EXPECT_TRUE(matchesGolden("ui", "menu_before_bspline", before));
+
+    ASSERT_TRUE(d.chooseMenu("Spline/B-spline"));
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::BSpline);
+    EXPECT_EQ(d.model().entry(1).spec.points.size(), 5u) << "the control points are kept";
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("ui", "menu_bspline", d.capture()));
+
+    ASSERT_TRUE(d.chooseMenu("Edit/Undo"));
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::CatmullRom);
+    d.moveTo(kAway);
+    d.frames(2);
+    // Undo restores the earlier picture: canvas, menus and inspector. Only the status bar differs,
+    // where the message now says what was undone.
+    const int aboveStatus = static_cast<int>(d.editor().canvasRect().max.y);
+    const render::Image undone = d.capture();
+    EXPECT_NE(d.editor().statusMessage().find("undid"), std::string::npos) << d.editor().statusMessage();
+    const ImageDifference diff = compareImages(topRows(before, aboveStatus), topRows(undone, aboveStatus), 0);
+    EXPECT_EQ(diff.pixelsOver, 0u) << "largest delta " << diff.largestDelta;
+}
+
+TEST_F(MenuTest, SubmenusChangeDegreeAndKnots) {
+    d.model().selectCurve(0);
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/2"));
+    EXPECT_EQ(d.model().entry(0).spec.degree, 2);
+    ASSERT_TRUE(d.chooseMenu("Spline/Knots/Uniform"));
+    EXPECT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Uniform);
+    ASSERT_TRUE(d.chooseMenu("Spline/Closed"));
+    EXPECT_TRUE(d.model().entry(0).spec.closed);
+    EXPECT_EQ(d.model().history().undoCount(), 3u);
+}
+
+TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
+    const char* items[] = {
+        "File/New", "File/Open...", "File/Open Recent", "File/Save", "File/Save As...",
+        "File/Import SVG...", "File/Export SVG...", "File/Export PNG...", "File/Quit",
+        "Edit/Undo", "Edit/Redo", "Edit/Delete", "Edit/Select All",
+        "Spline/Polyline", "Spline/Hermite", "Spline/B\xC3\xA9zier", "Spline/Catmull-Rom",
+        "Spline/B-spline", "Spline/NURBS", "Spline/Degree", "Spline/Knots", "Spline/Closed",
+        "Spline/End Tangents",
+        "View/Control Polygon", "View/Convex Hull", "View/Basis Functions",
+        "View/Tessellation Vertices", "View/Grid", "View/Zoom to Fit",
+    };
+    for (const char* item : items) {
+        const std::string path(item);
+        const std::string menu = path.substr(0, path.find('/'));
+        ASSERT_TRUE(d.clickItem(menu));
+        d.frames(1);
+        EXPECT_TRUE(d.editor().locator().find(path)) << path;
+        d.tap(ui::key::Escape);
+        d.moveTo(kAway);
+        d.frames(1);
+    }
+}
+
+TEST_F(MenuTest, ViewTogglesChangeWhatTheCanvasShows) {
+    const render::Image plain = d.capture();
+    ASSERT_TRUE(d.chooseMenu("View/Convex Hull"));
+    EXPECT_TRUE(d.editor().viewOptions().hull);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_GT(compareImages(plain, d.capture()).pixelsOver, 1000u) << "the hull is drawn";
+    ASSERT_TRUE(d.chooseMenu("View/Convex Hull"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(compareImages(plain, d.capture()).pixelsOver, 0u) << "and gone again";
+}
+
+TEST_F(MenuTest, KeyboardShortcutsUndoRedoAndNewAsksAboutUnsavedChanges) {
+    ASSERT_TRUE(d.chooseMenu("Spline/Polyline"));
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::Polyline);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::CatmullRom);
+    d.tap(ui::key::Z, true, true);
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::Polyline);
+    ASSERT_TRUE(d.model().isDirty());
+
+    d.tap(ui::key::N, true);
+    EXPECT_EQ(d.model().curveCount(), 2u) << "not replaced before the user answers";
+    ASSERT_TRUE(d.clickItem("Unsaved changes/Cancel"));
+    d.frames(2);
+    EXPECT_EQ(d.model().curveCount(), 2u);
+    d.tap(ui::key::N, true);
+    ASSERT_TRUE(d.clickItem("Unsaved changes/Discard"));
+    d.frames(2);
+    EXPECT_EQ(d.model().curveCount(), 0u);
+}
+
+TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {
+    ASSERT_TRUE(d.chooseMenu("File/Open..."));
+    ASSERT_TRUE(d.clickItem("File dialog/Path"));
+    // Select the field's text and type over it, one character per frame as a keyboard would.
+    ImGuiIO& io = ImGui::GetIO();
+    d.tap(ui::key::A, true);
+    for (char c : std::string("/no/such/file.json")) {
+        io.AddInputCharacter(static_cast<unsigned>(c));
+        d.frames(1);
+    }
+    d.tap(ui::key::Enter);
+    EXPECT_NE(d.editor().locator().find("File dialog/OK"), std::nullopt) << "the dialog stays open";
+    EXPECT_EQ(d.editor().fileDialog().error(), "No such file: /no/such/file.json");
+    EXPECT_EQ(d.model().curveCount(), 2u) << "the open document is kept";
+    d.frames(1);
+    d.moveTo(kAway);
+    d.frames(1);
+    ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
+    d.frames(1);
+    EXPECT_EQ(d.editor().locator().find("File dialog/OK"), std::nullopt);
+}
+
+TEST(EditorPictures, WholeEditorAtHiDpiScaleTwo) {
+    UiDriver d({960, 600, 2.0f, 4});
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.moveTo(kAway);
+    d.frames(2);
+    const render::Image image = d.capture();
+    EXPECT_EQ(image.width, 1920);
+    EXPECT_EQ(image.height, 1200);
+    EXPECT_TRUE(matchesGolden("ui", "editor_hidpi2", image));
+}
+
+}  // namespace
+}  // namespace curvedit::testing
