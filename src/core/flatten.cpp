@@ -23,6 +23,8 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
     p.ctrl.clear();
     p.closed.clear();
     p.hasClosed.clear();
+    p.power.clear();
+    p.hasPower.clear();
     p.first.clear();
     p.t0.clear();
     p.t1.clear();
@@ -69,6 +71,24 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
         }
         p.closed.push_back(c);
         p.hasClosed.push_back(closed ? 1 : 0);
+        // Power coefficients of polynomial segments: c_k = C(d,k) sum_i (-1)^(k-i) C(k,i) q_i.
+        const bool power = !seg.rational() && n >= 2 && n <= kMaxPowerDegree + 1;
+        p.hasPower.push_back(power ? 1 : 0);
+        const std::size_t d = n - 1;
+        for (std::size_t k = 0; k < n; ++k) {
+            Vec2 ck(0.0);
+            if (power) {
+                double binomK = 1.0;  // C(k, i), from i = 0 upwards
+                for (std::size_t i = 0; i <= k; ++i) {
+                    ck += ((k - i) % 2 ? -binomK : binomK) * seg.points[i];
+                    binomK = binomK * static_cast<double>(k - i) / static_cast<double>(i + 1);
+                }
+                double binomD = 1.0;  // C(d, k)
+                for (std::size_t i = 0; i < k; ++i) binomD = binomD * static_cast<double>(d - i) / static_cast<double>(i + 1);
+                ck *= binomD;
+            }
+            p.power.push_back(ck);
+        }
         p.t0.push_back(seg.t0);
         p.t1.push_back(seg.t1);
     }
@@ -256,6 +276,20 @@ bool pieceWithin(Vec3* slots, std::size_t n, int depth, Vec2 a, Vec2 b, double e
 }
 
 }  // namespace
+
+Vec2 pointOf(const Prepared& p, std::size_t s, double u, Vec3* scratch) {
+    const std::size_t n = p.first[s + 1] - p.first[s];
+    if (u > 0.0 && u < 1.0) {
+        if (p.hasClosed[s]) return p.closed[s].at(u);
+        if (p.hasPower[s]) {
+            const Vec2* c = p.power.data() + p.first[s];
+            Vec2 acc(0.0);
+            for (std::size_t k = n; k-- > 0;) acc = acc * u + c[k];
+            return acc;
+        }
+    }
+    return project(pointAt(p.ctrl.data() + p.first[s], n, u, scratch));
+}
 
 namespace {
 
@@ -477,23 +511,21 @@ private:
             if (exact) *exact = false;
             for (int j = 1; j <= kSamples; ++j) {
                 const double u = ua + (ub - ua) * j / (kSamples + 1.0);
-                const Vec2 q = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
+                const Vec2 q = pointOf(s, u);
                 worst = std::max(worst, distanceToSegment(q, a.p, b.p));
             }
         }
         return worst;
     }
 
+    Vec2 pointOf(std::size_t s, double u) { return flat::pointOf(*m_prep, s, u, m_scratch.data()); }
+
     Vertex make(std::size_t s, double u, double measure) {
         Vertex v;
         v.seg = s;
         v.u = u;
         v.measure = measure;
-        if (m_prep->hasClosed[s] && u > 0.0 && u < 1.0) {
-            v.p = m_prep->closed[s].at(u);
-        } else {
-            v.p = project(pointAt(ctrl(s), count(s), u, m_scratch.data()));
-        }
+        v.p = pointOf(s, u);
         return v;
     }
 

@@ -77,7 +77,7 @@ Result<Polyline> wang(const Prepared& p, double eps) {
         appendSegment(p, s, out, [&](Polyline& o) {
             for (std::size_t j = 1; j <= m; ++j) {
                 const double u = static_cast<double>(j) / static_cast<double>(m);
-                o.points.push_back(project(flat::pointAt(h, n, u, scratch.data())));
+                o.points.push_back(flat::pointOf(p, s, u, scratch.data()));
                 o.params.push_back(p.t0[s] + u * (p.t1[s] - p.t0[s]));
             }
         });

@@ -19,6 +19,8 @@ inline constexpr int kMaxProofDepth = 30;
 /// Proofs use eps times this, so that rounding (here or in a later evaluation, about 1e-16 of
 /// the coordinates) cannot tip a proven 1.0 over.
 inline constexpr double kCertifyFraction = 1.0 - 1e-7;
+/// Highest polynomial degree evaluated through its power form (error ~1e-12 of the coordinates).
+inline constexpr std::size_t kMaxPowerDegree = 10;
 
 /// A segment in homogeneous powers of u, H(u) = h[0] + h[1] u + h[2] u^2 + h[3] u^3, point
 /// (H.x, H.y) / H.z, kept for polynomial segments of degree <= 3 and rational ones of degree
@@ -36,6 +38,12 @@ struct ClosedForm {
 struct Prepared {
     std::vector<Vec3> ctrl;
     std::vector<ClosedForm> closed;   ///< power form of each segment (valid where hasClosed)
+    /// Polynomial segments of any degree: power coefficients laid out like ctrl (segment s at
+    /// first[s]), for O(degree) Horner evaluation instead of O(degree^2) de Casteljau. Unused
+    /// (zero) for rational segments and above kMaxPowerDegree, where the power form is too
+    /// ill-conditioned.
+    std::vector<Vec2> power;
+    std::vector<char> hasPower;
     std::vector<char> hasClosed;      ///< polynomial of degree 1..3 or rational of degree 1..2
     std::vector<std::size_t> first;  ///< segment s owns ctrl[first[s] .. first[s+1])
     std::vector<double> t0, t1;      ///< parameter interval of each segment
@@ -91,6 +99,11 @@ bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Ve
 /// when it does not (a loop or cusp reaching past an end), or when a == b: then only the
 /// subdivision proof applies.
 double closedChordDeviation(const ClosedForm& c, double ua, double ub, Vec2 a, Vec2 b);
+
+/// The point at u of prepared segment s: its end controls exactly at u = 0 and 1, else by
+/// Horner on the closed or power form where there is one, else by de Casteljau (scratch: as
+/// pointAt). Shared by the adaptive method and the baselines, so that they are timed alike.
+Vec2 pointOf(const Prepared& p, std::size_t s, double u, Vec3* scratch);
 
 /// A maximal G1 stretch of segments [begin, end); jumpAfter: the curve jumps at its end.
 struct Run {
