@@ -123,12 +123,11 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
 
     ImGui::Text("t = %.4f", m_t);
     ImGui::SameLine();
-    ImGui::TextDisabled("(drag in the plot)   p(t) = (%.2f, %.2f)", curve->point(m_t).x, curve->point(m_t).y);
+    ImGui::TextDisabled("p(t) = (%.2f, %.2f)", curve->point(m_t).x, curve->point(m_t).y);
     ImGui::SameLine();
     if (ImGui::SmallButton("Split at t")) request = BasisPanelRequest::SplitAtT;
     locator.recordLastItem("Basis/Split at t");
     if (!m_note.empty()) {
-        ImGui::SameLine();
         if (m_noteIsError) ImGui::TextColored(ImVec4(0.88f, 0.42f, 0.46f, 1.0f), "%s", m_note.c_str());
         else ImGui::TextDisabled("%s", m_note.c_str());
     }
@@ -136,7 +135,8 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float unit = ImGui::GetFontSize() / 13.0f;
     const ImVec2 size(std::max(40.0f, avail.x - kListWidth * unit - ImGui::GetStyle().ItemSpacing.x),
-                      std::max(30.0f, avail.y));
+                      std::max(30.0f, avail.y - KnotRuler::kHeight * unit - ImGui::GetStyle().ItemSpacing.y));
+    ImGui::BeginGroup();
     ImGui::InvisibleButton("##basis plot", size);
     locator.recordLastItem("Basis/plot");
     const ImVec2 pmin = ImGui::GetItemRectMin();
@@ -178,8 +178,13 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         list->AddText(ImVec2(pmin.x + 8.0f, pmin.y + 8.0f), IM_COL32(224, 108, 117, 255), m_error.c_str());
     }
 
+    if (auto knots = m_ruler.draw(*curve, size.x, locator)) {
+        m_requestedKnots = std::move(*knots);
+        request = BasisPanelRequest::MoveKnots;
+    }
+    ImGui::EndGroup();
     ImGui::SameLine();
-    ImGui::BeginChild("##basis values", ImVec2(0.0f, size.y), false);
+    ImGui::BeginChild("##basis values", ImVec2(0.0f, avail.y), false);
     drawList(*curve, highlighted);
     ImGui::EndChild();
     ImGui::End();

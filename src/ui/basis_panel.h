@@ -7,6 +7,7 @@
 #include "render/offscreen.h"
 #include "render/palette.h"
 #include "ui/item_locator.h"
+#include "ui/knot_ruler.h"
 
 #include <cstddef>
 #include <memory>
@@ -21,12 +22,12 @@ namespace curvedit::ui {
 render::Rgba basisColour(std::size_t control, std::size_t points);
 
 /// What the user asked of the panel this frame.
-enum class BasisPanelRequest { None, SplitAtT };
+enum class BasisPanelRequest { None, SplitAtT, MoveKnots };
 
 class BasisPanel {
 public:
     // Layout, ImGui units at the default font size.
-    static constexpr float kHeight = 210.0f;
+    static constexpr float kHeight = 236.0f;
     static constexpr float kListWidth = 190.0f;
     /// Inside the plot image: room for the axis labels and the knot marks.
     static constexpr float kMarginLeft = 30.0f;
@@ -51,6 +52,9 @@ public:
     const std::vector<double>& values() const { return m_values; }
     /// The plot image of the last draw, ImGui units (also recorded as "Basis/plot").
     ItemRect plotRect() const { return m_plotRect; }
+    /// The knots a finished ruler drag asks for (with BasisPanelRequest::MoveKnots).
+    const std::vector<double>& requestedKnots() const { return m_requestedKnots; }
+    const KnotRuler& ruler() const { return m_ruler; }
     /// The last rendered plot, top row first (for tests).
     render::Image readback() const;
     const std::string& error() const { return m_error; }
@@ -67,6 +71,8 @@ private:
     std::vector<double> m_values;
     ItemRect m_plotRect{};
     double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
+    KnotRuler m_ruler;
+    std::vector<double> m_requestedKnots;
     std::unique_ptr<Gpu> m_gpu;
     std::string m_error;
     std::string m_note;

@@ -220,7 +220,13 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         }
         const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
         const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + panelHeight());
-        if (m_panel.draw(selectedCurve(), highlighted, min, max, locator) == BasisPanelRequest::SplitAtT) splitAtT();
+        switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
+            case BasisPanelRequest::None: break;
+            case BasisPanelRequest::SplitAtT: splitAtT(); break;
+            case BasisPanelRequest::MoveKnots:
+                report(m_model.setKnots(*c, core::KnotKind::Explicit, m_panel.requestedKnots()), "moved a knot");
+                break;
+        }
     }
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
 }
@@ -346,6 +352,15 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
         }
     }
+    if (basisPanel && m_panel.ruler().preview()) {
+        // The curve with the knots being dragged on the ruler, before the edit is committed.
+        core::CurveSpec spec = curve->spec();
+        spec.knotKind = core::KnotKind::Explicit;
+        spec.knots = *m_panel.ruler().preview();
+        if (auto moved = core::makeCurve(std::move(spec))) {
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
+        }
+    }
     if (basisPanel) {
         // Each control ringed in its basis function's colour, and the panel's t on the curve.
         const std::size_t n = curve->points().size();
@@ -353,8 +368,12 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             const model::ControlRef ref = model::refOfCoreIndex(curve->spec(), i);
             core::Vec2 at = curve->spec().points[ref.index];
             if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
+            // A NURBS weight shows in the ring's size (sqrt: weights span orders of magnitude).
+            float diameter = 17.0f;
+            if (curve->type() == core::CurveType::Nurbs && ref.index < curve->spec().weights.size())
+                diameter *= static_cast<float>(std::clamp(std::sqrt(curve->spec().weights[ref.index]), 0.6, 3.0));
             const render::Vertex ring[] = {vertex(at)};
-            r.drawPoints(ring, {render::withAlpha(basisColour(i, n), 0.0f), basisColour(i, n), 17.0f, 2.5f});
+            r.drawPoints(ring, {render::withAlpha(basisColour(i, n), 0.0f), basisColour(i, n), diameter, 2.5f});
         }
         const render::Vertex marker[] = {vertex(curve->point(parameter()))};
         r.drawPoints(marker, {pal.pointHovered, pal.pointOutline, 11.0f, 2.0f});

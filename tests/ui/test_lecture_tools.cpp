@@ -315,5 +315,40 @@ TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlide
     }
 }
 
+// ---- item 9: the knot ruler ---------------------------------------------------------------------
+
+TEST_F(LectureTest, DraggingAKnotOnTheRulerMovesItValidlyAsOneUndoStep) {
+    const std::vector<double> before = d.model().curve(0).knots();
+    ASSERT_EQ(before, (std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2, 2}));
+    const ui::KnotRuler& ruler = lecture().basisPanel().ruler();
+    const float y = std::round(ruler.lineY());
+    const Vec2 from{std::round(ruler.xOf(1.0)), y};
+    const Vec2 to{std::round(ruler.xOf(1.5)), y};
+    const double pixelInU = 2.0 / (ruler.xOf(2.0) - ruler.xOf(0.0));
+    // Mid-drag: the ruler previews, the document is untouched until the release.
+    d.moveTo(from);
+    d.press();
+    for (int i = 1; i <= 6; ++i) d.moveTo(from + (to - from) * (i / 6.0));
+    d.frames(1);
+    ASSERT_TRUE(ruler.preview());
+    EXPECT_NEAR((*ruler.preview())[4], 1.5, 2 * pixelInU);
+    EXPECT_EQ(d.model().curve(0).knots(), before) << "committed only on release";
+    EXPECT_TRUE(matchesGolden("lecture", "knot_ruler_drag", d.capture()));
+    d.release();
+    d.frames(1);
+    const std::vector<double> after = d.model().curve(0).knots();
+    EXPECT_NEAR(after[4], 1.5, 2 * pixelInU);
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+
+    // Pushed into the clamped end (already p+1 copies) it stops short: the vector stays valid.
+    d.drag({std::round(ruler.xOf(after[4])), y}, {std::round(ruler.xOf(2.0)) + 30, y});
+    const std::vector<double> pushed = d.model().curve(0).knots();
+    EXPECT_LT(pushed[4], 2.0);
+    EXPECT_GT(pushed[4], after[4]);
+    d.tap(ui::key::Z, true);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).knots(), before);
+}
+
 }  // namespace
 }  // namespace curvedit::testing
