@@ -497,25 +497,33 @@ private:
         constexpr int kSamples = 7;
         double worst = 0.0;
         if (exact) *exact = true;
-        for (std::size_t s = a.seg; s <= b.seg; ++s) {
-            const double ua = s == a.seg ? a.u : 0.0;
-            const double ub = s == b.seg ? b.u : 1.0;
-            if (!(ub > ua)) continue;
-            if (m_prep->hasClosed[s]) {
-                const double e = closedChordDeviation(m_prep->closed[s], ua, ub, a.p, b.p);
-                if (e >= 0.0) {
-                    worst = std::max(worst, e);
-                    continue;
-                }
+        forEachPart(a, b, [&](std::size_t s, double ua, double ub, double e) {
+            if (e >= 0.0) {
+                worst = std::max(worst, e);
+                return true;
             }
             if (exact) *exact = false;
             for (int j = 1; j <= kSamples; ++j) {
                 const double u = ua + (ub - ua) * j / (kSamples + 1.0);
-                const Vec2 q = pointOf(s, u);
-                worst = std::max(worst, distanceToSegment(q, a.p, b.p));
+                worst = std::max(worst, distanceToSegment(pointOf(s, u), a.p, b.p));
             }
-        }
+            return true;
+        });
         return worst;
+    }
+
+    // Calls fn(s, ua, ub, e) for each segment part [ua, ub] of the chord ab's sub-arc, with e its
+    // closed-form deviation or -1 where there is none; stops (returning false) when fn does.
+    template <class Fn>
+    bool forEachPart(const Vertex& a, const Vertex& b, Fn fn) {
+        for (std::size_t s = a.seg; s <= b.seg; ++s) {
+            const double ua = s == a.seg ? a.u : 0.0;
+            const double ub = s == b.seg ? b.u : 1.0;
+            if (!(ub > ua)) continue;
+            const double e = m_prep->hasClosed[s] ? closedChordDeviation(m_prep->closed[s], ua, ub, a.p, b.p) : -1.0;
+            if (!fn(s, ua, ub, e)) return false;
+        }
+        return true;
     }
 
     Vec2 pointOf(std::size_t s, double u) { return flat::pointOf(*m_prep, s, u, m_scratch.data()); }
@@ -577,18 +585,10 @@ private:
     bool chordOk(const Vertex& a, const Vertex& b) {
         // Below ~1e-13 of a segment's parameter there is nothing left to split.
         if (position(b) - position(a) < 1e-13 * (1.0 + position(b))) return true;
-        for (std::size_t s = a.seg; s <= b.seg; ++s) {
-            const double ua = s == a.seg ? a.u : 0.0;
-            const double ub = s == b.seg ? b.u : 1.0;
-            if (!(ub > ua)) continue;
-            if (m_prep->hasClosed[s]) {
-                const double e = closedChordDeviation(m_prep->closed[s], ua, ub, a.p, b.p);
-                if (e > m_certify) return false;
-                if (e >= 0.0) continue;
-            }
-            if (!subArcWithin(ctrl(s), count(s), ua, ub, a.p, b.p, m_certify, m_work)) return false;
-        }
-        return true;
+        return forEachPart(a, b, [&](std::size_t s, double ua, double ub, double e) {
+            if (e >= 0.0) return e <= m_certify;
+            return subArcWithin(ctrl(s), count(s), ua, ub, a.p, b.p, m_certify, m_work);
+        });
     }
 
     void append(const Vertex& v, Polyline& out) {
