@@ -128,6 +128,48 @@ core::Status LectureTools::seeBasisFunction() {
     return status;
 }
 
+core::Result<core::Homography> LectureTools::perspectiveFor(const core::Curve& curve) {
+    const core::BoundingBox box = core::boundingBox(curve);
+    const core::Vec2 size = glm::max(box.max - box.min, core::Vec2(1.0));
+    const double inset = 0.225 * size.x;  // each side: the top keeps 55% of the width
+    const core::Vec2 corners[4] = {box.min, {box.max.x, box.min.y}, {box.max.x - inset, box.max.y},
+                                   {box.min.x + inset, box.max.y}};
+    auto square = core::homographyFromSquare(corners);
+    if (!square) return square.error();
+    // H = (unit square -> trapezoid) after (box -> unit square).
+    core::Homography toUnit;
+    toUnit.h[0][0] = 1.0 / size.x;
+    toUnit.h[0][2] = -box.min.x / size.x;
+    toUnit.h[1][1] = 1.0 / size.y;
+    toUnit.h[1][2] = -box.min.y / size.y;
+    core::Homography h;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            h.h[r][c] = 0.0;
+            for (int k = 0; k < 3; ++k) h.h[r][c] += square->h[r][k] * toUnit.h[k][c];
+        }
+    return h;
+}
+
+core::Status LectureTools::perspectiveDemo() {
+    const auto c = m_model.selection().curve;
+    const core::Curve* curve = selectedCurve();
+    if (!curve) return core::makeError("select a curve first");
+    auto h = perspectiveFor(*curve);
+    if (!h) {
+        report(h.error(), "");
+        return h.error();
+    }
+    auto spec = core::projectCurve(*curve, *h);
+    if (!spec) {
+        report(spec.error(), "");
+        return spec.error();
+    }
+    auto status = m_model.setSpec(*c, std::move(spec).value(), "perspective");
+    report(status, "seen in perspective: an exact NURBS (weights changed)");
+    return status;
+}
+
 core::Status LectureTools::convertTo(core::CurveType type) {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
@@ -168,6 +210,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         if (item("Insert knot at t", nullptr, hasCurve)) insertKnotAtT();
         if (item("Elevate degree", nullptr, hasCurve)) elevateDegree();
         if (item("Seeing the basis functions", nullptr, hasCurve)) seeBasisFunction();
+        if (item("Perspective demo", nullptr, hasCurve)) perspectiveDemo();
         const bool convertOpen = ImGui::BeginMenu("Convert to", hasCurve);
         locator.recordLastItem("Lecture/Convert to");
         if (convertOpen) {

@@ -4,6 +4,7 @@
 // "Lecture" menu (split, knot insertion and degree elevation at t). The editor calls drawUi once
 // a frame and paintCanvas while it draws the canvas.
 #pragma once
+#include "core/projective.h"
 #include "core/result.h"
 #include "model/editor.h"
 #include "render/camera.h"
@@ -78,6 +79,11 @@ public:
     /// "Seeing the basis functions": the controls on a constant-speed line, the selected one
     /// (or the first) lifted, so the curve traces its basis function. One undo step.
     core::Status seeBasisFunction();
+    /// The perspective demo: the curve seen on a receding plane (its bounding box mapped to a
+    /// trapezoid whose top is narrower), as an exact NURBS (core::projectCurve). One undo step.
+    core::Status perspectiveDemo();
+    /// The map perspectiveDemo uses for a curve: the box's top edge shrunk to 55% about its middle.
+    static core::Result<core::Homography> perspectiveFor(const core::Curve& curve);
     /// Convert to...: the same curve in another family, exactly, or an error saying why not.
     core::Status convertTo(core::CurveType type);
 

@@ -350,5 +350,31 @@ TEST_F(LectureTest, DraggingAKnotOnTheRulerMovesItValidlyAsOneUndoStep) {
     EXPECT_EQ(d.model().curve(0).knots(), before);
 }
 
+// ---- item 8: perspective ------------------------------------------------------------------------
+
+TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
+    const core::Curve before = d.model().curve(0);
+    auto h = ui::LectureTools::perspectiveFor(before);
+    ASSERT_TRUE(h) << h.error().message;
+    ASSERT_TRUE(d.chooseMenu("Lecture/Perspective demo"));
+    const core::Curve& after = d.model().curve(0);
+    ASSERT_EQ(after.type(), core::CurveType::Nurbs) << lecture().message();
+    bool weightsChanged = false;
+    for (double w : after.spec().weights) weightsChanged |= std::abs(w - after.spec().weights.front()) > 1e-6;
+    EXPECT_TRUE(weightsChanged) << "a true perspective needs rational weights";
+    // Exact: the image of every curve point, at the same parameter.
+    for (int k = 0; k <= 32; ++k) {
+        const double t = before.domain().t0 + before.domain().length() * k / 32.0;
+        const Vec2 want = h->apply(before.point(t)), got = after.point(t);
+        EXPECT_NEAR(got.x, want.x, 1e-9) << "t = " << t;
+        EXPECT_NEAR(got.y, want.y, 1e-9) << "t = " << t;
+    }
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "perspective_nurbs", d.capture()));
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).type(), core::CurveType::BSpline);
+}
+
 }  // namespace
 }  // namespace curvedit::testing
