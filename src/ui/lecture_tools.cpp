@@ -15,6 +15,7 @@
 #include "core/flatten.h"
 #include "core/forward_difference.h"
 #include "core/hull.h"
+#include "core/transform.h"
 #include "render/renderer.h"
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
@@ -223,6 +224,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             ImGui::EndMenu();
         }
         ImGui::Separator();
+        item("Affine gizmo", &m_options.gizmo);
         item("Equivalent Bezier controls", &m_options.bezierControls);
         item("Tessellation view", &m_options.tessellation);
         item("Uniform steps (forward differencing)", &m_options.uniform);
@@ -272,6 +274,20 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         }
     }
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
+    if (m_options.gizmo && selectedCurve()) {
+        const auto c = m_model.selection().curve;
+        if (auto map = m_gizmo.draw(gizmoCentre(*selectedCurve()), camera, locator))
+            report(m_model.transformCurves({*c}, *map), "transformed the curve (one affine map, exact)");
+    }
+}
+
+core::Vec2 LectureTools::gizmoCentre(const core::Curve& curve) {
+    core::Vec2 lo = curve.points().front(), hi = lo;
+    for (const core::Vec2& p : curve.points()) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return 0.5 * (lo + hi);
 }
 
 void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const {
@@ -393,6 +409,12 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             const render::Rgba colour = levelColour(level, c.levels.size());
             if (v.size() >= 2) r.drawLine(v, {colour, 2.0f});
             r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
+        }
+    }
+    if (m_gizmo.preview()) {
+        // The curve under the gizmo's map, before the edit is committed on release.
+        if (auto moved = core::transformCurve(*curve, *m_gizmo.preview())) {
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
     if (basisPanel && m_panel.ruler().preview()) {

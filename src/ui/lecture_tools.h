@@ -11,6 +11,7 @@
 #include "ui/basis_panel.h"
 #include "ui/canvas.h"
 #include "ui/item_locator.h"
+#include "ui/lecture_gizmo.h"
 
 #include <cstdint>
 #include <optional>
@@ -32,6 +33,7 @@ struct LectureOptions {
     bool tessellation = false;   ///< the selected curve's tessellation, vertices shown
     bool uniform = false;        ///< ...by forward differencing at uniform steps, not adaptive
     float tolerancePx = 0.25f;   ///< the tessellation view's tolerance, device pixels
+    bool gizmo = false;          ///< the affine gizmo around the selected curve
 };
 
 class LectureTools {
@@ -59,6 +61,9 @@ public:
 
     LectureOptions& options() { return m_options; }
     BasisPanel& basisPanel() { return m_panel; }
+    const AffineGizmo& gizmo() const { return m_gizmo; }
+    /// Where the gizmo is centred for a curve: the middle of its control points' box.
+    static core::Vec2 gizmoCentre(const core::Curve& curve);
     /// The panel's parameter t (of the selected curve).
     double parameter() const { return m_panel.parameter(); }
     /// Chords of the tessellation view's two methods at its tolerance (last paint; 0 when off).
@@ -95,6 +100,7 @@ private:
 
     model::Editor& m_model;
     BasisPanel m_panel;
+    AffineGizmo m_gizmo;
     LectureOptions m_options;
     std::string m_message;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;

@@ -376,5 +376,56 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     EXPECT_EQ(d.model().curve(0).type(), core::CurveType::BSpline);
 }
 
+// ---- item 8: the affine gizmo ---------------------------------------------------------------------
+
+TEST_F(LectureTest, GizmoRotatesAndMovesTheCurveAsOneUndoStepEach) {
+    ASSERT_TRUE(d.chooseMenu("Lecture/Affine gizmo"));
+    d.frames(1);
+    const std::vector<Vec2> before = d.model().curve(0).points();
+    const Vec2 c = d.editor().camera().worldToScreen(ui::LectureTools::gizmoCentre(d.model().curve(0)));
+    auto handle = [&](const char* path) {
+        auto r = d.editor().locator().find(path);
+        EXPECT_TRUE(r) << path;
+        return r ? rounded({r->center().x, r->center().y}) : Vec2(0.0);
+    };
+    // Rotate: from the handle on the right a quarter turn up (screen y down: counter-clockwise).
+    const Vec2 from = handle("Gizmo/Rotate");
+    const double radius = from.x - c.x;
+    d.moveTo(from);
+    d.press();
+    for (int i = 1; i <= 8; ++i) {
+        const double a = 0.5 * M_PI * i / 8.0;
+        d.moveTo(rounded(c + radius * Vec2(std::cos(a), -std::sin(a))));
+    }
+    d.frames(1);
+    ASSERT_TRUE(lecture().gizmo().preview());
+    EXPECT_EQ(d.model().curve(0).points(), before) << "previewed, not yet committed";
+    EXPECT_TRUE(matchesGolden("lecture", "gizmo_rotate_drag", d.capture()));
+    d.release();
+    d.frames(1);
+    const std::vector<Vec2> rotated = d.model().curve(0).points();
+    ASSERT_EQ(rotated.size(), before.size());
+    for (std::size_t i = 1; i < before.size(); ++i) {
+        EXPECT_NEAR(glm::length(rotated[i] - rotated[0]), glm::length(before[i] - before[0]), 1e-9) << "a rotation keeps distances";
+    }
+    const double turn = std::atan2(rotated[3].y - rotated[0].y, rotated[3].x - rotated[0].x) -
+                        std::atan2(before[3].y - before[0].y, before[3].x - before[0].x);
+    EXPECT_NEAR(turn, 0.5 * M_PI, 0.03) << "a quarter turn counter-clockwise";
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+
+    // Move: the whole curve by the mouse's offset in document units.
+    const double zoom = d.editor().camera().zoom;
+    const Vec2 m = handle("Gizmo/Move");
+    d.drag(m, m + Vec2(40, -30));
+    const std::vector<Vec2> moved = d.model().curve(0).points();
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+        EXPECT_NEAR(moved[i].x, rotated[i].x + 40.0 / zoom, 1e-9);
+        EXPECT_NEAR(moved[i].y, rotated[i].y + 30.0 / zoom, 1e-9);
+    }
+    d.tap(ui::key::Z, true);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).points(), before);
+}
+
 }  // namespace
 }  // namespace curvedit::testing
