@@ -2,7 +2,6 @@
 // buffer; a changed curve splices only its own range (the renderer uploads from there on).
 #include "ui/canvas_painter.h"
 
-#include "core/flatten.h"
 #include "core/hull.h"
 #include "model/joints.h"
 #include "render/palette.h"
@@ -39,13 +38,16 @@ double CanvasPainter::toleranceForZoom(double deviceZoom) {
 }
 
 void CanvasPainter::documentReset() {
-    m_curves.assign(m_model.curveCount(), CurveGeometry{});
+    m_curves.clear();
+    m_curves.resize(m_model.curveCount());
     m_vertices.assign({});
 }
 
 void CanvasPainter::curveInserted(std::size_t index) {
     const std::size_t first = index < m_curves.size() ? m_curves[index].range.first : m_vertices.size();
-    m_curves.insert(m_curves.begin() + static_cast<std::ptrdiff_t>(index), CurveGeometry{{first, 0}, 0, true});
+    CurveGeometry g;
+    g.range = {first, 0};
+    m_curves.insert(m_curves.begin() + static_cast<std::ptrdiff_t>(index), std::move(g));
 }
 
 void CanvasPainter::curveRemoved(std::size_t index, model::CurveId) {
@@ -60,31 +62,56 @@ void CanvasPainter::curveChanged(std::size_t index) {
     if (index < m_curves.size()) m_curves[index].dirty = true;
 }
 
-void CanvasPainter::controlsMoved(std::size_t index, std::span<const std::size_t>) {
-    // The moved curve is re-flattened whole (core's flatten works per curve); the buffer splice
-    // uploads only from this curve's range on, and the other curves are not touched.
-    if (index < m_curves.size()) m_curves[index].dirty = true;
+void CanvasPainter::controlsMoved(std::size_t index, std::span<const std::size_t> controls) {
+    if (index >= m_curves.size()) return;
+    CurveGeometry& g = m_curves[index];
+    if (g.dirty || !g.tess) return;  // rebuilt whole at the next update anyway
+    const core::CurveSpec& spec = m_model.entry(index).spec;
+    for (std::size_t c : controls) {
+        const core::Vec2 value = model::controlValue(spec, model::refOfCoreIndex(spec, c));
+        const std::size_t before = g.tess->vertices().size();
+        if (!g.tess->moveControl(c, value)) {
+            g.dirty = true;  // e.g. coordinates beyond the float budget: flatten afresh
+            return;
+        }
+        // Only the support of the control was re-flattened; upload just those slots.
+        const core::VertexRange changed = g.tess->lastChange();
+        const std::size_t after = g.tess->vertices().size();
+        const bool shifted = g.tess->lastChangeShifted() || after != before;
+        const std::size_t oldCount = shifted ? before - changed.first : changed.count;
+        const std::size_t newCount = shifted ? after - changed.first : changed.count;
+        upload(index, changed.first, oldCount, newCount);
+        m_incrementalUploads += newCount;
+    }
+}
+
+void CanvasPainter::upload(std::size_t index, std::size_t first, std::size_t oldCount, std::size_t newCount) {
+    CurveGeometry& g = m_curves[index];
+    const auto all = g.tess ? g.tess->vertices() : std::span<const core::TessVertex>{};
+    std::vector<Vertex> verts(newCount);
+    for (std::size_t k = 0; k < newCount; ++k) {
+        const core::TessVertex& v = all[first + k];
+        verts[k] = {v.x, v.y, v.t};
+    }
+    // Same length: only these slots go to the GPU. Otherwise the buffer's tail shifts.
+    m_vertices.replace(g.range.first + first, oldCount, verts);
+    if (all.size() != g.range.count) {
+        for (std::size_t i = index + 1; i < m_curves.size(); ++i) {
+            m_curves[i].range.first = m_curves[i].range.first + all.size() - g.range.count;
+        }
+        g.range.count = all.size();
+    }
+    m_lastUpdateVertices += newCount;
 }
 
 void CanvasPainter::reflatten(std::size_t index) {
     CurveGeometry& g = m_curves[index];
-    std::vector<Vertex> verts;
-    auto poly = core::flatten(m_model.curve(index), m_tolerance);
-    if (poly) {
-        verts.reserve(poly->points.size());
-        for (std::size_t k = 0; k < poly->points.size(); ++k) verts.push_back(vertexOf(poly->points[k], poly->params[k]));
-        g.chords = poly->chordCount();
-    } else {
-        g.chords = 0;  // a tolerance below what double precision can prove: nothing to draw
-    }
     const std::size_t oldCount = g.range.count;
-    m_vertices.replace(g.range.first, oldCount, verts);
-    g.range.count = verts.size();
-    for (std::size_t i = index + 1; i < m_curves.size(); ++i) {
-        m_curves[i].range.first = m_curves[i].range.first + verts.size() - oldCount;
-    }
+    auto tess = core::TessellatedCurve::make(m_model.curve(index), m_tolerance);
+    if (tess) g.tess.emplace(std::move(tess).value());
+    else g.tess.reset();  // a tolerance below what float32 can hold: nothing to draw
+    upload(index, 0, oldCount, g.tess ? g.tess->vertices().size() : 0);
     g.dirty = false;
-    m_lastUpdateVertices += verts.size();
 }
 
 void CanvasPainter::update(double deviceZoom) {
@@ -101,7 +128,9 @@ void CanvasPainter::update(double deviceZoom) {
 }
 
 std::size_t CanvasPainter::chordCount(std::size_t curve) const {
-    return curve < m_curves.size() ? m_curves[curve].chords : 0;
+    if (curve >= m_curves.size() || !m_curves[curve].tess) return 0;
+    const core::TessellatedCurve& t = *m_curves[curve].tess;
+    return t.vertexCount() - t.segmentCount();  // each segment's polyline has count - 1 chords
 }
 
 std::vector<Handle> CanvasPainter::handles() const {

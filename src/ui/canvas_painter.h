@@ -1,7 +1,9 @@
 // What the canvas shows, turned into vertex arrays for the renderer: each curve's tessellation
-// (kept in one GPU buffer and re-flattened only for the curves that changed), control polygons,
-// hulls, handles and point markers with their hover and selection states.
+// (core::TessellatedCurve, all curves in one GPU buffer; a drag re-flattens only the moved
+// control's support and uploads only the slots that changed), control polygons, hulls, handles
+// and point markers with their hover and selection states.
 #pragma once
+#include "core/tessellation.h"
 #include "model/editor.h"
 #include "render/renderer.h"
 #include "render/vertex_buffer.h"
@@ -54,8 +56,10 @@ public:
     double tolerance() const { return m_tolerance; }
     /// Chords of curve i's tessellation (0 before the first update).
     std::size_t chordCount(std::size_t curve) const;
-    /// Vertices re-flattened by the last update (what a drag costs).
+    /// Vertex slots uploaded since the previous call of update() returned (what a drag costs).
     std::size_t lastUpdateVertices() const { return m_lastUpdateVertices; }
+    /// Vertex slots uploaded so far by drag updates (controlsMoved), for tests of incrementality.
+    std::size_t incrementalUploads() const { return m_incrementalUploads; }
 
     // DocumentObserver
     void documentReset() override;
@@ -66,17 +70,21 @@ public:
 
 private:
     struct CurveGeometry {
-        render::Range range;
-        std::size_t chords = 0;
+        render::Range range;                       // its slots in m_vertices
+        std::optional<core::TessellatedCurve> tess;  // none while dirty or when flattening failed
         bool dirty = true;
     };
     void reflatten(std::size_t index);
+    /// Replaces oldCount slots from `first` of curve index's range by newCount slots of its
+    /// tessellation from `first`, shifting the curves after it when the length changes.
+    void upload(std::size_t index, std::size_t first, std::size_t oldCount, std::size_t newCount);
 
     model::Editor& m_model;
     render::VertexBuffer m_vertices;
     std::vector<CurveGeometry> m_curves;
     double m_tolerance = 0.0;
     std::size_t m_lastUpdateVertices = 0;
+    std::size_t m_incrementalUploads = 0;
 };
 
 }  // namespace curvedit::ui

@@ -95,6 +95,7 @@ public:
     /// The lecture panel and overlays (issue 6, lecture_tools.h).
     LectureTools& lecture() { return *m_lecture; }
     const CanvasController& canvas() const { return m_canvas; }
+    const CanvasPainter& painter() const { return *m_painter; }
     const FileDialog& fileDialog() const { return m_fileDialog; }
     /// The canvas area of the last frame, ImGui units.
     Rect canvasRect() const { return m_canvasRect; }

@@ -1,6 +1,7 @@
 // Canvas interaction through the real input path: mouse and keys into ImGui's IO, frames run
 // headless, then the document, the camera and the pixels are checked.
 #include "core/nearest.h"
+#include "ui/canvas_painter.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
 #include "ui/support_driver.h"
@@ -65,6 +66,31 @@ TEST_F(CanvasTest, TheCurveFollowsTheDragEveryFrame) {
     d.release();
     EXPECT_FALSE(d.model().dragging());
     EXPECT_EQ(d.model().history().undoCount(), 1u);
+}
+
+TEST(CanvasDrag, OnALongCurveOnlyTheMovedSupportIsUploaded) {
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.editor().viewOptions().basisPanel = false;
+    model::Document doc;
+    model::CurveEntry zigzag;
+    zigzag.name = "zigzag";
+    zigzag.spec.type = core::CurveType::BSpline;
+    zigzag.spec.degree = 3;
+    for (int i = 0; i < 200; ++i) zigzag.spec.points.push_back({i * 10.0, (i % 2) * 40.0});
+    doc.curves.push_back(zigzag);
+    d.load(std::move(doc));
+    const std::size_t total = d.editor().painter().chordCount(0);
+    ASSERT_GT(total, 400u);
+    const std::size_t before = d.editor().painter().incrementalUploads();
+    const Vec2 start = rounded(d.screenOf(0, pointRef(100)));
+    d.drag(start, start + Vec2(0, -20), 4);
+    ASSERT_NE(d.model().entry(0).spec.points[100], (Vec2{1000, 0}));
+    const std::size_t uploaded = d.editor().painter().incrementalUploads() - before;
+    EXPECT_GT(uploaded, 0u) << "the drag went through the incremental path";
+    // Four drag updates, each re-flattening the 4 segments around point 100 out of 197: every
+    // update uploads well under an eighth of the curve (a full rebuild would upload it all).
+    EXPECT_LT(uploaded, 4 * total / 8) << uploaded << " vertex slots uploaded for a curve of " << total << " chords";
 }
 
 TEST_F(CanvasTest, HoverHighlightsThePointWithinTheHitRadiusAtAnyZoom) {

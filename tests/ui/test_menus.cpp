@@ -151,6 +151,7 @@ TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {
 TEST(EditorPictures, WholeEditorAtHiDpiScaleTwo) {
     UiDriver d({960, 600, 2.0f, 4});
     ASSERT_TRUE(d.ok()) << d.error();
+    d.editor().viewOptions().basisPanel = false;  // the lecture tests draw it at scale 2 too
     d.load(sampleDocument());
     d.moveTo(kAway);
     d.frames(2);
