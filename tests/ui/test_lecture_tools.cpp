@@ -226,6 +226,21 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "continuity_comb", d.capture()));
+
+    // A composite Bézier with a smooth joint and a corner: two different badges, a comb jump.
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = "joints";
+    e.spec.type = core::CurveType::Bezier;
+    e.spec.degree = 3;
+    e.spec.points = {{0, 0}, {60, 120}, {140, 120}, {200, 60}, {260, 0}, {320, 40}, {380, 140},
+                     {420, 40}, {480, 40}, {520, 120}};
+    doc.curves.push_back(e);
+    d.load(doc);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(lecture().options().continuity) << "the options outlive the document";
+    EXPECT_TRUE(matchesGolden("lecture", "continuity_bezier_joints", d.capture()));
 }
 
 TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
