@@ -1,0 +1,132 @@
+// Editing through the real input path on the example documents: Bézier handles keep their joint
+// mode, Hermite tangent handles, Save As through the file dialog, and crash recovery.
+#include "io/autosave.h"
+#include "io/json_format.h"
+#include "model/joints.h"
+#include "ui/keys.h"
+#include "ui/support_driver.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace curvedit::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using core::Vec2;
+using model::pointRef;
+
+Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
+
+// No goldens here: a smaller frame without MSAA keeps the many typing and waiting frames quick.
+const ui::HeadlessOptions kSmall{720, 480, 1.0f, 1};
+
+model::Document example(const std::string& name) {
+    auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples" / name);
+    EXPECT_TRUE(doc.ok()) << (doc.ok() ? "" : doc.error().message);
+    return doc.ok() ? doc.value() : model::Document{};
+}
+
+fs::path freshFolder(const std::string& name) {
+    fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_editing" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+void typeText(UiDriver& d, const std::string& text) {
+    for (char c : text) {
+        ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
+        d.frames(1);
+    }
+}
+
+TEST(Editing, DraggingABezierHandleKeepsItsJointMirrored) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.editor().viewOptions().basisPanel = false;
+    d.load(example("glyph.json"));
+    const core::CurveSpec& spec = d.model().entry(0).spec;
+    ASSERT_EQ(model::jointMode(spec, 1), core::JointMode::Mirrored);
+    const auto joint = model::bezierJoint(spec, 1);
+    ASSERT_TRUE(joint);
+    const Vec2 handleBefore = spec.points[joint->in];
+    const Vec2 start = rounded(d.screenOf(0, pointRef(joint->in)));
+    d.drag(start, start + Vec2(-25, 15));
+    const core::CurveSpec& after = d.model().entry(0).spec;
+    EXPECT_NE(after.points[joint->in], handleBefore) << "the handle moved";
+    const Vec2 in = after.points[joint->in] - after.points[joint->anchor];
+    const Vec2 out = after.points[joint->out] - after.points[joint->anchor];
+    EXPECT_NEAR(in.x, -out.x, 1e-9) << "the other handle mirrors it";
+    EXPECT_NEAR(in.y, -out.y, 1e-9);
+    EXPECT_EQ(model::jointMode(after, 1), core::JointMode::Mirrored);
+}
+
+TEST(Editing, DraggingAHermiteTangentHandleChangesTheTangent) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.editor().viewOptions().basisPanel = false;
+    d.load(example("hermite.json"));
+    const Vec2 point = d.model().entry(0).spec.points[1];
+    const Vec2 tangent = d.model().entry(0).spec.tangents[1];
+    const double zoom = d.editor().camera().zoom;
+    const Vec2 start = rounded(d.screenOf(0, model::tangentRef(1)));
+    d.drag(start, start + Vec2(30, 0));
+    EXPECT_EQ(d.model().entry(0).spec.points[1], point) << "the point stays";
+    // The handle is drawn at p + m/3: moving it 30 px changes m by 3 * 30 px in units.
+    EXPECT_NEAR(d.model().entry(0).spec.tangents[1].x, tangent.x + 90.0 / zoom, 1e-9);
+    EXPECT_NEAR(d.model().entry(0).spec.tangents[1].y, tangent.y, 1e-9);
+}
+
+TEST(Editing, SaveAsThroughTheFileDialogWritesTheDocument) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    const fs::path target = freshFolder("save_as") / "saved.json";
+    d.tap(ui::key::S, true, true);  // Ctrl+Shift+S
+    ASSERT_TRUE(d.clickItem("File dialog/Path"));
+    d.tap(ui::key::A, true);
+    typeText(d, target.string());
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    ASSERT_TRUE(fs::exists(target)) << d.editor().statusMessage();
+    auto saved = io::loadDocument(target);
+    ASSERT_TRUE(saved.ok());
+    EXPECT_EQ(saved.value(), d.model().document());
+    EXPECT_FALSE(d.model().isDirty());
+    EXPECT_EQ(d.editor().windowTitle(), "saved.json - curvedit");
+}
+
+TEST(Editing, AfterACrashTheRecoveredDocumentIsOffered) {
+    const fs::path doc = freshFolder("recovery") / "arch.json";
+    fs::copy_file(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/bspline.json", doc);
+    model::Document edited;
+    {
+        UiDriver d(kSmall);
+        ASSERT_TRUE(d.ok()) << d.error();
+        ASSERT_TRUE(d.editor().openFile(doc).ok());
+        d.frames(3);
+        const Vec2 start = rounded(d.screenOf(0, pointRef(3)));
+        d.drag(start, start + Vec2(0, -40));
+        d.frames(70);  // autosave runs at most once a second (of the fixed 1/60 s clock)
+        edited = d.model().document();
+        ASSERT_TRUE(io::findRecovery(doc)) << "an autosave was written";
+        // The driver goes away without saving: as far as the file knows, the editor crashed.
+    }
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    ASSERT_TRUE(d.editor().openFile(doc).ok());
+    d.frames(3);
+    ASSERT_TRUE(d.editor().recoveryOffer()) << "the recovered document is offered";
+    EXPECT_NE(d.model().document(), edited) << "the file on disk is the old one";
+    ASSERT_TRUE(d.clickItem("Recover/Recover"));
+    d.frames(2);
+    EXPECT_EQ(d.model().document(), edited);
+    EXPECT_TRUE(d.model().isDirty()) << "recovered changes are not saved yet";
+}
+
+}  // namespace
+}  // namespace curvedit::testing
