@@ -185,14 +185,35 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::EndGroup();
     ImGui::SameLine();
     ImGui::BeginChild("##basis values", ImVec2(0.0f, avail.y), false);
-    drawList(*curve, highlighted);
+    if (const auto r = drawList(*curve, highlighted, locator); r != BasisPanelRequest::None) request = r;
     ImGui::EndChild();
     ImGui::End();
     ImGui::PopStyleVar();
     return request;
 }
 
-void BasisPanel::drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted) {
+BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,
+                                       ItemLocator& locator) {
+    BasisPanelRequest request = BasisPanelRequest::None;
+    const std::size_t points = curve.points().size();
+    if (curve.type() == core::CurveType::Nurbs && highlighted.size() == 1 && highlighted.front() < points) {
+        // The selected point's weight; committed as one edit when the slider is let go.
+        const std::size_t i = highlighted.front();
+        if (!m_weightPreview) m_weight = static_cast<float>(curve.spec().weights.at(i));
+        ImGui::SetNextItemWidth(-1.0f);
+        ImGui::SliderFloat("##weight", &m_weight, kMinWeight, kMaxWeight, "w = %.3f", ImGuiSliderFlags_Logarithmic);
+        locator.recordLastItem("Basis/weight");
+        if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, m_weight};
+        if (ImGui::IsItemDeactivated()) {
+            if (m_weightPreview && m_weightPreview->second != curve.spec().weights.at(i)) {
+                m_requestedWeight = *m_weightPreview;
+                request = BasisPanelRequest::SetWeight;
+            }
+            m_weightPreview.reset();
+        }
+    } else {
+        m_weightPreview.reset();
+    }
     ImDrawList* list = ImGui::GetWindowDrawList();
     const float h = ImGui::GetTextLineHeight();
     double sum = 0.0;
@@ -212,6 +233,7 @@ void BasisPanel::drawList(const core::Curve& curve, const std::vector<std::size_
     ImGui::Separator();
     // Affine invariance needs the point weights to sum to 1 (Hermite tangents are vectors).
     ImGui::TextDisabled("sum of point weights %.4f", sum);
+    return request;
 }
 
 core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std::size_t>& highlighted, ImVec2 size,

@@ -22,7 +22,7 @@ namespace curvedit::ui {
 render::Rgba basisColour(std::size_t control, std::size_t points);
 
 /// What the user asked of the panel this frame.
-enum class BasisPanelRequest { None, SplitAtT, MoveKnots };
+enum class BasisPanelRequest { None, SplitAtT, MoveKnots, SetWeight };
 
 class BasisPanel {
 public:
@@ -55,6 +55,11 @@ public:
     /// The knots a finished ruler drag asks for (with BasisPanelRequest::MoveKnots).
     const std::vector<double>& requestedKnots() const { return m_requestedKnots; }
     const KnotRuler& ruler() const { return m_ruler; }
+    /// NURBS: the weight slider of the one selected point. While it is dragged, (point, weight)
+    /// for the canvas's preview; with BasisPanelRequest::SetWeight, the weight to commit.
+    std::optional<std::pair<std::size_t, double>> weightPreview() const { return m_weightPreview; }
+    std::pair<std::size_t, double> requestedWeight() const { return m_requestedWeight; }
+    static constexpr float kMinWeight = 0.1f, kMaxWeight = 40.0f;
     /// The last rendered plot, top row first (for tests).
     render::Image readback() const;
     const std::string& error() const { return m_error; }
@@ -65,7 +70,8 @@ private:
     struct Gpu;
     core::Status render(const core::Curve& curve, const std::vector<std::size_t>& highlighted, ImVec2 size,
                         float pixelScale);
-    void drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted);
+    BasisPanelRequest drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,
+                               ItemLocator& locator);
 
     double m_t = 0.0;
     std::vector<double> m_values;
@@ -73,6 +79,9 @@ private:
     double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
     KnotRuler m_ruler;
     std::vector<double> m_requestedKnots;
+    float m_weight = 1.0f;  // the slider's value
+    std::optional<std::pair<std::size_t, double>> m_weightPreview;
+    std::pair<std::size_t, double> m_requestedWeight{0, 1.0};
     std::unique_ptr<Gpu> m_gpu;
     std::string m_error;
     std::string m_note;

@@ -268,6 +268,11 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;
+            case BasisPanelRequest::SetWeight: {
+                const auto [point, weight] = m_panel.requestedWeight();
+                report(m_model.setWeight(*c, point, weight), "weight " + std::to_string(weight));
+                break;
+            }
             case BasisPanelRequest::MoveKnots:
                 report(m_model.setKnots(*c, core::KnotKind::Explicit, m_panel.requestedKnots()), "moved a knot");
                 break;
@@ -414,6 +419,15 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     if (m_gizmo.preview()) {
         // The curve under the gizmo's map, before the edit is committed on release.
         if (auto moved = core::transformCurve(*curve, *m_gizmo.preview())) {
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
+        }
+    }
+    if (basisPanel && m_panel.weightPreview()) {
+        // The curve with the weight being dragged, before the edit is committed.
+        core::CurveSpec spec = curve->spec();
+        const auto [point, weight] = *m_panel.weightPreview();
+        if (point < spec.weights.size()) spec.weights[point] = weight;
+        if (auto moved = core::makeCurve(std::move(spec))) {
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }

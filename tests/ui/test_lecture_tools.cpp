@@ -442,5 +442,31 @@ TEST_F(LectureTest, GizmoRotatesAndMovesTheCurveAsOneUndoStepEach) {
     EXPECT_EQ(d.model().curve(0).points(), before);
 }
 
+// ---- item 9: weights -------------------------------------------------------------------------------
+
+TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) {
+    ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));
+    ASSERT_EQ(d.model().curve(0).type(), core::CurveType::Nurbs);
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.frames(1);
+    const Vec2 p2 = d.model().entry(0).spec.points[2];
+    const double t = 1.0;  // the middle of the arch
+    const double before = glm::length(d.model().curve(0).point(t) - p2);
+    // The slider is logarithmic over [0.1, 40]: its middle is w = 2.
+    ASSERT_TRUE(d.clickItem("Basis/weight"));
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_EQ(d.model().entry(0).spec.weights.size(), 5u);
+    EXPECT_NEAR(d.model().entry(0).spec.weights[2], 2.0, 0.1) << lecture().message();
+    EXPECT_LT(glm::length(d.model().curve(0).point(t) - p2), before) << "a heavier point pulls the curve";
+    const render::Image shot = d.capture();
+    // The ring of P2 (17 px at weight 1) is sqrt(2) times wider: its outline ~12 px from the centre.
+    const Vec2 at = d.screenOf(0, pointRef(2));
+    EXPECT_LE(distanceTo(shot, at + Vec2(0, -11), 0x98c379), 40) << "P2's green ring at the weighted size";
+    EXPECT_TRUE(matchesGolden("lecture", "nurbs_weight", shot));
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
+}
+
 }  // namespace
 }  // namespace curvedit::testing
