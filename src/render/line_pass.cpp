@@ -10,11 +10,10 @@ namespace curvedit::render {
 core::Result<LinePass> LinePass::create() {
     auto program = loadProgram("line.vert", "line.frag");
     if (!program) return program.error();
-    return LinePass(std::move(program).value(), VertexBuffer());
+    return LinePass(std::move(program).value());
 }
 
-LinePass::LinePass(Program program, VertexBuffer scratch)
-    : m_program(std::move(program)), m_vao(makeVertexArray()), m_scratch(std::move(scratch)) {
+LinePass::LinePass(Program program) : m_program(std::move(program)), m_vao(makeVertexArray()) {
     const GLuint p = m_program.get();
     m_view = ViewUniforms::locate(p);
     m_first = glGetUniformLocation(p, "u_first");
@@ -32,7 +31,9 @@ void LinePass::draw(const View& view, const VertexBuffer& vertices, Range range,
     const std::size_t count =
         std::min(range.count, vertices.size() - std::min(range.first, vertices.size()));
     if (count < 2) return;
-    const std::size_t segments = style.closed ? count : count - 1;
+    // Two points closed would be the same segment twice, blended twice: draw it open.
+    const bool closed = style.closed && count >= 3;
+    const std::size_t segments = closed ? count : count - 1;
     // Strokes under a pixel are drawn one pixel wide and faded, which reads as thinner and
     // does not break up into dots.
     const float width = style.widthPx * static_cast<float>(view.pixelScale);
@@ -42,7 +43,7 @@ void LinePass::draw(const View& view, const VertexBuffer& vertices, Range range,
     m_view.set(view);
     glUniform1i(m_first, static_cast<GLint>(range.first));
     glUniform1i(m_count, static_cast<GLint>(count));
-    glUniform1i(m_closed, style.closed ? 1 : 0);
+    glUniform1i(m_closed, closed ? 1 : 0);
     glUniform1f(m_halfWidth, 0.5f * drawnWidth);
     glUniform1f(m_alphaScale, width / drawnWidth);
     setColour(m_colour, style.colour);

@@ -31,7 +31,7 @@ public:
     void draw(const View& view, std::span<const Vertex> vertices, const LineStyle& style);
 
 private:
-    LinePass(Program program, VertexBuffer scratch);
+    explicit LinePass(Program program);
 
     Program m_program;
     VertexArray m_vao;  // core profile needs one bound even with no attributes

@@ -28,7 +28,8 @@ public:
 
     /// Binds the framebuffer to draw into (both read and draw targets) with a full viewport.
     void bind() const;
-    /// Resolves the samples (if any) and reads the picture back; leaves this target bound.
+    /// Resolves the samples (if any) and reads the picture back; leaves this target bound, with
+    /// the scissor test off (a resolving blit is clipped by it).
     Image read() const;
 
     int width() const { return m_width; }

@@ -18,6 +18,16 @@ core::Result<std::string> readFile(const std::string& path) {
     return text.str();
 }
 
+// The driver's log for a shader or a program (the two differ only in the query functions).
+template <class GetIv, class GetLog>
+std::string infoLog(GLuint object, GetIv getIv, GetLog getLog) {
+    GLint length = 0;
+    getIv(object, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
+    getLog(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    return log.data();
+}
+
 core::Result<Shader> compile(GLenum stage, const std::string& path, const std::string& common) {
     auto body = readFile(path);
     if (!body) return body.error();
@@ -30,11 +40,8 @@ core::Result<Shader> compile(GLenum stage, const std::string& path, const std::s
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
     if (ok == GL_TRUE) return shader;
-    GLint length = 0;
-    glGetShaderiv(shader.get(), GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
-    glGetShaderInfoLog(shader.get(), static_cast<GLsizei>(log.size()), nullptr, log.data());
-    return core::makeError("shader " + path + " does not compile:\n" + log.data());
+    return core::makeError("shader " + path + " does not compile:\n" +
+                           infoLog(shader.get(), glGetShaderiv, glGetShaderInfoLog));
 }
 
 }  // namespace
@@ -67,12 +74,9 @@ core::Result<Program> loadProgram(std::string_view vertexFile, std::string_view 
     GLint ok = GL_FALSE;
     glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
     if (ok == GL_TRUE) return program;
-    GLint length = 0;
-    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
-    glGetProgramInfoLog(program.get(), static_cast<GLsizei>(log.size()), nullptr, log.data());
     return core::makeError("shaders " + std::string(vertexFile) + " + " + std::string(fragmentFile) +
-                           " do not link:\n" + log.data());
+                           " do not link:\n" +
+                           infoLog(program.get(), glGetProgramiv, glGetProgramInfoLog));
 }
 
 }  // namespace curvedit::render
