@@ -25,6 +25,7 @@
 #include "ui/status_bar.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupsExceptModals: Escape closes menus (no keyboard nav)
 
 #include <algorithm>
 #include <cmath>
@@ -465,6 +466,8 @@ void Editor::buildUi() {
     if (m_view.canvasOnly) {
         m_canvasRect = {{vp->Pos.x, vp->Pos.y}, {vp->Pos.x + vp->Size.x, vp->Pos.y + vp->Size.y}};
     } else {
+        // Keyboard navigation is off (Space pans), so ImGui would not close a menu on Escape.
+        if (ImGui::IsKeyPressed(key::Escape, false)) ImGui::ClosePopupsExceptModals();
         MenuBarResult bar = drawMenuBar(menuState(), m_locator);
         layoutAndPanels(bar.height);
         m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_locator);

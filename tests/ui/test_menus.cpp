@@ -81,15 +81,18 @@ TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
         "View/Control Polygon", "View/Convex Hull", "View/Basis Functions",
         "View/Tessellation Vertices", "View/Grid", "View/Zoom to Fit",
     };
-    for (const char* item : items) {
-        const std::string path(item);
-        const std::string menu = path.substr(0, path.find('/'));
+    for (const char* menu : {"File", "Edit", "Spline", "View"}) {
         ASSERT_TRUE(d.clickItem(menu));
         d.frames(1);
-        EXPECT_TRUE(d.editor().locator().find(path)) << path;
+        const std::string prefix = std::string(menu) + "/";
+        for (const char* item : items) {
+            if (std::string(item).rfind(prefix, 0) == 0) EXPECT_TRUE(d.editor().locator().find(item)) << item;
+        }
         d.tap(ui::key::Escape);
-        d.moveTo(kAway);
-        d.frames(1);
+        EXPECT_FALSE(d.editor().locator().find(prefix + "Undo")) << "Escape closes the menu";
+        EXPECT_FALSE(d.editor().locator().find(prefix + "New"));
+        EXPECT_FALSE(d.editor().locator().find(prefix + "Polyline"));
+        EXPECT_FALSE(d.editor().locator().find(prefix + "Grid"));
     }
 }
 
