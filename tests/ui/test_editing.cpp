@@ -130,3 +130,24 @@ TEST(Editing, AfterACrashTheRecoveredDocumentIsOffered) {
 
 }  // namespace
 }  // namespace curvedit::testing
+
+namespace curvedit::testing {
+namespace {
+
+TEST(Editing, TypingACoordinateInTheInspectorMovesThePoint) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.click(rounded(d.screenOf(0, pointRef(1))));  // selects point 1 of "arch"
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));
+    d.tap(ui::key::A, true);
+    typeText(d, "123.5");
+    EXPECT_EQ(d.model().entry(0).spec.points[1].x, 100.0) << "nothing changes while typing";
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.points[1], (Vec2{123.5, 200})) << d.editor().statusMessage();
+    EXPECT_EQ(d.model().history().undoCount(), 1u) << "the typed number is one undo step";
+}
+
+}  // namespace
+}  // namespace curvedit::testing
