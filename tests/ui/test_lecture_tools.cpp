@@ -468,5 +468,20 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
 }
 
+// ---- HiDPI ---------------------------------------------------------------------------------------
+
+TEST(LectureHiDpi, ThePanelPlotIsRenderedInDevicePixels) {
+    UiDriver d({960, 600, 2.0f, 4});
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.moveTo(kAway);
+    d.frames(2);
+    const ui::ItemRect r = d.editor().lecture().basisPanel().plotRect();
+    const render::Image plot = d.editor().lecture().basisPanel().readback();
+    EXPECT_EQ(plot.width, static_cast<int>(std::lround(2.0 * (r.max.x - r.min.x))));
+    EXPECT_EQ(plot.height, static_cast<int>(std::lround(2.0 * (r.max.y - r.min.y))));
+    EXPECT_TRUE(matchesGolden("lecture", "basis_plot_hidpi2", plot));
+}
+
 }  // namespace
 }  // namespace curvedit::testing
