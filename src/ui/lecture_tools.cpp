@@ -15,6 +15,7 @@
 #include "core/flatten.h"
 #include "core/forward_difference.h"
 #include "core/hull.h"
+#include "core/nearest.h"
 #include "core/transform.h"
 #include "render/renderer.h"
 #include "ui/canvas_painter.h"
@@ -278,6 +279,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                 break;
         }
     }
+    if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
@@ -293,6 +295,37 @@ core::Vec2 LectureTools::gizmoCentre(const core::Curve& curve) {
         hi = glm::max(hi, p);
     }
     return 0.5 * (lo + hi);
+}
+
+void LectureTools::drawMarkerHandle(const core::Curve& curve, const render::Camera2D& camera, ItemLocator& locator) {
+    constexpr float kSize = 14.0f;
+    const core::Vec2 at = camera.worldToScreen(curve.point(parameter()));
+    // Control points win: where one lies under the marker (t at a clamped end) the marker is
+    // not a handle, so the point can still be dragged.
+    for (std::size_t i = 0; i < curve.controlCount(); ++i) {
+        const model::ControlRef ref = model::refOfCoreIndex(curve.spec(), i);
+        core::Vec2 p = curve.spec().points[ref.index];
+        if (ref.kind == model::ControlKind::Tangent) p += kTangentHandleScale * curve.spec().tangents[ref.index];
+        if (glm::length(camera.worldToScreen(p) - at) < kSize) return;
+    }
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(at.x) - kSize * 0.5f, static_cast<float>(at.y) - kSize * 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(kSize, kSize));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+    if (ImGui::Begin("##t marker", nullptr, flags)) {
+        ImGui::InvisibleButton("marker", ImVec2(kSize, kSize));
+        locator.recordLastItem("Canvas/t marker");
+        if (ImGui::IsItemActive()) {
+            const ImVec2 m = ImGui::GetIO().MousePos;
+            if (auto nearest = core::nearestPoint(curve, camera.screenToWorld({m.x, m.y}))) m_panel.setParameter(nearest->t);
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(3);
 }
 
 void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const {

@@ -96,6 +96,8 @@ private:
     const core::Curve* selectedCurve() const;
     void report(const core::Status& status, const std::string& success);
     void drawMenu(ItemLocator& locator);
+    /// The marker p(t) on the canvas as a handle: dragging it slides t along the curve.
+    void drawMarkerHandle(const core::Curve& curve, const render::Camera2D& camera, ItemLocator& locator);
     void drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const;
 
     model::Editor& m_model;

@@ -151,6 +151,20 @@ TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
     EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
 }
 
+TEST_F(LectureTest, TheMarkerOnTheCurveCanBeDraggedAlongIt) {
+    const core::Curve& c = d.model().curve(0);
+    d.drag(plotPoint(0.2, c.domain()), plotPoint(0.6, c.domain()));
+    const double t0 = lecture().parameter();
+    const auto& cam = d.editor().camera();
+    const Vec2 from = rounded(cam.worldToScreen(c.point(t0)));
+    const Vec2 to = rounded(cam.worldToScreen(c.point(1.4)));
+    const std::vector<Vec2> points = d.model().entry(0).spec.points;
+    d.drag(from, to, 12);
+    EXPECT_NEAR(lecture().parameter(), 1.4, 0.02) << "t follows the nearest curve point to the mouse";
+    EXPECT_EQ(d.model().entry(0).spec.points, points) << "sliding the marker edits nothing";
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+}
+
 // ---- item 12: knot insertion and degree elevation ----------------------------------------------
 
 TEST_F(LectureTest, KnotInsertionAndDegreeElevationFromTheMenuLeaveTheCurveUnchanged) {
