@@ -51,6 +51,8 @@ int runRender(const RenderOptions& options) {
     if (options.printHandles) {
         const auto& model = editor.model();
         std::printf("zoom %.17g\n", editor.camera().zoom);
+        const ui::Rect canvas = editor.canvasRect();
+        std::printf("canvas %.0f %.0f %.0f %.0f\n", canvas.min.x, canvas.min.y, canvas.max.x, canvas.max.y);
         for (std::size_t c = 0; c < model.curveCount(); ++c) {
             const auto& points = model.entry(c).spec.points;
             for (std::size_t i = 0; i < points.size(); ++i) {

@@ -15,8 +15,8 @@ struct RenderOptions {
     bool canvasOnly = false;
     int frames = 4;      ///< frames run before the capture, so that ImGui's layout has settled
     /// Also print where each control is drawn, for scripts that click on them (e.g. with
-    /// xdotool): "zoom Z" then "curve C point P screen X Y doc X Y" per point, X Y of the screen in
-    /// logical pixels from the top-left corner.
+    /// xdotool): "zoom Z", "canvas X0 Y0 X1 Y1", then "curve C point P screen X Y doc X Y" per
+    /// point; screen positions in logical pixels from the top-left corner.
     bool printHandles = false;
 };
 

@@ -34,17 +34,19 @@ if [ "${1:-}" != "--inside" ] && [ "${SMOKE_INSIDE:-}" != 1 ]; then
         printf "moved by (%.3f, %.3f) px on screen, expected (40, 30)\n", dx, dy;
         # One pixel of slack: X delivers whole-pixel pointer positions.
         exit !((dx - 40) ^ 2 < 1 && (dy - 30) ^ 2 < 1) }' || { echo "FAIL: the drag did not move the point by (+40, -30) px"; exit 1; }
-    diff <(grep -v "point 2 " "$OUT/handles_before.txt" | awk '{print $2, $4, $9, $10}' | grep -v '^ ') \
-         <(grep -v "point 2 " "$OUT/handles_after.txt" | awk '{print $2, $4, $9, $10}' | grep -v '^ ') > /dev/null \
+    # Every other point is where it was, in document units (the view refits: screen positions may not be).
+    others() { grep '^curve' "$1" | grep -v '^curve 0 point 2 ' | awk '{print $2, $4, $9, $10}'; }
+    diff <(others "$OUT/handles_before.txt") <(others "$OUT/handles_after.txt") \
         || { echo "FAIL: other points moved too"; exit 1; }
 
     # The window shows what `curvedit render` draws: same layout, same canvas pixels.
-    crop="960x740+0+24"
+    # The canvas rectangle as `curvedit render --print-handles` reports it (panels excluded).
+    crop=$(awk '/^canvas /{printf "%dx%d+%d+%d", $4 - $2, $5 - $3, $2, $3}' "$OUT/handles_before.txt")
     convert "$OUT/window_before.png" -alpha off -crop $crop +repage "$OUT/canvas_window.png"
     convert "$OUT/render.png" -alpha off -crop $crop +repage "$OUT/canvas_render.png"
     differing=$(compare -metric AE -fuzz 1% "$OUT/canvas_window.png" "$OUT/canvas_render.png" "$OUT/canvas_diff.png" 2>&1)
-    echo "window canvas vs curvedit render: $differing of $((960 * 740)) pixels differ by more than 1%"
-    [ "${differing%%.*}" -le 200 ] 2>/dev/null || { echo "FAIL: the window's canvas does not look like curvedit render's"; exit 1; }
+    echo "window canvas ($crop) vs curvedit render: $differing pixels differ by more than 1%"
+    [ "${differing%%.*}" -le 50 ] 2>/dev/null || { echo "FAIL: the window's canvas does not look like curvedit render's"; exit 1; }
     echo "smoke_xvfb: passed"
     exit 0
 fi
