@@ -4,6 +4,9 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdio>
 #include <cstring>
 #include <utility>
@@ -27,6 +30,21 @@ core::Error eglError(const std::string& what) {
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
     return core::makeError("no headless OpenGL: " + what + " (EGL error " + code + ")");
+}
+
+// Marks every shared object loaded so far (Mesa's EGL vendor library, its DRI driver, LLVM) as
+// never to be unloaded. eglTerminate would otherwise dlclose the driver, and LeakSanitizer (the
+// ASan build, tests and `curvedit render` alike) then reports the driver's last allocations as
+// leaks it cannot attribute to any module. A process makes one such context; keeping the driver
+// mapped until exit costs nothing.
+void pinLoadedLibraries() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0')
+                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            return 0;
+        },
+        nullptr);
 }
 
 }  // namespace
@@ -74,6 +92,7 @@ core::Result<HeadlessContext> HeadlessContext::create() {
     }
 
     HeadlessContext result(display, context);
+    pinLoadedLibraries();
     if (epoxy_gl_version() < 33)
         return core::makeError("no headless OpenGL: context is GL " + result.version() +
                                ", need 3.3 core");

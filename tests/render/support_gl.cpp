@@ -2,9 +2,6 @@
 // (ctest runs each test in its own process, so this is one context per test there).
 #include "support_gl.h"
 
-#include <dlfcn.h>
-#include <link.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -14,21 +11,6 @@ namespace {
 
 std::optional<render::HeadlessContext> g_context;
 std::string g_failure;
-
-// Marks every loaded shared object (Mesa's EGL vendor, its DRI driver, LLVM) as never to be
-// unloaded. When the context is torn down at exit, Mesa would otherwise dlclose its driver, and
-// LeakSanitizer (the ASan build) then reports the driver's last allocations as leaks it cannot
-// attribute to any module. Keeping the context alive instead leaves llvmpipe's threads running,
-// which makes LeakSanitizer fail now and then.
-void pinLoadedLibraries() {
-    dl_iterate_phdr(
-        [](dl_phdr_info* info, std::size_t, void*) {
-            if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0')
-                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
-            return 0;
-        },
-        nullptr);
-}
 
 }  // namespace
 
@@ -42,7 +24,6 @@ void GlTest::SetUp() {
             g_failure = created.error().message;
         } else {
             g_context.emplace(std::move(created).value());
-            pinLoadedLibraries();
             const std::string renderer = g_context->renderer();
             if (renderer.find("llvmpipe") == std::string::npos)
                 g_failure = "GL_RENDERER is \"" + renderer +
