@@ -71,8 +71,9 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
             return;
         }
     }
-    if (input.ctrl && selection.curve && !pickHandle(scene, camera, input.mouse, selection)) {
-        target.appendPoint(*selection.curve, input.shift ? snap(world) : world);
+    if (input.ctrl && !pickHandle(scene, camera, input.mouse, selection)) {
+        // No curve selected: the target starts a new one from this point.
+        target.appendPoint(selection.curve.value_or(kNoCurve), input.shift ? snap(world) : world);
         return;
     }
     if (auto handle = pickHandle(scene, camera, input.mouse, selection)) {

@@ -40,6 +40,8 @@ struct CanvasScene {
     std::vector<const core::Curve*> curves;  ///< one per document curve (owned by the model)
 };
 
+inline constexpr std::size_t kNoCurve = static_cast<std::size_t>(-1);
+
 /// What the canvas asks of the document. The editor turns these into model commands.
 class CanvasTarget {
 public:
@@ -54,7 +56,8 @@ public:
     virtual void cancelDrag() = 0;
     /// Inserts a point on curve `curve` at its parameter t.
     virtual void insertPoint(std::size_t curve, double t) = 0;
-    /// Appends a point at `world` to the end of curve `curve`.
+    /// Appends a point at `world` to the end of curve `curve` (kNoCurve: no curve is selected,
+    /// the point starts a new curve).
     virtual void appendPoint(std::size_t curve, core::Vec2 world) = 0;
     virtual void deleteSelection() = 0;
 };

@@ -443,7 +443,24 @@ void Editor::insertPoint(std::size_t curve, double t) {
 }
 
 void Editor::appendPoint(std::size_t curve, core::Vec2 world) {
-    report(m_model.appendPoint(curve, world), "appended a point");
+    if (curve != kNoCurve && curve < m_model.curveCount()) {
+        m_firstPoint.reset();
+        report(m_model.appendPoint(curve, world), "appended a point");
+        return;
+    }
+    // A curve needs two points: the first Ctrl+click is remembered, the second makes a polyline
+    // that later Ctrl+clicks extend (Spline menu: make it any other family).
+    if (!m_firstPoint) {
+        m_firstPoint = world;
+        message("Ctrl+click once more to start a new curve", false);
+        return;
+    }
+    model::CurveEntry entry;
+    entry.name = "curve";
+    entry.spec.type = core::CurveType::Polyline;
+    entry.spec.points = {*m_firstPoint, world};
+    m_firstPoint.reset();
+    report(m_model.addCurve(std::move(entry)), "new curve: Ctrl+click to append points");
 }
 
 void Editor::deleteSelection() {

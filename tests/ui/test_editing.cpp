@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -147,6 +148,34 @@ TEST(Editing, TypingACoordinateInTheInspectorMovesThePoint) {
     d.frames(1);
     EXPECT_EQ(d.model().entry(0).spec.points[1], (Vec2{123.5, 200})) << d.editor().statusMessage();
     EXPECT_EQ(d.model().history().undoCount(), 1u) << "the typed number is one undo step";
+}
+
+}  // namespace
+}  // namespace curvedit::testing
+
+namespace curvedit::testing {
+namespace {
+
+TEST(Editing, CtrlClicksOnAnEmptyDocumentDrawANewCurve) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(model::Document{});
+    const core::Vec2 o = d.editor().canvasRect().min;
+    const core::Vec2 a = o + core::Vec2(100, 50), b = o + core::Vec2(300, 150), c = o + core::Vec2(400, 20);
+    d.keyDown(ui::key::LeftControl);
+    d.click(a);
+    EXPECT_EQ(d.model().curveCount(), 0u) << "one point is not a curve yet";
+    d.click(b);
+    ASSERT_EQ(d.model().curveCount(), 1u) << d.editor().statusMessage();
+    d.click(c);
+    d.keyUp(ui::key::LeftControl);
+    const core::CurveSpec& spec = d.model().entry(0).spec;
+    ASSERT_EQ(spec.points.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const core::Vec2 expected = d.editor().camera().screenToWorld(std::array{a, b, c}[i]);
+        EXPECT_NEAR(spec.points[i].x, expected.x, 1e-9);
+        EXPECT_NEAR(spec.points[i].y, expected.y, 1e-9);
+    }
 }
 
 }  // namespace
