@@ -40,7 +40,10 @@ double deviation(const BezierSegment& s, double a, double b, const BezierSegment
     return worst;
 }
 
+constexpr std::size_t kMaxPieces = 1'000'000;
+
 void fit(const BezierSegment& s, double a, double b, double tolerance, int depth, std::vector<BezierSegment>& out) {
+    if (out.size() > kMaxPieces) return;  // svgSegments reports it
     BezierSegment cubic = hermiteCubic(s, a, b);
     if (depth >= kMaxDepth || deviation(s, a, b, cubic) <= tolerance) {
         out.push_back(std::move(cubic));
@@ -110,7 +113,15 @@ core::Result<std::vector<BezierSegment>> svgSegments(const core::Curve& curve, d
     // The exact route: every polynomial of degree <= 3 is a cubic Bézier (issue: through the core).
     if (auto exact = core::toCubicBezierSegments(curve); exact.ok()) return exact;
     std::vector<BezierSegment> out;
-    for (const BezierSegment& s : curve.bezierSegments()) fit(s, 0.0, 1.0, tolerance, 0, out);
+    for (const BezierSegment& s : curve.bezierSegments()) {
+        // Below about 1e-12 of the coordinates, rounding is all that is left to fit.
+        double size = 0.0;
+        for (const Vec2 p : s.points) size = std::max({size, std::abs(p.x), std::abs(p.y)});
+        fit(s, 0.0, 1.0, std::max(tolerance, 1e-12 * size), 0, out);
+        if (out.size() > kMaxPieces)
+            return core::makeError("more than " + std::to_string(kMaxPieces) + " cubic pieces needed for tolerance " +
+                                   core::formatNumber(tolerance) + "; choose a larger one");
+    }
     return out;
 }
 

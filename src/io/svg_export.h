@@ -25,7 +25,8 @@ struct SvgExportOptions {
 /// The curve as cubic (or, for polylines and degree 1, linear) polynomial Bézier segments:
 /// exact for polynomial curves of degree <= 3, else within tolerance (measured at 16 parameters
 /// per piece against the curve at the same parameter, which bounds the distance from above).
-/// Degree 0 B-splines come back as degree-0 segments (single points).
+/// Degree 0 B-splines come back as degree-0 segments (single points). A tolerance below 1e-12 of
+/// the coordinates is raised to that (rounding); more than 1,000,000 pieces is an error.
 core::Result<std::vector<core::BezierSegment>> svgSegments(const core::Curve& curve, double tolerance);
 
 /// The whole document as an SVG file's text. The y axis is flipped (SVG's points down) so that

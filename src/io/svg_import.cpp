@@ -189,8 +189,15 @@ public:
         }
     }
 
-    std::size_t lineOf(std::size_t offset) const {
-        return 1 + static_cast<std::size_t>(std::count(m_s.begin(), m_s.begin() + static_cast<std::ptrdiff_t>(std::min(offset, m_s.size())), '\n'));
+    /// 1-based line of an offset. Tags come in order, so counting on from the last answer keeps
+    /// a file of many paths linear instead of quadratic.
+    std::size_t lineOf(std::size_t offset) {
+        offset = std::min(offset, m_s.size());
+        if (offset < m_lineOffset) m_lineOffset = 0, m_line = 1;
+        m_line += static_cast<std::size_t>(std::count(m_s.begin() + static_cast<std::ptrdiff_t>(m_lineOffset),
+                                                      m_s.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+        m_lineOffset = offset;
+        return m_line;
     }
 
 private:
@@ -257,6 +264,8 @@ private:
 
     std::string_view m_s;
     std::size_t m_pos = 0;
+    std::size_t m_lineOffset = 0;
+    std::size_t m_line = 1;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -357,6 +366,8 @@ struct Failure {
     std::string message;
 };
 
+constexpr std::size_t kMaxPieces = 1'000'000;
+
 }  // namespace
 
 core::Result<core::CurveSpec> curveFromSubpath(const Subpath& subpath, const SvgImportOptions& options) {
@@ -373,6 +384,9 @@ core::Result<core::CurveSpec> curveFromSubpath(const Subpath& subpath, const Svg
                 break;
             }
         }
+        // Arcs as cubics multiply: bound the memory a hostile file (or tolerance) can take.
+        if (pieces.size() > kMaxPieces)
+            return core::makeError("more than " + std::to_string(kMaxPieces) + " curve pieces; try a larger --tolerance");
     }
     return specFromPieces(std::move(pieces), subpath.closed);
 }

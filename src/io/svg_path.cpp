@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -233,34 +234,43 @@ struct CenterArc {
 
 double angleBetween(Vec2 u, Vec2 v) { return std::atan2(core::cross(u, v), glm::dot(u, v)); }
 
-/// SVG F.6.5 (endpoint to center) with F.6.6 (radii scaled up until the arc fits).
-CenterArc centerForm(const PathSegment& a) {
+/// SVG F.6.5 (endpoint to center) with F.6.6 (radii scaled up until the arc fits), written in
+/// coordinates divided by the radii so that nothing is squared: radii of 1e-300 or 1e300 would
+/// otherwise underflow or overflow into NaN. Nullopt when no finite arc results (then the arc
+/// is drawn as the straight line SVG prescribes for degenerate radii).
+std::optional<CenterArc> centerForm(const PathSegment& a) {
     const Vec2 p1 = a.points[0], p2 = a.points[1];
     double rx = std::abs(a.radii.x), ry = std::abs(a.radii.y);
     const double phi = a.rotationDegrees * std::numbers::pi / 180.0;
     const double c = std::cos(phi), s = std::sin(phi);
     const Vec2 h = (p1 - p2) / 2.0;
     const Vec2 q{c * h.x + s * h.y, -s * h.x + c * h.y};
-    const double lambda = (q.x * q.x) / (rx * rx) + (q.y * q.y) / (ry * ry);
-    if (lambda > 1.0) {
-        rx *= std::sqrt(lambda);
-        ry *= std::sqrt(lambda);
+    Vec2 n{q.x / rx, q.y / ry};  // the half chord in units of the radii
+    const double root = std::hypot(n.x, n.y);  // sqrt(lambda) of F.6.6, without squaring
+    if (!std::isfinite(root) || !(root > 0.0)) return std::nullopt;
+    if (root > 1.0) {
+        const double grow = root;
+        rx *= grow;
+        ry *= grow;
+        n /= grow;
     }
-    const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
-    const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;
-    double k = den > 0.0 ? std::sqrt(std::max(0.0, num / den)) : 0.0;
+    const double fit = glm::dot(n, n);
+    double k = std::sqrt(std::max(0.0, (1.0 - fit) / fit));
     if (a.largeArc == a.sweep) k = -k;
-    const Vec2 cq{k * rx * q.y / ry, -k * ry * q.x / rx};
+    const Vec2 cq{k * rx * n.y, -k * ry * n.x};
     CenterArc arc;
     arc.center = Vec2{c * cq.x - s * cq.y, s * cq.x + c * cq.y} + (p1 + p2) / 2.0;
     arc.axisX = rx * Vec2{c, s};
     arc.axisY = ry * Vec2{-s, c};
-    const Vec2 u{(q.x - cq.x) / rx, (q.y - cq.y) / ry};
-    const Vec2 v{(-q.x - cq.x) / rx, (-q.y - cq.y) / ry};
+    const Vec2 u{n.x - k * n.y, n.y + k * n.x};
+    const Vec2 v{-n.x - k * n.y, -n.y + k * n.x};
     arc.theta = std::atan2(u.y, u.x);
     arc.delta = angleBetween(u, v);
     if (!a.sweep && arc.delta > 0) arc.delta -= 2.0 * std::numbers::pi;
     if (a.sweep && arc.delta < 0) arc.delta += 2.0 * std::numbers::pi;
+    if (!core::isFinite(arc.center) || !core::isFinite(arc.axisX) || !core::isFinite(arc.axisY) || !std::isfinite(arc.theta) ||
+        !std::isfinite(arc.delta))
+        return std::nullopt;
     return arc;
 }
 
@@ -273,6 +283,10 @@ ArcCase arcCase(const PathSegment& a) {
 }
 
 core::BezierSegment lineSegment(Vec2 a, Vec2 b) { return core::BezierSegment{{a, b}, {}, 0.0, 1.0}; }
+
+core::BezierSegment straightCubic(Vec2 p, Vec2 q) {
+    return core::BezierSegment{{p, p + (q - p) / 3.0, p + 2.0 * (q - p) / 3.0, q}, {}, 0.0, 1.0};
+}
 
 Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
@@ -354,7 +368,9 @@ std::vector<core::BezierSegment> arcToRationalQuadratics(const PathSegment& a) {
         case ArcCase::Line: return {lineSegment(a.points[0], a.points[1])};
         case ArcCase::Curve: break;
     }
-    const CenterArc arc = centerForm(a);
+    const auto center = centerForm(a);
+    if (!center) return {lineSegment(a.points[0], a.points[1])};
+    const CenterArc& arc = *center;
     const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(arc.delta) / (std::numbers::pi / 2.0) - 1e-9)));
     const double step = arc.delta / pieces;
     std::vector<core::BezierSegment> out;
@@ -379,13 +395,12 @@ std::vector<core::BezierSegment> arcToRationalQuadratics(const PathSegment& a) {
 std::vector<core::BezierSegment> arcToCubics(const PathSegment& a, double tolerance) {
     switch (arcCase(a)) {
         case ArcCase::Nothing: return {};
-        case ArcCase::Line: {
-            const Vec2 p = a.points[0], q = a.points[1];
-            return {core::BezierSegment{{p, p + (q - p) / 3.0, p + 2.0 * (q - p) / 3.0, q}, {}, 0.0, 1.0}};
-        }
+        case ArcCase::Line: return {straightCubic(a.points[0], a.points[1])};
         case ArcCase::Curve: break;
     }
-    const CenterArc arc = centerForm(a);
+    const auto center = centerForm(a);
+    if (!center) return {straightCubic(a.points[0], a.points[1])};
+    const CenterArc& arc = *center;
     // The affine map stretches distances by at most its larger radius.
     const double stretch = std::max(glm::length(arc.axisX), glm::length(arc.axisY));
     int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(arc.delta) / (std::numbers::pi / 2.0) - 1e-9)));

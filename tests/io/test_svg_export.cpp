@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 
 namespace curvedit::io {
 namespace {
@@ -29,11 +28,14 @@ std::string svgOf(const model::Document& d, const SvgExportOptions& o = {}) {
     return r.ok() ? r.value() : "";
 }
 
-/// The d attribute of the path with the given id.
+/// The d attribute of the path with the given id (plain search: std::regex recurses per
+/// character and overflows the stack on long path data under ASan).
 std::string pathOf(const std::string& svg, const std::string& id) {
-    std::smatch m;
-    const std::regex re("id=\"" + id + "\"[^>]* d=\"([^\"]*)\"");
-    return std::regex_search(svg, m, re) ? m[1].str() : "";
+    const auto element = svg.find("id=\"" + id + "\"");
+    if (element == std::string::npos) return "";
+    const auto start = svg.find(" d=\"", element);
+    if (start == std::string::npos) return "";
+    return svg.substr(start + 4, svg.find('"', start + 4) - (start + 4));
 }
 
 core::Curve curveOf(const core::CurveSpec& s) {

@@ -185,6 +185,25 @@ TEST(SvgArc, DegenerateArcs) {
     EXPECT_EQ(arcToCubics(arc({0, 0}, {3, 0}, 0, false, true, {5, 5}), 0.01).size(), 1u);
 }
 
+TEST(SvgArc, ExtremeRadiiGiveFinitePieces) {
+    // Squaring radii of 1e-300 or 1e300 underflows or overflows (the fuzzer found the NaN that
+    // followed); the scaled formulas give the same arcs, or the straight line SVG prescribes.
+    for (const auto& a : {arc({0, 0}, {1e-300, 1e-300}, 0, true, true, {20, 20}), arc({1e300, 0}, {1e300, 1e300}, 90, false, false, {-1e300, 1e300}),
+                          arc({0, 0}, {1e300, 1e-300}, 30, true, false, {1, 1})}) {
+        for (const auto& pieces : {arcToRationalQuadratics(a), arcToCubics(a, 0.01)}) {
+            ASSERT_FALSE(pieces.empty());
+            EXPECT_EQ(pieces.front().points.front(), a.points[0]);
+            EXPECT_EQ(pieces.back().points.back(), a.points[1]);
+            for (const auto& piece : pieces)
+                for (const Vec2 p : piece.points) EXPECT_TRUE(core::isFinite(p)) << p.x << " " << p.y;
+        }
+    }
+    // Tiny radii scale up to the half chord: a half circle of radius |(20,20)|/2.
+    const auto tiny = arcToRationalQuadratics(arc({0, 0}, {1e-300, 1e-300}, 0, false, true, {20, 20}));
+    for (const auto& piece : tiny)
+        for (int i = 0; i <= 10; ++i) EXPECT_NEAR(glm::length(core::evaluate(piece, i / 10.0) - Vec2(10, 10)), std::sqrt(200.0), 1e-12);
+}
+
 TEST(SvgArc, CubicsStayWithinTheTolerance) {
     // Three quarters of the circle of radius 100 around the origin, the long way round.
     const PathSegment full = arc({100, 0}, {100, 100}, 0, true, true, {0, -100});
