@@ -161,9 +161,9 @@ private:
     bool m_confirmRequested = false;
     bool m_quitConfirmed = false;
     bool m_fitPending = true;
-    bool m_dragTangent = false;
-    double m_pixelScale = 1.0;
-    std::optional<core::Vec2> m_firstPoint;  // first Ctrl+click of a new curve  // device pixels per ImGui unit, of the last frame drawn  // the current drag moves a Hermite tangent handle
+    bool m_dragTangent = false;              // the current drag moves a Hermite tangent handle
+    double m_pixelScale = 1.0;               // device pixels per ImGui unit, of the last frame drawn
+    std::optional<core::Vec2> m_firstPoint;  // first Ctrl+click of a new curve
     std::optional<std::filesystem::path> m_path;
     std::optional<std::filesystem::path> m_recoveryPath;  // where autosaves of this document go
     std::optional<io::RecoveryFile> m_recoveryOffer;
