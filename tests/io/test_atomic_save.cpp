@@ -88,7 +88,9 @@ TEST(AtomicSave, RefusesToReplaceAFolder) {
 TEST(AtomicSave, NoPermissionKeepsTheOldFile) {
     TempDir dir;
     writeText(dir / "a.json", "old");
-    ASSERT_EQ(::chmod(dir.path().c_str(), 0755), 0);  // writable by root only
+    // Root: a folder only root may write to, tried as "nobody". Others: a folder of their own
+    // that they may not write to.
+    ASSERT_EQ(::chmod(dir.path().c_str(), ::geteuid() == 0 ? 0755 : 0555), 0);
     const std::string m = test::inChild([&] {
         if (::geteuid() == 0 && !test::becomeNobody()) return std::string("cannot drop privileges");
         auto r = writeFileAtomically(dir / "a.json", "new");
