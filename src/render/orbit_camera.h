@@ -146,12 +146,12 @@ struct OrbitCamera {
             }
             return e;
         };
-        double near = radius * 1e-3, far = distance;
+        double tooClose = radius * 1e-3, fits = distance;
         for (int i = 0; i < 60; ++i) {
-            const double mid = 0.5 * (near + far);
-            (extent(mid) > fill ? near : far) = mid;
+            const double mid = 0.5 * (tooClose + fits);
+            (extent(mid) > fill ? tooClose : fits) = mid;
         }
-        distance = std::clamp(far, kMinDistance, kMaxDistance);
+        distance = std::clamp(fits, kMinDistance, kMaxDistance);
     }
 
     /// The point whose marker is under `pixel`: the nearest on screen within `radiusPx`, the one
