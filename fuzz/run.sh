@@ -18,6 +18,7 @@ run_target() {
     local target="$1" regressions="$2"; shift 2
     local corpus="$build/corpus/$target" artifacts="$build/artifacts/$target/"
     mkdir -p "$corpus" "$artifacts" "$regressions"
+    rm -f "$artifacts"*  # only what this run finds is reported below
     # Seeds are copied so that the fuzzer's growing corpus stays out of the source tree.
     for seed in "$@"; do [ -f "$seed" ] && cp -f "$seed" "$corpus/"; done
     echo "== $target for ${seconds}s"

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 
@@ -40,6 +41,24 @@ struct Affine {
 };
 
 bool isSpace(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f'; }
+
+/// Text from the file as it may appear in a one-line message: control characters as \xNN,
+/// and at most 80 bytes of it.
+std::string quotedForMessage(std::string_view s) {
+    std::string out;
+    for (const char c : s.substr(0, 80)) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\x%02x", u);
+            out += buffer;
+        } else {
+            out += c;
+        }
+    }
+    if (s.size() > 80) out += "...";
+    return out;
+}
 
 void skipSeparators(std::string_view s, std::size_t& pos) {
     while (pos < s.size() && (isSpace(s[pos]) || s[pos] == ',')) ++pos;
@@ -421,7 +440,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
             if (const std::string* cls = attr("class"); cls && cls->find("curvedit-helper") != std::string::npos) frame.hidden = true;
             if (const std::string* t = attr("transform")) {
                 const auto m = parseTransform(*t);
-                if (!m) throw Failure{sourceName + ":" + std::to_string(line) + ": <" + tag->name + "> transform=\"" + *t + "\": not an SVG transform list"};
+                if (!m) throw Failure{sourceName + ":" + std::to_string(line) + ": <" + tag->name + "> transform=\"" + quotedForMessage(*t) + "\": not an SVG transform list"};
                 frame.transform = frame.transform * *m;
             }
             if (tag->name == "svg" && !sawSvg) {
@@ -442,7 +461,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
                 const std::string* d = attr("d");
                 auto parsed = parsePathData(d ? *d : "", 1'000'000 - std::min<std::size_t>(segmentCount, 999'999));
                 if (!parsed.ok())
-                    throw Failure{sourceName + ":" + std::to_string(line) + ": path '" + name + "': " + parsed.error().message};
+                    throw Failure{sourceName + ":" + std::to_string(line) + ": path '" + quotedForMessage(name) + "': " + parsed.error().message};
                 for (const auto& s : parsed.value()) segmentCount += s.segments.size();
                 if (!parsed->empty()) paths.push_back({std::move(name), std::move(parsed.value()), frame.transform, line});
             }
@@ -466,7 +485,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
         for (std::size_t k = 0; k < path.subpaths.size(); ++k) {
             auto spec = curveFromSubpath(path.subpaths[k], local);
             if (!spec.ok())
-                return core::makeError(sourceName + ":" + std::to_string(path.line) + ": path '" + path.name + "' subpath " +
+                return core::makeError(sourceName + ":" + std::to_string(path.line) + ": path '" + quotedForMessage(path.name) + "' subpath " +
                                        std::to_string(k + 1) + ": " + spec.error().message);
             for (Vec2& p : spec->points) {
                 p = path.transform.apply(p);
@@ -483,12 +502,12 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
     for (auto& c : doc.curves) {
         for (Vec2& p : c.spec.points) {
             p.y = sum - p.y;
-            if (!core::isFinite(p)) return core::makeError(sourceName + ": path '" + c.name + "': coordinates overflow after the transform");
+            if (!core::isFinite(p)) return core::makeError(sourceName + ": path '" + quotedForMessage(c.name) + "': coordinates overflow after the transform");
         }
         // A transform with a reflection or the flip may reverse the turning sense; geometry is
         // unchanged, and makeCurve is the final judge of the spec.
         if (auto made = core::makeCurve(c.spec); !made.ok())
-            return core::makeError(sourceName + ": path '" + c.name + "': " + made.error().message);
+            return core::makeError(sourceName + ": path '" + quotedForMessage(c.name) + "': " + made.error().message);
     }
     return doc;
 }
