@@ -209,6 +209,7 @@ MenuState Editor::menuState() const {
     s.basisPanel = m_view.basisPanel;
     s.tessellation = m_view.tessellation;
     s.grid = m_view.grid;
+    s.patchView = m_showPatchView;
     s.recentFiles = m_recent;
     return s;
 }
@@ -269,6 +270,7 @@ void Editor::perform(const MenuChoice& choice) {
         case Action::ToggleBasisPanel: m_view.basisPanel = !m_view.basisPanel; break;
         case Action::ToggleTessellation: m_view.tessellation = !m_view.tessellation; break;
         case Action::ToggleGrid: m_view.grid = !m_view.grid; break;
+        case Action::TogglePatchView: m_showPatchView = !m_showPatchView; break;
         case Action::ZoomToFit: zoomToFit(); break;
     }
 }
@@ -488,6 +490,7 @@ void Editor::buildUi() {
         MenuBarResult bar = drawMenuBar(menuState(), m_locator);
         layoutAndPanels(bar.height);
         m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_locator);
+        if (m_showPatchView) m_patchView.draw(&m_showPatchView);
         if (bar.choice) perform(*bar.choice);
     }
     m_camera.viewportOrigin = m_canvasRect.min;

@@ -13,6 +13,7 @@
 #include "ui/frame.h"
 #include "ui/item_locator.h"
 #include "ui/menus.h"
+#include "ui/patch_view.h"
 
 #include <filesystem>
 #include <memory>
@@ -149,6 +150,8 @@ private:
     std::unique_ptr<render::Renderer> m_renderer;
     std::unique_ptr<CanvasPainter> m_painter;
     std::unique_ptr<LectureTools> m_lecture;
+    PatchView m_patchView;  // declared after the renderer: its GL objects die first
+    bool m_showPatchView = false;
     render::Camera2D m_camera;
     CanvasController m_canvas;
     ItemLocator m_locator;

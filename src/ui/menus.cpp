@@ -131,6 +131,7 @@ void viewMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice
     if (m.item("Basis Functions", nullptr, s.basisPanel)) choice = {Action::ToggleBasisPanel};
     if (m.item("Tessellation Vertices", nullptr, s.tessellation)) choice = {Action::ToggleTessellation};
     if (m.item("Grid", nullptr, s.grid)) choice = {Action::ToggleGrid};
+    if (m.item("B-spline Patch (3D)", nullptr, s.patchView)) choice = {Action::TogglePatchView};
     ImGui::Separator();
     if (m.item("Zoom to Fit", "F")) choice = {Action::ZoomToFit};
     ImGui::EndMenu();

@@ -15,6 +15,7 @@ enum class Action {
     Undo, Redo, Delete, SelectAll,
     SetType, SetDegree, SetKnots, ToggleClosed, SetEndTangents,
     ToggleControlPolygon, ToggleHull, ToggleBasisPanel, ToggleTessellation, ToggleGrid, ZoomToFit,
+    TogglePatchView,
 };
 
 /// A chosen action and its argument (the type, degree, knot kind, end tangents or recent index).
@@ -36,6 +37,7 @@ struct MenuState {
     bool basisPanel = true;
     bool tessellation = false;
     bool grid = true;
+    bool patchView = false;  ///< the 3D B-spline patch window
     std::vector<std::string> recentFiles;
 };
 

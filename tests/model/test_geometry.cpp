@@ -75,10 +75,8 @@ TEST(Elevate, SameCurveOneDegreeHigher) {
         const core::Curve before = ed.curve(c);
         expectExactUndoRedo(ed, [&](Editor& e) { return e.elevateDegree(c); }, "elevate " + std::to_string(c));
         EXPECT_EQ(ed.curve(c).degree(), before.degree() + 1);
-        // 1e-6 (not 1e-9): core's B-spline elevation currently deviates by about 1.3e-8 on
-        // this curve (reported to core); the Bézier and NURBS cases are far closer.
         expectSameTrace(before, before.domain().t0, before.domain().t1, ed.curve(c),
-                        before.domain().t0, before.domain().t1, c == kBsp ? 1e-6 : 1e-9);
+                        before.domain().t0, before.domain().t1, 1e-9);
     }
     expectRefused(ed, [](Editor& e) { return e.elevateDegree(kPoly); }, "polylines have degree 1");
     expectRefused(ed, [](Editor& e) { return e.elevateDegree(kBsp, -1); }, "negative times");
