@@ -22,6 +22,13 @@ if ((${#missing[@]})); then
 fi
 
 build="${CURVEDIT_BUILD_DIR:-build}"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DCURVEDIT_SANITIZE="${CURVEDIT_SANITIZE:-OFF}" >/dev/null
+sanitize="${CURVEDIT_SANITIZE:-OFF}"
+if [ "$sanitize" = ON ]; then
+  # The sanitizer build checks the tests, not speed: -O1 with line tables compiles fastest
+  # while keeping ASan's reports readable; the benchmark is left out.
+  flags=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DCURVEDIT_BUILD_BENCH=OFF)
+else
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+fi
+cmake -S . -B "$build" "${flags[@]}" -DCURVEDIT_SANITIZE="$sanitize" >/dev/null
 cmake --build "$build" -j"$(nproc)"
