@@ -12,3 +12,10 @@ add_test(NAME app_smoke_xvfb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_xvfb.sh $<TARGET_FILE:curvedit> ${_example}
           ${CMAKE_CURRENT_BINARY_DIR}/smoke_xvfb)
 set_tests_properties(app_smoke_xvfb PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+if(CURVEDIT_SANITIZE)
+  # The real window goes through GLX: Mesa's GLX driver leaks 112 bytes from a library it has
+  # unloaded by exit (an "unknown module" that no suppression can name). The headless context
+  # pins Mesa to avoid this; the window cannot, so leak checking is off for this one test only
+  # (ASan's other checks and UBSan stay on).
+  set_tests_properties(app_smoke_xvfb PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
