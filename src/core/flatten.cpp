@@ -3,6 +3,7 @@
 #include "core/flatten.h"
 
 #include "core/flatten_internal.h"
+#include "core/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -361,10 +362,10 @@ bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Ve
 
 Status checkTolerance(double tolerance, double scale) {
     if (!std::isfinite(tolerance) || !(tolerance > 0.0))
-        return makeError("tolerance " + std::to_string(tolerance) + " must be a finite number > 0");
+        return makeError("tolerance " + formatNumber(tolerance) + " must be a finite number > 0");
     if (tolerance < 1e-9 * scale)
-        return makeError("tolerance " + std::to_string(tolerance) + " is below what double precision can prove "
-                         "at coordinates up to " + std::to_string(scale) + " (needs >= 1e-9 of them)");
+        return makeError("tolerance " + formatNumber(tolerance) + " is below what double precision can prove "
+                         "at coordinates up to " + formatNumber(scale) + " (needs >= 1e-9 of them)");
     return Ok{};
 }
 
