@@ -2,6 +2,7 @@
 #include "core/tessellation.h"
 
 #include "core/flatten_internal.h"
+#include "core/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,7 +65,7 @@ Status TessellatedCurve::flattenSegment(std::size_t k, Polyline& out) {
     const BezierSegment s = m_curve.bezierSegment(k);
     const double eps = m_tolerance - floatRounding(s);
     if (eps < 0.5 * m_tolerance)
-        return makeError("tolerance " + std::to_string(m_tolerance) + " is below float32 resolution at the " +
+        return makeError("tolerance " + formatNumber(m_tolerance) + " is below float32 resolution at the " +
                          "coordinates of segment " + std::to_string(k));
     return m_scratch->flattener.flatten(std::span<const BezierSegment>(&s, 1), eps, m_options, out);
 }

@@ -3,6 +3,7 @@
 
 #include "core/convert.h"
 #include "core/knot_insertion.h"
+#include "core/number_format.h"
 #include "core/split_curve.h"
 #include "model/joints.h"
 
@@ -27,15 +28,8 @@ bool hasDegree(CurveType t) {
 }
 bool hasKnots(CurveType t) { return t == CurveType::BSpline || t == CurveType::Nurbs; }
 
-std::string num(double v) {
-    std::string s = std::to_string(v);
-    // to_string gives 6 decimals; trim the zeros so messages read "t = 2", "t = 0.5".
-    if (s.find('.') != std::string::npos) {
-        s.erase(s.find_last_not_of('0') + 1);
-        if (s.back() == '.') s.pop_back();
-    }
-    return s;
-}
+// Shortest round-trip form, so that a t the user typed reads back exactly as typed ("t = 1e-07").
+std::string num(double v) { return core::formatNumber(v); }
 
 Error onlyFor(const char* what, const char* families) {
     return core::makeError(std::string(what) + " apply to " + families + " curves only");

@@ -3,6 +3,7 @@
 #include "model/split_edits.h"
 
 #include "core/split_curve.h"
+#include "core/number_format.h"
 
 #include <algorithm>
 
@@ -39,7 +40,7 @@ CutPieces openAt(const CurveSpec& s, std::size_t a) {
 Result<CutPieces> cutAt(const core::Curve& curve, double t) {
     const core::Interval dom = curve.domain();
     if (!std::isfinite(t) || t <= dom.t0 || t >= dom.t1)
-        return core::makeError("t = " + std::to_string(t) + " is not inside the curve's domain: " +
+        return core::makeError("t = " + core::formatNumber(t) + " is not inside the curve's domain: " +
                                "a curve is cut between its ends");
     const CurveSpec& spec = curve.spec();
     if (!spec.closed) {

@@ -119,6 +119,22 @@ TEST_F(Cli, BadInputExitsOneWithOneLine) {
     EXPECT_EQ(run({"check", (m_dir / "none.json").string()}).code, 1);
 }
 
+TEST_F(Cli, ToleranceErrorsPrintTheShortestNumber) {
+    // Coordinates up to 500 need a tolerance of at least 5e-7: 1e-12 is refused by the flattener,
+    // and its message must show the number in shortest round-trip form (not "0.000000"; to_chars
+    // writes 0.0001 as "1e-04", one character shorter).
+    const Outcome tiny = run({"sample", doc(), "--tolerance", "1e-12"});
+    EXPECT_EQ(tiny.code, 1);
+    EXPECT_EQ(tiny.err, "curvedit sample: " + doc() + ": curve \"arch\": tolerance 1e-12 is below what double precision "
+                        "can prove at coordinates up to 500 (needs >= 1e-9 of them)\n");
+    io::test::writeText(m_dir / "far.json", R"({"format": "curvedit", "version": 1, "curves": [
+      {"name": "far", "type": "polyline", "points": [[0,0],[1234567.5,0]]}]})");
+    const Outcome far = run({"sample", (m_dir / "far.json").string(), "--tolerance", "0.0001"});
+    EXPECT_EQ(far.code, 1);
+    EXPECT_NE(far.err.find("tolerance 1e-04 is below what double precision can prove at coordinates up to 1234567.5"),
+              std::string::npos) << far.err;
+}
+
 TEST_F(Cli, UsageErrorsExitTwo) {
     EXPECT_EQ(run({"sample", doc()}).code, 2);  // neither --count nor --tolerance
     EXPECT_EQ(run({"sample", doc(), "--count", "3", "--tolerance", "1"}).code, 2);
