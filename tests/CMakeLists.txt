@@ -23,6 +23,11 @@ function(curvedit_tests layer lib)
     target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${_target} PRIVATE
       CURVEDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CURVEDIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    if(CURVEDIT_SANITIZE)
+      # Reruns a test only when LeakSanitizer's tracer itself crashed (see the script).
+      set_target_properties(${_target} PROPERTIES
+        CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_retry.sh)
+    endif()
     gtest_discover_tests(${_target} DISCOVERY_MODE PRE_TEST
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES TIMEOUT 300)
   endforeach()
