@@ -2,6 +2,7 @@
 // measurement of a polyline's two-sided deviation.
 #include "core/flatten.h"
 
+#include "core/flatten_chord.h"
 #include "core/flatten_internal.h"
 #include "core/number_format.h"
 
@@ -29,6 +30,7 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
     p.first.clear();
     p.t0.clear();
     p.t1.clear();
+    p.formError.clear();
     p.scale = 0.0;
     p.first.push_back(0);
     for (std::size_t s = 0; s < segments.size(); ++s) {
@@ -92,6 +94,16 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
         }
         p.t0.push_back(seg.t0);
         p.t1.push_back(seg.t1);
+        // Homogeneous magnitude; for rational segments the error of w, times up to |point|, adds.
+        double magnitude = 0.0, wMin = std::numeric_limits<double>::infinity(), reach = 0.0;
+        for (std::size_t i = p.first[s]; i < p.ctrl.size(); ++i) {
+            const Vec3 h = p.ctrl[i];
+            magnitude = std::max({magnitude, std::abs(h.x), std::abs(h.y), std::abs(h.z)});
+            wMin = std::min(wMin, h.z);
+            reach = std::max(reach, glm::length(project(h)));
+        }
+        p.formError.push_back(std::sqrt(2.0) * powerFormError(n - 1, seg.rational() ? magnitude * (1.0 + reach) : magnitude,
+                                                              seg.rational() ? wMin : 1.0));
     }
     std::size_t maxN = 0;
     for (std::size_t s = 0; s + 1 < p.first.size(); ++s) maxN = std::max(maxN, p.first[s + 1] - p.first[s]);
@@ -292,63 +304,6 @@ Vec2 pointOf(const Prepared& p, std::size_t s, double u, Vec3* scratch) {
     return project(pointAt(p.ctrl.data() + p.first[s], n, u, scratch));
 }
 
-namespace {
-
-// Roots of k2 u^2 + k1 u + k0 inside (lo, hi), appended to r (at most two).
-int rootsInside(double k2, double k1, double k0, double lo, double hi, double* r) {
-    int count = 0;
-    auto keep = [&](double u) {
-        if (u > lo && u < hi) r[count++] = u;
-    };
-    const double scale = std::max({std::abs(k2), std::abs(k1), std::abs(k0)});
-    if (!(scale > 0.0)) return 0;
-    if (std::abs(k2) <= 1e-14 * scale) {
-        if (k1 != 0.0) keep(-k0 / k1);
-        return count;
-    }
-    const double disc = k1 * k1 - 4.0 * k2 * k0;
-    if (disc < 0.0) return 0;
-    const double q = -0.5 * (k1 + std::copysign(std::sqrt(disc), k1));
-    keep(q / k2);
-    if (q != 0.0) keep(k0 / q);
-    return count;
-}
-
-}  // namespace
-
-double closedChordDeviation(const ClosedForm& c, double ua, double ub, Vec2 a, Vec2 b) {
-    const Vec2 d = b - a;
-    const double l2 = glm::dot(d, d);
-    if (!(l2 > 0.0)) return -1.0;
-    // Signed distance to the line times |d| and projection times |d|^2: N/W and S/W with
-    // N = cross(d, (X, Y) - a W), S = dot(d, (X, Y) - a W).
-    double n[4], sp[4], w[4];
-    for (int k = 0; k < 4; ++k) {
-        const Vec2 v = Vec2(c.h[k]) - a * c.h[k].z;
-        n[k] = cross(d, v), sp[k] = glm::dot(d, v), w[k] = c.h[k].z;
-    }
-    auto horner = [](const double* f, double u) { return ((f[3] * u + f[2]) * u + f[1]) * u + f[0]; };
-    // F'W - FW' = sum over i + j - 1 = m of (i - j) f_i w_j; of degree <= 2 here (see ClosedForm).
-    auto derivative = [&](const double* f, double* g) {
-        g[0] = g[1] = g[2] = 0.0;
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j)
-                if (i + j >= 1 && i + j <= 3) g[i + j - 1] += (i - j) * f[i] * w[j];
-    };
-    double g[3], roots[2];
-    derivative(sp, g);
-    const double slack = 1e-12 * l2;
-    for (int i = 0, m = rootsInside(g[2], g[1], g[0], ua, ub, roots); i < m; ++i) {
-        const double s = horner(sp, roots[i]) / horner(w, roots[i]);
-        if (s < -slack || s > l2 + slack) return -1.0;
-    }
-    auto dist = [&](double u) { return std::abs(horner(n, u) / horner(w, u)); };
-    double worst = std::max(dist(ua), dist(ub));
-    derivative(n, g);
-    for (int i = 0, m = rootsInside(g[2], g[1], g[0], ua, ub, roots); i < m; ++i) worst = std::max(worst, dist(roots[i]));
-    return worst / std::sqrt(l2);
-}
-
 bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Vec2 b, double eps,
                   std::vector<Vec3>& work) {
     const std::size_t need = (2 * static_cast<std::size_t>(kMaxProofDepth) + 3) * n;
@@ -375,9 +330,26 @@ Status checkTolerance(double tolerance, double scale) {
 struct Vertex {
     std::size_t seg = 0;
     double u = 0.0;
-    double measure = 0.0;  // cumulative I along the run
-    Vec2 p;
+    Vec2 p{0.0};
 };
+
+namespace {
+
+/// The deviation of a whole chord: the largest over its pieces.
+struct ChordDeviation {
+    double estimate = 0.0;  ///< what placement goes by (exact where the pieces are closed forms)
+    double bound = 0.0;     ///< an upper bound of the distance to the chord segment, if proven
+    bool proven = true;     ///< false when some piece has no bound here (subdivision proof then)
+};
+
+// Samples per piece in the placement of sampled (degree >= 4) pieces, and in their second try.
+constexpr int kSearchIntervals = 8;
+constexpr int kProofIntervals = 32;
+// A placement trial whose deviation lands in [kAccept, 1] * target ends the search.
+constexpr double kAccept = 0.95;
+constexpr double kMaxChords = 1e8;
+
+}  // namespace
 
 class RunFlattener {
 public:
@@ -386,211 +358,280 @@ public:
         m_eps = eps;
         m_certify = eps * kCertifyFraction;
         m_options = options;
+        m_chords = 0;
         if (m_scratch.size() < prep.maxControls + 1) m_scratch.resize(prep.maxControls + 1);
     }
 
-    // Flattens segments [sb, se) (G1 inside) and appends vertices (the first one too).
-    Status run(std::size_t sb, std::size_t se, Polyline& out) {
-        buildTable(sb, se);
-        const double total = m_is.back();
-        const double step = std::sqrt(8.0 * m_eps * m_options.placementFraction);
-        if (!(total / step <= 1e8)) return makeError("flattening would need more than 1e8 chords at this tolerance");
-        Vertex cur = at(0);
-        const Vertex last = at(m_is.size() - 1);
-        append(cur, out);
-        double ratio = 1.0;  // length of the last chord in units of step: the next first guess
+    // Flattens segments [sb, se) (G1 inside) and appends its vertices, the first one only if
+    // withFirst (a run that continues the previous one shares its vertex).
+    Status run(std::size_t sb, std::size_t se, bool withFirst, Polyline& out) {
+        m_end = se;
+        m_taylorSeg = kNone;
+        Vertex cur = make(sb, 0.0);
+        const Vertex last = make(se - 1, 1.0);
+        if (withFirst) append(cur, out);
+        const double target = m_eps * m_options.placementFraction;
+        double len = firstGuess(sb, target);
         while (cur.seg != last.seg || cur.u < last.u) {
-            bool proven = false;
-            const Vertex next = reach(cur, last, total, step, ratio, proven);
-            if (next.measure > cur.measure) ratio = std::clamp((next.measure - cur.measure) / step, 0.05, 20.0);
+            ChordDeviation dev;
+            Vertex next = reach(cur, last, target, len, dev);
             m_pending.clear();
             m_pending.push_back(next);
+            bool known = true;  // dev belongs to the chord cur -> m_pending.back()
             while (!m_pending.empty()) {
                 const Vertex end = m_pending.back();
-                // A chord that reach() measured exactly (closed forms only) is proven already.
-                if ((proven && m_pending.size() == 1) || chordOk(cur, end)) {
+                if (known ? chordOk(cur, end, dev) : chordOk(cur, end)) {
+                    if (++m_chords > kMaxChords)
+                        return makeError("flattening would need more than 1e8 chords at this tolerance");
                     append(end, out);
                     cur = end;
                     m_pending.pop_back();
                 } else {
                     m_pending.push_back(middle(cur, end));
                 }
+                known = false;
             }
         }
         return Ok{};
     }
 
 private:
-    // The greedy step: from `from`, the farthest vertex (in the run's measure I) whose chord's
-    // sampled deviation stays within placementFraction * eps. The parabola estimate gives the
-    // first guess (the previous chord's length); each further guess rescales the length by the
-    // deviation found, as deviation grows like length^2 on arcs (length^3 across inflections),
-    // kept inside the bracket of lengths already known to pass and to fail.
-    Vertex reach(const Vertex& from, const Vertex& last, double total, double step, double ratio, bool& proven) {
-        const double target = m_eps * m_options.placementFraction;
-        const double room = total - from.measure;
-        double pass = 0.0, fail = std::numeric_limits<double>::infinity();
-        Vertex best = from;
-        bool found = false;
-        double len = ratio * step;
-        double prevLen = 0.0, prevE = 0.0;
-        for (int it = 0; it < 8; ++it) {
-            const bool toEnd = len >= room;
-            const Vertex v = toEnd ? last : byMeasure(from.measure + len);
-            if (toEnd) len = room;
-            bool exact = false;
-            const double e = sampledDeviation(from, v, &exact);
-            if (e <= target) {
-                pass = len;
-                best = v;
-                found = true;
-                proven = exact && e <= m_certify;
-                if (toEnd || e >= 0.95 * target) break;
-            } else {
-                fail = len;
-            }
-            // Aim inside the window. The growth exponent is fitted to the last two
-            // measurements once there are two (secant in log-log), else assumed: 2 when
-            // shrinking, 3 (cautious) when growing.
-            double power = e > target ? 2.0 : 3.0;
-            if (prevLen > 0.0 && prevE > 0.0 && e > 0.0 && prevLen != len) {
-                const double fitted = std::log(e / prevE) / std::log(len / prevLen);
-                if (std::isfinite(fitted)) power = std::clamp(fitted, 1.5, 4.0);
-            }
-            double next = e > 0.0 ? len * std::pow(0.975 * target / e, 1.0 / power) : 4.0 * len;
-            prevLen = len, prevE = e;
-            next = std::min(next, 4.0 * len);
-            if (!(next > pass && next < fail)) next = std::isfinite(fail) ? 0.5 * (pass + fail) : 2.0 * len;
-            len = next;
-        }
-        if (found) return best;
-        // Nothing passed: shrink until something does (the proof and split below still decide).
-        for (int it = 0; it < 60 && len > 0.0; ++it) {
-            len *= 0.5;
-            const Vertex v = byMeasure(from.measure + len);
-            if (sampledDeviation(from, v, nullptr) <= target || it == 59) return v.measure > from.measure ? v : middle(from, last);
-        }
-        return middle(from, last);
+    static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+    enum class Kind { Cubic, Conic, Polynomial, Other };
+    Kind kind(std::size_t s) const {
+        const std::size_t n = count(s);
+        if (m_prep->hasPower[s]) return n <= 4 ? Kind::Cubic : Kind::Polynomial;
+        if (m_prep->hasClosed[s]) return Kind::Conic;
+        return Kind::Other;
     }
 
     const Vec3* ctrl(std::size_t s) const { return m_prep->ctrl.data() + m_prep->first[s]; }
     std::size_t count(std::size_t s) const { return m_prep->first[s + 1] - m_prep->first[s]; }
 
-    // The run's table of (segment, u, I): I from the run's start, adaptive in each segment.
-    void buildTable(std::size_t sb, std::size_t se) {
-        m_us.clear();
-        m_is.clear();
-        m_seg.clear();
-        const double tol = 0.01 * std::sqrt(8.0 * m_eps);
-        double acc = 0.0;
-        for (std::size_t s = sb; s < se; ++s) {
-            m_us.push_back(0.0);
-            m_is.push_back(acc);
-            acc += integrateDensity(ctrl(s), count(s), tol, m_scratch.data(), &m_us, &m_is, acc, false,
-                                    m_prep->hasClosed[s] ? &m_prep->closed[s] : nullptr);
-            m_seg.resize(m_us.size(), s);
+    // Length of the parameter stretch a -> b, counting a whole segment as 1.
+    static double distance(const Vertex& a, const Vertex& b) {
+        return static_cast<double>(b.seg - a.seg) + (b.u - a.u);
+    }
+
+    Vertex make(std::size_t s, double u) {
+        Vertex v;
+        v.seg = s;
+        v.u = u;
+        // Polynomials by Horner on their power form (no division: the next trial waits for it).
+        if (u > 0.0 && u < 1.0 && m_prep->hasPower[s]) {
+            const Vec2* c = m_prep->power.data() + m_prep->first[s];
+            Vec2 acc(0.0);
+            for (std::size_t k = count(s); k-- > 0;) acc = acc * u + c[k];
+            v.p = acc;
+        } else {
+            v.p = pointOf(*m_prep, s, u, m_scratch.data());
         }
+        return v;
     }
 
-    // Largest distance from the chord ab of a few samples of its sub-arc (an estimate).
-    // (Exact on polynomial parts of degree <= 3 whose projection stays on the chord.)
-    double sampledDeviation(const Vertex& a, const Vertex& b, bool* exact) {
-        constexpr int kSamples = 7;
-        double worst = 0.0;
-        if (exact) *exact = true;
-        forEachPart(a, b, [&](std::size_t s, double ua, double ub, double e) {
-            if (e >= 0.0) {
-                worst = std::max(worst, e);
-                return true;
-            }
-            if (exact) *exact = false;
+    // The vertex `len` on from `from` (in the units of distance()), at most the run's end.
+    Vertex advance(const Vertex& from, double len) {
+        std::size_t s = from.seg;
+        double u = from.u + len;
+        while (u > 1.0 && s + 1 < m_end) u -= 1.0, ++s;
+        return make(s, std::min(u, 1.0));
+    }
+
+    Vertex middle(const Vertex& a, const Vertex& b) { return advance(a, 0.5 * distance(a, b)); }
+
+    // First chord length of a run: the parabola estimate at its start, sqrt(8 target) of the
+    // measure sqrt(kappa) ds (then each chord starts from the length of the one before).
+    double firstGuess(std::size_t s, double target) {
+        const Jet j = jetAt(ctrl(s), count(s), 0.0, m_scratch.data());
+        const double f = sqrtCurvatureDensity(j);
+        const double len = f > 0.0 ? std::sqrt(8.0 * target) / f : 1.0;
+        return std::clamp(len, 1e-9, 1.0);
+    }
+
+    // The local power coefficients of segment s from u0 over delta (see flatten_chord.h): from
+    // the Taylor shift at the chord's start (kept while the start stays), or the segment's own
+    // power form when u0 = 0.
+    template <class T>
+    const T* taylorAt(std::size_t s, double u0, const T* power, std::size_t n, T* cache) {
+        if (u0 == 0.0) return power;
+        if (m_taylorSeg != s || m_taylorU != u0) {
+            std::copy(power, power + n, cache);
+            taylorShift(cache, n, u0);
+            m_taylorSeg = s, m_taylorU = u0;
+        }
+        return cache;
+    }
+
+    template <class T>
+    static void scaled(const T* t, std::size_t n, double delta, T* e) {
+        double f = 1.0;
+        for (std::size_t k = 0; k < n; ++k, f *= delta) e[k] = t[k] * f;
+    }
+
+    // The deviation of the piece [ua, ub] of segment s from the chord, with the proof's bound
+    // (formError included) where the piece has a closed form or a power form.
+    // exact: cubics by their exact form rather than sampled (the proof's second try).
+    void piece(std::size_t s, double ua, double ub, const Chord& c, int intervals, ChordDeviation& out,
+               bool exact = false) {
+        const std::size_t n = count(s);
+        const double delta = ub - ua;
+        PieceDeviation pd;
+        switch (kind(s)) {
+        case Kind::Cubic: {
+            Vec2 e[4]{Vec2(0.0), Vec2(0.0), Vec2(0.0), Vec2(0.0)};
+            scaled(taylorAt(s, ua, m_prep->power.data() + m_prep->first[s], n, m_taylor2), n, delta, e);
+            pd = exact ? cubicPieceDeviation(e, c) : cubicPieceSampled(e, c);
+            break;
+        }
+        case Kind::Conic: {
+            Vec3 e[3]{Vec3(0.0), Vec3(0.0), Vec3(0.0)};
+            scaled(taylorAt(s, ua, m_prep->closed[s].h, 3, m_taylor3), 3, delta, e);
+            pd = conicPieceDeviation(e, c);
+            break;
+        }
+        case Kind::Polynomial: {
+            Vec2 e[kMaxPowerDegree + 1];
+            scaled(taylorAt(s, ua, m_prep->power.data() + m_prep->first[s], n, m_taylor2), n, delta, e);
+            pd = polynomialPieceDeviation(e, n, c, intervals);
+            break;
+        }
+        case Kind::Other: {
+            // Rational of degree >= 3: a few samples to go by; the subdivision proof decides.
+            constexpr int kSamples = 7;
+            double worst = 0.0;
             for (int j = 1; j <= kSamples; ++j) {
-                const double u = ua + (ub - ua) * j / (kSamples + 1.0);
-                worst = std::max(worst, distanceToSegment(pointOf(s, u), a.p, b.p));
+                const Vec2 q = pointOf(*m_prep, s, ua + delta * j / (kSamples + 1.0), m_scratch.data());
+                worst = std::max(worst, distanceToSegment(q, c.a, c.a + c.d));
             }
-            return true;
-        });
-        return worst;
+            out.estimate = std::max(out.estimate, worst);
+            out.proven = false;
+            return;
+        }
+        }
+        out.estimate = std::max(out.estimate, pd.line + pd.overshoot);
+        out.bound = std::max(out.bound, pd.lineBound + pd.overshoot + m_prep->formError[s]);
     }
 
-    // Calls fn(s, ua, ub, e) for each segment part [ua, ub] of the chord ab's sub-arc, with e its
-    // closed-form deviation or -1 where there is none; stops (returning false) when fn does.
+    // Calls fn(s, ua, ub) for each segment piece [ua, ub] of the chord a -> b.
     template <class Fn>
-    bool forEachPart(const Vertex& a, const Vertex& b, Fn fn) {
+    static bool forEachPiece(const Vertex& a, const Vertex& b, Fn fn) {
         for (std::size_t s = a.seg; s <= b.seg; ++s) {
             const double ua = s == a.seg ? a.u : 0.0;
             const double ub = s == b.seg ? b.u : 1.0;
-            if (!(ub > ua)) continue;
-            const double e = m_prep->hasClosed[s] ? closedChordDeviation(m_prep->closed[s], ua, ub, a.p, b.p) : -1.0;
-            if (!fn(s, ua, ub, e)) return false;
+            if (ub > ua && !fn(s, ua, ub)) return false;
         }
         return true;
     }
 
-    Vec2 pointOf(std::size_t s, double u) { return flat::pointOf(*m_prep, s, u, m_scratch.data()); }
-
-    Vertex make(std::size_t s, double u, double measure) {
-        Vertex v;
-        v.seg = s;
-        v.u = u;
-        v.measure = measure;
-        v.p = pointOf(s, u);
-        return v;
-    }
-
-    Vertex at(std::size_t entry) { return make(m_seg[entry], m_us[entry], m_is[entry]); }
-
-    // The position where the run's measure reaches `target` (linear between table entries).
-    Vertex byMeasure(double target) {
-        auto it = std::upper_bound(m_is.begin(), m_is.end(), target);
-        if (it == m_is.end()) return at(m_is.size() - 1);
-        std::size_t e = static_cast<std::size_t>(it - m_is.begin());
-        if (e == 0) return at(0);
-        const std::size_t a = e - 1;
-        if (m_seg[a] != m_seg[e]) return at(e);
-        const double span = m_is[e] - m_is[a];
-        const double f = span > 0.0 ? (target - m_is[a]) / span : 0.0;
-        return make(m_seg[e], m_us[a] + f * (m_us[e] - m_us[a]), target);
-    }
-
-    // The measure at a position (the same linear table, forwards).
-    double measureAt(std::size_t s, double u) const {
-        // Entries of segment s are contiguous and sorted by u.
-        auto first = std::lower_bound(m_seg.begin(), m_seg.end(), s);
-        auto last = std::upper_bound(m_seg.begin(), m_seg.end(), s);
-        const std::size_t b = static_cast<std::size_t>(first - m_seg.begin());
-        const std::size_t e = static_cast<std::size_t>(last - m_seg.begin());
-        auto it = std::upper_bound(m_us.begin() + static_cast<std::ptrdiff_t>(b), m_us.begin() + static_cast<std::ptrdiff_t>(e), u);
-        std::size_t k = static_cast<std::size_t>(it - m_us.begin());
-        if (k >= e) return m_is[e - 1];
-        if (k == b) return m_is[b];
-        const double f = (u - m_us[k - 1]) / (m_us[k] - m_us[k - 1]);
-        return m_is[k - 1] + f * (m_is[k] - m_is[k - 1]);
-    }
-
-    static double position(const Vertex& v) { return static_cast<double>(v.seg) + v.u; }
-
-    Vertex middle(const Vertex& a, const Vertex& b) {
-        if (b.measure - a.measure > 1e-12 * (1.0 + b.measure)) {
-            Vertex m = byMeasure(0.5 * (a.measure + b.measure));
-            if (position(m) > position(a) && position(m) < position(b)) return m;
+    ChordDeviation deviation(const Vertex& a, const Vertex& b, int intervals) {
+        ChordDeviation out;
+        Chord c;
+        c.a = a.p, c.d = b.p - a.p;
+        c.dd = glm::dot(c.d, c.d), c.len = std::sqrt(c.dd);
+        if (!(c.dd > 0.0)) {
+            // A chord of no length (a closed loop, a constant piece): only the subdivision proof
+            // measures the distance to a point. Place it by the largest control distance.
+            forEachPiece(a, b, [&](std::size_t s, double, double) {
+                for (std::size_t i = 0; i < count(s); ++i)
+                    out.estimate = std::max(out.estimate, glm::length(project(ctrl(s)[i]) - a.p));
+                return true;
+            });
+            out.proven = false;
+            return out;
         }
-        // No curvature to go by (a straight but non-monotone stretch): halve the parameter.
-        double pos = 0.5 * (position(a) + position(b));
-        std::size_t s = std::min(static_cast<std::size_t>(pos), b.seg);
-        s = std::max(s, a.seg);
-        const double u = std::clamp(pos - static_cast<double>(s), 0.0, 1.0);
-        return make(s, u, measureAt(s, u));
+        forEachPiece(a, b, [&](std::size_t s, double ua, double ub) {
+            piece(s, ua, ub, c, intervals, out);
+            return true;
+        });
+        return out;
     }
 
-    bool chordOk(const Vertex& a, const Vertex& b) {
+    // The greedy step: from `from`, the farthest vertex whose chord's deviation stays within
+    // target. `len` comes in as the first guess (the last chord's length, rescaled by how much of
+    // the target it used) and goes out as the guess for the next chord. Each further guess
+    // rescales the length by the deviation found, as deviation grows like length^2 on arcs
+    // (length^3 across inflections), kept inside the bracket of lengths known to pass and fail.
+    Vertex reach(const Vertex& from, const Vertex& last, double target, double& len, ChordDeviation& dev) {
+        const double room = distance(from, last);
+        const double aim = 0.975 * target;
+        double pass = 0.0, fail = std::numeric_limits<double>::infinity();
+        Vertex best = from;
+        bool found = false;
+        double l = std::min(len, room);
+        double prevLen = 0.0, prevE = 0.0;
+        for (int it = 0; it < 8; ++it) {
+            const bool toEnd = l >= room;
+            if (toEnd) l = room;
+            const Vertex v = toEnd ? last : advance(from, l);
+            const ChordDeviation d = deviation(from, v, kSearchIntervals);
+            const double e = d.estimate;
+            if (e <= target) {
+                pass = l, best = v, dev = d, found = true;
+                if (toEnd || e >= kAccept * target) break;
+            } else {
+                fail = l;
+            }
+            // The growth exponent is fitted to the last two trials once there are two, else
+            // assumed: 2 when shrinking, 3 (cautious) when growing.
+            double next = 4.0 * l;
+            if (e > 0.0) {
+                double power = e > target ? 2.0 : 3.0;
+                if (prevLen > 0.0 && prevE > 0.0 && prevLen != l) {
+                    const double fitted = std::log(e / prevE) / std::log(l / prevLen);
+                    if (std::isfinite(fitted)) power = std::clamp(fitted, 1.5, 4.0);
+                }
+                next = power == 2.0 ? l * std::sqrt(aim / e) : l * std::pow(aim / e, 1.0 / power);
+            }
+            prevLen = l, prevE = e;
+            next = std::min(next, 4.0 * l);
+            if (!(next > pass && next < fail)) next = std::isfinite(fail) ? 0.5 * (pass + fail) : 2.0 * l;
+            l = next;
+        }
+        if (found) {
+            // A chord that landed in the window keeps its length for the next one: then the next
+            // chord does not wait for this one's deviation, and the processor overlaps the two.
+            if (dev.estimate < kAccept * target)
+                len = dev.estimate > 0.0 ? pass * std::clamp(std::sqrt(aim / dev.estimate), 0.5, 2.0) : 2.0 * pass;
+            else
+                len = pass;
+            return best;
+        }
+        // Nothing passed: shrink until something does (the proof and split below still decide).
+        for (int it = 0; it < 60 && l > 0.0; ++it) {
+            l *= 0.5;
+            const Vertex v = advance(from, l);
+            dev = deviation(from, v, kSearchIntervals);
+            if (dev.estimate <= target || it == 59) {
+                len = l;
+                return v;
+            }
+        }
+        dev = deviation(from, last, kSearchIntervals);
+        return last;
+    }
+
+    // Proves the chord a -> b within eps (certify) with its deviation measured at placement:
+    // the closed forms' bound, else the sampled pieces' bound at more samples, else the
+    // subdivision proof, piece by piece.
+    bool chordOk(const Vertex& a, const Vertex& b, const ChordDeviation& dev) {
+        if (dev.proven && dev.bound <= m_certify) return true;
         // Below ~1e-13 of a segment's parameter there is nothing left to split.
-        if (position(b) - position(a) < 1e-13 * (1.0 + position(b))) return true;
-        return forEachPart(a, b, [&](std::size_t s, double ua, double ub, double e) {
-            if (e >= 0.0) return e <= m_certify;
+        if (distance(a, b) < 1e-13 * (1.0 + static_cast<double>(b.seg))) return true;
+        Chord c;
+        c.a = a.p, c.d = b.p - a.p;
+        c.dd = glm::dot(c.d, c.d), c.len = std::sqrt(c.dd);
+        return forEachPiece(a, b, [&](std::size_t s, double ua, double ub) {
+            if (c.dd > 0.0 && kind(s) != Kind::Other) {
+                ChordDeviation one;
+                piece(s, ua, ub, c, kind(s) == Kind::Polynomial ? kProofIntervals : kSearchIntervals, one, true);
+                if (one.bound <= m_certify) return true;
+            }
             return subArcWithin(ctrl(s), count(s), ua, ub, a.p, b.p, m_certify, m_work);
         });
     }
+
+    bool chordOk(const Vertex& a, const Vertex& b) { return chordOk(a, b, deviation(a, b, kSearchIntervals)); }
 
     void append(const Vertex& v, Polyline& out) {
         out.points.push_back(v.p);
@@ -601,15 +642,20 @@ private:
     double m_eps = 1.0;
     double m_certify = 1.0;
     FlattenOptions m_options;
+    std::size_t m_end = 0;  // the run's end segment
+    double m_chords = 0.0;
+    // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).
+    std::size_t m_taylorSeg = kNone;
+    double m_taylorU = 0.0;
+    Vec2 m_taylor2[kMaxPowerDegree + 1];
+    Vec3 m_taylor3[3];
     std::vector<Vec3> m_scratch;
     std::vector<Vec3> m_work;
-    std::vector<double> m_us, m_is;
-    std::vector<std::size_t> m_seg;
     std::vector<Vertex> m_pending;
 };
 
-std::vector<Run> splitRuns(const Prepared& p) {
-    std::vector<Run> runs;
+void splitRuns(const Prepared& p, std::vector<Run>& runs) {
+    runs.clear();
     const std::size_t count = p.t0.size();
     std::size_t begin = 0;
     for (std::size_t s = 1; s <= count; ++s) {
@@ -633,7 +679,6 @@ std::vector<Run> splitRuns(const Prepared& p) {
         }
         runs.push_back({begin, s, false});
     }
-    return runs;
 }
 
 Flattener::Flattener() : m_runs(std::make_unique<RunFlattener>()) {}
@@ -650,19 +695,13 @@ Status Flattener::flatten(std::span<const BezierSegment> segments, double tolera
     if (m_prep.t0.empty()) return Ok{};
     if (Status ok = checkTolerance(tolerance, m_prep.scale); !ok) return ok;
     m_runs->reset(m_prep, tolerance, options);
+    splitRuns(m_prep, m_runList);
     bool jumpBefore = false;
-    for (const Run& r : splitRuns(m_prep)) {
-        m_run.points.clear();
-        m_run.params.clear();
-        if (Status ok = m_runs->run(r.begin, r.end, m_run); !ok) return ok;
+    for (const Run& r : m_runList) {
         // Consecutive runs share their joint vertex unless the curve jumps there.
-        std::size_t from = 0;
-        if (!out.points.empty()) {
-            if (jumpBefore) out.jumps.push_back(out.points.size() - 1);
-            else from = 1;
-        }
-        out.points.insert(out.points.end(), m_run.points.begin() + static_cast<std::ptrdiff_t>(from), m_run.points.end());
-        out.params.insert(out.params.end(), m_run.params.begin() + static_cast<std::ptrdiff_t>(from), m_run.params.end());
+        const bool withFirst = out.points.empty() || jumpBefore;
+        if (!out.points.empty() && jumpBefore) out.jumps.push_back(out.points.size() - 1);
+        if (Status ok = m_runs->run(r.begin, r.end, withFirst, out); !ok) return ok;
         jumpBefore = r.jumpAfter;
     }
     return Ok{};

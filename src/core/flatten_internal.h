@@ -47,6 +47,9 @@ struct Prepared {
     std::vector<char> hasClosed;      ///< polynomial of degree 1..3 or rational of degree 1..2
     std::vector<std::size_t> first;  ///< segment s owns ctrl[first[s] .. first[s+1])
     std::vector<double> t0, t1;      ///< parameter interval of each segment
+    /// Per segment: how far a point computed through its power form (closed or power above,
+    /// Taylor-shifted) can be from the exact curve point, document units (powerFormError).
+    std::vector<double> formError;
     double scale = 0.0;              ///< largest |coordinate| of any control
     std::size_t maxControls = 0;     ///< most controls of one segment (degree + 1)
 };
@@ -93,13 +96,6 @@ void keepRight(Vec3* h, std::size_t n, double u);
 bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Vec2 b, double eps,
                   std::vector<Vec3>& work);
 
-/// The largest distance of c(u), u in [ua, ub], from the segment ab, exactly (the extrema of the
-/// signed distance to the line ab, from the roots of its quadratic N'W - NW'), provided
-/// the sub-arc's projection onto the line stays within ab (checked the same way). Returns -1
-/// when it does not (a loop or cusp reaching past an end), or when a == b: then only the
-/// subdivision proof applies.
-double closedChordDeviation(const ClosedForm& c, double ua, double ub, Vec2 a, Vec2 b);
-
 /// The point at u of prepared segment s: its end controls exactly at u = 0 and 1, else by
 /// Horner on the closed or power form where there is one, else by de Casteljau (scratch: as
 /// pointAt). Shared by the adaptive method and the baselines, so that they are timed alike.
@@ -110,7 +106,8 @@ struct Run {
     std::size_t begin = 0, end = 0;
     bool jumpAfter = false;
 };
-std::vector<Run> splitRuns(const Prepared& p);
+/// The runs of p, into runs (cleared first).
+void splitRuns(const Prepared& p, std::vector<Run>& runs);
 
 class RunFlattener;
 
@@ -128,7 +125,7 @@ public:
 
 private:
     Prepared m_prep;
-    Polyline m_run;
+    std::vector<Run> m_runList;
     std::unique_ptr<RunFlattener> m_runs;
 };
 
