@@ -8,7 +8,7 @@ packages=(build-essential cmake pkg-config git
           libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev
           libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
           libgtest-dev libbenchmark-dev
-          xvfb xauth xdotool imagemagick clang)
+          xvfb xauth xdotool imagemagick clang chromium libxml2-utils inkscape)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
