@@ -4,6 +4,7 @@
 
 #include "app/glfw_input.h"
 
+#include "io/autosave.h"
 #include "ui/editor.h"
 #include "ui/frame.h"
 #include "ui/imgui_setup.h"
@@ -89,6 +90,11 @@ int runWindow(const WindowOptions& options) {
             editor.openBuiltInSample();
             editor.offerUntitledRecovery();
         }
+        // The dialog may sit behind other windows or on a display nobody watches: say it where
+        // scripts and logs see it too.
+        if (const auto& offer = editor.recoveryOffer())
+            std::fprintf(stderr, "curvedit: found %s; the editor offers to recover them\n",
+                         io::describeRecovery(*offer).c_str());
         std::string title = editor.windowTitle();
         glfwSetWindowTitle(window, title.c_str());
 

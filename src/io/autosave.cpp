@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <unistd.h>
 
 namespace curvedit::io {
@@ -138,6 +139,21 @@ std::vector<RecoveryFile> findUntitledRecoveries() {
     }
     std::sort(found.begin(), found.end(), [](const RecoveryFile& a, const RecoveryFile& b) { return a.savedAt > b.savedAt; });
     return found;
+}
+
+std::string savedAtText(std::int64_t unixSeconds) {
+    if (unixSeconds <= 0) return "an unknown time";
+    const std::time_t t = static_cast<std::time_t>(unixSeconds);
+    std::tm local{};
+    char buffer[32];
+    if (!::localtime_r(&t, &local) || std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M:%S", &local) == 0)
+        return "an unknown time";
+    return buffer;
+}
+
+std::string describeRecovery(const RecoveryFile& recovery) {
+    const std::string what = recovery.document ? recovery.document->string() : std::string("an untitled document");
+    return "unsaved changes to " + what + " from " + savedAtText(recovery.savedAt) + " in " + recovery.path.string();
 }
 
 core::Status removeRecovery(const fs::path& recoveryPath) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace curvedit::io {
@@ -46,6 +47,14 @@ std::optional<RecoveryFile> findRecovery(const std::filesystem::path& document);
 
 /// Recovery files of untitled documents in the state directory, newest first.
 std::vector<RecoveryFile> findUntitledRecoveries();
+
+/// When a recovery file was written, as local time "2026-12-13 22:31:05" ("an unknown time" when
+/// the file did not say).
+std::string savedAtText(std::int64_t unixSeconds);
+
+/// One line for logs and the terminal: which document has unsaved changes from when, and where
+/// they are kept ("unsaved changes to /a/b.json from 2026-12-13 22:31:05 in /a/.b.json.recovery").
+std::string describeRecovery(const RecoveryFile& recovery);
 
 /// Deletes a recovery file (after a successful save, or when the user declines it); a missing
 /// file is fine.

@@ -527,10 +527,13 @@ void Editor::drawRecoveryOffer() {
     const io::RecoveryFile offer = *m_recoveryOffer;
     const std::string name = offer.document ? offer.document->filename().string() : std::string("an untitled document");
     ImGui::Text("curvedit did not close normally while %s had unsaved changes.", name.c_str());
-    ImGui::Text("Recover them from %s?", offer.path.filename().string().c_str());
+    ImGui::Text("Recover unsaved changes from %s?", io::savedAtText(offer.savedAt).c_str());
+    ImGui::TextDisabled("They are kept in %s until you choose.", offer.path.filename().string().c_str());
     ImGui::Spacing();
     bool close = false;
-    if (ImGui::Button("Recover", ImVec2(110, 0))) {
+    // Enter takes the default, as in most dialogs: recovering loses nothing, discarding would.
+    if (ImGui::Button("Recover", ImVec2(110, 0)) || ImGui::IsKeyPressed(key::Enter, false) ||
+        ImGui::IsKeyPressed(key::KeypadEnter, false)) {
         close = true;
         auto doc = io::readRecovery(offer.path);
         if (!doc) {

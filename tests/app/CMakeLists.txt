@@ -12,10 +12,21 @@ add_test(NAME app_smoke_xvfb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke_xvfb.sh $<TARGET_FILE:curvedit> ${_example}
           ${CMAKE_CURRENT_BINARY_DIR}/smoke_xvfb)
 set_tests_properties(app_smoke_xvfb PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# Crash recovery with the real window: edit, autosave, kill -9, the offer, Recover, save.
+add_test(NAME app_recovery_xvfb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/recovery_xvfb.sh $<TARGET_FILE:curvedit> ${_example}
+          ${CMAKE_CURRENT_BINARY_DIR}/recovery_xvfb)
+set_tests_properties(app_recovery_xvfb PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+# Every example exported and drawn by headless Chromium (and Inkscape if installed), compared
+# with the curve's sampled points; needs chromium, libxml2-utils and imagemagick, else skipped.
+add_test(NAME app_svg_browser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/svg_browser.sh $<TARGET_FILE:curvedit> ${PROJECT_SOURCE_DIR}/assets/examples
+          ${CMAKE_CURRENT_BINARY_DIR}/svg_browser)
+set_tests_properties(app_svg_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 if(CURVEDIT_SANITIZE)
   # The real window goes through GLX: Mesa's GLX driver leaks 112 bytes from a library it has
   # unloaded by exit (an "unknown module" that no suppression can name). The headless context
-  # pins Mesa to avoid this; the window cannot, so leak checking is off for this one test only
+  # pins Mesa to avoid this; the window cannot, so leak checking is off for the window tests only
   # (ASan's other checks and UBSan stay on).
-  set_tests_properties(app_smoke_xvfb PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(app_smoke_xvfb app_recovery_xvfb PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

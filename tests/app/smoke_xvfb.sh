@@ -52,6 +52,7 @@ if [ "${1:-}" != "--inside" ] && [ "${SMOKE_INSIDE:-}" != 1 ]; then
 fi
 
 # ---- inside Xvfb ---------------------------------------------------------------------------
+. "$(dirname "$0")/x_input.sh"
 DOC=$2
 "$BIN" "$DOC" > "$OUT/app.log" 2>&1 &
 APP=$!
@@ -63,15 +64,7 @@ xdotool mousemove $((W - 1)) $((H - 1))  # park the pointer on the status bar: n
 sleep 2
 import -window root "$OUT/window_before.png"
 
-read -r SX SY < <(awk '/^curve 0 point 2 /{printf "%.0f %.0f\n", $6, $7}' "$OUT/handles_before.txt")
-xdotool mousemove "$SX" "$SY"
-sleep 0.5
-xdotool mousedown 1
-sleep 0.3
-for i in 1 2 3 4 5 6 7 8 9 10; do
-    xdotool mousemove $((SX + 4 * i)) $((SY - 3 * i))
-    sleep 0.05
-done
+press_and_drag "$OUT/handles_before.txt" 0 2 40 -30 || exit 1
 sleep 0.3
 xdotool mouseup 1
 sleep 0.5

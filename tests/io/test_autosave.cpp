@@ -10,6 +10,7 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <ctime>
 #include <sys/stat.h>
 #include <thread>
 
@@ -102,6 +103,30 @@ TEST_F(Autosave, UntitledRecoveriesAreListedNewestFirst) {
     struct stat st {};
     ASSERT_EQ(::stat((m_dir / "state" / "curvedit").c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0700u);
+}
+
+TEST_F(Autosave, TheOfferNamesTheDocumentAndTheTime) {
+    const char* oldTz = std::getenv("TZ");
+    const std::optional<std::string> savedTz = oldTz ? std::optional<std::string>(oldTz) : std::nullopt;
+    ::setenv("TZ", "UTC", 1);
+    ::tzset();
+    EXPECT_EQ(savedAtText(1700000000), "2023-11-14 22:13:20");
+    EXPECT_EQ(savedAtText(0), "an unknown time");
+    const RecoveryFile untitled{m_dir / "state" / "untitled-1.recovery", std::nullopt, 1700000000};
+    EXPECT_EQ(describeRecovery(untitled), "unsaved changes to an untitled document from 2023-11-14 22:13:20 in " +
+                                              (m_dir / "state" / "untitled-1.recovery").string());
+    if (savedTz) ::setenv("TZ", savedTz->c_str(), 1);
+    else ::unsetenv("TZ");
+    ::tzset();
+
+    const auto docPath = m_dir / "docs" / "arch.json";
+    ASSERT_TRUE(writeRecovery(sample(1), docPath, recoveryPathFor(docPath)).ok());
+    const auto found = findRecovery(docPath);
+    ASSERT_TRUE(found);
+    const std::string line = describeRecovery(*found);
+    EXPECT_CONTAINS(line, "unsaved changes to " + std::filesystem::weakly_canonical(docPath).string() + " from ");
+    EXPECT_CONTAINS(line, " in " + recoveryPathFor(docPath).string());
+    EXPECT_EQ(line.find("unknown"), std::string::npos) << line;
 }
 
 TEST_F(Autosave, NotARecoveryFile) {

@@ -1,0 +1,19 @@
+# Shared by the Xvfb tests (sourced): real pointer input through xdotool (XTEST), as a hand
+# would give it, so that the drag goes through X, GLFW, ImGui's backend and the canvas.
+
+# press_and_drag HANDLES CURVE POINT DX DY: presses the button on a control point (its screen
+# position from `curvedit render --print-handles`) and moves by (DX, DY) px in 10 steps, one
+# motion event each; the button stays down (the caller releases it with `xdotool mouseup 1`).
+press_and_drag() {
+    local sx sy i
+    read -r sx sy < <(awk -v c="$2" -v p="$3" '$1 == "curve" && $2 == c && $3 == "point" && $4 == p {printf "%.0f %.0f\n", $6, $7}' "$1")
+    [ -n "$sx" ] || { echo "FAIL: no curve $2 point $3 in $1"; return 1; }
+    xdotool mousemove "$sx" "$sy"
+    sleep 0.5
+    xdotool mousedown 1
+    sleep 0.3
+    for i in 1 2 3 4 5 6 7 8 9 10; do
+        xdotool mousemove $((sx + $4 * i / 10)) $((sy + $5 * i / 10))
+        sleep 0.05
+    done
+}
