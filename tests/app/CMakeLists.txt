@@ -3,8 +3,13 @@ if(NOT TARGET curvedit)
   return()
 endif()
 set(_example ${PROJECT_SOURCE_DIR}/assets/examples/bspline.json)
+# In the sanitizer build a GL-using test goes through sanitizer_retry.sh (see there).
+set(_launcher "")
+if(CURVEDIT_SANITIZE)
+  set(_launcher ${PROJECT_SOURCE_DIR}/tests/sanitizer_retry.sh)
+endif()
 add_test(NAME app_cli_render
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:curvedit> ${_example}
+  COMMAND ${_launcher} ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:curvedit> ${_example}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_render)
 set_tests_properties(app_cli_render PROPERTIES TIMEOUT 120)
 # Needs xvfb, xdotool and imagemagick (Debian packages); exits 77 (skipped) without them.
