@@ -24,8 +24,9 @@ add_test(NAME app_recovery_xvfb
 set_tests_properties(app_recovery_xvfb PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # Every example exported and drawn by headless Chromium (and Inkscape if installed), compared
 # with the curve's sampled points; needs chromium, libxml2-utils and imagemagick, else skipped.
+# It runs curvedit some 40 times, so in the sanitizer build it takes the tracer retry too.
 add_test(NAME app_svg_browser
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/svg_browser.sh $<TARGET_FILE:curvedit> ${PROJECT_SOURCE_DIR}/assets/examples
+  COMMAND ${_launcher} ${CMAKE_CURRENT_SOURCE_DIR}/svg_browser.sh $<TARGET_FILE:curvedit> ${PROJECT_SOURCE_DIR}/assets/examples
           ${CMAKE_CURRENT_BINARY_DIR}/svg_browser)
 set_tests_properties(app_svg_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 if(CURVEDIT_SANITIZE)
