@@ -330,6 +330,7 @@ Status checkTolerance(double tolerance, double scale) {
 struct Vertex {
     std::size_t seg = 0;
     double u = 0.0;
+    double measure = 0.0;  // I from the run's start
     Vec2 p{0.0};
 };
 
@@ -348,6 +349,13 @@ constexpr int kProofIntervals = 32;
 // A placement trial whose deviation lands in [kAccept, 1] * target ends the search.
 constexpr double kAccept = 0.95;
 constexpr double kMaxChords = 1e8;
+// The even steps of the measure are this much shorter than the parabola estimate's for the
+// placement target, so that few chords miss it where the estimate is optimistic.
+constexpr double kStepFraction = 0.9;
+// A placed chord whose bound is below this fraction of the target hands over to the search.
+constexpr double kStretch = 0.7;
+// Chords placed before their proofs run (a failure discards the rest of its batch).
+constexpr double kBatch = 16.0;
 
 }  // namespace
 
@@ -365,37 +373,161 @@ public:
     // Flattens segments [sb, se) (G1 inside) and appends its vertices, the first one only if
     // withFirst (a run that continues the previous one shares its vertex).
     Status run(std::size_t sb, std::size_t se, bool withFirst, Polyline& out) {
-        m_end = se;
+        m_begin = sb, m_end = se;
         m_taylorSeg = kNone;
-        Vertex cur = make(sb, 0.0);
-        const Vertex last = make(se - 1, 1.0);
-        if (withFirst) append(cur, out);
+        buildTable();
+        const double total = m_nodeI.back();
+        const double step = std::sqrt(8.0 * m_eps * m_options.placementFraction * kStepFraction);
+        if (!(total / step <= kMaxChords)) return makeError("flattening would need more than 1e8 chords at this tolerance");
         const double target = m_eps * m_options.placementFraction;
-        double len = firstGuess(sb, target);
+        Vertex cur = make(sb, 0.0, 0.0);
+        const Vertex last = make(se - 1, 1.0, total);
+        if (withFirst) append(cur, out);
         while (cur.seg != last.seg || cur.u < last.u) {
-            ChordDeviation dev;
-            Vertex next = reach(cur, last, target, len, dev);
-            m_pending.clear();
-            m_pending.push_back(next);
-            bool known = true;  // dev belongs to the chord cur -> m_pending.back()
-            while (!m_pending.empty()) {
-                const Vertex end = m_pending.back();
-                if (known ? chordOk(cur, end, dev) : chordOk(cur, end)) {
-                    if (++m_chords > kMaxChords)
-                        return makeError("flattening would need more than 1e8 chords at this tolerance");
-                    append(end, out);
-                    cur = end;
-                    m_pending.pop_back();
-                } else {
-                    m_pending.push_back(middle(cur, end));
+            // Even steps of the measure to the run's end, placed a batch at a time and then
+            // proven: within a pass the chords do not wait for each other, so the processor
+            // overlaps them.
+            const double from = cur.measure;
+            const double chords = std::max(1.0, std::ceil((total - from) / step - 1e-9));
+            const double each = (total - from) / chords;
+            for (double done = 0.0; done < chords;) {
+                const std::size_t batch = static_cast<std::size_t>(std::min<double>(kBatch, chords - done));
+                m_batch.clear();
+                for (std::size_t i = 1; i <= batch; ++i) {
+                    const double k = done + static_cast<double>(i);
+                    m_batch.push_back(k >= chords ? last : byMeasure(from + k * each));
                 }
-                known = false;
+                std::size_t good = 0;
+                double stretch = 0.0;
+                bool failed = false;
+                for (; good < batch; ++good) {
+                    const ChordDeviation dev = deviation(good == 0 ? cur : m_batch[good - 1], m_batch[good], kSearchIntervals);
+                    if (!(dev.proven && dev.bound <= m_certify)) {
+                        failed = true;
+                        break;
+                    }
+                    if (dev.bound < kStretch * target && done + static_cast<double>(good) + 1.0 < chords) {
+                        // Far inside the target (the estimate is pessimistic here, as near a
+                        // cusp): the search reaches farther, from a length scaled by the room left.
+                        stretch = std::sqrt(target / std::max(dev.bound, 1e-3 * target));
+                        break;
+                    }
+                }
+                for (std::size_t i = 0; i < good; ++i)
+                    if (Status ok = take(m_batch[i], cur, out); !ok) return ok;
+                if (failed || stretch > 0.0) {
+                    const double guess = distance(cur, m_batch[good]) * (failed ? 0.75 : stretch);
+                    if (Status ok = repair(cur, last, guess, out); !ok) return ok;
+                    break;  // new even steps from the repaired vertex
+                }
+                done += static_cast<double>(batch);
             }
         }
         return Ok{};
     }
 
 private:
+    // Where the estimate was wrong (curvature changing fast within a chord, an inflection, a
+    // joint): the greedy search for the farthest end within the target, proven, split if need be.
+    // guess: the first length to try.
+    Status repair(Vertex& cur, const Vertex& last, double guess, Polyline& out) {
+        const double target = m_eps * m_options.placementFraction;
+        double len = guess;
+        ChordDeviation dev;
+        Vertex next = reach(cur, last, target, len, dev);
+        m_pending.clear();
+        m_pending.push_back(next);
+        bool known = true;  // dev belongs to the chord cur -> m_pending.back()
+        while (!m_pending.empty()) {
+            const Vertex end = m_pending.back();
+            if (known ? chordOk(cur, end, dev) : chordOk(cur, end)) {
+                if (Status ok = take(end, cur, out); !ok) return ok;
+                m_pending.pop_back();
+            } else {
+                m_pending.push_back(middle(cur, end));
+            }
+            known = false;
+        }
+        return Ok{};
+    }
+
+    Status take(const Vertex& v, Vertex& cur, Polyline& out) {
+        if (++m_chords > kMaxChords) return makeError("flattening would need more than 1e8 chords at this tolerance");
+        append(v, out);
+        cur = v;
+        return Ok{};
+    }
+
+    // Sub-intervals of the measure table per segment: the density varies more within a segment
+    // of higher degree.
+    std::size_t tableIntervals(std::size_t s) const { return count(s) <= 4 ? 8 : 4 * (count(s) - 1); }
+
+    // The run's table of the measure I = integral of sqrt(|kappa|) ds at equally spaced u in each
+    // segment, by the trapezoid rule on the density (a placement estimate: every chord is proven
+    // anyway, so a percent off costs at most a percent of chords), linear in between.
+    void buildTable() {
+        m_nodeFirst.clear();
+        m_nodeI.clear();
+        m_nodeU.clear();
+        m_nodeF.clear();
+        m_nodeSeg.clear();
+        double acc = 0.0;
+        for (std::size_t s = m_begin; s < m_end; ++s) {
+            const std::size_t m = tableIntervals(s);
+            const double h = 1.0 / static_cast<double>(m);
+            m_nodeFirst.push_back(m_nodeI.size());
+            for (std::size_t j = 0; j <= m; ++j) {
+                const double f = density(s, static_cast<double>(j) * h);
+                if (j > 0) acc += 0.5 * (m_nodeF.back() + f) * h;
+                m_nodeI.push_back(acc);
+                m_nodeU.push_back(static_cast<double>(j) * h);
+                m_nodeF.push_back(f);
+                m_nodeSeg.push_back(s);
+            }
+        }
+        m_walk = 0;
+    }
+
+    // sqrt(|kappa|) ds/du of segment s at u.
+    double density(std::size_t s, double u) {
+        Jet j;
+        if (m_prep->hasPower[s]) {
+            const Vec2* c = m_prep->power.data() + m_prep->first[s];
+            Vec2 p(0.0), d1(0.0), d2(0.0);
+            for (std::size_t k = count(s); k-- > 0;) d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
+            j.h = Vec3(p, 1.0), j.d1 = Vec3(d1, 0.0), j.d2 = Vec3(d2, 0.0);
+        } else {
+            j = jetAt(ctrl(s), count(s), u, m_scratch.data());
+        }
+        return sqrtCurvatureDensity(j);
+    }
+
+    // The vertex where the run's measure reaches `target`: within a table interval the density
+    // is taken as linear, so the measure is quadratic in u.
+    Vertex byMeasure(double target) {
+        if (m_walk >= m_nodeI.size() || m_nodeI[m_walk] > target) m_walk = 0;
+        while (m_walk + 1 < m_nodeI.size() && m_nodeI[m_walk + 1] <= target) ++m_walk;
+        if (m_walk + 1 >= m_nodeI.size()) return make(m_end - 1, 1.0, target);
+        const std::size_t k = m_walk;
+        const double h = m_nodeU[k + 1] - m_nodeU[k];
+        const double r = target - m_nodeI[k];
+        const double b = m_nodeF[k] * h, a = 0.5 * (m_nodeF[k + 1] - m_nodeF[k]) * h;
+        // a t^2 + b t = r for t in [0, 1], in the form without cancellation.
+        const double denom = b + std::sqrt(std::max(0.0, b * b + 4.0 * a * r));
+        const double t = denom > 0.0 ? std::min(1.0, 2.0 * r / denom) : 0.5;
+        return make(m_nodeSeg[k], std::min(1.0, m_nodeU[k] + t * h), target);
+    }
+
+    // The measure at a vertex the search placed (the same model, forwards).
+    double measureAt(std::size_t s, double u) const {
+        const std::size_t m = tableIntervals(s);
+        const double x = u * static_cast<double>(m);
+        const std::size_t j = std::min(static_cast<std::size_t>(x), m - 1);
+        const double t = x - static_cast<double>(j), h = 1.0 / static_cast<double>(m);
+        const std::size_t k = m_nodeFirst[s - m_begin] + j;
+        return m_nodeI[k] + m_nodeF[k] * h * t + 0.5 * (m_nodeF[k + 1] - m_nodeF[k]) * h * t * t;
+    }
+
     static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
     enum class Kind { Cubic, Conic, Polynomial, Other };
@@ -414,15 +546,22 @@ private:
         return static_cast<double>(b.seg - a.seg) + (b.u - a.u);
     }
 
-    Vertex make(std::size_t s, double u) {
+    Vertex make(std::size_t s, double u) { return make(s, u, measureAt(s, u)); }
+
+    Vertex make(std::size_t s, double u, double measure) {
         Vertex v;
         v.seg = s;
         v.u = u;
+        v.measure = measure;
         // Polynomials by Horner on their power form (no division: the next trial waits for it).
         if (u > 0.0 && u < 1.0 && m_prep->hasPower[s]) {
             const Vec2* c = m_prep->power.data() + m_prep->first[s];
             Vec2 acc(0.0);
-            for (std::size_t k = count(s); k-- > 0;) acc = acc * u + c[k];
+            if (count(s) == 4) {
+                acc = ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
+            } else {
+                for (std::size_t k = count(s); k-- > 0;) acc = acc * u + c[k];
+            }
             v.p = acc;
         } else {
             v.p = pointOf(*m_prep, s, u, m_scratch.data());
@@ -439,15 +578,6 @@ private:
     }
 
     Vertex middle(const Vertex& a, const Vertex& b) { return advance(a, 0.5 * distance(a, b)); }
-
-    // First chord length of a run: the parabola estimate at its start, sqrt(8 target) of the
-    // measure sqrt(kappa) ds (then each chord starts from the length of the one before).
-    double firstGuess(std::size_t s, double target) {
-        const Jet j = jetAt(ctrl(s), count(s), 0.0, m_scratch.data());
-        const double f = sqrtCurvatureDensity(j);
-        const double len = f > 0.0 ? std::sqrt(8.0 * target) / f : 1.0;
-        return std::clamp(len, 1e-9, 1.0);
-    }
 
     // The local power coefficients of segment s from u0 over delta (see flatten_chord.h): from
     // the Taylor shift at the chord's start (kept while the start stays), or the segment's own
@@ -526,10 +656,7 @@ private:
 
     ChordDeviation deviation(const Vertex& a, const Vertex& b, int intervals) {
         ChordDeviation out;
-        Chord c;
-        c.a = a.p, c.d = b.p - a.p;
-        c.dd = glm::dot(c.d, c.d), c.len = std::sqrt(c.dd);
-        if (!(c.dd > 0.0)) {
+        if (a.p == b.p) {
             // A chord of no length (a closed loop, a constant piece): only the subdivision proof
             // measures the distance to a point. Place it by the largest control distance.
             forEachPiece(a, b, [&](std::size_t s, double, double) {
@@ -538,6 +665,17 @@ private:
                 return true;
             });
             out.proven = false;
+            return out;
+        }
+        const Chord c(a.p, b.p);
+        if (a.seg == b.seg && count(a.seg) == 4 && m_prep->hasPower[a.seg]) {
+            // The common case inline: one piece of a cubic.
+            const Vec2* t = taylorAt(a.seg, a.u, m_prep->power.data() + m_prep->first[a.seg], 4, m_taylor2);
+            const double delta = b.u - a.u;
+            const Vec2 e[4] = {t[0], t[1] * delta, t[2] * (delta * delta), t[3] * (delta * delta * delta)};
+            const PieceDeviation pd = cubicPieceSampled(e, c);
+            out.estimate = pd.line + pd.overshoot;
+            out.bound = pd.lineBound + pd.overshoot + m_prep->formError[a.seg];
             return out;
         }
         forEachPiece(a, b, [&](std::size_t s, double ua, double ub) {
@@ -618,11 +756,10 @@ private:
         if (dev.proven && dev.bound <= m_certify) return true;
         // Below ~1e-13 of a segment's parameter there is nothing left to split.
         if (distance(a, b) < 1e-13 * (1.0 + static_cast<double>(b.seg))) return true;
-        Chord c;
-        c.a = a.p, c.d = b.p - a.p;
-        c.dd = glm::dot(c.d, c.d), c.len = std::sqrt(c.dd);
+        const bool point = a.p == b.p;
+        const Chord c(a.p, point ? a.p + Vec2(1.0, 0.0) : b.p);  // (unused for a point)
         return forEachPiece(a, b, [&](std::size_t s, double ua, double ub) {
-            if (c.dd > 0.0 && kind(s) != Kind::Other) {
+            if (!point && kind(s) != Kind::Other) {
                 ChordDeviation one;
                 piece(s, ua, ub, c, kind(s) == Kind::Polynomial ? kProofIntervals : kSearchIntervals, one, true);
                 if (one.bound <= m_certify) return true;
@@ -642,7 +779,14 @@ private:
     double m_eps = 1.0;
     double m_certify = 1.0;
     FlattenOptions m_options;
-    std::size_t m_end = 0;  // the run's end segment
+    std::size_t m_begin = 0, m_end = 0;  // the run's segments
+    // The measure table; segment s's nodes start at m_nodeFirst[s - m_begin]
+    // (tableIntervals(s) + 1 of them, u = j / tableIntervals(s)).
+    std::vector<std::size_t> m_nodeFirst;
+    // Node k: segment m_nodeSeg[k] at u = m_nodeU[k], measure m_nodeI[k], density m_nodeF[k].
+    std::vector<double> m_nodeI, m_nodeU, m_nodeF;
+    std::vector<std::size_t> m_nodeSeg;
+    std::size_t m_walk = 0;  // byMeasure's last interval (targets mostly increase)
     double m_chords = 0.0;
     // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).
     std::size_t m_taylorSeg = kNone;
@@ -652,6 +796,7 @@ private:
     std::vector<Vec3> m_scratch;
     std::vector<Vec3> m_work;
     std::vector<Vertex> m_pending;
+    std::vector<Vertex> m_batch;
 };
 
 void splitRuns(const Prepared& p, std::vector<Run>& runs) {
@@ -710,9 +855,13 @@ Status Flattener::flatten(std::span<const BezierSegment> segments, double tolera
 }  // namespace flat
 
 Result<Polyline> flatten(std::span<const BezierSegment> segments, double tolerance, FlattenOptions options) {
-    flat::Flattener flattener;
+    // Working memory kept per thread: a renderer flattens many small curves, and a dozen
+    // allocations per call would cost it more than flattening them. Released after big curves.
+    thread_local flat::Flattener flattener;
     Polyline out;
-    if (Status ok = flattener.flatten(segments, tolerance, options, out); !ok) return ok.error();
+    const Status ok = flattener.flatten(segments, tolerance, options, out);
+    if (segments.size() > 4096) flattener = flat::Flattener();
+    if (!ok) return ok.error();
     return out;
 }
 

@@ -15,29 +15,43 @@
 //
 // The method (flatten):
 //  1. Split the curve into runs at corners, cusp joints and gaps; a run is G1 inside.
-//  2. Integrate sqrt(|kappa|) ds over each Bézier segment of a run by adaptive Simpson
-//     quadrature (accuracy tied to eps, so coarse tolerances cost little), giving a table I(t).
-//  3. Place chords greedily: from the last vertex, the farthest end (searched in I, starting at
-//     the previous chord's length, refined by a secant on log(deviation) vs log(length)) whose
-//     deviation stays within placementFraction * eps. Measuring rather than trusting the
-//     estimate matters where curvature changes fast within a chord (C1 joints, the shoulders of
-//     a tall arch): there a chord of the estimated length can be off by 2x either way.
-//  4. Prove every chord, in one of two ways.
-//     Closed form (polynomial segments up to degree 3 and rational ones up to degree 2, i.e.
-//     every cubic and every conic): the signed distance to the chord's line is N(u)/W(u), and
-//     the numerator of its derivative, N'W - NW', is at most quadratic, so its extrema on the
-//     sub-arc are exact; the same for the projection onto the chord, which must stay between
-//     its ends (else the general proof is used).
-//     General (higher degrees, rational cubics and up): the sub-arc is cut out exactly by de
-//     Casteljau, and by the convex hull property (positive weights included) its distance to the
-//     chord *segment* is at most the largest distance of its control points; where that bound is
-//     too loose the sub-arc is halved (branch and bound) until every piece is proven within eps
-//     or a curve point is found beyond eps.
-//     Both bound the distance to the chord segment; since the sub-arc runs from one end of the
+//  2. Tabulate I over each run: the density sqrt(|kappa|) ds/du at 9 equally spaced u per
+//     cubic or conic segment (4 per degree above), trapezoid rule, linear density in between.
+//     This only places chords (step 3); the proof (step 4) does not trust it.
+//  3. Place chords at even steps of I to the run's end, each step sqrt(8 eps f) with f =
+//     placementFraction * 0.9 (the parabola estimate for a deviation f eps), a batch of 16
+//     ends at a time, then prove them; within a batch no chord waits for another's proof.
+//     Where the estimate is wrong (curvature changing fast within a chord: C1 joints, the
+//     shoulders of a tall arch, inflections, near cusps) a chord fails its proof, or proves
+//     far inside the target; from there a greedy search (secant on log deviation vs log length,
+//     bracketed) finds the farthest end whose deviation stays within placementFraction * eps,
+//     and even steps resume after it.
+//  4. Prove every chord on each segment piece it spans. The piece's local power form comes
+//     from a Taylor shift of the segment's power form at the chord's start (once per start; a
+//     trial end only rescales it), and N(v) = cross(b - a, piece(v) - a) is the distance to
+//     the chord's line times |b - a|:
+//     - cubics: N at v = j/8 plus (1/16)^2/2 max |N''| (exact: N'' is linear) bounds max |N|
+//       (the largest value is a critical point, within 1/16 of a sample); about 1.6% above
+//       the exact value on an arc. No square root or division before the comparison.
+//     - conics: the extrema of N/W, exactly, from the roots of the quadratic N'W - NW'.
+//     - polynomials of degree 4..10: samples plus sum k(k-1)|N_k| / (8 m^2) (m = 8, else 32).
+//     - the projection dot(b - a, piece - a) must stay within the chord: a monotone test on
+//       its derivative's power coefficients, else the Bernstein hull, else exact ranges; any
+//       overshoot is added to the bound.
+//     - Horner and Taylor rounding: a bound powerFormError (3^d units of the controls' size
+//       per step) is added too.
+//     Where none of this proves the chord (rational cubics and up, a chord of no length, a
+//     loose bound), the general proof: the sub-arc is cut out exactly by de Casteljau, and by
+//     the convex hull property (positive weights included) its distance to the chord *segment*
+//     is at most the largest distance of its control points; where that bound is too loose the
+//     sub-arc is halved (branch and bound) until every piece is proven within eps or a curve
+//     point is found beyond eps.
+//     All bound the distance to the chord segment; since the sub-arc runs from one end of the
 //     chord to the other, every chord point has a curve point at the same projection no farther
 //     than that: the bound covers both directions. Proofs use eps (1 - 1e-7) against rounding.
-//  5. A chord that fails is split at its middle of I and both halves are proven again.
-// Every vertex lies on the curve (evaluated in double: Horner on the closed forms, de Casteljau
+//  5. A chord the search placed that still fails is split at its parameter middle and both
+//     halves are proven again.
+// Every vertex lies on the curve (evaluated in double: Horner on the power forms, de Casteljau
 // otherwise, segment end points exactly).
 #pragma once
 #include "core/bezier_segment.h"
@@ -64,9 +78,9 @@ struct Polyline {
 
 /// Options of the adaptive method; the defaults are what the benchmark measures.
 struct FlattenOptions {
-    /// Chords are placed for a deviation of this fraction of eps (step 3 above; measured exactly
-    /// on closed forms, at 7 samples per segment otherwise). Lower means fewer failed proofs but
-    /// more chords; the proof in step 4 always uses eps itself.
+    /// Chords are placed for a deviation of this fraction of eps (steps 3 and the search's
+    /// target). Lower means fewer failed proofs but more chords; the proof in step 4 always uses
+    /// eps itself.
     double placementFraction = 0.98;
 };
 
@@ -74,8 +88,8 @@ struct FlattenOptions {
 /// tolerance: eps in document units, finite and > 0, and at least 1e-9 times the largest control
 /// coordinate (below that double precision cannot prove anything).
 /// Returns the polyline from domain().t0 to domain().t1, or an Error naming the bad tolerance.
-/// Cost: O(segments) for the I tables plus about 2 deviation measurements per chord (each O(1)
-/// on closed forms, O(degree^2) samples and a subdivision proof otherwise).
+/// Cost: O(segments) for the I tables plus about one proof per chord (O(1) on cubics and
+/// conics, O(degree * 8) on higher degrees), more where the estimate misses (step 3).
 Result<Polyline> flatten(const Curve& curve, double tolerance, FlattenOptions options = {});
 
 /// The same for consecutive Bézier segments (each starting at the parameter where the previous

@@ -57,23 +57,18 @@ Range conicRange(const double* f, const double* w) {
     return r;
 }
 
-double overshootOf(Range s, const Chord& c) { return std::max({0.0, -s.lo, s.hi - c.dd}) / c.len; }
+double overshootOf(Range s, const Chord& c) { return std::max({0.0, -s.lo, s.hi - c.dd}) * c.inv; }
 
-double cubicOvershoot(const Vec2* e, const Chord& c) {
-    double s[4];
-    for (int k = 0; k < 4; ++k) s[k] = glm::dot(c.d, k == 0 ? e[0] - c.a : e[k]);
-    const double b3 = s[0] + s[1] + s[2] + s[3];
-    // Monotone (S' = s1 + 2 s2 v + 3 s3 v^2 > 0 on [0, 1]), the usual case: the ends are the range.
-    if (s[1] > 2.0 * std::abs(s[2]) + 3.0 * std::abs(s[3])) return overshootOf(Range{std::min(s[0], b3), std::max(s[0], b3)}, c);
-    // Else the Bernstein coefficients bound it (convex hull); only when they leave [0, |d|^2]
-    // is the exact range needed.
-    const double b1 = s[0] + s[1] / 3.0, b2 = s[0] + (2.0 * s[1] + s[2]) / 3.0;
+}  // namespace
+
+double cubicOvershootHull(const double* s, const Chord& c) {
+    // The Bernstein coefficients bound S (convex hull); only when they leave [0, |d|^2] is the
+    // exact range needed.
+    const double b1 = s[0] + s[1] / 3.0, b2 = s[0] + (2.0 * s[1] + s[2]) / 3.0, b3 = s[0] + s[1] + s[2] + s[3];
     const Range hull{std::min({s[0], b1, b2, b3}), std::max({s[0], b1, b2, b3})};
     if (hull.lo < 0.0 || hull.hi > c.dd) return overshootOf(cubicRange(s), c);
     return 0.0;
 }
-
-}  // namespace
 
 PieceDeviation cubicPieceDeviation(const Vec2* e, const Chord& c) {
     // N = cross(d, piece - a) is the signed distance to the line times |d|; the projection
@@ -82,24 +77,7 @@ PieceDeviation cubicPieceDeviation(const Vec2* e, const Chord& c) {
     for (int k = 0; k < 4; ++k) n[k] = cross(c.d, k == 0 ? e[0] - c.a : e[k]);
     const Range nr = cubicRange(n);
     PieceDeviation out;
-    out.line = out.lineBound = std::max(-nr.lo, nr.hi) / c.len;
-    out.overshoot = cubicOvershoot(e, c);
-    return out;
-}
-
-PieceDeviation cubicPieceSampled(const Vec2* e, const Chord& c) {
-    const double n0 = cross(c.d, e[0] - c.a), n1 = cross(c.d, e[1]), n2 = cross(c.d, e[2]), n3 = cross(c.d, e[3]);
-    // Samples at v = j / 8 (no branches: the largest by max).
-    double top = std::max(std::abs(n0), std::abs(n0 + n1 + n2 + n3));
-    for (int j = 1; j < 8; ++j) {
-        const double v = j * 0.125;
-        top = std::max(top, std::abs(((n3 * v + n2) * v + n1) * v + n0));
-    }
-    // N'' is linear: its largest magnitude on [0, 1] is at an end. Rise between samples:
-    // (h/2)^2 / 2 max |N''| with h = 1/8.
-    const double curvature = std::max(std::abs(2.0 * n2), std::abs(2.0 * n2 + 6.0 * n3));
-    PieceDeviation out;
-    out.line = out.lineBound = (top + curvature / 512.0) / c.len;
+    out.line = out.lineBound = std::max(-nr.lo, nr.hi) * c.inv;
     out.overshoot = cubicOvershoot(e, c);
     return out;
 }
@@ -112,7 +90,7 @@ PieceDeviation conicPieceDeviation(const Vec3* e, const Chord& c) {
     }
     const Range nr = conicRange(n, w);
     PieceDeviation out;
-    out.line = out.lineBound = std::max(-nr.lo, nr.hi) / c.len;
+    out.line = out.lineBound = std::max(-nr.lo, nr.hi) * c.inv;
     // S / W is a convex combination of the ratios of their Bernstein coefficients (all weights
     // of a piece of a positive-weight segment are positive).
     const double sb[3] = {s[0], s[0] + 0.5 * s[1], s[0] + s[1] + s[2]};
@@ -143,8 +121,8 @@ PieceDeviation polynomialPieceDeviation(const Vec2* e, std::size_t n, const Chor
         worst = std::max(worst, std::abs(acc));
     }
     PieceDeviation out;
-    out.line = worst / c.len;
-    out.lineBound = (worst + curvature * h * h / 8.0) / c.len;
+    out.line = worst * c.inv;
+    out.lineBound = (worst + curvature * h * h / 8.0) * c.inv;
     // A monotone projection (S' >= s1 - sum k |s_k| > 0) ranges between its ends; else the
     // Bernstein coefficients of S, b_i = sum_{k <= i} C(i, k) / C(d, k) s_k, bound it.
     double slopeLoss = 0.0, total = sk[0];

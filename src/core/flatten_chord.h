@@ -8,6 +8,8 @@
 #pragma once
 #include "core/vec.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace curvedit::core::flat {
@@ -21,10 +23,11 @@ void taylorShift(T* c, std::size_t n, double u0) {
         for (std::size_t j = n - 1; j > k; --j) c[j - 1] += u0 * c[j];
 }
 
-/// The chord a -> a + d, with |d|^2 and |d| precomputed (|d| > 0).
+/// The chord a -> a + d, with |d|^2, |d| and 1 / |d| precomputed (|d| > 0).
 struct Chord {
     Vec2 a{0.0}, d{0.0};
-    double dd = 0.0, len = 0.0;
+    double dd = 0.0, len = 0.0, inv = 0.0;
+    Chord(Vec2 from, Vec2 to) : a(from), d(to - from), dd(glm::dot(d, d)), len(std::sqrt(dd)), inv(1.0 / len) {}
 };
 
 /// What one piece contributes to a chord's deviation.
@@ -48,7 +51,36 @@ PieceDeviation cubicPieceDeviation(const Vec2* e, const Chord& c);
 /// max |N''| / 512, above the exact value by at most that (about 1.6% of a symmetric arc's
 /// deviation). Placing by this bound makes every placed chord proven; it needs no square root
 /// or division before the comparison with a target, so trials are cheap.
-PieceDeviation cubicPieceSampled(const Vec2* e, const Chord& c);
+/// How far the projection of a cubic piece leaves the chord when it is not plainly monotone
+/// (s: the projection's power coefficients, times |d|).
+double cubicOvershootHull(const double* s, const Chord& c);
+
+/// The overshoot of a cubic piece: in the usual case its projection is monotone
+/// (S' >= s1 - 2 |s2| - 3 |s3| > 0) and ranges between its ends.
+inline double cubicOvershoot(const Vec2* e, const Chord& c) {
+    const double s[4] = {glm::dot(c.d, e[0] - c.a), glm::dot(c.d, e[1]), glm::dot(c.d, e[2]), glm::dot(c.d, e[3])};
+    if (!(s[1] > 2.0 * std::abs(s[2]) + 3.0 * std::abs(s[3]))) return cubicOvershootHull(s, c);
+    const double end = s[0] + s[1] + s[2] + s[3];
+    return std::max({0.0, -s[0], -end, s[0] - c.dd, end - c.dd}) * c.inv;
+}
+
+// Inline: this is the flattener's inner loop.
+inline PieceDeviation cubicPieceSampled(const Vec2* e, const Chord& c) {
+    const double n0 = cross(c.d, e[0] - c.a), n1 = cross(c.d, e[1]), n2 = cross(c.d, e[2]), n3 = cross(c.d, e[3]);
+    // Samples at v = j / 8 (no branches: the largest by max).
+    double top = std::max(std::abs(n0), std::abs(n0 + n1 + n2 + n3));
+    for (int j = 1; j < 8; ++j) {
+        const double v = j * 0.125;
+        top = std::max(top, std::abs(((n3 * v + n2) * v + n1) * v + n0));
+    }
+    // N'' is linear: its largest magnitude on [0, 1] is at an end. Rise between samples:
+    // (h/2)^2 / 2 max |N''| with h = 1/8.
+    const double curvature = std::max(std::abs(2.0 * n2), std::abs(2.0 * n2 + 6.0 * n3));
+    PieceDeviation out;
+    out.line = out.lineBound = (top + curvature / 512.0) * c.inv;
+    out.overshoot = cubicOvershoot(e, c);
+    return out;
+}
 
 /// Exact deviation of a rational piece of degree <= 2 (a conic arc), e[0..3) homogeneous
 /// (w x, w y, w) local power coefficients with w > 0 on [0, 1].
