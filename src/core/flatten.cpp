@@ -505,7 +505,11 @@ private:
     // The vertex where the run's measure reaches `target`: within a table interval the density
     // is taken as linear, so the measure is quadratic in u.
     Vertex byMeasure(double target) {
-        if (m_walk >= m_nodeI.size() || m_nodeI[m_walk] > target) m_walk = 0;
+        if (m_walk >= m_nodeI.size() || m_nodeI[m_walk] > target) {
+            // Behind the last target (a repair restarts short of a batch's ends): search.
+            const auto it = std::upper_bound(m_nodeI.begin(), m_nodeI.end(), target);
+            m_walk = it == m_nodeI.begin() ? 0 : static_cast<std::size_t>(it - m_nodeI.begin()) - 1;
+        }
         while (m_walk + 1 < m_nodeI.size() && m_nodeI[m_walk + 1] <= target) ++m_walk;
         if (m_walk + 1 >= m_nodeI.size()) return make(m_end - 1, 1.0, target);
         const std::size_t k = m_walk;
