@@ -93,12 +93,12 @@ PieceDeviation conicPieceDeviation(const Vec3* e, const Chord& c) {
     out.line = out.lineBound = std::max(-nr.lo, nr.hi) * c.inv;
     // S / W is a convex combination of the ratios of their Bernstein coefficients (all weights
     // of a piece of a positive-weight segment are positive).
+    // Within [0, |d|^2] when every S_i is within [0, |d|^2 W_i] (no division in the usual case).
     const double sb[3] = {s[0], s[0] + 0.5 * s[1], s[0] + s[1] + s[2]};
     const double wb[3] = {w[0], w[0] + 0.5 * w[1], w[0] + w[1] + w[2]};
-    Range hull{sb[0] / wb[0], sb[0] / wb[0]};
-    hull.add(sb[1] / wb[1]);
-    hull.add(sb[2] / wb[2]);
-    if (hull.lo < 0.0 || hull.hi > c.dd) out.overshoot = overshootOf(conicRange(s, w), c);
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) inside = inside && sb[i] >= 0.0 && sb[i] <= c.dd * wb[i];
+    if (!inside) out.overshoot = overshootOf(conicRange(s, w), c);
     return out;
 }
 
