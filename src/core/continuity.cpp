@@ -3,6 +3,7 @@
 #include "core/continuity.h"
 
 #include "core/bounds.h"
+#include "core/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -131,12 +132,13 @@ std::string continuityLabel(const JointContinuity& j) {
 }
 
 std::string describeContinuity(const JointContinuity& j) {
+    // t names the joint (a knot value), so it is exact; the measures are magnitudes.
     char buf[256];
-    std::snprintf(buf, sizeof buf, "t=%.6g%s %s: dp=%.3g dp'=%.3g dp''=%.3g angle=%.6g ratio=%.6g%s",
-                  j.t, j.seam ? " (seam)" : "", continuityLabel(j).c_str(), j.positionJump,
+    std::snprintf(buf, sizeof buf, "%s %s: dp=%.3g dp'=%.3g dp''=%.3g angle=%.6g ratio=%.6g%s",
+                  j.seam ? " (seam)" : "", continuityLabel(j).c_str(), j.positionJump,
                   j.firstDerivativeJump, j.secondDerivativeJump, j.tangentAngle, j.tangentLengthRatio,
                   j.halts ? " (halts)" : "");
-    return buf;
+    return "t=" + formatNumber(j.t) + buf;
 }
 
 }  // namespace curvedit::core

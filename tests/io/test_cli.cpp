@@ -187,5 +187,16 @@ TEST_F(Cli, CheckDescribesEveryCurve) {
     EXPECT_NE(r.out.find("  joint t=2 C1"), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, CheckNamesJointsByTheirExactKnot) {
+    // Six significant digits would print 0.123457 and merge knots that differ past them.
+    io::test::writeText(m_dir / "knots.json", R"({"format": "curvedit", "version": 1, "curves": [
+      {"name": "k", "type": "bspline", "degree": 3, "knots": [0,0,0,0,0.1234567891,0.1234567892,1,1,1,1],
+       "points": [[0,0],[100,200],[200,250],[300,200],[400,100],[500,0]]}]})");
+    const Outcome r = run({"check", (m_dir / "knots.json").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("  joint t=0.1234567891 "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("  joint t=0.1234567892 "), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace curvedit::app
