@@ -375,9 +375,9 @@ public:
     Status run(std::size_t sb, std::size_t se, bool withFirst, Polyline& out) {
         m_begin = sb, m_end = se;
         m_taylorSeg = kNone;
-        buildTable();
-        const double total = m_nodeI.back();
         const double step = std::sqrt(8.0 * m_eps * m_options.placementFraction * kStepFraction);
+        buildTable(step);
+        const double total = m_nodeI.back();
         if (!(total / step <= kMaxChords)) return makeError("flattening would need more than 1e8 chords at this tolerance");
         const double target = m_eps * m_options.placementFraction;
         Vertex cur = make(sb, 0.0, 0.0);
@@ -458,26 +458,36 @@ private:
         return Ok{};
     }
 
-    // Sub-intervals of the measure table per segment: the density varies more within a segment
-    // of higher degree.
-    std::size_t tableIntervals(std::size_t s) const { return count(s) <= 4 ? 8 : 4 * (count(s) - 1); }
+    // Sub-intervals of the measure table of segment s (as buildTable chose them).
+    std::size_t tableIntervals(std::size_t s) const { return m_intervals[s - m_begin]; }
 
     // The run's table of the measure I = integral of sqrt(|kappa|) ds at equally spaced u in each
     // segment, by the trapezoid rule on the density (a placement estimate: every chord is proven
-    // anyway, so a percent off costs at most a percent of chords), linear in between.
-    void buildTable() {
+    // anyway, so a percent off costs at most a percent of chords), linear in between. A cubic or
+    // conic gets 2, 4 or 8 intervals as Simpson's rule on u = 0, 1/2, 1 expects about 1, 2 or more
+    // chords of `step` in it (a table finer than the chords buys nothing); higher degrees, whose
+    // density varies more, 4 per degree.
+    void buildTable(double step) {
         m_nodeFirst.clear();
         m_nodeI.clear();
         m_nodeU.clear();
         m_nodeF.clear();
         m_nodeSeg.clear();
+        m_intervals.clear();
         double acc = 0.0;
         for (std::size_t s = m_begin; s < m_end; ++s) {
-            const std::size_t m = tableIntervals(s);
+            const double f0 = density(s, 0.0), fm = density(s, 0.5), f1 = density(s, 1.0);
+            std::size_t m = 4 * (count(s) - 1);
+            if (count(s) <= 4) {
+                const double chords = (f0 + 4.0 * fm + f1) / 6.0 / step;
+                m = chords <= 1.0 ? 2 : chords <= 2.0 ? 4 : 8;
+            }
+            m = std::max<std::size_t>(m, 2);
+            m_intervals.push_back(m);
             const double h = 1.0 / static_cast<double>(m);
             m_nodeFirst.push_back(m_nodeI.size());
             for (std::size_t j = 0; j <= m; ++j) {
-                const double f = density(s, static_cast<double>(j) * h);
+                const double f = j == 0 ? f0 : j == m ? f1 : 2 * j == m ? fm : density(s, static_cast<double>(j) * h);
                 if (j > 0) acc += 0.5 * (m_nodeF.back() + f) * h;
                 m_nodeI.push_back(acc);
                 m_nodeU.push_back(static_cast<double>(j) * h);
@@ -658,6 +668,12 @@ private:
         return true;
     }
 
+    bool cubicsOnly(std::size_t from, std::size_t to) const {
+        for (std::size_t s = from; s <= to; ++s)
+            if (count(s) != 4 || !m_prep->hasPower[s]) return false;
+        return true;
+    }
+
     ChordDeviation deviation(const Vertex& a, const Vertex& b, int intervals) {
         ChordDeviation out;
         if (a.p == b.p) {
@@ -672,14 +688,17 @@ private:
             return out;
         }
         const Chord c(a.p, b.p);
-        if (a.seg == b.seg && count(a.seg) == 4 && m_prep->hasPower[a.seg]) {
-            // The common case inline: one piece of a cubic.
-            const Vec2* t = taylorAt(a.seg, a.u, m_prep->power.data() + m_prep->first[a.seg], 4, m_taylor2);
-            const double delta = b.u - a.u;
-            const Vec2 e[4] = {t[0], t[1] * delta, t[2] * (delta * delta), t[3] * (delta * delta * delta)};
-            const PieceDeviation pd = cubicPieceSampled(e, c);
-            out.estimate = pd.line + pd.overshoot;
-            out.bound = pd.lineBound + pd.overshoot + m_prep->formError[a.seg];
+        if (cubicsOnly(a.seg, b.seg)) {
+            // The common case inline: pieces of cubics (of a B-spline, say).
+            forEachPiece(a, b, [&](std::size_t s, double ua, double ub) {
+                const Vec2* t = taylorAt(s, ua, m_prep->power.data() + m_prep->first[s], 4, m_taylor2);
+                const double delta = ub - ua;
+                const Vec2 e[4] = {t[0], t[1] * delta, t[2] * (delta * delta), t[3] * (delta * delta * delta)};
+                const PieceDeviation pd = cubicPieceSampled(e, c);
+                out.estimate = std::max(out.estimate, pd.line + pd.overshoot);
+                out.bound = std::max(out.bound, pd.lineBound + pd.overshoot + m_prep->formError[s]);
+                return true;
+            });
             return out;
         }
         forEachPiece(a, b, [&](std::size_t s, double ua, double ub) {
@@ -786,7 +805,7 @@ private:
     std::size_t m_begin = 0, m_end = 0;  // the run's segments
     // The measure table; segment s's nodes start at m_nodeFirst[s - m_begin]
     // (tableIntervals(s) + 1 of them, u = j / tableIntervals(s)).
-    std::vector<std::size_t> m_nodeFirst;
+    std::vector<std::size_t> m_nodeFirst, m_intervals;
     // Node k: segment m_nodeSeg[k] at u = m_nodeU[k], measure m_nodeI[k], density m_nodeF[k].
     std::vector<double> m_nodeI, m_nodeU, m_nodeF;
     std::vector<std::size_t> m_nodeSeg;
