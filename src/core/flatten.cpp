@@ -30,7 +30,6 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
     p.first.clear();
     p.t0.clear();
     p.t1.clear();
-    p.formError.clear();
     p.scale = 0.0;
     p.first.push_back(0);
     for (std::size_t s = 0; s < segments.size(); ++s) {
@@ -94,21 +93,31 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
         }
         p.t0.push_back(seg.t0);
         p.t1.push_back(seg.t1);
-        // Homogeneous magnitude; for rational segments the error of w, times up to |point|, adds.
-        double magnitude = 0.0, wMin = std::numeric_limits<double>::infinity(), reach = 0.0;
-        for (std::size_t i = p.first[s]; i < p.ctrl.size(); ++i) {
-            const Vec3 h = p.ctrl[i];
-            magnitude = std::max({magnitude, std::abs(h.x), std::abs(h.y), std::abs(h.z)});
-            wMin = std::min(wMin, h.z);
-            reach = std::max(reach, glm::length(project(h)));
-        }
-        p.formError.push_back(std::sqrt(2.0) * powerFormError(n - 1, seg.rational() ? magnitude * (1.0 + reach) : magnitude,
-                                                              seg.rational() ? wMin : 1.0));
     }
     std::size_t maxN = 0;
     for (std::size_t s = 0; s + 1 < p.first.size(); ++s) maxN = std::max(maxN, p.first[s + 1] - p.first[s]);
     p.maxControls = maxN;
     return Ok{};
+}
+
+void computeFormErrors(Prepared& p) {
+    p.formError.clear();
+    for (std::size_t s = 0; s + 1 < p.first.size(); ++s) {
+        // Homogeneous magnitude; for rational segments the error of w, times up to |point|, adds.
+        double magnitude = 0.0, wMin = std::numeric_limits<double>::infinity(), reach = 0.0;
+        bool rational = false;
+        for (std::size_t i = p.first[s]; i < p.first[s + 1]; ++i) {
+            const Vec3 h = p.ctrl[i];
+            magnitude = std::max({magnitude, std::abs(h.x), std::abs(h.y), std::abs(h.z)});
+            wMin = std::min(wMin, h.z);
+            rational = rational || h.z != 1.0;
+        }
+        if (rational)
+            for (std::size_t i = p.first[s]; i < p.first[s + 1]; ++i) reach = std::max(reach, glm::length(project(p.ctrl[i])));
+        const std::size_t degree = p.first[s + 1] - p.first[s] - 1;
+        p.formError.push_back(std::sqrt(2.0) *
+                              powerFormError(degree, rational ? magnitude * (1.0 + reach) : magnitude, rational ? wMin : 1.0));
+    }
 }
 
 Vec3 pointAt(const Vec3* h, std::size_t n, double u, Vec3* scratch) {
@@ -862,6 +871,7 @@ Status Flattener::flatten(std::span<const BezierSegment> segments, double tolera
     if (Status ok = prepareInto(segments, m_prep); !ok) return ok;
     if (m_prep.t0.empty()) return Ok{};
     if (Status ok = checkTolerance(tolerance, m_prep.scale); !ok) return ok;
+    computeFormErrors(m_prep);
     m_runs->reset(m_prep, tolerance, options);
     splitRuns(m_prep, m_runList);
     bool jumpBefore = false;

@@ -49,6 +49,7 @@ struct Prepared {
     std::vector<double> t0, t1;      ///< parameter interval of each segment
     /// Per segment: how far a point computed through its power form (closed or power above,
     /// Taylor-shifted) can be from the exact curve point, document units (powerFormError).
+    /// Filled by computeFormErrors (only the adaptive method needs it).
     std::vector<double> formError;
     double scale = 0.0;              ///< largest |coordinate| of any control
     std::size_t maxControls = 0;     ///< most controls of one segment (degree + 1)
@@ -58,6 +59,8 @@ struct Prepared {
 Result<Prepared> prepare(std::span<const BezierSegment> segments);
 /// The same into an existing Prepared, reusing its memory.
 Status prepareInto(std::span<const BezierSegment> segments, Prepared& p);
+/// Fills p.formError.
+void computeFormErrors(Prepared& p);
 /// eps finite, > 0 and >= 1e-9 * scale.
 Status checkTolerance(double tolerance, double scale);
 

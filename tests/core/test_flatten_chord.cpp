@@ -28,6 +28,7 @@ BezierSegment randomSegment(std::mt19937& rng, std::size_t n, bool rational, dou
 Prepared prepared(const BezierSegment& s) {
     Result<Prepared> p = prepare(std::span<const BezierSegment>(&s, 1));
     EXPECT_TRUE(p.ok());
+    computeFormErrors(*p);
     return *p;
 }
 
