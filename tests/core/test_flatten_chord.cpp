@@ -28,8 +28,9 @@ BezierSegment randomSegment(std::mt19937& rng, std::size_t n, bool rational, dou
 Prepared prepared(const BezierSegment& s) {
     Result<Prepared> p = prepare(std::span<const BezierSegment>(&s, 1));
     EXPECT_TRUE(p.ok());
-    computeFormErrors(*p);
-    return *p;
+    Prepared out = *p;
+    computeFormErrors(out);
+    return out;
 }
 
 // A random piece [u0, u0 + delta] of [0, 1], from tiny to whole.
