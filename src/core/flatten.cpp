@@ -410,8 +410,10 @@ public:
                 double stretch = 0.0;
                 bool failed = false;
                 for (; good < batch; ++good) {
-                    const ChordDeviation dev = deviation(good == 0 ? cur : m_batch[good - 1], m_batch[good], kSearchIntervals);
-                    if (!(dev.proven && dev.bound <= m_certify)) {
+                    const Vertex& a = good == 0 ? cur : m_batch[good - 1];
+                    const ChordDeviation dev = deviation(a, m_batch[good], kSearchIntervals);
+                    // (The fast bound first; the exact and subdivision proofs only when it fails.)
+                    if (!(dev.proven && dev.bound <= m_certify) && !chordOk(a, m_batch[good], dev)) {
                         failed = true;
                         break;
                     }
