@@ -15,9 +15,10 @@
 //
 // The method (flatten):
 //  1. Split the curve into runs at corners, cusp joints and gaps; a run is G1 inside.
-//  2. Tabulate I over each run: the density sqrt(|kappa|) ds/du at 9 equally spaced u per
-//     cubic or conic segment (4 per degree above), trapezoid rule, linear density in between.
-//     This only places chords (step 3); the proof (step 4) does not trust it.
+//  2. Tabulate I over each run: the density sqrt(|kappa|) ds/du at equally spaced u, 2, 4 or 8
+//     intervals per cubic or conic segment (by the chords it will hold; 4 per degree above),
+//     trapezoid rule, linear density in between. This only places chords (step 3); the proof
+//     (step 4) does not trust it.
 //  3. Place chords at even steps of I to the run's end, each step sqrt(8 eps f) with f =
 //     placementFraction * 0.9 (the parabola estimate for a deviation f eps), a batch of 16
 //     ends at a time, then prove them; within a batch no chord waits for another's proof.
