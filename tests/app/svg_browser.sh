@@ -151,9 +151,11 @@ for example in "$EXAMPLES"/*.json; do
     [ -n "$curves" ] && [ "$curves" -gt 0 ] || { fail "$name: curvedit check gave no curve count"; continue; }
     : > "$OUT/$name.points.csv"
     for ((c = 0; c < curves; c++)); do
-        "$BIN" sample "$example" --curve "$c" --tolerance "$SAMPLE_TOLERANCE" |
-            awk -F, -v c="$c" 'NR > 1 { print c "," $1 "," $2 }' >> "$OUT/$name.points.csv"
+        "$BIN" sample "$example" --curve "$c" --tolerance "$SAMPLE_TOLERANCE" > "$OUT/$name.sample.csv" ||
+            fail "$name: curvedit sample --curve $c failed"
+        awk -F, -v c="$c" 'NR > 1 { print c "," $1 "," $2 }' "$OUT/$name.sample.csv" >> "$OUT/$name.points.csv"
     done
+    [ -s "$OUT/$name.points.csv" ] || { fail "$name: no sampled points"; continue; }
 
     # The page is the SVG's own size, so one user unit is one CSS pixel.
     W=$(attr "$svg" '/*[local-name()="svg"]/@width' | awk '{printf "%d", ($1 == int($1)) ? $1 : int($1) + 1}')
