@@ -178,9 +178,12 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         list->AddText(ImVec2(pmin.x + 8.0f, pmin.y + 8.0f), IM_COL32(224, 108, 117, 255), m_error.c_str());
     }
 
-    if (auto knots = m_ruler.draw(*curve, size.x, locator)) {
-        m_requestedKnots = std::move(*knots);
+    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, locator); asked.knots) {
+        m_requestedKnots = std::move(*asked.knots);
         request = BasisPanelRequest::MoveKnots;
+    } else if (asked.preset) {
+        m_requestedKnotKind = *asked.preset;
+        request = BasisPanelRequest::SetKnotKind;
     }
     ImGui::EndGroup();
     ImGui::SameLine();

@@ -22,7 +22,7 @@ namespace curvedit::ui {
 render::Rgba basisColour(std::size_t control, std::size_t points);
 
 /// What the user asked of the panel this frame.
-enum class BasisPanelRequest { None, SplitAtT, MoveKnots, SetWeight };
+enum class BasisPanelRequest { None, SplitAtT, MoveKnots, SetKnotKind, SetWeight };
 
 class BasisPanel {
 public:
@@ -54,6 +54,8 @@ public:
     ItemRect plotRect() const { return m_plotRect; }
     /// The knots a finished ruler drag asks for (with BasisPanelRequest::MoveKnots).
     const std::vector<double>& requestedKnots() const { return m_requestedKnots; }
+    /// The preset a ruler button asks for (with BasisPanelRequest::SetKnotKind).
+    core::KnotKind requestedKnotKind() const { return m_requestedKnotKind; }
     const KnotRuler& ruler() const { return m_ruler; }
     /// NURBS: the weight slider of the one selected point. While it is dragged, (point, weight)
     /// for the canvas's preview; with BasisPanelRequest::SetWeight, the weight to commit.
@@ -79,6 +81,7 @@ private:
     double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
     KnotRuler m_ruler;
     std::vector<double> m_requestedKnots;
+    core::KnotKind m_requestedKnotKind = core::KnotKind::Clamped;
     float m_weight = 1.0f;  // the slider's value
     std::optional<std::pair<std::size_t, double>> m_weightPreview;
     std::pair<std::size_t, double> m_requestedWeight{0, 1.0};

@@ -77,6 +77,14 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
         return;
     }
     if (auto handle = pickHandle(scene, camera, input.mouse, selection)) {
+        if (input.alt && handle->control.kind == model::ControlKind::Point &&
+            target.beginWeightDrag(handle->curve, handle->control.index)) {
+            target.select(model::Selection{handle->curve, {handle->control}});
+            m_grabbed = handle;
+            m_weightMoved = false;
+            m_mode = Mode::Weighting;
+            return;
+        }
         std::vector<model::ControlRef> grabbed;
         const bool inSelection = selection.curve == handle->curve && selection.contains(handle->control);
         if (inSelection && handle->control.kind == model::ControlKind::Point) {
@@ -111,7 +119,7 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
     m_lastMouse = input.mouse;
 
     // Zoom about the cursor: the document point under it stays under it.
-    if (input.mouseInside && input.wheel != 0.0f && m_mode != Mode::Dragging) {
+    if (input.mouseInside && input.wheel != 0.0f && m_mode != Mode::Dragging && m_mode != Mode::Weighting) {
         camera.zoomAbout(input.mouse, std::pow(m_settings.zoomStep, static_cast<double>(input.wheel)));
     }
 
@@ -128,6 +136,20 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
             camera.panByPixels(mouseDelta);
             if (!input.down[m_panButton]) m_mode = Mode::Idle;
             break;
+        case Mode::Weighting: {
+            // Only the vertical part counts (up is heavier); the point stays where it is.
+            m_weightMoved = m_weightMoved || glm::length(input.mouse - m_pressMouse) > m_settings.dragThreshold;
+            if (m_weightMoved) {
+                const double up = m_pressMouse.y - input.mouse.y;
+                target.updateWeightDrag(std::exp2(up / m_settings.weightDoublingPixels));
+            }
+            if (!input.down[kLeft]) {
+                if (m_weightMoved) target.endWeightDrag(); else target.cancelWeightDrag();
+                m_mode = Mode::Idle;
+                m_grabbed.reset();
+            }
+            break;
+        }
         case Mode::Pressed:
         case Mode::Dragging: {
             if (m_mode == Mode::Pressed &&
@@ -151,7 +173,7 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
 
     if (m_mode == Mode::Idle && input.deletePressed && !selection.empty()) target.deleteSelection();
 
-    if (m_mode == Mode::Dragging || m_mode == Mode::Pressed) {
+    if (m_mode == Mode::Dragging || m_mode == Mode::Pressed || m_mode == Mode::Weighting) {
         m_hovered = m_grabbed;
         m_hoveredCurve.reset();
     } else if (input.mouseInside) {

@@ -54,6 +54,13 @@ public:
     virtual void updateDrag(core::Vec2 offset) = 0;
     virtual void endDrag() = 0;
     virtual void cancelDrag() = 0;
+    /// Alt+drag on a point: its weight changes instead of its place, one undo step until
+    /// endWeightDrag. False when the point has no weight (not a NURBS): then it moves as usual.
+    virtual bool beginWeightDrag(std::size_t curve, std::size_t point) = 0;
+    /// The weight is now the one at the start times `factor` (> 0).
+    virtual void updateWeightDrag(double factor) = 0;
+    virtual void endWeightDrag() = 0;
+    virtual void cancelWeightDrag() = 0;
     /// Inserts a point on curve `curve` at its parameter t.
     virtual void insertPoint(std::size_t curve, double t) = 0;
     /// Appends a point at `world` to the end of curve `curve` (kNoCurve: no curve is selected,
@@ -69,6 +76,9 @@ struct CanvasSettings {
     double dragThreshold = 0.0;    ///< a press turns into a drag after moving this far
     double zoomStep = 1.15;        ///< zoom factor per wheel notch
     double gridSpacing = 0.0;      ///< snap step, document units (0: no snapping)
+    /// An Alt+drag this far up doubles the weight (down halves it): multiplicative, so the weight
+    /// stays positive and feels the same at 0.1 as at 10.
+    double weightDoublingPixels = 100.0;
 };
 
 /// The point of a curve nearest to the mouse: its parameter, position and distance in pixels.
@@ -89,7 +99,10 @@ public:
     std::optional<Handle> hovered() const { return m_hovered; }
     /// The curve under the mouse when no handle is.
     std::optional<std::size_t> hoveredCurve() const { return m_hoveredCurve; }
-    bool dragging() const { return m_mode == Mode::Dragging; }
+    /// A handle is being dragged: moved, or (Alt) its weight changed.
+    bool dragging() const { return m_mode == Mode::Dragging || (m_mode == Mode::Weighting && m_weightMoved); }
+    /// An Alt+drag is changing a weight.
+    bool weighting() const { return m_mode == Mode::Weighting; }
     bool panning() const { return m_mode == Mode::Panning; }
     CanvasSettings& settings() { return m_settings; }
     const CanvasSettings& settings() const { return m_settings; }
@@ -104,7 +117,7 @@ public:
     core::Vec2 snap(core::Vec2 world) const;
 
 private:
-    enum class Mode { Idle, Pressed, Dragging, Panning };
+    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting };
     void startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
                     const render::Camera2D& camera, CanvasTarget& target);
 
@@ -115,6 +128,7 @@ private:
     core::Vec2 m_pressWorld{0, 0};
     core::Vec2 m_pressMouse{0, 0};
     std::optional<Handle> m_grabbed;
+    bool m_weightMoved = false;  // the Alt+drag left its press point (else it was a click)
     std::optional<Handle> m_hovered;
     std::optional<std::size_t> m_hoveredCurve;
 };

@@ -198,8 +198,8 @@ core::Vec2 Editor::screenOf(std::size_t curve, model::ControlRef control) const 
 
 MenuState Editor::menuState() const {
     MenuState s;
-    s.canUndo = m_model.canUndo();
-    s.canRedo = m_model.canRedo();
+    s.canUndo = patchOwnsUndo() ? m_patchView.canUndo() : m_model.canUndo();
+    s.canRedo = patchOwnsUndo() ? m_patchView.canRedo() : m_model.canRedo();
     s.hasSelection = !m_model.selection().empty();
     const auto& curve = m_model.selection().curve;
     s.hasCurve = curve && *curve < m_model.curveCount();
@@ -236,10 +236,18 @@ void Editor::perform(const MenuChoice& choice) {
         case Action::ExportPng: openDialog(Dialog::ExportPng); break;
         case Action::Quit: requestQuit(); break;
         case Action::Undo:
-            if (std::string label = m_model.undoLabel(); m_model.undo()) message("undid " + label, false);
+            if (patchOwnsUndo()) {
+                if (std::string label = m_patchView.undoLabel(); m_patchView.undo()) message("undid " + label + " (patch)", false);
+            } else if (std::string label = m_model.undoLabel(); m_model.undo()) {
+                message("undid " + label, false);
+            }
             break;
         case Action::Redo:
-            if (std::string label = m_model.redoLabel(); m_model.redo()) message("redid " + label, false);
+            if (patchOwnsUndo()) {
+                if (std::string label = m_patchView.redoLabel(); m_patchView.redo()) message("redid " + label + " (patch)", false);
+            } else if (std::string label = m_model.redoLabel(); m_model.redo()) {
+                message("redid " + label, false);
+            }
             break;
         case Action::Delete: deleteSelection(); break;
         case Action::SelectAll:
@@ -438,6 +446,15 @@ void Editor::cancelDrag() {
     if (m_model.dragging()) m_model.cancelDrag();
 }
 
+// Weights are a lecture idea (the ring sizes, the preview): the lecture tools own the gesture.
+bool Editor::beginWeightDrag(std::size_t curve, std::size_t point) { return m_lecture->beginWeightDrag(curve, point); }
+void Editor::updateWeightDrag(double factor) { m_lecture->updateWeightDrag(factor); }
+void Editor::endWeightDrag() {
+    const core::Status status = m_lecture->endWeightDrag();
+    report(status, m_lecture->message());
+}
+void Editor::cancelWeightDrag() { m_lecture->cancelWeightDrag(); }
+
 void Editor::insertPoint(std::size_t curve, double t) {
     bool exact = false;
     auto status = m_model.insertPointAt(curve, t, &exact);
@@ -577,9 +594,14 @@ void Editor::layoutAndPanels(float menuHeight) {
     }
     info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom * m_pixelScale);
     info.zoom = m_camera.zoom;
+    if (const LectureOptions& lecture = m_lecture->options(); lecture.tessellation && info.segments > 0) {
+        info.tessellation = StatusInfo::Tessellation{lecture.tolerancePx, m_lecture->adaptiveChords(),
+                                                     m_lecture->uniformChords(), lecture.uniform};
+    }
     info.message = m_message;
     info.messageIsError = m_messageIsError;
     const float statusHeight = drawStatusBar(info);
+    m_status = std::move(info);
 
     const float top = vp->Pos.y + menuHeight;
     const float bottom = vp->Pos.y + vp->Size.y - statusHeight;
@@ -652,6 +674,7 @@ void Editor::canvasInput() {
     scene.curves = m_painter->curves();
     m_canvas.update(in, scene, m_model.selection(), m_camera, *this);
     if (m_canvas.panning()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+    else if (m_canvas.weighting()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
     else if (m_canvas.hovered() || m_canvas.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 }
 

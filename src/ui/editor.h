@@ -14,6 +14,7 @@
 #include "ui/item_locator.h"
 #include "ui/menus.h"
 #include "ui/patch_view.h"
+#include "ui/status_bar.h"
 
 #include <filesystem>
 #include <memory>
@@ -96,6 +97,8 @@ public:
     /// The lecture panel and overlays (issue 6, lecture_tools.h).
     LectureTools& lecture() { return *m_lecture; }
     const CanvasController& canvas() const { return m_canvas; }
+    /// The B-spline patch window (View > B-spline Patch (3D)).
+    PatchView& patchView() { return m_patchView; }
     const CanvasPainter& painter() const { return *m_painter; }
     const FileDialog& fileDialog() const { return m_fileDialog; }
     /// The canvas area of the last frame, ImGui units.
@@ -105,6 +108,8 @@ public:
     /// Frames the whole document in the canvas.
     void zoomToFit();
     const std::string& statusMessage() const { return m_message; }
+    /// What the status bar showed in the last frame.
+    const StatusInfo& statusInfo() const { return m_status; }
     bool statusIsError() const { return m_messageIsError; }
     /// The canvas alone as File > Export PNG... writes it: the canvas's size at the screen's scale.
     core::Result<render::Image> renderCanvasImage();
@@ -121,10 +126,16 @@ private:
     void updateDrag(core::Vec2 offset) override;
     void endDrag() override;
     void cancelDrag() override;
+    bool beginWeightDrag(std::size_t curve, std::size_t point) override;
+    void updateWeightDrag(double factor) override;
+    void endWeightDrag() override;
+    void cancelWeightDrag() override;
     void insertPoint(std::size_t curve, double t) override;
     void appendPoint(std::size_t curve, core::Vec2 world) override;
     void deleteSelection() override;
 
+    /// Edit > Undo and Ctrl+Z go to the patch window's own history while the user works there.
+    bool patchOwnsUndo() const { return m_showPatchView && m_patchView.ownsUndo(); }
     void report(const core::Status& status, const std::string& success = {});
     void message(std::string text, bool error);
     MenuState menuState() const;
@@ -158,6 +169,7 @@ private:
     FileDialog m_fileDialog;
     ViewOptions m_view;
     Rect m_canvasRect;
+    StatusInfo m_status;  // of the last frame
     Dialog m_dialog = Dialog::None;
     Pending m_pending = Pending::None;
     int m_pendingArgument = 0;

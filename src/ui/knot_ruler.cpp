@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 namespace curvedit::ui {
 
@@ -17,14 +19,24 @@ float KnotRuler::xOf(double u) const {
     return m_x0 + static_cast<float>((u - m_u0) / span) * (m_x1 - m_x0);
 }
 
-std::optional<std::vector<double>> KnotRuler::draw(const core::Curve& curve, float width, ItemLocator& locator) {
+namespace {
+
+// The presets, stacked in a column at the right end of the ruler's row.
+constexpr std::pair<core::KnotKind, const char*> kPresets[] = {
+    {core::KnotKind::Clamped, "Clamped"},
+    {core::KnotKind::Uniform, "Uniform"},
+};
+
+}  // namespace
+
+KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, ItemLocator& locator) {
     const bool spline = curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs;
     if (!spline) {
         m_dragging = false;
         m_preview.reset();
         ImGui::Dummy(ImVec2(width, kHeight * 0.5f));
         ImGui::TextDisabled("knot ruler: B-spline and NURBS curves have knots");
-        return std::nullopt;
+        return {};
     }
     // A closed curve's knots are uniform by rule (curve.h): shown, not editable.
     const bool editable = !curve.closed();
@@ -32,7 +44,13 @@ std::optional<std::vector<double>> KnotRuler::draw(const core::Curve& curve, flo
     m_u0 = current.front();
     m_u1 = current.back();
 
-    ImGui::InvisibleButton("##knot ruler", ImVec2(width, kHeight));
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float presetWidth = 0.0f;
+    for (const auto& [kind, label] : kPresets)
+        presetWidth = std::max(presetWidth, ImGui::CalcTextSize(label).x + 2.0f * style.FramePadding.x);
+    const float rulerWidth = std::max(4.0f * kMargin, width - presetWidth - style.ItemSpacing.x);
+    const ImVec2 rowStart = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##knot ruler", ImVec2(rulerWidth, kHeight));
     locator.recordLastItem("Basis/knot ruler");
     const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
     m_x0 = min.x + kMargin;
@@ -40,7 +58,7 @@ std::optional<std::vector<double>> KnotRuler::draw(const core::Curve& curve, flo
     m_lineY = max.y - 7.0f;
     const float mouseX = ImGui::GetIO().MousePos.x;
 
-    std::optional<std::vector<double>> commit;
+    KnotRulerRequest request;
     if (editable && ImGui::IsItemActivated()) {
         // Grab the nearest run within reach.
         const auto runs = core::knotRuns(current);
@@ -69,7 +87,7 @@ std::optional<std::vector<double>> KnotRuler::draw(const core::Curve& curve, flo
         m_preview = moved ? std::optional(std::move(moved).value()) : std::nullopt;
     }
     if (m_dragging && ImGui::IsItemDeactivated()) {
-        if (m_preview && *m_preview != m_original) commit = *m_preview;
+        if (m_preview && *m_preview != m_original) request.knots = *m_preview;
         m_dragging = false;
         m_preview.reset();
     }
@@ -97,7 +115,30 @@ std::optional<std::vector<double>> KnotRuler::draw(const core::Curve& curve, flo
         std::snprintf(buf, sizeof buf, "%zu distinct knots", runsNow.size());
         list->AddText(ImVec2(m_x1 - ImGui::CalcTextSize(buf).x, min.y), amber, buf);
     }
-    return commit;
+
+    // The presets, one column beside the line; the kind in use looks pressed. They wait while a
+    // knot is being dragged, so a drag and a preset never ask at once.
+    const ImVec2 after = ImGui::GetCursorScreenPos();
+    ImGui::BeginDisabled(!editable || m_dragging);
+    // Two rows of text in the ruler's height: no vertical padding, as ImGui's small buttons.
+    ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(style.FramePadding.x, 0.0f));
+    float y = rowStart.y;
+    for (const auto& [kind, label] : kPresets) {
+        ImGui::SetCursorScreenPos(ImVec2(rowStart.x + rulerWidth + style.ItemSpacing.x, y));
+        const bool inUse = curve.spec().knotKind == kind;
+        if (inUse) ImGui::PushStyleColor(ImGuiCol_Button, style.Colors[ImGuiCol_ButtonActive]);
+        const std::string id = std::string(label) + "##knot preset";
+        if (ImGui::Button(id.c_str(), ImVec2(presetWidth, 0.5f * (kHeight - style.ItemSpacing.y))))
+            request.preset = kind;
+        if (inUse) ImGui::PopStyleColor();
+        locator.recordLastItem(std::string("Basis/") + label);
+        y += 0.5f * (kHeight + style.ItemSpacing.y);
+    }
+    ImGui::PopStyleVar();
+    ImGui::EndDisabled();
+    // The row ends where the ruler does, as one item of kHeight would.
+    ImGui::SetCursorScreenPos(after);
+    return request;
 }
 
 }  // namespace curvedit::ui

@@ -1,6 +1,7 @@
 // The knot ruler (issue 6 item 9): a B-spline's or NURBS's knot vector on a line, each distinct
 // value a tick with one dot per copy (its multiplicity); a knot dragged along it stays valid
-// (core::moveKnot), previewed while dragging and committed as one edit on release.
+// (core::moveKnot), previewed while dragging and committed as one edit on release. Beside it,
+// "Clamped" and "Uniform" buttons ask for those standard vectors.
 #pragma once
 #include "core/curve.h"
 #include "ui/item_locator.h"
@@ -11,15 +12,22 @@
 
 namespace curvedit::ui {
 
+/// What the user asked of the ruler this frame: knots from a finished drag, or a preset.
+struct KnotRulerRequest {
+    std::optional<std::vector<double>> knots;
+    std::optional<core::KnotKind> preset;  ///< Clamped or Uniform
+    bool any() const { return knots || preset; }
+};
+
 class KnotRuler {
 public:
     static constexpr float kHeight = 30.0f;     ///< ImGui units
     static constexpr float kMargin = 12.0f;     ///< left and right, so the end knots can be grabbed
     static constexpr float kPickRadius = 7.0f;  ///< how near a tick a press must be
 
-    /// Draws the ruler as one item `width` wide at the cursor (recorded as "Basis/knot ruler").
-    /// Returns the knot vector to commit when a drag ends with a change.
-    std::optional<std::vector<double>> draw(const core::Curve& curve, float width, ItemLocator& locator);
+    /// Draws the ruler and its preset buttons in a row `width` wide at the cursor (recorded as
+    /// "Basis/knot ruler", "Basis/Clamped", "Basis/Uniform").
+    KnotRulerRequest draw(const core::Curve& curve, float width, ItemLocator& locator);
 
     /// The knots while a drag is going on (the canvas previews the curve with them).
     const std::optional<std::vector<double>>& preview() const { return m_preview; }

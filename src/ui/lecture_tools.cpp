@@ -181,6 +181,41 @@ core::Status LectureTools::convertTo(core::CurveType type) {
     return status;
 }
 
+bool LectureTools::beginWeightDrag(std::size_t curve, std::size_t point) {
+    m_weightDrag.reset();
+    if (curve >= m_model.curveCount()) return false;
+    const core::CurveSpec& spec = m_model.entry(curve).spec;
+    if (spec.type != core::CurveType::Nurbs || point >= spec.weights.size()) return false;
+    m_weightDrag = WeightDrag{curve, point, spec.weights[point], spec.weights[point]};
+    return true;
+}
+
+void LectureTools::updateWeightDrag(double factor) {
+    if (!m_weightDrag || !std::isfinite(factor) || !(factor > 0.0)) return;
+    const double w0 = m_weightDrag->start;
+    m_weightDrag->weight = std::clamp(w0 * factor, std::min(w0, static_cast<double>(BasisPanel::kMinWeight)),
+                                      std::max(w0, static_cast<double>(BasisPanel::kMaxWeight)));
+}
+
+core::Status LectureTools::endWeightDrag() {
+    if (!m_weightDrag) return core::Ok{};
+    const WeightDrag drag = *m_weightDrag;
+    m_weightDrag.reset();
+    if (drag.weight == drag.start || drag.curve >= m_model.curveCount()) return core::Ok{};
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "weight of P%zu: %.3f", drag.point, drag.weight);
+    auto status = m_model.setWeight(drag.curve, drag.point, drag.weight);
+    report(status, buf);
+    return status;
+}
+
+void LectureTools::cancelWeightDrag() { m_weightDrag.reset(); }
+
+std::optional<std::pair<std::size_t, double>> LectureTools::weightDragPreview() const {
+    if (!m_weightDrag || m_model.selection().curve != m_weightDrag->curve) return std::nullopt;
+    return std::pair<std::size_t, double>{m_weightDrag->point, m_weightDrag->weight};
+}
+
 std::size_t LectureTools::uniformSteps(const core::Curve& curve, double tolerance) {
     double steps = 1.0;
     for (const core::BezierSegment& seg : curve.bezierSegments()) {
@@ -278,8 +313,14 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
             case BasisPanelRequest::MoveKnots:
                 report(m_model.setKnots(*c, core::KnotKind::Explicit, m_panel.requestedKnots()), "moved a knot");
                 break;
+            case BasisPanelRequest::SetKnotKind: {
+                const core::KnotKind kind = m_panel.requestedKnotKind();
+                report(m_model.setKnots(*c, kind), std::string(core::toString(kind)) + " knots");
+                break;
+            }
         }
     }
+    if (const auto w = weightDragPreview()) ImGui::SetTooltip("P%zu  w = %.3f  (up: heavier)", w->first, w->second);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
@@ -456,10 +497,12 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
-    if (basisPanel && m_panel.weightPreview()) {
+    // The weight being dragged (Alt+drag on the canvas, or the panel's slider), if any.
+    const auto weightPreview = m_weightDrag ? weightDragPreview() : basisPanel ? m_panel.weightPreview() : std::nullopt;
+    if (weightPreview) {
         // The curve with the weight being dragged, before the edit is committed.
         core::CurveSpec spec = curve->spec();
-        const auto [point, weight] = *m_panel.weightPreview();
+        const auto [point, weight] = *weightPreview;
         if (point < spec.weights.size()) spec.weights[point] = weight;
         if (auto moved = core::makeCurve(std::move(spec))) {
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
@@ -474,20 +517,25 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
-    if (basisPanel) {
-        // Each control ringed in its basis function's colour, and the panel's t on the curve.
-        const std::size_t n = curve->points().size();
-        for (std::size_t i = 0; i < curve->controlCount(); ++i) {
-            const model::ControlRef ref = model::refOfCoreIndex(curve->spec(), i);
-            core::Vec2 at = curve->spec().points[ref.index];
-            if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
-            // A NURBS weight shows in the ring's size (sqrt: weights span orders of magnitude).
-            float diameter = 17.0f;
-            if (curve->type() == core::CurveType::Nurbs && ref.index < curve->spec().weights.size())
-                diameter *= static_cast<float>(std::clamp(std::sqrt(curve->spec().weights[ref.index]), 0.6, 3.0));
-            const render::Vertex ring[] = {vertex(at)};
-            r.drawPoints(ring, {render::withAlpha(basisColour(i, n), 0.0f), basisColour(i, n), diameter, 2.5f});
+    // Each control ringed in its basis function's colour (without the panel, only the point
+    // whose weight is being dragged), and the panel's t on the curve.
+    const std::size_t n = curve->points().size();
+    for (std::size_t i = 0; i < curve->controlCount(); ++i) {
+        const model::ControlRef ref = model::refOfCoreIndex(curve->spec(), i);
+        const bool weighted = weightPreview && ref.kind == model::ControlKind::Point && ref.index == weightPreview->first;
+        if (!basisPanel && !weighted) continue;
+        core::Vec2 at = curve->spec().points[ref.index];
+        if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
+        // A NURBS weight shows in the ring's size (sqrt: weights span orders of magnitude).
+        float diameter = 17.0f;
+        if (curve->type() == core::CurveType::Nurbs && ref.index < curve->spec().weights.size()) {
+            const double w = weighted ? weightPreview->second : curve->spec().weights[ref.index];
+            diameter *= static_cast<float>(std::clamp(std::sqrt(w), 0.6, 3.0));
         }
+        const render::Vertex ring[] = {vertex(at)};
+        r.drawPoints(ring, {render::withAlpha(basisColour(i, n), 0.0f), basisColour(i, n), diameter, 2.5f});
+    }
+    if (basisPanel) {
         const render::Vertex marker[] = {vertex(curve->point(parameter()))};
         r.drawPoints(marker, {pal.pointHovered, pal.pointOutline, 11.0f, 2.0f});
     }

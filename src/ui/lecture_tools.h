@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace curvedit::render {
 class Renderer;
@@ -92,6 +93,16 @@ public:
     /// Convert to...: the same curve in another family, exactly, or an error saying why not.
     core::Status convertTo(core::CurveType type);
 
+    /// The canvas's Alt+drag on a NURBS point (CanvasTarget): the weight previewed on the canvas
+    /// and in a tooltip, then committed as one setWeight. begin is false for a point without a
+    /// weight. The weight stays within the slider's range, or the range widened to where it began.
+    bool beginWeightDrag(std::size_t curve, std::size_t point);
+    void updateWeightDrag(double factor);
+    core::Status endWeightDrag();
+    void cancelWeightDrag();
+    /// (point, weight) of the Alt+drag going on, for the selected curve.
+    std::optional<std::pair<std::size_t, double>> weightDragPreview() const;
+
 private:
     const core::Curve* selectedCurve() const;
     void report(const core::Status& status, const std::string& success);
@@ -105,6 +116,11 @@ private:
     AffineGizmo m_gizmo;
     LectureOptions m_options;
     std::string m_message;
+    struct WeightDrag {
+        std::size_t curve = 0, point = 0;
+        double start = 1.0, weight = 1.0;
+    };
+    std::optional<WeightDrag> m_weightDrag;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
 };
 

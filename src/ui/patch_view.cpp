@@ -5,6 +5,7 @@
 #include "render/texture_target.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ImGuiContext::NavWindow: which window has the keyboard
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +70,26 @@ private:
     GLboolean m_blend = GL_FALSE, m_scissor = GL_FALSE, m_depth = GL_FALSE, m_cull = GL_FALSE;
 };
 
+bool sameGrid(const core::PatchGrid& a, const core::PatchGrid& b) {
+    return a.type() == b.type() && a.rows() == b.rows() && a.cols() == b.cols() && a.controls() == b.controls();
+}
+
+std::string controlLabel(const core::PatchGrid& grid, int index) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "P[%d][%d]", index / grid.cols(), index % grid.cols());
+    return buf;
+}
+
+// Whether the window that drew this (between Begin and End) is where the user works: focused,
+// or it was and since then only the main menu bar or a popup took the keyboard.
+bool stillOwnsUndo(bool owned) {
+    if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows)) return true;
+    const ImGuiWindow* nav = ImGui::GetCurrentContext()->NavWindow;
+    constexpr ImGuiWindowFlags kPassing = ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_Popup |
+                                          ImGuiWindowFlags_ChildMenu | ImGuiWindowFlags_Tooltip;
+    return nav && (nav->Flags & kPassing) ? owned : false;
+}
+
 }  // namespace
 
 /// GL objects, made on the first render (the rest of the view works without a context).
@@ -105,6 +126,37 @@ void PatchView::resetCamera() {
     m_camera.pitch = defaults.pitch;
     m_camera.fit(m_grid.controls(), 0.88);
 }
+
+void PatchView::record(std::string label, const core::PatchGrid& before) {
+    if (sameGrid(before, m_grid)) return;
+    m_undo.push_back(Step{std::move(label), before, m_grid, m_selected});
+    m_redo.clear();
+}
+
+void PatchView::trackWidget(const std::string& label, const core::PatchGrid& before) {
+    // Ended by drawControls once no widget is active.
+    if (ImGui::IsItemActive() && !m_widgetEdit) m_widgetEdit = WidgetEdit{label, before};
+}
+
+void PatchView::restore(const core::PatchGrid& grid, int selected) {
+    m_grid = grid;
+    m_hovered = -1;
+    m_selected = selected < m_grid.rows() * m_grid.cols() ? selected : -1;
+    m_gesture = Gesture::None;
+    rebuild();
+}
+
+bool PatchView::travel(std::vector<Step>& from, std::vector<Step>& to, bool forward) {
+    if (busy() || from.empty()) return false;
+    Step step = std::move(from.back());
+    from.pop_back();
+    restore(forward ? step.after : step.before, step.selected);
+    to.push_back(std::move(step));
+    return true;
+}
+
+bool PatchView::undo() { return travel(m_undo, m_redo, false); }
+bool PatchView::redo() { return travel(m_redo, m_undo, true); }
 
 void PatchView::setViewportSize(glm::dvec2 size) { m_camera.viewportSize = glm::max(size, glm::dvec2(1.0)); }
 
@@ -186,6 +238,7 @@ bool PatchView::handleInput(const PatchPointer& pointer) {
                 m_gesture = Gesture::DragPoint;
                 m_selected = static_cast<int>(*hit);
                 m_dragAnchor = controls[*hit];
+                m_dragStart = m_grid;
                 m_grabOffset = m_camera.project(m_dragAnchor)->pixel - pointer.position;
             } else {
                 m_gesture = Gesture::Orbit;
@@ -205,6 +258,7 @@ bool PatchView::handleInput(const PatchPointer& pointer) {
         if (released) {
             m_gesture = Gesture::None;
             refreshFloor();
+            record("Move " + controlLabel(m_grid, m_selected), m_dragStart);
         }
         break;
     case Gesture::Orbit:
@@ -293,22 +347,28 @@ render::Image PatchView::readback() const {
 }
 
 void PatchView::drawControls() {
+    // What every widget's undo step starts from: at most one widget changes the grid a frame.
+    const core::PatchGrid before = m_grid;
     int type = m_grid.type() == core::PatchType::BSpline ? 0 : 1;
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-    if (ImGui::Combo("Type", &type, kTypeLabels, 2))
+    if (ImGui::Combo("Type", &type, kTypeLabels, 2)) {
         setType(type == 0 ? core::PatchType::BSpline : core::PatchType::Bezier);
+        record("Change patch type", before);
+    }
 
     ImGui::SameLine();
     int size[2] = {m_grid.rows(), m_grid.cols()};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
     if (m_grid.type() == core::PatchType::BSpline) {
         if (ImGui::SliderInt2("Rows x cols", size, kMinSize, kMaxSize)) setSize(size[0], size[1]);
+        trackWidget("Resize the grid", before);
     } else {
         // Bézier grids come in 3k+1 sizes: the slider moves k.
         int k[2] = {(size[0] - 1) / 3, (size[1] - 1) / 3};
         char label[32];
         std::snprintf(label, sizeof label, "%d x %d", size[0], size[1]);
         if (ImGui::SliderInt2("Patches", k, 1, (kMaxSize - 1) / 3, "%d")) setSize(3 * k[0] + 1, 3 * k[1] + 1);
+        trackWidget("Resize the grid", before);
         ImGui::SameLine();
         ImGui::TextDisabled("(%s controls)", label);
     }
@@ -331,11 +391,18 @@ void PatchView::drawControls() {
     if (ImGui::Button("Reset shape")) {
         m_grid = makeWave(m_grid.type(), m_grid.rows(), m_grid.cols());
         rebuild();
+        record("Reset the patch shape", before);
     }
-    drawSelectedControl();
+    drawSelectedControl(before);
+    // A field or slider drag is one step, recorded when it is let go.
+    if (m_widgetEdit && !ImGui::IsAnyItemActive()) {
+        WidgetEdit edit = std::move(*m_widgetEdit);
+        m_widgetEdit.reset();
+        record(std::move(edit.label), edit.before);
+    }
 }
 
-void PatchView::drawSelectedControl() {
+void PatchView::drawSelectedControl(const core::PatchGrid& before) {
     if (m_selected < 0 || m_selected >= m_grid.rows() * m_grid.cols()) {
         ImGui::TextDisabled("%d x %d patches, %zu triangles. Drag a control point to move it.",
                             m_grid.patchesU(), m_grid.patchesV(), m_scene.mesh.indices.size() / 3);
@@ -349,6 +416,7 @@ void PatchView::drawSelectedControl() {
     std::snprintf(label, sizeof label, "P[%d][%d]", row, col);
     if (ImGui::DragScalarN(label, ImGuiDataType_Double, xyz, 3, 0.01f, nullptr, nullptr, "%.3f"))
         setControl(m_selected, {xyz[0], xyz[1], xyz[2]});
+    trackWidget("Edit " + controlLabel(m_grid, m_selected), before);
 }
 
 void PatchView::draw(bool* open) {
@@ -356,9 +424,11 @@ void PatchView::draw(bool* open) {
     // No scrolling: the wheel zooms the view, and the view takes whatever room is left.
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
     if (!ImGui::Begin("B-spline patch", open, flags)) {
+        m_ownsUndo = false;  // collapsed: undoing what cannot be seen would surprise
         ImGui::End();
         return;
     }
+    m_ownsUndo = stillOwnsUndo(m_ownsUndo);
     drawControls();
 
     const ImVec2 avail = ImGui::GetContentRegionAvail();

@@ -1,5 +1,7 @@
 // The "B-spline patch" window: a bicubic B-spline or Bézier patch over a 4x4 .. 16x16 control
 // grid in a 3D view (orbit, zoom, pan) whose control points can be dragged, the surface following.
+// Its edits have their own undo history (the patch is not part of the document): one step per
+// drag, field edit, type or size change and shape reset.
 #pragma once
 #include "core/patch.h"
 #include "core/result.h"
@@ -13,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace curvedit::ui {
 
@@ -63,6 +66,23 @@ public:
     /// Frames the controls with the default angles.
     void resetCamera();
 
+    // ---- undo ----------------------------------------------------------------------------------
+    /// False (and nothing happens) with nothing to undo or redo, or while a drag or a field edit
+    /// is going on.
+    bool undo();
+    bool redo();
+    bool canUndo() const { return !busy() && !m_undo.empty(); }
+    bool canRedo() const { return !busy() && !m_redo.empty(); }
+    std::size_t undoCount() const { return m_undo.size(); }
+    std::size_t redoCount() const { return m_redo.size(); }
+    /// "Move P[1][2]", "" with nothing to undo.
+    std::string undoLabel() const { return m_undo.empty() ? std::string() : m_undo.back().label; }
+    std::string redoLabel() const { return m_redo.empty() ? std::string() : m_redo.back().label; }
+    /// The window was the last place the user worked in (focused; the menu bar and popups it
+    /// opens do not count as leaving it), so Edit > Undo and Ctrl+Z are meant for it. Updated by
+    /// draw(); the editor asks only while the window is open.
+    bool ownsUndo() const { return m_ownsUndo; }
+
     const core::PatchGrid& grid() const { return m_grid; }
     const render::PatchScene& scene() const { return m_scene; }
     int resolution() const { return m_resolution; }
@@ -88,11 +108,31 @@ public:
 private:
     enum class Gesture { None, Orbit, Pan, DragPoint };
     struct Gpu;
+    struct Step {
+        std::string label;
+        core::PatchGrid before, after;
+        int selected = -1;  // the control selected after the step
+    };
+    /// A widget being edited over several frames (a field or slider drag): the grid before it.
+    struct WidgetEdit {
+        std::string label;
+        core::PatchGrid before;
+    };
+
+    bool busy() const { return m_gesture == Gesture::DragPoint || m_widgetEdit.has_value(); }
+    /// Records the change from `before` to the grid as it is now (nothing if equal).
+    void record(std::string label, const core::PatchGrid& before);
+    /// After a widget: starts or ends its WidgetEdit. `before`: the grid before this frame's widgets.
+    void trackWidget(const std::string& label, const core::PatchGrid& before);
+    /// Puts a recorded grid back (undo, redo).
+    void restore(const core::PatchGrid& grid, int selected);
+    /// Moves the newest step of `from` onto `to`, putting its grid before (undo) or after (redo) back.
+    bool travel(std::vector<Step>& from, std::vector<Step>& to, bool forward);
 
     void rebuild();  // the scene from the grid, and mark the GPU copy stale
     void refreshFloor();
     void drawControls();
-    void drawSelectedControl();
+    void drawSelectedControl(const core::PatchGrid& before);
 
     core::PatchGrid m_grid;
     int m_resolution = 12;
@@ -115,6 +155,10 @@ private:
     bool m_floorStale = true;
     std::size_t m_lastUpload = 0;
     std::size_t m_renders = 0;
+    core::PatchGrid m_dragStart;  // the grid when the current drag began
+    std::vector<Step> m_undo, m_redo;
+    std::optional<WidgetEdit> m_widgetEdit;
+    bool m_ownsUndo = false;
     std::unique_ptr<Gpu> m_gpu;
     std::string m_gpuError;
 };

@@ -23,7 +23,21 @@ float drawStatusBar(const StatusInfo& info) {
             ImGui::TextDisabled("x          -  y          -");
         }
         ImGui::SameLine(0, 24);
-        if (!info.curveType.empty()) {
+        if (!info.curveType.empty() && info.tessellation) {
+            // The view's two methods instead of the canvas's own chords: the point is how many
+            // more chords uniform steps need for the same tolerance. The one drawn is in the
+            // colour of its line on the canvas.
+            const StatusInfo::Tessellation& t = *info.tessellation;
+            const ImVec4 drawn(0.596f, 0.765f, 0.475f, 1.0f);  // 0x98c379
+            ImGui::Text("%s, %zu segment%s; chords at %.2f px:", info.curveType.c_str(), info.segments,
+                        info.segments == 1 ? "" : "s", t.tolerancePx);
+            ImGui::SameLine();
+            if (t.uniformShown) ImGui::Text("adaptive %zu,", t.adaptive);
+            else ImGui::TextColored(drawn, "adaptive %zu,", t.adaptive);
+            ImGui::SameLine();
+            if (t.uniformShown) ImGui::TextColored(drawn, "uniform %zu", t.uniform);
+            else ImGui::Text("uniform %zu", t.uniform);
+        } else if (!info.curveType.empty()) {
             ImGui::Text("%s, %zu segment%s, %zu chords", info.curveType.c_str(), info.segments,
                         info.segments == 1 ? "" : "s", info.chords);
         } else {

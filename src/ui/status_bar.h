@@ -1,8 +1,10 @@
 // The status bar along the bottom: cursor position in document units, the selected curve's type
-// and segment count, the tessellation tolerance, and the latest message (errors in red).
+// and segment count, the tessellation tolerance, the tessellation view's chord counts of both
+// methods while it is on, and the latest message (errors in red).
 #pragma once
 #include "core/vec.h"
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -15,6 +17,13 @@ struct StatusInfo {
     std::size_t chords = 0;            ///< chords of its tessellation
     double tolerance = 0.0;            ///< document units
     double zoom = 1.0;                 ///< pixels per unit
+    /// The Lecture tessellation view (when on): its tolerance and the chords of each method.
+    struct Tessellation {
+        float tolerancePx = 0.0f;
+        std::size_t adaptive = 0, uniform = 0;
+        bool uniformShown = false;
+    };
+    std::optional<Tessellation> tessellation;
     std::string message;
     bool messageIsError = false;
 };

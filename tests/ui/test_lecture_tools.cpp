@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 
 namespace curvedit::testing {
 namespace {
@@ -33,6 +34,16 @@ int distanceTo(const render::Image& image, Vec2 p, std::uint32_t rgb) {
     int worst = 0;
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
     return worst;
+}
+
+// The rows [y0, y1) of an image (the status bar, say), for goldens of one strip of the window.
+render::Image rows(const render::Image& image, int y0, int y1) {
+    render::Image strip;
+    strip.width = image.width;
+    strip.height = y1 - y0;
+    strip.rgba.assign(image.rgba.begin() + static_cast<std::ptrdiff_t>(y0) * image.width * 4,
+                      image.rgba.begin() + static_cast<std::ptrdiff_t>(y1) * image.width * 4);
+    return strip;
 }
 
 model::Document hermiteDocument() {
@@ -344,7 +355,93 @@ TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlide
     }
 }
 
+TEST_F(LectureTest, TheStatusBarShowsBothTessellationCountsLiveWithTheSlider) {
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_FALSE(d.editor().statusInfo().tessellation) << "only while the tessellation view is on";
+    ASSERT_TRUE(d.chooseMenu("Lecture/Tessellation view"));
+    d.moveTo(kAway);
+    d.frames(2);
+    const auto& shown = d.editor().statusInfo().tessellation;
+    ASSERT_TRUE(shown);
+    const std::size_t adaptive = lecture().adaptiveChords(), uniform = lecture().uniformChords();
+    EXPECT_GT(adaptive, 2u);
+    EXPECT_EQ(shown->adaptive, adaptive);
+    EXPECT_EQ(shown->uniform, uniform);
+    EXPECT_FALSE(shown->uniformShown);
+    EXPECT_FLOAT_EQ(shown->tolerancePx, lecture().options().tolerancePx);
+    // The bar is the last frame-height strip of the window.
+    const render::Image shot = d.capture();
+    const int barTop = static_cast<int>(std::floor(d.editor().canvasRect().max.y + ui::LectureTools::panelHeight()));
+    const render::Image bar = rows(shot, barTop, shot.height);
+    EXPECT_TRUE(matchesGolden("lecture", "status_tessellation", bar));
+
+    // The tolerance slider (a click at its middle: coarser) changes both counts in the bar.
+    ASSERT_TRUE(d.chooseMenu("Lecture/Tolerance (px)"));
+    d.tap(ui::key::Escape);
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(shown);
+    EXPECT_LT(shown->adaptive, adaptive);
+    EXPECT_LT(shown->uniform, uniform);
+    EXPECT_EQ(shown->adaptive, lecture().adaptiveChords());
+    EXPECT_EQ(shown->uniform, lecture().uniformChords());
+    EXPECT_FLOAT_EQ(shown->tolerancePx, lecture().options().tolerancePx);
+    EXPECT_NE(rows(d.capture(), barTop, shot.height).rgba, bar.rgba) << "the bar's numbers changed on screen";
+    ASSERT_TRUE(d.chooseMenu("Lecture/Uniform steps (forward differencing)"));
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(shown);
+    EXPECT_TRUE(shown->uniformShown);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Tessellation view"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_FALSE(d.editor().statusInfo().tessellation);
+}
+
 // ---- item 9: the knot ruler ---------------------------------------------------------------------
+
+TEST_F(LectureTest, TheRulersPresetsSetUniformAndClampedKnotsAsOneUndoStepEach) {
+    const std::vector<double> clamped = d.model().curve(0).knots();
+    ASSERT_EQ(clamped, (std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2, 2}));
+    const Vec2 p0 = d.model().entry(0).spec.points.front();
+    ASSERT_TRUE(d.clickItem("Basis/Uniform"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Uniform) << lecture().message();
+    EXPECT_EQ(d.model().curve(0).knots(), (std::vector<double>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+    EXPECT_GT(glm::length(d.model().curve(0).point(d.model().curve(0).domain().t0) - p0), 1.0)
+        << "uniform knots: the curve no longer starts at its first point";
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+    EXPECT_TRUE(matchesGolden("lecture", "knot_presets_uniform", d.capture()));
+
+    // A knot dragged on the ruler makes the vector explicit; Clamped brings the standard one back.
+    const ui::KnotRuler& ruler = lecture().basisPanel().ruler();
+    const float y = std::round(ruler.lineY());
+    d.drag({std::round(ruler.xOf(4.0)), y}, {std::round(ruler.xOf(4.4)), y});
+    ASSERT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Explicit);
+    const std::vector<double> dragged = d.model().curve(0).knots();
+    ASSERT_EQ(d.model().history().undoCount(), 2u);
+    ASSERT_TRUE(d.clickItem("Basis/Clamped"));
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Clamped);
+    EXPECT_EQ(d.model().curve(0).knots(), clamped);
+    EXPECT_LT(glm::length(d.model().curve(0).point(0.0) - p0), 1e-12) << "clamped: it starts at its first point";
+    EXPECT_EQ(d.model().history().undoCount(), 3u);
+    // Clamped again changes nothing and adds no step.
+    ASSERT_TRUE(d.clickItem("Basis/Clamped"));
+    d.frames(1);
+    EXPECT_EQ(d.model().history().undoCount(), 3u);
+
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).knots(), dragged);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Uniform);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).knots(), clamped);
+    EXPECT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Clamped);
+}
+
 
 TEST_F(LectureTest, DraggingAKnotOnTheRulerMovesItValidlyAsOneUndoStep) {
     const std::vector<double> before = d.model().curve(0).knots();
@@ -456,6 +553,85 @@ TEST_F(LectureTest, GizmoRotatesAndMovesTheCurveAsOneUndoStepEach) {
     EXPECT_EQ(d.model().curve(0).points(), before);
 }
 
+// Checks that `after` is `map` applied to `before`: every control, and the curve itself at
+// parameters across its domain (affine invariance: transforming the controls transforms the curve).
+void expectMapped(const core::Curve& before, const core::Curve& after, const std::function<Vec2(Vec2)>& map) {
+    ASSERT_EQ(after.points().size(), before.points().size());
+    for (std::size_t i = 0; i < before.points().size(); ++i) {
+        EXPECT_NEAR(after.points()[i].x, map(before.points()[i]).x, 1e-9) << "point " << i;
+        EXPECT_NEAR(after.points()[i].y, map(before.points()[i]).y, 1e-9) << "point " << i;
+    }
+    ASSERT_EQ(after.domain().t0, before.domain().t0);
+    ASSERT_EQ(after.domain().t1, before.domain().t1);
+    for (int k = 0; k <= 40; ++k) {
+        const double t = before.domain().t0 + before.domain().length() * k / 40.0;
+        EXPECT_NEAR(after.point(t).x, map(before.point(t)).x, 1e-9) << "t = " << t;
+        EXPECT_NEAR(after.point(t).y, map(before.point(t)).y, 1e-9) << "t = " << t;
+    }
+}
+
+TEST_F(LectureTest, GizmoScalesAboutItsCentreAndShearsAffinelyAsOneUndoStepEach) {
+    ASSERT_TRUE(d.chooseMenu("Lecture/Affine gizmo"));
+    d.frames(1);
+    const core::Curve before = d.model().curve(0);
+    const render::Camera2D& camera = d.editor().camera();
+    const Vec2 centre = ui::LectureTools::gizmoCentre(before);
+    const Vec2 c = camera.worldToScreen(centre);
+    auto handle = [&](const char* path) {
+        auto r = d.editor().locator().find(path);
+        EXPECT_TRUE(r) << path;
+        return r ? rounded({r->center().x, r->center().y}) : Vec2(0.0);
+    };
+
+    // Drags a handle in steps and holds it: previewed (and pictured), committed only on release.
+    auto dragHandle = [&](Vec2 from, Vec2 to, ui::GizmoPart part, const char* golden) {
+        const std::vector<Vec2> points = d.model().curve(0).points();
+        d.moveTo(from);
+        d.press();
+        for (int i = 1; i <= 8; ++i) d.moveTo(rounded(from + (to - from) * (i / 8.0)));
+        d.frames(1);
+        EXPECT_TRUE(lecture().gizmo().preview());
+        EXPECT_EQ(lecture().gizmo().active(), part);
+        EXPECT_EQ(d.model().curve(0).points(), points) << "previewed, not yet committed";
+        EXPECT_TRUE(matchesGolden("lecture", golden, d.capture()));
+        d.release();
+        d.frames(1);
+    };
+
+    // Scale: the handle dragged out along its diagonal to 1.5 times its distance from the centre.
+    const Vec2 from = handle("Gizmo/Scale");
+    const Vec2 to = rounded(c + 1.5 * (from - c));
+    dragHandle(from, to, ui::GizmoPart::Scale, "gizmo_scale_drag");
+    // The factor is the ratio of the mouse's distances from the centre, in document units.
+    const double f = glm::length(camera.screenToWorld(to) - centre) / glm::length(camera.screenToWorld(from) - centre);
+    EXPECT_NEAR(f, 1.5, 0.02);
+    const core::Curve scaled = d.model().curve(0);
+    expectMapped(before, scaled, [&](Vec2 p) { return centre + f * (p - centre); });
+    const Vec2 stays = ui::LectureTools::gizmoCentre(scaled);
+    EXPECT_NEAR(stays.x, centre.x, 1e-9) << "the centre stays where it was";
+    EXPECT_NEAR(stays.y, centre.y, 1e-9);
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+
+    // Shear: the bar above the centre dragged 40 px right; the centre's horizontal line stays.
+    d.frames(1);
+    const Vec2 sFrom = handle("Gizmo/Shear");
+    const Vec2 sTo = sFrom + Vec2(40, 0);
+    dragHandle(sFrom, sTo, ui::GizmoPart::Shear, "gizmo_shear_drag");
+    const Vec2 w0 = camera.screenToWorld(sFrom), w1 = camera.screenToWorld(sTo);
+    const double k = (w1.x - w0.x) / (w0.y - centre.y);
+    EXPECT_GT(std::abs(k), 0.05);
+    const core::Curve sheared = d.model().curve(0);
+    expectMapped(scaled, sheared, [&](Vec2 p) { return Vec2(p.x + k * (p.y - centre.y), p.y); });
+    EXPECT_EQ(d.model().history().undoCount(), 2u);
+
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).points(), scaled.points());
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).points(), before.points());
+    d.tap(ui::key::Y, true);
+    EXPECT_EQ(d.model().curve(0).points(), scaled.points());
+}
+
 // ---- item 9: weights -------------------------------------------------------------------------------
 
 TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) {
@@ -480,6 +656,75 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     EXPECT_TRUE(matchesGolden("lecture", "nurbs_weight", shot));
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
+}
+
+TEST_F(LectureTest, AltDraggingANurbsPointUpMakesItHeavierAsOneUndoStep) {
+    // On a B-spline (no weights) Alt+drag is the ordinary drag: the point moves.
+    const Vec2 p1 = d.model().entry(0).spec.points[1];
+    const Vec2 at1 = rounded(d.screenOf(0, pointRef(1)));
+    d.keyDown(ui::key::LeftAlt);
+    d.drag(at1, at1 + Vec2(0, -30));
+    d.keyUp(ui::key::LeftAlt);
+    EXPECT_GT(glm::length(d.model().entry(0).spec.points[1] - p1), 1.0);
+    d.tap(ui::key::Z, true);
+    ASSERT_EQ(d.model().entry(0).spec.points[1], p1);
+
+    ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));
+    ASSERT_EQ(d.model().curve(0).type(), core::CurveType::Nurbs);
+    const std::size_t steps = d.model().history().undoCount();
+    const std::vector<Vec2> points = d.model().entry(0).spec.points;
+    const Vec2 p2 = points[2];
+    const double t = 1.0;  // the middle of the arch
+    const double distanceBefore = glm::length(d.model().curve(0).point(t) - p2);
+    const double up = ui::CanvasSettings{}.weightDoublingPixels;
+
+    // Up by one doubling distance, in steps, sideways wobble ignored: w = 2.
+    const Vec2 at = rounded(d.screenOf(0, pointRef(2)));
+    d.moveTo(at);
+    d.keyDown(ui::key::LeftAlt);
+    d.press();
+    for (int i = 1; i <= 8; ++i) d.moveTo(at + Vec2(i % 2 ? 6 : -6, -up * i / 8.0));
+    d.moveTo(at + Vec2(0, -up));
+    d.frames(1);
+    ASSERT_TRUE(d.editor().canvas().weighting());
+    ASSERT_TRUE(lecture().weightDragPreview());
+    EXPECT_EQ(lecture().weightDragPreview()->first, 2u);
+    EXPECT_NEAR(lecture().weightDragPreview()->second, 2.0, 1e-12);
+    EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0) << "previewed, committed on release";
+    EXPECT_EQ(d.model().entry(0).spec.points, points) << "an Alt+drag does not move the point";
+    // The preview curve, P2's ring at the previewed size and the weight's tooltip.
+    EXPECT_TRUE(matchesGolden("lecture", "weight_alt_drag", d.capture()));
+    d.release();
+    d.keyUp(ui::key::LeftAlt);
+    d.frames(1);
+    EXPECT_NEAR(d.model().entry(0).spec.weights[2], 2.0, 1e-12);
+    EXPECT_EQ(d.model().entry(0).spec.points, points);
+    EXPECT_LT(glm::length(d.model().curve(0).point(t) - p2), distanceBefore) << "a heavier point pulls the curve";
+    EXPECT_EQ(d.model().history().undoCount(), steps + 1);
+    EXPECT_NE(d.editor().statusMessage().find("2.000"), std::string::npos) << d.editor().statusMessage();
+
+    // Down by two doubling distances: a quarter of it, and still positive however far it goes.
+    d.keyDown(ui::key::LeftAlt);
+    d.drag(at, at + Vec2(0, 2 * up));
+    EXPECT_NEAR(d.model().entry(0).spec.weights[2], 0.5, 1e-12);
+    d.drag(at, at + Vec2(0, 20 * up));
+    d.keyUp(ui::key::LeftAlt);
+    EXPECT_GT(d.model().entry(0).spec.weights[2], 0.0);
+    EXPECT_NEAR(d.model().entry(0).spec.weights[2], ui::BasisPanel::kMinWeight, 1e-6);
+    EXPECT_EQ(d.model().history().undoCount(), steps + 3);
+
+    // An Alt+click changes nothing; a drag without Alt still moves the point and keeps its weight.
+    d.keyDown(ui::key::LeftAlt);
+    d.click(at);
+    d.keyUp(ui::key::LeftAlt);
+    EXPECT_EQ(d.model().history().undoCount(), steps + 3);
+    d.drag(at, at + Vec2(20, -20));
+    EXPECT_GT(glm::length(d.model().entry(0).spec.points[2] - p2), 1.0);
+    EXPECT_NEAR(d.model().entry(0).spec.weights[2], ui::BasisPanel::kMinWeight, 1e-6);
+    EXPECT_EQ(d.model().history().undoCount(), steps + 4);
+    for (int i = 0; i < 4; ++i) d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
+    EXPECT_EQ(d.model().entry(0).spec.points, points);
 }
 
 // ---- HiDPI ---------------------------------------------------------------------------------------

@@ -1,10 +1,14 @@
 // The "B-spline patch" window: control-point drags, orbit and zoom through its input function,
-// then the same gestures through ImGui's IO on a headless llvmpipe frame, with a golden.
+// then the same gestures through ImGui's IO on a headless llvmpipe frame, with a golden; and its
+// own undo history inside the editor (Ctrl+Z, Ctrl+Y, Edit menu while the window is focused).
 #include "render/support_golden.h"
 
 #include "render/headless_context.h"
 #include "ui/imgui_setup.h"
+#include "ui/editor.h"
+#include "ui/keys.h"
 #include "ui/patch_view.h"
+#include "ui/support_driver.h"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
@@ -299,6 +303,73 @@ TEST(PatchViewWindow, ADragUploadsOnlyTheMeshRowsTheControlReaches) {
     const render::Image after = view.readback();
     ASSERT_EQ(after.rgba.size(), before.rgba.size());
     EXPECT_NE(after.rgba, before.rgba);
+}
+
+// ---- undo, inside the editor -------------------------------------------------------------------
+
+TEST(PatchViewUndo, EachDragIsOneStepUndoneAndRedoneWhileTheWindowHasFocus) {
+    testing::UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(testing::sampleDocument());
+    // A document edit first, so that it is clear which history each Ctrl+Z goes to.
+    const core::Vec2 p1 = d.model().entry(0).spec.points[1];
+    const core::Vec2 at1 = glm::round(d.screenOf(0, model::pointRef(1)));
+    d.drag(at1, at1 + core::Vec2(0, -30));
+    ASSERT_EQ(d.model().history().undoCount(), 1u);
+    const core::Vec2 moved1 = d.model().entry(0).spec.points[1];
+    ASSERT_NE(moved1, p1);
+
+    ASSERT_TRUE(d.chooseMenu("View/B-spline Patch (3D)"));
+    d.frames(3);
+    PatchView& view = d.editor().patchView();
+    const auto original = view.grid().controls();
+    const auto meshBefore = view.scene().mesh.positions;
+    auto dragControl = [&](int index, glm::dvec2 delta) {
+        const glm::dvec2 at = glm::round(view.viewOrigin() + screenOf(view, index));
+        d.moveTo({at.x, at.y});
+        EXPECT_EQ(view.hovered(), index);
+        d.drag({at.x, at.y}, {at.x + delta.x, at.y + delta.y}, 6);
+        d.frames(1);
+    };
+    const int a = 2 * 6 + 3, b = 3 * 6 + 2;
+    dragControl(a, {40.0, -30.0});
+    const auto afterFirst = view.grid().controls();
+    ASSERT_NE(afterFirst, original);
+    EXPECT_EQ(view.undoCount(), 1u) << "one drag, one step (however many frames it took)";
+    EXPECT_TRUE(view.ownsUndo());
+    dragControl(b, {-30.0, 20.0});
+    const auto afterSecond = view.grid().controls();
+    ASSERT_NE(afterSecond, afterFirst);
+    EXPECT_EQ(view.undoCount(), 2u);
+    EXPECT_EQ(d.model().history().undoCount(), 1u) << "patch edits stay out of the document's history";
+
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(view.grid().controls(), afterFirst);
+    EXPECT_EQ(d.model().entry(0).spec.points[1], moved1) << "the document is left alone";
+    // The Edit menu takes the keyboard from the window for a moment; undo still means the patch.
+    ASSERT_TRUE(d.chooseMenu("Edit/Undo"));
+    EXPECT_EQ(view.grid().controls(), original);
+    EXPECT_EQ(view.redoCount(), 2u);
+    EXPECT_EQ(view.scene().mesh.positions, meshBefore) << "undone: the very surface from before the drags";
+    EXPECT_EQ(view.selected(), a) << "the control the undone step moved is selected, to show it";
+    d.moveTo({-500, -500});
+    d.frames(2);
+    EXPECT_TRUE(testing::matchesGolden("patch", "editor_undone", view.readback()));
+    d.tap(ui::key::Y, true);
+    EXPECT_EQ(view.grid().controls(), afterFirst);
+    d.tap(ui::key::Z, true, true);  // Ctrl+Shift+Z redoes too
+    EXPECT_EQ(view.grid().controls(), afterSecond);
+    EXPECT_EQ(view.undoCount(), 2u);
+    EXPECT_EQ(view.redoCount(), 0u);
+
+    // A click in the inspector moves the work back to the document: Ctrl+Z undoes its drag.
+    ASSERT_TRUE(d.editor().locator().find("Inspector/Curves/arch"));
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    d.frames(1);
+    EXPECT_FALSE(view.ownsUndo());
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.points[1], p1);
+    EXPECT_EQ(view.grid().controls(), afterSecond);
 }
 
 }  // namespace
