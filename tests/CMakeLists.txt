@@ -1,6 +1,15 @@
 # One GoogleTest executable per test file, tests/<layer>/test_<name>.cpp -> test_<layer>_<name>,
 # so a broken file breaks only its own target. Layers: core links curvedit_core, and so on.
 include(GoogleTest)
+# The sanitizer build's runtime options for every test (and every curvedit a test starts).
+# intercept_tls_get_addr=0: up to GCC 13 the runtime's __tls_get_addr interceptor takes a dynamic
+# TLS block that malloc happened to place at offset 16 of a page for a pre-2.25 glibc header and
+# reads a bogus range from it; LeakSanitizer's tracer then dies scanning that range at exit
+# ("Tracer caught signal 11"), after the test body passed (google/sanitizers#1322). Mesa's
+# drivers allocate such blocks, so which GL test hits it depends only on the heap layout, which
+# is why CI hit it every time on 2 tests and this machine never. LeakSanitizer no longer scans
+# dynamic TLS for pointers; leaks are still reported.
+set(CURVEDIT_TEST_ASAN_OPTIONS "intercept_tls_get_addr=0")
 function(curvedit_tests layer lib)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   file(GLOB _support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/support_*.cpp)
@@ -23,13 +32,9 @@ function(curvedit_tests layer lib)
     target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${_target} PRIVATE
       CURVEDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CURVEDIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    if(CURVEDIT_SANITIZE)
-      # Reruns a test only when LeakSanitizer's tracer itself crashed (see the script).
-      set_target_properties(${_target} PROPERTIES
-        CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_retry.sh)
-    endif()
     gtest_discover_tests(${_target} DISCOVERY_MODE PRE_TEST
-      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES TIMEOUT 300)
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=${CURVEDIT_TEST_ASAN_OPTIONS}")
   endforeach()
 endfunction()
 

@@ -3,13 +3,8 @@ if(NOT TARGET curvedit)
   return()
 endif()
 set(_example ${PROJECT_SOURCE_DIR}/assets/examples/bspline.json)
-# In the sanitizer build a GL-using test goes through sanitizer_retry.sh (see there).
-set(_launcher "")
-if(CURVEDIT_SANITIZE)
-  set(_launcher ${PROJECT_SOURCE_DIR}/tests/sanitizer_retry.sh)
-endif()
 add_test(NAME app_cli_render
-  COMMAND ${_launcher} ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:curvedit> ${_example}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.sh $<TARGET_FILE:curvedit> ${_example}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_render)
 set_tests_properties(app_cli_render PROPERTIES TIMEOUT 120)
 # Needs xvfb, xdotool and imagemagick (Debian packages); exits 77 (skipped) without them.
@@ -24,15 +19,20 @@ add_test(NAME app_recovery_xvfb
 set_tests_properties(app_recovery_xvfb PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # Every example exported and drawn by headless Chromium (and Inkscape if installed), compared
 # with the curve's sampled points; needs chromium, libxml2-utils and imagemagick, else skipped.
-# It runs curvedit some 40 times, so in the sanitizer build it takes the tracer retry too.
 add_test(NAME app_svg_browser
-  COMMAND ${_launcher} ${CMAKE_CURRENT_SOURCE_DIR}/svg_browser.sh $<TARGET_FILE:curvedit> ${PROJECT_SOURCE_DIR}/assets/examples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/svg_browser.sh $<TARGET_FILE:curvedit> ${PROJECT_SOURCE_DIR}/assets/examples
           ${CMAKE_CURRENT_BINARY_DIR}/svg_browser)
 set_tests_properties(app_svg_browser PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The sanitizer build's runtime options: see tests/CMakeLists.txt.
+set_tests_properties(app_cli_render app_svg_browser PROPERTIES
+  ENVIRONMENT "ASAN_OPTIONS=${CURVEDIT_TEST_ASAN_OPTIONS}")
+set_tests_properties(app_smoke_xvfb app_recovery_xvfb PROPERTIES
+  ENVIRONMENT "ASAN_OPTIONS=${CURVEDIT_TEST_ASAN_OPTIONS}")
 if(CURVEDIT_SANITIZE)
   # The real window goes through GLX: Mesa's GLX driver leaks 112 bytes from a library it has
   # unloaded by exit (an "unknown module" that no suppression can name). The headless context
   # pins Mesa to avoid this; the window cannot, so leak checking is off for the window tests only
   # (ASan's other checks and UBSan stay on).
-  set_tests_properties(app_smoke_xvfb app_recovery_xvfb PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(app_smoke_xvfb app_recovery_xvfb PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=${CURVEDIT_TEST_ASAN_OPTIONS}:detect_leaks=0")
 endif()
