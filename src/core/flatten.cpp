@@ -2,11 +2,13 @@
 // measurement of a polyline's two-sided deviation.
 #include "core/flatten.h"
 
+#include "core/flatten_certificate.h"
 #include "core/flatten_chord.h"
 #include "core/flatten_internal.h"
 #include "core/number_format.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -341,6 +343,7 @@ struct Vertex {
     double u = 0.0;
     double measure = 0.0;  // I from the run's start
     Vec2 p{0.0};
+    Vec2 d1{0.0}, d2{0.0};  // p' and p'' in u (polynomial segments only): the certificate's inputs
 };
 
 namespace {
@@ -360,11 +363,16 @@ constexpr double kAccept = 0.95;
 constexpr double kMaxChords = 1e8;
 // The even steps of the measure are this much shorter than the parabola estimate's for the
 // placement target, so that few chords miss it where the estimate is optimistic.
-constexpr double kStepFraction = 0.9;
+constexpr double kStepFraction = 0.97;
 // A placed chord whose bound is below this fraction of the target hands over to the search.
 constexpr double kStretch = 0.7;
 // Chords placed before their proofs run (a failure discards the rest of its batch).
 constexpr double kBatch = 16.0;
+// The first batch after a repair is short: a miss often comes in a row of misses.
+constexpr double kFirstBatch = 4.0;
+// Certificate rescales aim at this fraction of the target, and give up after kRescales tries.
+constexpr double kAim = 0.97;
+constexpr int kRescales = 4;
 
 }  // namespace
 
@@ -390,6 +398,7 @@ public:
         if (!(total / step <= kMaxChords)) return makeError("flattening would need more than 1e8 chords at this tolerance");
         const double target = m_eps * m_options.placementFraction;
         Vertex cur = make(sb, 0.0, 0.0);
+        double batchSize = kFirstBatch;
         const Vertex last = make(se - 1, 1.0, total);
         if (withFirst) append(cur, out);
         while (cur.seg != last.seg || cur.u < last.u) {
@@ -400,7 +409,7 @@ public:
             const double chords = std::max(1.0, std::ceil((total - from) / step - 1e-9));
             const double each = (total - from) / chords;
             for (double done = 0.0; done < chords;) {
-                const std::size_t batch = static_cast<std::size_t>(std::min<double>(kBatch, chords - done));
+                const std::size_t batch = static_cast<std::size_t>(std::min<double>(batchSize, chords - done));
                 m_batch.clear();
                 for (std::size_t i = 1; i <= batch; ++i) {
                     const double k = done + static_cast<double>(i);
@@ -408,16 +417,36 @@ public:
                 }
                 std::size_t good = 0;
                 double stretch = 0.0;
-                bool failed = false;
+                bool failed = false, moved = false;
                 for (; good < batch; ++good) {
                     const Vertex& a = good == 0 ? cur : m_batch[good - 1];
+                    const bool lastChord = done + static_cast<double>(good) + 1.0 >= chords;
+                    // The certificate first: it decides nearly every chord, at a fraction of
+                    // the cost of the measurements below.
+                    const Certificate cert = certify(a, m_batch[good]);
+                    // (Above cubics a failed certificate may just be loose: the measurements decide.)
+                    if (cert.verdict == Verdict::Proven || (cert.verdict == Verdict::Failed && !cert.loose)) {
+                        if (cert.verdict == Verdict::Proven && (lastChord || cert.bound >= kStretch * target)) continue;
+                        // Placed too long or far too short: rescaled by the bound, which grows
+                        // like length^2, and certified again (a few times at most).
+                        Vertex v;
+                        if (rescale(a, m_batch[good], last, cert, v)) {
+                            m_batch[good] = v;
+                            ++good;
+                            moved = true;
+                            break;
+                        }
+                        if (cert.verdict == Verdict::Proven) continue;
+                        failed = true;
+                        break;
+                    }
                     const ChordDeviation dev = deviation(a, m_batch[good], kSearchIntervals);
                     // (The fast bound first; the exact and subdivision proofs only when it fails.)
                     if (!(dev.proven && dev.bound <= m_certify) && !chordOk(a, m_batch[good], dev)) {
                         failed = true;
                         break;
                     }
-                    if (dev.bound < kStretch * target && done + static_cast<double>(good) + 1.0 < chords) {
+                    if (dev.bound < kStretch * target && !lastChord) {
                         // Far inside the target (the estimate is pessimistic here, as near a
                         // cusp): the search reaches farther, from a length scaled by the room left.
                         stretch = std::sqrt(target / std::max(dev.bound, 1e-3 * target));
@@ -429,9 +458,15 @@ public:
                 if (failed || stretch > 0.0) {
                     const double guess = distance(cur, m_batch[good]) * (failed ? 0.75 : stretch);
                     if (Status ok = repair(cur, last, guess, out); !ok) return ok;
+                    batchSize = kFirstBatch;
                     break;  // new even steps from the repaired vertex
                 }
+                if (moved) {
+                    batchSize = kFirstBatch;
+                    break;
+                }
                 done += static_cast<double>(batch);
+                batchSize = std::min(kBatch, 2.0 * batchSize);
             }
         }
         return Ok{};
@@ -485,8 +520,10 @@ private:
         m_nodeF.clear();
         m_nodeSeg.clear();
         m_intervals.clear();
+        m_ends.clear();
         double acc = 0.0;
         for (std::size_t s = m_begin; s < m_end; ++s) {
+            m_ends.push_back(segmentEnds(s));
             const double f0 = density(s, 0.0), fm = density(s, 0.5), f1 = density(s, 1.0);
             std::size_t m = 4 * (count(s) - 1);
             if (count(s) <= 4) {
@@ -507,6 +544,124 @@ private:
             }
         }
         m_walk = 0;
+    }
+
+    // What the certificate needs of a polynomial segment beyond its chord ends' vertices.
+    // Above cubics the bounds of the third and fourth derivatives are kept per eighth of the
+    // segment, each from its own Bézier controls: the whole segment's would be far too loose.
+    static constexpr std::size_t kBoundPieces = 8;
+    struct SegmentEnds {
+        Vec2 d1Start{0.0}, d2Start{0.0}, d1End{0.0}, d2End{0.0};  // p', p'' in u at u = 0 and 1
+        std::array<DerivativeBounds, kBoundPieces> bounds{};       // all alike for cubics
+        DerivativeBounds over(double ua, double ub) const {
+            const auto lo = std::min(static_cast<std::size_t>(ua * kBoundPieces), kBoundPieces - 1);
+            const auto hi = std::min(static_cast<std::size_t>(ub * kBoundPieces), kBoundPieces - 1);
+            DerivativeBounds b = bounds[lo];
+            for (std::size_t k = lo + 1; k <= hi; ++k)
+                b.third = std::max(b.third, bounds[k].third), b.fourth = std::max(b.fourth, bounds[k].fourth);
+            return b;
+        }
+    };
+    SegmentEnds segmentEnds(std::size_t s) {
+        SegmentEnds e;
+        if (!m_prep->hasPower[s]) return e;
+        const Vec2* c = m_prep->power.data() + m_prep->first[s];
+        const std::size_t n = count(s);
+        e.d1Start = c[1];
+        e.d2Start = n > 2 ? 2.0 * c[2] : Vec2(0.0);
+        for (std::size_t k = 1; k < n; ++k) {
+            const double kk = static_cast<double>(k);
+            e.d1End += kk * c[k];
+            e.d2End += kk * (kk - 1.0) * c[k];
+        }
+        if (n <= 4) {
+            e.bounds.fill(derivativeBounds(ctrl(s), n));
+            return e;
+        }
+        const double m = static_cast<double>(kBoundPieces);
+        for (std::size_t k = 0; k < kBoundPieces; ++k) {
+            m_work.assign(ctrl(s), ctrl(s) + n);
+            const double k0 = static_cast<double>(k);
+            if (k > 0) keepRight(m_work.data(), n, k0 / m);
+            if (k + 1 < kBoundPieces) keepLeft(m_work.data(), n, 1.0 / (m - k0));
+            const DerivativeBounds piece = derivativeBounds(m_work.data(), n);
+            e.bounds[k] = {piece.third * m * m * m, piece.fourth * m * m * m * m};  // d/du = m d/dw
+        }
+        return e;
+    }
+
+    // The cheap certificate (flatten_certificate.h) of the chord a -> b: Proven or Failed with
+    // an upper bound of its deviation (document units, formError included), or Unknown where it
+    // does not apply (rational pieces other than one conic piece, a non-monotone projection, a
+    // chord of no length); then the exact measurements decide.
+    enum class Verdict { Proven, Failed, Unknown };
+    struct Certificate {
+        Verdict verdict = Verdict::Unknown;
+        double bound = 0.0;
+        bool loose = false;  // a piece above cubic: its bound can be far above the deviation
+    };
+    Certificate certify(const Vertex& a, const Vertex& b) const {
+        Certificate out;
+        if (a.p == b.p) return out;
+        const Vec2 d = b.p - a.p;
+        const double len = std::sqrt(glm::dot(d, d));
+        // The pieces: the first and last may be partial, whole segments in between.
+        std::size_t first = a.seg, last = b.seg;
+        if (a.u >= 1.0 && first < last) ++first;
+        if (b.u <= 0.0 && last > first) --last;
+        double worst = 0.0, formError = 0.0;  // worst: |d| times the distance
+        for (std::size_t s = first; s <= last; ++s) {
+            const double ua = s == a.seg ? a.u : 0.0, ub = s == b.seg ? b.u : 1.0;
+            if (!(ub > ua)) return out;
+            // |d| times the distance from the chord's line at the piece's ends: 0 at the
+            // chord's own ends, from the segment's end controls at joints.
+            const double fa = s == a.seg ? 0.0 : cross(d, project(ctrl(s)[0]) - a.p);
+            const double fb = s == b.seg ? 0.0 : cross(d, project(ctrl(s)[count(s) - 1]) - a.p);
+            double f;
+            if (m_prep->hasPower[s]) {
+                const SegmentEnds& e = m_ends[s - m_begin];
+                out.loose = out.loose || count(s) > 4;
+                f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, s == a.seg ? a.d1 : e.d1Start,
+                                               s == a.seg ? a.d2 : e.d2Start, s == b.seg ? b.d1 : e.d1End,
+                                               s == b.seg ? b.d2 : e.d2End, e.over(ua, ub));
+            } else if (m_prep->hasClosed[s] && count(s) == 3) {
+                f = conicCertificate(m_prep->closed[s].h, a.p, d, ua, ub, fa, fb);
+            } else {
+                return out;
+            }
+            if (f < 0.0) return out;
+            worst = std::max(worst, f);
+            formError = std::max(formError, m_prep->formError[s]);
+        }
+        out.bound = worst / len + formError;
+        out.verdict = out.bound <= m_certify ? Verdict::Proven : Verdict::Failed;
+        return out;
+    }
+
+    // The chord a -> b was placed too long (cert Failed) or far inside the target (Proven, bound
+    // below kStretch): the end that the certificate's bound suggests, certified, into v. At most
+    // kRescales tries; false when none is proven (or nothing better than b is).
+    bool rescale(const Vertex& a, const Vertex& b, const Vertex& last, Certificate cert, Vertex& v) {
+        const double target = m_eps * m_options.placementFraction;
+        const double room = distance(a, last);
+        const bool growing = cert.verdict == Verdict::Proven;
+        double len = distance(a, b);
+        for (int it = 0; it < kRescales; ++it) {
+            const double ratio = cert.bound > 0.0 ? std::sqrt(kAim * target / cert.bound) : 2.0;
+            len *= growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97);
+            if (len >= room) {
+                if (!growing) return false;
+                len = room;
+            }
+            const Vertex trial = len >= room ? last : advance(a, len);
+            cert = certify(a, trial);
+            if (cert.verdict == Verdict::Proven) {
+                v = trial;
+                return true;
+            }
+            if (cert.verdict == Verdict::Unknown || growing) return false;
+        }
+        return false;
     }
 
     // sqrt(|kappa|) ds/du of segment s at u.
@@ -578,16 +733,22 @@ private:
         v.seg = s;
         v.u = u;
         v.measure = measure;
-        // Polynomials by Horner on their power form (no division: the next trial waits for it).
-        if (u > 0.0 && u < 1.0 && m_prep->hasPower[s]) {
+        // Polynomials by Horner on their power form (no division: the next trial waits for it),
+        // with the two derivatives the certificate needs.
+        if (m_prep->hasPower[s]) {
             const Vec2* c = m_prep->power.data() + m_prep->first[s];
-            Vec2 acc(0.0);
             if (count(s) == 4) {
-                acc = ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
+                v.p = ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
+                v.d1 = (3.0 * c[3] * u + 2.0 * c[2]) * u + c[1];
+                v.d2 = 6.0 * c[3] * u + 2.0 * c[2];
             } else {
-                for (std::size_t k = count(s); k-- > 0;) acc = acc * u + c[k];
+                Vec2 p(0.0), d1(0.0), d2(0.0);
+                for (std::size_t k = count(s); k-- > 0;) d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
+                v.p = p, v.d1 = d1, v.d2 = d2;
             }
-            v.p = acc;
+            // The segment's ends exactly, so that consecutive segments meet.
+            if (u == 0.0) v.p = project(ctrl(s)[0]);
+            if (u == 1.0) v.p = project(ctrl(s)[count(s) - 1]);
         } else {
             v.p = pointOf(*m_prep, s, u, m_scratch.data());
         }
@@ -820,6 +981,7 @@ private:
     // Node k: segment m_nodeSeg[k] at u = m_nodeU[k], measure m_nodeI[k], density m_nodeF[k].
     std::vector<double> m_nodeI, m_nodeU, m_nodeF;
     std::vector<std::size_t> m_nodeSeg;
+    std::vector<SegmentEnds> m_ends;  // per segment of the run
     std::size_t m_walk = 0;  // byMeasure's last interval (targets mostly increase)
     double m_chords = 0.0;
     // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).

@@ -1,0 +1,136 @@
+// The cheap chord certificate: a proof that a chord is within eps of its sub-arc built from what
+// the flattener already has at the chord's two ends (the points and their first two
+// derivatives), a couple of dozen multiplications and no square root of its own. Where it
+// proves a chord, the exact measurements of flatten_chord.h are never run. Not public API.
+//
+// The idea. Let the sub-arc run over v in [0, 1] from the chord's start a to its end a + d, and
+// let f(v) = cross(d, p(v) - a): the distance from the chord's *line* times |d|. Both ends lie on
+// the curve, so f(0) = f(1) = 0, and f'' = cross(d, p''). A function that vanishes at both ends
+// is bounded by its second derivative alone:
+//   - if f'' is linear, from A at v = 0 to B at v = 1 (a cubic piece), then exactly
+//         f(v) = -v (1 - v) / 6 * (A (2 - v) + B (1 + v)),
+//     so  |f| <= min(c (|A| + |B|), max(|2A + B|, |A + 2B|) / 24),  c = max v(1-v)(2-v)/6
+//     = 1 / (9 sqrt 3); the second form is exact on a circle-like arc (A = B: |f| = |A| / 8),
+//     the first when one end is an inflection (A = 0);
+//   - whatever f'' is,  |f| <= max|f''| / 8  (linear interpolation error), so a part of f''
+//     that is not linear adds at most max|r| / 8, where r is f'' minus its linear interpolant,
+//     itself at most max|r''| / 8 = max|cross(d, p'''')| / 8;
+//   - a chord across segment joints is taken piece by piece: on each piece f is its linear
+//     interpolant between its end values (at a joint, cross(d, joint - a), exact from the
+//     segment's end control) plus a function that vanishes at both ends, bounded as above; the
+//     sum is a concave cubic whose largest value has a closed form (concaveArcMax).
+// The distance to the chord *segment* equals the distance to its line when the sub-arc's
+// projection onto the chord runs monotonically from 0 to |d|^2: dot(d, p') > 0 all along, which
+// a lower bound through the third derivative shows. Then every chord point also has a curve
+// point at the same projection within the bound: the bound holds in both directions.
+//
+// A conic piece (rational quadratic, homogeneous h(u) = (w x, w y, w)) has N(u) = cross(d,
+// h(u) - a w(u)) quadratic and zero at both ends, so N = K (u - u0)(u - u1) and the distance is
+// at most |K| du^2 / 4 / (|d| min w): exact up to how much w varies over the piece.
+#pragma once
+#include "core/vec.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace curvedit::core::flat {
+
+/// max over v in [0,1] of v (1 - v)(2 - v) / 6 = 1 / (9 sqrt 3), rounded up.
+inline constexpr double kLinearCurvatureArc = 0.06415002990995843;
+/// The largest |f| on [0, 1] for f(0) = f(1) = 0 and f'' linear from a to b (see above).
+inline double arcBoundFromEnds(double a, double b) {
+    const double oneSided = kLinearCurvatureArc * (std::abs(a) + std::abs(b));
+    const double symmetric = std::max(std::abs(2.0 * a + b), std::abs(a + 2.0 * b)) * (1.0 / 24.0);
+    return std::min(oneSided, symmetric);
+}
+
+/// The largest value on [0, 1] of
+///     h(v) = (1 - v) P + v Q + v (1 - v) (a (2 - v) + b (1 + v)) / 6      (P, Q, a, b >= 0),
+/// which bounds |f| when |f| is at most P and Q at the ends and f'' is linear from +-a to +-b.
+/// h is concave (h'' = -(a (1 - v) + b v)), so the largest value is at the root of h' or an end.
+inline double concaveArcMax(double P, double Q, double a, double b) {
+    auto h = [&](double v) { return (1.0 - v) * P + v * Q + v * (1.0 - v) * (a * (2.0 - v) + b * (1.0 + v)) * (1.0 / 6.0); };
+    // h'(v) = c0 + c1 v + c2 v^2, falling from c0 to c0 + c1 + c2.
+    const double c0 = (Q - P) + (2.0 * a + b) * (1.0 / 6.0), c1 = -a, c2 = 0.5 * (a - b);
+    if (c0 <= 0.0) return P;
+    if (c0 + c1 + c2 >= 0.0) return Q;
+    double v;
+    if (std::abs(c2) <= 1e-12 * (std::abs(c1) + std::abs(c0))) {
+        v = -c0 / c1;
+    } else {
+        // The root in (0, 1), in the form without cancellation.
+        const double q = -0.5 * (c1 + std::copysign(std::sqrt(std::max(0.0, c1 * c1 - 4.0 * c2 * c0)), c1));
+        const double r1 = q / c2, r2 = q != 0.0 ? c0 / q : r1;
+        v = r1 > 0.0 && r1 < 1.0 ? r1 : r2;
+    }
+    return h(std::clamp(v, 0.0, 1.0));
+}
+
+/// Bounds of the third and fourth u-derivatives of a polynomial segment over u in [0, 1] from
+/// its Bézier controls q[0..n): the k-th derivative is a Bézier curve whose controls are
+/// d (d - 1) ... (d - k + 1) times the k-th differences of q, so it lies in their hull.
+struct DerivativeBounds {
+    double third = 0.0, fourth = 0.0;
+};
+inline DerivativeBounds derivativeBounds(const Vec3* q, std::size_t n) {
+    DerivativeBounds b;
+    if (n < 4) return b;
+    const double d = static_cast<double>(n - 1);
+    auto at = [&](std::size_t i) { return Vec2(q[i]); };
+    for (std::size_t i = 0; i + 3 < n; ++i) {
+        const Vec2 third = at(i + 3) - 3.0 * at(i + 2) + 3.0 * at(i + 1) - at(i);
+        b.third = std::max(b.third, d * (d - 1.0) * (d - 2.0) * glm::length(third));
+        if (i + 4 < n) {
+            const Vec2 fourth = at(i + 4) - 4.0 * at(i + 3) + 6.0 * at(i + 2) - 4.0 * at(i + 1) + at(i);
+            b.fourth = std::max(b.fourth, d * (d - 1.0) * (d - 2.0) * (d - 3.0) * glm::length(fourth));
+        }
+    }
+    return b;
+}
+
+/// A polynomial piece p(u), u in [u0, u0 + du], of one segment, against the chord a -> a + d,
+/// given fa and fb, |d| times its signed distances from the chord's line at its ends (both 0
+/// when the piece is the whole chord), its ends' first and second u-derivatives and its
+/// segment's bounds. Returns an upper bound of |d| times the piece's distance to the chord
+/// segment, or a negative value when its projection cannot be shown monotone (then nothing is
+/// proven). len = |d|.
+inline double polynomialPieceCertificate(Vec2 d, double len, double du, double fa, double fb, Vec2 d1a, Vec2 d2a,
+                                         Vec2 d1b, Vec2 d2b, const DerivativeBounds& bounds) {
+    const double du2 = du * du;
+    // Projection speed: dot(d, p') is at least its linear interpolant less du^2/8 max|dot(d, p''')|.
+    const double q = std::min(glm::dot(d, d1a), glm::dot(d, d1b)) - du2 * 0.125 * len * bounds.third;
+    if (!(q > 0.0)) return -1.0;
+    // f = (the linear interpolant of fa, fb) + g, where g vanishes at both ends and g'' = f''.
+    const double a = du2 * cross(d, d2a), b = du2 * cross(d, d2b);
+    const double P = std::abs(fa), Q = std::abs(fb);
+    const double f = P == 0.0 && Q == 0.0
+                         ? arcBoundFromEnds(a, b)
+                         : std::min(std::max(P, Q) + arcBoundFromEnds(a, b), concaveArcMax(P, Q, std::abs(a), std::abs(b)));
+    return f + du2 * du2 * (1.0 / 64.0) * len * bounds.fourth;
+}
+
+/// A conic piece, homogeneous power form h[0..3) in u, over [u0, u1], against the chord a -> a + d,
+/// with fa, fb as for polynomialPieceCertificate. Returns an upper bound of |d| times its
+/// distance to the chord segment, or a negative value when the projection cannot be shown
+/// monotone.
+inline double conicCertificate(const Vec3* h, Vec2 a, Vec2 d, double u0, double u1, double fa, double fb) {
+    const double du = u1 - u0;
+    auto w = [&](double u) { return (h[2].z * u + h[1].z) * u + h[0].z; };
+    // w is quadratic: at least its linear interpolant, less du^2/4 w_2 where it is convex.
+    const double wMin = std::min(w(u0), w(u1)) - std::max(0.0, h[2].z) * du * du * 0.25;
+    if (!(wMin > 0.0)) return -1.0;
+    // The projection dot(d, h - a w) / w rises where M'w - M w' > 0, a quadratic in u (the cubic
+    // terms cancel); positive Bernstein coefficients over [u0, u1] show it.
+    const double m0 = glm::dot(d, Vec2(h[0]) - a * h[0].z), m1 = glm::dot(d, Vec2(h[1]) - a * h[1].z),
+                 m2 = glm::dot(d, Vec2(h[2]) - a * h[2].z);
+    const double q0c = m1 * h[0].z - m0 * h[1].z, q1c = 2.0 * (m2 * h[0].z - m0 * h[2].z), q2c = m2 * h[1].z - m1 * h[2].z;
+    const double qa = (q2c * u0 + q1c) * u0 + q0c, qb = (q2c * u1 + q1c) * u1 + q0c;
+    const double slope = 2.0 * q2c * u0 + q1c;
+    if (!(qa > 0.0 && qb > 0.0 && qa + 0.5 * du * slope > 0.0)) return -1.0;
+    // N = w f is quadratic: its linear interpolant plus k (u - u0)(u - u1).
+    const double k = cross(d, Vec2(h[2]) - a * h[2].z);
+    const double ends = std::max(std::abs(w(u0) * fa), std::abs(w(u1) * fb));
+    return (ends + std::abs(k) * du * du * 0.25) / wMin;
+}
+
+}  // namespace curvedit::core::flat
