@@ -396,6 +396,9 @@ public:
         buildTable(step);
         const double total = m_nodeI.back();
         if (!(total / step <= kMaxChords)) return makeError("flattening would need more than 1e8 chords at this tolerance");
+        const std::size_t expected = out.points.size() + static_cast<std::size_t>(1.1 * total / step) + 2;
+        out.points.reserve(expected);
+        out.params.reserve(expected);
         const double target = m_eps * m_options.placementFraction;
         Vertex cur = make(sb, 0.0, 0.0);
         double batchSize = kFirstBatch;
@@ -424,8 +427,7 @@ public:
                     // The certificate first: it decides nearly every chord, at a fraction of
                     // the cost of the measurements below.
                     const Certificate cert = certify(a, m_batch[good]);
-                    // (Above cubics a failed certificate may just be loose: the measurements decide.)
-                    if (cert.verdict == Verdict::Proven || (cert.verdict == Verdict::Failed && !cert.loose)) {
+                    if (cert.verdict != Verdict::Unknown) {
                         if (cert.verdict == Verdict::Proven && (lastChord || cert.bound >= kStretch * target)) continue;
                         // Placed too long or far too short: rescaled by the bound, which grows
                         // like length^2, and certified again (a few times at most).
@@ -525,10 +527,12 @@ private:
         for (std::size_t s = m_begin; s < m_end; ++s) {
             m_ends.push_back(segmentEnds(s));
             const double f0 = density(s, 0.0), fm = density(s, 0.5), f1 = density(s, 1.0);
-            std::size_t m = 4 * (count(s) - 1);
-            if (count(s) <= 4) {
-                const double chords = (f0 + 4.0 * fm + f1) / 6.0 / step;
-                m = chords <= 1.0 ? 2 : chords <= 2.0 ? 4 : 8;
+            const double chords = (f0 + 4.0 * fm + f1) / 6.0 / step;
+            std::size_t m = chords <= 1.0 ? 2 : chords <= 2.0 ? 4 : 8;
+            if (count(s) > 4) {
+                // Higher degrees wiggle more than three samples see: 2 to 4 intervals per degree.
+                const double degree = static_cast<double>(count(s) - 1);
+                m = static_cast<std::size_t>(std::clamp(std::ceil(4.0 * chords), 2.0 * degree, 4.0 * degree));
             }
             m = std::max<std::size_t>(m, 2);
             m_intervals.push_back(m);
@@ -578,14 +582,28 @@ private:
             e.bounds.fill(derivativeBounds(ctrl(s), n));
             return e;
         }
-        const double m = static_cast<double>(kBoundPieces);
+        // Cut the third derivative, a Bézier curve of degree d - 3 with controls d(d-1)(d-2)
+        // times the third differences, into the eighths; the hull of each piece's controls
+        // bounds it there, and of their differences (times d - 3) the fourth derivative.
+        const double m = static_cast<double>(kBoundPieces), d = static_cast<double>(n - 1);
+        const std::size_t h = n - 3;
+        std::array<Vec3, kMaxPowerDegree + 1> third{}, piece{};
+        for (std::size_t i = 0; i < h; ++i)
+            third[i] = Vec3(d * (d - 1.0) * (d - 2.0) *
+                                (Vec2(ctrl(s)[i + 3]) - 3.0 * Vec2(ctrl(s)[i + 2]) + 3.0 * Vec2(ctrl(s)[i + 1]) - Vec2(ctrl(s)[i])),
+                            1.0);
         for (std::size_t k = 0; k < kBoundPieces; ++k) {
-            m_work.assign(ctrl(s), ctrl(s) + n);
+            piece = third;
             const double k0 = static_cast<double>(k);
-            if (k > 0) keepRight(m_work.data(), n, k0 / m);
-            if (k + 1 < kBoundPieces) keepLeft(m_work.data(), n, 1.0 / (m - k0));
-            const DerivativeBounds piece = derivativeBounds(m_work.data(), n);
-            e.bounds[k] = {piece.third * m * m * m, piece.fourth * m * m * m * m};  // d/du = m d/dw
+            if (k > 0) keepRight(piece.data(), h, k0 / m);
+            if (k + 1 < kBoundPieces) keepLeft(piece.data(), h, 1.0 / (m - k0));
+            DerivativeBounds b;
+            for (std::size_t i = 0; i < h; ++i) {
+                b.third = std::max(b.third, glm::length(Vec2(piece[i])));
+                if (i + 1 < h)
+                    b.fourth = std::max(b.fourth, (d - 3.0) * m * glm::length(Vec2(piece[i + 1]) - Vec2(piece[i])));
+            }
+            e.bounds[k] = b;
         }
         return e;
     }
@@ -598,13 +616,21 @@ private:
     struct Certificate {
         Verdict verdict = Verdict::Unknown;
         double bound = 0.0;
-        bool loose = false;  // a piece above cubic: its bound can be far above the deviation
     };
-    Certificate certify(const Vertex& a, const Vertex& b) const {
+    Certificate certify(const Vertex& a, const Vertex& b) {
         Certificate out;
         if (a.p == b.p) return out;
         const Vec2 d = b.p - a.p;
         const double len = std::sqrt(glm::dot(d, d));
+        if (a.seg == b.seg && count(a.seg) == 4 && m_prep->hasPower[a.seg]) {
+            // The common case: one piece of one polynomial cubic.
+            const double f = polynomialPieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, b.d1, b.d2,
+                                                        m_ends[a.seg - m_begin].bounds[0]);
+            if (f < 0.0 || !(b.u > a.u)) return out;
+            out.bound = f / len + m_prep->formError[a.seg];
+            out.verdict = out.bound <= m_certify ? Verdict::Proven : Verdict::Failed;
+            return out;
+        }
         // The pieces: the first and last may be partial, whole segments in between.
         std::size_t first = a.seg, last = b.seg;
         if (a.u >= 1.0 && first < last) ++first;
@@ -620,10 +646,13 @@ private:
             double f;
             if (m_prep->hasPower[s]) {
                 const SegmentEnds& e = m_ends[s - m_begin];
-                out.loose = out.loose || count(s) > 4;
-                f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, s == a.seg ? a.d1 : e.d1Start,
-                                               s == a.seg ? a.d2 : e.d2Start, s == b.seg ? b.d1 : e.d1End,
-                                               s == b.seg ? b.d2 : e.d2End, e.over(ua, ub));
+                const Vec2 d1a = s == a.seg ? a.d1 : e.d1Start, d2a = s == a.seg ? a.d2 : e.d2Start;
+                const Vec2 d1b = s == b.seg ? b.d1 : e.d1End, d2b = s == b.seg ? b.d2 : e.d2End;
+                if (count(s) <= 4) {
+                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, e.bounds[0]);
+                } else {
+                    f = higherPieceCertificate(s, ua, ub, d, len, a.p, fa, fb, d1a, d2a, d1b, d2b);
+                }
             } else if (m_prep->hasClosed[s] && count(s) == 3) {
                 f = conicCertificate(m_prep->closed[s].h, a.p, d, ua, ub, fa, fb);
             } else {
@@ -636,6 +665,35 @@ private:
         out.bound = worst / len + formError;
         out.verdict = out.bound <= m_certify ? Verdict::Proven : Verdict::Failed;
         return out;
+    }
+
+    // The certificate of a piece [ua, ub] of a segment above cubic: as one piece where that
+    // proves little more than the chord needs, else cut into 2 or 4 sub-pieces at interior
+    // points evaluated here (their linear f'' is then closer to the real one and the fourth
+    // derivative's share falls with the width^4).
+    double higherPieceCertificate(std::size_t s, double ua, double ub, Vec2 d, double len, Vec2 a, double fa,
+                                  double fb, Vec2 d1a, Vec2 d2a, Vec2 d1b, Vec2 d2b) {
+        const SegmentEnds& e = m_ends[s - m_begin];
+        double f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, e.over(ua, ub));
+        const double enough = (m_certify - m_prep->formError[s]) * len;
+        for (int parts = 2; parts <= 4 && !(f >= 0.0 && f <= enough); parts *= 2) {
+            double worst = 0.0, prevF = fa, prevU = ua;
+            Vec2 prevD1 = d1a, prevD2 = d2a;
+            for (int k = 1; k <= parts; ++k) {
+                const double u = k == parts ? ub : ua + (ub - ua) * k / parts;
+                Vertex v;
+                if (k < parts) v = make(s, u, 0.0);
+                const double fk = k == parts ? fb : cross(d, v.p - a);
+                const Vec2 d1 = k == parts ? d1b : v.d1, d2 = k == parts ? d2b : v.d2;
+                const double part = polynomialPieceCertificate(d, len, u - prevU, prevF, fk, prevD1, prevD2, d1, d2,
+                                                               e.over(prevU, u));
+                if (part < 0.0) return -1.0;
+                worst = std::max(worst, part);
+                prevF = fk, prevU = u, prevD1 = d1, prevD2 = d2;
+            }
+            f = worst;
+        }
+        return f;
     }
 
     // The chord a -> b was placed too long (cert Failed) or far inside the target (Proven, bound
@@ -671,7 +729,11 @@ private:
             const Vec2* c = m_prep->power.data() + m_prep->first[s];
             Vec2 p(0.0), d1(0.0), d2(0.0);
             for (std::size_t k = count(s); k-- > 0;) d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
-            j.h = Vec3(p, 1.0), j.d1 = Vec3(d1, 0.0), j.d2 = Vec3(d2, 0.0);
+            // sqrt(|p' x p''| / |p'|), without the homogeneous detour.
+            const double speed2 = glm::dot(d1, d1);
+            if (!(speed2 > 0.0)) return 0.0;
+            const double f = std::sqrt(std::abs(cross(d1, d2)) / std::sqrt(speed2));
+            return std::isfinite(f) ? f : 0.0;
         } else {
             j = jetAt(ctrl(s), count(s), u, m_scratch.data());
         }

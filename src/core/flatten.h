@@ -16,18 +16,23 @@
 // The method (flatten):
 //  1. Split the curve into runs at corners, cusp joints and gaps; a run is G1 inside.
 //  2. Tabulate I over each run: the density sqrt(|kappa|) ds/du at equally spaced u, 2, 4 or 8
-//     intervals per cubic or conic segment (by the chords it will hold; 4 per degree above),
-//     trapezoid rule, linear density in between. This only places chords (step 3); the proof
-//     (step 4) does not trust it.
+//     intervals per cubic or conic segment (by the chords it will hold; 2 to 4 per degree
+//     above), trapezoid rule, linear density in between. This only places chords (step 3);
+//     the proofs do not trust it.
 //  3. Place chords at even steps of I to the run's end, each step sqrt(8 eps f) with f =
-//     placementFraction * 0.9 (the parabola estimate for a deviation f eps), a batch of 16
-//     ends at a time, then prove them; within a batch no chord waits for another's proof.
-//     Where the estimate is wrong (curvature changing fast within a chord: C1 joints, the
-//     shoulders of a tall arch, inflections, near cusps) a chord fails its proof, or proves
-//     far inside the target; from there a greedy search (secant on log deviation vs log length,
-//     bracketed) finds the farthest end whose deviation stays within placementFraction * eps,
-//     and even steps resume after it.
-//  4. Prove every chord on each segment piece it spans. The piece's local power form comes
+//     placementFraction * 0.97 (the parabola estimate for a deviation f eps), a batch of up
+//     to 16 ends at a time (4 after a miss), then certify them; within a batch no chord waits
+//     for another's proof. The certificate (flatten_certificate.h) bounds a chord's deviation
+//     from the second derivatives at its two ends alone: nearly exact on cubic pieces, a few
+//     dozen multiplications, no table and no search. Where the estimate is wrong (curvature
+//     changing fast within a chord: joints, the shoulders of a tall arch, inflections, near
+//     cusps) a chord fails its certificate, or proves far inside the target; its length is
+//     then rescaled by the certified bound (which grows like length^2) and certified again,
+//     and even steps resume after it. Only where the certificate does not apply (rational
+//     pieces other than one conic, a projection it cannot show monotone, a chord of no
+//     length) or keeps failing, step 4 measures the chord and a greedy search (secant on log
+//     deviation vs log length, bracketed) finds the farthest end within the target.
+//  4. The measured proof of a chord on each segment piece it spans. The piece's local power form comes
 //     from a Taylor shift of the segment's power form at the chord's start (once per start; a
 //     trial end only rescales it), and N(v) = cross(b - a, piece(v) - a) is the distance to
 //     the chord's line times |b - a|:
@@ -52,6 +57,8 @@
 //     than that: the bound covers both directions. Proofs use eps (1 - 1e-7) against rounding.
 //  5. A chord the search placed that still fails is split at its parameter middle and both
 //     halves are proven again.
+// The certificate and every proof bound the distance to the chord *segment* from an upper
+// bound on the distance to its line and a monotone projection, so they hold in both directions.
 // Every vertex lies on the curve (evaluated in double: Horner on the power forms, de Casteljau
 // otherwise, segment end points exactly).
 #pragma once
