@@ -91,9 +91,10 @@ inline DerivativeBounds derivativeBounds(const Vec3* q, std::size_t n) {
 /// A polynomial piece p(u), u in [u0, u0 + du], of one segment, against the chord a -> a + d,
 /// given fa and fb, |d| times its signed distances from the chord's line at its ends (both 0
 /// when the piece is the whole chord), its ends' first and second u-derivatives and its
-/// segment's bounds. Returns an upper bound of |d| times the piece's distance to the chord
-/// segment, or a negative value when its projection cannot be shown monotone (then nothing is
-/// proven). len = |d|.
+/// segment's bounds. Returns an upper bound of |d| times the piece's distance to the chord's
+/// line, or a negative value when its projection onto the chord cannot be shown to rise
+/// (then nothing is proven). When every piece of a chord rises, together they run from 0 to
+/// |d|^2 and the bound is one of the distance to the chord segment. len = |d|.
 inline double polynomialPieceCertificate(Vec2 d, double len, double du, double fa, double fb, Vec2 d1a, Vec2 d2a,
                                          Vec2 d1b, Vec2 d2b, const DerivativeBounds& bounds) {
     const double du2 = du * du;
@@ -110,9 +111,7 @@ inline double polynomialPieceCertificate(Vec2 d, double len, double du, double f
 }
 
 /// A conic piece, homogeneous power form h[0..3) in u, over [u0, u1], against the chord a -> a + d,
-/// with fa, fb as for polynomialPieceCertificate. Returns an upper bound of |d| times its
-/// distance to the chord segment, or a negative value when the projection cannot be shown
-/// monotone.
+/// with fa, fb as for polynomialPieceCertificate, and what it returns means the same.
 inline double conicCertificate(const Vec3* h, Vec2 a, Vec2 d, double u0, double u1, double fa, double fb) {
     const double du = u1 - u0;
     auto w = [&](double u) { return (h[2].z * u + h[1].z) * u + h[0].z; };
