@@ -364,12 +364,8 @@ constexpr double kMaxChords = 1e8;
 // The even steps of the measure are this much shorter than the parabola estimate's for the
 // placement target, so that few chords miss it where the estimate is optimistic.
 constexpr double kStepFraction = 0.97;
-// A placed chord whose bound is below this fraction of the target hands over to the search.
+// A placed chord whose bound is below this fraction of the target is stretched (rescaled).
 constexpr double kStretch = 0.7;
-// Chords placed before their proofs run (a failure discards the rest of its batch).
-constexpr double kBatch = 16.0;
-// The first batch after a repair is short: a miss often comes in a row of misses.
-constexpr double kFirstBatch = 4.0;
 // Certificate rescales aim at this fraction of the target, and give up after kRescales tries.
 constexpr double kAim = 0.97;
 constexpr int kRescales = 4;
@@ -401,74 +397,51 @@ public:
         out.params.reserve(expected);
         const double target = m_eps * m_options.placementFraction;
         Vertex cur = make(sb, 0.0, 0.0);
-        double batchSize = kFirstBatch;
         const Vertex last = make(se - 1, 1.0, total);
         if (withFirst) append(cur, out);
         while (cur.seg != last.seg || cur.u < last.u) {
-            // Even steps of the measure to the run's end, placed a batch at a time and then
-            // proven: within a pass the chords do not wait for each other, so the processor
-            // overlaps them.
+            // Even steps of the measure to the run's end, each certified as it comes. No end
+            // waits for the previous chord's verdict (only for where it starts), so the
+            // processor overlaps consecutive chords.
             const double from = cur.measure;
             const double chords = std::max(1.0, std::ceil((total - from) / step - 1e-9));
             const double each = (total - from) / chords;
-            for (double done = 0.0; done < chords;) {
-                const std::size_t batch = static_cast<std::size_t>(std::min<double>(batchSize, chords - done));
-                m_batch.clear();
-                for (std::size_t i = 1; i <= batch; ++i) {
-                    const double k = done + static_cast<double>(i);
-                    m_batch.push_back(k >= chords ? last : byMeasure(from + k * each));
+            for (double k = 1.0; k <= chords; k += 1.0) {
+                const bool lastChord = k >= chords;
+                Vertex end = lastChord ? last : byMeasure(from + k * each);
+                const Certificate cert = certify(cur, end);
+                if (cert.verdict == Verdict::Proven && (lastChord || !cert.below(kStretch * target))) {
+                    if (Status ok = take(end, cur, out); !ok) return ok;
+                    continue;
                 }
-                std::size_t good = 0;
-                double stretch = 0.0;
-                bool failed = false, moved = false;
-                for (; good < batch; ++good) {
-                    const Vertex& a = good == 0 ? cur : m_batch[good - 1];
-                    const bool lastChord = done + static_cast<double>(good) + 1.0 >= chords;
-                    // The certificate first: it decides nearly every chord, at a fraction of
-                    // the cost of the measurements below.
-                    const Certificate cert = certify(a, m_batch[good]);
-                    if (cert.verdict != Verdict::Unknown) {
-                        if (cert.verdict == Verdict::Proven && (lastChord || cert.bound >= kStretch * target)) continue;
-                        // Placed too long or far too short: rescaled by the bound, which grows
-                        // like length^2, and certified again (a few times at most).
-                        Vertex v;
-                        if (rescale(a, m_batch[good], last, cert, v)) {
-                            m_batch[good] = v;
-                            ++good;
-                            moved = true;
-                            break;
-                        }
-                        if (cert.verdict == Verdict::Proven) continue;
-                        failed = true;
-                        break;
+                if (cert.verdict != Verdict::Unknown) {
+                    // Placed too long or far too short: rescaled by the bound, which grows like
+                    // length^2, and certified again (a few times at most).
+                    Vertex v;
+                    const bool moved = rescale(cur, end, last, cert, v);
+                    if (moved || cert.verdict == Verdict::Proven) {
+                        if (Status ok = take(moved ? v : end, cur, out); !ok) return ok;
+                        if (moved) break;  // new even steps from here
+                        continue;
                     }
-                    const ChordDeviation dev = deviation(a, m_batch[good], kSearchIntervals);
-                    // (The fast bound first; the exact and subdivision proofs only when it fails.)
-                    if (!(dev.proven && dev.bound <= m_certify) && !chordOk(a, m_batch[good], dev)) {
-                        failed = true;
-                        break;
-                    }
-                    if (dev.bound < kStretch * target && !lastChord) {
-                        // Far inside the target (the estimate is pessimistic here, as near a
-                        // cusp): the search reaches farther, from a length scaled by the room left.
-                        stretch = std::sqrt(target / std::max(dev.bound, 1e-3 * target));
-                        break;
-                    }
-                }
-                for (std::size_t i = 0; i < good; ++i)
-                    if (Status ok = take(m_batch[i], cur, out); !ok) return ok;
-                if (failed || stretch > 0.0) {
-                    const double guess = distance(cur, m_batch[good]) * (failed ? 0.75 : stretch);
-                    if (Status ok = repair(cur, last, guess, out); !ok) return ok;
-                    batchSize = kFirstBatch;
-                    break;  // new even steps from the repaired vertex
-                }
-                if (moved) {
-                    batchSize = kFirstBatch;
+                    if (Status ok = repair(cur, last, distance(cur, end) * 0.75, out); !ok) return ok;
                     break;
                 }
-                done += static_cast<double>(batch);
-                batchSize = std::min(kBatch, 2.0 * batchSize);
+                // Where the certificate does not apply: the measurements (the fast bound first;
+                // the exact and subdivision proofs only when it fails).
+                const ChordDeviation dev = deviation(cur, end, kSearchIntervals);
+                if (!(dev.proven && dev.bound <= m_certify) && !chordOk(cur, end, dev)) {
+                    if (Status ok = repair(cur, last, distance(cur, end) * 0.75, out); !ok) return ok;
+                    break;
+                }
+                if (dev.bound < kStretch * target && !lastChord) {
+                    // Far inside the target (the estimate is pessimistic here, as near a cusp):
+                    // the search reaches farther, from a length scaled by the room left.
+                    const double stretch = std::sqrt(target / std::max(dev.bound, 1e-3 * target));
+                    if (Status ok = repair(cur, last, distance(cur, end) * stretch, out); !ok) return ok;
+                    break;
+                }
+                if (Status ok = take(end, cur, out); !ok) return ok;
             }
         }
         return Ok{};
@@ -615,22 +588,36 @@ private:
     enum class Verdict { Proven, Failed, Unknown };
     struct Certificate {
         Verdict verdict = Verdict::Unknown;
-        double bound = 0.0;
+        double f = 0.0, dd = 1.0, formError = 0.0;  // the bound is f / sqrt(dd) + formError
+        double bound() const { return f / std::sqrt(dd) + formError; }
+        // bound() < x, without the square root.
+        bool below(double x) const { return x > formError && f * f < (x - formError) * (x - formError) * dd; }
     };
     Certificate certify(const Vertex& a, const Vertex& b) {
         Certificate out;
         if (a.p == b.p) return out;
         const Vec2 d = b.p - a.p;
-        const double len = std::sqrt(glm::dot(d, d));
+        const double dd = glm::dot(d, d);
         if (a.seg == b.seg && count(a.seg) == 4 && m_prep->hasPower[a.seg]) {
-            // The common case: one piece of one polynomial cubic.
-            const double f = polynomialPieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, b.d1, b.d2,
-                                                        m_ends[a.seg - m_begin].bounds[0]);
-            if (f < 0.0 || !(b.u > a.u)) return out;
-            out.bound = f / len + m_prep->formError[a.seg];
-            out.verdict = out.bound <= m_certify ? Verdict::Proven : Verdict::Failed;
+            // The common case, one piece of one polynomial cubic, without a square root: the
+            // projection test and the bound compared in squares (see polynomialPieceCertificate).
+            const double du = b.u - a.u, du2 = du * du;
+            const double q = std::min(glm::dot(d, a.d1), glm::dot(d, b.d1));
+            const double rise = du2 * 0.125 * m_ends[a.seg - m_begin].bounds[0].third;
+            if (!(du > 0.0) || !(q > 0.0) || !(q * q > rise * rise * dd)) return out;
+            out.f = arcBoundFromEnds(du2 * cross(d, a.d2), du2 * cross(d, b.d2));
+            out.dd = dd;
+            out.formError = m_prep->formError[a.seg];
+            out.verdict = out.below(m_certify) || out.f == 0.0 ? Verdict::Proven : Verdict::Failed;
             return out;
         }
+        return certifyPieces(a, b, d, dd);
+    }
+
+    // The certificate piece by piece (any chord certify's common case does not cover).
+    Certificate certifyPieces(const Vertex& a, const Vertex& b, Vec2 d, double dd) {
+        Certificate out;
+        const double len = std::sqrt(dd);
         // The pieces: the first and last may be partial, whole segments in between.
         std::size_t first = a.seg, last = b.seg;
         if (a.u >= 1.0 && first < last) ++first;
@@ -662,8 +649,8 @@ private:
             worst = std::max(worst, f);
             formError = std::max(formError, m_prep->formError[s]);
         }
-        out.bound = worst / len + formError;
-        out.verdict = out.bound <= m_certify ? Verdict::Proven : Verdict::Failed;
+        out.f = worst, out.dd = dd, out.formError = formError;
+        out.verdict = out.bound() <= m_certify ? Verdict::Proven : Verdict::Failed;
         return out;
     }
 
@@ -705,7 +692,8 @@ private:
         const bool growing = cert.verdict == Verdict::Proven;
         double len = distance(a, b);
         for (int it = 0; it < kRescales; ++it) {
-            const double ratio = cert.bound > 0.0 ? std::sqrt(kAim * target / cert.bound) : 2.0;
+            const double bound = cert.bound();
+            const double ratio = bound > 0.0 ? std::sqrt(kAim * target / bound) : 2.0;
             len *= growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97);
             if (len >= room) {
                 if (!growing) return false;
@@ -1054,7 +1042,6 @@ private:
     std::vector<Vec3> m_scratch;
     std::vector<Vec3> m_work;
     std::vector<Vertex> m_pending;
-    std::vector<Vertex> m_batch;
 };
 
 void splitRuns(const Prepared& p, std::vector<Run>& runs) {

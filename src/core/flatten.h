@@ -20,9 +20,9 @@
 //     above), trapezoid rule, linear density in between. This only places chords (step 3);
 //     the proofs do not trust it.
 //  3. Place chords at even steps of I to the run's end, each step sqrt(8 eps f) with f =
-//     placementFraction * 0.97 (the parabola estimate for a deviation f eps), a batch of up
-//     to 16 ends at a time (4 after a miss), then certify them; within a batch no chord waits
-//     for another's proof. The certificate (flatten_certificate.h) bounds a chord's deviation
+//     placementFraction * 0.97 (the parabola estimate for a deviation f eps), and certify
+//     each chord as it comes; no end waits for the previous chord's verdict, so the processor
+//     overlaps consecutive chords. The certificate (flatten_certificate.h) bounds a chord's deviation
 //     from the second derivatives at its two ends alone: nearly exact on cubic pieces, a few
 //     dozen multiplications, no table and no search. Where the estimate is wrong (curvature
 //     changing fast within a chord: joints, the shoulders of a tall arch, inflections, near

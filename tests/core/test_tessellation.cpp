@@ -126,7 +126,9 @@ TEST(Tessellation, IncrementalUpdateEqualsFullReflatten) {
             if (!t.lastChangeShifted()) {
                 ASSERT_EQ(before.size(), t.vertices().size());
                 for (std::size_t s = 0; s < before.size(); ++s)
-                    if (s < ch.first || s >= ch.first + ch.count) ASSERT_EQ(before[s], t.vertices()[s]) << "slot " << s;
+                    if (s < ch.first || s >= ch.first + ch.count) {
+                        ASSERT_EQ(before[s], t.vertices()[s]) << "slot " << s;
+                    }
             } else {
                 for (std::size_t s = 0; s < ch.first; ++s) ASSERT_EQ(before[s], t.vertices()[s]) << "slot " << s;
             }
@@ -139,7 +141,9 @@ TEST(Tessellation, IncrementalUpdateEqualsFullReflatten) {
             expectLayout(t);
         }
         // The long jumps grow some block beyond its slack at least once per curve family here.
-        if (k.type != CurveType::Polyline) EXPECT_TRUE(sawShift);
+        if (k.type != CurveType::Polyline) {
+            EXPECT_TRUE(sawShift);
+        }
     }
 }
 
