@@ -608,7 +608,7 @@ private:
             out.f = arcBoundFromEnds(du2 * cross(d, a.d2), du2 * cross(d, b.d2));
             out.dd = dd;
             out.formError = m_prep->formError[a.seg];
-            out.verdict = out.below(m_certify) || out.f == 0.0 ? Verdict::Proven : Verdict::Failed;
+            out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
             return out;
         }
         return certifyPieces(a, b, d, dd);
