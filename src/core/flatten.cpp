@@ -555,28 +555,18 @@ private:
             e.bounds.fill(derivativeBounds(ctrl(s), n));
             return e;
         }
-        // Cut the third derivative, a Bézier curve of degree d - 3 with controls d(d-1)(d-2)
-        // times the third differences, into the eighths; the hull of each piece's controls
-        // bounds it there, and of their differences (times d - 3) the fourth derivative.
-        const double m = static_cast<double>(kBoundPieces), d = static_cast<double>(n - 1);
+        // The third derivative cut into eighths; the hull of each piece's controls bounds it
+        // (and the fourth) there.
+        const double m = static_cast<double>(kBoundPieces);
         const std::size_t h = n - 3;
         std::array<Vec3, kMaxPowerDegree + 1> third{}, piece{};
-        for (std::size_t i = 0; i < h; ++i)
-            third[i] = Vec3(d * (d - 1.0) * (d - 2.0) *
-                                (Vec2(ctrl(s)[i + 3]) - 3.0 * Vec2(ctrl(s)[i + 2]) + 3.0 * Vec2(ctrl(s)[i + 1]) - Vec2(ctrl(s)[i])),
-                            1.0);
+        thirdDerivativeControls(ctrl(s), n, third.data());
         for (std::size_t k = 0; k < kBoundPieces; ++k) {
             piece = third;
             const double k0 = static_cast<double>(k);
             if (k > 0) keepRight(piece.data(), h, k0 / m);
             if (k + 1 < kBoundPieces) keepLeft(piece.data(), h, 1.0 / (m - k0));
-            DerivativeBounds b;
-            for (std::size_t i = 0; i < h; ++i) {
-                b.third = std::max(b.third, glm::length(Vec2(piece[i])));
-                if (i + 1 < h)
-                    b.fourth = std::max(b.fourth, (d - 3.0) * m * glm::length(Vec2(piece[i + 1]) - Vec2(piece[i])));
-            }
-            e.bounds[k] = b;
+            e.bounds[k] = hodographBounds(piece.data(), h, m);  // d/du = m d/dw
         }
         return e;
     }

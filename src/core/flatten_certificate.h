@@ -66,26 +66,42 @@ inline double concaveArcMax(double P, double Q, double a, double b) {
     return h(std::clamp(v, 0.0, 1.0));
 }
 
-/// Bounds of the third and fourth u-derivatives of a polynomial segment over u in [0, 1] from
-/// its Bézier controls q[0..n): the k-th derivative is a Bézier curve whose controls are
-/// d (d - 1) ... (d - k + 1) times the k-th differences of q, so it lies in their hull.
+/// Bounds of the third and fourth u-derivatives of a polynomial segment over u in [0, 1].
 struct DerivativeBounds {
     double third = 0.0, fourth = 0.0;
 };
-inline DerivativeBounds derivativeBounds(const Vec3* q, std::size_t n) {
-    DerivativeBounds b;
-    if (n < 4) return b;
+
+/// The third derivative of a polynomial Bézier segment of degree d is a Bézier curve of degree
+/// d - 3 whose controls are d (d - 1)(d - 2) times the third differences of q[0..n): into
+/// out[0..n-3), as homogeneous points (w = 1) so that de Casteljau can cut them. n >= 4.
+inline void thirdDerivativeControls(const Vec3* q, std::size_t n, Vec3* out) {
     const double d = static_cast<double>(n - 1);
     auto at = [&](std::size_t i) { return Vec2(q[i]); };
-    for (std::size_t i = 0; i + 3 < n; ++i) {
-        const Vec2 third = at(i + 3) - 3.0 * at(i + 2) + 3.0 * at(i + 1) - at(i);
-        b.third = std::max(b.third, d * (d - 1.0) * (d - 2.0) * glm::length(third));
-        if (i + 4 < n) {
-            const Vec2 fourth = at(i + 4) - 4.0 * at(i + 3) + 6.0 * at(i + 2) - 4.0 * at(i + 1) + at(i);
-            b.fourth = std::max(b.fourth, d * (d - 1.0) * (d - 2.0) * (d - 3.0) * glm::length(fourth));
-        }
+    for (std::size_t i = 0; i + 3 < n; ++i)
+        out[i] = Vec3(d * (d - 1.0) * (d - 2.0) * (at(i + 3) - 3.0 * at(i + 2) + 3.0 * at(i + 1) - at(i)), 1.0);
+}
+
+/// The bounds over a piece whose third derivative has the Bézier controls t[0..h) in a parameter
+/// w with d/du = scale d/dw: the curve lies in their hull, and its derivative, the fourth, has
+/// the controls (h - 1) scale (t_{i+1} - t_i).
+inline DerivativeBounds hodographBounds(const Vec3* t, std::size_t h, double scale) {
+    DerivativeBounds b;
+    for (std::size_t i = 0; i < h; ++i) {
+        b.third = std::max(b.third, glm::length(Vec2(t[i])));
+        if (i + 1 < h)
+            b.fourth = std::max(b.fourth, static_cast<double>(h - 1) * scale * glm::length(Vec2(t[i + 1]) - Vec2(t[i])));
     }
     return b;
+}
+
+/// The bounds of a whole segment from its Bézier controls q[0..n).
+inline DerivativeBounds derivativeBounds(const Vec3* q, std::size_t n) {
+    if (n < 4) return {};
+    constexpr std::size_t kMost = 64;
+    if (n - 3 > kMost) return {HUGE_VAL, HUGE_VAL};  // nothing provable: never claim too little
+    Vec3 third[kMost];
+    thirdDerivativeControls(q, n, third);
+    return hodographBounds(third, n - 3, 1.0);
 }
 
 /// A polynomial piece p(u), u in [u0, u0 + du], of one segment, against the chord a -> a + d,
