@@ -15,6 +15,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -100,10 +101,13 @@ int runWindow(const WindowOptions& options) {
 
         int framesLeft = kFramesAfterEvent;
         while (!editor.quitConfirmed()) {
-            if (framesLeft > 0 || editor.wantsAnimation() || input.pending()) {
+            if (framesLeft > 0 || input.pending()) {
                 glfwPollEvents();
             } else {
-                glfwWaitEvents();  // idle: no redraw until the user does something
+                // Idle: no redraw until the user does something, or an autosave falls due.
+                const double wait = editor.secondsUntilAutosave();
+                if (std::isfinite(wait)) glfwWaitEventsTimeout(wait + 0.01);
+                else glfwWaitEvents();
                 framesLeft = kFramesAfterEvent;
             }
             --framesLeft;

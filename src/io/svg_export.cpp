@@ -1,6 +1,7 @@
 // SVG export: segments (exact or fitted cubics), the picture's box, and the XML around them.
 #include "io/svg_export.h"
 
+#include "core/bernstein_poly.h"
 #include "core/convert.h"
 #include "core/number_format.h"
 #include "io/file_io.h"
@@ -13,6 +14,7 @@ namespace curvedit::io {
 namespace {
 
 using core::BezierSegment;
+using core::Status;
 using core::Vec2;
 
 // ---------------------------------------------------------------------------------------------
@@ -21,6 +23,7 @@ using core::Vec2;
 
 constexpr int kSamples = 16;
 constexpr int kMaxDepth = 24;
+constexpr int kProofDepth = 6;  // halvings of one fit's error in its proof (64 pieces at most)
 
 /// The cubic Hermite interpolant of s over local [a, b]: same end points and end derivatives.
 BezierSegment hermiteCubic(const BezierSegment& s, double a, double b) {
@@ -31,7 +34,8 @@ BezierSegment hermiteCubic(const BezierSegment& s, double a, double b) {
     return BezierSegment{{p0, p0 + d0 / 3.0, p3 - d1 / 3.0, p3}, {}, t0, t1};
 }
 
-double deviation(const BezierSegment& s, double a, double b, const BezierSegment& cubic) {
+// The largest distance at a few parameters: a quick verdict on fits that are plainly too far.
+double sampledDeviation(const BezierSegment& s, double a, double b, const BezierSegment& cubic) {
     double worst = 0.0;
     for (int i = 1; i < kSamples; ++i) {
         const double v = static_cast<double>(i) / kSamples;
@@ -40,18 +44,82 @@ double deviation(const BezierSegment& s, double a, double b, const BezierSegment
     return worst;
 }
 
+// The error of a fit as a vector polynomial over a fraction dividing it: e = E / W with
+// E = (cubic W - h) in Bernstein form (h the piece's homogeneous controls) and W > 0.
+struct FitError {
+    std::vector<double> ex, ey, w;
+};
+
+// de Casteljau on coefficients: the halves of f over [0, 1/2] and [1/2, 1].
+void halve(std::vector<double> f, std::vector<double>& left, std::vector<double>& right) {
+    const std::size_t n = f.size();
+    left.assign(n, 0.0);
+    right.assign(n, 0.0);
+    for (std::size_t level = 0; level < n; ++level) {
+        left[level] = f[0];
+        right[n - 1 - level] = f[n - 1 - level];
+        for (std::size_t i = 0; i + 1 < n - level; ++i) f[i] = 0.5 * (f[i] + f[i + 1]);
+    }
+}
+
+// Whether |e| <= tolerance on the whole piece, proven: the vector polynomial E lies in the
+// convex hull of its Bernstein coefficients and W is at least its smallest coefficient, so
+//     |e(v)| <= max_k |E_k| / min_j W_j.
+// Where that is too loose the piece is halved (branch and bound, to `depth` more levels); a
+// middle value already beyond the tolerance ends the search: then the fit is not good enough.
+bool provenWithin(const FitError& f, double tolerance, int depth) {
+    double emax = 0.0, wmin = HUGE_VAL;
+    for (std::size_t k = 0; k < f.ex.size(); ++k) emax = std::max(emax, std::hypot(f.ex[k], f.ey[k]));
+    for (const double w : f.w) wmin = std::min(wmin, w);
+    if (!(wmin > 0.0)) return false;
+    // The coefficients carry rounding of a few units in the last place of the controls' size.
+    if (emax * (1.0 + 1e-12) <= tolerance * wmin) return true;
+    const double mx = core::bernsteinValue(f.ex, 0.5), my = core::bernsteinValue(f.ey, 0.5);
+    if (depth == 0 || std::hypot(mx, my) > tolerance * core::bernsteinValue(f.w, 0.5)) return false;
+    FitError left, right;
+    halve(f.ex, left.ex, right.ex);
+    halve(f.ey, left.ey, right.ey);
+    halve(f.w, left.w, right.w);
+    return provenWithin(left, tolerance, depth - 1) && provenWithin(right, tolerance, depth - 1);
+}
+
+// Whether the cubic is within tolerance of s over local [a, b], everywhere (not only at samples).
+bool fitWithin(const BezierSegment& s, double a, double b, const BezierSegment& cubic, double tolerance) {
+    if (sampledDeviation(s, a, b, cubic) > tolerance) return false;
+    BezierSegment piece = s;
+    if (b < 1.0) piece = core::split(piece, b).first;
+    if (a > 0.0) piece = core::split(piece, a / b).second;
+    const core::HomogeneousPolys h = core::homogeneousPolys(piece);
+    const core::HomogeneousPolys c = core::homogeneousPolys(cubic);
+    const std::vector<double> ones(4, 1.0);  // 1 as a cubic: lifts h to degree d + 3
+    FitError f;
+    f.w = core::bernsteinProduct(h.w, ones);
+    const auto cw = [&](const std::vector<double>& cubicCoord, const std::vector<double>& hCoord) {
+        std::vector<double> e = core::bernsteinProduct(cubicCoord, h.w);
+        const std::vector<double> lifted = core::bernsteinProduct(hCoord, ones);
+        for (std::size_t k = 0; k < e.size(); ++k) e[k] -= lifted[k];
+        return e;
+    };
+    f.ex = cw(c.x, h.x);
+    f.ey = cw(c.y, h.y);
+    return provenWithin(f, tolerance, kProofDepth);
+}
+
 constexpr std::size_t kMaxPieces = 1'000'000;
 
-void fit(const BezierSegment& s, double a, double b, double tolerance, int depth, std::vector<BezierSegment>& out) {
-    if (out.size() > kMaxPieces) return;  // svgSegments reports it
+Status fit(const BezierSegment& s, double a, double b, double tolerance, int depth, std::vector<BezierSegment>& out) {
+    if (out.size() > kMaxPieces) return core::Ok{};  // svgSegments reports it
     BezierSegment cubic = hermiteCubic(s, a, b);
-    if (depth >= kMaxDepth || deviation(s, a, b, cubic) <= tolerance) {
+    if (fitWithin(s, a, b, cubic, tolerance)) {
         out.push_back(std::move(cubic));
-        return;
+        return core::Ok{};
     }
+    if (depth >= kMaxDepth)
+        return core::makeError("no cubic within tolerance " + core::formatNumber(tolerance) + " of the curve near t = " +
+                               core::formatNumber(s.t0 + a * (s.t1 - s.t0)) + "; choose a larger one");
     const double m = (a + b) / 2.0;
-    fit(s, a, m, tolerance, depth + 1, out);
-    fit(s, m, b, tolerance, depth + 1, out);
+    if (Status st = fit(s, a, m, tolerance, depth + 1, out); !st) return st;
+    return fit(s, m, b, tolerance, depth + 1, out);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -117,7 +185,7 @@ core::Result<std::vector<BezierSegment>> svgSegments(const core::Curve& curve, d
         // Below about 1e-12 of the coordinates, rounding is all that is left to fit.
         double size = 0.0;
         for (const Vec2 p : s.points) size = std::max({size, std::abs(p.x), std::abs(p.y)});
-        fit(s, 0.0, 1.0, std::max(tolerance, 1e-12 * size), 0, out);
+        if (core::Status st = fit(s, 0.0, 1.0, std::max(tolerance, 1e-12 * size), 0, out); !st) return st.error();
         if (out.size() > kMaxPieces)
             return core::makeError("more than " + std::to_string(kMaxPieces) + " cubic pieces needed for tolerance " +
                                    core::formatNumber(tolerance) + "; choose a larger one");

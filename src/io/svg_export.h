@@ -23,10 +23,15 @@ struct SvgExportOptions {
 };
 
 /// The curve as cubic (or, for polylines and degree 1, linear) polynomial Bézier segments:
-/// exact for polynomial curves of degree <= 3, else within tolerance (measured at 16 parameters
-/// per piece against the curve at the same parameter, which bounds the distance from above).
+/// exact for polynomial curves of degree <= 3, else within tolerance: each piece is the cubic
+/// Hermite interpolant of the curve over a parameter interval (halved until it fits), and its
+/// fit is proven, not sampled: the error cubic - curve at the same parameter is E/W with E a
+/// vector polynomial in Bernstein form, so |error| <= max |E_k| / min W_j (convex hulls),
+/// tightened by halving E and W. Since every curve point has a piece point at the same
+/// parameter within tolerance (and back), the distance is bounded in both directions.
 /// Degree 0 B-splines come back as degree-0 segments (single points). A tolerance below 1e-12 of
-/// the coordinates is raised to that (rounding); more than 1,000,000 pieces is an error.
+/// the coordinates is raised to that (rounding); more than 1,000,000 pieces, or a piece that
+/// cannot be proven after 24 halvings, is an error.
 core::Result<std::vector<core::BezierSegment>> svgSegments(const core::Curve& curve, double tolerance);
 
 /// The whole document as an SVG file's text. The y axis is flipped (SVG's points down) so that

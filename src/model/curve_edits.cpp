@@ -342,6 +342,33 @@ Result<CurveSpec> withJointMode(const CurveSpec& spec, std::size_t j, JointMode 
     return s;
 }
 
+Result<CurveSpec> transformControls(const CurveSpec& spec, const std::vector<ControlRef>& controls,
+                                    const core::Affine2& map, double tangentScale) {
+    if (controls.empty()) return core::makeError("no control to transform");
+    for (const ControlRef& ref : controls) {
+        if (!isValid(spec, ref)) return core::makeError("control " + std::to_string(ref.index) + " does not exist");
+    }
+    const bool finite = core::isFinite(map.offset) && core::isFinite(map.linear[0]) && core::isFinite(map.linear[1]);
+    if (!finite || !(tangentScale > 0.0)) return core::makeError("the transform must be finite");
+    CurveSpec s = spec;
+    const DragPlan plan = planDrag(spec, controls);
+    const std::vector<Vec2> values = mappedValues(plan, startValues(plan, spec), spec, map, tangentScale);
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+        setControlValue(s, refOfCoreIndex(s, plan.steps[i].control), values[i]);
+    if (spec.type == CurveType::Hermite) {
+        for (const ControlRef& ref : controls) {
+            if (ref.kind == ControlKind::Point) s.tangents[ref.index] = map.applyToVector(spec.tangents[ref.index]);
+        }
+    }
+    for (const Vec2& p : s.points) {
+        if (!core::isFinite(p)) return core::makeError("the transform sends a point out of range");
+    }
+    for (const Vec2& m : s.tangents) {
+        if (!core::isFinite(m)) return core::makeError("the transform sends a tangent out of range");
+    }
+    return s;
+}
+
 Result<CurveSpec> withClosed(const CurveSpec& spec, bool closed) {
     CurveSpec s = spec;
     if (spec.closed == closed) return s;

@@ -4,6 +4,8 @@
 #include "core/curve.h"
 #include "core/curve_spec.h"
 #include "core/result.h"
+#include "core/transform.h"
+#include "model/selection.h"
 
 #include <cstddef>
 #include <vector>
@@ -48,6 +50,16 @@ core::Result<core::CurveSpec> appendPoint(const core::CurveSpec& spec, core::Vec
 /// Error when nothing removable is named (e.g. only Bézier handles).
 core::Result<core::CurveSpec> deletePoints(const core::CurveSpec& spec,
                                            std::vector<std::size_t> points);
+
+/// Some controls (valid refs of spec, at least one) through an affine map, the rest kept, as the
+/// gizmo moves a selection of points: the grabbed controls and what a drag of them would carry
+/// (a Bézier anchor its handles) through `map`, the partner handle of an aligned or mirrored
+/// joint turned by the joint's rule (model/joints.h, mappedValues), and the tangent of every
+/// grabbed Hermite point through the map's linear part (a tangent is a vector). A tangent
+/// grabbed without its point moves its handle, drawn at p + m / tangentScale.
+/// Error when a ref does not exist or the map is not finite.
+core::Result<core::CurveSpec> transformControls(const core::CurveSpec& spec, const std::vector<ControlRef>& controls,
+                                                const core::Affine2& map, double tangentScale = 1.0);
 
 /// The same control points as another family, the family's other fields made to fit:
 /// Hermite tangents (p[k+1]-p[k-1])/2 unless there is one per point already; Bézier keeps its

@@ -174,6 +174,9 @@ public:
     /// Maps the curves (indices; duplicates ignored) by an affine map: one undo step.
     /// Exact: points A p + b, Hermite tangents A v, everything else kept (core::transformSpec).
     core::Status transformCurves(std::vector<std::size_t> curves, const core::Affine2& map);
+    /// Some controls of one curve through an affine map (model::transformControls), one undo step.
+    core::Status transformControls(std::size_t curve, std::vector<ControlRef> controls, const core::Affine2& map,
+                                   double tangentScale = 1.0);
 
 private:
     struct Slot {

@@ -2,6 +2,7 @@
 // affine maps.
 #include "core/degree_elevation.h"
 #include "core/transform.h"
+#include "model/curve_edits.h"
 #include "model/editor.h"
 #include "model/split_edits.h"
 
@@ -70,6 +71,15 @@ Status Editor::transformCurves(std::vector<std::size_t> curves, const core::Affi
     for (const CurveOp& op : edit.ops) apply(op, true);
     record(std::move(edit));
     return core::Ok{};
+}
+
+Status Editor::transformControls(std::size_t curve, std::vector<ControlRef> controls, const core::Affine2& map,
+                                 double tangentScale) {
+    if (auto st = checkCurve(curve); !st) return st;
+    auto spec = model::transformControls(m_doc.curves[curve].spec, controls, map, tangentScale);
+    if (!spec) return spec.error();
+    const std::size_t n = controls.size();
+    return commitSpec(curve, std::move(spec.value()), n == 1 ? "Transform point" : "Transform " + std::to_string(n) + " points");
 }
 
 }  // namespace curvedit::model

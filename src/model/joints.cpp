@@ -219,15 +219,18 @@ std::vector<Vec2> startValues(const DragPlan& plan, const CurveSpec& spec) {
     return values;
 }
 
-std::vector<Vec2> dragValues(const DragPlan& plan, const std::vector<Vec2>& start,
-                             const CurveSpec& spec, Vec2 offset, double tangentScale) {
+namespace {
+
+// The plan's values in step order: Translate steps from moved(i, step), followers by their rule.
+template <class Moved>
+std::vector<Vec2> planValues(const DragPlan& plan, const std::vector<Vec2>& start, const CurveSpec& spec,
+                             Moved moved) {
     std::vector<Vec2> values;
     values.reserve(plan.steps.size());
-    const std::size_t n = spec.points.size();
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {
         const DragPlan::Step& step = plan.steps[i];
         if (step.rule == DragPlan::Rule::Translate) {
-            values.push_back(start[i] + (step.control < n ? offset : offset * tangentScale));
+            values.push_back(moved(i, step));
             continue;
         }
         // Anchors of following handles never move (a moving anchor carries its handles).
@@ -244,6 +247,28 @@ std::vector<Vec2> dragValues(const DragPlan& plan, const std::vector<Vec2>& star
         values.push_back(len > 0.0 ? a - dir * (step.length / len) : start[i]);
     }
     return values;
+}
+
+}  // namespace
+
+std::vector<Vec2> dragValues(const DragPlan& plan, const std::vector<Vec2>& start,
+                             const CurveSpec& spec, Vec2 offset, double tangentScale) {
+    const std::size_t n = spec.points.size();
+    return planValues(plan, start, spec, [&](std::size_t i, const DragPlan::Step& step) {
+        return start[i] + (step.control < n ? offset : offset * tangentScale);
+    });
+}
+
+std::vector<Vec2> mappedValues(const DragPlan& plan, const std::vector<Vec2>& start, const CurveSpec& spec,
+                               const core::Affine2& map, double tangentScale) {
+    const std::size_t n = spec.points.size();
+    return planValues(plan, start, spec, [&](std::size_t i, const DragPlan::Step& step) {
+        if (step.control < n) return map.apply(start[i]);
+        // A tangent moved without its point: its handle, drawn at p + m / tangentScale, goes
+        // through the map and the point stays.
+        const Vec2 p = spec.points[step.control - n];
+        return (map.apply(p + start[i] / tangentScale) - p) * tangentScale;
+    });
 }
 
 }  // namespace curvedit::model

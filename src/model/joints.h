@@ -2,6 +2,7 @@
 // an aligned or mirrored joint so while some of its controls move: the plan of a drag.
 #pragma once
 #include "core/curve_spec.h"
+#include "core/transform.h"
 #include "model/selection.h"
 
 #include <cstddef>
@@ -72,5 +73,13 @@ std::vector<core::Vec2> startValues(const DragPlan& plan, const core::CurveSpec&
 std::vector<core::Vec2> dragValues(const DragPlan& plan, const std::vector<core::Vec2>& start,
                                    const core::CurveSpec& spec, core::Vec2 offset,
                                    double tangentScale = 1.0);
+
+/// The same when the grabbed controls go through an affine map instead of a translation (the
+/// gizmo on a selection of points): grabbed points and the handles their anchors carry through
+/// `map`; a tangent grabbed without its point keeps the point and sends its handle (drawn at
+/// p + m / tangentScale) through `map`; followers by their joint's rule, as in a drag.
+std::vector<core::Vec2> mappedValues(const DragPlan& plan, const std::vector<core::Vec2>& start,
+                                     const core::CurveSpec& spec, const core::Affine2& map,
+                                     double tangentScale = 1.0);
 
 }  // namespace curvedit::model

@@ -13,6 +13,8 @@ namespace {
 
 constexpr int kLeft = 0;
 constexpr int kMiddle = 2;
+// A press on empty canvas that moves this far (pixels) draws a rubber band; less is a click.
+constexpr double kBoxThreshold = 3.0;
 
 }  // namespace
 
@@ -86,8 +88,21 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
             return;
         }
         std::vector<model::ControlRef> grabbed;
-        const bool inSelection = selection.curve == handle->curve && selection.contains(handle->control);
-        if (inSelection && handle->control.kind == model::ControlKind::Point) {
+        const bool sameCurve = selection.curve == handle->curve;
+        const bool inSelection = sameCurve && selection.contains(handle->control);
+        m_deselectOnClick = input.shift && inSelection;
+        if (input.shift && sameCurve && !inSelection && handle->control.kind == model::ControlKind::Point) {
+            // Shift+click adds a point to the selection (and a drag then moves them all).
+            model::Selection more = selection;
+            more.controls.push_back(handle->control);
+            model::normalize(more);
+            target.select(more);
+            for (const model::ControlRef& r : more.controls) {
+                if (r.kind == model::ControlKind::Point) grabbed.push_back(r);
+            }
+            std::stable_partition(grabbed.begin(), grabbed.end(),
+                                  [&](const model::ControlRef& r) { return r == handle->control; });
+        } else if (inSelection && handle->control.kind == model::ControlKind::Point) {
             // Dragging one of several selected points moves them all, as in every drawing tool;
             // tangent handles only ever move alone.
             for (const model::ControlRef& r : selection.controls) {
@@ -109,7 +124,42 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
         target.select(model::Selection{hit->curve, {}});
         return;
     }
-    target.select(model::Selection{});
+    // Empty canvas: a rubber band, or on release without moving, a click that clears the selection.
+    m_mode = Mode::Boxing;
+    m_additive = input.shift;
+}
+
+std::optional<std::pair<core::Vec2, core::Vec2>> CanvasController::selectionBox() const {
+    if (m_mode != Mode::Boxing || glm::length(m_lastMouse - m_pressMouse) <= kBoxThreshold) return std::nullopt;
+    return std::make_pair(glm::min(m_pressMouse, m_lastMouse), glm::max(m_pressMouse, m_lastMouse));
+}
+
+model::Selection CanvasController::boxSelection(const CanvasScene& scene, const render::Camera2D& camera,
+                                                const model::Selection& selection) const {
+    const auto box = selectionBox();
+    if (!box) return m_additive ? selection : model::Selection{};
+    // Points inside the box, per curve; the selection is of one curve: the selected one if the
+    // box holds any of its points, else the one with the most points inside.
+    std::vector<std::vector<model::ControlRef>> inside(scene.curves.size());
+    for (const Handle& h : scene.handles) {
+        if (h.control.kind != model::ControlKind::Point || h.curve >= inside.size()) continue;
+        const core::Vec2 at = camera.worldToScreen(h.world);
+        if (at.x >= box->first.x && at.x <= box->second.x && at.y >= box->first.y && at.y <= box->second.y)
+            inside[h.curve].push_back(h.control);
+    }
+    std::optional<std::size_t> curve;
+    if (selection.curve && *selection.curve < inside.size() && !inside[*selection.curve].empty()) {
+        curve = selection.curve;
+    } else {
+        for (std::size_t c = 0; c < inside.size(); ++c) {
+            if (!inside[c].empty() && (!curve || inside[c].size() > inside[*curve].size())) curve = c;
+        }
+    }
+    if (!curve) return m_additive ? selection : model::Selection{};
+    model::Selection out{curve, std::move(inside[*curve])};
+    if (m_additive && selection.curve == curve) out.controls.insert(out.controls.end(), selection.controls.begin(), selection.controls.end());
+    model::normalize(out);
+    return out;
 }
 
 void CanvasController::update(const CanvasInput& input, const CanvasScene& scene,
@@ -150,6 +200,12 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
             }
             break;
         }
+        case Mode::Boxing:
+            if (!input.down[kLeft]) {
+                target.select(boxSelection(scene, camera, selection));
+                m_mode = Mode::Idle;
+            }
+            break;
         case Mode::Pressed:
         case Mode::Dragging: {
             if (m_mode == Mode::Pressed &&
@@ -163,7 +219,18 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
             }
             if (!input.down[kLeft]) {
                 // A press that never moved is a click: it selected, and changes nothing.
-                if (m_mode == Mode::Dragging) target.endDrag(); else target.cancelDrag();
+                if (m_mode == Mode::Dragging) {
+                    target.endDrag();
+                } else {
+                    target.cancelDrag();
+                    if (m_deselectOnClick && m_grabbed) {
+                        // Shift+click on a selected point takes it out of the selection.
+                        model::Selection fewer = selection;
+                        std::erase(fewer.controls, m_grabbed->control);
+                        target.select(fewer);
+                    }
+                }
+                m_deselectOnClick = false;
                 m_mode = Mode::Idle;
                 m_grabbed.reset();
             }

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace curvedit::ui {
@@ -104,6 +105,8 @@ public:
     /// An Alt+drag is changing a weight.
     bool weighting() const { return m_mode == Mode::Weighting; }
     bool panning() const { return m_mode == Mode::Panning; }
+    /// The rubber band being dragged out on empty canvas (screen corners), if any.
+    std::optional<std::pair<core::Vec2, core::Vec2>> selectionBox() const;
     CanvasSettings& settings() { return m_settings; }
     const CanvasSettings& settings() const { return m_settings; }
 
@@ -117,9 +120,12 @@ public:
     core::Vec2 snap(core::Vec2 world) const;
 
 private:
-    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting };
+    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting, Boxing };
     void startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
                     const render::Camera2D& camera, CanvasTarget& target);
+    // What the rubber band selects on release (the current selection kept or cleared when it holds no point).
+    model::Selection boxSelection(const CanvasScene& scene, const render::Camera2D& camera,
+                                  const model::Selection& selection) const;
 
     CanvasSettings m_settings;
     Mode m_mode = Mode::Idle;
@@ -128,6 +134,9 @@ private:
     core::Vec2 m_pressWorld{0, 0};
     core::Vec2 m_pressMouse{0, 0};
     std::optional<Handle> m_grabbed;
+    // Shift+press on a point already selected: a click (no drag) takes it out of the selection.
+    bool m_deselectOnClick = false;
+    bool m_additive = false;  // Shift held when the rubber band started: it adds to the selection
     bool m_weightMoved = false;  // the Alt+drag left its press point (else it was a click)
     std::optional<Handle> m_hovered;
     std::optional<std::size_t> m_hoveredCurve;

@@ -101,11 +101,16 @@ void Editor::dropRecovery() {
     m_recoveryPath.reset();
 }
 
+double Editor::secondsUntilAutosave() const {
+    if (!m_recoveryEnabled || !m_model.needsAutosave()) return HUGE_VAL;
+    return std::max(0.0, kAutosaveInterval - m_sinceAutosave);
+}
+
 void Editor::autosave() {
     if (!m_recoveryEnabled) return;
     m_sinceAutosave += ImGui::GetIO().DeltaTime;
     // At most once a second: a drag's end and the edits after it come in quick runs.
-    if (!m_model.needsAutosave() || m_sinceAutosave < 1.0) return;
+    if (!m_model.needsAutosave() || m_sinceAutosave < kAutosaveInterval) return;
     m_sinceAutosave = 0.0;
     if (!m_recoveryPath) m_recoveryPath = m_path ? io::recoveryPathFor(*m_path) : io::untitledRecoveryPath();
     auto status = io::writeRecovery(m_model.document(), m_path, *m_recoveryPath);
@@ -673,6 +678,17 @@ void Editor::canvasInput() {
     scene.handles = m_painter->handles();
     scene.curves = m_painter->curves();
     m_canvas.update(in, scene, m_model.selection(), m_camera, *this);
+    if (const auto box = m_canvas.selectionBox()) {
+        // The rubber band, over the canvas only (ImGui draws after the renderer's canvas).
+        ImDrawList* draw = ImGui::GetForegroundDrawList();
+        draw->PushClipRect(ImVec2(static_cast<float>(m_canvasRect.min.x), static_cast<float>(m_canvasRect.min.y)),
+                           ImVec2(static_cast<float>(m_canvasRect.max.x), static_cast<float>(m_canvasRect.max.y)));
+        const ImVec2 a(static_cast<float>(box->first.x), static_cast<float>(box->first.y));
+        const ImVec2 b(static_cast<float>(box->second.x), static_cast<float>(box->second.y));
+        draw->AddRectFilled(a, b, IM_COL32(97, 175, 239, 40));
+        draw->AddRect(a, b, IM_COL32(97, 175, 239, 220));
+        draw->PopClipRect();
+    }
     if (m_canvas.panning()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
     else if (m_canvas.weighting()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
     else if (m_canvas.hovered() || m_canvas.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);

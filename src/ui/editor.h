@@ -76,8 +76,9 @@ public:
     void requestQuit();
     bool quitConfirmed() const { return m_quitConfirmed; }
     int exitCode() const { return 0; }
-    /// True while frames must run without input: an autosave is due.
-    bool wantsAnimation() const { return m_model.needsAutosave(); }
+    /// Seconds until a frame must run without input (an autosave falls due then), or +infinity
+    /// when nothing is pending: the window sleeps until then or until the user does something.
+    double secondsUntilAutosave() const;
     /// Autosave and recovery offers (on by default). `curvedit render` turns them off: a
     /// picture must not depend on, or leave, recovery files.
     void setRecoveryEnabled(bool enabled) { m_recoveryEnabled = enabled; }
@@ -184,6 +185,7 @@ private:
     std::optional<io::RecoveryFile> m_recoveryOffer;
     bool m_recoveryRequested = false;
     bool m_recoveryEnabled = true;
+    static constexpr double kAutosaveInterval = 1.0;  // seconds: at most one autosave per interval
     double m_sinceAutosave = 0.0;  // seconds of ImGui time since the last autosave
     std::vector<std::string> m_recent;
     std::string m_message;

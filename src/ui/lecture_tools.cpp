@@ -19,6 +19,7 @@
 #include "core/number_format.h"
 #include "core/transform.h"
 #include "render/renderer.h"
+#include "model/curve_edits.h"
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
 
@@ -325,9 +326,37 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
-        if (auto map = m_gizmo.draw(gizmoCentre(*selectedCurve()), camera, locator))
-            report(m_model.transformCurves({*c}, *map), "transformed the curve (one affine map, exact)");
+        if (auto map = m_gizmo.draw(gizmoCentre(), camera, locator)) {
+            const std::vector<model::ControlRef> controls = gizmoControls();
+            if (controls.empty()) {
+                report(m_model.transformCurves({*c}, *map), "transformed the curve (one affine map, exact)");
+            } else {
+                report(m_model.transformControls(*c, controls, *map, 1.0 / kTangentHandleScale),
+                       "transformed " + std::to_string(controls.size()) + " selected controls");
+            }
+        }
     }
+}
+
+std::vector<model::ControlRef> LectureTools::gizmoControls() const {
+    const core::Curve* curve = selectedCurve();
+    const std::vector<model::ControlRef>& controls = m_model.selection().controls;
+    if (!curve || controls.size() >= curve->controlCount()) return {};
+    return controls;
+}
+
+core::Vec2 LectureTools::gizmoCentre() const {
+    const core::Curve* curve = selectedCurve();
+    const std::vector<model::ControlRef> controls = gizmoControls();
+    if (controls.empty()) return curve ? gizmoCentre(*curve) : core::Vec2(0.0);
+    core::Vec2 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const model::ControlRef& ref : controls) {
+        core::Vec2 p = curve->spec().points[ref.index];
+        if (ref.kind == model::ControlKind::Tangent) p += kTangentHandleScale * curve->spec().tangents[ref.index];
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    return 0.5 * (lo + hi);
 }
 
 core::Vec2 LectureTools::gizmoCentre(const core::Curve& curve) {
@@ -370,6 +399,19 @@ void LectureTools::drawMarkerHandle(const core::Curve& curve, const render::Came
     ImGui::PopStyleVar(3);
 }
 
+std::string LectureTools::badgeText(const core::JointContinuity& j) {
+    std::string text = core::continuityLabel(j);
+    // Below C2 the jump of the first derivative that breaks says how far from smooth it is.
+    if (!j.c2) {
+        char buf[48];
+        if (!j.c0) std::snprintf(buf, sizeof buf, " |dp|=%.3g", j.positionJump);
+        else if (!j.c1) std::snprintf(buf, sizeof buf, " |dp'|=%.3g", j.firstDerivativeJump);
+        else std::snprintf(buf, sizeof buf, " |dp''|=%.3g", j.secondDerivativeJump);
+        text += buf;
+    }
+    return text;
+}
+
 void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const {
     const core::Curve* curve = selectedCurve();
     if (!curve) return;
@@ -377,14 +419,7 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
     list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
                        ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
     for (const core::JointContinuity& j : core::analyzeContinuity(*curve)) {
-        std::string text = core::continuityLabel(j);
-        // Below C1 the jump says how far from smooth the joint is.
-        if (!j.c1) {
-            char buf[48];
-            std::snprintf(buf, sizeof buf, j.c0 ? " |dp'|=%.3g" : " |dp|=%.3g",
-                          j.c0 ? j.firstDerivativeJump : j.positionJump);
-            text += buf;
-        }
+        const std::string text = badgeText(j);
         const core::Vec2 s = camera.worldToScreen(j.point);
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
         const ImVec2 at(static_cast<float>(std::round(s.x + 8.0)), static_cast<float>(std::round(s.y - 10.0 - size.y)));
@@ -493,7 +528,15 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     }
     if (m_gizmo.preview()) {
         // The curve under the gizmo's map, before the edit is committed on release.
-        if (auto moved = core::transformCurve(*curve, *m_gizmo.preview())) {
+        const std::vector<model::ControlRef> controls = gizmoControls();
+        std::optional<core::Curve> moved;
+        if (controls.empty()) {
+            if (auto whole = core::transformCurve(*curve, *m_gizmo.preview())) moved = std::move(whole.value());
+        } else if (auto spec = model::transformControls(curve->spec(), controls, *m_gizmo.preview(),
+                                                          1.0 / kTangentHandleScale)) {
+            if (auto made = core::makeCurve(std::move(spec.value()))) moved = std::move(made.value());
+        }
+        if (moved) {
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }

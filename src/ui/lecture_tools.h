@@ -4,6 +4,7 @@
 // "Lecture" menu (split, knot insertion and degree elevation at t). The editor calls drawUi once
 // a frame and paintCanvas while it draws the canvas.
 #pragma once
+#include "core/continuity.h"
 #include "core/projective.h"
 #include "core/result.h"
 #include "model/editor.h"
@@ -65,6 +66,13 @@ public:
     const AffineGizmo& gizmo() const { return m_gizmo; }
     /// Where the gizmo is centred for a curve: the middle of its control points' box.
     static core::Vec2 gizmoCentre(const core::Curve& curve);
+    /// A joint's badge: its class (core::continuityLabel) and, below C2, the jump of the lowest
+    /// derivative that breaks (|dp|, |dp'| or |dp''|).
+    static std::string badgeText(const core::JointContinuity& joint);
+    /// What the gizmo moves: the selected controls when some but not all are selected (then it
+    /// sits at the centre of their box), else nothing, meaning the whole curve.
+    std::vector<model::ControlRef> gizmoControls() const;
+    core::Vec2 gizmoCentre() const;
     /// The panel's parameter t (of the selected curve).
     double parameter() const { return m_panel.parameter(); }
     /// Chords of the tessellation view's two methods at its tolerance (last paint; 0 when off).

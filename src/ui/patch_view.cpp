@@ -346,19 +346,45 @@ render::Image PatchView::readback() const {
     return m_gpu->target->read();
 }
 
+std::optional<std::pair<glm::dvec2, glm::dvec2>> PatchView::widgetRect(const std::string& name) const {
+    const auto it = m_widgets.find(name);
+    if (it == m_widgets.end()) return std::nullopt;
+    return it->second;
+}
+
 void PatchView::drawControls() {
     // What every widget's undo step starts from: at most one widget changes the grid a frame.
     const core::PatchGrid before = m_grid;
-    int type = m_grid.type() == core::PatchType::BSpline ? 0 : 1;
+    m_widgets.clear();
+    const auto remember = [&](const std::string& name) {
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        m_widgets[name] = {glm::dvec2(a.x, a.y), glm::dvec2(b.x, b.y)};
+    };
+    const int type = m_grid.type() == core::PatchType::BSpline ? 0 : 1;
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-    if (ImGui::Combo("Type", &type, kTypeLabels, 2)) {
-        setType(type == 0 ? core::PatchType::BSpline : core::PatchType::Bezier);
-        record("Change patch type", before);
+    const bool typeOpen = ImGui::BeginCombo("Type", kTypeLabels[type]);
+    remember("Type");
+    if (typeOpen) {
+        for (int i = 0; i < 2; ++i) {
+            const bool chosen = ImGui::Selectable(kTypeLabels[i], i == type);
+            remember(i == 0 ? "Type/B-spline" : "Type/Bezier");
+            if (chosen && i != type) {
+                setType(i == 0 ? core::PatchType::BSpline : core::PatchType::Bezier);
+                record("Change patch type", before);
+            }
+        }
+        ImGui::EndCombo();
     }
 
     ImGui::SameLine();
     int size[2] = {m_grid.rows(), m_grid.cols()};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
+    {
+        // The slider's two parts, without its label (ImGui's item rect would include it).
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        m_widgets["Size"] = {glm::dvec2(at.x, at.y),
+                             glm::dvec2(at.x + ImGui::GetFontSize() * 9.0f, at.y + ImGui::GetFrameHeight())};
+    }
     if (m_grid.type() == core::PatchType::BSpline) {
         if (ImGui::SliderInt2("Rows x cols", size, kMinSize, kMaxSize)) setSize(size[0], size[1]);
         trackWidget("Resize the grid", before);

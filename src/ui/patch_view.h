@@ -12,9 +12,11 @@
 
 #include <glm/vec2.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace curvedit::ui {
@@ -49,6 +51,11 @@ public:
     /// The ImGui window (between NewFrame and Render; needs GL). `open` is its close box (may be
     /// null). Draws the 3D view into its own texture and shows it with the widgets above it.
     void draw(bool* open);
+
+    /// Where draw() put a widget last frame, screen corners (for tests through ImGui): "Type",
+    /// "Type/B-spline" and "Type/Bezier" (while the combo is open), "Size" (the two-part slider,
+    /// rows then columns, or patches per side for Bézier grids). Null when not drawn.
+    std::optional<std::pair<glm::dvec2, glm::dvec2>> widgetRect(const std::string& name) const;
 
     /// Handles one frame of input, as draw() does with ImGui's mouse. True when something changed.
     bool handleInput(const PatchPointer& pointer);
@@ -161,6 +168,7 @@ private:
     bool m_ownsUndo = false;
     std::unique_ptr<Gpu> m_gpu;
     std::string m_gpuError;
+    std::map<std::string, std::pair<glm::dvec2, glm::dvec2>> m_widgets;  // widgetRect's, last frame
 };
 
 }  // namespace curvedit::ui

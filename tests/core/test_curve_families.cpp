@@ -301,8 +301,13 @@ TEST(CurveFamilies, ClosedCurvesMeetAtTheSeam) {
         const Vec2 a = c.point(c.domain().t0), b = c.point(c.domain().t1);
         EXPECT_NEAR(glm::length(a - b), 0.0, 1e-11) << toString(type);
         if (type == CurveType::BSpline || type == CurveType::Nurbs || type == CurveType::CatmullRom) {
-            const Vec2 l = c.derivativeSided(c.domain().t1, 1, -1), r = c.derivativeSided(c.domain().t0, 1, -1);
-            EXPECT_NEAR(glm::length(l - r), 0.0, 1e-9) << toString(type);
+            // Arriving at the seam (t1 from below) and leaving it (t0 from above): C1, and C2
+            // for the cubic splines (Catmull-Rom is only C1 anywhere).
+            const int orders = type == CurveType::CatmullRom ? 1 : 2;
+            for (int order = 1; order <= orders; ++order) {
+                const Vec2 l = c.derivativeSided(c.domain().t1, order, -1), r = c.derivativeSided(c.domain().t0, order, +1);
+                EXPECT_NEAR(glm::length(l - r), 0.0, 1e-9 * (1.0 + glm::length(l))) << toString(type) << " order " << order;
+            }
         }
     }
 }

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 
 namespace curvedit::io {
@@ -174,6 +176,35 @@ TEST(SvgExport, HighDegreeBezierWithinTolerance) {
     }
     EXPECT_FALSE(svgSegments(c, 0.0).ok());
     EXPECT_FALSE(svgSegments(c, NAN).ok());
+}
+
+TEST(SvgExport, StronglyRationalAndHighDegreeFitsHoldEverywhere) {
+    // Weights from 0.05 to 20 and a degree-7 spline: the fit is proven, so dense samples between
+    // the 16 that used to decide must also stay within tolerance, with the fewest pieces that do.
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<double> coord(0, 1000), logw(std::log(0.05), std::log(20.0));
+    for (int trial = 0; trial < 12; ++trial) {
+        core::CurveSpec s;
+        s.type = trial % 2 ? CurveType::Nurbs : CurveType::BSpline;
+        s.degree = trial % 2 ? 3 : 7;
+        for (int i = 0; i < 10; ++i) s.points.push_back({coord(rng), coord(rng)});
+        if (s.type == CurveType::Nurbs)
+            for (int i = 0; i < 10; ++i) s.weights.push_back(std::exp(logw(rng)));
+        const core::Curve c = curveOf(s);
+        for (const double tolerance : {0.5, 0.01}) {
+            const auto segments = svgSegments(c, tolerance);
+            ASSERT_TRUE(segments.ok()) << segments.error().message;
+            double worst = 0.0;
+            for (const auto& piece : segments.value()) {
+                for (int i = 0; i <= 400; ++i) {
+                    const double u = i / 400.0;
+                    worst = std::max(worst, glm::length(core::evaluate(piece, u) - c.point(piece.t0 + u * (piece.t1 - piece.t0))));
+                }
+            }
+            EXPECT_LE(worst, tolerance) << "trial " << trial << " tolerance " << tolerance;
+            EXPECT_GT(worst, 0.05 * tolerance) << "the fits use the room they have (trial " << trial << ")";
+        }
+    }
 }
 
 TEST(SvgExport, PictureGrowsBeyondTheCanvasAndLayersAreOptional) {

@@ -106,5 +106,67 @@ TEST(Transform, AffineMapsAreExactAndOneStep) {
                   "a curve that does not exist");
 }
 
+TEST(Transform, SelectedPointsAloneGoThroughTheMapAsOneStep) {
+    Editor ed = sampleEditor();
+    const CurveSpec before = ed.entry(kBsp).spec;
+    const core::Affine2 map = core::Affine2::rotation(0.5, {3, 4});
+    ASSERT_TRUE(ed.transformControls(kBsp, {pointRef(1), pointRef(2)}, map).ok());
+    EXPECT_EQ(ed.history().undoCount(), 1u);
+    const CurveSpec& after = ed.entry(kBsp).spec;
+    for (std::size_t i = 0; i < before.points.size(); ++i) {
+        const Vec2 expected = i == 1 || i == 2 ? map.apply(before.points[i]) : before.points[i];
+        EXPECT_NEAR(glm::length(after.points[i] - expected), 0.0, 1e-12) << "point " << i;
+    }
+    ASSERT_TRUE(ed.undo());
+    EXPECT_TRUE(ed.document() == sampleDocument());
+}
+
+TEST(Transform, SelectedBezierControlsKeepTheirJointMode) {
+    Editor ed = sampleEditor();
+    const CurveSpec before = ed.entry(kBez).spec;  // anchor 3 mirrored between handles 2 and 4
+    const core::Affine2 turn = core::Affine2::rotation(0.4, {0, 0});
+    // One handle alone: the other turns with it, mirrored about the anchor that stays.
+    ASSERT_TRUE(ed.transformControls(kBez, {pointRef(2)}, turn).ok());
+    const CurveSpec& s = ed.entry(kBez).spec;
+    EXPECT_NEAR(glm::length(s.points[2] - turn.apply(before.points[2])), 0.0, 1e-12);
+    EXPECT_EQ(s.points[3], before.points[3]);
+    EXPECT_NEAR(glm::length(s.points[4] - (2.0 * s.points[3] - s.points[2])), 0.0, 1e-12) << "still mirrored";
+    // The anchor carries both handles through the map (an affine map keeps them mirrored).
+    ASSERT_TRUE(ed.undo());
+    ASSERT_TRUE(ed.transformControls(kBez, {pointRef(3)}, turn).ok());
+    for (std::size_t i : {2u, 3u, 4u}) EXPECT_NEAR(glm::length(s.points[i] - turn.apply(before.points[i])), 0.0, 1e-12) << i;
+    for (std::size_t i : {0u, 1u, 5u, 6u}) EXPECT_EQ(s.points[i], before.points[i]) << i;
+}
+
+TEST(Transform, HermitePointsTakeTheirTangentsThroughTheLinearPart) {
+    Editor ed = sampleEditor();
+    const CurveSpec before = ed.entry(kHerm).spec;
+    const core::Affine2 map = core::compose(core::Affine2::translation({2, 1}), core::Affine2::scaling({2, 0.5}));
+    ASSERT_TRUE(ed.transformControls(kHerm, {pointRef(1)}, map).ok());
+    const CurveSpec& s = ed.entry(kHerm).spec;
+    EXPECT_NEAR(glm::length(s.points[1] - map.apply(before.points[1])), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(s.tangents[1] - map.applyToVector(before.tangents[1])), 0.0, 1e-12);
+    EXPECT_EQ(s.tangents[0], before.tangents[0]);
+    EXPECT_EQ(s.points[0], before.points[0]);
+    // A tangent handle alone (drawn at p + m / 3): its handle goes through the map, the point stays.
+    ASSERT_TRUE(ed.undo());
+    ASSERT_TRUE(ed.transformControls(kHerm, {tangentRef(0)}, map, 3.0).ok());
+    const Vec2 handle = before.points[0] + before.tangents[0] / 3.0;
+    EXPECT_EQ(s.points[0], before.points[0]);
+    EXPECT_NEAR(glm::length(s.points[0] + s.tangents[0] / 3.0 - map.apply(handle)), 0.0, 1e-12);
+}
+
+TEST(Transform, SelectedPointsRefuseNonsense) {
+    Editor ed = sampleEditor();
+    core::Affine2 bad;
+    bad.linear[0][0] = INFINITY;
+    expectRefused(ed, [&](Editor& e) { return e.transformControls(kBsp, {pointRef(1)}, bad); }, "infinite map");
+    expectRefused(ed, [&](Editor& e) { return e.transformControls(kBsp, {pointRef(99)}, core::Affine2{}); },
+                  "a point that does not exist");
+    expectRefused(ed, [&](Editor& e) { return e.transformControls(kBsp, {}, core::Affine2{}); }, "no control");
+    expectRefused(ed, [&](Editor& e) { return e.transformControls(9, {pointRef(0)}, core::Affine2{}); },
+                  "a curve that does not exist");
+}
+
 }  // namespace
 }  // namespace curvedit::model::test

@@ -117,10 +117,37 @@ TEST_F(CanvasTest, WheelZoomKeepsThePointUnderTheCursorFixed) {
     // The control point that was under the cursor is still drawn there (it was within half a
     // pixel of it, the rounding of the cursor).
     EXPECT_LT(glm::length(d.screenOf(0, pointRef(1)) - cursor), 0.75);
+    d.moveTo(kAway);
+    d.frames(1);
+    EXPECT_TRUE(matchesGolden("ui", "wheel_zoom_in", d.capture()));
     d.wheel(cursor, -5.0f);
     const Vec2 worldOut = d.editor().camera().screenToWorld(cursor);
     EXPECT_NEAR(worldOut.x, worldBefore.x, 1e-9);
     EXPECT_NEAR(worldOut.y, worldBefore.y, 1e-9);
+}
+
+TEST_F(CanvasTest, TheTessellationToleranceFollowsTheZoom) {
+    // Between 0.125 and 0.25 px on screen at every zoom (a power of two of document units, so
+    // that small zoom steps keep the tessellation), and the curve re-flattened when it changes.
+    const Vec2 cursor = rounded(d.screenOf(0, pointRef(1)));
+    double previous = 0.0, first = 0.0;
+    for (int step = 0; step < 6; ++step) {
+        d.frames(1);
+        const double zoom = d.editor().camera().zoom;  // ImGui units per document unit; scale 1
+        const double tolerance = d.editor().painter().tolerance();
+        const double pixels = tolerance * zoom;
+        EXPECT_GT(pixels, 0.125 - 1e-12) << "step " << step;
+        EXPECT_LE(pixels, 0.25 + 1e-12) << "step " << step;
+        EXPECT_EQ(std::exp2(std::round(std::log2(tolerance))), tolerance) << "a power of two";
+        if (step > 0) {
+            EXPECT_LE(tolerance, previous) << "zooming in never coarsens";
+        }
+        if (step == 0) first = tolerance;
+        previous = tolerance;
+        d.wheel(cursor, 2.0f);
+    }
+    // Ten notches of 1.15 zoom in about 4x: the tolerance is at least two halvings finer.
+    EXPECT_LE(previous, first / 4.0);
 }
 
 TEST_F(CanvasTest, DoubleClickOnTheCurveInsertsAPointOnIt) {
@@ -155,6 +182,62 @@ TEST_F(CanvasTest, ClickSelectsCurveAndEmptyClickClears) {
     EXPECT_TRUE(d.model().selection().controls.empty());
     d.click(d.editor().canvasRect().min + Vec2(8, 8));  // empty canvas, top-left corner
     EXPECT_TRUE(d.model().selection().empty());
+}
+
+TEST_F(CanvasTest, ShiftClickAddsAPointToTheSelectionAndADragMovesThemAll) {
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    d.keyUp(ui::key::LeftShift);
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(1), pointRef(3)}));
+    EXPECT_EQ(d.model().history().undoCount(), 0u) << "clicks change nothing";
+
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    const Vec2 from = rounded(d.screenOf(0, pointRef(3)));
+    const render::Camera2D& camera = d.editor().camera();
+    const Vec2 offset = camera.screenToWorld(from + Vec2(30, 20)) - camera.screenToWorld(from);
+    d.drag(from, from + Vec2(30, 20));
+    const std::vector<Vec2> after = d.model().entry(0).spec.points;
+    ASSERT_EQ(after.size(), before.size());
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        const Vec2 expected = i == 1 || i == 3 ? before[i] + offset : before[i];
+        EXPECT_NEAR(after[i].x, expected.x, 1e-9) << "point " << i;
+        EXPECT_NEAR(after[i].y, expected.y, 1e-9) << "point " << i;
+    }
+    EXPECT_EQ(d.model().history().undoCount(), 1u) << "the selection moves as one undo step";
+
+    // Shift+click on a selected point takes it out again.
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.keyUp(ui::key::LeftShift);
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(3)}));
+    EXPECT_EQ(d.model().entry(0).spec.points, after);
+}
+
+TEST_F(CanvasTest, ARubberBandOnEmptyCanvasSelectsThePointsInsideIt) {
+    // From the canvas's empty top-left corner to just past point 2 of the arch.
+    const Vec2 from = d.editor().canvasRect().min + Vec2(8, 8);
+    const Vec2 to = rounded(d.screenOf(0, pointRef(2))) + Vec2(10, 10);
+    const auto inside = [&](Vec2 p) { return p.x >= from.x && p.x <= to.x && p.y >= from.y && p.y <= to.y; };
+    std::vector<model::ControlRef> expected;
+    for (std::size_t i = 0; i < d.model().entry(0).spec.points.size(); ++i) {
+        if (inside(d.screenOf(0, pointRef(i)))) expected.push_back(pointRef(i));
+    }
+    ASSERT_GE(expected.size(), 2u) << "the band must hold several arch points for this test";
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    d.moveTo(from);
+    d.press();
+    for (int i = 1; i <= 6; ++i) d.moveTo(rounded(from + (to - from) * (i / 6.0)));
+    d.frames(1);
+    ASSERT_TRUE(d.editor().canvas().selectionBox());
+    EXPECT_TRUE(matchesGolden("ui", "rubber_band", d.capture()));
+    d.release();
+    d.frames(1);
+    EXPECT_FALSE(d.editor().canvas().selectionBox());
+    EXPECT_EQ(d.model().selection().curve, std::optional<std::size_t>(0));
+    EXPECT_EQ(d.model().selection().controls, expected);
+    EXPECT_EQ(d.model().entry(0).spec.points, before) << "a rubber band moves nothing";
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
 }
 
 TEST_F(CanvasTest, CtrlClickAppendsAndDeleteRemoves) {

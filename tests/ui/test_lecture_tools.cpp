@@ -3,7 +3,9 @@
 // the curvature comb, the local-control tint of a drag and the segment hulls, checked on the
 // document, on pixels at computed positions and against goldens in tests/golden/lecture/.
 #include "core/construction.h"
+#include "core/continuity.h"
 #include "core/hull.h"
+#include "core/nearest.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
@@ -162,6 +164,34 @@ TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
     EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
 }
 
+TEST_F(LectureTest, DeCasteljauOfAQuarticBezierAtADraggedT) {
+    // One Bézier of degree 4: de Casteljau's levels of 5, 4, 3, 2 and 1 points, the last on the curve.
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = "quartic";
+    e.spec.type = core::CurveType::Bezier;
+    e.spec.degree = 4;
+    e.spec.points = {{0, 0}, {80, 260}, {260, 300}, {420, 40}, {520, 200}};
+    doc.curves.push_back(e);
+    d.load(doc);
+    const core::Interval dom = d.model().curve(0).domain();
+    d.drag(plotPoint(0.1, dom), plotPoint(0.35, dom));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
+    d.moveTo(kAway);
+    d.frames(2);
+    const double t = lecture().parameter();
+    EXPECT_NEAR(t, 0.35, 0.02) << "t follows the drag in the basis panel";
+    const core::Construction c = core::constructionAt(d.model().curve(0), t);
+    ASSERT_EQ(c.levels.size(), 5u);
+    for (std::size_t level = 0; level < c.levels.size(); ++level) EXPECT_EQ(c.levels[level].size(), 5 - level);
+    EXPECT_NEAR(glm::length(c.levels[4][0] - d.model().curve(0).point(t)), 0.0, 1e-9);
+    const render::Image shot = d.capture();
+    // The middle of a level-1 chord is drawn in the construction's colour, not the background.
+    const Vec2 mid = d.editor().camera().worldToScreen(0.5 * (c.levels[1][1] + c.levels[1][2]));
+    EXPECT_GT(distanceTo(shot, mid, 0x1b1e24), 40) << "a level-1 line at " << mid.x << "," << mid.y;
+    EXPECT_TRUE(matchesGolden("lecture", "construction_bezier_quartic", shot));
+}
+
 TEST_F(LectureTest, TheMarkerOnTheCurveCanBeDraggedAlongIt) {
     const core::Curve& c = d.model().curve(0);
     d.drag(plotPoint(0.2, c.domain()), plotPoint(0.6, c.domain()));
@@ -233,12 +263,41 @@ TEST_F(LectureTest, ConvertCatmullRomToBezierKeepsTheCurveAndShowsTheControls) {
         EXPECT_NEAR(a.x, b.x, 1e-9);
         EXPECT_NEAR(a.y, b.y, 1e-9);
     }
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "convert_catmull_rom_to_bezier", d.capture()));
     d.tap(ui::key::Z, true);
     ASSERT_EQ(d.model().curve(1).type(), core::CurveType::CatmullRom);
     ASSERT_TRUE(d.chooseMenu("Lecture/Equivalent Bezier controls"));
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "equivalent_bezier_catmull_rom", d.capture()));
+}
+
+TEST_F(LectureTest, ConvertThroughEveryExactFamilyTracesTheSameCurve) {
+    // Catmull-Rom -> Hermite -> Bézier -> B-spline, each through the menu, each exactly the same
+    // point set (every sample of the original within 1e-9 of the converted curve); one undo each.
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
+    const core::Curve original = d.model().curve(1);
+    std::size_t steps = 0;
+    for (core::CurveType type : {core::CurveType::Hermite, core::CurveType::Bezier, core::CurveType::BSpline}) {
+        SCOPED_TRACE(ui::typeLabel(type));
+        ASSERT_TRUE(d.chooseMenu(std::string("Lecture/Convert to/") + ui::typeLabel(type)));
+        ASSERT_EQ(d.model().curve(1).type(), type) << lecture().message();
+        EXPECT_EQ(d.model().history().undoCount(), ++steps);
+        for (int k = 0; k <= 40; ++k) {
+            const double t = original.domain().t0 + original.domain().length() * k / 40.0;
+            const auto nearest = core::nearestPoint(d.model().curve(1), original.point(t));
+            ASSERT_TRUE(nearest);
+            EXPECT_LT(nearest->distance, 1e-9) << "t = " << t;
+        }
+    }
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("lecture", "convert_to_bspline", d.capture()));
+    for (std::size_t i = 0; i < steps; ++i) d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(1).type(), core::CurveType::CatmullRom);
+    EXPECT_EQ(d.model().curve(1).points(), original.points());
 }
 
 // ---- items 4-6: continuity, comb, local control, hulls -----------------------------------------
@@ -266,6 +325,14 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     d.frames(2);
     EXPECT_TRUE(lecture().options().continuity) << "the options outlive the document";
     EXPECT_TRUE(matchesGolden("lecture", "continuity_bezier_joints", d.capture()));
+    // The badges: the first joint C1 with its jump of p'', the second a corner with its jump of p'.
+    const auto joints = core::analyzeContinuity(d.model().curve(0));
+    ASSERT_EQ(joints.size(), 2u);
+    const std::string smooth = ui::LectureTools::badgeText(joints[0]), corner = ui::LectureTools::badgeText(joints[1]);
+    EXPECT_EQ(smooth.rfind("C1", 0), 0u) << smooth;
+    EXPECT_NE(smooth.find("|dp''|="), std::string::npos) << smooth;
+    EXPECT_EQ(corner.rfind("C0", 0), 0u) << corner;
+    EXPECT_NE(corner.find("|dp'|="), std::string::npos) << corner;
 }
 
 TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
@@ -630,6 +697,48 @@ TEST_F(LectureTest, GizmoScalesAboutItsCentreAndShearsAffinelyAsOneUndoStepEach)
     EXPECT_EQ(d.model().curve(0).points(), before.points());
     d.tap(ui::key::Y, true);
     EXPECT_EQ(d.model().curve(0).points(), scaled.points());
+}
+
+TEST_F(LectureTest, GizmoOnSelectedPointsScalesOnlyThemAboutTheirCentre) {
+    // Points 1 and 2 of the arch (Shift+click adds the second), then the gizmo.
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.keyUp(ui::key::LeftShift);
+    ASSERT_EQ(d.model().selection().controls.size(), 2u);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Affine gizmo"));
+    d.frames(1);
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    const Vec2 centre = lecture().gizmoCentre();
+    EXPECT_NEAR(centre.x, 0.5 * (before[1].x + before[2].x), 1e-9) << "the gizmo sits on the selection";
+    EXPECT_NEAR(centre.y, 0.5 * (before[1].y + before[2].y), 1e-9);
+    const render::Camera2D& camera = d.editor().camera();
+    const Vec2 c = camera.worldToScreen(centre);
+    const auto r = d.editor().locator().find("Gizmo/Scale");
+    ASSERT_TRUE(r);
+    const Vec2 from = rounded({r->center().x, r->center().y});
+    const Vec2 to = rounded(c + 2.0 * (from - c));
+    d.moveTo(from);
+    d.press();
+    for (int i = 1; i <= 8; ++i) d.moveTo(rounded(from + (to - from) * (i / 8.0)));
+    d.frames(1);
+    ASSERT_TRUE(lecture().gizmo().preview());
+    EXPECT_EQ(d.model().entry(0).spec.points, before) << "previewed, not yet committed";
+    EXPECT_TRUE(matchesGolden("lecture", "gizmo_points_scale_drag", d.capture()));
+    d.release();
+    d.frames(1);
+    const double f = glm::length(camera.screenToWorld(to) - centre) / glm::length(camera.screenToWorld(from) - centre);
+    EXPECT_NEAR(f, 2.0, 0.05);
+    const std::vector<Vec2> after = d.model().entry(0).spec.points;
+    ASSERT_EQ(after.size(), before.size());
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        const Vec2 expected = i == 1 || i == 2 ? centre + f * (before[i] - centre) : before[i];
+        EXPECT_NEAR(after[i].x, expected.x, 1e-9) << "point " << i;
+        EXPECT_NEAR(after[i].y, expected.y, 1e-9) << "point " << i;
+    }
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.points, before);
 }
 
 // ---- item 9: weights -------------------------------------------------------------------------------

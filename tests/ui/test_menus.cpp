@@ -4,6 +4,7 @@
 #include "ui/support_driver.h"
 
 #include <gtest/gtest.h>
+#include <fstream>
 #include <imgui.h>
 
 #include <filesystem>
@@ -86,13 +87,16 @@ TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
         d.frames(1);
         const std::string prefix = std::string(menu) + "/";
         for (const char* item : items) {
-            if (std::string(item).rfind(prefix, 0) == 0) EXPECT_TRUE(d.editor().locator().find(item)) << item;
+            if (std::string(item).rfind(prefix, 0) == 0) {
+                EXPECT_TRUE(d.editor().locator().find(item)) << item;
+            }
         }
         d.tap(ui::key::Escape);
-        EXPECT_FALSE(d.editor().locator().find(prefix + "Undo")) << "Escape closes the menu";
-        EXPECT_FALSE(d.editor().locator().find(prefix + "New"));
-        EXPECT_FALSE(d.editor().locator().find(prefix + "Polyline"));
-        EXPECT_FALSE(d.editor().locator().find(prefix + "Grid"));
+        for (const char* item : items) {
+            if (std::string(item).rfind(prefix, 0) == 0) {
+                EXPECT_FALSE(d.editor().locator().find(item)) << item << ": Escape closes the menu";
+            }
+        }
     }
 }
 
@@ -127,6 +131,59 @@ TEST_F(MenuTest, KeyboardShortcutsUndoRedoAndNewAsksAboutUnsavedChanges) {
     ASSERT_TRUE(d.clickItem("Unsaved changes/Discard"));
     d.frames(2);
     EXPECT_EQ(d.model().curveCount(), 0u);
+}
+
+TEST_F(MenuTest, OpenAndQuitAskAboutUnsavedChangesToo) {
+    ASSERT_TRUE(d.chooseMenu("Spline/Polyline"));
+    ASSERT_TRUE(d.model().isDirty());
+    // Ctrl+O: the question first; Cancel keeps everything, no file dialog.
+    d.tap(ui::key::O, true);
+    ASSERT_TRUE(d.editor().locator().find("Unsaved changes/Cancel"));
+    EXPECT_FALSE(d.editor().locator().find("File dialog/OK"));
+    ASSERT_TRUE(d.clickItem("Unsaved changes/Cancel"));
+    d.frames(2);
+    EXPECT_FALSE(d.editor().locator().find("File dialog/OK"));
+    EXPECT_TRUE(d.model().isDirty());
+    // Discard: now the file dialog opens (and is cancelled: the document stays).
+    d.tap(ui::key::O, true);
+    ASSERT_TRUE(d.clickItem("Unsaved changes/Discard"));
+    d.frames(2);
+    ASSERT_TRUE(d.editor().locator().find("File dialog/OK"));
+    ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::Polyline);
+
+    // Quit (the window's close box, or File > Quit): asked too; Cancel keeps the editor running.
+    d.editor().requestQuit();
+    d.frames(1);
+    ASSERT_TRUE(d.editor().locator().find("Unsaved changes/Cancel"));
+    ASSERT_TRUE(d.clickItem("Unsaved changes/Cancel"));
+    d.frames(1);
+    EXPECT_FALSE(d.editor().quitConfirmed());
+    ASSERT_TRUE(d.chooseMenu("File/Quit"));
+    d.frames(1);
+    ASSERT_TRUE(d.clickItem("Unsaved changes/Discard"));
+    d.frames(1);
+    EXPECT_TRUE(d.editor().quitConfirmed());
+}
+
+TEST_F(MenuTest, OpeningABrokenFileKeepsTheDocumentAndSaysWhereAndWhy) {
+    const std::filesystem::path dir = std::filesystem::path(CURVEDIT_BINARY_DIR) / "ui_menus";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path bad = dir / "broken.json";
+    {
+        std::ofstream out(bad);
+        out << "{\"format\": \"curvedit\", \"version\": 1,\n \"curves\": [{\"name\": \"a\", \"type\": \"bspline\",\n"
+               "  \"points\": [[0,0],[1,1],[2,0],[3, true]]}]}\n";
+    }
+    const model::Document before = d.model().document();
+    ASSERT_FALSE(d.editor().openFile(bad).ok());
+    d.frames(1);
+    EXPECT_TRUE(d.model().document() == before) << "the open document is kept";
+    const std::string message = d.editor().statusMessage();
+    EXPECT_NE(message.find("broken.json"), std::string::npos) << message;
+    EXPECT_NE(message.find("curves[0].points[3"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
 }
 
 TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {

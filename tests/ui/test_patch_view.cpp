@@ -271,6 +271,50 @@ TEST(PatchViewWindow, DragsAControlThroughImGuiAndShowsIt) {
     EXPECT_EQ(h.view().grid().controls(), controls);
 }
 
+TEST(PatchViewWindow, TheTypeComboAndTheSizeSliderWorkThroughImGui) {
+    ImGuiPatchHarness h;
+    ASSERT_TRUE(h.ok()) << h.error();
+    for (int i = 0; i < 3; ++i) h.frame();
+    const auto centre = [&](const char* name) {
+        const auto r = h.view().widgetRect(name);
+        EXPECT_TRUE(r) << name;
+        return r ? glm::round(0.5 * (r->first + r->second)) : glm::dvec2(-100.0);
+    };
+    const auto click = [&](glm::dvec2 at) {
+        h.moveTo(at);
+        h.button(true);
+        h.button(false);
+        h.frame();
+    };
+    // Type > Bézier: a Bézier grid of 3k+1 controls per side, the surface redrawn.
+    click(centre("Type"));
+    click(centre("Type/Bezier"));
+    ASSERT_EQ(h.view().grid().type(), core::PatchType::Bezier);
+    EXPECT_EQ((h.view().grid().rows() - 1) % 3, 0);
+    EXPECT_EQ((h.view().grid().cols() - 1) % 3, 0);
+    h.moveTo({-100.0, -100.0});
+    h.frame();
+    EXPECT_TRUE(testing::matchesGolden("patch", "window_bezier", h.capture()));
+
+    // Back to B-spline, then the slider's ends: rows at the far right of its first part (16),
+    // columns at the far left of its second (4): the grid sizes of the issue, 4 to 16.
+    click(centre("Type"));
+    click(centre("Type/B-spline"));
+    ASSERT_EQ(h.view().grid().type(), core::PatchType::BSpline);
+    const auto size = h.view().widgetRect("Size");
+    ASSERT_TRUE(size);
+    const double y = std::round(0.5 * (size->first.y + size->second.y));
+    const double half = 0.5 * (size->second.x - size->first.x);
+    click({std::round(size->first.x + half - 4.0), y});
+    EXPECT_EQ(h.view().grid().rows(), PatchView::kMaxSize);
+    click({std::round(size->first.x + half + 5.0), y});
+    EXPECT_EQ(h.view().grid().cols(), PatchView::kMinSize);
+    EXPECT_EQ(h.view().grid().controls().size(), static_cast<std::size_t>(PatchView::kMaxSize * PatchView::kMinSize));
+    h.moveTo({-100.0, -100.0});
+    h.frame();
+    EXPECT_TRUE(testing::matchesGolden("patch", "window_16x4", h.capture()));
+}
+
 TEST(PatchViewWindow, ADragUploadsOnlyTheMeshRowsTheControlReaches) {
     ImGuiPatchHarness h;
     ASSERT_TRUE(h.ok()) << h.error();
