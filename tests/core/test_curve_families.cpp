@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -292,6 +293,39 @@ TEST(CurveFamilies, MovingAControlChangesOnlyItsSupport) {
                 }
             }
         }
+}
+
+TEST(CurveFamilies, SupportIntervalIsWhereMovingTheControlChangesTheCurve) {
+    // Open curves: support(i) is the union of its support segments' intervals; outside it the
+    // curve does not move, inside it does. Closed curves that wrap report the whole domain.
+    std::mt19937 rng(24);
+    for (CurveType type : kAllTypes) {
+        const CurveSpec spec = randomSpec(rng, type, 11, 3, false);
+        const Curve c = mustMake(spec);
+        for (std::size_t i = 0; i < c.controlCount(); ++i) {
+            const Interval sup = c.support(i);
+            const auto segs = c.supportSegments(i);
+            ASSERT_FALSE(segs.empty());
+            EXPECT_EQ(sup.t0, c.segmentInterval(*std::min_element(segs.begin(), segs.end())).t0) << toString(type) << " " << i;
+            EXPECT_EQ(sup.t1, c.segmentInterval(*std::max_element(segs.begin(), segs.end())).t1) << toString(type) << " " << i;
+            Curve moved = c;
+            const std::size_t n = spec.points.size();
+            const Vec2 old = i < n ? spec.points[i] : spec.tangents[i - n];
+            ASSERT_TRUE(moved.moveControl(i, old + Vec2(25, 35)).ok());
+            for (int k = 0; k <= 200; ++k) {
+                const double t = c.domain().t0 + c.domain().length() * k / 200.0;
+                if (t < sup.t0 || t > sup.t1) {
+                    EXPECT_EQ(moved.point(t), c.point(t)) << toString(type) << " control " << i << " t " << t;
+                }
+            }
+            const double mid = 0.5 * (sup.t0 + sup.t1);
+            if (type != CurveType::Polyline && type != CurveType::Hermite && type != CurveType::CatmullRom) {
+                EXPECT_GT(glm::length(moved.point(mid) - c.point(mid)), 0.0) << toString(type) << " control " << i;
+            }
+        }
+    }
+    const Curve loop = mustMake(randomSpec(rng, CurveType::BSpline, 8, 3, true));
+    EXPECT_EQ(loop.support(0), loop.domain()) << "the first control's support wraps round the seam";
 }
 
 TEST(CurveFamilies, ClosedCurvesMeetAtTheSeam) {
