@@ -88,24 +88,21 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
             return;
         }
         std::vector<model::ControlRef> grabbed;
+        const bool isPoint = handle->control.kind == model::ControlKind::Point;
         const bool sameCurve = selection.curve == handle->curve;
         const bool inSelection = sameCurve && selection.contains(handle->control);
         m_deselectOnClick = input.shift && inSelection;
-        if (input.shift && sameCurve && !inSelection && handle->control.kind == model::ControlKind::Point) {
+        model::Selection grabbing = selection;
+        if (input.shift && sameCurve && !inSelection && isPoint) {
             // Shift+click adds a point to the selection (and a drag then moves them all).
-            model::Selection more = selection;
-            more.controls.push_back(handle->control);
-            model::normalize(more);
-            target.select(more);
-            for (const model::ControlRef& r : more.controls) {
-                if (r.kind == model::ControlKind::Point) grabbed.push_back(r);
-            }
-            std::stable_partition(grabbed.begin(), grabbed.end(),
-                                  [&](const model::ControlRef& r) { return r == handle->control; });
-        } else if (inSelection && handle->control.kind == model::ControlKind::Point) {
+            grabbing.controls.push_back(handle->control);
+            model::normalize(grabbing);
+            target.select(grabbing);
+        }
+        if (isPoint && sameCurve && grabbing.contains(handle->control)) {
             // Dragging one of several selected points moves them all, as in every drawing tool;
             // tangent handles only ever move alone.
-            for (const model::ControlRef& r : selection.controls) {
+            for (const model::ControlRef& r : grabbing.controls) {
                 if (r.kind == model::ControlKind::Point) grabbed.push_back(r);
             }
             // The grabbed handle leads (joint rules follow the first grabbed control).
