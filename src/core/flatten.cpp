@@ -341,7 +341,6 @@ Status checkTolerance(double tolerance, double scale) {
 struct Vertex {
     std::size_t seg = 0;
     double u = 0.0;
-    double measure = 0.0;  // I from the run's start
     Vec2 p{0.0};
     Vec2 d1{0.0}, d2{0.0};  // p' and p'' in u (polynomial segments only): the certificate's inputs
 };
@@ -361,8 +360,8 @@ constexpr int kProofIntervals = 32;
 // A placement trial whose deviation lands in [kAccept, 1] * target ends the search.
 constexpr double kAccept = 0.95;
 constexpr double kMaxChords = 1e8;
-// The even steps of the measure are this much shorter than the parabola estimate's for the
-// placement target, so that few chords miss it where the estimate is optimistic.
+// Chords are placed for this fraction of the target by the parabola estimate, so that few miss
+// it where the estimate is optimistic.
 constexpr double kStepFraction = 0.97;
 // A placed chord whose bound is below this fraction of the target is stretched (rescaled).
 constexpr double kStretch = 0.7;
@@ -388,63 +387,115 @@ public:
     Status run(std::size_t sb, std::size_t se, bool withFirst, Polyline& out) {
         m_begin = sb, m_end = se;
         m_taylorSeg = kNone;
-        const double step = std::sqrt(8.0 * m_eps * m_options.placementFraction * kStepFraction);
-        buildTable(step);
-        const double total = m_nodeI.back();
-        if (!(total / step <= kMaxChords)) return makeError("flattening would need more than 1e8 chords at this tolerance");
-        const std::size_t expected = out.points.size() + static_cast<std::size_t>(1.1 * total / step) + 2;
-        out.points.reserve(expected);
-        out.params.reserve(expected);
         const double target = m_eps * m_options.placementFraction;
-        Vertex cur = make(sb, 0.0, 0.0);
-        const Vertex last = make(se - 1, 1.0, total);
+        m_aim8 = 8.0 * target * kStepFraction;
+        m_ends.clear();
+        for (std::size_t s = sb; s < se; ++s) m_ends.push_back(segmentEnds(s));
+        Vertex cur = make(sb, 0.0);
+        const Vertex last = make(se - 1, 1.0);
         if (withFirst) append(cur, out);
+        // The reach (see reachOf) at the last chord's start, and that chord's segment.
+        double before = HUGE_VAL;
+        std::size_t beforeSeg = kNone;
         while (cur.seg != last.seg || cur.u < last.u) {
-            // Even steps of the measure to the run's end, each certified as it comes. No end
-            // waits for the previous chord's verdict (only for where it starts), so the
-            // processor overlaps consecutive chords.
-            const double from = cur.measure;
-            const double chords = std::max(1.0, std::ceil((total - from) / step - 1e-9));
-            const double each = (total - from) / chords;
-            for (double k = 1.0; k <= chords; k += 1.0) {
-                const bool lastChord = k >= chords;
-                Vertex end = lastChord ? last : byMeasure(from + k * each);
-                const Certificate cert = certify(cur, end);
-                if (cert.verdict == Verdict::Proven && (lastChord || !cert.below(kStretch * target))) {
-                    if (Status ok = take(end, cur, out); !ok) return ok;
+            // The next end from the parabola estimate here, extrapolated by how it changed over
+            // the last chord, then certified. The estimate only places: the proofs decide.
+            const double here = reachAt(cur);
+            const Vertex end = nextEnd(cur, here, beforeSeg == cur.seg ? before : HUGE_VAL, last);
+            before = here, beforeSeg = cur.seg;
+            const bool lastChord = end.seg == last.seg && end.u >= last.u;
+            const Certificate cert = certify(cur, end);
+            if (cert.verdict == Verdict::Proven && (lastChord || !cert.below(kStretch * target))) {
+                if (Status ok = take(end, cur, out); !ok) return ok;
+                continue;
+            }
+            const double len = distance(cur, end);
+            if (cert.verdict != Verdict::Unknown) {
+                // Placed too long or far too short: rescaled by the bound, which grows like
+                // length^2, and certified again (a few times at most).
+                Vertex v;
+                const bool moved = rescale(cur, end, last, cert, v);
+                if (moved || cert.verdict == Verdict::Proven) {
+                    if (Status ok = take(moved ? v : end, cur, out); !ok) return ok;
                     continue;
                 }
-                if (cert.verdict != Verdict::Unknown) {
-                    // Placed too long or far too short: rescaled by the bound, which grows like
-                    // length^2, and certified again (a few times at most).
-                    Vertex v;
-                    const bool moved = rescale(cur, end, last, cert, v);
-                    if (moved || cert.verdict == Verdict::Proven) {
-                        if (Status ok = take(moved ? v : end, cur, out); !ok) return ok;
-                        if (moved) break;  // new even steps from here
-                        continue;
-                    }
-                    if (Status ok = repair(cur, last, distance(cur, end) * 0.75, out); !ok) return ok;
-                    break;
-                }
-                // Where the certificate does not apply: the measurements (the fast bound first;
-                // the exact and subdivision proofs only when it fails).
-                const ChordDeviation dev = deviation(cur, end, kSearchIntervals);
-                if (!(dev.proven && dev.bound <= m_certify) && !chordOk(cur, end, dev)) {
-                    if (Status ok = repair(cur, last, distance(cur, end) * 0.75, out); !ok) return ok;
-                    break;
-                }
-                if (dev.bound < kStretch * target && !lastChord) {
-                    // Far inside the target (the estimate is pessimistic here, as near a cusp):
-                    // the search reaches farther, from a length scaled by the room left.
-                    const double stretch = std::sqrt(target / std::max(dev.bound, 1e-3 * target));
-                    if (Status ok = repair(cur, last, distance(cur, end) * stretch, out); !ok) return ok;
-                    break;
-                }
-                if (Status ok = take(end, cur, out); !ok) return ok;
+                beforeSeg = kNone;
+                if (Status ok = repair(cur, last, len * 0.75, out); !ok) return ok;
+                continue;
             }
+            // Where the certificate does not apply: the measurements (the fast bound first;
+            // the exact and subdivision proofs only when it fails).
+            const ChordDeviation dev = deviation(cur, end, kSearchIntervals);
+            if (!(dev.proven && dev.bound <= m_certify) && !chordOk(cur, end, dev)) {
+                beforeSeg = kNone;
+                if (Status ok = repair(cur, last, len * 0.75, out); !ok) return ok;
+                continue;
+            }
+            if (dev.bound < kStretch * target && !lastChord) {
+                // Far inside the target (the estimate is pessimistic here, as near a cusp):
+                // the search reaches farther, from a length scaled by the room left.
+                const double stretch = std::sqrt(target / std::max(dev.bound, 1e-3 * target));
+                beforeSeg = kNone;
+                if (Status ok = repair(cur, last, len * stretch, out); !ok) return ok;
+                continue;
+            }
+            if (Status ok = take(end, cur, out); !ok) return ok;
         }
         return Ok{};
+    }
+
+    // The reach of the parabola estimate from p' and p'' in u: the parameter length du over
+    // which a chord deviates by the aim, G du^2 = aim with G = |p' x p''| / (8 |p'|), so
+    // du = sqrt(8 aim |p'| / |p' x p''|). HUGE_VAL where the curve is straight (or stops).
+    double reachOf(Vec2 d1, Vec2 d2) const {
+        const double r2 = m_aim8 * std::sqrt(glm::dot(d1, d1)) / std::abs(cross(d1, d2));
+        return r2 < HUGE_VAL ? std::sqrt(r2) : HUGE_VAL;
+    }
+
+    // The reach at vertex v; rational segments through their homogeneous jet: for p = H / W,
+    // p' = (H' W - H W') / W^2 and cross(p', p'') = det(H, H', H'') / W^3.
+    double reachAt(const Vertex& v) {
+        const std::size_t s = v.seg;
+        if (m_prep->hasPower[s]) return reachOf(v.d1, v.d2);
+        Jet j;
+        if (m_prep->hasClosed[s]) {
+            const Vec3* h = m_prep->closed[s].h;
+            const double u = v.u;
+            j.h = ((h[3] * u + h[2]) * u + h[1]) * u + h[0];
+            j.d1 = (3.0 * h[3] * u + 2.0 * h[2]) * u + h[1];
+            j.d2 = 6.0 * h[3] * u + 2.0 * h[2];
+        } else {
+            j = jetAt(ctrl(s), count(s), v.u, m_scratch.data());
+        }
+        const double w = j.h.z;
+        const Vec2 d1 = (Vec2(j.d1) * w - Vec2(j.h) * j.d1.z) / (w * w);
+        const double det = glm::dot(j.h, glm::cross(j.d1, j.d2)) / (w * w * w);
+        const double dd = glm::dot(d1, d1);
+        // Any d2 with cross(d1, d2) = det serves: d1 turned a quarter, scaled.
+        return dd > 0.0 ? reachOf(d1, Vec2(-d1.y, d1.x) * (det / dd)) : HUGE_VAL;
+    }
+
+    // The trial end of the chord from a: `here` is the reach at a and `before` the reach at the
+    // last chord's start in the same segment (else HUGE_VAL); the reach is extrapolated to the
+    // chord's middle. A chord that runs past its segment's end spends the rest of its budget
+    // (1 = one chord = the integral of du / reach) in the next segments, by their end reaches.
+    Vertex nextEnd(const Vertex& a, double here, double before, const Vertex& last) {
+        double r = here;
+        if (here < HUGE_VAL && before < HUGE_VAL) r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+        std::size_t s = a.seg;
+        if (a.u + r < 1.0) return make(s, a.u + r);
+        // The share of the chord spent up to the segment's end (trapezoid rule).
+        double used = (1.0 - a.u) * 0.5 * (1.0 / r + 1.0 / m_ends[s - m_begin].reachEnd);
+        if (used >= 1.0) return make(s, a.u + (1.0 - a.u) / used);
+        while (s + 1 < m_end) {
+            ++s;
+            const SegmentEnds& e = m_ends[s - m_begin];
+            const double du = (1.0 - used) * e.reachStart;
+            if (du < 1.0) return make(s, du);
+            used += 0.5 * (1.0 / e.reachStart + 1.0 / e.reachEnd);
+            if (used >= 1.0) return make(s, 1.0);
+        }
+        return last;
     }
 
 private:
@@ -479,56 +530,13 @@ private:
         return Ok{};
     }
 
-    // Sub-intervals of the measure table of segment s (as buildTable chose them).
-    std::size_t tableIntervals(std::size_t s) const { return m_intervals[s - m_begin]; }
-
-    // The run's table of the measure I = integral of sqrt(|kappa|) ds at equally spaced u in each
-    // segment, by the trapezoid rule on the density (a placement estimate: every chord is proven
-    // anyway, so a percent off costs at most a percent of chords), linear in between. A cubic or
-    // conic gets 2, 4 or 8 intervals as Simpson's rule on u = 0, 1/2, 1 expects about 1, 2 or more
-    // chords of `step` in it (a table finer than the chords buys nothing); higher degrees, whose
-    // density varies more, 4 per degree.
-    void buildTable(double step) {
-        m_nodeFirst.clear();
-        m_nodeI.clear();
-        m_nodeU.clear();
-        m_nodeF.clear();
-        m_nodeSeg.clear();
-        m_intervals.clear();
-        m_ends.clear();
-        double acc = 0.0;
-        for (std::size_t s = m_begin; s < m_end; ++s) {
-            m_ends.push_back(segmentEnds(s));
-            const double f0 = density(s, 0.0), fm = density(s, 0.5), f1 = density(s, 1.0);
-            const double chords = (f0 + 4.0 * fm + f1) / 6.0 / step;
-            std::size_t m = chords <= 1.0 ? 2 : chords <= 2.0 ? 4 : 8;
-            if (count(s) > 4) {
-                // Higher degrees wiggle more than three samples see: 2 to 4 intervals per degree.
-                const double degree = static_cast<double>(count(s) - 1);
-                m = static_cast<std::size_t>(std::clamp(std::ceil(4.0 * chords), 2.0 * degree, 4.0 * degree));
-            }
-            m = std::max<std::size_t>(m, 2);
-            m_intervals.push_back(m);
-            const double h = 1.0 / static_cast<double>(m);
-            m_nodeFirst.push_back(m_nodeI.size());
-            for (std::size_t j = 0; j <= m; ++j) {
-                const double f = j == 0 ? f0 : j == m ? f1 : 2 * j == m ? fm : density(s, static_cast<double>(j) * h);
-                if (j > 0) acc += 0.5 * (m_nodeF.back() + f) * h;
-                m_nodeI.push_back(acc);
-                m_nodeU.push_back(static_cast<double>(j) * h);
-                m_nodeF.push_back(f);
-                m_nodeSeg.push_back(s);
-            }
-        }
-        m_walk = 0;
-    }
-
     // What the certificate needs of a polynomial segment beyond its chord ends' vertices.
     // Above cubics the bounds of the third and fourth derivatives are kept per eighth of the
     // segment, each from its own Bézier controls: the whole segment's would be far too loose.
     static constexpr std::size_t kBoundPieces = 8;
     struct SegmentEnds {
         Vec2 d1Start{0.0}, d2Start{0.0}, d1End{0.0}, d2End{0.0};  // p', p'' in u at u = 0 and 1
+        double reachStart = HUGE_VAL, reachEnd = HUGE_VAL;          // reachAt u = 0 and 1
         std::array<DerivativeBounds, kBoundPieces> bounds{};       // all alike for cubics
         DerivativeBounds over(double ua, double ub) const {
             const auto lo = std::min(static_cast<std::size_t>(ua * kBoundPieces), kBoundPieces - 1);
@@ -541,7 +549,11 @@ private:
     };
     SegmentEnds segmentEnds(std::size_t s) {
         SegmentEnds e;
-        if (!m_prep->hasPower[s]) return e;
+        if (!m_prep->hasPower[s]) {
+            e.reachStart = reachAt(make(s, 0.0));
+            e.reachEnd = reachAt(make(s, 1.0));
+            return e;
+        }
         const Vec2* c = m_prep->power.data() + m_prep->first[s];
         const std::size_t n = count(s);
         e.d1Start = c[1];
@@ -551,6 +563,8 @@ private:
             e.d1End += kk * c[k];
             e.d2End += kk * (kk - 1.0) * c[k];
         }
+        e.reachStart = reachOf(e.d1Start, e.d2Start);
+        e.reachEnd = reachOf(e.d1End, e.d2End);
         if (n <= 4) {
             e.bounds.fill(derivativeBounds(ctrl(s), n));
             return e;
@@ -659,7 +673,7 @@ private:
             for (int k = 1; k <= parts; ++k) {
                 const double u = k == parts ? ub : ua + (ub - ua) * k / parts;
                 Vertex v;
-                if (k < parts) v = make(s, u, 0.0);
+                if (k < parts) v = make(s, u);
                 const double fk = k == parts ? fb : cross(d, v.p - a);
                 const Vec2 d1 = k == parts ? d1b : v.d1, d2 = k == parts ? d2b : v.d2;
                 const double part = polynomialPieceCertificate(d, len, u - prevU, prevF, fk, prevD1, prevD2, d1, d2,
@@ -682,8 +696,8 @@ private:
         const bool growing = cert.verdict == Verdict::Proven;
         double len = distance(a, b);
         for (int it = 0; it < kRescales; ++it) {
-            const double bound = cert.bound();
-            const double ratio = bound > 0.0 ? std::sqrt(kAim * target / bound) : 2.0;
+            const double found = cert.bound();
+            const double ratio = found > 0.0 ? std::sqrt(kAim * target / found) : 2.0;
             len *= growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97);
             if (len >= room) {
                 if (!growing) return false;
@@ -698,54 +712,6 @@ private:
             if (cert.verdict == Verdict::Unknown || growing) return false;
         }
         return false;
-    }
-
-    // sqrt(|kappa|) ds/du of segment s at u.
-    double density(std::size_t s, double u) {
-        Jet j;
-        if (m_prep->hasPower[s]) {
-            const Vec2* c = m_prep->power.data() + m_prep->first[s];
-            Vec2 p(0.0), d1(0.0), d2(0.0);
-            for (std::size_t k = count(s); k-- > 0;) d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
-            // sqrt(|p' x p''| / |p'|), without the homogeneous detour.
-            const double speed2 = glm::dot(d1, d1);
-            if (!(speed2 > 0.0)) return 0.0;
-            const double f = std::sqrt(std::abs(cross(d1, d2)) / std::sqrt(speed2));
-            return std::isfinite(f) ? f : 0.0;
-        } else {
-            j = jetAt(ctrl(s), count(s), u, m_scratch.data());
-        }
-        return sqrtCurvatureDensity(j);
-    }
-
-    // The vertex where the run's measure reaches `target`: within a table interval the density
-    // is taken as linear, so the measure is quadratic in u.
-    Vertex byMeasure(double target) {
-        if (m_walk >= m_nodeI.size() || m_nodeI[m_walk] > target) {
-            // Behind the last target (a repair restarts short of a batch's ends): search.
-            const auto it = std::upper_bound(m_nodeI.begin(), m_nodeI.end(), target);
-            m_walk = it == m_nodeI.begin() ? 0 : static_cast<std::size_t>(it - m_nodeI.begin()) - 1;
-        }
-        while (m_walk + 1 < m_nodeI.size() && m_nodeI[m_walk + 1] <= target) ++m_walk;
-        if (m_walk + 1 >= m_nodeI.size()) return make(m_end - 1, 1.0, target);
-        const std::size_t k = m_walk;
-        const double h = m_nodeU[k + 1] - m_nodeU[k];
-        const double r = target - m_nodeI[k];
-        const double b = m_nodeF[k] * h, a = 0.5 * (m_nodeF[k + 1] - m_nodeF[k]) * h;
-        // a t^2 + b t = r for t in [0, 1], in the form without cancellation.
-        const double denom = b + std::sqrt(std::max(0.0, b * b + 4.0 * a * r));
-        const double t = denom > 0.0 ? std::min(1.0, 2.0 * r / denom) : 0.5;
-        return make(m_nodeSeg[k], std::min(1.0, m_nodeU[k] + t * h), target);
-    }
-
-    // The measure at a vertex the search placed (the same model, forwards).
-    double measureAt(std::size_t s, double u) const {
-        const std::size_t m = tableIntervals(s);
-        const double x = u * static_cast<double>(m);
-        const std::size_t j = std::min(static_cast<std::size_t>(x), m - 1);
-        const double t = x - static_cast<double>(j), h = 1.0 / static_cast<double>(m);
-        const std::size_t k = m_nodeFirst[s - m_begin] + j;
-        return m_nodeI[k] + m_nodeF[k] * h * t + 0.5 * (m_nodeF[k + 1] - m_nodeF[k]) * h * t * t;
     }
 
     static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
@@ -766,13 +732,10 @@ private:
         return static_cast<double>(b.seg - a.seg) + (b.u - a.u);
     }
 
-    Vertex make(std::size_t s, double u) { return make(s, u, measureAt(s, u)); }
-
-    Vertex make(std::size_t s, double u, double measure) {
+    Vertex make(std::size_t s, double u) {
         Vertex v;
         v.seg = s;
         v.u = u;
-        v.measure = measure;
         // Polynomials by Horner on their power form (no division: the next trial waits for it),
         // with the two derivatives the certificate needs.
         if (m_prep->hasPower[s]) {
@@ -1013,16 +976,10 @@ private:
     const Prepared* m_prep = nullptr;
     double m_eps = 1.0;
     double m_certify = 1.0;
+    double m_aim8 = 8.0;  // 8 times the deviation a chord is placed for (reachOf)
     FlattenOptions m_options;
     std::size_t m_begin = 0, m_end = 0;  // the run's segments
-    // The measure table; segment s's nodes start at m_nodeFirst[s - m_begin]
-    // (tableIntervals(s) + 1 of them, u = j / tableIntervals(s)).
-    std::vector<std::size_t> m_nodeFirst, m_intervals;
-    // Node k: segment m_nodeSeg[k] at u = m_nodeU[k], measure m_nodeI[k], density m_nodeF[k].
-    std::vector<double> m_nodeI, m_nodeU, m_nodeF;
-    std::vector<std::size_t> m_nodeSeg;
     std::vector<SegmentEnds> m_ends;  // per segment of the run
-    std::size_t m_walk = 0;  // byMeasure's last interval (targets mostly increase)
     double m_chords = 0.0;
     // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).
     std::size_t m_taylorSeg = kNone;

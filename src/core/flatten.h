@@ -15,23 +15,23 @@
 //
 // The method (flatten):
 //  1. Split the curve into runs at corners, cusp joints and gaps; a run is G1 inside.
-//  2. Tabulate I over each run: the density sqrt(|kappa|) ds/du at equally spaced u, 2, 4 or 8
-//     intervals per cubic or conic segment (by the chords it will hold; 2 to 4 per degree
-//     above), trapezoid rule, linear density in between. This only places chords (step 3);
-//     the proofs do not trust it.
-//  3. Place chords at even steps of I to the run's end, each step sqrt(8 eps f) with f =
-//     placementFraction * 0.97 (the parabola estimate for a deviation f eps), and certify
-//     each chord as it comes; no end waits for the previous chord's verdict, so the processor
-//     overlaps consecutive chords. The certificate (flatten_certificate.h) bounds a chord's deviation
-//     from the second derivatives at its two ends alone: nearly exact on cubic pieces, a few
-//     dozen multiplications, no table and no search. Where the estimate is wrong (curvature
+//  2. Walk each run chord by chord. The next end comes from the parabola estimate at the chord's
+//     start: a chord of parameter length du deviates by about G du^2, G = |p' x p''| / (8 |p'|)
+//     (derivatives in u), so it may reach du = sqrt(f eps / G), f = placementFraction * 0.97.
+//     That reach is extrapolated to the chord's middle from how it changed over the last
+//     chord; a chord that runs past its segment's end spends the rest of its share in the
+//     next segments by their end reaches. No table: the estimate costs a square root, a
+//     division and a square root per chord, and it only places (the proofs do not trust it).
+//  3. Certify each chord as it comes. The certificate (flatten_certificate.h) bounds a chord's
+//     deviation from the second derivatives at its two ends alone: nearly exact on cubic
+//     pieces, a few dozen multiplications, no search. Where the estimate is wrong (curvature
 //     changing fast within a chord: joints, the shoulders of a tall arch, inflections, near
 //     cusps) a chord fails its certificate, or proves far inside the target; its length is
-//     then rescaled by the certified bound (which grows like length^2) and certified again,
-//     and even steps resume after it. Only where the certificate does not apply (rational
-//     pieces other than one conic, a projection it cannot show monotone, a chord of no
-//     length) or keeps failing, step 4 measures the chord and a greedy search (secant on log
-//     deviation vs log length, bracketed) finds the farthest end within the target.
+//     then rescaled by the certified bound (which grows like length^2) and certified again.
+//     Only where the certificate does not apply (rational pieces other than one conic, a
+//     projection it cannot show monotone, a chord of no length) or keeps failing, step 4
+//     measures the chord and a greedy search (secant on log deviation vs log length,
+//     bracketed) finds the farthest end within the target.
 //  4. The measured proof of a chord on each segment piece it spans. The piece's local power form comes
 //     from a Taylor shift of the segment's power form at the chord's start (once per start; a
 //     trial end only rescales it), and N(v) = cross(b - a, piece(v) - a) is the distance to
@@ -96,8 +96,8 @@ struct FlattenOptions {
 /// tolerance: eps in document units, finite and > 0, and at least 1e-9 times the largest control
 /// coordinate (below that double precision cannot prove anything).
 /// Returns the polyline from domain().t0 to domain().t1, or an Error naming the bad tolerance.
-/// Cost: O(segments) for the I tables plus about one proof per chord (O(1) on cubics and
-/// conics, O(degree * 8) on higher degrees), more where the estimate misses (step 3).
+/// Cost: O(segments) plus about one estimate and one proof per chord (O(1) on cubics and conics,
+/// O(degree * 8) on higher degrees), more where the estimate misses (step 3).
 Result<Polyline> flatten(const Curve& curve, double tolerance, FlattenOptions options = {});
 
 /// The same for consecutive Bézier segments (each starting at the parameter where the previous
