@@ -398,6 +398,9 @@ public:
         double before = HUGE_VAL;
         std::size_t beforeSeg = kNone;
         while (cur.seg != last.seg || cur.u < last.u) {
+            if (kind(cur.seg) == Kind::Cubic && count(cur.seg) == 4) {
+                if (Status ok = cubicStretch(cur, before, beforeSeg, target, out); !ok) return ok;
+            }
             // The next end from the parabola estimate here, extrapolated by how it changed over
             // the last chord, then certified. The estimate only places: the proofs decide.
             const double here = reachAt(cur);
@@ -444,6 +447,50 @@ public:
         return Ok{};
     }
 
+    // The common case in a tight loop: chords inside one polynomial cubic segment whose first
+    // trial proves within the window, with the segment's constants in registers. The same
+    // estimate and certificate as the general loop (certify's one-cubic case); it returns,
+    // changing nothing, at the first chord that needs more (one that reaches the segment's
+    // end, misses the window or is not certified here), and the general loop takes that one.
+    Status cubicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, Polyline& out) {
+        const std::size_t s = cur.seg;
+        const Vec2* c = m_prep->power.data() + m_prep->first[s];
+        const Vec2 c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+        const double third = m_ends[s - m_begin].bounds[0].third;
+        const double formError = m_prep->formError[s];
+        const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
+        // Certificate::below in squares: proven when f^2 < hi dd, too short when f^2 < lo dd.
+        if (!(m_certify > formError)) return Ok{};
+        const double hi = (m_certify - formError) * (m_certify - formError);
+        const double stretch = kStretch * target;
+        const double lo = stretch > formError ? (stretch - formError) * (stretch - formError) : 0.0;
+        for (;;) {
+            const double here = reachOf(cur.d1, cur.d2);
+            double r = here;
+            if (beforeSeg == s && here < HUGE_VAL && before < HUGE_VAL)
+                r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+            const double u = cur.u + r;
+            if (!(u < 1.0)) return Ok{};
+            const Vec2 p = ((c3 * u + c2) * u + c1) * u + c0;
+            const Vec2 d1 = (3.0 * c3 * u + 2.0 * c2) * u + c1;
+            const Vec2 d2 = 6.0 * c3 * u + 2.0 * c2;
+            const Vec2 d = p - cur.p;
+            const double dd = glm::dot(d, d);
+            const double du = u - cur.u, du2 = du * du;
+            const double q = std::min(glm::dot(d, cur.d1), glm::dot(d, d1));
+            const double rise = du2 * 0.125 * third;
+            if (!(dd > 0.0) || !(q > 0.0) || !(q * q > rise * rise * dd)) return Ok{};
+            const double f = arcBoundFromEnds(du2 * cross(d, cur.d2), du2 * cross(d, d2));
+            const double f2 = f * f;
+            if (!(f2 < hi * dd) || f2 < lo * dd) return Ok{};
+            if (++m_chords > kMaxChords) return makeError("flattening would need more than 1e8 chords at this tolerance");
+            out.points.push_back(p);
+            out.params.push_back(t0 + u * dt);
+            before = here, beforeSeg = s;
+            cur.u = u, cur.p = p, cur.d1 = d1, cur.d2 = d2;
+        }
+    }
+
     // The reach of the parabola estimate from p' and p'' in u: the parameter length du over
     // which a chord deviates by the aim, G du^2 = aim with G = |p' x p''| / (8 |p'|), so
     // du = sqrt(8 aim |p'| / |p' x p''|). HUGE_VAL where the curve is straight (or stops).
@@ -453,7 +500,7 @@ public:
     }
 
     // The reach at vertex v; rational segments through their homogeneous jet: for p = H / W,
-    // p' = (H' W - H W') / W^2 and cross(p', p'') = det(H, H', H'') / W^3.
+    // p' = (H' W - H W') / W^2 and p' x p'' = det(H, H', H'') / W^3.
     double reachAt(const Vertex& v) {
         const std::size_t s = v.seg;
         if (m_prep->hasPower[s]) return reachOf(v.d1, v.d2);
@@ -467,12 +514,10 @@ public:
         } else {
             j = jetAt(ctrl(s), count(s), v.u, m_scratch.data());
         }
-        const double w = j.h.z;
-        const Vec2 d1 = (Vec2(j.d1) * w - Vec2(j.h) * j.d1.z) / (w * w);
-        const double det = glm::dot(j.h, glm::cross(j.d1, j.d2)) / (w * w * w);
-        const double dd = glm::dot(d1, d1);
-        // Any d2 with cross(d1, d2) = det serves: d1 turned a quarter, scaled.
-        return dd > 0.0 ? reachOf(d1, Vec2(-d1.y, d1.x) * (det / dd)) : HUGE_VAL;
+        // r^2 = 8 aim |p'| / |p' x p''| = 8 aim W |H' W - H W'| / |det(H, H', H'')| (W > 0).
+        const Vec2 q = Vec2(j.d1) * j.h.z - Vec2(j.h) * j.d1.z;
+        const double r2 = m_aim8 * j.h.z * std::sqrt(glm::dot(q, q)) / std::abs(glm::dot(j.h, glm::cross(j.d1, j.d2)));
+        return r2 < HUGE_VAL ? std::sqrt(r2) : HUGE_VAL;
     }
 
     // The trial end of the chord from a: `here` is the reach at a and `before` the reach at the
@@ -570,17 +615,35 @@ private:
             return e;
         }
         // The third derivative cut into eighths; the hull of each piece's controls bounds it
-        // (and the fourth) there.
+        // (and the fourth) there. Each eighth is the left part of what is left, split at
+        // 1 / (eighths left): one de Casteljau triangle per eighth gives both parts.
         const double m = static_cast<double>(kBoundPieces);
         const std::size_t h = n - 3;
-        std::array<Vec3, kMaxPowerDegree + 1> third{}, piece{};
+        std::array<Vec3, kMaxPowerDegree + 1> third{};
         thirdDerivativeControls(ctrl(s), n, third.data());
+        std::array<Vec2, kMaxPowerDegree + 1> rest{}, piece{};
+        for (std::size_t i = 0; i < h; ++i) rest[i] = Vec2(third[i]);
         for (std::size_t k = 0; k < kBoundPieces; ++k) {
-            piece = third;
-            const double k0 = static_cast<double>(k);
-            if (k > 0) keepRight(piece.data(), h, k0 / m);
-            if (k + 1 < kBoundPieces) keepLeft(piece.data(), h, 1.0 / (m - k0));
-            e.bounds[k] = hodographBounds(piece.data(), h, m);  // d/du = m d/dw
+            if (k + 1 < kBoundPieces) {
+                const double t = 1.0 / (m - static_cast<double>(k)), v = 1.0 - t;
+                for (std::size_t level = 0; level < h; ++level) {
+                    piece[level] = rest[0];  // the left part's controls come off the triangle's top edge
+                    for (std::size_t i = 0; i + 1 < h - level; ++i) rest[i] = v * rest[i] + t * rest[i + 1];
+                }
+            } else {
+                piece = rest;
+            }
+            // Largest lengths through their squares: one square root each.
+            double third2 = 0.0, fourth2 = 0.0;
+            for (std::size_t i = 0; i < h; ++i) {
+                third2 = std::max(third2, glm::dot(piece[i], piece[i]));
+                if (i + 1 < h) {
+                    const Vec2 step = piece[i + 1] - piece[i];
+                    fourth2 = std::max(fourth2, glm::dot(step, step));
+                }
+            }
+            e.bounds[k].third = std::sqrt(third2);
+            e.bounds[k].fourth = static_cast<double>(h - 1) * m * std::sqrt(fourth2);  // d/du = m d/dw
         }
         return e;
     }
@@ -610,6 +673,16 @@ private:
             const double rise = du2 * 0.125 * m_ends[a.seg - m_begin].bounds[0].third;
             if (!(du > 0.0) || !(q > 0.0) || !(q * q > rise * rise * dd)) return out;
             out.f = arcBoundFromEnds(du2 * cross(d, a.d2), du2 * cross(d, b.d2));
+            out.dd = dd;
+            out.formError = m_prep->formError[a.seg];
+            out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
+            return out;
+        }
+        if (a.seg == b.seg && count(a.seg) == 3 && m_prep->hasClosed[a.seg] && !m_prep->hasPower[a.seg]) {
+            // One piece of one conic: its certificate, compared in squares too.
+            const double f = conicCertificate(m_prep->closed[a.seg].h, a.p, d, a.u, b.u, 0.0, 0.0);
+            if (!(f >= 0.0)) return out;
+            out.f = f;
             out.dd = dd;
             out.formError = m_prep->formError[a.seg];
             out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
@@ -1050,10 +1123,17 @@ Status Flattener::flatten(std::span<const BezierSegment> segments, double tolera
 Result<Polyline> flatten(std::span<const BezierSegment> segments, double tolerance, FlattenOptions options) {
     // Working memory kept per thread: a renderer flattens many small curves, and a dozen
     // allocations per call would cost it more than flattening them. Released after big curves.
+    // The polyline grows in a buffer kept there too; the result gets one exact allocation.
     thread_local flat::Flattener flattener;
+    thread_local Polyline buffer;
+    const Status ok = flattener.flatten(segments, tolerance, options, buffer);
     Polyline out;
-    const Status ok = flattener.flatten(segments, tolerance, options, out);
-    if (segments.size() > 4096) flattener = flat::Flattener();
+    if (ok) {
+        out.points.assign(buffer.points.begin(), buffer.points.end());
+        out.params.assign(buffer.params.begin(), buffer.params.end());
+        out.jumps.assign(buffer.jumps.begin(), buffer.jumps.end());
+    }
+    if (segments.size() > 4096 || buffer.points.capacity() > (1u << 16)) flattener = flat::Flattener(), buffer = Polyline();
     if (!ok) return ok.error();
     return out;
 }

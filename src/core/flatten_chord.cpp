@@ -148,7 +148,9 @@ PieceDeviation polynomialPieceDeviation(const Vec2* e, std::size_t n, const Chor
 
 double powerFormError(std::size_t degree, double magnitude, double wMin) {
     const double d = static_cast<double>(degree);
-    return 4.0 * (2.0 * d + 2.0) * std::ldexp(1.0, -53) * std::pow(3.0, d) * magnitude / wMin;
+    double threeToD = 1.0;  // 3^d, exactly (no pow: this runs once per segment flattened)
+    for (std::size_t k = 0; k < degree; ++k) threeToD *= 3.0;
+    return 4.0 * (2.0 * d + 2.0) * std::ldexp(1.0, -53) * threeToD * magnitude / wMin;
 }
 
 }  // namespace curvedit::core::flat
