@@ -400,6 +400,8 @@ public:
         while (cur.seg != last.seg || cur.u < last.u) {
             if (kind(cur.seg) == Kind::Cubic && count(cur.seg) == 4) {
                 if (Status ok = cubicStretch(cur, before, beforeSeg, target, out); !ok) return ok;
+            } else if (kind(cur.seg) == Kind::Conic && count(cur.seg) == 3) {
+                if (Status ok = conicStretch(cur, before, beforeSeg, target, out); !ok) return ok;
             }
             // The next end from the parabola estimate here, extrapolated by how it changed over
             // the last chord, then certified. The estimate only places: the proofs decide.
@@ -488,6 +490,57 @@ public:
             out.params.push_back(t0 + u * dt);
             before = here, beforeSeg = s;
             cur.u = u, cur.p = p, cur.d1 = d1, cur.d2 = d2;
+        }
+    }
+
+    // The same for one conic segment (rational quadratic, homogeneous power form h[0..3)):
+    // the reach from the homogeneous jet and the one-conic certificate, compared in squares.
+    Status conicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, Polyline& out) {
+        const std::size_t s = cur.seg;
+        const Vec3* h = m_prep->closed[s].h;
+        const Vec3 h0 = h[0], h1 = h[1], h2 = h[2];
+        const double formError = m_prep->formError[s];
+        const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
+        if (!(m_certify > formError)) return Ok{};
+        const double hi = (m_certify - formError) * (m_certify - formError);
+        const double stretch = kStretch * target;
+        const double lo = stretch > formError ? (stretch - formError) * (stretch - formError) : 0.0;
+        const double convex = std::max(0.0, h2.z) * 0.25;  // w's dip below its chord: convex du^2
+        auto reach = [&](const Vec3& H, const Vec3& D1) {
+            // r^2 = 8 aim W |H' W - H W'| / |det(H, H', H'')|, H'' = 2 h2 (see reachAt).
+            const Vec2 q = Vec2(D1) * H.z - Vec2(H) * D1.z;
+            const double r2 = m_aim8 * H.z * std::sqrt(glm::dot(q, q)) / std::abs(glm::dot(H, glm::cross(D1, 2.0 * h2)));
+            return r2 < HUGE_VAL ? std::sqrt(r2) : HUGE_VAL;
+        };
+        Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
+        for (;;) {
+            const double here = reach(H, D1);
+            double r = here;
+            if (beforeSeg == s && here < HUGE_VAL && before < HUGE_VAL)
+                r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+            const double u0 = cur.u, u1 = cur.u + r;
+            if (!(u1 < 1.0)) return Ok{};
+            const Vec3 H1 = (h2 * u1 + h1) * u1 + h0;
+            const Vec2 p = Vec2(H1) / H1.z;
+            const Vec2 a = cur.p, d = p - a;
+            const double dd = glm::dot(d, d), du = u1 - u0;
+            // conicCertificate with both ends on the chord (fa = fb = 0).
+            const double wMin = std::min(H.z, H1.z) - convex * du * du;
+            const double m0 = glm::dot(d, Vec2(h0) - a * h0.z), m1 = glm::dot(d, Vec2(h1) - a * h1.z),
+                         m2 = glm::dot(d, Vec2(h2) - a * h2.z);
+            const double q0c = m1 * h0.z - m0 * h1.z, q1c = 2.0 * (m2 * h0.z - m0 * h2.z), q2c = m2 * h1.z - m1 * h2.z;
+            const double qa = (q2c * u0 + q1c) * u0 + q0c, qb = (q2c * u1 + q1c) * u1 + q0c;
+            const double slope = 2.0 * q2c * u0 + q1c;
+            if (!(dd > 0.0) || !(wMin > 0.0) || !(qa > 0.0 && qb > 0.0 && qa + 0.5 * du * slope > 0.0)) return Ok{};
+            const double k = std::abs(cross(d, Vec2(h2) - a * h2.z)) * du * du * 0.25;  // f = k / wMin
+            const double k2 = k * k, w2dd = wMin * wMin * dd;
+            if (!(k2 < hi * w2dd) || k2 < lo * w2dd) return Ok{};
+            if (++m_chords > kMaxChords) return makeError("flattening would need more than 1e8 chords at this tolerance");
+            out.points.push_back(p);
+            out.params.push_back(t0 + u1 * dt);
+            before = here, beforeSeg = s;
+            cur.u = u1, cur.p = p;
+            H = H1, D1 = 2.0 * h2 * u1 + h1;
         }
     }
 
