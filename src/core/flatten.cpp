@@ -449,6 +449,23 @@ public:
         return Ok{};
     }
 
+    // The acceptance window of the tight loops below, as Certificate::below compares it (in
+    // squares): a chord with |d| times its distance bound f is proven when f^2 < hi |d|^2 and
+    // far too short when f^2 < lo |d|^2. Not usable when formError alone fills the tolerance.
+    struct Window {
+        double hi = 0.0, lo = 0.0;
+        bool usable = false;
+    };
+    Window windowOf(std::size_t s, double target) const {
+        const double formError = m_prep->formError[s];
+        Window w;
+        w.usable = m_certify > formError;
+        w.hi = (m_certify - formError) * (m_certify - formError);
+        const double stretch = kStretch * target;
+        w.lo = stretch > formError ? (stretch - formError) * (stretch - formError) : 0.0;
+        return w;
+    }
+
     // The common case in a tight loop: chords inside one polynomial cubic segment whose first
     // trial proves within the window, with the segment's constants in registers. The same
     // estimate and certificate as the general loop (certify's one-cubic case); it returns,
@@ -459,13 +476,10 @@ public:
         const Vec2* c = m_prep->power.data() + m_prep->first[s];
         const Vec2 c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
         const double third = m_ends[s - m_begin].bounds[0].third;
-        const double formError = m_prep->formError[s];
         const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
-        // Certificate::below in squares: proven when f^2 < hi dd, too short when f^2 < lo dd.
-        if (!(m_certify > formError)) return Ok{};
-        const double hi = (m_certify - formError) * (m_certify - formError);
-        const double stretch = kStretch * target;
-        const double lo = stretch > formError ? (stretch - formError) * (stretch - formError) : 0.0;
+        const Window window = windowOf(s, target);
+        if (!window.usable) return Ok{};
+        const double hi = window.hi, lo = window.lo;
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
             double r = here;
@@ -499,12 +513,10 @@ public:
         const std::size_t s = cur.seg;
         const Vec3* h = m_prep->closed[s].h;
         const Vec3 h0 = h[0], h1 = h[1], h2 = h[2];
-        const double formError = m_prep->formError[s];
         const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
-        if (!(m_certify > formError)) return Ok{};
-        const double hi = (m_certify - formError) * (m_certify - formError);
-        const double stretch = kStretch * target;
-        const double lo = stretch > formError ? (stretch - formError) * (stretch - formError) : 0.0;
+        const Window window = windowOf(s, target);
+        if (!window.usable) return Ok{};
+        const double hi = window.hi, lo = window.lo;
         const double convex = std::max(0.0, h2.z) * 0.25;  // w's dip below its chord: convex du^2
         auto reach = [&](const Vec3& H, const Vec3& D1) {
             // r^2 = 8 aim W |H' W - H W'| / |det(H, H', H'')|, H'' = 2 h2 (see reachAt).
