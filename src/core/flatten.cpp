@@ -778,7 +778,8 @@ private:
                 const Vec2 d1a = s == a.seg ? a.d1 : e.d1Start, d2a = s == a.seg ? a.d2 : e.d2Start;
                 const Vec2 d1b = s == b.seg ? b.d1 : e.d1End, d2b = s == b.seg ? b.d2 : e.d2End;
                 if (count(s) <= 4) {
-                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, e.bounds[0]);
+                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, e.bounds[0],
+                                                   (m_certify - m_prep->formError[s]) * len);
                 } else {
                     f = higherPieceCertificate(s, ua, ub, d, len, a.p, fa, fb, d1a, d2a, d1b, d2b);
                 }

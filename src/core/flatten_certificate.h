@@ -111,8 +111,10 @@ inline DerivativeBounds derivativeBounds(const Vec3* q, std::size_t n) {
 /// line, or a negative value when its projection onto the chord cannot be shown to rise
 /// (then nothing is proven). When every piece of a chord rises, together they run from 0 to
 /// |d|^2 and the bound is one of the distance to the chord segment. len = |d|.
+/// enough: where the quick bound (the larger end plus the arc) is already at most this, it is
+/// returned without the tighter concave one (callers that only need a proof pass their target).
 inline double polynomialPieceCertificate(Vec2 d, double len, double du, double fa, double fb, Vec2 d1a, Vec2 d2a,
-                                         Vec2 d1b, Vec2 d2b, const DerivativeBounds& bounds) {
+                                         Vec2 d1b, Vec2 d2b, const DerivativeBounds& bounds, double enough = -1.0) {
     const double du2 = du * du;
     // Projection speed: dot(d, p') is at least its linear interpolant less du^2/8 max|dot(d, p''')|.
     const double q = std::min(glm::dot(d, d1a), glm::dot(d, d1b)) - du2 * 0.125 * len * bounds.third;
@@ -120,10 +122,11 @@ inline double polynomialPieceCertificate(Vec2 d, double len, double du, double f
     // f = (the linear interpolant of fa, fb) + g, where g vanishes at both ends and g'' = f''.
     const double a = du2 * cross(d, d2a), b = du2 * cross(d, d2b);
     const double P = std::abs(fa), Q = std::abs(fb);
-    const double f = P == 0.0 && Q == 0.0
-                         ? arcBoundFromEnds(a, b)
-                         : std::min(std::max(P, Q) + arcBoundFromEnds(a, b), concaveArcMax(P, Q, std::abs(a), std::abs(b)));
-    return f + du2 * du2 * (1.0 / 64.0) * len * bounds.fourth;
+    const double rest = du2 * du2 * (1.0 / 64.0) * len * bounds.fourth;
+    const double quick = std::max(P, Q) + arcBoundFromEnds(a, b) + rest;
+    if (P == 0.0 && Q == 0.0) return quick;
+    if (quick <= enough) return quick;
+    return std::min(quick, concaveArcMax(P, Q, std::abs(a), std::abs(b)) + rest);
 }
 
 /// A conic piece, homogeneous power form h[0..3) in u, over [u0, u1], against the chord a -> a + d,
