@@ -60,7 +60,9 @@ const bool registered = [] {
             benchmark::RegisterBenchmark((std::string("flatten/") + name + "/eps:" + eps).c_str(),
                                          [m, e](benchmark::State& st) { flattenCorpusBench(st, m, e); })
                 ->Unit(benchmark::kMicrosecond)
-                ->MinTime(0.3);
+                ->MinTime(0.1)
+                ->Repetitions(5)
+                ->ReportAggregatesOnly(true);
         }
     }
     return true;

@@ -8,11 +8,16 @@ namespace curvedit::bench {
 void CollectingReporter::ReportRuns(const std::vector<Run>& runs) {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
-        if (r.run_type != Run::RT_Iteration) continue;
-        // Names as registered, without the "/min_time:..." the library appends.
-        std::string name = r.benchmark_name();
-        if (const auto cut = name.find("/min_time:"); cut != std::string::npos) name.erase(cut);
+        // A repeated benchmark counts by its median (its runs are interleaved with the others'
+        // by main, so that a slow spell of the machine does not fall on one method only).
+        const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+        if (r.run_type != Run::RT_Iteration && !median) continue;
+        // Names as registered, without the "/min_time:..." and "/repeats:..." the library appends.
+        std::string name = r.run_name.function_name;
+        if (!r.run_name.args.empty()) name += "/" + r.run_name.args;
         Result& out = m_results[name];
+        if (!median && out.fromMedian) continue;
+        out.fromMedian = median;
         const double toNs = r.time_unit == benchmark::kNanosecond    ? 1.0
                             : r.time_unit == benchmark::kMicrosecond ? 1e3
                             : r.time_unit == benchmark::kMillisecond ? 1e6

@@ -18,6 +18,7 @@ public:
         double realTimeNs = 0.0;
         double cpuTimeNs = 0.0;
         std::map<std::string, double> counters;
+        bool fromMedian = false;  ///< the median of repetitions (else the one run)
     };
     const std::map<std::string, Result>& results() const { return m_results; }
 

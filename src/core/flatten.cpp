@@ -521,8 +521,7 @@ public:
         auto reach = [&](const Vec3& H, const Vec3& D1) {
             // r^2 = 8 aim W |H' W - H W'| / |det(H, H', H'')|, H'' = 2 h2 (see reachAt).
             const Vec2 q = Vec2(D1) * H.z - Vec2(H) * D1.z;
-            const double r2 = m_aim8 * H.z * std::sqrt(glm::dot(q, q)) / std::abs(glm::dot(H, glm::cross(D1, 2.0 * h2)));
-            return r2 < HUGE_VAL ? std::sqrt(r2) : HUGE_VAL;
+            return reachFrom(glm::dot(q, q), std::abs(glm::dot(H, glm::cross(D1, 2.0 * h2))), H.z);
         };
         Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
         for (;;) {
@@ -559,9 +558,17 @@ public:
     // The reach of the parabola estimate from p' and p'' in u: the parameter length du over
     // which a chord deviates by the aim, G du^2 = aim with G = |p' x p''| / (8 |p'|), so
     // du = sqrt(8 aim |p'| / |p' x p''|). HUGE_VAL where the curve is straight (or stops).
-    double reachOf(Vec2 d1, Vec2 d2) const {
-        const double r2 = m_aim8 * std::sqrt(glm::dot(d1, d1)) / std::abs(cross(d1, d2));
-        return r2 < HUGE_VAL ? std::sqrt(r2) : HUGE_VAL;
+    double reachOf(Vec2 d1, Vec2 d2) const { return reachFrom(glm::dot(d1, d1), std::abs(cross(d1, d2)), 1.0); }
+
+    // sqrt(8 aim k sqrt(a) / b): the reach from a = |p'|^2 and b = |p' x p''| (k = 1), or their
+    // homogeneous forms (see reachAt). In single precision: this is on the path from one
+    // chord's end to the next one's, where float's square roots and division are faster, and a
+    // placement needs no more digits; double only beyond float's range.
+    double reachFrom(double a, double b, double k) const {
+        const float r2 = static_cast<float>(m_aim8 * k) * std::sqrt(static_cast<float>(a)) / static_cast<float>(b);
+        if (r2 < HUGE_VALF && r2 > 0.0f) return static_cast<double>(std::sqrt(r2));
+        const double wide = m_aim8 * k * std::sqrt(a) / b;
+        return wide < HUGE_VAL ? std::sqrt(wide) : HUGE_VAL;
     }
 
     // The reach at vertex v; rational segments through their homogeneous jet: for p = H / W,
@@ -581,8 +588,7 @@ public:
         }
         // r^2 = 8 aim |p'| / |p' x p''| = 8 aim W |H' W - H W'| / |det(H, H', H'')| (W > 0).
         const Vec2 q = Vec2(j.d1) * j.h.z - Vec2(j.h) * j.d1.z;
-        const double r2 = m_aim8 * j.h.z * std::sqrt(glm::dot(q, q)) / std::abs(glm::dot(j.h, glm::cross(j.d1, j.d2)));
-        return r2 < HUGE_VAL ? std::sqrt(r2) : HUGE_VAL;
+        return reachFrom(glm::dot(q, q), std::abs(glm::dot(j.h, glm::cross(j.d1, j.d2))), j.h.z);
     }
 
     // The trial end of the chord from a: `here` is the reach at a and `before` the reach at the
