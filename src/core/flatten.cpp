@@ -389,8 +389,9 @@ public:
         m_taylorSeg = kNone;
         const double target = m_eps * m_options.placementFraction;
         m_aim8 = 8.0 * target * kStepFraction;
-        m_ends.clear();
-        for (std::size_t s = sb; s < se; ++s) m_ends.push_back(segmentEnds(s));
+        // Kept between runs and overwritten (each field: fillEnds), not cleared and re-made.
+        if (m_ends.size() < se - sb) m_ends.resize(se - sb);
+        for (std::size_t s = sb; s < se; ++s) fillEnds(s, m_ends[s - sb]);
         Vertex cur = make(sb, 0.0);
         const Vertex last = make(se - 1, 1.0);
         if (withFirst) append(cur, out);
@@ -651,6 +652,7 @@ private:
     // segment, each from its own Bézier controls: the whole segment's would be far too loose.
     static constexpr std::size_t kBoundPieces = 8;
     struct SegmentEnds {
+        Vec2 pStart{0.0}, pEnd{0.0};                                // the end points, exactly
         Vec2 d1Start{0.0}, d2Start{0.0}, d1End{0.0}, d2End{0.0};  // p', p'' in u at u = 0 and 1
         double reachStart = HUGE_VAL, reachEnd = HUGE_VAL;          // reachAt u = 0 and 1
         std::array<DerivativeBounds, kBoundPieces> bounds{};       // all alike for cubics
@@ -663,17 +665,30 @@ private:
             return b;
         }
     };
-    SegmentEnds segmentEnds(std::size_t s) {
-        SegmentEnds e;
+    void fillEnds(std::size_t s, SegmentEnds& e) {
+        e.pStart = project(ctrl(s)[0]);
+        e.pEnd = project(ctrl(s)[count(s) - 1]);
         if (!m_prep->hasPower[s]) {
+            e.d1Start = e.d2Start = e.d1End = e.d2End = Vec2(0.0);
+            e.bounds.fill(DerivativeBounds{});
             e.reachStart = reachAt(make(s, 0.0));
             e.reachEnd = reachAt(make(s, 1.0));
-            return e;
+            return;
         }
         const Vec2* c = m_prep->power.data() + m_prep->first[s];
         const std::size_t n = count(s);
+        if (n == 4) {
+            // The cubic's own: p''' = 6 c3 is constant, so its bound is exact and there is no p''''.
+            e.d1Start = c[1], e.d2Start = 2.0 * c[2];
+            e.d1End = c[1] + 2.0 * c[2] + 3.0 * c[3], e.d2End = 2.0 * c[2] + 6.0 * c[3];
+            e.reachStart = reachOf(e.d1Start, e.d2Start);
+            e.reachEnd = reachOf(e.d1End, e.d2End);
+            e.bounds.fill(DerivativeBounds{6.0 * glm::length(c[3]), 0.0});
+            return;
+        }
         e.d1Start = c[1];
         e.d2Start = n > 2 ? 2.0 * c[2] : Vec2(0.0);
+        e.d1End = e.d2End = Vec2(0.0);
         for (std::size_t k = 1; k < n; ++k) {
             const double kk = static_cast<double>(k);
             e.d1End += kk * c[k];
@@ -683,7 +698,7 @@ private:
         e.reachEnd = reachOf(e.d1End, e.d2End);
         if (n <= 4) {
             e.bounds.fill(derivativeBounds(ctrl(s), n));
-            return e;
+            return;
         }
         // The third derivative cut into eighths; the hull of each piece's controls bounds it
         // (and the fourth) there. Each eighth is the left part of what is left, split at
@@ -716,7 +731,6 @@ private:
             e.bounds[k].third = std::sqrt(third2);
             e.bounds[k].fourth = static_cast<double>(h - 1) * m * std::sqrt(fourth2);  // d/du = m d/dw
         }
-        return e;
     }
 
     // The cheap certificate (flatten_certificate.h) of the chord a -> b: Proven or Failed with
@@ -776,15 +790,15 @@ private:
             if (!(ub > ua)) return out;
             // |d| times the distance from the chord's line at the piece's ends: 0 at the
             // chord's own ends, from the segment's end controls at joints.
-            const double fa = s == a.seg ? 0.0 : cross(d, project(ctrl(s)[0]) - a.p);
-            const double fb = s == b.seg ? 0.0 : cross(d, project(ctrl(s)[count(s) - 1]) - a.p);
+            const SegmentEnds& ends = m_ends[s - m_begin];
+            const double fa = s == a.seg ? 0.0 : cross(d, ends.pStart - a.p);
+            const double fb = s == b.seg ? 0.0 : cross(d, ends.pEnd - a.p);
             double f;
             if (m_prep->hasPower[s]) {
-                const SegmentEnds& e = m_ends[s - m_begin];
-                const Vec2 d1a = s == a.seg ? a.d1 : e.d1Start, d2a = s == a.seg ? a.d2 : e.d2Start;
-                const Vec2 d1b = s == b.seg ? b.d1 : e.d1End, d2b = s == b.seg ? b.d2 : e.d2End;
+                const Vec2 d1a = s == a.seg ? a.d1 : ends.d1Start, d2a = s == a.seg ? a.d2 : ends.d2Start;
+                const Vec2 d1b = s == b.seg ? b.d1 : ends.d1End, d2b = s == b.seg ? b.d2 : ends.d2End;
                 if (count(s) <= 4) {
-                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, e.bounds[0],
+                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, ends.bounds[0],
                                                    (m_certify - m_prep->formError[s]) * len);
                 } else {
                     f = higherPieceCertificate(s, ua, ub, d, len, a.p, fa, fb, d1a, d2a, d1b, d2b);
@@ -1147,12 +1161,14 @@ void splitRuns(const Prepared& p, std::vector<Run>& runs) {
             const Vec3* next = p.ctrl.data() + p.first[s];
             const std::size_t nn = p.first[s + 1] - p.first[s];
             const Vec2 end = project(prev[np - 1]), start = project(next[0]);
-            const bool jump = glm::length(end - start) > 1e-12 * (1.0 + p.scale);
+            const Vec2 gap = end - start;
+            const double reach = 1e-12 * (1.0 + p.scale);
+            const bool jump = glm::dot(gap, gap) > reach * reach;
             const Vec2 ta = segmentEndTangent(prev, np), tb = segmentStartTangent(next, nn);
-            const double la = glm::length(ta), lb = glm::length(tb);
-            // A G1 joint: same direction up to rounding. Anything else is a corner and gets a vertex.
-            const bool smooth = la > 0.0 && lb > 0.0 && glm::dot(ta, tb) > 0.0 &&
-                                std::abs(cross(ta, tb)) <= 1e-10 * la * lb;
+            const double la2 = glm::dot(ta, ta), lb2 = glm::dot(tb, tb), turn = cross(ta, tb);
+            // A G1 joint: same direction up to rounding (|ta x tb| <= 1e-10 |ta| |tb|, in
+            // squares). Anything else is a corner and gets a vertex.
+            const bool smooth = la2 > 0.0 && lb2 > 0.0 && glm::dot(ta, tb) > 0.0 && turn * turn <= 1e-20 * la2 * lb2;
             if (smooth && !jump) continue;
             runs.push_back({begin, s, false});
             runs.back().jumpAfter = jump;
