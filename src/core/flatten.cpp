@@ -773,7 +773,42 @@ private:
             out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
             return out;
         }
+        if (b.seg == a.seg + 1 && a.u < 1.0 && b.u > 0.0 && isCubic(a.seg) && isCubic(b.seg))
+            return certifyJoint(a, b, d, dd);
         return certifyPieces(a, b, d, dd);
+    }
+
+    bool isCubic(std::size_t s) const { return count(s) == 4 && m_prep->hasPower[s]; }
+
+    // certifyPieces for the common chord across one joint of two cubics, in squares where it can
+    // be: polynomialPieceCertificate on each side, whose projection test q > du^2 / 8 |d| |p'''|
+    // is q^2 > (du^2 / 8 |p'''|)^2 |d|^2 here (cubics have no fourth derivative).
+    Certificate certifyJoint(const Vertex& a, const Vertex& b, Vec2 d, double dd) {
+        Certificate out;
+        const SegmentEnds& ea = m_ends[a.seg - m_begin];
+        const SegmentEnds& eb = m_ends[b.seg - m_begin];
+        auto piece = [&](double du, double fa, double fb, Vec2 d1a, Vec2 d2a, Vec2 d1b, Vec2 d2b, double third,
+                         double enough2) {
+            const double du2 = du * du;
+            const double q = std::min(glm::dot(d, d1a), glm::dot(d, d1b)), rise = du2 * 0.125 * third;
+            if (!(q > 0.0) || !(q * q > rise * rise * dd)) return -1.0;
+            const double arcA = du2 * cross(d, d2a), arcB = du2 * cross(d, d2b);
+            const double P = std::abs(fa), Q = std::abs(fb);
+            const double quick = std::max(P, Q) + arcBoundFromEnds(arcA, arcB);
+            if (quick * quick <= enough2) return quick;
+            return std::min(quick, concaveArcMax(P, Q, std::abs(arcA), std::abs(arcB)));
+        };
+        const double formError = std::max(m_prep->formError[a.seg], m_prep->formError[b.seg]);
+        const double room = m_certify - formError;
+        const double enough2 = room > 0.0 ? room * room * dd : -1.0;
+        const double fJoint = cross(d, ea.pEnd - a.p), fStart = cross(d, eb.pStart - a.p);
+        const double f1 = piece(1.0 - a.u, 0.0, fJoint, a.d1, a.d2, ea.d1End, ea.d2End, ea.bounds[0].third, enough2);
+        if (f1 < 0.0) return out;
+        const double f2 = piece(b.u, fStart, 0.0, eb.d1Start, eb.d2Start, b.d1, b.d2, eb.bounds[0].third, enough2);
+        if (f2 < 0.0) return out;
+        out.f = std::max(f1, f2), out.dd = dd, out.formError = formError;
+        out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
+        return out;
     }
 
     // The certificate piece by piece (any chord certify's common case does not cover).
