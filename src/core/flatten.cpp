@@ -173,29 +173,16 @@ double sqrtCurvatureDensity(const Jet& j) {
 namespace {
 
 struct SimpsonCtx {
-    const ClosedForm* closed;  // used instead of h when given
     const Vec3* h;
     std::size_t n;
     Vec3* scratch;
     double tol;
     int maxDepth;
     bool richardson;
-    std::vector<double>* us;
-    std::vector<double>* is;
     double acc;
 };
 
-double density(SimpsonCtx& c, double u) {
-    if (c.closed) {  // the power form: H, H', H'' by Horner, no de Casteljau triangle
-        const Vec3* h = c.closed->h;
-        Jet j;
-        j.h = ((h[3] * u + h[2]) * u + h[1]) * u + h[0];
-        j.d1 = (3.0 * h[3] * u + 2.0 * h[2]) * u + h[1];
-        j.d2 = 6.0 * h[3] * u + 2.0 * h[2];
-        return sqrtCurvatureDensity(j);
-    }
-    return sqrtCurvatureDensity(jetAt(c.h, c.n, u, c.scratch));
-}
+double density(SimpsonCtx& c, double u) { return sqrtCurvatureDensity(jetAt(c.h, c.n, u, c.scratch)); }
 
 void simpson(SimpsonCtx& c, double a, double b, double fa, double fm, double fb, double whole, double tol,
              int depth, int minDepth) {
@@ -206,14 +193,7 @@ void simpson(SimpsonCtx& c, double a, double b, double fa, double fm, double fb,
     const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
     const double diff = left + right - whole;
     if (depth >= minDepth && (std::abs(diff) <= 15.0 * tol || depth >= c.maxDepth)) {
-        if (c.richardson) {
-            c.acc += left + right + diff / 15.0;
-        } else {
-            c.acc += left;
-            if (c.us) c.us->push_back(m), c.is->push_back(c.acc);
-            c.acc += right;
-            if (c.us) c.us->push_back(b), c.is->push_back(c.acc);
-        }
+        c.acc += c.richardson ? left + right + diff / 15.0 : left + right;
         return;
     }
     simpson(c, a, m, fa, flm, fm, left, 0.5 * tol, depth + 1, minDepth);
@@ -222,17 +202,13 @@ void simpson(SimpsonCtx& c, double a, double b, double fa, double fm, double fb,
 
 }  // namespace
 
-double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, std::vector<double>* us,
-                        std::vector<double>* is, double start, bool richardson, const ClosedForm* closed) {
-    if (n <= 2) {  // lines have no curvature; keep only the end of the table
-        if (us) us->push_back(1.0), is->push_back(start);
-        return 0.0;
-    }
-    SimpsonCtx c{closed, h, n, scratch, tol, richardson ? 40 : 18, richardson, us, is, start};
+double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, bool richardson) {
+    if (n <= 2) return 0.0;  // lines have no curvature
+    SimpsonCtx c{h, n, scratch, tol, richardson ? 40 : 18, richardson, 0.0};
     const double f0 = density(c, 0.0), fm = density(c, 0.5), f1 = density(c, 1.0);
     const int minDepth = n <= 4 ? 1 : 3;  // higher degrees wiggle more between samples
     simpson(c, 0.0, 1.0, f0, fm, f1, (f0 + 4.0 * fm + f1) / 6.0, tol, 0, richardson ? 4 : minDepth);
-    return c.acc - start;
+    return c.acc;
 }
 
 Vec2 segmentStartTangent(const Vec3* h, std::size_t n) {
@@ -1273,9 +1249,9 @@ double sqrtCurvatureIntegral(const BezierSegment& segment) {
     const Vec3* h = prep->ctrl.data();
     const std::size_t n = prep->ctrl.size();
     // A coarse pass sets the scale for the accurate one.
-    const double rough = flat::integrateDensity(h, n, 1e-3, scratch.data(), nullptr, nullptr, 0.0, false);
+    const double rough = flat::integrateDensity(h, n, 1e-3, scratch.data(), false);
     if (!(rough > 0.0)) return 0.0;
-    return flat::integrateDensity(h, n, 1e-10 * rough, scratch.data(), nullptr, nullptr, 0.0, true);
+    return flat::integrateDensity(h, n, 1e-10 * rough, scratch.data(), true);
 }
 
 double optimalSegmentCount(std::span<const BezierSegment> segments, double tolerance) {

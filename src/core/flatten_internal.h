@@ -78,13 +78,9 @@ Jet jetAt(const Vec3* h, std::size_t n, double u, Vec3* scratch);
 /// sqrt(|kappa|) ds/du at a jet (units sqrt(document units) per unit u); 0 at a cusp.
 double sqrtCurvatureDensity(const Jet& j);
 
-/// Adaptive Simpson of the density over u in [0,1], to absolute accuracy ~tol. When us/is are
-/// given, appends table entries (u, start + integral up to u) in increasing u (u = 0 excluded).
-/// richardson: extrapolate for accuracy (no table then). closed: the same segment's power form,
-/// evaluated instead of h when given (cheaper). Returns the integral.
-struct ClosedForm;
-double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, std::vector<double>* us,
-                        std::vector<double>* is, double start, bool richardson, const ClosedForm* closed = nullptr);
+/// Adaptive Simpson of the density over u in [0,1], to absolute accuracy ~tol (N_opt's
+/// integral). richardson: extrapolate for accuracy. Returns the integral.
+double integrateDensity(const Vec3* h, std::size_t n, double tol, Vec3* scratch, bool richardson);
 
 Vec2 segmentStartTangent(const Vec3* h, std::size_t n);
 Vec2 segmentEndTangent(const Vec3* h, std::size_t n);
