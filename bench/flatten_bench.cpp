@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,6 +52,31 @@ void flattenCorpusBench(benchmark::State& state, Method method, double eps) {
     state.counters["segments/s"] = benchmark::Counter(static_cast<double>(chords), benchmark::Counter::kIsRate);
 }
 
+// The speed ratio measured in pairs: each iteration flattens the corpus with the adaptive method
+// and then with Wang's, so that a slow spell of the machine (this VM's rates swing by a third
+// between runs) falls on both alike. Reports the median over iterations of
+// (Wang's time / the adaptive method's time): above 1, the adaptive method is faster.
+void pairedRatioBench(benchmark::State& state, double eps) {
+    using Clock = std::chrono::steady_clock;
+    const auto& corpus = corpusSegments();
+    std::vector<double> ratios;
+    auto pass = [&](Method method) {
+        const auto start = Clock::now();
+        for (const auto& segs : corpus) {
+            Result<Polyline> p = method(segs, eps);
+            benchmark::DoNotOptimize(p);
+        }
+        return std::chrono::duration<double>(Clock::now() - start).count();
+    };
+    for (auto _ : state) {
+        const double adaptiveTime = pass(&adaptive);
+        const double wangTime = pass(&flattenWang);
+        ratios.push_back(wangTime / adaptiveTime);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    state.counters["speed vs wang"] = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
+}
+
 const bool registered = [] {
     const std::pair<const char*, Method> methods[] = {
         {"adaptive", &adaptive}, {"wang", &flattenWang}, {"subdivision", &flattenSubdivision}};
@@ -60,10 +87,17 @@ const bool registered = [] {
             benchmark::RegisterBenchmark((std::string("flatten/") + name + "/eps:" + eps).c_str(),
                                          [m, e](benchmark::State& st) { flattenCorpusBench(st, m, e); })
                 ->Unit(benchmark::kMicrosecond)
-                ->MinTime(0.1)
-                ->Repetitions(5)
+                ->MinTime(0.05)
+                ->Repetitions(15)
                 ->ReportAggregatesOnly(true);
         }
+    }
+    for (const char* eps : {"1", "0.25", "0.1", "0.01"}) {
+        const double e = std::stod(eps);
+        benchmark::RegisterBenchmark((std::string("flatten/paired/eps:") + eps).c_str(),
+                                     [e](benchmark::State& st) { pairedRatioBench(st, e); })
+            ->Unit(benchmark::kMicrosecond)
+            ->MinTime(0.5);
     }
     return true;
 }();

@@ -56,6 +56,13 @@ void printSummary(const CollectingReporter& rep) {
         }
     }
 
+    std::printf("\nSpeed vs Wang measured in pairs (each iteration runs both methods on the corpus, one\n"
+                "after the other; median over iterations of Wang's time / the adaptive method's time):\n");
+    for (const char* eps : {"1", "0.25", "0.1", "0.01"}) {
+        const auto* r = find(rep, std::string("flatten/paired/eps:") + eps);
+        if (r) std::printf("%6s | %9.2f\n", eps, counter(r, "speed vs wang"));
+    }
+
     std::printf("\nSampling throughput (points/s, one core), ratio to naive per-point Cox-de Boor:\n");
     std::printf("%-16s %14s %14s %10s\n", "curve", "sampled", "cox-de-boor", "ratio");
     for (const char* c : {"bezier-3", "bspline-3", "bspline-7", "nurbs-3"}) {
