@@ -12,12 +12,6 @@ namespace {
 constexpr std::size_t kMaxCoeffs = static_cast<std::size_t>(kMaxForwardDifferenceDegree) + 1;
 constexpr std::size_t kBlock = 256;
 
-double binomial(int n, int k) {
-    double r = 1.0;
-    for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
-    return r;
-}
-
 Vec2 finish(const PowerForm& f, Vec3 h) {
     return f.rational ? f.origin + Vec2(h) / h.z : f.origin + Vec2(h);
 }
@@ -99,10 +93,13 @@ Result<PowerForm> powerForm(const BezierSegment& segment) {
         if (!std::isfinite(h[i].x) || !std::isfinite(h[i].y) || !std::isfinite(h[i].z))
             return makeError("control " + std::to_string(i) + " is not finite");
     }
-    for (int k = 0; k <= d; ++k) {
+    // Binomials from the table: computing them here, with their divisions, cost more than
+    // the 256 samples of a segment that follow.
+    const Tables& t = tables();
+    for (std::size_t k = 0; k < f.count; ++k) {
         Vec3 c(0.0);
-        for (int i = 0; i <= k; ++i) c += h[static_cast<std::size_t>(i)] * (((k - i) % 2 ? -1.0 : 1.0) * binomial(k, i));
-        f.coeffs[static_cast<std::size_t>(k)] = c * binomial(d, k);
+        for (std::size_t i = 0; i <= k; ++i) c += h[i] * ((k - i) % 2 ? -t.binomial[k][i] : t.binomial[k][i]);
+        f.coeffs[k] = c * t.binomial[f.count - 1][k];
     }
     return f;
 }
