@@ -65,6 +65,18 @@ void differencesAt(const PowerForm& f, double u0, double h, Vec3* diff) {
     }
 }
 
+// The same for a polynomial cubic in closed form (its differences with step H at u0 written
+// out): an order less work than the general Taylor shift and Stirling sums, which would
+// otherwise cost as much as the 256 samples of a block.
+void cubicDifferencesAt(const PowerForm& f, double u0, double H, Vec2* diff) {
+    const Vec2 c0(f.coeffs[0]), c1(f.coeffs[1]), c2(f.coeffs[2]), c3(f.coeffs[3]);
+    const double H2 = H * H, H3 = H2 * H, u2 = u0 * u0;
+    diff[0] = ((c3 * u0 + c2) * u0 + c1) * u0 + c0;
+    diff[1] = c1 * H + c2 * (2.0 * u0 * H + H2) + c3 * (3.0 * u2 * H + 3.0 * u0 * H2 + H3);
+    diff[2] = c2 * (2.0 * H2) + c3 * (6.0 * u0 * H2 + 6.0 * H3);
+    diff[3] = c3 * (6.0 * H3);
+}
+
 Status checkOut(std::size_t steps, std::span<Vec2> out) {
     if (steps == 0) return makeError("steps must be >= 1");
     if (out.size() != steps + 1)
@@ -131,12 +143,12 @@ Status forwardDifferences(const PowerForm& f, std::size_t steps, std::span<Vec2>
             // The cubic case: the even and the odd samples as two interleaved sequences of
             // step 2h, so that two independent add chains per coordinate fill the pipeline.
             const double u0 = static_cast<double>(j0) / static_cast<double>(steps);
-            std::array<Vec3, kMaxCoeffs> odd{};
-            differencesAt(f, u0, 2.0 * h, diff.data());
-            differencesAt(f, u0 + h, 2.0 * h, odd.data());
-            double ex = diff[0].x, ey = diff[0].y, eax = diff[1].x, eay = diff[1].y, ebx = diff[2].x, eby = diff[2].y;
+            Vec2 even[4], odd[4];
+            cubicDifferencesAt(f, u0, 2.0 * h, even);
+            cubicDifferencesAt(f, u0 + h, 2.0 * h, odd);
+            double ex = even[0].x, ey = even[0].y, eax = even[1].x, eay = even[1].y, ebx = even[2].x, eby = even[2].y;
             double ox = odd[0].x, oy = odd[0].y, oax = odd[1].x, oay = odd[1].y, obx = odd[2].x, oby = odd[2].y;
-            const double cx = diff[3].x, cy = diff[3].y, dx = odd[3].x, dy = odd[3].y;
+            const double cx = even[3].x, cy = even[3].y, dx = odd[3].x, dy = odd[3].y;
             const double gx = f.origin.x, gy = f.origin.y;
             Vec2* o = out.data();
             std::size_t j = j0;
