@@ -22,6 +22,8 @@
 //     chord; a chord that runs past its segment's end spends the rest of its share in the
 //     next segments by their end reaches. No table: the estimate costs a square root, a
 //     division and a square root per chord, and it only places (the proofs do not trust it).
+//     Chords inside one cubic or one conic segment, nearly all of them at fine tolerances,
+//     are placed and certified (step 3) in a tight loop over that segment's constants.
 //  3. Certify each chord as it comes. The certificate (flatten_certificate.h) bounds a chord's
 //     deviation from the second derivatives at its two ends alone: nearly exact on cubic
 //     pieces, a few dozen multiplications, no search. Where the estimate is wrong (curvature
