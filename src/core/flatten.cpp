@@ -443,16 +443,17 @@ public:
         return w;
     }
 
-    // The common case in a tight loop: chords inside one polynomial cubic segment whose first
-    // trial proves within the window, with the segment's constants in registers. The same
-    // estimate and certificate as the general loop (certify's one-cubic case); it returns,
-    // changing nothing, at the first chord that needs more (one that reaches the segment's
-    // end, misses the window or is not certified here), and the general loop takes that one.
+    // The common case in a tight loop: chords inside one polynomial cubic segment, with the
+    // segment's constants in registers. The same estimate, certificate and rescaling as the
+    // general loop (certify's one-cubic case, rescale); it returns, changing nothing, at the
+    // first chord that needs more (one that reaches the segment's end, is not certified here
+    // or no rescaled trial proves), and the general loop takes that one.
     Status cubicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, Polyline& out) {
         const std::size_t s = cur.seg;
         const Vec2* c = m_prep->power.data() + m_prep->first[s];
         const Vec2 c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
         const double third = m_ends[s - m_begin].bounds[0].third;
+        const double formError = m_prep->formError[s];
         const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
         const Window window = windowOf(s, target);
         if (!window.usable) return Ok{};
@@ -462,20 +463,48 @@ public:
             double r = here;
             if (beforeSeg == s && here < HUGE_VAL && before < HUGE_VAL)
                 r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
-            const double u = cur.u + r;
+            double u = cur.u + r;
             if (!(u < 1.0)) return Ok{};
-            const Vec2 p = ((c3 * u + c2) * u + c1) * u + c0;
-            const Vec2 d1 = (3.0 * c3 * u + 2.0 * c2) * u + c1;
-            const Vec2 d2 = 6.0 * c3 * u + 2.0 * c2;
-            const Vec2 d = p - cur.p;
-            const double dd = glm::dot(d, d);
-            const double du = u - cur.u, du2 = du * du;
-            const double q = std::min(glm::dot(d, cur.d1), glm::dot(d, d1));
-            const double rise = du2 * 0.125 * third;
-            if (!(dd > 0.0) || !(q > 0.0) || !(q * q > rise * rise * dd)) return Ok{};
-            const double f = arcBoundFromEnds(du2 * cross(d, cur.d2), du2 * cross(d, d2));
-            const double f2 = f * f;
-            if (!(f2 < hi * dd) || f2 < lo * dd) return Ok{};
+            // The trial end at u with certify's one-cubic certificate; outside the window, its
+            // rescalings by the bound as rescale() does, while they stay inside the segment. A
+            // chord placed far too short is kept when its longer trial fails; one whose trial
+            // would cross the segment's end, or that no trial proves, goes back to the general
+            // loop (changing nothing).
+            Vec2 p, d1, d2, shortP{0.0}, shortD1{0.0}, shortD2{0.0};
+            double len = r, shortU = 0.0;
+            bool growing = false;
+            for (int attempt = 0;; ++attempt) {
+                p = ((c3 * u + c2) * u + c1) * u + c0;
+                d1 = (3.0 * c3 * u + 2.0 * c2) * u + c1;
+                d2 = 6.0 * c3 * u + 2.0 * c2;
+                const Vec2 d = p - cur.p;
+                const double dd = glm::dot(d, d);
+                const double du = u - cur.u, du2 = du * du;
+                const double q = std::min(glm::dot(d, cur.d1), glm::dot(d, d1));
+                const double rise = du2 * 0.125 * third;
+                const bool certified = dd > 0.0 && q > 0.0 && q * q > rise * rise * dd;
+                const double f = certified ? arcBoundFromEnds(du2 * cross(d, cur.d2), du2 * cross(d, d2)) : 0.0;
+                const bool proven = certified && f * f < hi * dd;
+                if (attempt == 0) {
+                    if (!certified) return Ok{};
+                    if (proven && !(f * f < lo * dd)) break;  // in the window: nearly every chord
+                    growing = proven;
+                    shortU = u, shortP = p, shortD1 = d1, shortD2 = d2;
+                } else if (proven) {
+                    break;
+                } else if (growing) {
+                    u = shortU, p = shortP, d1 = shortD1, d2 = shortD2;
+                    break;
+                } else if (!certified) {
+                    return Ok{};
+                }
+                if (attempt == kRescales) return Ok{};
+                const double bound = f / std::sqrt(dd) + formError;
+                const double ratio = bound > 0.0 ? std::sqrt(kAim * target / bound) : 2.0;
+                len *= growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97);
+                u = cur.u + len;
+                if (!(u < 1.0)) return Ok{};
+            }
             if (++m_chords > kMaxChords) return makeError("flattening would need more than 1e8 chords at this tolerance");
             out.points.push_back(p);
             out.params.push_back(t0 + u * dt);
