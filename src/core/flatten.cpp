@@ -460,9 +460,7 @@ public:
         const double hi = window.hi, lo = window.lo;
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
-            double r = here;
-            if (beforeSeg == s && here < HUGE_VAL && before < HUGE_VAL)
-                r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+            const double r = extrapolated(here, beforeSeg == s ? before : HUGE_VAL);
             double u = cur.u + r;
             if (!(u < 1.0)) return Ok{};
             // The trial end at u with certify's one-cubic certificate; outside the window, its
@@ -500,8 +498,7 @@ public:
                 }
                 if (attempt == kRescales) return Ok{};
                 const double bound = f / std::sqrt(dd) + formError;
-                const double ratio = bound > 0.0 ? std::sqrt(kAim * target / bound) : 2.0;
-                len *= growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97);
+                len = rescaled(len, bound, target, growing);
                 u = cur.u + len;
                 if (!(u < 1.0)) return Ok{};
             }
@@ -532,9 +529,7 @@ public:
         Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
         for (;;) {
             const double here = reach(H, D1);
-            double r = here;
-            if (beforeSeg == s && here < HUGE_VAL && before < HUGE_VAL)
-                r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+            const double r = extrapolated(here, beforeSeg == s ? before : HUGE_VAL);
             const double u0 = cur.u, u1 = cur.u + r;
             if (!(u1 < 1.0)) return Ok{};
             const Vec3 H1 = (h2 * u1 + h1) * u1 + h0;
@@ -597,13 +592,20 @@ public:
         return reachFrom(glm::dot(q, q), std::abs(glm::dot(j.h, glm::cross(j.d1, j.d2))), j.h.z);
     }
 
+    // The reach at a chord's start, `here`, carried to the chord's middle: linearly from the reach
+    // at the last chord's start, `before` (HUGE_VAL: unknown, or in another segment), within a
+    // factor 2 of here.
+    static double extrapolated(double here, double before) {
+        if (!(here < HUGE_VAL && before < HUGE_VAL)) return here;
+        return std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+    }
+
     // The trial end of the chord from a: `here` is the reach at a and `before` the reach at the
     // last chord's start in the same segment (else HUGE_VAL); the reach is extrapolated to the
     // chord's middle. A chord that runs past its segment's end spends the rest of its budget
     // (1 = one chord = the integral of du / reach) in the next segments, by their end reaches.
     Vertex nextEnd(const Vertex& a, double here, double before, const Vertex& last) {
-        double r = here;
-        if (here < HUGE_VAL && before < HUGE_VAL) r = std::clamp(1.5 * here - 0.5 * before, 0.5 * here, 2.0 * here);
+        const double r = extrapolated(here, before);
         std::size_t s = a.seg;
         if (a.u + r < 1.0) return make(s, a.u + r);
         // The share of the chord spent up to the segment's end (trapezoid rule).
@@ -886,6 +888,13 @@ private:
         return f;
     }
 
+    // A chord's length rescaled by its certified bound for the next try: the bound grows like
+    // length^2, aimed at kAim of the target; growing at most 2x, shrinking 0.25x to 0.97x.
+    static double rescaled(double len, double bound, double target, bool growing) {
+        const double ratio = bound > 0.0 ? std::sqrt(kAim * target / bound) : 2.0;
+        return len * (growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97));
+    }
+
     // The chord a -> b was placed too long (cert Failed) or far inside the target (Proven, bound
     // below kStretch): the end that the certificate's bound suggests, certified, into v. At most
     // kRescales tries; false when none is proven (or nothing better than b is).
@@ -895,9 +904,7 @@ private:
         const bool growing = cert.verdict == Verdict::Proven;
         double len = distance(a, b);
         for (int it = 0; it < kRescales; ++it) {
-            const double found = cert.bound();
-            const double ratio = found > 0.0 ? std::sqrt(kAim * target / found) : 2.0;
-            len *= growing ? std::min(ratio, 2.0) : std::clamp(ratio, 0.25, 0.97);
+            len = rescaled(len, cert.bound(), target, growing);
             if (len >= room) {
                 if (!growing) return false;
                 len = room;
