@@ -319,6 +319,7 @@ struct Vertex {
     double u = 0.0;
     Vec2 p{0.0};
     Vec2 d1{0.0}, d2{0.0};  // p' and p'' in u (polynomial segments only): the certificate's inputs
+    Vec2 d3{0.0};           // p''' in u (polynomial segments above cubics only)
 };
 
 namespace {
@@ -452,7 +453,7 @@ public:
         const std::size_t s = cur.seg;
         const Vec2* c = m_prep->power.data() + m_prep->first[s];
         const Vec2 c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
-        const double third = m_ends[s - m_begin].bounds[0].third;
+        const double third = m_ends[s - m_begin].bounds.third;
         const double formError = m_prep->formError[s];
         const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
         const Window window = windowOf(s, target);
@@ -654,30 +655,24 @@ private:
         return Ok{};
     }
 
-    // What the certificate needs of a polynomial segment beyond its chord ends' vertices.
-    // Above cubics the bounds of the third and fourth derivatives are kept per eighth of the
-    // segment, each from its own Bézier controls: the whole segment's would be far too loose.
-    static constexpr std::size_t kBoundPieces = 8;
+    // What the certificate needs of a polynomial segment beyond its chord ends' vertices: the
+    // end points and derivatives (for chords across a joint) and the derivative bounds of
+    // polynomialPieceCertificate (up to cubics) or hermitePieceCertificate (above).
     struct SegmentEnds {
         Vec2 pStart{0.0}, pEnd{0.0};                                // the end points, exactly
         Vec2 d1Start{0.0}, d2Start{0.0}, d1End{0.0}, d2End{0.0};  // p', p'' in u at u = 0 and 1
+        Vec2 d3Start{0.0}, d3End{0.0};                              // p''' (above cubics)
         double reachStart = HUGE_VAL, reachEnd = HUGE_VAL;          // reachAt u = 0 and 1
-        std::array<DerivativeBounds, kBoundPieces> bounds{};       // all alike for cubics
-        DerivativeBounds over(double ua, double ub) const {
-            const auto lo = std::min(static_cast<std::size_t>(ua * kBoundPieces), kBoundPieces - 1);
-            const auto hi = std::min(static_cast<std::size_t>(ub * kBoundPieces), kBoundPieces - 1);
-            DerivativeBounds b = bounds[lo];
-            for (std::size_t k = lo + 1; k <= hi; ++k)
-                b.third = std::max(b.third, bounds[k].third), b.fourth = std::max(b.fourth, bounds[k].fourth);
-            return b;
-        }
+        DerivativeBounds bounds{};                                  // up to cubics
+        HigherDerivativeBounds higher{};                            // above cubics
     };
     void fillEnds(std::size_t s, SegmentEnds& e) {
         e.pStart = project(ctrl(s)[0]);
         e.pEnd = project(ctrl(s)[count(s) - 1]);
         if (!m_prep->hasPower[s]) {
-            e.d1Start = e.d2Start = e.d1End = e.d2End = Vec2(0.0);
-            e.bounds.fill(DerivativeBounds{});
+            e.d1Start = e.d2Start = e.d1End = e.d2End = e.d3Start = e.d3End = Vec2(0.0);
+            e.bounds = DerivativeBounds{};
+            e.higher = HigherDerivativeBounds{};
             e.reachStart = reachAt(make(s, 0.0));
             e.reachEnd = reachAt(make(s, 1.0));
             return;
@@ -690,54 +685,27 @@ private:
             e.d1End = c[1] + 2.0 * c[2] + 3.0 * c[3], e.d2End = 2.0 * c[2] + 6.0 * c[3];
             e.reachStart = reachOf(e.d1Start, e.d2Start);
             e.reachEnd = reachOf(e.d1End, e.d2End);
-            e.bounds.fill(DerivativeBounds{6.0 * glm::length(c[3]), 0.0});
+            e.bounds = DerivativeBounds{6.0 * glm::length(c[3]), 0.0};
             return;
         }
+        // p^(m)(0) = m! c_m and p^(m)(1) = sum over k of k!/(k - m)! c_k.
         e.d1Start = c[1];
         e.d2Start = n > 2 ? 2.0 * c[2] : Vec2(0.0);
-        e.d1End = e.d2End = Vec2(0.0);
+        e.d3Start = n > 3 ? 6.0 * c[3] : Vec2(0.0);
+        e.d1End = e.d2End = e.d3End = Vec2(0.0);
         for (std::size_t k = 1; k < n; ++k) {
             const double kk = static_cast<double>(k);
             e.d1End += kk * c[k];
             e.d2End += kk * (kk - 1.0) * c[k];
+            e.d3End += kk * (kk - 1.0) * (kk - 2.0) * c[k];
         }
         e.reachStart = reachOf(e.d1Start, e.d2Start);
         e.reachEnd = reachOf(e.d1End, e.d2End);
         if (n <= 4) {
-            e.bounds.fill(derivativeBounds(ctrl(s), n));
+            e.bounds = derivativeBounds(ctrl(s), n);
             return;
         }
-        // The third derivative cut into eighths; the hull of each piece's controls bounds it
-        // (and the fourth) there. Each eighth is the left part of what is left, split at
-        // 1 / (eighths left): one de Casteljau triangle per eighth gives both parts.
-        const double m = static_cast<double>(kBoundPieces);
-        const std::size_t h = n - 3;
-        std::array<Vec3, kMaxPowerDegree + 1> third{};
-        thirdDerivativeControls(ctrl(s), n, third.data());
-        std::array<Vec2, kMaxPowerDegree + 1> rest{}, piece{};
-        for (std::size_t i = 0; i < h; ++i) rest[i] = Vec2(third[i]);
-        for (std::size_t k = 0; k < kBoundPieces; ++k) {
-            if (k + 1 < kBoundPieces) {
-                const double t = 1.0 / (m - static_cast<double>(k)), v = 1.0 - t;
-                for (std::size_t level = 0; level < h; ++level) {
-                    piece[level] = rest[0];  // the left part's controls come off the triangle's top edge
-                    for (std::size_t i = 0; i + 1 < h - level; ++i) rest[i] = v * rest[i] + t * rest[i + 1];
-                }
-            } else {
-                piece = rest;
-            }
-            // Largest lengths through their squares: one square root each.
-            double third2 = 0.0, fourth2 = 0.0;
-            for (std::size_t i = 0; i < h; ++i) {
-                third2 = std::max(third2, glm::dot(piece[i], piece[i]));
-                if (i + 1 < h) {
-                    const Vec2 step = piece[i + 1] - piece[i];
-                    fourth2 = std::max(fourth2, glm::dot(step, step));
-                }
-            }
-            e.bounds[k].third = std::sqrt(third2);
-            e.bounds[k].fourth = static_cast<double>(h - 1) * m * std::sqrt(fourth2);  // d/du = m d/dw
-        }
+        e.higher = higherDerivativeBounds(ctrl(s), n);
     }
 
     // The cheap certificate (flatten_certificate.h) of the chord a -> b: Proven or Failed with
@@ -762,7 +730,7 @@ private:
             // projection test and the bound compared in squares (see polynomialPieceCertificate).
             const double du = b.u - a.u, du2 = du * du;
             const double q = std::min(glm::dot(d, a.d1), glm::dot(d, b.d1));
-            const double rise = du2 * 0.125 * m_ends[a.seg - m_begin].bounds[0].third;
+            const double rise = du2 * 0.125 * m_ends[a.seg - m_begin].bounds.third;
             if (!(du > 0.0) || !(q > 0.0) || !(q * q > rise * rise * dd)) return out;
             out.f = arcBoundFromEnds(du2 * cross(d, a.d2), du2 * cross(d, b.d2));
             out.dd = dd;
@@ -777,6 +745,20 @@ private:
             out.f = f;
             out.dd = dd;
             out.formError = m_prep->formError[a.seg];
+            out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
+            return out;
+        }
+        if (a.seg == b.seg && count(a.seg) > 4 && m_prep->hasPower[a.seg]) {
+            // One piece of a polynomial above cubic (its halves, in certifyPieces, if this is
+            // not enough to show the projection rising).
+            const std::size_t s = a.seg;
+            const double len = std::sqrt(dd);
+            const double f = hermitePieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, a.d3, b.d1, b.d2, b.d3,
+                                                     m_ends[s - m_begin].higher, (m_certify - m_prep->formError[s]) * len);
+            if (!(f >= 0.0)) return certifyPieces(a, b, d, dd);
+            out.f = f;
+            out.dd = dd;
+            out.formError = m_prep->formError[s];
             out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
             return out;
         }
@@ -809,9 +791,9 @@ private:
         const double room = m_certify - formError;
         const double enough2 = room > 0.0 ? room * room * dd : -1.0;
         const double fJoint = cross(d, ea.pEnd - a.p), fStart = cross(d, eb.pStart - a.p);
-        const double f1 = piece(1.0 - a.u, 0.0, fJoint, a.d1, a.d2, ea.d1End, ea.d2End, ea.bounds[0].third, enough2);
+        const double f1 = piece(1.0 - a.u, 0.0, fJoint, a.d1, a.d2, ea.d1End, ea.d2End, ea.bounds.third, enough2);
         if (f1 < 0.0) return out;
-        const double f2 = piece(b.u, fStart, 0.0, eb.d1Start, eb.d2Start, b.d1, b.d2, eb.bounds[0].third, enough2);
+        const double f2 = piece(b.u, fStart, 0.0, eb.d1Start, eb.d2Start, b.d1, b.d2, eb.bounds.third, enough2);
         if (f2 < 0.0) return out;
         out.f = std::max(f1, f2), out.dd = dd, out.formError = formError;
         out.verdict = out.below(m_certify) ? Verdict::Proven : Verdict::Failed;
@@ -839,11 +821,25 @@ private:
             if (m_prep->hasPower[s]) {
                 const Vec2 d1a = s == a.seg ? a.d1 : ends.d1Start, d2a = s == a.seg ? a.d2 : ends.d2Start;
                 const Vec2 d1b = s == b.seg ? b.d1 : ends.d1End, d2b = s == b.seg ? b.d2 : ends.d2End;
+                const double enough = (m_certify - m_prep->formError[s]) * len;
                 if (count(s) <= 4) {
-                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, ends.bounds[0],
-                                                   (m_certify - m_prep->formError[s]) * len);
+                    f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, ends.bounds, enough);
                 } else {
-                    f = higherPieceCertificate(s, ua, ub, d, len, a.p, fa, fb, d1a, d2a, d1b, d2b);
+                    const Vec2 d3a = s == a.seg ? a.d3 : ends.d3Start, d3b = s == b.seg ? b.d3 : ends.d3End;
+                    f = hermitePieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d3a, d1b, d2b, d3b, ends.higher,
+                                                enough);
+                    if (f < 0.0) {
+                        // Long pieces (where the curve is nearly straight) can leave the
+                        // projection unproven: the two halves, about the vertex at the middle,
+                        // have remainders 16 and 64 times smaller.
+                        const Vertex m = make(s, 0.5 * (ua + ub));
+                        const double fm = cross(d, m.p - a.p), half = 0.5 * (ub - ua);
+                        const double f1 = hermitePieceCertificate(d, len, half, fa, fm, d1a, d2a, d3a, m.d1, m.d2, m.d3,
+                                                                  ends.higher, enough);
+                        const double f2 = hermitePieceCertificate(d, len, half, fm, fb, m.d1, m.d2, m.d3, d1b, d2b, d3b,
+                                                                  ends.higher, enough);
+                        if (f1 >= 0.0 && f2 >= 0.0) f = f >= 0.0 ? std::min(f, std::max(f1, f2)) : std::max(f1, f2);
+                    }
                 }
             } else if (m_prep->hasClosed[s] && count(s) == 3) {
                 f = conicCertificate(m_prep->closed[s].h, a.p, d, ua, ub, fa, fb);
@@ -857,35 +853,6 @@ private:
         out.f = worst, out.dd = dd, out.formError = formError;
         out.verdict = out.bound() <= m_certify ? Verdict::Proven : Verdict::Failed;
         return out;
-    }
-
-    // The certificate of a piece [ua, ub] of a segment above cubic: as one piece where that
-    // proves little more than the chord needs, else cut into 2 or 4 sub-pieces at interior
-    // points evaluated here (their linear f'' is then closer to the real one and the fourth
-    // derivative's share falls with the width^4).
-    double higherPieceCertificate(std::size_t s, double ua, double ub, Vec2 d, double len, Vec2 a, double fa,
-                                  double fb, Vec2 d1a, Vec2 d2a, Vec2 d1b, Vec2 d2b) {
-        const SegmentEnds& e = m_ends[s - m_begin];
-        double f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, e.over(ua, ub));
-        const double enough = (m_certify - m_prep->formError[s]) * len;
-        for (int parts = 2; parts <= 4 && !(f >= 0.0 && f <= enough); parts *= 2) {
-            double worst = 0.0, prevF = fa, prevU = ua;
-            Vec2 prevD1 = d1a, prevD2 = d2a;
-            for (int k = 1; k <= parts; ++k) {
-                const double u = k == parts ? ub : ua + (ub - ua) * k / parts;
-                Vertex v;
-                if (k < parts) v = make(s, u);
-                const double fk = k == parts ? fb : cross(d, v.p - a);
-                const Vec2 d1 = k == parts ? d1b : v.d1, d2 = k == parts ? d2b : v.d2;
-                const double part = polynomialPieceCertificate(d, len, u - prevU, prevF, fk, prevD1, prevD2, d1, d2,
-                                                               e.over(prevU, u));
-                if (part < 0.0) return -1.0;
-                worst = std::max(worst, part);
-                prevF = fk, prevU = u, prevD1 = d1, prevD2 = d2;
-            }
-            f = worst;
-        }
-        return f;
     }
 
     // A chord's length rescaled by its certified bound for the next try: the bound grows like
@@ -951,9 +918,10 @@ private:
                 v.d1 = (3.0 * c[3] * u + 2.0 * c[2]) * u + c[1];
                 v.d2 = 6.0 * c[3] * u + 2.0 * c[2];
             } else {
-                Vec2 p(0.0), d1(0.0), d2(0.0);
-                for (std::size_t k = count(s); k-- > 0;) d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
-                v.p = p, v.d1 = d1, v.d2 = d2;
+                Vec2 p(0.0), d1(0.0), d2(0.0), d3(0.0);
+                for (std::size_t k = count(s); k-- > 0;)
+                    d3 = d3 * u + 3.0 * d2, d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
+                v.p = p, v.d1 = d1, v.d2 = d2, v.d3 = d3;
             }
             // The segment's ends exactly, so that consecutive segments meet.
             if (u == 0.0) v.p = project(ctrl(s)[0]);

@@ -26,7 +26,9 @@
 //     are placed and certified (step 3) in a tight loop over that segment's constants.
 //  3. Certify each chord as it comes. The certificate (flatten_certificate.h) bounds a chord's
 //     deviation from the second derivatives at its two ends alone: nearly exact on cubic
-//     pieces, a few dozen multiplications, no search. Where the estimate is wrong (curvature
+//     pieces, a few dozen multiplications, no search. Above cubics the third derivatives at
+//     the ends join them (a cubic Hermite model of the curvature term, whose remainder is
+//     bounded once per segment), still one pass per chord and no sub-pieces. Where the estimate is wrong (curvature
 //     changing fast within a chord: joints, the shoulders of a tall arch, inflections, near
 //     cusps) a chord fails its certificate, or proves far inside the target; its length is
 //     then rescaled by the certified bound (which grows like length^2) and certified again.

@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace curvedit::core::flat {
 
@@ -127,6 +128,104 @@ inline double polynomialPieceCertificate(Vec2 d, double len, double du, double f
     if (P == 0.0 && Q == 0.0) return quick;
     if (quick <= enough) return quick;
     return std::min(quick, concaveArcMax(P, Q, std::abs(a), std::abs(b)) + rest);
+}
+
+/// Bounds of the fifth and sixth u-derivatives of a polynomial segment over u in [0, 1], for
+/// hermitePieceCertificate: the k-th derivative of a Bézier curve of degree d is one of degree
+/// d - k whose controls are d!/(d - k)! times the k-th differences of the controls, and it lies
+/// in their hull. Both are 0 up to degree 4 (the fifth) and 5 (the sixth).
+struct HigherDerivativeBounds {
+    double fifth = 0.0, sixth = 0.0;
+};
+inline HigherDerivativeBounds higherDerivativeBounds(const Vec3* q, std::size_t n) {
+    HigherDerivativeBounds b;
+    constexpr std::size_t kMost = 64;
+    if (n < 6) return b;
+    if (n > kMost) return {HUGE_VAL, HUGE_VAL};  // nothing provable: never claim too little
+    Vec2 diff[kMost];
+    for (std::size_t i = 0; i < n; ++i) diff[i] = Vec2(q[i]);
+    const double d = static_cast<double>(n - 1);
+    double factor = 1.0;  // d! / (d - k)! after k differences
+    for (std::size_t k = 1; k <= 6 && k < n; ++k) {
+        for (std::size_t i = 0; i + k < n; ++i) diff[i] = diff[i + 1] - diff[i];
+        factor *= d - static_cast<double>(k - 1);
+        if (k < 5) continue;
+        double most2 = 0.0;
+        for (std::size_t i = 0; i + k < n; ++i) most2 = std::max(most2, glm::dot(diff[i], diff[i]));
+        (k == 5 ? b.fifth : b.sixth) = factor * std::sqrt(most2);
+    }
+    return b;
+}
+
+/// The values at v = j/8, j = 1..7, of the parts of g (g'' = f'', zero ends) in
+/// hermitePieceCertificate: the arc of A and of B (linear f'' from 1 to 0 and from 0 to 1) and
+/// G1, G2 (f'' = v (1 - v)^2 and v^2 (1 - v)).
+struct HermiteSampleTable {
+    double arcA[7]{}, arcB[7]{}, g1[7]{}, g2[7]{};
+    constexpr HermiteSampleTable() {
+        auto G1 = [](double v) { return v * v * v / 6.0 - v * v * v * v / 6.0 + v * v * v * v * v / 20.0 - v / 20.0; };
+        for (int j = 1; j <= 7; ++j) {
+            const double v = j / 8.0;
+            arcA[j - 1] = -v * (1.0 - v) * (2.0 - v) / 6.0;
+            arcB[j - 1] = -v * (1.0 - v) * (1.0 + v) / 6.0;
+            g1[j - 1] = G1(v);
+            g2[j - 1] = G1(1.0 - v);
+        }
+    }
+};
+inline constexpr HermiteSampleTable kHermiteSamples{};
+
+/// max over v in [0,1] of |G(v)| for G'' = v (1 - v)^2, G(0) = G(1) = 0 (at v = 0.4445), rounded up.
+inline constexpr double kHermiteCorrectionArc = 0.01322631;
+
+/// polynomialPieceCertificate for polynomial pieces of any degree, from the ends' first three
+/// u-derivatives instead of bounds of the third and fourth over the piece. Where f'' is not
+/// linear (above cubics), its cubic Hermite interpolant from f'' and f''' at both ends is
+///     H = L + alpha v (1 - v)^2 + beta v^2 (1 - v),   alpha = A' - (B - A),  beta = (B - A) - B'
+/// (L linear from A to B, the ends' f''; A', B' their f'''), and |f'' - H| <= max|f^(6)| / 384.
+/// So the g with g'' = f'' and g = 0 at both ends has
+///     |g| <= arcBoundFromEnds(A, B) + |alpha G1 + beta G2| + max|f^(6)| / (384 * 8),
+/// where G1, G2 <= 0 solve G'' = v (1 - v)^2 and its mirror with zero ends, and G1 + G2 solves
+/// G'' = v (1 - v) (largest |.| 5/192): |alpha G1 + beta G2| is at most
+/// min((|alpha| + |beta|) kHermiteCorrectionArc, max(|alpha|, |beta|) 5/192).
+/// The projection speed psi = dot(d, p') the same way: its Hermite interpolant from psi and psi'
+/// at both ends has the Bernstein coefficients psi0, psi0 + psi0'/3, psi1 - psi1'/3, psi1 (its
+/// smallest value is at least theirs), and psi is within max|psi''''| / 384 of it.
+/// The remainders need only the whole segment's fifth and sixth derivative bounds, which are
+/// tiny beside a chord's share (they come with du^4 and du^6); up to degree 5 the interpolants
+/// are exact. Where that quick bound is not enough, the part of f with f'' = H is evaluated at
+/// v = j/8 from tabled values, plus (1/8)^2 / 8 max|H| for between the samples: within about 2%
+/// of the truth on short pieces. No sub-pieces, no search. Returns what
+/// polynomialPieceCertificate returns.
+inline double hermitePieceCertificate(Vec2 d, double len, double du, double fa, double fb, Vec2 d1a, Vec2 d2a,
+                                      Vec2 d3a, Vec2 d1b, Vec2 d2b, Vec2 d3b, const HigherDerivativeBounds& bounds,
+                                      double enough = -1.0) {
+    const double du2 = du * du, du4 = du2 * du2;
+    const double psi0 = glm::dot(d, d1a), psi1 = glm::dot(d, d1b);
+    const double slope0 = du * glm::dot(d, d2a), slope1 = du * glm::dot(d, d2b);
+    const double lowest = std::min(std::min(psi0, psi1), std::min(psi0 + slope0 * (1.0 / 3.0), psi1 - slope1 * (1.0 / 3.0)));
+    const double q = lowest - du4 * (1.0 / 384.0) * len * bounds.fifth;
+    if (!(q > 0.0)) return -1.0;
+    const double a = du2 * cross(d, d2a), b = du2 * cross(d, d2b);
+    const double a1 = du2 * du * cross(d, d3a), b1 = du2 * du * cross(d, d3b);
+    const double alpha = std::abs(a1 - (b - a)), beta = std::abs((b - a) - b1);
+    const double correction = std::min((alpha + beta) * kHermiteCorrectionArc, std::max(alpha, beta) * (5.0 / 192.0));
+    const double remainder = du4 * du2 * (1.0 / 3072.0) * len * bounds.sixth;
+    const double P = std::abs(fa), Q = std::abs(fb);
+    const double quick = std::max(P, Q) + arcBoundFromEnds(a, b) + correction + remainder;
+    if (quick <= enough) return quick;
+    // Tighter: f with f'' = H itself at v = j/8 (the end values' line plus the tabled parts),
+    // and between samples at most (1/8)^2 / 8 max|H| more.
+    const double al = a1 - (b - a), be = (b - a) - b1;
+    double most = std::max(P, Q);
+    for (int j = 0; j < 7; ++j) {
+        const double v = (j + 1) / 8.0;
+        const double value = fa + (fb - fa) * v + a * kHermiteSamples.arcA[j] + b * kHermiteSamples.arcB[j] +
+                             al * kHermiteSamples.g1[j] + be * kHermiteSamples.g2[j];
+        most = std::max(most, std::abs(value));
+    }
+    const double hMax = std::max(std::abs(a), std::abs(b)) + (4.0 / 27.0) * (alpha + beta);
+    return std::min(quick, most + hMax * (1.0 / 512.0) + remainder);
 }
 
 /// A conic piece, homogeneous power form h[0..3) in u, over [u0, u1], against the chord a -> a + d,

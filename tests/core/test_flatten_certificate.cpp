@@ -428,6 +428,127 @@ TEST(FlattenCertificate, PolynomialPieceRefusesABackwardProjection) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// 4b. hermitePieceCertificate (pieces above cubics)
+
+flat::HigherDerivativeBounds higherBounds(const Bezier& c) {
+    std::vector<Vec3> q;
+    for (Vec2 p : c.ctrl) q.emplace_back(p.x, p.y, 1.0);
+    return flat::higherDerivativeBounds(q.data(), q.size());
+}
+
+double hermiteCert(const Bezier& c, const flat::HigherDerivativeBounds& b, Vec2 d, double u0, double u1, double fa,
+                   double fb) {
+    return flat::hermitePieceCertificate(d, glm::length(d), u1 - u0, fa, fb, c.at(u0, 1), c.at(u0, 2), c.at(u0, 3),
+                                         c.at(u1, 1), c.at(u1, 2), c.at(u1, 3), b);
+}
+
+TEST(FlattenCertificate, HigherDerivativeBoundsHoldOnDenseSamples) {
+    std::mt19937 rng(4242);
+    for (int degree : {4, 5, 6, 7, 10}) {
+        for (int curve = 0; curve < 20; ++curve) {
+            const Bezier c = randomBezier(rng, degree);
+            const flat::HigherDerivativeBounds b = higherBounds(c);
+            double fifth = 0.0, sixth = 0.0;
+            for (int j = 0; j <= 2000; ++j) {
+                const double u = j / 2000.0;
+                fifth = std::max(fifth, glm::length(c.at(u, 5)));
+                sixth = std::max(sixth, glm::length(c.at(u, 6)));
+            }
+            ASSERT_GE(b.fifth, fifth * (1.0 - 1e-12)) << "degree " << degree;
+            ASSERT_GE(b.sixth, sixth * (1.0 - 1e-12)) << "degree " << degree;
+            if (degree < 5) EXPECT_EQ(b.fifth, 0.0);
+            if (degree < 6) EXPECT_EQ(b.sixth, 0.0);
+            if (degree == 6) EXPECT_NEAR(b.sixth, sixth, 1e-9 * sixth);  // constant: exact
+        }
+    }
+}
+
+TEST(FlattenCertificate, HermitePieceBoundsDenseSamples) {
+    std::mt19937 rng(5150);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), logDu(std::log(1e-3), std::log(0.5));
+    for (int degree : {4, 5, 7, 10}) {
+        RatioStats whole, split, tight;
+        int wholeTrials = 0, splitTrials = 0;
+        for (int curve = 0; curve < 60; ++curve) {
+            const Bezier c = randomBezier(rng, degree);
+            const flat::HigherDerivativeBounds bounds = higherBounds(c);
+            auto eval = [&](double u) { return c.at(u); };
+            for (int trial = 0; trial < 12; ++trial) {
+                const double du = std::exp(logDu(rng));
+                const double u0 = unit(rng) * (1.0 - du), u2 = u0 + du;
+                const Vec2 a = c.at(u0), d = c.at(u2) - a;
+                const double len = glm::length(d);
+                if (len < 1e-9) continue;
+                ++wholeTrials;
+                const double cert = hermiteCert(c, bounds, d, u0, u2, 0.0, 0.0);
+                if (cert >= 0.0) {
+                    const Sampled s = sampleAgainstChord(eval, u0, u2, a, d);
+                    ASSERT_TRUE(s.monotone) << "degree " << degree << " curve " << curve << " [" << u0 << ", " << u2
+                                            << "]: certified, but the projection goes backwards";
+                    ASSERT_LE(s.segment * len, cert * (1.0 + 1e-9) + 1e-14 * len)
+                        << "degree " << degree << " curve " << curve << " [" << u0 << ", " << u2 << "]";
+                    whole.add(cert, s.segment * len);
+                    if (du < 0.05) tight.add(cert, s.segment * len);
+                }
+                const double u1 = u0 + du * (0.1 + 0.8 * unit(rng));
+                ++splitTrials;
+                const double f1 = cross(d, c.at(u1) - a);
+                const double c1 = hermiteCert(c, bounds, d, u0, u1, 0.0, f1);
+                const double c2 = hermiteCert(c, bounds, d, u1, u2, f1, 0.0);
+                const bool both = c1 >= 0.0 && c2 >= 0.0;
+                const double pieces[2][3] = {{u0, u1, c1}, {u1, u2, c2}};
+                for (const auto& piece : pieces) {
+                    if (piece[2] < 0.0) continue;
+                    const Sampled s = sampleAgainstChord(eval, piece[0], piece[1], a, d);
+                    ASSERT_TRUE(s.monotone) << "degree " << degree << " piece [" << piece[0] << ", " << piece[1] << "]";
+                    const double truth = (both ? s.segment : s.line) * len;
+                    ASSERT_LE(truth, piece[2] * (1.0 + 1e-9) + 1e-14 * len)
+                        << "degree " << degree << " curve " << curve << " piece [" << piece[0] << ", " << piece[1]
+                        << "] of [" << u0 << ", " << u2 << "]";
+                    if (both) split.add(piece[2], truth);
+                }
+            }
+        }
+        std::printf("hermitePieceCertificate degree %d: whole %d/%d certified, bound/true in [%.6f, %.3f] "
+                    "(du < 0.05: up to %.4f); split pieces %d of %d chords, bound/true in [%.6f, %.3f]\n",
+                    degree, whole.checked, wholeTrials, whole.tightest, whole.loosest, tight.loosest, split.checked,
+                    splitTrials, split.tightest, split.loosest);
+        EXPECT_GT(whole.checked, wholeTrials / 3);
+        EXPECT_GT(split.checked, splitTrials / 3);
+        // Short pieces are nearly exact: the Hermite remainders fall with du^4 and du^6.
+        EXPECT_LT(tight.loosest, 1.5) << "degree " << degree;
+    }
+}
+
+TEST(FlattenCertificate, HermitePieceIsExactOnCubicsWrittenAsQuintics) {
+    // A cubic arc degree-elevated twice: f'' is linear, so alpha = beta = 0, there is no
+    // remainder, and the bound is at most what polynomialPieceCertificate gives for the cubic
+    // itself and within the samples' 2% of the truth.
+    const Bezier cubic = circleCubic();
+    std::vector<Vec2> q = cubic.ctrl;
+    for (int e = 0; e < 2; ++e) {
+        const std::size_t n = q.size();
+        std::vector<Vec2> up(n + 1);
+        up[0] = q[0], up[n] = q[n - 1];
+        for (std::size_t i = 1; i < n; ++i)
+            up[i] = (static_cast<double>(i) / n) * q[i - 1] + (1.0 - static_cast<double>(i) / n) * q[i];
+        q = up;
+    }
+    const Bezier quintic(q);
+    for (double u0 : {0.0, 0.3, 0.6}) {
+        const double u1 = u0 + 0.25;
+        const Vec2 a = cubic.at(u0), d = cubic.at(u1) - a;
+        const double h = hermiteCert(quintic, higherBounds(quintic), d, u0, u1, 0.0, 0.0);
+        const double p = pieceCert(cubic, cubic.bounds(), d, u0, u1, 0.0, 0.0);
+        const double truth = sampleAgainstChord([&](double u) { return cubic.at(u); }, u0, u1, a, d).segment *
+                             glm::length(d);
+        EXPECT_LE(h, p * (1.0 + 1e-9)) << u0;
+        EXPECT_GE(h, truth * (1.0 - 1e-9)) << u0;
+        EXPECT_LE(h, truth * 1.02) << u0;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // 5. conicCertificate
 
 Conic quarterCircle() { return Conic({1, 0}, {1, 1}, {0, 1}, 1.0, std::sqrt(0.5), 1.0); }
