@@ -319,7 +319,6 @@ struct Vertex {
     double u = 0.0;
     Vec2 p{0.0};
     Vec2 d1{0.0}, d2{0.0};  // p' and p'' in u (polynomial segments only): the certificate's inputs
-    Vec2 d3{0.0};           // p''' in u (polynomial segments above cubics only)
 };
 
 namespace {
@@ -753,7 +752,8 @@ private:
             // not enough to show the projection rising).
             const std::size_t s = a.seg;
             const double len = std::sqrt(dd);
-            const double f = hermitePieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, a.d3, b.d1, b.d2, b.d3,
+            const double f = hermitePieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, thirdAt(s, a.u), b.d1, b.d2,
+                                                     thirdAt(s, b.u),
                                                      m_ends[s - m_begin].higher, (m_certify - m_prep->formError[s]) * len);
             if (!(f >= 0.0)) return certifyPieces(a, b, d, dd);
             out.f = f;
@@ -825,7 +825,8 @@ private:
                 if (count(s) <= 4) {
                     f = polynomialPieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d1b, d2b, ends.bounds, enough);
                 } else {
-                    const Vec2 d3a = s == a.seg ? a.d3 : ends.d3Start, d3b = s == b.seg ? b.d3 : ends.d3End;
+                    const Vec2 d3a = s == a.seg ? thirdAt(s, a.u) : ends.d3Start;
+                    const Vec2 d3b = s == b.seg ? thirdAt(s, b.u) : ends.d3End;
                     f = hermitePieceCertificate(d, len, ub - ua, fa, fb, d1a, d2a, d3a, d1b, d2b, d3b, ends.higher,
                                                 enough);
                     if (f < 0.0) {
@@ -834,9 +835,10 @@ private:
                         // have remainders 16 and 64 times smaller.
                         const Vertex m = make(s, 0.5 * (ua + ub));
                         const double fm = cross(d, m.p - a.p), half = 0.5 * (ub - ua);
-                        const double f1 = hermitePieceCertificate(d, len, half, fa, fm, d1a, d2a, d3a, m.d1, m.d2, m.d3,
+                        const Vec2 d3m = thirdAt(s, 0.5 * (ua + ub));
+                        const double f1 = hermitePieceCertificate(d, len, half, fa, fm, d1a, d2a, d3a, m.d1, m.d2, d3m,
                                                                   ends.higher, enough);
-                        const double f2 = hermitePieceCertificate(d, len, half, fm, fb, m.d1, m.d2, m.d3, d1b, d2b, d3b,
+                        const double f2 = hermitePieceCertificate(d, len, half, fm, fb, m.d1, m.d2, d3m, d1b, d2b, d3b,
                                                                   ends.higher, enough);
                         if (f1 >= 0.0 && f2 >= 0.0) f = f >= 0.0 ? std::min(f, std::max(f1, f2)) : std::max(f1, f2);
                     }
@@ -918,10 +920,9 @@ private:
                 v.d1 = (3.0 * c[3] * u + 2.0 * c[2]) * u + c[1];
                 v.d2 = 6.0 * c[3] * u + 2.0 * c[2];
             } else {
-                Vec2 p(0.0), d1(0.0), d2(0.0), d3(0.0);
-                for (std::size_t k = count(s); k-- > 0;)
-                    d3 = d3 * u + 3.0 * d2, d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
-                v.p = p, v.d1 = d1, v.d2 = d2, v.d3 = d3;
+                Vec2 p(0.0), d1(0.0), d2(0.0);
+                for (std::size_t k = count(s); k-- > 0;) d2 = d2 * u + 2.0 * d1, d1 = d1 * u + p, p = p * u + c[k];
+                v.p = p, v.d1 = d1, v.d2 = d2;
             }
             // The segment's ends exactly, so that consecutive segments meet.
             if (u == 0.0) v.p = project(ctrl(s)[0]);
@@ -930,6 +931,18 @@ private:
             v.p = pointOf(*m_prep, s, u, m_scratch.data());
         }
         return v;
+    }
+
+    // p''' at u of polynomial segment s, by Horner on its power form (only the certificate above
+    // cubics needs it, so vertices do not carry it).
+    Vec2 thirdAt(std::size_t s, double u) const {
+        const Vec2* c = m_prep->power.data() + m_prep->first[s];
+        Vec2 d3(0.0);
+        for (std::size_t k = count(s); k-- > 3;) {
+            const double kk = static_cast<double>(k);
+            d3 = d3 * u + (kk * (kk - 1.0) * (kk - 2.0)) * c[k];
+        }
+        return d3;
     }
 
     // The vertex `len` on from `from` (in the units of distance()), at most the run's end.
