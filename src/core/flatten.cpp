@@ -375,14 +375,16 @@ public:
         double before = HUGE_VAL;
         std::size_t beforeSeg = kNone;
         while (cur.seg != last.seg || cur.u < last.u) {
+            // The tight loops hand back the reach at the vertex where they stopped (else -1).
+            double known = -1.0;
             if (kind(cur.seg) == Kind::Cubic && count(cur.seg) == 4) {
-                if (Status ok = cubicStretch(cur, before, beforeSeg, target, out); !ok) return ok;
+                if (Status ok = cubicStretch(cur, before, beforeSeg, target, known, out); !ok) return ok;
             } else if (kind(cur.seg) == Kind::Conic && count(cur.seg) == 3) {
-                if (Status ok = conicStretch(cur, before, beforeSeg, target, out); !ok) return ok;
+                if (Status ok = conicStretch(cur, before, beforeSeg, target, known, out); !ok) return ok;
             }
             // The next end from the parabola estimate here, extrapolated by how it changed over
             // the last chord, then certified. The estimate only places: the proofs decide.
-            const double here = reachAt(cur);
+            const double here = known >= 0.0 ? known : reachAt(cur);
             const Vertex end = nextEnd(cur, here, beforeSeg == cur.seg ? before : HUGE_VAL, last);
             before = here, beforeSeg = cur.seg;
             const bool lastChord = end.seg == last.seg && end.u >= last.u;
@@ -448,7 +450,9 @@ public:
     // general loop (certify's one-cubic case, rescale); it returns, changing nothing, at the
     // first chord that needs more (one that reaches the segment's end, is not certified here
     // or no rescaled trial proves), and the general loop takes that one.
-    Status cubicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, Polyline& out) {
+    // known: the reach at cur when it returns (reachAt's value), or left as it is.
+    Status cubicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, double& known,
+                        Polyline& out) {
         const std::size_t s = cur.seg;
         const Vec2* c = m_prep->power.data() + m_prep->first[s];
         const Vec2 c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
@@ -460,6 +464,7 @@ public:
         const double hi = window.hi, lo = window.lo;
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
+            known = here;
             const double r = extrapolated(here, beforeSeg == s ? before : HUGE_VAL);
             double u = cur.u + r;
             if (!(u < 1.0)) return Ok{};
@@ -512,7 +517,8 @@ public:
 
     // The same for one conic segment (rational quadratic, homogeneous power form h[0..3)):
     // the reach from the homogeneous jet and the one-conic certificate, compared in squares.
-    Status conicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, Polyline& out) {
+    Status conicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, double& known,
+                        Polyline& out) {
         const std::size_t s = cur.seg;
         const Vec3* h = m_prep->closed[s].h;
         const Vec3 h0 = h[0], h1 = h[1], h2 = h[2];
@@ -529,6 +535,7 @@ public:
         Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
         for (;;) {
             const double here = reach(H, D1);
+            known = here;
             const double r = extrapolated(here, beforeSeg == s ? before : HUGE_VAL);
             const double u0 = cur.u, u1 = cur.u + r;
             if (!(u1 < 1.0)) return Ok{};
@@ -705,6 +712,12 @@ private:
             return;
         }
         e.higher = higherDerivativeBounds(ctrl(s), n);
+        // p''' = sum over k >= 3 of k (k - 1)(k - 2) c_k u^(k - 3), for thirdAt.
+        if (m_third.size() < m_prep->power.size()) m_third.resize(m_prep->power.size());
+        for (std::size_t k = 3; k < n; ++k) {
+            const double kk = static_cast<double>(k);
+            m_third[m_prep->first[s] + k] = kk * (kk - 1.0) * (kk - 2.0) * c[k];
+        }
     }
 
     // The cheap certificate (flatten_certificate.h) of the chord a -> b: Proven or Failed with
@@ -752,9 +765,9 @@ private:
             // not enough to show the projection rising).
             const std::size_t s = a.seg;
             const double len = std::sqrt(dd);
-            const double f = hermitePieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, thirdAt(s, a.u), b.d1, b.d2,
-                                                     thirdAt(s, b.u),
-                                                     m_ends[s - m_begin].higher, (m_certify - m_prep->formError[s]) * len);
+            const double enough = (m_certify - m_prep->formError[s]) * len;
+            const double f = hermitePieceCertificate(d, len, b.u - a.u, 0.0, 0.0, a.d1, a.d2, thirdAt(s, a.u), b.d1,
+                                                     b.d2, thirdAt(s, b.u), m_ends[s - m_begin].higher, enough);
             if (!(f >= 0.0)) return certifyPieces(a, b, d, dd);
             out.f = f;
             out.dd = dd;
@@ -933,15 +946,12 @@ private:
         return v;
     }
 
-    // p''' at u of polynomial segment s, by Horner on its power form (only the certificate above
-    // cubics needs it, so vertices do not carry it).
+    // p''' at u of polynomial segment s above cubic, by Horner on its power form (only the
+    // certificate above cubics needs it, so vertices do not carry it).
     Vec2 thirdAt(std::size_t s, double u) const {
-        const Vec2* c = m_prep->power.data() + m_prep->first[s];
+        const Vec2* t = m_third.data() + m_prep->first[s];
         Vec2 d3(0.0);
-        for (std::size_t k = count(s); k-- > 3;) {
-            const double kk = static_cast<double>(k);
-            d3 = d3 * u + (kk * (kk - 1.0) * (kk - 2.0)) * c[k];
-        }
+        for (std::size_t k = count(s); k-- > 3;) d3 = d3 * u + t[k];
         return d3;
     }
 
@@ -1167,6 +1177,7 @@ private:
     FlattenOptions m_options;
     std::size_t m_begin = 0, m_end = 0;  // the run's segments
     std::vector<SegmentEnds> m_ends;  // per segment of the run
+    std::vector<Vec2> m_third;         // p''' power coefficients above cubics, laid out as power
     double m_chords = 0.0;
     // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).
     std::size_t m_taylorSeg = kNone;
