@@ -208,7 +208,8 @@ inline double hermitePieceCertificate(Vec2 d, double len, double du, double fa, 
     if (!(q > 0.0)) return -1.0;
     const double a = du2 * cross(d, d2a), b = du2 * cross(d, d2b);
     const double a1 = du2 * du * cross(d, d3a), b1 = du2 * du * cross(d, d3b);
-    const double alpha = std::abs(a1 - (b - a)), beta = std::abs((b - a) - b1);
+    const double al = a1 - (b - a), be = (b - a) - b1;  // alpha and beta above, signed
+    const double alpha = std::abs(al), beta = std::abs(be);
     const double correction = std::min((alpha + beta) * kHermiteCorrectionArc, std::max(alpha, beta) * (5.0 / 192.0));
     const double remainder = du4 * du2 * (1.0 / 3072.0) * len * bounds.sixth;
     const double P = std::abs(fa), Q = std::abs(fb);
@@ -216,7 +217,6 @@ inline double hermitePieceCertificate(Vec2 d, double len, double du, double fa, 
     if (quick <= enough) return quick;
     // Tighter: f with f'' = H itself at v = j/8 (the end values' line plus the tabled parts),
     // and between samples at most (1/8)^2 / 8 max|H| more.
-    const double al = a1 - (b - a), be = (b - a) - b1;
     double most = std::max(P, Q);
     for (int j = 0; j < 7; ++j) {
         const double v = (j + 1) / 8.0;
