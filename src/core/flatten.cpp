@@ -697,13 +697,11 @@ private:
         // p^(m)(0) = m! c_m and p^(m)(1) = sum over k of k!/(k - m)! c_k.
         e.d1Start = c[1];
         e.d2Start = n > 2 ? 2.0 * c[2] : Vec2(0.0);
-        e.d3Start = n > 3 ? 6.0 * c[3] : Vec2(0.0);
-        e.d1End = e.d2End = e.d3End = Vec2(0.0);
+        e.d1End = e.d2End = Vec2(0.0);
         for (std::size_t k = 1; k < n; ++k) {
             const double kk = static_cast<double>(k);
             e.d1End += kk * c[k];
             e.d2End += kk * (kk - 1.0) * c[k];
-            e.d3End += kk * (kk - 1.0) * (kk - 2.0) * c[k];
         }
         e.reachStart = reachOf(e.d1Start, e.d2Start);
         e.reachEnd = reachOf(e.d1End, e.d2End);
@@ -718,6 +716,8 @@ private:
             const double kk = static_cast<double>(k);
             m_third[m_prep->first[s] + k] = kk * (kk - 1.0) * (kk - 2.0) * c[k];
         }
+        e.d3Start = thirdAt(s, 0.0);
+        e.d3End = thirdAt(s, 1.0);
     }
 
     // The cheap certificate (flatten_certificate.h) of the chord a -> b: Proven or Failed with
