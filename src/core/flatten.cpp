@@ -7,6 +7,10 @@
 #include "core/flatten_internal.h"
 #include "core/number_format.h"
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -323,6 +327,15 @@ struct Vertex {
 
 namespace {
 
+// 1 / sqrt(x) to about 12 bits (relative error below 1.5 * 2^-12): inf at 0, 0 at inf.
+inline float approxRsqrt(float x) {
+#if defined(__SSE__)
+    return _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x)));
+#else
+    return 1.0f / std::sqrt(x);
+#endif
+}
+
 /// The deviation of a whole chord: the largest over its pieces.
 struct ChordDeviation {
     double estimate = 0.0;  ///< what placement goes by (exact where the pieces are closed forms)
@@ -365,6 +378,7 @@ public:
         m_taylorSeg = kNone;
         const double target = m_eps * m_options.placementFraction;
         m_aim8 = 8.0 * target * kStepFraction;
+        m_sqrtAim8 = std::sqrt(static_cast<float>(m_aim8));
         // Kept between runs and overwritten (each field: fillEnds), not cleared and re-made.
         if (m_ends.size() < se - sb) m_ends.resize(se - sb);
         for (std::size_t s = sb; s < se; ++s) fillEnds(s, m_ends[s - sb]);
@@ -569,12 +583,15 @@ public:
     double reachOf(Vec2 d1, Vec2 d2) const { return reachFrom(glm::dot(d1, d1), std::abs(cross(d1, d2)), 1.0); }
 
     // sqrt(8 aim k sqrt(a) / b): the reach from a = |p'|^2 and b = |p' x p''| (k = 1), or their
-    // homogeneous forms (see reachAt). In single precision: this is on the path from one
-    // chord's end to the next one's, where float's square roots and division are faster, and a
-    // placement needs no more digits; double only beyond float's range.
+    // homogeneous forms (see reachAt). This is on the path from one chord's end to the next
+    // one's, and a placement needs few digits (the certificate decides), so it is written as
+    // sqrt(8 aim) / sqrt(b k^-1 / sqrt(a)) with the processor's approximate reciprocal square
+    // roots (about 12 bits): a quarter of the latency of two square roots and a division.
+    // Double only where float's range or the approximation gives out.
     double reachFrom(double a, double b, double k) const {
-        const float r2 = static_cast<float>(m_aim8 * k) * std::sqrt(static_cast<float>(a)) / static_cast<float>(b);
-        if (r2 < HUGE_VALF && r2 > 0.0f) return static_cast<double>(std::sqrt(r2));
+        const float x = approxRsqrt(static_cast<float>(a)) * static_cast<float>(b / k);
+        const float r = m_sqrtAim8 * approxRsqrt(x);
+        if (r < HUGE_VALF && r > 0.0f) return static_cast<double>(r);
         const double wide = m_aim8 * k * std::sqrt(a) / b;
         return wide < HUGE_VAL ? std::sqrt(wide) : HUGE_VAL;
     }
@@ -1174,6 +1191,7 @@ private:
     double m_eps = 1.0;
     double m_certify = 1.0;
     double m_aim8 = 8.0;  // 8 times the deviation a chord is placed for (reachOf)
+    float m_sqrtAim8 = 2.828427f;
     FlattenOptions m_options;
     std::size_t m_begin = 0, m_end = 0;  // the run's segments
     std::vector<SegmentEnds> m_ends;  // per segment of the run
