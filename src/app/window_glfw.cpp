@@ -5,6 +5,7 @@
 #include "app/glfw_input.h"
 
 #include "io/autosave.h"
+#include "io/recent_files.h"
 #include "ui/editor.h"
 #include "ui/frame.h"
 #include "ui/imgui_setup.h"
@@ -83,6 +84,8 @@ int runWindow(const WindowOptions& options) {
     int exitCode = 0;
     {
         ui::Editor editor;
+        if (auto status = editor.keepRecentFilesIn(io::recentFilesPath()); !status)
+            std::fprintf(stderr, "curvedit: recent files: %s\n", status.error().message.c_str());
         if (options.file) {
             if (auto status = editor.openFile(*options.file); !status) {
                 std::fprintf(stderr, "curvedit: %s\n", status.error().message.c_str());

@@ -20,8 +20,9 @@
 //     (derivatives in u), so it may reach du = sqrt(f eps / G), f = placementFraction * 0.97.
 //     That reach is extrapolated to the chord's middle from how it changed over the last
 //     chord; a chord that runs past its segment's end spends the rest of its share in the
-//     next segments by their end reaches. No table: the estimate costs a square root, a
-//     division and a square root per chord, and it only places (the proofs do not trust it).
+//     next segments by their end reaches. No table: the estimate costs two approximate
+//     reciprocal square roots per chord (12 bits are plenty to place by), and it only places
+//     (the proofs do not trust it).
 //     Chords inside one cubic or one conic segment, nearly all of them at fine tolerances,
 //     are placed and certified (step 3) in a tight loop over that segment's constants.
 //  3. Certify each chord as it comes. The certificate (flatten_certificate.h) bounds a chord's

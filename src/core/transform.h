@@ -1,5 +1,7 @@
 // Affine maps of curves: transforming the controls is transforming the curve (the lecture's
-// affine invariance), because point bases sum to 1 and tangent bases sum to 0.
+// affine invariance), because the bases that weight points sum to 1, so an offset added to
+// every point comes through once. Tangents (Hermite's) are vectors and take no offset: their
+// bases need not sum to anything (Hermite's two sum to t (1 - t)(1 - 2t), not 0).
 //
 // An affine map sends a point p to A p + b (A a 2x2 matrix, b an offset) and a vector v (a
 // difference of points: a Hermite tangent, a derivative) to A v only. So

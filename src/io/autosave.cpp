@@ -85,15 +85,8 @@ core::Status writeRecovery(const model::Document& doc, const std::optional<fs::p
     const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
     extra[kMetaKey] = {{"document", document ? json(absoluteOf(*document).string()) : json(nullptr)}, {"savedAt", seconds}};
     copy.extraJson = extra.dump(-1, ' ', false, json::error_handler_t::replace);
-    if (recoveryPath.has_parent_path()) {
-        std::error_code ec;
-        const fs::path folder = recoveryPath.parent_path();
-        if (!fs::exists(folder, ec)) {
-            fs::create_directories(folder, ec);
-            if (ec) return core::makeError("cannot write recovery file " + recoveryPath.string() + ": creating " + folder.string() + ": " + ec.message());
-            fs::permissions(folder, fs::perms::owner_all, ec);
-        }
-    }
+    if (auto folder = ensurePrivateFolderFor(recoveryPath); !folder)
+        return core::makeError("cannot write recovery file " + recoveryPath.string() + ": " + folder.error().message);
     return saveDocument(copy, recoveryPath);
 }
 

@@ -161,4 +161,15 @@ core::Status writeFileAtomically(const fs::path& requested, std::string_view con
     return core::Ok{};
 }
 
+core::Status ensurePrivateFolderFor(const std::filesystem::path& file) {
+    if (!file.has_parent_path()) return core::Ok{};
+    std::error_code ec;
+    const std::filesystem::path folder = file.parent_path();
+    if (std::filesystem::exists(folder, ec)) return core::Ok{};
+    std::filesystem::create_directories(folder, ec);
+    if (ec) return core::makeError("creating " + folder.string() + ": " + ec.message());
+    std::filesystem::permissions(folder, std::filesystem::perms::owner_all, ec);
+    return core::Ok{};
+}
+
 }  // namespace curvedit::io

@@ -24,6 +24,11 @@ core::Result<std::string> readFileLimited(const std::filesystem::path& path, std
 /// "cannot save /a/b.json: No space left on device (writing /a/.b.json.tmp-3f9c2a); the old file is unchanged".
 core::Status writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
+/// Makes sure the folder that will hold `file` exists: if missing it is created with its parents,
+/// readable by the owner only (0700: state files name a user's documents). A failure says
+/// "creating <folder>: <reason>", for the caller to put after what it could not write.
+core::Status ensurePrivateFolderFor(const std::filesystem::path& file);
+
 /// "12 bytes", "3.5 MiB": sizes in messages.
 std::string formatSize(std::uintmax_t bytes);
 

@@ -12,6 +12,7 @@
 #include "io/autosave.h"
 #include "io/json_format.h"
 #include "io/png_writer.h"
+#include "io/recent_files.h"
 #include "io/svg_export.h"
 #include "io/svg_import.h"
 #include "render/offscreen.h"
@@ -36,7 +37,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::size_t kMaxRecent = 8;
 constexpr double kFitMarginPixels = 48.0;
 
 }  // namespace
@@ -163,7 +163,27 @@ void Editor::addRecent(const fs::path& path) {
     const std::string p = (ec ? path : absolute).string();
     m_recent.erase(std::remove(m_recent.begin(), m_recent.end(), p), m_recent.end());
     m_recent.insert(m_recent.begin(), p);
-    if (m_recent.size() > kMaxRecent) m_recent.resize(kMaxRecent);
+    if (m_recent.size() > io::kMaxRecentFiles) m_recent.resize(io::kMaxRecentFiles);
+    storeRecent();
+}
+
+core::Status Editor::keepRecentFilesIn(const fs::path& file) {
+    m_recentStore = file;
+    auto list = io::readRecentFiles(file);
+    if (!list) {
+        message("recent files: " + list.error().message, true);
+        return list.error();
+    }
+    // Files opened before this call (none in the app) stay newest.
+    for (const std::string& p : *list)
+        if (std::find(m_recent.begin(), m_recent.end(), p) == m_recent.end() && m_recent.size() < io::kMaxRecentFiles)
+            m_recent.push_back(p);
+    return core::Ok{};
+}
+
+void Editor::storeRecent() {
+    if (!m_recentStore) return;
+    if (auto status = io::writeRecentFiles(*m_recentStore, m_recent); !status) message(status.error().message, true);
 }
 
 std::string Editor::windowTitle() const {
@@ -330,7 +350,12 @@ void Editor::runPending(Pending pending, int argument) {
         case Pending::OpenRecent:
             if (argument >= 0 && static_cast<std::size_t>(argument) < m_recent.size()) {
                 const fs::path path = m_recent[static_cast<std::size_t>(argument)];
-                openFile(path);
+                std::error_code ec;
+                if (!openFile(path) && !fs::exists(path, ec)) {
+                    // Gone (moved, deleted): the message says so, and the entry goes.
+                    m_recent.erase(m_recent.begin() + argument);
+                    storeRecent();
+                }
             }
             break;
     }

@@ -82,6 +82,13 @@ public:
     /// Autosave and recovery offers (on by default). `curvedit render` turns them off: a
     /// picture must not depend on, or leave, recovery files.
     void setRecoveryEnabled(bool enabled) { m_recoveryEnabled = enabled; }
+    /// Keeps File > Open Recent in `file` between sessions (the app: io::recentFilesPath()):
+    /// reads it now and rewrites it whenever the list changes. A broken file is reported (the
+    /// returned error, and the status bar) and the list starts empty. Without this call the list
+    /// lasts as long as the editor: `curvedit render` and most tests leave no trace.
+    core::Status keepRecentFilesIn(const std::filesystem::path& file);
+    /// File > Open Recent's entries, newest first (absolute paths).
+    const std::vector<std::string>& recentFiles() const { return m_recent; }
     /// At a start without a file: offers the newest recovered untitled document, if any.
     void offerUntitledRecovery();
     /// The recovery file offered in the "Recover" dialog, if one is being offered.
@@ -156,6 +163,7 @@ private:
     void openDialog(Dialog dialog);
     void fileChosen(Dialog dialog, const std::filesystem::path& path);
     void addRecent(const std::filesystem::path& path);
+    void storeRecent();
     void setDocument(model::Document doc, std::optional<std::filesystem::path> path);
 
     model::Editor m_model;
@@ -188,6 +196,7 @@ private:
     static constexpr double kAutosaveInterval = 1.0;  // seconds: at most one autosave per interval
     double m_sinceAutosave = 0.0;  // seconds of ImGui time since the last autosave
     std::vector<std::string> m_recent;
+    std::optional<std::filesystem::path> m_recentStore;  // where m_recent is kept, if anywhere
     std::string m_message;
     bool m_messageIsError = false;
 };

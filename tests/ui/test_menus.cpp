@@ -1,4 +1,5 @@
 // Menus, shortcuts, undo and the whole editor's pixels, driven by the mouse through ImGui's IO.
+#include "io/recent_files.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
 #include "ui/support_driver.h"
@@ -8,6 +9,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <sstream>
 
 namespace curvedit::testing {
 namespace {
@@ -206,6 +208,120 @@ TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {
     ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
     d.frames(1);
     EXPECT_EQ(d.editor().locator().find("File dialog/OK"), std::nullopt);
+}
+
+// Types over the file dialog's path field, one character per frame as a keyboard would.
+void typePath(UiDriver& d, const std::string& path) {
+    ASSERT_TRUE(d.clickItem("File dialog/Path"));
+    d.tap(ui::key::A, true);
+    for (char c : path) {
+        ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
+        d.frames(1);
+    }
+}
+
+std::string readText(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+// The File menu's round trip as a person makes it: Save As, Export SVG and Export PNG through
+// the file dialog, then in a later session File > Open Recent brings the document back, and an
+// entry whose file is gone says so and leaves the list.
+TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_file_menu";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path recent = dir / "state" / "recent.json";
+    const fs::path doc = fs::absolute(dir / "wave.json");
+    {
+        UiDriver d;
+        ASSERT_TRUE(d.ok()) << d.error();
+        ASSERT_TRUE(d.editor().keepRecentFilesIn(recent).ok());
+        d.load(sampleDocument());
+        d.moveTo(kAway);
+        d.frames(2);
+
+        ASSERT_TRUE(d.chooseMenu("File/Save As..."));
+        typePath(d, doc.string());
+        d.tap(ui::key::Enter);
+        d.frames(2);
+        EXPECT_FALSE(d.editor().locator().find("File dialog/OK")) << d.editor().fileDialog().error();
+        ASSERT_TRUE(fs::exists(doc));
+        EXPECT_FALSE(d.model().isDirty());
+        EXPECT_EQ(d.editor().windowTitle(), "wave.json - curvedit");
+        ASSERT_FALSE(d.editor().recentFiles().empty());
+        EXPECT_EQ(d.editor().recentFiles().front(), doc.string());
+        auto stored = io::readRecentFiles(recent);
+        ASSERT_TRUE(stored.ok()) << stored.error().message;
+        EXPECT_EQ(*stored, d.editor().recentFiles()) << "kept on disk as it changes";
+
+        // The export dialogs start at the document's name with their own extension: OK takes it.
+        ASSERT_TRUE(d.chooseMenu("File/Export SVG..."));
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));
+        d.frames(2);
+        const std::string svg = readText(dir / "wave.svg");
+        EXPECT_NE(svg.find("<svg"), std::string::npos);
+        EXPECT_EQ(occurrences(svg, "<path"), 2u) << "one path per curve:\n" << svg;
+
+        ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));
+        d.frames(2);
+        render::Image png;
+        ASSERT_TRUE(readPng((dir / "wave.png").string(), png));
+        auto canvas = d.editor().renderCanvasImage();
+        ASSERT_TRUE(canvas.ok()) << canvas.error().message;
+        EXPECT_EQ(png.width, static_cast<int>(d.editor().canvasRect().size().x));
+        EXPECT_EQ(png.height, static_cast<int>(d.editor().canvasRect().size().y));
+        EXPECT_EQ(compareImages(*canvas, png, 0).pixelsOver, 0u) << "the file holds the canvas as drawn";
+        EXPECT_EQ(d.editor().statusMessage(), "exported wave.png");
+    }
+    {
+        // A later session: an empty editor that keeps its list in the same place.
+        UiDriver d;
+        ASSERT_TRUE(d.ok()) << d.error();
+        ASSERT_TRUE(d.editor().keepRecentFilesIn(recent).ok());
+        d.load(model::Document{});
+        d.frames(2);
+        ASSERT_EQ(d.model().curveCount(), 0u);
+        const std::string item = "File/Open Recent/" + doc.string();
+        ASSERT_TRUE(d.clickItem("File"));
+        d.frames(1);
+        ASSERT_TRUE(d.editor().locator().find("File/Open Recent"));
+        const ImVec2 sub = d.editor().locator().find("File/Open Recent")->center();
+        d.moveTo({sub.x, sub.y});  // a submenu opens on hover
+        d.frames(2);
+        ASSERT_TRUE(d.clickItem(item));
+        d.frames(2);
+        ASSERT_EQ(d.model().curveCount(), 2u);
+        EXPECT_EQ(d.model().entry(1).spec.type, CurveType::CatmullRom);
+        EXPECT_EQ(d.editor().windowTitle(), "wave.json - curvedit");
+
+        // The file goes away; choosing it again explains, keeps the document and drops the entry.
+        fs::remove(doc);
+        ASSERT_TRUE(d.clickItem("File"));
+        d.frames(1);
+        d.moveTo({sub.x, sub.y});
+        d.frames(2);
+        ASSERT_TRUE(d.clickItem(item));
+        d.frames(2);
+        EXPECT_NE(d.editor().statusMessage().find("wave.json"), std::string::npos) << d.editor().statusMessage();
+        EXPECT_TRUE(d.editor().statusIsError());
+        EXPECT_EQ(d.model().curveCount(), 2u) << "the open document is kept";
+        EXPECT_TRUE(d.editor().recentFiles().empty());
+        auto stored = io::readRecentFiles(recent);
+        ASSERT_TRUE(stored.ok());
+        EXPECT_TRUE(stored->empty());
+    }
 }
 
 TEST(EditorPictures, WholeEditorAtHiDpiScaleTwo) {
