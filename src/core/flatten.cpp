@@ -330,7 +330,8 @@ namespace {
 // 1 / sqrt(x) to about 12 bits (relative error below 1.5 * 2^-12): inf at 0, 0 at inf.
 inline float approxRsqrt(float x) {
 #if defined(__SSE__)
-    return _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x)));
+    // Broadcast rather than _mm_set_ss: no detour through a general register to zero the rest.
+    return _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ps1(x)));
 #else
     return 1.0f / std::sqrt(x);
 #endif
