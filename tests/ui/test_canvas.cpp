@@ -20,6 +20,21 @@ Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
 // Where the pointer rests for screenshots: outside the window, so nothing is hovered.
 const Vec2 kAway{-500, -500};
 
+// The part of a screenshot inside r (ImGui units are pixels: the driver's scale is 1), to compare
+// two pictures where they should agree: the status bar's message and cursor position change
+// with nearly every action.
+render::Image cropped(const render::Image& image, ui::Rect r) {
+    const int x0 = static_cast<int>(r.min.x), y0 = static_cast<int>(r.min.y);
+    const int w = static_cast<int>(r.max.x) - x0, h = static_cast<int>(r.max.y) - y0;
+    render::Image out{w, h, {}};
+    out.rgba.reserve(static_cast<std::size_t>(w) * h * 4);
+    for (int y = y0; y < y0 + h; ++y) {
+        const std::uint8_t* row = image.pixel(x0, y);
+        out.rgba.insert(out.rgba.end(), row, row + static_cast<std::size_t>(w) * 4);
+    }
+    return out;
+}
+
 class CanvasTest : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -100,8 +115,21 @@ TEST_F(CanvasTest, HoverHighlightsThePointWithinTheHitRadiusAtAnyZoom) {
         d.moveTo(p + Vec2(5, 3));  // 5.8 px away: inside the 8 px radius
         ASSERT_TRUE(d.editor().canvas().hovered()) << "zoom " << d.editor().camera().zoom;
         EXPECT_EQ(d.editor().canvas().hovered()->control, pointRef(3));
+        const render::Image hovered = d.capture();
         d.moveTo(p + Vec2(9, 0));  // 9 px away: outside
         EXPECT_FALSE(d.editor().canvas().hovered() && d.editor().canvas().hovered()->control == pointRef(3));
+        if (notches == 0.0f) {
+            // The pointer stays on the canvas here on purpose: the highlight is what is shown.
+            EXPECT_TRUE(matchesGolden("ui", "hover_point3", hovered));
+            // The highlight is visible, and it is all that changes: the point's marker grows and
+            // turns white, nothing else above the status bar (where the cursor position is shown).
+            const ui::Rect aboveStatusBar{{0, 0}, {static_cast<double>(hovered.width), d.editor().canvasRect().max.y}};
+            const ImageDifference highlight =
+                compareImages(cropped(d.capture(), aboveStatusBar), cropped(hovered, aboveStatusBar));
+            EXPECT_GT(highlight.pixelsOver, 0u) << "the hovered point looks different";
+            // A 12 px marker covers some 113 pixels; 133 differ on llvmpipe, with the antialiased rim.
+            EXPECT_LT(highlight.pixelsOver, 300u) << "only around the one marker";
+        }
     }
 }
 
@@ -242,6 +270,7 @@ TEST_F(CanvasTest, ARubberBandOnEmptyCanvasSelectsThePointsInsideIt) {
 
 TEST_F(CanvasTest, CtrlClickAppendsAndDeleteRemoves) {
     const std::size_t count = d.model().entry(0).spec.points.size();
+    const render::Image before = d.capture();  // the pointer has not entered the window yet
     const Vec2 at{600, 150};
     d.keyDown(ui::key::LeftControl);
     d.click(at);
@@ -251,10 +280,24 @@ TEST_F(CanvasTest, CtrlClickAppendsAndDeleteRemoves) {
     const Vec2 expected = d.editor().camera().screenToWorld(at);
     EXPECT_NEAR(appended.x, expected.x, 1e-9);
     EXPECT_NEAR(appended.y, expected.y, 1e-9);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("ui", "append_point", d.capture()));
 
     d.click(rounded(d.screenOf(0, pointRef(count))));
     d.tap(ui::key::Delete);
     EXPECT_EQ(d.model().entry(0).spec.points.size(), count);
+    d.moveTo(kAway);
+    d.frames(2);
+    const render::Image deleted = d.capture();
+    EXPECT_TRUE(matchesGolden("ui", "delete_point", deleted));
+    // The canvas is as it was before the append, exactly: Delete leaves the arch selected as a
+    // whole curve, which is how the test began. Outside it, the status bar says "deleted" and the
+    // Inspector's title bar is drawn inactive, as ImGui unfocuses its windows on a click in the
+    // void (the canvas); neither is about the document, so only the canvas is compared.
+    const ui::Rect canvas = d.editor().canvasRect();
+    const ImageDifference diff = compareImages(cropped(before, canvas), cropped(deleted, canvas), 0);
+    EXPECT_EQ(diff.pixelsOver, 0u) << "largest delta " << diff.largestDelta;
 }
 
 TEST_F(CanvasTest, ShiftSnapsTheDraggedPointToTheGrid) {
@@ -268,6 +311,11 @@ TEST_F(CanvasTest, ShiftSnapsTheDraggedPointToTheGrid) {
     EXPECT_NEAR(std::remainder(p.x, step), 0.0, 1e-9 * step) << p.x << " on a grid of " << step;
     EXPECT_NEAR(std::remainder(p.y, step), 0.0, 1e-9 * step) << p.y;
     EXPECT_NE(p, (Vec2{300, 200}));
+    // The grid is on by default (ViewOptions) and its minor lines are the snapping step.
+    ASSERT_TRUE(d.editor().viewOptions().grid);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("ui", "snap_drag", d.capture()));
 }
 
 TEST_F(CanvasTest, MiddleDragAndSpaceDragPan) {
@@ -276,6 +324,9 @@ TEST_F(CanvasTest, MiddleDragAndSpaceDragPan) {
     d.drag({300, 300}, {350, 280}, 5, 2);
     EXPECT_NEAR(d.editor().camera().center.x, centre.x - 50.0 / zoom, 1e-9);
     EXPECT_NEAR(d.editor().camera().center.y, centre.y - 20.0 / zoom, 1e-9);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_TRUE(matchesGolden("ui", "pan_middle", d.capture()));
     const Vec2 after = d.editor().camera().center;
     d.keyDown(ui::key::Space);
     d.drag({300, 300}, {280, 300}, 4);
