@@ -327,6 +327,15 @@ struct Vertex {
 
 namespace {
 
+// 1 / x to about 12 bits (relative error below 1.5 * 2^-12).
+inline float approxRcp(float x) {
+#if defined(__SSE__)
+    return _mm_cvtss_f32(_mm_rcp_ss(_mm_set_ps1(x)));
+#else
+    return 1.0f / x;
+#endif
+}
+
 // 1 / sqrt(x) to about 12 bits (relative error below 1.5 * 2^-12): inf at 0, 0 at inf.
 inline float approxRsqrt(float x) {
 #if defined(__SSE__)
@@ -542,10 +551,12 @@ public:
         if (!window.usable) return Ok{};
         const double hi = window.hi, lo = window.lo;
         const double convex = std::max(0.0, h2.z) * 0.25;  // w's dip below its chord: convex du^2
+        // r^2 = 8 aim W |H' W - H W'| / |det(H, H', H'')| (see reachAt), where for a quadratic H
+        // the determinant is the constant 2 det(h0, h1, h2) (the terms with h2 twice vanish).
+        const double det = std::abs(2.0 * glm::dot(h0, glm::cross(h1, h2)));
         auto reach = [&](const Vec3& H, const Vec3& D1) {
-            // r^2 = 8 aim W |H' W - H W'| / |det(H, H', H'')|, H'' = 2 h2 (see reachAt).
             const Vec2 q = Vec2(D1) * H.z - Vec2(H) * D1.z;
-            return reachFrom(glm::dot(q, q), std::abs(glm::dot(H, glm::cross(D1, 2.0 * h2))), H.z);
+            return reachFrom(glm::dot(q, q), det, H.z);
         };
         Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
         for (;;) {
@@ -581,16 +592,19 @@ public:
     // The reach of the parabola estimate from p' and p'' in u: the parameter length du over
     // which a chord deviates by the aim, G du^2 = aim with G = |p' x p''| / (8 |p'|), so
     // du = sqrt(8 aim |p'| / |p' x p''|). HUGE_VAL where the curve is straight (or stops).
-    double reachOf(Vec2 d1, Vec2 d2) const { return reachFrom(glm::dot(d1, d1), std::abs(cross(d1, d2)), 1.0); }
+    double reachOf(Vec2 d1, Vec2 d2) const { return reachFrom(glm::dot(d1, d1), std::abs(cross(d1, d2))); }
 
     // sqrt(8 aim k sqrt(a) / b): the reach from a = |p'|^2 and b = |p' x p''| (k = 1), or their
     // homogeneous forms (see reachAt). This is on the path from one chord's end to the next
     // one's, and a placement needs few digits (the certificate decides), so it is written as
-    // sqrt(8 aim) / sqrt(b k^-1 / sqrt(a)) with the processor's approximate reciprocal square
-    // roots (about 12 bits): a quarter of the latency of two square roots and a division.
-    // Double only where float's range or the approximation gives out.
+    // sqrt(8 aim) / sqrt(b / (k sqrt(a))) with the processor's approximate reciprocal square
+    // roots and reciprocal (about 12 bits): a quarter of the latency of two square roots and a
+    // division. Double only where float's range or the approximation gives out.
+    double reachFrom(double a, double b) const { return reachFromRatio(approxRsqrt(static_cast<float>(a)) * static_cast<float>(b), a, b, 1.0); }
     double reachFrom(double a, double b, double k) const {
-        const float x = approxRsqrt(static_cast<float>(a)) * static_cast<float>(b / k);
+        return reachFromRatio(approxRsqrt(static_cast<float>(a)) * static_cast<float>(b) * approxRcp(static_cast<float>(k)), a, b, k);
+    }
+    double reachFromRatio(float x, double a, double b, double k) const {
         const float r = m_sqrtAim8 * approxRsqrt(x);
         if (r < HUGE_VALF && r > 0.0f) return static_cast<double>(r);
         const double wide = m_aim8 * k * std::sqrt(a) / b;
