@@ -486,10 +486,12 @@ public:
         const Window window = windowOf(s, target);
         if (!window.usable) return Ok{};
         const double hi = window.hi, lo = window.lo;
+        // The reaches at the last two chord starts (HUGE_VAL: none yet in this segment).
+        double older = HUGE_VAL, old = beforeSeg == s ? before : HUGE_VAL;
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
             known = here;
-            const double r = extrapolated(here, beforeSeg == s ? before : HUGE_VAL);
+            const double r = older < HUGE_VAL && old < HUGE_VAL ? ahead(old, older) : extrapolated(here, old);
             double u = cur.u + r;
             if (!(u < 1.0)) return Ok{};
             // The trial end at u with certify's one-cubic certificate; outside the window, its
@@ -535,8 +537,17 @@ public:
             out.points.push_back(p);
             out.params.push_back(t0 + u * dt);
             before = here, beforeSeg = s;
+            older = old, old = here;
             cur.u = u, cur.p = p, cur.d1 = d1, cur.d2 = d2;
         }
+    }
+
+    // The reach at the middle of the next chord from the reaches at the last two chord starts,
+    // `last` and `older`, not at this one: extrapolated linearly 1.5 chords on. Then the next
+    // chord's end does not wait for this vertex's evaluation and estimate, only the one before
+    // (the chain between chords is two chords long), and the processor overlaps them.
+    static double ahead(double last, double older) {
+        return std::clamp(2.5 * last - 1.5 * older, 0.5 * last, 2.0 * last);
     }
 
     // The same for one conic segment (rational quadratic, homogeneous power form h[0..3)):
@@ -559,10 +570,11 @@ public:
             return reachFrom(glm::dot(q, q), det, H.z);
         };
         Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
+        double older = HUGE_VAL, old = beforeSeg == s ? before : HUGE_VAL;  // as in cubicStretch
         for (;;) {
             const double here = reach(H, D1);
             known = here;
-            const double r = extrapolated(here, beforeSeg == s ? before : HUGE_VAL);
+            const double r = older < HUGE_VAL && old < HUGE_VAL ? ahead(old, older) : extrapolated(here, old);
             const double u0 = cur.u, u1 = cur.u + r;
             if (!(u1 < 1.0)) return Ok{};
             const Vec3 H1 = (h2 * u1 + h1) * u1 + h0;
@@ -584,6 +596,7 @@ public:
             out.points.push_back(p);
             out.params.push_back(t0 + u1 * dt);
             before = here, beforeSeg = s;
+            older = old, old = here;
             cur.u = u1, cur.p = p;
             H = H1, D1 = 2.0 * h2 * u1 + h1;
         }
