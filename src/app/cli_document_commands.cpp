@@ -10,6 +10,7 @@
 #include "io/json_format.h"
 #include "io/svg_export.h"
 #include "io/svg_import.h"
+#include "model/joints.h"
 
 #include <nlohmann/json.hpp>
 
@@ -136,6 +137,13 @@ int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
         const auto joints = core::analyzeContinuity(c);
         if (joints.empty()) text += "  joints: none\n";
         for (const auto& j : joints) text += "  joint " + core::describeContinuity(j) + "\n";
+        if (entry.spec.type == core::CurveType::Bezier) {
+            for (std::size_t j = 0; j < model::jointCount(entry.spec); ++j) {
+                if (model::jointModeHolds(entry.spec, j)) continue;
+                text += "  joint " + std::to_string(j + 1) + " misses its mode (" + core::toString(model::jointMode(entry.spec, j)) +
+                        ") by " + num(model::jointModeMiss(entry.spec, j)) + " units: kept as written; a drag of a handle makes it hold\n";
+            }
+        }
         // Rounding tolerance: 1e-9 of the curve's size, as hull.h suggests.
         double size = 0.0;
         for (const core::Vec2 p : entry.spec.points) size = std::max({size, std::abs(p.x), std::abs(p.y)});

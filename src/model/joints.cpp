@@ -2,6 +2,7 @@
 #include "model/joints.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -51,6 +52,46 @@ JointMode jointMode(const CurveSpec& spec, std::size_t j) {
 
 bool isAnchor(const CurveSpec& spec, std::size_t i) {
     return spec.degree >= 1 && i % static_cast<std::size_t>(spec.degree) == 0;
+}
+
+double jointModeMiss(const CurveSpec& spec, std::size_t j) {
+    const JointMode mode = jointMode(spec, j);
+    const auto joint = bezierJoint(spec, j);
+    if (mode == JointMode::Free || !joint || joint->anchor >= spec.points.size()) return 0.0;
+    const Vec2 a = spec.points[joint->anchor], in = spec.points[joint->in], out = spec.points[joint->out];
+    if (mode == JointMode::Mirrored) return glm::length(out - (2.0 * a - in));
+    const Vec2 forward = a - in, after = out - a;
+    const double lf = glm::length(forward), la = glm::length(after);
+    if (!(lf > 0.0) || !(la > 0.0)) return 0.0;
+    // The distance from the ray a + s forward, s >= 0: across it, or to a itself when behind.
+    const double along = glm::dot(after, forward) / lf;
+    return along >= 0.0 ? std::abs(core::cross(forward, after)) / lf : la;
+}
+
+std::string jointModeWarning(const Document& doc) {
+    std::string first;
+    std::size_t count = 0;
+    for (const CurveEntry& entry : doc.curves) {
+        if (entry.spec.type != core::CurveType::Bezier) continue;
+        for (std::size_t j = 0; j < jointCount(entry.spec); ++j) {
+            if (jointModeHolds(entry.spec, j)) continue;
+            if (count++ == 0) {
+                char miss[32];
+                std::snprintf(miss, sizeof miss, "%.4g", jointModeMiss(entry.spec, j));
+                first = "\"" + entry.name + "\" joint " + std::to_string(j + 1) + " misses its mode (" +
+                        core::toString(jointMode(entry.spec, j)) + ") by " + miss + " units";
+            }
+        }
+    }
+    if (count == 0) return {};
+    if (count > 1) first += " (and " + std::to_string(count - 1) + (count == 2 ? " more joint)" : " more joints)");
+    return first + ": a drag of a handle, or choosing the mode again, makes it hold";
+}
+
+bool jointModeHolds(const CurveSpec& spec, std::size_t j) {
+    double extent = 1.0;
+    for (const Vec2 p : spec.points) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+    return jointModeMiss(spec, j) <= 1e-9 * extent;
 }
 
 namespace {

@@ -3,10 +3,12 @@
 #pragma once
 #include "core/curve_spec.h"
 #include "core/transform.h"
+#include "model/document.h"
 #include "model/selection.h"
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace curvedit::model {
@@ -34,6 +36,21 @@ std::optional<BezierJoint> bezierJoint(const core::CurveSpec& spec, std::size_t 
 core::JointMode jointMode(const core::CurveSpec& spec, std::size_t j);
 /// Whether point i of a Bézier spec is an anchor (a segment end), not a handle.
 bool isAnchor(const core::CurveSpec& spec, std::size_t i);
+
+/// How far joint j's handles are from what its mode asks, in document units: mirrored, the
+/// distance of the handle after the anchor from the mirror image of the one before; aligned,
+/// its distance from the ray that continues the one before through the anchor. 0 for free
+/// joints, for handles of zero length (they set no direction) and where the mode holds. A
+/// document can say "mirrored" of handles that are not (written by hand, or by another tool):
+/// the editor keeps them as they are and says so (jointModeWarning); the next drag of one of
+/// them, or choosing the mode again, makes the joint obey.
+double jointModeMiss(const core::CurveSpec& spec, std::size_t j);
+/// Whether jointModeMiss is more than rounding: 1e-9 of the curve's extent (at least 1e-9).
+bool jointModeHolds(const core::CurveSpec& spec, std::size_t j);
+/// One line about the joints of `doc` whose handles do not obey their mode, naming the first
+/// (curve, joint as the inspector numbers it from 1, mode, miss) and counting the rest, with what
+/// restores them; empty when every joint holds.
+std::string jointModeWarning(const Document& doc);
 
 /// How a drag moves the controls of one curve, decided once when it starts.
 ///  - Grabbed controls translate by the drag offset.

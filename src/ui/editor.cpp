@@ -15,6 +15,7 @@
 #include "io/recent_files.h"
 #include "io/svg_export.h"
 #include "io/svg_import.h"
+#include "model/joints.h"
 #include "render/offscreen.h"
 #include "render/grid_spacing.h"
 #include "render/renderer.h"
@@ -79,7 +80,10 @@ core::Status Editor::openFile(const fs::path& path) {
     dropRecovery();
     setDocument(std::move(doc).value(), path);
     addRecent(path);
-    message("opened " + path.filename().string(), false);
+    // Kept as written, but said: a joint whose handles do not obey their mode would otherwise
+    // jump at the first drag of one of them.
+    const std::string joints = model::jointModeWarning(m_model.document());
+    message("opened " + path.filename().string() + (joints.empty() ? "" : "; " + joints), false);
     // A recovery file beside it means the editor did not close normally with unsaved changes.
     if (auto recovery = m_recoveryEnabled ? io::findRecovery(path) : std::nullopt) {
         m_recoveryOffer = *recovery;
@@ -630,7 +634,7 @@ void Editor::layoutAndPanels(float menuHeight) {
     }
     info.message = m_message;
     info.messageIsError = m_messageIsError;
-    const float statusHeight = drawStatusBar(info);
+    const float statusHeight = drawStatusBar(info, m_locator);
     m_status = std::move(info);
 
     const float top = vp->Pos.y + menuHeight;

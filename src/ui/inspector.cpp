@@ -144,6 +144,13 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             }
             ImGui::PopID();
             locator.recordLastItem(std::string("Inspector/") + label);
+            if (!model::jointModeHolds(spec, j)) {
+                // As loaded from a file: kept, and said (jointModeWarning) until a drag or a
+                // choice of the mode makes it hold.
+                ImGui::SetCursorPosX(90);
+                ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "not held: off by %.3g", model::jointModeMiss(spec, j));
+                locator.recordLastItem(std::string("Inspector/") + label + " not held");
+            }
         }
     }
 

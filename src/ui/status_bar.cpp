@@ -3,9 +3,11 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 namespace curvedit::ui {
 
-float drawStatusBar(const StatusInfo& info) {
+float drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float height = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
     ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - height));
@@ -47,10 +49,23 @@ float drawStatusBar(const StatusInfo& info) {
         ImGui::Text("tolerance %.3g  zoom %.3g px/unit", info.tolerance, info.zoom);
         if (!info.message.empty()) {
             ImGui::SameLine(0, 24);
+            const bool clipped = ImGui::CalcTextSize(info.message.c_str()).x > ImGui::GetContentRegionAvail().x;
             if (info.messageIsError) {
                 ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.message.c_str());
             } else {
                 ImGui::TextUnformatted(info.message.c_str());
+            }
+            locator.recordLastItem("Status/Message");
+            // A message longer than the bar is cut at the window's edge: all of it on hover.
+            // (By the rectangle: the bar never comes to the front, so ImGui's window under the
+            // mouse may be another.)
+            if (clipped && ImGui::IsMouseHoveringRect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax())) {
+                ImGui::BeginTooltip();
+                ImGui::PushTextWrapPos(std::min(vp->Size.x * 0.8f, 640.0f));  // wrapped inside the window
+                ImGui::TextUnformatted(info.message.c_str());
+                ImGui::PopTextWrapPos();
+                ImGui::EndTooltip();
+                locator.recordLastItem("Status/Message in full");
             }
         }
     }

@@ -2,6 +2,7 @@
 // and segment count, the tessellation tolerance, the tessellation view's chord counts of both
 // methods while it is on, and the latest message (errors in red).
 #pragma once
+#include "ui/item_locator.h"
 #include "core/vec.h"
 
 #include <cstddef>
@@ -29,6 +30,6 @@ struct StatusInfo {
 };
 
 /// Draws the bar as a window docked at the bottom of the viewport; returns its height.
-float drawStatusBar(const StatusInfo& info);
+float drawStatusBar(const StatusInfo& info, ItemLocator& locator);
 
 }  // namespace curvedit::ui

@@ -198,5 +198,16 @@ TEST_F(Cli, CheckNamesJointsByTheirExactKnot) {
     EXPECT_NE(r.out.find("  joint t=0.1234567892 "), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, CheckReportsJointsWhoseHandlesDoNotObeyTheirModeAndStillSucceeds) {
+    // Joint 1 (at (20, 10)) says mirrored; its handles are 10 and 13 long: 5 units off.
+    io::test::writeText(m_dir / "loose.json", R"({"format": "curvedit", "version": 1, "curves": [
+      {"name": "s", "type": "bezier", "degree": 3, "joints": ["mirrored"],
+       "points": [[0,0],[5,10],[10,10],[20,10],[33,14],[40,-5],[50,0]]}]})");
+    const Outcome r = run({"check", (m_dir / "loose.json").string()});
+    ASSERT_EQ(r.code, 0) << r.err << "a document that states a mode its handles miss is still valid";
+    EXPECT_NE(r.out.find("  joint 1 misses its mode (mirrored) by 5 units: kept as written"), std::string::npos) << r.out;
+    EXPECT_EQ(run({"check", doc()}).out.find("misses its mode"), std::string::npos) << "nothing said where joints hold";
+}
+
 }  // namespace
 }  // namespace curvedit::app

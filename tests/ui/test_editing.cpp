@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 namespace curvedit::testing {
 namespace {
@@ -99,6 +100,49 @@ TEST(Editing, SaveAsThroughTheFileDialogWritesTheDocument) {
     EXPECT_EQ(saved.value(), d.model().document());
     EXPECT_FALSE(d.model().isDirty());
     EXPECT_EQ(d.editor().windowTitle(), "saved.json - curvedit");
+}
+
+// A document may state a joint mode its handles miss (written by hand or by another tool): the
+// editor opens it as written, says so in the status bar and the inspector, and the first drag of
+// one of the joint's handles makes the joint obey.
+TEST(Editing, AJointThatMissesItsModeIsSaidOnOpenAndHoldsAfterADrag) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.editor().viewOptions().basisPanel = false;
+    const fs::path file = freshFolder("loose_joint") / "loose.json";
+    {
+        std::ofstream out(file);
+        out << R"({"format": "curvedit", "version": 1, "curves": [
+          {"name": "s", "type": "bezier", "degree": 3, "joints": ["mirrored"],
+           "points": [[0,0],[50,100],[100,100],[200,100],[330,140],[400,-50],[500,0]]}]})";
+    }
+    ASSERT_TRUE(d.editor().openFile(file).ok()) << d.editor().statusMessage();
+    d.moveTo({-500, -500});
+    d.frames(2);
+    EXPECT_FALSE(d.editor().statusIsError());
+    EXPECT_NE(d.editor().statusMessage().find("\"s\" joint 1 misses its mode (mirrored) by 50 units"),
+              std::string::npos)
+        << d.editor().statusMessage();
+    EXPECT_EQ(d.model().entry(0).spec.points[4], Vec2(330, 140)) << "opened as written";
+    // Longer than the status bar has room for: the whole message on hover.
+    EXPECT_FALSE(d.editor().locator().find("Status/Message in full"));
+    const auto message = d.editor().locator().find("Status/Message");
+    ASSERT_TRUE(message);
+    d.moveTo({message->min.x + 3, message->center().y});  // its first letters: in a small window the rest is past the edge
+    d.frames(2);
+    EXPECT_TRUE(d.editor().locator().find("Status/Message in full"));
+    d.moveTo({-500, -500});
+    d.frames(2);
+    EXPECT_TRUE(d.editor().locator().find("Inspector/Joint 1 not held"));
+
+    const Vec2 handle = rounded(d.screenOf(0, pointRef(4)));
+    d.drag(handle, handle + Vec2(6, -4));
+    d.moveTo({-500, -500});
+    d.frames(2);
+    const core::CurveSpec& after = d.model().entry(0).spec;
+    EXPECT_TRUE(model::jointModeHolds(after, 0)) << "the other handle turned to mirror the dragged one";
+    EXPECT_NE(after.points[2], Vec2(100, 100)) << "the handle before the joint followed";
+    EXPECT_FALSE(d.editor().locator().find("Inspector/Joint 1 not held"));
 }
 
 TEST(Editing, AfterACrashTheRecoveredDocumentIsOffered) {
