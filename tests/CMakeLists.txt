@@ -32,9 +32,16 @@ function(curvedit_tests layer lib)
     target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${_target} PRIVATE
       CURVEDIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CURVEDIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    # ctest runs each test case as a test of its own, in parallel. The golden comparison's own
+    # tests share one golden and its output folder (a passing comparison clears the pictures a
+    # failing one just wrote): one at a time.
+    set(_lock "")
+    if(_target STREQUAL "test_render_golden_support")
+      set(_lock RESOURCE_LOCK golden_selftest)
+    endif()
     gtest_discover_tests(${_target} DISCOVERY_MODE PRE_TEST
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-      PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=${CURVEDIT_TEST_ASAN_OPTIONS}")
+      PROPERTIES TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=${CURVEDIT_TEST_ASAN_OPTIONS}" ${_lock})
   endforeach()
 endfunction()
 

@@ -613,9 +613,12 @@ public:
     // sqrt(8 aim) / sqrt(b / (k sqrt(a))) with the processor's approximate reciprocal square
     // roots and reciprocal (about 12 bits): a quarter of the latency of two square roots and a
     // division. Double only where float's range or the approximation gives out.
-    double reachFrom(double a, double b) const { return reachFromRatio(approxRsqrt(static_cast<float>(a)) * static_cast<float>(b), a, b, 1.0); }
+    double reachFrom(double a, double b) const {
+        return reachFromRatio(approxRsqrt(static_cast<float>(a)) * static_cast<float>(b), a, b, 1.0);
+    }
     double reachFrom(double a, double b, double k) const {
-        return reachFromRatio(approxRsqrt(static_cast<float>(a)) * static_cast<float>(b) * approxRcp(static_cast<float>(k)), a, b, k);
+        const float ratio = approxRsqrt(static_cast<float>(a)) * static_cast<float>(b) * approxRcp(static_cast<float>(k));
+        return reachFromRatio(ratio, a, b, k);
     }
     double reachFromRatio(float x, double a, double b, double k) const {
         const float r = m_sqrtAim8 * approxRsqrt(x);
