@@ -138,8 +138,9 @@ int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
         if (joints.empty()) text += "  joints: none\n";
         for (const auto& j : joints) text += "  joint " + core::describeContinuity(j) + "\n";
         if (entry.spec.type == core::CurveType::Bezier) {
+            const double extent = model::controlExtent(entry.spec);
             for (std::size_t j = 0; j < model::jointCount(entry.spec); ++j) {
-                if (model::jointModeHolds(entry.spec, j)) continue;
+                if (model::jointModeHolds(entry.spec, j, extent)) continue;
                 text += "  joint " + std::to_string(j + 1) + " misses its mode (" + core::toString(model::jointMode(entry.spec, j)) +
                         ") by " + num(model::jointModeMiss(entry.spec, j)) + " units: kept as written; a drag of a handle makes it hold\n";
             }

@@ -73,8 +73,9 @@ std::string jointModeWarning(const Document& doc) {
     std::size_t count = 0;
     for (const CurveEntry& entry : doc.curves) {
         if (entry.spec.type != core::CurveType::Bezier) continue;
+        const double extent = controlExtent(entry.spec);
         for (std::size_t j = 0; j < jointCount(entry.spec); ++j) {
-            if (jointModeHolds(entry.spec, j)) continue;
+            if (jointModeHolds(entry.spec, j, extent)) continue;
             if (count++ == 0) {
                 char miss[32];
                 std::snprintf(miss, sizeof miss, "%.4g", jointModeMiss(entry.spec, j));
@@ -88,11 +89,17 @@ std::string jointModeWarning(const Document& doc) {
     return first + ": a drag of a handle, or choosing the mode again, makes it hold";
 }
 
-bool jointModeHolds(const CurveSpec& spec, std::size_t j) {
+double controlExtent(const CurveSpec& spec) {
     double extent = 1.0;
     for (const Vec2 p : spec.points) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+    return extent;
+}
+
+bool jointModeHolds(const CurveSpec& spec, std::size_t j, double extent) {
     return jointModeMiss(spec, j) <= 1e-9 * extent;
 }
+
+bool jointModeHolds(const CurveSpec& spec, std::size_t j) { return jointModeHolds(spec, j, controlExtent(spec)); }
 
 namespace {
 

@@ -45,8 +45,12 @@ bool isAnchor(const core::CurveSpec& spec, std::size_t i);
 /// the editor keeps them as they are and says so (jointModeWarning); the next drag of one of
 /// them, or choosing the mode again, makes the joint obey.
 double jointModeMiss(const core::CurveSpec& spec, std::size_t j);
-/// Whether jointModeMiss is more than rounding: 1e-9 of the curve's extent (at least 1e-9).
+/// Whether joint j's mode holds up to rounding: jointModeMiss at most 1e-9 of `extent`, the
+/// curve's largest |coordinate| (controlExtent; at least 1). The second form computes it.
+bool jointModeHolds(const core::CurveSpec& spec, std::size_t j, double extent);
 bool jointModeHolds(const core::CurveSpec& spec, std::size_t j);
+/// max(1, the largest |coordinate| of spec's points).
+double controlExtent(const core::CurveSpec& spec);
 /// One line about the joints of `doc` whose handles do not obey their mode, naming the first
 /// (curve, joint as the inspector numbers it from 1, mode, miss) and counting the rest, with what
 /// restores them; empty when every joint holds.

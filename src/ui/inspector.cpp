@@ -130,6 +130,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
 
     if (spec.type == CurveType::Bezier) {
         const std::size_t joints = model::jointCount(spec);
+        const double extent = model::controlExtent(spec);  // once per frame, not once per joint
         const char* modes[] = {"free", "aligned", "mirrored"};
         for (std::size_t j = 0; j < joints; ++j) {
             char label[32];
@@ -144,7 +145,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             }
             ImGui::PopID();
             locator.recordLastItem(std::string("Inspector/") + label);
-            if (!model::jointModeHolds(spec, j)) {
+            if (!model::jointModeHolds(spec, j, extent)) {
                 // As loaded from a file: kept, and said (jointModeWarning) until a drag or a
                 // choice of the mode makes it hold.
                 ImGui::SetCursorPosX(90);
