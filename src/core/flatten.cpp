@@ -4,6 +4,7 @@
 
 #include "core/flatten_certificate.h"
 #include "core/flatten_chord.h"
+#include "core/flatten_blocks.h"
 #include "core/flatten_internal.h"
 #include "core/number_format.h"
 
@@ -367,6 +368,13 @@ constexpr double kStretch = 0.7;
 // Certificate rescales aim at this fraction of the target, and give up after kRescales tries.
 constexpr double kAim = 0.97;
 constexpr int kRescales = 4;
+// Blocks of chords (flatten_blocks.h) placed from one estimate, where it changes by at most
+// kBlockChange of itself per chord.
+constexpr int kBlocks = 3;
+constexpr double kBlockChange = 0.125;
+// A block's chords are taken only down to this fraction of the target (the one-by-one loops
+// then aim the next chord better).
+constexpr double kBlockStretch = 0.8;
 
 }  // namespace
 
@@ -459,12 +467,12 @@ public:
         double hi = 0.0, lo = 0.0;
         bool usable = false;
     };
-    Window windowOf(std::size_t s, double target) const {
+    Window windowOf(std::size_t s, double target, double lowest = kStretch) const {
         const double formError = m_prep->formError[s];
         Window w;
         w.usable = m_certify > formError;
         w.hi = (m_certify - formError) * (m_certify - formError);
-        const double stretch = kStretch * target;
+        const double stretch = lowest * target;
         w.lo = stretch > formError ? (stretch - formError) * (stretch - formError) : 0.0;
         return w;
     }
@@ -473,7 +481,8 @@ public:
     // segment's constants in registers. The same estimate, certificate and rescaling as the
     // general loop (certify's one-cubic case, rescale); it returns, changing nothing, at the
     // first chord that needs more (one that reaches the segment's end, is not certified here
-    // or no rescaled trial proves), and the general loop takes that one.
+    // or no rescaled trial proves), and the general loop takes that one. Where the estimate
+    // changes slowly, chords go four at a time (flatten_blocks.h) with the same certificate.
     // known: the reach at cur when it returns (reachAt's value), or left as it is.
     Status cubicStretch(Vertex& cur, double& before, std::size_t& beforeSeg, double target, double& known,
                         Polyline& out) {
@@ -488,9 +497,33 @@ public:
         const double hi = window.hi, lo = window.lo;
         // The reaches at the last two chord starts (HUGE_VAL: none yet in this segment).
         double older = HUGE_VAL, old = beforeSeg == s ? before : HUGE_VAL;
+        CubicBlockSegment block;
+        for (int i = 0; i < 4; ++i) block.c[i] = c[i];
+        block.third = third, block.window = BlockWindow{hi, windowOf(s, target, kBlockStretch).lo};
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
             known = here;
+            if (old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here) {
+                // Blocks of chords where the estimate changes slowly (flatten_blocks.h), up to
+                // kBlocks of them from one estimate.
+                CubicBlockVertex ends[kBlockChords * kBlocks];
+                auto one = [&](const CubicBlockVertex& from, double r, double delta, CubicBlockVertex* to) {
+                    return cubicBlock(block, from, r, delta, to);
+                };
+                const int taken = blocks(ends, CubicBlockVertex{cur.u, cur.p, cur.d1, cur.d2}, here, here - old, one);
+                if (taken > 0) {
+                    if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
+                    auto reachBefore = [&](int i) {
+                        return i < 0 ? old : i == 0 ? here : reachOf(ends[i - 1].d1, ends[i - 1].d2);
+                    };
+                    const double newOld = reachBefore(taken - 1), newOlder = reachBefore(taken - 2);
+                    old = newOld, older = newOlder;
+                    before = newOld, beforeSeg = s;
+                    const CubicBlockVertex& e = ends[taken - 1];
+                    cur.u = e.u, cur.p = e.p, cur.d1 = e.d1, cur.d2 = e.d2;
+                    continue;
+                }
+            }
             const double r = older < HUGE_VAL && old < HUGE_VAL ? ahead(old, older) : extrapolated(here, old);
             double u = cur.u + r;
             if (!(u < 1.0)) return Ok{};
@@ -542,6 +575,32 @@ public:
         }
     }
 
+    // Up to kBlocks blocks of chords from `from` (reach r there, changing by delta per chord)
+    // through block(from, r, delta, out), each from the last end of the one before, while every
+    // chord of a block is taken. Returns the number of ends in ends[].
+    template <class V, class Block>
+    static int blocks(V* ends, const V& start, double r, double delta, Block block) {
+        int total = 0;
+        for (int g = 0; g < kBlocks; ++g) {
+            const int taken = block(total == 0 ? start : ends[total - 1], r, delta, ends + total);
+            total += taken;
+            if (taken < kBlockChords) break;
+            r += kBlockChords * delta;
+        }
+        return total;
+    }
+
+    template <class V>
+    Status emit(const V* ends, int count, double t0, double dt, Polyline& out) {
+        m_chords += count;
+        if (m_chords > kMaxChords) return makeError("flattening would need more than 1e8 chords at this tolerance");
+        for (int i = 0; i < count; ++i) {
+            out.points.push_back(ends[i].p);
+            out.params.push_back(t0 + ends[i].u * dt);
+        }
+        return Ok{};
+    }
+
     // The reach at the middle of the next chord from the reaches at the last two chord starts,
     // `last` and `older`, not at this one: extrapolated linearly 1.5 chords on. Then the next
     // chord's end does not wait for this vertex's evaluation and estimate, only the one before
@@ -571,9 +630,32 @@ public:
         };
         Vec3 H = (h2 * cur.u + h1) * cur.u + h0, D1 = 2.0 * h2 * cur.u + h1;
         double older = HUGE_VAL, old = beforeSeg == s ? before : HUGE_VAL;  // as in cubicStretch
+        ConicBlockSegment block;
+        block.h[0] = h0, block.h[1] = h1, block.h[2] = h2;
+        block.window = BlockWindow{hi, windowOf(s, target, kBlockStretch).lo};
         for (;;) {
             const double here = reach(H, D1);
             known = here;
+            if (old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here) {
+                ConicBlockVertex ends[kBlockChords * kBlocks];
+                auto one = [&](const ConicBlockVertex& from, double r, double delta, ConicBlockVertex* to) {
+                    return conicBlock(block, from, r, delta, to);
+                };
+                const int taken = blocks(ends, ConicBlockVertex{cur.u, cur.p, H}, here, here - old, one);
+                if (taken > 0) {
+                    if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
+                    auto reachBefore = [&](int i) {
+                        return i < 0 ? old : i == 0 ? here : reach(ends[i - 1].H, 2.0 * h2 * ends[i - 1].u + h1);
+                    };
+                    const double newOld = reachBefore(taken - 1), newOlder = reachBefore(taken - 2);
+                    old = newOld, older = newOlder;
+                    before = newOld, beforeSeg = s;
+                    const ConicBlockVertex& e = ends[taken - 1];
+                    cur.u = e.u, cur.p = e.p;
+                    H = e.H, D1 = 2.0 * h2 * e.u + h1;
+                    continue;
+                }
+            }
             const double r = older < HUGE_VAL && old < HUGE_VAL ? ahead(old, older) : extrapolated(here, old);
             const double u0 = cur.u, u1 = cur.u + r;
             if (!(u1 < 1.0)) return Ok{};

@@ -1,0 +1,115 @@
+// Chords four at a time (see flatten_blocks.h), in GCC's vector extension: one lane of double
+// per chord. target_clones builds each function for AVX2 and for the baseline and picks one
+// when the program loads; the arithmetic is the same in both (no contraction into fused
+// multiply-adds without "fma" in the target), so they give the same vertices.
+#include "core/flatten_blocks.h"
+
+#include "core/flatten_certificate.h"
+
+// The lanes never cross a call (the helpers are always inlined), so the ABI of passing them
+// is moot.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define CURVEDIT_BLOCK_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define CURVEDIT_BLOCK_CLONES
+#endif
+
+namespace curvedit::core::flat {
+namespace {
+
+typedef double Lanes __attribute__((vector_size(8 * kBlockChords)));
+
+// Inlined into each clone (always_inline: a call would pass the lanes through memory).
+#define CURVEDIT_LANES_INLINE inline __attribute__((always_inline))
+CURVEDIT_LANES_INLINE Lanes splat(double x) { return Lanes{x, x, x, x}; }
+CURVEDIT_LANES_INLINE Lanes absOf(Lanes x) { return x < 0.0 ? -x : x; }
+CURVEDIT_LANES_INLINE Lanes minOf(Lanes a, Lanes b) { return a < b ? a : b; }
+CURVEDIT_LANES_INLINE Lanes maxOf(Lanes a, Lanes b) { return a > b ? a : b; }
+// The lanes moved one up with `first` in lane 0: each chord's start from the ends before it.
+CURVEDIT_LANES_INLINE Lanes starts(double first, Lanes x) { return Lanes{first, x[0], x[1], x[2]}; }
+// The chords' ends: u_j = u_0 + j r + delta j^2 / 2.
+CURVEDIT_LANES_INLINE Lanes placed(double u0, double reach, double delta) {
+    const Lanes j = {1.0, 2.0, 3.0, 4.0};
+    return splat(u0) + j * reach + (0.5 * delta) * (j * j);
+}
+
+}  // namespace
+
+CURVEDIT_BLOCK_CLONES
+int cubicBlock(const CubicBlockSegment& seg, const CubicBlockVertex& from, double reach, double delta,
+               CubicBlockVertex out[kBlockChords]) {
+    const Lanes u = placed(from.u, reach, delta);
+    if (!(u[3] < 1.0)) return 0;
+    const Vec2 c0 = seg.c[0], c1 = seg.c[1], c2 = seg.c[2], c3 = seg.c[3];
+    const Lanes px = ((c3.x * u + c2.x) * u + c1.x) * u + c0.x;
+    const Lanes py = ((c3.y * u + c2.y) * u + c1.y) * u + c0.y;
+    const Lanes d1x = ((3.0 * c3.x) * u + 2.0 * c2.x) * u + c1.x;
+    const Lanes d1y = ((3.0 * c3.y) * u + 2.0 * c2.y) * u + c1.y;
+    const Lanes d2x = (6.0 * c3.x) * u + 2.0 * c2.x;
+    const Lanes d2y = (6.0 * c3.y) * u + 2.0 * c2.y;
+    const Lanes dx = px - starts(from.p.x, px), dy = py - starts(from.p.y, py);
+    const Lanes dd = dx * dx + dy * dy;
+    const Lanes du = u - starts(from.u, u), du2 = du * du;
+    // The projection rises: min(d . p'(start), d . p'(end)) > du^2 / 8 |p'''| |d|, in squares.
+    const Lanes q = minOf(dx * starts(from.d1.x, d1x) + dy * starts(from.d1.y, d1y), dx * d1x + dy * d1y);
+    const Lanes rise = du2 * (0.125 * seg.third);
+    // f from the ends' du^2 cross(d, p''): arcBoundFromEnds.
+    const Lanes a = du2 * (dx * starts(from.d2.y, d2y) - dy * starts(from.d2.x, d2x));
+    const Lanes b = du2 * (dx * d2y - dy * d2x);
+    const Lanes oneSided = kLinearCurvatureArc * (absOf(a) + absOf(b));
+    const Lanes symmetric = maxOf(absOf(2.0 * a + b), absOf(a + 2.0 * b)) * (1.0 / 24.0);
+    const Lanes f = minOf(oneSided, symmetric), f2 = f * f;
+    const auto ok = (dd > 0.0) & (q > 0.0) & (q * q > rise * rise * dd) & (f2 < seg.window.hi * dd) &
+                    (f2 >= seg.window.lo * dd);
+    int taken = 0;
+    for (; taken < kBlockChords && ok[taken]; ++taken) {
+        CubicBlockVertex& v = out[taken];
+        v.u = u[taken];
+        v.p = Vec2(px[taken], py[taken]);
+        v.d1 = Vec2(d1x[taken], d1y[taken]);
+        v.d2 = Vec2(d2x[taken], d2y[taken]);
+    }
+    return taken;
+}
+
+CURVEDIT_BLOCK_CLONES
+int conicBlock(const ConicBlockSegment& seg, const ConicBlockVertex& from, double reach, double delta,
+               ConicBlockVertex out[kBlockChords]) {
+    const Lanes u = placed(from.u, reach, delta);
+    if (!(u[3] < 1.0)) return 0;
+    const Vec3 h0 = seg.h[0], h1 = seg.h[1], h2 = seg.h[2];
+    const Lanes hx = (h2.x * u + h1.x) * u + h0.x;
+    const Lanes hy = (h2.y * u + h1.y) * u + h0.y;
+    const Lanes hz = (h2.z * u + h1.z) * u + h0.z;
+    const Lanes px = hx / hz, py = hy / hz;
+    const Lanes ax = starts(from.p.x, px), ay = starts(from.p.y, py), u0 = starts(from.u, u);
+    const Lanes dx = px - ax, dy = py - ay;
+    const Lanes dd = dx * dx + dy * dy;
+    const Lanes du = u - u0, du2 = du * du;
+    // conicCertificate with both ends on the chord: w's lowest value over the piece ...
+    const Lanes wMin = minOf(starts(from.H.z, hz), hz) - (h2.z > 0.0 ? 0.25 * h2.z : 0.0) * du2;
+    // ... the projection's rise, M'W - MW' with M = d . (H.xy - a H.z), quadratic in u ...
+    const Lanes m0 = dx * (h0.x - ax * h0.z) + dy * (h0.y - ay * h0.z);
+    const Lanes m1 = dx * (h1.x - ax * h1.z) + dy * (h1.y - ay * h1.z);
+    const Lanes m2 = dx * (h2.x - ax * h2.z) + dy * (h2.y - ay * h2.z);
+    const Lanes q0c = m1 * h0.z - m0 * h1.z, q1c = 2.0 * (m2 * h0.z - m0 * h2.z), q2c = m2 * h1.z - m1 * h2.z;
+    const Lanes qa = (q2c * u0 + q1c) * u0 + q0c, qb = (q2c * u + q1c) * u + q0c;
+    const Lanes slope = 2.0 * q2c * u0 + q1c;
+    // ... and the distance N / W with N = k (u - u0)(u - u1): f = |k| du^2 / 4 / wMin.
+    const Lanes k = absOf(dx * (h2.y - ay * h2.z) - dy * (h2.x - ax * h2.z)) * du2 * 0.25;
+    const Lanes k2 = k * k, w2dd = wMin * wMin * dd;
+    const auto ok = (dd > 0.0) & (wMin > 0.0) & (qa > 0.0) & (qb > 0.0) & (qa + 0.5 * du * slope > 0.0) &
+                    (k2 < seg.window.hi * w2dd) & (k2 >= seg.window.lo * w2dd);
+    int taken = 0;
+    for (; taken < kBlockChords && ok[taken]; ++taken) {
+        ConicBlockVertex& v = out[taken];
+        v.u = u[taken];
+        v.p = Vec2(px[taken], py[taken]);
+        v.H = Vec3(hx[taken], hy[taken], hz[taken]);
+    }
+    return taken;
+}
+
+}  // namespace curvedit::core::flat

@@ -1,0 +1,229 @@
+// Chords four at a time (flatten_blocks.h): every chord a block takes is within the tolerance
+// by dense samples of the true curve in both directions, it takes the leading run of chords
+// that are proven and in the window and nothing after the first that is not, and it declines a
+// block that would run past the segment's end. The curves are evaluated here by their own
+// formulas (a circle for the conic), not by the block's arithmetic.
+#include "core/flatten_blocks.h"
+
+#include "core/flatten_certificate.h"
+#include "core/vec.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace curvedit::core {
+namespace {
+using flat::BlockWindow;
+using flat::conicBlock;
+using flat::ConicBlockSegment;
+using flat::ConicBlockVertex;
+using flat::cubicBlock;
+using flat::CubicBlockSegment;
+using flat::CubicBlockVertex;
+using flat::kBlockChords;
+
+// A cubic arch 1000 units wide, in power form from its Bézier controls.
+CubicBlockSegment arch(double eps) {
+    const Vec2 b0(0.0, 0.0), b1(300.0, 600.0), b2(700.0, 600.0), b3(1000.0, 0.0);
+    CubicBlockSegment s;
+    s.c[0] = b0;
+    s.c[1] = 3.0 * (b1 - b0);
+    s.c[2] = 3.0 * (b2 - 2.0 * b1 + b0);
+    s.c[3] = b3 - 3.0 * b2 + 3.0 * b1 - b0;
+    s.third = 6.0 * glm::length(s.c[3]);
+    s.window = BlockWindow{eps * eps, 0.0};
+    return s;
+}
+
+Vec2 cubicAt(const CubicBlockSegment& s, double u, int derivative = 0) {
+    const Vec2 c0 = s.c[0], c1 = s.c[1], c2 = s.c[2], c3 = s.c[3];
+    if (derivative == 1) return (3.0 * c3 * u + 2.0 * c2) * u + c1;
+    if (derivative == 2) return 6.0 * c3 * u + 2.0 * c2;
+    return ((c3 * u + c2) * u + c1) * u + c0;
+}
+
+CubicBlockVertex cubicVertex(const CubicBlockSegment& s, double u) {
+    return CubicBlockVertex{u, cubicAt(s, u), cubicAt(s, u, 1), cubicAt(s, u, 2)};
+}
+
+// The parabola estimate's reach at u for a deviation of `aim`: sqrt(8 aim |p'| / |p' x p''|).
+double cubicReach(const CubicBlockSegment& s, double u, double aim) {
+    const Vec2 d1 = cubicAt(s, u, 1), d2 = cubicAt(s, u, 2);
+    return std::sqrt(8.0 * aim * glm::length(d1) / std::abs(cross(d1, d2)));
+}
+
+double distanceToSegment(Vec2 q, Vec2 a, Vec2 b) {
+    const Vec2 d = b - a;
+    const double t = std::clamp(glm::dot(q - a, d) / glm::dot(d, d), 0.0, 1.0);
+    return glm::length(q - (a + t * d));
+}
+
+// The two-sided distance between the arc over [u0, u1] and the chord a -> b, by dense samples:
+// each curve sample's distance to the chord, and each chord sample's distance to the nearest
+// curve sample (the curve samples being far denser than the tolerance).
+double twoSidedDistance(const std::function<Vec2(double)>& curve, double u0, double u1, Vec2 a, Vec2 b) {
+    constexpr int kSamples = 4000;
+    std::vector<Vec2> arc(kSamples + 1);
+    for (int i = 0; i <= kSamples; ++i) arc[i] = curve(u0 + (u1 - u0) * i / kSamples);
+    double worst = 0.0;
+    for (Vec2 q : arc) worst = std::max(worst, distanceToSegment(q, a, b));
+    for (int i = 0; i <= 200; ++i) {
+        const Vec2 q = a + (b - a) * (i / 200.0);
+        double nearest = HUGE_VAL;
+        for (Vec2 c : arc) nearest = std::min(nearest, glm::length(q - c));
+        worst = std::max(worst, nearest);
+    }
+    return worst;
+}
+
+TEST(CubicBlock, TakesFourChordsOnASmoothArcAndEachIsWithinTheTolerance) {
+    const double eps = 0.25;
+    const CubicBlockSegment s = arch(eps);
+    const CubicBlockVertex from = cubicVertex(s, 0.2);
+    // The reach and its change over the chord before, as the flattener has them.
+    const double reach = cubicReach(s, 0.2, 0.9 * eps), delta = reach - cubicReach(s, 0.2 - reach, 0.9 * eps);
+    CubicBlockVertex ends[kBlockChords];
+    const int taken = cubicBlock(s, from, reach, delta, ends);
+    ASSERT_EQ(taken, kBlockChords);
+    CubicBlockVertex a = from;
+    for (int j = 0; j < taken; ++j) {
+        const CubicBlockVertex& b = ends[j];
+        EXPECT_GT(b.u, a.u);
+        // The vertex is the curve's point and derivatives at its u.
+        EXPECT_LT(glm::length(b.p - cubicAt(s, b.u)), 1e-9);
+        EXPECT_LT(glm::length(b.d1 - cubicAt(s, b.u, 1)), 1e-9);
+        EXPECT_LT(glm::length(b.d2 - cubicAt(s, b.u, 2)), 1e-9);
+        const double err = twoSidedDistance([&](double u) { return cubicAt(s, u); }, a.u, b.u, a.p, b.p);
+        EXPECT_LE(err, eps) << "chord " << j;
+        EXPECT_GT(err, 0.3 * eps) << "chord " << j << " is far shorter than it could be";
+        a = b;
+    }
+}
+
+TEST(CubicBlock, WhateverItTakesIsWithinTheToleranceHoweverItIsPlaced) {
+    // From every start and at every placement, too long ones included: the chords it takes are
+    // within eps, and a placement three times too long takes none.
+    const double eps = 0.25;
+    const CubicBlockSegment s = arch(eps);
+    int takenAll = 0;
+    for (double u0 : {0.05, 0.2, 0.45, 0.6}) {
+        for (double scale : {0.9, 1.0, 1.1, 1.25, 1.5, 3.0}) {
+            const double reach = scale * cubicReach(s, u0, eps);
+            CubicBlockVertex ends[kBlockChords];
+            const int taken = cubicBlock(s, cubicVertex(s, u0), reach, 0.0, ends);
+            if (scale == 3.0) EXPECT_EQ(taken, 0) << "from " << u0;
+            CubicBlockVertex a = cubicVertex(s, u0);
+            for (int j = 0; j < taken; ++j) {
+                const double err =
+                    twoSidedDistance([&](double u) { return cubicAt(s, u); }, a.u, ends[j].u, a.p, ends[j].p);
+                EXPECT_LE(err, eps) << "from " << u0 << " at " << scale << " times the reach, chord " << j;
+                a = ends[j];
+            }
+            takenAll += taken;
+        }
+    }
+    EXPECT_GE(takenAll, 16);  // the test is not vacuous
+}
+
+TEST(CubicBlock, TakesNothingWhenTheFirstChordIsBelowTheWindow) {
+    const double eps = 0.25;
+    CubicBlockSegment s = arch(eps);
+    s.window.lo = (0.8 * eps) * (0.8 * eps);
+    CubicBlockVertex ends[kBlockChords];
+    // Chords a third of the reach deviate by about a ninth of the aim.
+    EXPECT_EQ(cubicBlock(s, cubicVertex(s, 0.2), cubicReach(s, 0.2, eps) / 3.0, 0.0, ends), 0);
+}
+
+TEST(CubicBlock, StopsAtTheFirstChordOutsideTheWindow) {
+    // Growing chords (delta > 0): with the window's top between the second and third chord's
+    // certified bounds, exactly two are taken.
+    const double eps = 0.25;
+    CubicBlockSegment s = arch(eps);
+    const double u0 = 0.3, reach = 0.5 * cubicReach(s, u0, eps), delta = 0.3 * reach;
+    double bound[kBlockChords];
+    double ua = u0;
+    for (int j = 1; j <= kBlockChords; ++j) {
+        const double ub = u0 + j * reach + 0.5 * delta * j * j;
+        const Vec2 d = cubicAt(s, ub) - cubicAt(s, ua);
+        const double len = glm::length(d);
+        const double f = flat::polynomialPieceCertificate(d, len, ub - ua, 0.0, 0.0, cubicAt(s, ua, 1),
+                                                          cubicAt(s, ua, 2), cubicAt(s, ub, 1), cubicAt(s, ub, 2),
+                                                          flat::DerivativeBounds{s.third, 0.0});
+        ASSERT_GE(f, 0.0);
+        bound[j - 1] = f / len;
+        ua = ub;
+    }
+    ASSERT_LT(bound[1], bound[2]);
+    const double top = 0.5 * (bound[1] + bound[2]);
+    s.window.hi = top * top;
+    CubicBlockVertex ends[kBlockChords];
+    EXPECT_EQ(cubicBlock(s, cubicVertex(s, u0), reach, delta, ends), 2);
+}
+
+TEST(CubicBlock, DeclinesABlockThatWouldRunPastTheSegmentsEnd) {
+    const double eps = 0.25;
+    const CubicBlockSegment s = arch(eps);
+    CubicBlockVertex ends[kBlockChords];
+    // Four chords of 0.05 from u = 0.85 end at 1.05.
+    EXPECT_EQ(cubicBlock(s, cubicVertex(s, 0.85), 0.05, 0.0, ends), 0);
+}
+
+// The unit circle's quarter from (1, 0) to (0, 1), as a rational quadratic with weights
+// (1, 1/sqrt 2, 1), scaled to radius 500: homogeneous power form h0 + h1 u + h2 u^2.
+ConicBlockSegment quarterCircle(double eps) {
+    const double r = 500.0, w = 1.0 / std::sqrt(2.0);
+    const Vec3 p0(r, 0.0, 1.0), p1(r * w, r * w, w), p2(0.0, r, 1.0);
+    ConicBlockSegment s;
+    s.h[0] = p0;
+    s.h[1] = 2.0 * (p1 - p0);
+    s.h[2] = p2 - 2.0 * p1 + p0;
+    s.window = BlockWindow{eps * eps, 0.0};
+    return s;
+}
+
+Vec3 homogeneousAt(const ConicBlockSegment& s, double u) { return (s.h[2] * u + s.h[1]) * u + s.h[0]; }
+
+TEST(ConicBlock, TakesFourChordsOnACircleAndEachIsWithinTheTolerance) {
+    const double eps = 0.1, radius = 500.0;
+    const ConicBlockSegment s = quarterCircle(eps);
+    const double u0 = 0.3;
+    const Vec3 H = homogeneousAt(s, u0);
+    const ConicBlockVertex from{u0, Vec2(H) / H.z, H};
+    // On a circle a chord of angle theta deviates by r (1 - cos(theta / 2)); the quarter's
+    // parameter runs nearly evenly in angle (within a factor 1.2), so aim well inside.
+    const double theta = 2.0 * std::acos(1.0 - 0.6 * eps / radius);
+    const double reach = theta / (0.5 * 3.14159265358979);
+    ConicBlockVertex ends[kBlockChords];
+    const int taken = conicBlock(s, from, reach, 0.0, ends);
+    ASSERT_EQ(taken, kBlockChords);
+    ConicBlockVertex a = from;
+    for (int j = 0; j < taken; ++j) {
+        const ConicBlockVertex& b = ends[j];
+        const Vec3 Hb = homogeneousAt(s, b.u);
+        EXPECT_LT(glm::length(b.p - Vec2(Hb) / Hb.z), 1e-9);
+        EXPECT_NEAR(glm::length(b.p), radius, 1e-9) << "the vertex lies on the circle";
+        // The circle's arc between the chord's ends, by angle: exact, not the conic's formula.
+        const double t0 = std::atan2(a.p.y, a.p.x), t1 = std::atan2(b.p.y, b.p.x);
+        const double err = twoSidedDistance(
+            [&](double v) { return radius * Vec2(std::cos(t0 + (t1 - t0) * v), std::sin(t0 + (t1 - t0) * v)); }, 0.0,
+            1.0, a.p, b.p);
+        EXPECT_LE(err, eps) << "chord " << j;
+        a = b;
+    }
+}
+
+TEST(ConicBlock, TakesNothingWhenTheFirstChordIsTooLongOrTheBlockRunsPastTheEnd) {
+    const double eps = 0.1;
+    const ConicBlockSegment s = quarterCircle(eps);
+    const Vec3 H = homogeneousAt(s, 0.3);
+    const ConicBlockVertex from{0.3, Vec2(H) / H.z, H};
+    ConicBlockVertex ends[kBlockChords];
+    EXPECT_EQ(conicBlock(s, from, 0.1, 0.0, ends), 0);   // chords of 0.1 deviate by about 3 units
+    EXPECT_EQ(conicBlock(s, from, 0.2, 0.0, ends), 0);   // and these would end at u = 1.1
+}
+
+}  // namespace
+}  // namespace curvedit::core
