@@ -394,6 +394,7 @@ public:
     Status run(std::size_t sb, std::size_t se, bool withFirst, Polyline& out) {
         m_begin = sb, m_end = se;
         m_taylorSeg = kNone;
+        m_blockReady = true;
         const double target = m_eps * m_options.placementFraction;
         m_aim8 = 8.0 * target * kStepFraction;
         m_sqrtAim8 = std::sqrt(static_cast<float>(m_aim8));
@@ -413,6 +414,8 @@ public:
                 if (Status ok = cubicStretch(cur, before, beforeSeg, target, known, out); !ok) return ok;
             } else if (kind(cur.seg) == Kind::Conic && count(cur.seg) == 3) {
                 if (Status ok = conicStretch(cur, before, beforeSeg, target, known, out); !ok) return ok;
+            } else if (kind(cur.seg) == Kind::Polynomial) {
+                if (Status ok = polynomialBlocks(cur, before, beforeSeg, target, known, out); !ok) return ok;
             }
             // The next end from the parabola estimate here, extrapolated by how it changed over
             // the last chord, then certified. The estimate only places: the proofs decide.
@@ -422,6 +425,7 @@ public:
             const bool lastChord = end.seg == last.seg && end.u >= last.u;
             const Certificate cert = certify(cur, end);
             if (cert.verdict == Verdict::Proven && (lastChord || !cert.below(kStretch * target))) {
+                m_blockReady = true;  // the estimate placed this one well: blocks may work again
                 if (Status ok = take(end, cur, out); !ok) return ok;
                 continue;
             }
@@ -500,10 +504,14 @@ public:
         CubicBlockSegment block;
         for (int i = 0; i < 4; ++i) block.c[i] = c[i];
         block.third = third, block.window = BlockWindow{hi, windowOf(s, target, kBlockStretch).lo};
+        // Blocks are tried until one stops short, then again after a chord that the estimate
+        // placed inside the window at once (where it fails, blocks would mostly be wasted).
+        bool blockReady = true;
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
             known = here;
-            if (old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here) {
+            if (blockReady && old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here &&
+                cur.u + kBlockChords * here < 1.0) {
                 // Blocks of chords where the estimate changes slowly (flatten_blocks.h), up to
                 // kBlocks of them from one estimate.
                 CubicBlockVertex ends[kBlockChords * kBlocks];
@@ -511,6 +519,7 @@ public:
                     return cubicBlock(block, from, r, delta, to);
                 };
                 const int taken = blocks(ends, CubicBlockVertex{cur.u, cur.p, cur.d1, cur.d2}, here, here - old, one);
+                blockReady = taken >= kBlockChords;
                 if (taken > 0) {
                     if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
                     auto reachBefore = [&](int i) {
@@ -549,7 +558,10 @@ public:
                 const bool proven = certified && f * f < hi * dd;
                 if (attempt == 0) {
                     if (!certified) return Ok{};
-                    if (proven && !(f * f < lo * dd)) break;  // in the window: nearly every chord
+                    if (proven && !(f * f < lo * dd)) {  // in the window: nearly every chord
+                        blockReady = true;
+                        break;
+                    }
                     growing = proven;
                     shortU = u, shortP = p, shortD1 = d1, shortD2 = d2;
                 } else if (proven) {
@@ -572,6 +584,46 @@ public:
             before = here, beforeSeg = s;
             older = old, old = here;
             cur.u = u, cur.p = p, cur.d1 = d1, cur.d2 = d2;
+        }
+    }
+
+    // Above cubics: blocks of chords (flatten_blocks.h) while the estimate changes slowly and
+    // every chord of a block is taken; the general loop takes the chord after the last one.
+    // Only after a chord in the same segment (its reach and the one before give the change).
+    Status polynomialBlocks(Vertex& cur, double& before, std::size_t& beforeSeg, double target, double& known,
+                            Polyline& out) {
+        const std::size_t s = cur.seg;
+        if (!m_blockReady || beforeSeg != s || !(before < HUGE_VAL)) return Ok{};
+        const double first = reachOf(cur.d1, cur.d2);
+        known = first;
+        if (!(std::abs(first - before) <= kBlockChange * first) || !(cur.u + kBlockChords * first < 1.0)) return Ok{};
+        const Window window = windowOf(s, target);
+        if (!window.usable) return Ok{};
+        const SegmentEnds& e = m_ends[s - m_begin];
+        PolynomialBlockSegment seg;
+        seg.c = m_prep->power.data() + m_prep->first[s];
+        seg.n = static_cast<int>(count(s));
+        seg.fifth = e.higher.fifth, seg.sixth = e.higher.sixth;
+        seg.window = BlockWindow{window.hi, windowOf(s, target, kBlockStretch).lo};
+        const double t0 = m_prep->t0[s], dt = m_prep->t1[s] - m_prep->t0[s];
+        PolynomialBlockVertex start{cur.u, cur.p, cur.d1, cur.d2, thirdAt(s, cur.u)};
+        double old = before;
+        auto one = [&](const PolynomialBlockVertex& from, double r, double delta, PolynomialBlockVertex* to) {
+            return polynomialBlock(seg, from, r, delta, to);
+        };
+        for (;;) {
+            const double here = reachOf(start.d1, start.d2);
+            known = here;
+            if (!(std::abs(here - old) <= kBlockChange * here)) return Ok{};
+            PolynomialBlockVertex ends[kBlockChords * kBlocks];
+            const int taken = blocks(ends, start, here, here - old, one);
+            m_blockReady = taken >= kBlockChords;
+            if (taken == 0) return Ok{};
+            if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
+            old = taken >= 2 ? reachOf(ends[taken - 2].d1, ends[taken - 2].d2) : here;
+            before = old, beforeSeg = s;
+            start = ends[taken - 1];
+            cur.u = start.u, cur.p = start.p, cur.d1 = start.d1, cur.d2 = start.d2;
         }
     }
 
@@ -633,15 +685,18 @@ public:
         ConicBlockSegment block;
         block.h[0] = h0, block.h[1] = h1, block.h[2] = h2;
         block.window = BlockWindow{hi, windowOf(s, target, kBlockStretch).lo};
+        bool blockReady = true;  // as in cubicStretch (every chord taken here is a first try)
         for (;;) {
             const double here = reach(H, D1);
             known = here;
-            if (old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here) {
+            if (blockReady && old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here &&
+                cur.u + kBlockChords * here < 1.0) {
                 ConicBlockVertex ends[kBlockChords * kBlocks];
                 auto one = [&](const ConicBlockVertex& from, double r, double delta, ConicBlockVertex* to) {
                     return conicBlock(block, from, r, delta, to);
                 };
                 const int taken = blocks(ends, ConicBlockVertex{cur.u, cur.p, H}, here, here - old, one);
+                blockReady = taken >= kBlockChords;
                 if (taken > 0) {
                     if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
                     auto reachBefore = [&](int i) {
@@ -681,6 +736,7 @@ public:
             older = old, old = here;
             cur.u = u1, cur.p = p;
             H = H1, D1 = 2.0 * h2 * u1 + h1;
+            blockReady = true;
         }
     }
 
@@ -1310,6 +1366,9 @@ private:
     std::vector<SegmentEnds> m_ends;  // per segment of the run
     std::vector<Vec2> m_third;         // p''' power coefficients above cubics, laid out as power
     double m_chords = 0.0;
+    // polynomialBlocks is tried: false after a block stopped short, until the general loop's
+    // estimate places a chord inside the window at its first try.
+    bool m_blockReady = true;
     // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).
     std::size_t m_taylorSeg = kNone;
     double m_taylorU = 0.0;

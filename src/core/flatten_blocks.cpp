@@ -29,6 +29,19 @@ CURVEDIT_LANES_INLINE Lanes minOf(Lanes a, Lanes b) { return a < b ? a : b; }
 CURVEDIT_LANES_INLINE Lanes maxOf(Lanes a, Lanes b) { return a > b ? a : b; }
 // The lanes moved one up with `first` in lane 0: each chord's start from the ends before it.
 CURVEDIT_LANES_INLINE Lanes starts(double first, Lanes x) { return Lanes{first, x[0], x[1], x[2]}; }
+// arcBoundFromEnds lane by lane.
+CURVEDIT_LANES_INLINE Lanes arcBound(Lanes a, Lanes b) {
+    const Lanes oneSided = kLinearCurvatureArc * (absOf(a) + absOf(b));
+    const Lanes symmetric = maxOf(absOf(2.0 * a + b), absOf(a + 2.0 * b)) * (1.0 / 24.0);
+    return minOf(oneSided, symmetric);
+}
+// How many lanes from the first are true: the chords a block takes.
+template <class Mask>
+CURVEDIT_LANES_INLINE int leading(const Mask& ok) {
+    int n = 0;
+    while (n < kBlockChords && ok[n]) ++n;
+    return n;
+}
 // The chords' ends: u_j = u_0 + j r + delta j^2 / 2.
 CURVEDIT_LANES_INLINE Lanes placed(double u0, double reach, double delta) {
     const Lanes j = {1.0, 2.0, 3.0, 4.0};
@@ -58,19 +71,12 @@ int cubicBlock(const CubicBlockSegment& seg, const CubicBlockVertex& from, doubl
     // f from the ends' du^2 cross(d, p''): arcBoundFromEnds.
     const Lanes a = du2 * (dx * starts(from.d2.y, d2y) - dy * starts(from.d2.x, d2x));
     const Lanes b = du2 * (dx * d2y - dy * d2x);
-    const Lanes oneSided = kLinearCurvatureArc * (absOf(a) + absOf(b));
-    const Lanes symmetric = maxOf(absOf(2.0 * a + b), absOf(a + 2.0 * b)) * (1.0 / 24.0);
-    const Lanes f = minOf(oneSided, symmetric), f2 = f * f;
+    const Lanes f = arcBound(a, b), f2 = f * f;
     const auto ok = (dd > 0.0) & (q > 0.0) & (q * q > rise * rise * dd) & (f2 < seg.window.hi * dd) &
                     (f2 >= seg.window.lo * dd);
-    int taken = 0;
-    for (; taken < kBlockChords && ok[taken]; ++taken) {
-        CubicBlockVertex& v = out[taken];
-        v.u = u[taken];
-        v.p = Vec2(px[taken], py[taken]);
-        v.d1 = Vec2(d1x[taken], d1y[taken]);
-        v.d2 = Vec2(d2x[taken], d2y[taken]);
-    }
+    const int taken = leading(ok);
+    for (int i = 0; i < taken; ++i)
+        out[i] = CubicBlockVertex{u[i], Vec2(px[i], py[i]), Vec2(d1x[i], d1y[i]), Vec2(d2x[i], d2y[i])};
     return taken;
 }
 
@@ -102,13 +108,61 @@ int conicBlock(const ConicBlockSegment& seg, const ConicBlockVertex& from, doubl
     const Lanes k2 = k * k, w2dd = wMin * wMin * dd;
     const auto ok = (dd > 0.0) & (wMin > 0.0) & (qa > 0.0) & (qb > 0.0) & (qa + 0.5 * du * slope > 0.0) &
                     (k2 < seg.window.hi * w2dd) & (k2 >= seg.window.lo * w2dd);
-    int taken = 0;
-    for (; taken < kBlockChords && ok[taken]; ++taken) {
-        ConicBlockVertex& v = out[taken];
-        v.u = u[taken];
-        v.p = Vec2(px[taken], py[taken]);
-        v.H = Vec3(hx[taken], hy[taken], hz[taken]);
+    const int taken = leading(ok);
+    for (int i = 0; i < taken; ++i) out[i] = ConicBlockVertex{u[i], Vec2(px[i], py[i]), Vec3(hx[i], hy[i], hz[i])};
+    return taken;
+}
+
+CURVEDIT_BLOCK_CLONES
+int polynomialBlock(const PolynomialBlockSegment& seg, const PolynomialBlockVertex& from, double reach, double delta,
+                    PolynomialBlockVertex out[kBlockChords]) {
+    const Lanes u = placed(from.u, reach, delta);
+    if (!(u[3] < 1.0)) return 0;
+    // Horner with the derivatives: after the loop px = p, d1x = p', d2x = p'', d3x = p'''.
+    Lanes px = splat(0.0), py = px, d1x = px, d1y = px, d2x = px, d2y = px, d3x = px, d3y = px;
+    for (int k = seg.n - 1; k >= 0; --k) {
+        d3x = d3x * u + 3.0 * d2x, d3y = d3y * u + 3.0 * d2y;
+        d2x = d2x * u + 2.0 * d1x, d2y = d2y * u + 2.0 * d1y;
+        d1x = d1x * u + px, d1y = d1y * u + py;
+        px = px * u + seg.c[k].x, py = py * u + seg.c[k].y;
     }
+    const Lanes dx = px - starts(from.p.x, px), dy = py - starts(from.p.y, py);
+    const Lanes dd = dx * dx + dy * dy;
+    Lanes len;
+    for (int i = 0; i < kBlockChords; ++i) len[i] = __builtin_sqrt(dd[i]);
+    const Lanes du = u - starts(from.u, u), du2 = du * du, du4 = du2 * du2;
+    auto dot = [&](Lanes x, Lanes y) { return dx * x + dy * y; };
+    auto crossed = [&](Lanes x, Lanes y) { return dx * y - dy * x; };
+    // hermitePieceCertificate with both ends on the chord (fa = fb = 0), lane by lane. The
+    // projection's rise: its Hermite interpolant's Bernstein coefficients, less the remainder.
+    const Lanes psi0 = dot(starts(from.d1.x, d1x), starts(from.d1.y, d1y)), psi1 = dot(d1x, d1y);
+    const Lanes slope0 = du * dot(starts(from.d2.x, d2x), starts(from.d2.y, d2y)), slope1 = du * dot(d2x, d2y);
+    const Lanes lowest = minOf(minOf(psi0, psi1), minOf(psi0 + slope0 * (1.0 / 3.0), psi1 - slope1 * (1.0 / 3.0)));
+    const Lanes q = lowest - du4 * (1.0 / 384.0) * len * seg.fifth;
+    // The distance: the arc of the ends' f'', the Hermite correction and the remainder ...
+    const Lanes a = du2 * crossed(starts(from.d2.x, d2x), starts(from.d2.y, d2y)), b = du2 * crossed(d2x, d2y);
+    const Lanes a1 = du2 * du * crossed(starts(from.d3.x, d3x), starts(from.d3.y, d3y));
+    const Lanes b1 = du2 * du * crossed(d3x, d3y);
+    const Lanes al = a1 - (b - a), be = (b - a) - b1;
+    const Lanes alpha = absOf(al), beta = absOf(be);
+    const Lanes correction =
+        minOf((alpha + beta) * kHermiteCorrectionArc, maxOf(alpha, beta) * (5.0 / 192.0));
+    const Lanes remainder = du4 * du2 * (1.0 / 3072.0) * len * seg.sixth;
+    const Lanes quick = arcBound(a, b) + correction + remainder;
+    // ... or, tighter, f with f'' = the Hermite interpolant at v = j/8, plus what lies between.
+    Lanes most = splat(0.0);
+    for (int j = 0; j < 7; ++j) {
+        const Lanes value = a * kHermiteSamples.arcA[j] + b * kHermiteSamples.arcB[j] + al * kHermiteSamples.g1[j] +
+                            be * kHermiteSamples.g2[j];
+        most = maxOf(most, absOf(value));
+    }
+    const Lanes hMax = maxOf(absOf(a), absOf(b)) + (4.0 / 27.0) * (alpha + beta);
+    const Lanes f = minOf(quick, most + hMax * (1.0 / 512.0) + remainder), f2 = f * f;
+    const auto ok = (dd > 0.0) & (q > 0.0) & (f2 < seg.window.hi * dd) & (f2 >= seg.window.lo * dd);
+    const int taken = leading(ok);
+    for (int i = 0; i < taken; ++i)
+        out[i] = PolynomialBlockVertex{u[i], Vec2(px[i], py[i]), Vec2(d1x[i], d1y[i]), Vec2(d2x[i], d2y[i]),
+                                       Vec2(d3x[i], d3y[i])};
     return taken;
 }
 

@@ -1,4 +1,4 @@
-// Chords four at a time inside one cubic or one conic segment. Not public API.
+// Chords four at a time inside one polynomial or conic segment. Not public API.
 //
 // Why. Placing chords one after another is a chain: each end waits for the estimate at the
 // chord before, so the processor works on one chord at a time however many units it has.
@@ -9,9 +9,9 @@
 // Placement. With r the reach at the block's start and delta its change per chord, chord j
 // (j = 1..4) gets the reach at its middle, r + (j - 1/2) delta, so it ends at
 //     u_j = u_0 + j r + delta j^2 / 2.
-// Certificate. Exactly the certificate of the scalar loops, lane by lane: for a cubic the
-// one-cubic case of polynomialPieceCertificate, for a conic conicCertificate, both with the
-// chord's ends on the curve and compared in squares (flatten_certificate.h). A chord counts only
+// Certificate. Exactly the certificates of the one-chord-at-a-time paths, lane by lane: for a
+// cubic the one-cubic case of polynomialPieceCertificate, above cubics hermitePieceCertificate,
+// for a conic conicCertificate, all with the chord's ends on the curve (flatten_certificate.h). A chord counts only
 // where it is proven and inside the acceptance window. The caller takes the leading run of such
 // chords and goes on from the first that is not, one chord at a time.
 //
@@ -67,5 +67,25 @@ struct ConicBlockVertex {
 /// cubicBlock for a conic.
 int conicBlock(const ConicBlockSegment& seg, const ConicBlockVertex& from, double reach, double delta,
                ConicBlockVertex out[kBlockChords]);
+
+/// One polynomial segment of degree 4 to kMaxPowerDegree, p(u) = sum c_k u^k, with the bounds of
+/// its fifth and sixth derivatives over the segment (hermitePieceCertificate's remainders).
+struct PolynomialBlockSegment {
+    const Vec2* c = nullptr;
+    int n = 0;  ///< number of coefficients (degree + 1)
+    double fifth = 0.0, sixth = 0.0;
+    BlockWindow window;
+};
+
+/// A vertex of a polynomial: the point and the first three derivatives in u.
+struct PolynomialBlockVertex {
+    double u = 0.0;
+    Vec2 p{0.0}, d1{0.0}, d2{0.0}, d3{0.0};
+};
+
+/// cubicBlock for a polynomial above cubic, certified by hermitePieceCertificate (both its
+/// bounds, the quick one and the sampled one, and the smaller kept).
+int polynomialBlock(const PolynomialBlockSegment& seg, const PolynomialBlockVertex& from, double reach, double delta,
+                    PolynomialBlockVertex out[kBlockChords]);
 
 }  // namespace curvedit::core::flat

@@ -171,6 +171,72 @@ TEST(CubicBlock, DeclinesABlockThatWouldRunPastTheSegmentsEnd) {
     EXPECT_EQ(cubicBlock(s, cubicVertex(s, 0.85), 0.05, 0.0, ends), 0);
 }
 
+// A degree-5 wave (a polynomial above cubic, certified the Hermite way) in power form.
+struct Quintic {
+    Vec2 c[6];
+    flat::HigherDerivativeBounds higher;
+    Quintic() {
+        const Vec3 b[6] = {Vec3(0, 0, 1), Vec3(200, 500, 1), Vec3(400, -300, 1),
+                           Vec3(600, 400, 1), Vec3(800, -200, 1), Vec3(1000, 100, 1)};
+        // c_k = C(5, k) sum_i (-1)^(k - i) C(k, i) b_i.
+        const double binom5[6] = {1, 5, 10, 10, 5, 1};
+        for (int k = 0; k < 6; ++k) {
+            Vec2 sum(0.0);
+            double ck = 1.0;  // C(k, i)
+            for (int i = 0; i <= k; ++i) {
+                sum += (((k - i) % 2) ? -ck : ck) * Vec2(b[i]);
+                ck = ck * (k - i) / (i + 1);
+            }
+            c[k] = binom5[k] * sum;
+        }
+        higher = flat::higherDerivativeBounds(b, 6);
+    }
+    Vec2 at(double u, int m = 0) const {
+        Vec2 r(0.0);
+        for (int k = 5; k >= m; --k) {
+            double f = 1.0;
+            for (int j = 0; j < m; ++j) f *= (k - j);
+            r = r * u + f * c[k];
+        }
+        return r;
+    }
+    flat::PolynomialBlockVertex vertex(double u) const { return {u, at(u), at(u, 1), at(u, 2), at(u, 3)}; }
+    double reach(double u, double aim) const {
+        return std::sqrt(8.0 * aim * glm::length(at(u, 1)) / std::abs(cross(at(u, 1), at(u, 2))));
+    }
+};
+
+TEST(PolynomialBlock, WhateverItTakesIsWithinTheToleranceAndASmoothStretchTakesFour) {
+    const double eps = 0.1;
+    const Quintic w;
+    flat::PolynomialBlockSegment s;
+    s.c = w.c, s.n = 6, s.fifth = w.higher.fifth, s.sixth = w.higher.sixth;
+    s.window = BlockWindow{eps * eps, 0.0};
+    int full = 0, takenAll = 0;
+    for (double u0 : {0.05, 0.15, 0.3, 0.55, 0.7}) {
+        for (double scale : {0.8, 0.9, 1.0, 1.2, 1.5, 3.0}) {
+            const double reach = scale * w.reach(u0, 0.9 * eps);
+            const double delta = scale * (w.reach(u0, 0.9 * eps) - w.reach(u0 - reach / scale, 0.9 * eps));
+            flat::PolynomialBlockVertex ends[kBlockChords];
+            const int taken = flat::polynomialBlock(s, w.vertex(u0), reach, delta, ends);
+            if (scale == 3.0) EXPECT_EQ(taken, 0) << "from " << u0;
+            flat::PolynomialBlockVertex a = w.vertex(u0);
+            for (int j = 0; j < taken; ++j) {
+                const flat::PolynomialBlockVertex& b = ends[j];
+                EXPECT_LT(glm::length(b.p - w.at(b.u)), 1e-8);
+                EXPECT_LT(glm::length(b.d3 - w.at(b.u, 3)), 1e-6);
+                const double err = twoSidedDistance([&](double u) { return w.at(u); }, a.u, b.u, a.p, b.p);
+                EXPECT_LE(err, eps) << "from " << u0 << " at " << scale << " times the reach, chord " << j;
+                a = b;
+            }
+            takenAll += taken;
+            full += taken == kBlockChords;
+        }
+    }
+    EXPECT_GE(full, 3);  // not vacuous: some smooth stretches go four at a time
+    EXPECT_GE(takenAll, 16);
+}
+
 // The unit circle's quarter from (1, 0) to (0, 1), as a rational quadratic with weights
 // (1, 1/sqrt 2, 1), scaled to radius 500: homogeneous power form h0 + h1 u + h2 u^2.
 ConicBlockSegment quarterCircle(double eps) {
