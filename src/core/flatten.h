@@ -28,6 +28,10 @@
 //     the reach comes from the last two chord starts, extrapolated 1.5 chords on, rather than
 //     from this one: each chord's end then waits for the evaluation two chords back, not the
 //     one just made, and the processor overlaps consecutive chords (about 30% faster).
+//     Where the estimate changes slowly, inside any polynomial or conic segment, chords go four
+//     at a time (flatten_blocks.h): placed together from the reach and its change per chord,
+//     then evaluated and certified side by side in the lanes of a vector, with the same
+//     certificates; the chain from chord to chord then runs once per block.
 //  3. Certify each chord as it comes. The certificate (flatten_certificate.h) bounds a chord's
 //     deviation from the second derivatives at its two ends alone: nearly exact on cubic
 //     pieces, a few dozen multiplications, no search. Above cubics the third derivatives at
