@@ -504,8 +504,8 @@ public:
         CubicBlockSegment block;
         for (int i = 0; i < 4; ++i) block.c[i] = c[i];
         block.third = third, block.window = BlockWindow{hi, windowOf(s, target, kBlockStretch).lo};
-        // Blocks are tried until one stops short, then again after a chord that the estimate
-        // placed inside the window at once (where it fails, blocks would mostly be wasted).
+        // Blocks are tried until a try takes fewer than four chords, then again after a chord
+        // that the estimate placed inside the window at once (where they fail, they are waste).
         bool blockReady = true;
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
@@ -624,6 +624,10 @@ public:
             before = old, beforeSeg = s;
             start = ends[taken - 1];
             cur.u = start.u, cur.p = start.p, cur.d1 = start.d1, cur.d2 = start.d2;
+            if (!m_blockReady) {
+                known = reachOf(cur.d1, cur.d2);
+                return Ok{};
+            }
         }
     }
 
@@ -633,11 +637,15 @@ public:
     template <class V, class Block>
     static int blocks(V* ends, const V& start, double r, double delta, Block block) {
         int total = 0;
+        const double shortest = 0.5 * r;
         for (int g = 0; g < kBlocks; ++g) {
             const int taken = block(total == 0 ? start : ends[total - 1], r, delta, ends + total);
             total += taken;
             if (taken < kBlockChords) break;
             r += kBlockChords * delta;
+            // No block of chords far shorter than the estimate made them (a shrinking reach
+            // extrapolated too far): the next estimate is due.
+            if (!(std::min(r, r + (kBlockChords - 0.5) * delta) >= shortest)) break;
         }
         return total;
     }
@@ -1366,8 +1374,8 @@ private:
     std::vector<SegmentEnds> m_ends;  // per segment of the run
     std::vector<Vec2> m_third;         // p''' power coefficients above cubics, laid out as power
     double m_chords = 0.0;
-    // polynomialBlocks is tried: false after a block stopped short, until the general loop's
-    // estimate places a chord inside the window at its first try.
+    // polynomialBlocks is tried: false after a try took fewer than four chords, until the
+    // general loop's estimate places a chord inside the window at its first try.
     bool m_blockReady = true;
     // The Taylor shift of segment m_taylorSeg at m_taylorU (the current chord's start).
     std::size_t m_taylorSeg = kNone;

@@ -35,6 +35,10 @@ CURVEDIT_LANES_INLINE Lanes arcBound(Lanes a, Lanes b) {
     const Lanes symmetric = maxOf(absOf(2.0 * a + b), absOf(a + 2.0 * b)) * (1.0 / 24.0);
     return minOf(oneSided, symmetric);
 }
+// The chords that run forward and end inside the segment. The placement rises only while
+// the reach it extrapolates stays positive (a later block from a shrinking one need not), so
+// every lane is checked, not just the last.
+CURVEDIT_LANES_INLINE auto inside(Lanes u, Lanes du) { return (du > 0.0) & (u < 1.0); }
 // How many lanes from the first are true: the chords a block takes.
 template <class Mask>
 CURVEDIT_LANES_INLINE int leading(const Mask& ok) {
@@ -72,8 +76,8 @@ int cubicBlock(const CubicBlockSegment& seg, const CubicBlockVertex& from, doubl
     const Lanes a = du2 * (dx * starts(from.d2.y, d2y) - dy * starts(from.d2.x, d2x));
     const Lanes b = du2 * (dx * d2y - dy * d2x);
     const Lanes f = arcBound(a, b), f2 = f * f;
-    const auto ok = (dd > 0.0) & (q > 0.0) & (q * q > rise * rise * dd) & (f2 < seg.window.hi * dd) &
-                    (f2 >= seg.window.lo * dd);
+    const auto ok = inside(u, du) & (dd > 0.0) & (q > 0.0) & (q * q > rise * rise * dd) &
+                    (f2 < seg.window.hi * dd) & (f2 >= seg.window.lo * dd);
     const int taken = leading(ok);
     for (int i = 0; i < taken; ++i)
         out[i] = CubicBlockVertex{u[i], Vec2(px[i], py[i]), Vec2(d1x[i], d1y[i]), Vec2(d2x[i], d2y[i])};
@@ -106,8 +110,8 @@ int conicBlock(const ConicBlockSegment& seg, const ConicBlockVertex& from, doubl
     // ... and the distance N / W with N = k (u - u0)(u - u1): f = |k| du^2 / 4 / wMin.
     const Lanes k = absOf(dx * (h2.y - ay * h2.z) - dy * (h2.x - ax * h2.z)) * du2 * 0.25;
     const Lanes k2 = k * k, w2dd = wMin * wMin * dd;
-    const auto ok = (dd > 0.0) & (wMin > 0.0) & (qa > 0.0) & (qb > 0.0) & (qa + 0.5 * du * slope > 0.0) &
-                    (k2 < seg.window.hi * w2dd) & (k2 >= seg.window.lo * w2dd);
+    const auto ok = inside(u, du) & (dd > 0.0) & (wMin > 0.0) & (qa > 0.0) & (qb > 0.0) &
+                    (qa + 0.5 * du * slope > 0.0) & (k2 < seg.window.hi * w2dd) & (k2 >= seg.window.lo * w2dd);
     const int taken = leading(ok);
     for (int i = 0; i < taken; ++i) out[i] = ConicBlockVertex{u[i], Vec2(px[i], py[i]), Vec3(hx[i], hy[i], hz[i])};
     return taken;
@@ -158,7 +162,8 @@ int polynomialBlock(const PolynomialBlockSegment& seg, const PolynomialBlockVert
     }
     const Lanes hMax = maxOf(absOf(a), absOf(b)) + (4.0 / 27.0) * (alpha + beta);
     const Lanes f = minOf(quick, most + hMax * (1.0 / 512.0) + remainder), f2 = f * f;
-    const auto ok = (dd > 0.0) & (q > 0.0) & (f2 < seg.window.hi * dd) & (f2 >= seg.window.lo * dd);
+    const auto ok =
+        inside(u, du) & (dd > 0.0) & (q > 0.0) & (f2 < seg.window.hi * dd) & (f2 >= seg.window.lo * dd);
     const int taken = leading(ok);
     for (int i = 0; i < taken; ++i)
         out[i] = PolynomialBlockVertex{u[i], Vec2(px[i], py[i]), Vec2(d1x[i], d1y[i]), Vec2(d2x[i], d2y[i]),

@@ -45,9 +45,9 @@ struct CubicBlockVertex {
 };
 
 /// Places, evaluates and certifies four chords from `from`, the reach there being `reach` and
-/// changing by `delta` per chord. Returns how many leading chords are proven and in the window
-/// (0 to 4), their ends in out[0..k); 0 without trying when the last end would reach the
-/// segment's end (u >= 1).
+/// changing by `delta` per chord. Returns how many leading chords run forward, end inside the
+/// segment (u < 1) and are proven and in the window (0 to 4), their ends in out[0..k); 0
+/// without trying when the last end would reach the segment's end.
 int cubicBlock(const CubicBlockSegment& seg, const CubicBlockVertex& from, double reach, double delta,
                CubicBlockVertex out[kBlockChords]);
 

@@ -5,12 +5,15 @@
 // formulas (a circle for the conic), not by the block's arithmetic.
 #include "core/flatten_blocks.h"
 
+#include "core/bezier_segment.h"
+#include "core/flatten.h"
 #include "core/flatten_certificate.h"
 #include "core/vec.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -25,9 +28,8 @@ using flat::CubicBlockSegment;
 using flat::CubicBlockVertex;
 using flat::kBlockChords;
 
-// A cubic arch 1000 units wide, in power form from its Bézier controls.
-CubicBlockSegment arch(double eps) {
-    const Vec2 b0(0.0, 0.0), b1(300.0, 600.0), b2(700.0, 600.0), b3(1000.0, 0.0);
+// A cubic in power form from its Bézier controls, proven up to eps.
+CubicBlockSegment cubicFrom(Vec2 b0, Vec2 b1, Vec2 b2, Vec2 b3, double eps) {
     CubicBlockSegment s;
     s.c[0] = b0;
     s.c[1] = 3.0 * (b1 - b0);
@@ -36,6 +38,11 @@ CubicBlockSegment arch(double eps) {
     s.third = 6.0 * glm::length(s.c[3]);
     s.window = BlockWindow{eps * eps, 0.0};
     return s;
+}
+
+// A cubic arch 1000 units wide.
+CubicBlockSegment arch(double eps) {
+    return cubicFrom(Vec2(0.0, 0.0), Vec2(300.0, 600.0), Vec2(700.0, 600.0), Vec2(1000.0, 0.0), eps);
 }
 
 Vec2 cubicAt(const CubicBlockSegment& s, double u, int derivative = 0) {
@@ -137,13 +144,10 @@ TEST(CubicBlock, TakesNothingWhenTheFirstChordIsBelowTheWindow) {
     EXPECT_EQ(cubicBlock(s, cubicVertex(s, 0.2), cubicReach(s, 0.2, eps) / 3.0, 0.0, ends), 0);
 }
 
-TEST(CubicBlock, StopsAtTheFirstChordOutsideTheWindow) {
-    // Growing chords (delta > 0): with the window's top between the second and third chord's
-    // certified bounds, exactly two are taken.
-    const double eps = 0.25;
-    CubicBlockSegment s = arch(eps);
-    const double u0 = 0.3, reach = 0.5 * cubicReach(s, u0, eps), delta = 0.3 * reach;
-    double bound[kBlockChords];
+// The scalar certificate's bound (polynomialPieceCertificate, distance units) of each chord a
+// block from u0 places; false where one is not certified at all.
+bool certifiedBounds(const CubicBlockSegment& s, double u0, double reach, double delta,
+                     std::array<double, kBlockChords>& bound) {
     double ua = u0;
     for (int j = 1; j <= kBlockChords; ++j) {
         const double ub = u0 + j * reach + 0.5 * delta * j * j;
@@ -152,15 +156,69 @@ TEST(CubicBlock, StopsAtTheFirstChordOutsideTheWindow) {
         const double f = flat::polynomialPieceCertificate(d, len, ub - ua, 0.0, 0.0, cubicAt(s, ua, 1),
                                                           cubicAt(s, ua, 2), cubicAt(s, ub, 1), cubicAt(s, ub, 2),
                                                           flat::DerivativeBounds{s.third, 0.0});
-        ASSERT_GE(f, 0.0);
+        if (!(f >= 0.0)) return false;
         bound[j - 1] = f / len;
         ua = ub;
     }
+    return true;
+}
+
+TEST(CubicBlock, StopsAtTheFirstChordOutsideTheWindow) {
+    // Growing chords (delta > 0): with the window's top between the second and third chord's
+    // certified bounds, exactly two are taken.
+    const double eps = 0.25;
+    CubicBlockSegment s = arch(eps);
+    const double u0 = 0.3, reach = 0.5 * cubicReach(s, u0, eps), delta = 0.3 * reach;
+    std::array<double, kBlockChords> bound{};
+    ASSERT_TRUE(certifiedBounds(s, u0, reach, delta, bound));
     ASSERT_LT(bound[1], bound[2]);
     const double top = 0.5 * (bound[1] + bound[2]);
     s.window.hi = top * top;
     CubicBlockVertex ends[kBlockChords];
     EXPECT_EQ(cubicBlock(s, cubicVertex(s, u0), reach, delta, ends), 2);
+}
+
+TEST(CubicBlock, TakesNothingAfterAChordOutsideTheWindowEvenWhereLaterOnesFitIt) {
+    // Shrinking chords (delta < 0): with the window's top between the first and second chord's
+    // certified bounds, the first fails and so nothing is taken, though three would fit.
+    const double eps = 0.25;
+    CubicBlockSegment s = arch(eps);
+    const double u0 = 0.3, reach = 0.5 * cubicReach(s, u0, eps), delta = -0.2 * reach;
+    std::array<double, kBlockChords> bound{};
+    ASSERT_TRUE(certifiedBounds(s, u0, reach, delta, bound));
+    ASSERT_GT(bound[0], bound[1]);
+    ASSERT_GT(bound[1], bound[3]);
+    const double top = 0.5 * (bound[0] + bound[1]);
+    s.window.hi = top * top;
+    CubicBlockVertex ends[kBlockChords];
+    EXPECT_EQ(cubicBlock(s, cubicVertex(s, u0), reach, delta, ends), 0);
+}
+
+// A cubic along the x axis that runs forward, back and forward again (x' < 0 around u = 1/2):
+// every chord lies on the curve's line, so only the projection test keeps a chord from
+// spanning the part that doubles back (the polyline would then miss the overshoot).
+CubicBlockSegment doublingBack() {
+    return cubicFrom(Vec2(0.0, 0.0), Vec2(600.0, 0.0), Vec2(-200.0, 0.0), Vec2(400.0, 0.0), 1.0);
+}
+
+TEST(CubicBlock, NeverSpansWhereTheCurveDoublesBack) {
+    const CubicBlockSegment s = doublingBack();
+    int takenAll = 0;
+    for (double u0 : {0.05, 0.15, 0.25}) {
+        for (double reach : {0.02, 0.05, 0.1, 0.15}) {
+            CubicBlockVertex ends[kBlockChords];
+            const int taken = cubicBlock(s, cubicVertex(s, u0), reach, 0.0, ends);
+            CubicBlockVertex a = cubicVertex(s, u0);
+            for (int j = 0; j < taken; ++j) {
+                const double err =
+                    twoSidedDistance([&](double u) { return cubicAt(s, u); }, a.u, ends[j].u, a.p, ends[j].p);
+                EXPECT_LE(err, 1.0) << "from " << u0 << " with reach " << reach << ", chord " << j;
+                a = ends[j];
+            }
+            takenAll += taken;
+        }
+    }
+    EXPECT_GE(takenAll, 4);  // chords before the turn are taken
 }
 
 TEST(CubicBlock, DeclinesABlockThatWouldRunPastTheSegmentsEnd) {
@@ -175,9 +233,10 @@ TEST(CubicBlock, DeclinesABlockThatWouldRunPastTheSegmentsEnd) {
 struct Quintic {
     Vec2 c[6];
     flat::HigherDerivativeBounds higher;
-    Quintic() {
-        const Vec3 b[6] = {Vec3(0, 0, 1), Vec3(200, 500, 1), Vec3(400, -300, 1),
-                           Vec3(600, 400, 1), Vec3(800, -200, 1), Vec3(1000, 100, 1)};
+    Quintic()
+        : Quintic({Vec3(0, 0, 1), Vec3(200, 500, 1), Vec3(400, -300, 1), Vec3(600, 400, 1), Vec3(800, -200, 1),
+                   Vec3(1000, 100, 1)}) {}
+    explicit Quintic(std::array<Vec3, 6> b) {
         // c_k = C(5, k) sum_i (-1)^(k - i) C(k, i) b_i.
         const double binom5[6] = {1, 5, 10, 10, 5, 1};
         for (int k = 0; k < 6; ++k) {
@@ -189,7 +248,7 @@ struct Quintic {
             }
             c[k] = binom5[k] * sum;
         }
-        higher = flat::higherDerivativeBounds(b, 6);
+        higher = flat::higherDerivativeBounds(b.data(), 6);
     }
     Vec2 at(double u, int m = 0) const {
         Vec2 r(0.0);
@@ -237,6 +296,41 @@ TEST(PolynomialBlock, WhateverItTakesIsWithinTheToleranceAndASmoothStretchTakesF
     EXPECT_GE(takenAll, 16);
 }
 
+TEST(PolynomialBlock, NeverSpansWhereTheCurveDoublesBack) {
+    // The doubling-back cubic of CubicBlock.NeverSpans... raised to degree 5 (controls
+    // Q_i = (i P_{i-1} + (5 - i) P_i) / 5 from the degree-4 ones, and so on).
+    std::vector<Vec2> p = {Vec2(0, 0), Vec2(600, 0), Vec2(-200, 0), Vec2(400, 0)};
+    while (p.size() < 6) {
+        const double n = static_cast<double>(p.size());  // new degree
+        std::vector<Vec2> q(p.size() + 1);
+        q.front() = p.front(), q.back() = p.back();
+        for (std::size_t i = 1; i + 1 < q.size(); ++i)
+            q[i] = (static_cast<double>(i) * p[i - 1] + (n - static_cast<double>(i)) * p[i]) / n;
+        p = q;
+    }
+    std::array<Vec3, 6> controls;
+    for (int i = 0; i < 6; ++i) controls[i] = Vec3(p[i], 1.0);
+    const Quintic w(controls);
+    flat::PolynomialBlockSegment s;
+    s.c = w.c, s.n = 6, s.fifth = w.higher.fifth, s.sixth = w.higher.sixth;
+    s.window = BlockWindow{1.0, 0.0};
+    int takenAll = 0;
+    for (double u0 : {0.05, 0.15, 0.25}) {
+        for (double reach : {0.02, 0.05, 0.1, 0.15}) {
+            flat::PolynomialBlockVertex ends[kBlockChords];
+            const int taken = flat::polynomialBlock(s, w.vertex(u0), reach, 0.0, ends);
+            flat::PolynomialBlockVertex a = w.vertex(u0);
+            for (int j = 0; j < taken; ++j) {
+                const double err = twoSidedDistance([&](double u) { return w.at(u); }, a.u, ends[j].u, a.p, ends[j].p);
+                EXPECT_LE(err, 1.0) << "from " << u0 << " with reach " << reach << ", chord " << j;
+                a = ends[j];
+            }
+            takenAll += taken;
+        }
+    }
+    EXPECT_GE(takenAll, 4);
+}
+
 // The unit circle's quarter from (1, 0) to (0, 1), as a rational quadratic with weights
 // (1, 1/sqrt 2, 1), scaled to radius 500: homogeneous power form h0 + h1 u + h2 u^2.
 ConicBlockSegment quarterCircle(double eps) {
@@ -252,18 +346,32 @@ ConicBlockSegment quarterCircle(double eps) {
 
 Vec3 homogeneousAt(const ConicBlockSegment& s, double u) { return (s.h[2] * u + s.h[1]) * u + s.h[0]; }
 
+// The circle's distance from the chord a -> b in both directions: the arc between them by angle
+// (exact, not the conic's formula) against the chord, by dense samples.
+double circleChordDistance(double radius, Vec2 a, Vec2 b) {
+    const double t0 = std::atan2(a.y, a.x), t1 = std::atan2(b.y, b.x);
+    return twoSidedDistance(
+        [&](double v) { return radius * Vec2(std::cos(t0 + (t1 - t0) * v), std::sin(t0 + (t1 - t0) * v)); }, 0.0,
+        1.0, a, b);
+}
+
+// The reach in u for a chord deviating by `aim` at u: on a circle a chord of angle theta
+// deviates by r (1 - cos(theta / 2)); theta per unit u from the conic's own speed there.
+double circleReach(const ConicBlockSegment& s, double radius, double u, double aim) {
+    const double theta = 2.0 * std::acos(1.0 - aim / radius);
+    const Vec3 H = homogeneousAt(s, u), D = 2.0 * s.h[2] * u + s.h[1];
+    const double speed = glm::length((Vec2(D) * H.z - Vec2(H) * D.z) / (H.z * H.z));  // |p'|
+    return theta * radius / speed;
+}
+
 TEST(ConicBlock, TakesFourChordsOnACircleAndEachIsWithinTheTolerance) {
     const double eps = 0.1, radius = 500.0;
     const ConicBlockSegment s = quarterCircle(eps);
     const double u0 = 0.3;
     const Vec3 H = homogeneousAt(s, u0);
     const ConicBlockVertex from{u0, Vec2(H) / H.z, H};
-    // On a circle a chord of angle theta deviates by r (1 - cos(theta / 2)); the quarter's
-    // parameter runs nearly evenly in angle (within a factor 1.2), so aim well inside.
-    const double theta = 2.0 * std::acos(1.0 - 0.6 * eps / radius);
-    const double reach = theta / (0.5 * 3.14159265358979);
     ConicBlockVertex ends[kBlockChords];
-    const int taken = conicBlock(s, from, reach, 0.0, ends);
+    const int taken = conicBlock(s, from, circleReach(s, radius, u0, 0.8 * eps), 0.0, ends);
     ASSERT_EQ(taken, kBlockChords);
     ConicBlockVertex a = from;
     for (int j = 0; j < taken; ++j) {
@@ -271,14 +379,32 @@ TEST(ConicBlock, TakesFourChordsOnACircleAndEachIsWithinTheTolerance) {
         const Vec3 Hb = homogeneousAt(s, b.u);
         EXPECT_LT(glm::length(b.p - Vec2(Hb) / Hb.z), 1e-9);
         EXPECT_NEAR(glm::length(b.p), radius, 1e-9) << "the vertex lies on the circle";
-        // The circle's arc between the chord's ends, by angle: exact, not the conic's formula.
-        const double t0 = std::atan2(a.p.y, a.p.x), t1 = std::atan2(b.p.y, b.p.x);
-        const double err = twoSidedDistance(
-            [&](double v) { return radius * Vec2(std::cos(t0 + (t1 - t0) * v), std::sin(t0 + (t1 - t0) * v)); }, 0.0,
-            1.0, a.p, b.p);
-        EXPECT_LE(err, eps) << "chord " << j;
+        EXPECT_LE(circleChordDistance(radius, a.p, b.p), eps) << "chord " << j;
         a = b;
     }
+}
+
+TEST(ConicBlock, WhateverItTakesIsWithinTheToleranceHoweverItIsPlaced) {
+    const double eps = 0.1, radius = 500.0;
+    const ConicBlockSegment s = quarterCircle(eps);
+    int takenAll = 0;
+    for (double u0 : {0.02, 0.3, 0.6}) {
+        for (double scale : {0.9, 1.0, 1.1, 1.25, 1.5, 2.0, 3.0}) {
+            const Vec3 H = homogeneousAt(s, u0);
+            const ConicBlockVertex from{u0, Vec2(H) / H.z, H};
+            ConicBlockVertex ends[kBlockChords];
+            const int taken = conicBlock(s, from, scale * circleReach(s, radius, u0, eps), 0.0, ends);
+            if (scale == 3.0) EXPECT_EQ(taken, 0) << "from " << u0;
+            ConicBlockVertex a = from;
+            for (int j = 0; j < taken; ++j) {
+                EXPECT_LE(circleChordDistance(radius, a.p, ends[j].p), eps)
+                    << "from " << u0 << " at " << scale << " times the reach, chord " << j;
+                a = ends[j];
+            }
+            takenAll += taken;
+        }
+    }
+    EXPECT_GE(takenAll, 12);  // the test is not vacuous
 }
 
 TEST(ConicBlock, TakesNothingWhenTheFirstChordIsTooLongOrTheBlockRunsPastTheEnd) {
@@ -289,6 +415,67 @@ TEST(ConicBlock, TakesNothingWhenTheFirstChordIsTooLongOrTheBlockRunsPastTheEnd)
     ConicBlockVertex ends[kBlockChords];
     EXPECT_EQ(conicBlock(s, from, 0.1, 0.0, ends), 0);   // chords of 0.1 deviate by about 3 units
     EXPECT_EQ(conicBlock(s, from, 0.2, 0.0, ends), 0);   // and these would end at u = 1.1
+}
+
+TEST(CubicBlock, TakesOnlyChordsThatRunForwardAndEndInsideTheSegment) {
+    // A reach shrinking fast: chord j is r + (j - 1/2) delta long, so the third ends at
+    // u = 1.015 and the fourth, shorter than nothing, back at 0.97. With a tolerance that
+    // proves anything, only the geometry of the placement stops a chord.
+    CubicBlockSegment s = arch(1000.0);
+    const double u0 = 0.73, reach = 0.2, delta = -0.07;
+    CubicBlockVertex ends[kBlockChords];
+    const int taken = cubicBlock(s, cubicVertex(s, u0), reach, delta, ends);
+    EXPECT_EQ(taken, 2);
+    double u = u0;
+    for (int j = 0; j < taken; ++j) {
+        EXPECT_GT(ends[j].u, u);
+        EXPECT_LT(ends[j].u, 1.0);
+        u = ends[j].u;
+    }
+}
+
+// A parabola from far out on one arm to near its vertex, (s^2 / 2, e s) for s in [s0, s1], as a
+// quadratic Bézier, raised to `degree` or made rational with middle weight w: its reach
+// shrinks chord by chord towards the vertex, the pattern in which chained blocks once placed a
+// chord past the segment's end (a vertex off the curve).
+BezierSegment towardsTheVertex(double s0, double s1, double e, int degree, double w = 1.0) {
+    const double length = s1 - s0;
+    const Vec2 c0(s0 * s0 / 2.0, e * s0), c1(s0 * length, e * length), c2(length * length / 2.0, 0.0);
+    BezierSegment b;
+    b.points = {c0, c0 + c1 / 2.0, c0 + c1 + c2};
+    if (w != 1.0) b.weights = {1.0, w, 1.0};
+    while (b.degree() < degree) b = elevate(b);
+    return b;
+}
+
+TEST(Blocks, FlatteningNeverLeavesTheSegmentWhereTheReachShrinks) {
+    const double eps = 0.01;
+    struct Case {
+        double s0, s1;
+        int degree;
+        double w;
+    };
+    // Cases that a block once ended past u = 1 (found by a scan of 800,000; the last three by
+    // 0.13, 0.015 and 6.9 units off the curve), and their neighbourhoods.
+    const Case cases[] = {{-288.705, -0.019, 5, 1.0}, {-289.132, -0.513, 5, 1.0}, {-289.132, -0.513, 3, 1.0},
+                          {-294.832, -0.209, 2, 1.001}, {-440.04, -5.111, 2, 1.001}};
+    int flattened = 0;
+    for (const Case& c : cases) {
+        for (int k = -20; k <= 20; ++k) {
+            const std::vector<BezierSegment> segs{towardsTheVertex(c.s0 * (1.0 + 1e-4 * k), c.s1, 0.01, c.degree, c.w)};
+            const Result<Polyline> line = flatten(std::span<const BezierSegment>(segs), eps);
+            ASSERT_TRUE(line);
+            ++flattened;
+            double previous = -1.0;
+            for (double t : line->params) {
+                ASSERT_GE(t, previous) << "degree " << c.degree << ", s0 " << c.s0 * (1.0 + 1e-4 * k);
+                ASSERT_LE(t, 1.0) << "degree " << c.degree << ", s0 " << c.s0 * (1.0 + 1e-4 * k);
+                previous = t;
+            }
+            if (k == 0) EXPECT_LE(measureDeviation(segs, *line, 100000).max(), eps);
+        }
+    }
+    EXPECT_EQ(flattened, 5 * 41);
 }
 
 }  // namespace
