@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <random>
 
 namespace curvedit::core {
 namespace {
@@ -476,6 +477,36 @@ TEST(Blocks, FlatteningNeverLeavesTheSegmentWhereTheReachShrinks) {
         }
     }
     EXPECT_EQ(flattened, 5 * 41);
+}
+
+TEST(Blocks, ASeededScanOfShrinkingReachesNeverLeavesTheSegment) {
+    // The family above across its parameters (a grid like the one the bug was found with,
+    // thinned and jittered by a fixed seed), for a cubic, a quintic and a conic: every
+    // vertex's parameter rises and stays inside [0, 1]. Where it did not, a vertex was off
+    // the curve.
+    std::mt19937 rng(20261217);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double eps = 0.01, aim = 0.95 * eps;
+    int runs = 0;
+    for (int family = 0; family < 3; ++family) {
+        const int degree = family == 0 ? 3 : family == 1 ? 5 : 2;
+        const double w = family == 2 ? 1.0 + 0.01 * unit(rng) : 1.0;
+        for (int k = 0; k < 6000; ++k) {
+            const double e = unit(rng) < 0.5 ? 1e-2 : 3e-3;
+            const double s0 = -(300.0 + 300.0 * unit(rng)) * aim / e, s1 = -8.0 * aim / e * unit(rng);
+            const std::vector<BezierSegment> segs{towardsTheVertex(s0, s1, e, degree, w)};
+            const Result<Polyline> line = flatten(std::span<const BezierSegment>(segs), eps);
+            ASSERT_TRUE(line);
+            ++runs;
+            double previous = -1.0;
+            for (double t : line->params) {
+                ASSERT_TRUE(t >= previous && t <= 1.0)
+                    << "degree " << degree << " w " << w << " e " << e << " s0 " << s0 << " s1 " << s1;
+                previous = t;
+            }
+        }
+    }
+    EXPECT_EQ(runs, 18000);
 }
 
 }  // namespace
