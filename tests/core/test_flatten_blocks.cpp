@@ -1,7 +1,9 @@
 // Chords four at a time (flatten_blocks.h): every chord a block takes is within the tolerance
-// by dense samples of the true curve in both directions, it takes the leading run of chords
-// that are proven and in the window and nothing after the first that is not, and it declines a
-// block that would run past the segment's end. The curves are evaluated here by their own
+// by dense samples of the true curve in both directions (also where the curve doubles back, so
+// that only the projection test stands in the way); it takes the leading run of chords that
+// run forward, end inside the segment, are proven and in the window, and nothing after the
+// first that is not; and flattening with blocks never leaves a segment where the reach shrinks
+// (a scan of the family in which a block once did). The curves are evaluated here by their own
 // formulas (a circle for the conic), not by the block's arithmetic.
 #include "core/flatten_blocks.h"
 
