@@ -522,12 +522,9 @@ public:
                 blockReady = taken >= kBlockChords;
                 if (taken > 0) {
                     if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
-                    auto reachBefore = [&](int i) {
-                        return i < 0 ? old : i == 0 ? here : reachOf(ends[i - 1].d1, ends[i - 1].d2);
-                    };
-                    const double newOld = reachBefore(taken - 1), newOlder = reachBefore(taken - 2);
-                    old = newOld, older = newOlder;
-                    before = newOld, beforeSeg = s;
+                    shiftReaches(ends, taken, here, old, older,
+                                 [&](const CubicBlockVertex& v) { return reachOf(v.d1, v.d2); });
+                    before = old, beforeSeg = s;
                     const CubicBlockVertex& e = ends[taken - 1];
                     cur.u = e.u, cur.p = e.p, cur.d1 = e.d1, cur.d2 = e.d2;
                     continue;
@@ -650,6 +647,16 @@ public:
         return total;
     }
 
+    // After a block took `taken` chords from a start with reach `here` (`old`: the reach at the
+    // chord start before it): old and older become the reaches at the last two chord starts,
+    // reachOfEnd(v) giving the reach at a block's end v.
+    template <class V, class Reach>
+    static void shiftReaches(const V* ends, int taken, double here, double& old, double& older, Reach reachOfEnd) {
+        auto at = [&](int i) { return i < 0 ? old : i == 0 ? here : reachOfEnd(ends[i - 1]); };
+        const double newOld = at(taken - 1), newOlder = at(taken - 2);
+        old = newOld, older = newOlder;
+    }
+
     template <class V>
     Status emit(const V* ends, int count, double t0, double dt, Polyline& out) {
         m_chords += count;
@@ -707,12 +714,9 @@ public:
                 blockReady = taken >= kBlockChords;
                 if (taken > 0) {
                     if (Status ok = emit(ends, taken, t0, dt, out); !ok) return ok;
-                    auto reachBefore = [&](int i) {
-                        return i < 0 ? old : i == 0 ? here : reach(ends[i - 1].H, 2.0 * h2 * ends[i - 1].u + h1);
-                    };
-                    const double newOld = reachBefore(taken - 1), newOlder = reachBefore(taken - 2);
-                    old = newOld, older = newOlder;
-                    before = newOld, beforeSeg = s;
+                    shiftReaches(ends, taken, here, old, older,
+                                 [&](const ConicBlockVertex& v) { return reach(v.H, 2.0 * h2 * v.u + h1); });
+                    before = old, beforeSeg = s;
                     const ConicBlockVertex& e = ends[taken - 1];
                     cur.u = e.u, cur.p = e.p;
                     H = e.H, D1 = 2.0 * h2 * e.u + h1;
