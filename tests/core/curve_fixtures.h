@@ -63,6 +63,33 @@ inline Curve mustMake(const CurveSpec& s) {
     return std::move(r).value();
 }
 
+/// The m-th u-derivative at u of the polynomial with power coefficients c (p = sum c_k u^k), by
+/// Horner: the tests' own evaluation, independent of the flattener's.
+inline Vec2 powerAt(const std::vector<Vec2>& c, double u, int m = 0) {
+    Vec2 r(0.0);
+    for (int k = static_cast<int>(c.size()) - 1; k >= m; --k) {
+        double f = 1.0;
+        for (int j = 0; j < m; ++j) f *= (k - j);
+        r = r * u + f * c[static_cast<std::size_t>(k)];
+    }
+    return r;
+}
+
+/// The Bézier controls of the polynomial with power coefficients c (p = sum c_k u^k), for tests
+/// that write a curve down by its derivatives: P_i = sum over k <= i of C(i, k) / C(n, k) c_k.
+inline std::vector<Vec2> bezierFromPower(const std::vector<Vec2>& c) {
+    auto binomial = [](std::size_t n, std::size_t k) {
+        double r = 1.0;
+        for (std::size_t i = 1; i <= k; ++i) r = r * static_cast<double>(n - k + i) / static_cast<double>(i);
+        return r;
+    };
+    const std::size_t n = c.empty() ? 0 : c.size() - 1;
+    std::vector<Vec2> q(c.size(), Vec2(0.0));
+    for (std::size_t i = 0; i < c.size(); ++i)
+        for (std::size_t k = 0; k <= i; ++k) q[i] += (binomial(i, k) / binomial(n, k)) * c[k];
+    return q;
+}
+
 inline double curveSize(const Curve& c) {
     double m = 1.0;
     for (auto p : c.points()) m = std::max({m, std::abs(p.x), std::abs(p.y)});

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 namespace curvedit::core {
 namespace {
@@ -161,6 +162,73 @@ TEST(Flatten, BackAndForthLineIsSplitAtItsTurn) {
     ASSERT_TRUE(p.ok());
     EXPECT_GE(p->chordCount(), 2u);
     EXPECT_LE(measureDeviation(c.bezierSegments(), *p, 20000).max(), 0.1);
+}
+
+TEST(Flatten, NoChordSpansWhereACubicTurnsBackAlongItself) {
+    // x' = S - K u (h - u) dips below zero over (0, h) while the curve bends only a little
+    // (y = e u^2): x runs out, back and out again, with the same speed at u = 0 and u = h.
+    // A chord placed by the gentle curvature across that stretch looks fine at its two ends;
+    // only the projection tests (the third-derivative term in the certificate, in the tight
+    // cubic loop and, with the curve cut in two past the dip, in the joint certificate) refuse
+    // it. Without one of them chords here end up to 160 eps off.
+    const double S = 1000.0;
+    int cases = 0;
+    for (double h : {0.2, 0.3, 0.4}) {
+        for (double k : {5.5, 5.9}) {  // K h^2 / S: the dip (above 4) and x(h) > 0 (below 6)
+            for (double e : {1.0, 3.0, 10.0}) {
+                const double K = k * S / (h * h);
+                // Power form c0 = 0, c1 = (S, 0), c2 = (-K h / 2, e), c3 = (K / 3, 0), as Bézier controls.
+                const Vec2 c1(S, 0.0), c2(-K * h / 2.0, e), c3(K / 3.0, 0.0);
+                const std::vector<Vec2> q = {Vec2(0.0), c1 / 3.0, 2.0 * c1 / 3.0 + c2 / 3.0, c1 + c2 + c3};
+                for (double cut : {0.0, 0.9 * h, 1.5 * h}) {
+                    std::vector<BezierSegment> segs(1);
+                    segs[0].points = q;
+                    if (cut > 0.0) {  // de Casteljau at u = cut: two segments, a C-infinity joint
+                        const auto lerp = [cut](Vec2 a, Vec2 b) { return a + cut * (b - a); };
+                        const Vec2 a = lerp(q[0], q[1]), b = lerp(q[1], q[2]), c = lerp(q[2], q[3]);
+                        const Vec2 ab = lerp(a, b), bc = lerp(b, c), m = lerp(ab, bc);
+                        segs.resize(2);
+                        segs[0].points = {q[0], a, ab, m}, segs[0].t1 = cut;
+                        segs[1].points = {m, bc, c, q[3]}, segs[1].t0 = cut;
+                    }
+                    for (double eps : {1.0, 0.3, 0.1}) {
+                        Result<Polyline> p = flatten(segs, eps);
+                        ASSERT_TRUE(p.ok());
+                        EXPECT_LE(measureDeviation(segs, *p, 5000).max(), eps)
+                            << "h " << h << ", K h^2 / S " << k << ", e " << e << ", cut at " << cut << ", eps " << eps;
+                        ++cases;
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(cases, 162);
+}
+
+TEST(Flatten, NearlyFlatConicsWithADeepWeightDipStayWithinTolerance) {
+    // A rational quadratic with a small middle weight: w dips between any chord's ends, so the
+    // curve there lies farther out than w at the ends suggests. Nearly flat (the middle control
+    // 1 to 100 units off the base line of 1000), so that chords are long and the dip within
+    // one is deep; only the certificates' dip term (w's convexity, du^2 h2.z / 4) keeps these
+    // within eps. A seeded scan: without that term in the tight conic loop, 14-20 of these 300
+    // curves went up to 1.11 eps.
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double worst = 0.0;
+    for (int i = 0; i < 300; ++i) {
+        const double w1 = 0.05 + 0.7 * unit(rng), height = std::pow(10.0, 2.0 * unit(rng));
+        const double eps = height * std::pow(10.0, -2.0 + 1.5 * unit(rng)), x1 = 1000.0 * unit(rng);
+        BezierSegment seg;
+        seg.points = {Vec2(0.0), Vec2(x1, height), Vec2(1000.0, 0.0)};
+        seg.weights = {1.0, w1, 1.0};
+        const std::span<const BezierSegment> segs(&seg, 1);
+        Result<Polyline> p = flatten(segs, eps);
+        ASSERT_TRUE(p.ok());
+        const double err = measureDeviation(segs, *p, 4000).max() / eps;
+        EXPECT_LE(err, 1.0) << "w1 " << w1 << ", middle control (" << x1 << ", " << height << "), eps " << eps;
+        worst = std::max(worst, err);
+    }
+    EXPECT_GT(worst, 0.9);  // not vacuous: some chords are placed close to the tolerance
 }
 
 TEST(Flatten, ExactCuspIsHandled) {

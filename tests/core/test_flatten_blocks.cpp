@@ -11,6 +11,7 @@
 #include "core/flatten.h"
 #include "core/flatten_certificate.h"
 #include "core/vec.h"
+#include "core/curve_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <vector>
 
 namespace curvedit::core {
 namespace {
@@ -124,7 +126,9 @@ TEST(CubicBlock, WhateverItTakesIsWithinTheToleranceHoweverItIsPlaced) {
             const double reach = scale * cubicReach(s, u0, eps);
             CubicBlockVertex ends[kBlockChords];
             const int taken = cubicBlock(s, cubicVertex(s, u0), reach, 0.0, ends);
-            if (scale == 3.0) EXPECT_EQ(taken, 0) << "from " << u0;
+            if (scale == 3.0) {
+                EXPECT_EQ(taken, 0) << "from " << u0;
+            }
             CubicBlockVertex a = cubicVertex(s, u0);
             for (int j = 0; j < taken; ++j) {
                 const double err =
@@ -232,6 +236,28 @@ TEST(CubicBlock, DeclinesABlockThatWouldRunPastTheSegmentsEnd) {
     EXPECT_EQ(cubicBlock(s, cubicVertex(s, 0.85), 0.05, 0.0, ends), 0);
 }
 
+TEST(CubicBlock, SeesAProjectionThatTurnsBackBetweenTheChordEnds) {
+    // x' = S - K u (h - u): speed S at both ends of the block's first chord [0, h], but
+    // negative in between (K h^2 / 4 > S), so x runs past x(h) and back. Only the projection
+    // test's rise term (du^2 / 8 |p'''|) sees it. Without the turn the chord is taken.
+    const double eps = 1.0, h = 0.2, S = 1000.0, K = 5.9 * S / (h * h);
+    auto firstChord = [&](Vec2 c2, Vec2 c3, int& taken) {
+        CubicBlockSegment s;
+        s.c[0] = Vec2(0.0), s.c[1] = Vec2(S, 0.0), s.c[2] = c2, s.c[3] = c3;
+        s.third = 6.0 * glm::length(c3);
+        s.window = BlockWindow{eps * eps, 0.0};
+        CubicBlockVertex ends[kBlockChords];
+        taken = cubicBlock(s, cubicVertex(s, 0.0), h, 0.0, ends);
+        return twoSidedDistance([&](double u) { return cubicAt(s, u); }, 0.0, h, cubicAt(s, 0.0), cubicAt(s, h));
+    };
+    int taken = 0;
+    EXPECT_LE(firstChord(Vec2(0.0, 8.0 * 0.6 * eps / (h * h) / 2.0), Vec2(0.0), taken), eps);
+    EXPECT_GE(taken, 1) << "a plain arc of 0.6 eps is in the window";
+    const double err = firstChord(Vec2(-K * h / 2.0, 0.0), Vec2(K / 3.0, 0.0), taken);
+    EXPECT_GT(err, 10.0 * eps);  // the turn is real: about 0.08 S h beyond the chord's end
+    EXPECT_EQ(taken, 0) << "a first chord " << err << " away was taken";
+}
+
 // A degree-5 wave (a polynomial above cubic, certified the Hermite way) in power form.
 struct Quintic {
     Vec2 c[6];
@@ -281,7 +307,9 @@ TEST(PolynomialBlock, WhateverItTakesIsWithinTheToleranceAndASmoothStretchTakesF
             const double delta = scale * (w.reach(u0, 0.9 * eps) - w.reach(u0 - reach / scale, 0.9 * eps));
             flat::PolynomialBlockVertex ends[kBlockChords];
             const int taken = flat::polynomialBlock(s, w.vertex(u0), reach, delta, ends);
-            if (scale == 3.0) EXPECT_EQ(taken, 0) << "from " << u0;
+            if (scale == 3.0) {
+                EXPECT_EQ(taken, 0) << "from " << u0;
+            }
             flat::PolynomialBlockVertex a = w.vertex(u0);
             for (int j = 0; j < taken; ++j) {
                 const flat::PolynomialBlockVertex& b = ends[j];
@@ -332,6 +360,77 @@ TEST(PolynomialBlock, NeverSpansWhereTheCurveDoublesBack) {
         }
     }
     EXPECT_GE(takenAll, 4);
+}
+
+// A polynomial written down by its power coefficients, with its whole segment's fifth and sixth
+// derivative bounds (from its Bézier controls, as the flattener takes them).
+struct PowerCurve {
+    std::vector<Vec2> c;
+    flat::HigherDerivativeBounds higher;
+    explicit PowerCurve(std::vector<Vec2> power) : c(std::move(power)) {
+        std::vector<Vec3> q;
+        for (Vec2 p : testing::bezierFromPower(c)) q.emplace_back(p, 1.0);
+        higher = flat::higherDerivativeBounds(q.data(), q.size());
+    }
+    Vec2 at(double u, int m = 0) const { return testing::powerAt(c, u, m); }
+    flat::PolynomialBlockVertex vertex(double u) const { return {u, at(u), at(u, 1), at(u, 2), at(u, 3)}; }
+    flat::PolynomialBlockSegment segment(double eps) const {
+        flat::PolynomialBlockSegment s;
+        s.c = c.data(), s.n = static_cast<int>(c.size()), s.fifth = higher.fifth, s.sixth = higher.sixth;
+        s.window = BlockWindow{eps * eps, 0.0};
+        return s;
+    }
+};
+
+// x = 1000 u and y'' = the polynomial g (power coefficients), y(0) = y'(0) = 0.
+PowerCurve withCurvature(const std::vector<double>& g) {
+    std::vector<Vec2> c(g.size() + 2, Vec2(0.0));
+    c[1].x = 1000.0;
+    for (std::size_t k = 0; k < g.size(); ++k) c[k + 2].y = g[k] / static_cast<double>((k + 1) * (k + 2));
+    return PowerCurve(std::move(c));
+}
+
+TEST(PolynomialBlock, SeesWhatTheChordEndsCannot) {
+    // The block's first chord, [0, h], on curves whose extra part leaves nothing at that chord's
+    // ends (f'' there, or f''' too, or the projection's speed and slope) and yet moves the curve
+    // by 0.8 eps: only the certificate's smaller terms (the sixth-derivative remainder, the
+    // Hermite correction, the fifth-derivative term of the projection test) see it. Without
+    // the extra part the chord is taken (so the window lets it in); with it, whatever is taken
+    // must still be within eps.
+    const double eps = 1.0, h = 0.2;
+    const double C = 8.0 * 0.6 * eps / (h * h);  // y'' = C alone: a 0.6 eps arc over the chord
+    auto firstChord = [&](const PowerCurve& w, int& taken) {
+        flat::PolynomialBlockVertex ends[kBlockChords];
+        taken = flat::polynomialBlock(w.segment(eps), w.vertex(0.0), h, 0.0, ends);
+        return twoSidedDistance([&](double u) { return w.at(u); }, 0.0, h, w.at(0.0), w.at(h));
+    };
+    int taken = 0;
+    EXPECT_LE(firstChord(withCurvature({C}), taken), eps);
+    EXPECT_GE(taken, 1) << "the visible part alone is in the window";
+    struct Case {
+        const char* term;
+        PowerCurve curve;
+    };
+    // u^2 (u - h)^2 and u (u - h)^2 vanish at both ends (the first with its slope); scaled so
+    // that their bulge over the chord is 0.8 eps (maxima 0.005729 h^6 and 0.0132263 h^5).
+    const double kBulge = 0.8 * eps / (0.005729 * std::pow(h, 6)), kSlope = 0.8 * eps / (0.0132263 * std::pow(h, 5));
+    // x' = S (1 - 29 v^2 (1 - v)^2), v = u / h: speed S and slope 0 at both ends of the chord,
+    // but x runs past both of its ends (by 0.117 S h, the chord being S h / 30 long) and back.
+    // Degree 5, so that no sixth-derivative remainder refuses it first.
+    const double S = 1000.0, M = 29.0 * S / std::pow(h, 4);
+    std::vector<Vec2> overshoot(6, Vec2(0.0));
+    overshoot[1].x = S;
+    overshoot[3].x = -M * h * h / 3.0, overshoot[4].x = M * 2.0 * h / 4.0, overshoot[5].x = -M / 5.0;
+    const Case cases[] = {
+        {"the sixth-derivative remainder", withCurvature({C, 0.0, kBulge * h * h, -2.0 * kBulge * h, kBulge})},
+        {"the Hermite correction", withCurvature({C, kSlope * h * h, -2.0 * kSlope * h, kSlope})},
+        {"the fifth-derivative term of the projection test", PowerCurve(overshoot)},
+    };
+    for (const Case& c : cases) {
+        const double err = firstChord(c.curve, taken);
+        EXPECT_GT(err, eps) << c.term << ": not the case it is meant to be";
+        EXPECT_EQ(taken, 0) << c.term << ": a first chord " << err << " away was taken";
+    }
 }
 
 // The unit circle's quarter from (1, 0) to (0, 1), as a rational quadratic with weights
@@ -397,7 +496,9 @@ TEST(ConicBlock, WhateverItTakesIsWithinTheToleranceHoweverItIsPlaced) {
             const ConicBlockVertex from{u0, Vec2(H) / H.z, H};
             ConicBlockVertex ends[kBlockChords];
             const int taken = conicBlock(s, from, scale * circleReach(s, radius, u0, eps), 0.0, ends);
-            if (scale == 3.0) EXPECT_EQ(taken, 0) << "from " << u0;
+            if (scale == 3.0) {
+                EXPECT_EQ(taken, 0) << "from " << u0;
+            }
             ConicBlockVertex a = from;
             for (int j = 0; j < taken; ++j) {
                 EXPECT_LE(circleChordDistance(radius, a.p, ends[j].p), eps)
@@ -418,6 +519,35 @@ TEST(ConicBlock, TakesNothingWhenTheFirstChordIsTooLongOrTheBlockRunsPastTheEnd)
     ConicBlockVertex ends[kBlockChords];
     EXPECT_EQ(conicBlock(s, from, 0.1, 0.0, ends), 0);   // chords of 0.1 deviate by about 3 units
     EXPECT_EQ(conicBlock(s, from, 0.2, 0.0, ends), 0);   // and these would end at u = 1.1
+}
+
+TEST(ConicBlock, SeesTheWeightDipBetweenTheChordEnds) {
+    // w = 1 - 1.2 v + 1.2 v^2 (v = u / h) is 1 at both ends of the block's first chord [0, h]
+    // and 0.7 in its middle, so the curve there lies 1 / 0.7 farther out than w at the ends
+    // suggests. Only the certificate's dip term (h2.z du^2 / 4) sees it. H = (0.4 L v + 0.6 L
+    // v^2, k u (u - h), w): the chord runs from (0, 0) to (L, 0), and its end values put the
+    // arc at 0.9 eps. With w = 1 throughout the chord is taken.
+    const double eps = 1.0, h = 0.2, L = 200.0, k = 4.0 * 0.9 * eps / (h * h);
+    auto firstChord = [&](double dip, int& taken) {
+        ConicBlockSegment s;
+        s.h[0] = Vec3(0.0, 0.0, 1.0);
+        s.h[1] = Vec3(0.4 * L / h, -k * h, -4.0 * dip / h);
+        s.h[2] = Vec3(0.6 * L / (h * h), k, 4.0 * dip / (h * h));
+        s.window = BlockWindow{eps * eps, 0.0};
+        ConicBlockVertex ends[kBlockChords];
+        taken = conicBlock(s, ConicBlockVertex{0.0, Vec2(0.0), s.h[0]}, h, 0.0, ends);
+        auto at = [&](double u) {
+            const Vec3 H = homogeneousAt(s, u);
+            return Vec2(H) / H.z;
+        };
+        return twoSidedDistance(at, 0.0, h, at(0.0), at(h));
+    };
+    int taken = 0;
+    EXPECT_LE(firstChord(0.0, taken), eps);
+    EXPECT_GE(taken, 1) << "the arc with w = 1 is in the window";
+    const double err = firstChord(0.3, taken);
+    EXPECT_GT(err, 1.2 * eps);
+    EXPECT_EQ(taken, 0) << "a first chord " << err << " away was taken";
 }
 
 TEST(CubicBlock, TakesOnlyChordsThatRunForwardAndEndInsideTheSegment) {
@@ -475,7 +605,9 @@ TEST(Blocks, FlatteningNeverLeavesTheSegmentWhereTheReachShrinks) {
                 ASSERT_LE(t, 1.0) << "degree " << c.degree << ", s0 " << c.s0 * (1.0 + 1e-4 * k);
                 previous = t;
             }
-            if (k == 0) EXPECT_LE(measureDeviation(segs, *line, 100000).max(), eps);
+            if (k == 0) {
+                EXPECT_LE(measureDeviation(segs, *line, 100000).max(), eps);
+            }
         }
     }
     EXPECT_EQ(flattened, 5 * 41);

@@ -5,6 +5,7 @@
 // (cross-checked against de Casteljau), not by the header's arithmetic.
 #include "core/flatten_certificate.h"
 #include "core/vec.h"
+#include "core/curve_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -48,15 +49,7 @@ struct Bezier {
         }
     }
     /// The m-th u-derivative at u, by Horner on the power form.
-    Vec2 at(double u, int m = 0) const {
-        Vec2 r(0.0);
-        for (int k = static_cast<int>(power.size()) - 1; k >= m; --k) {
-            double ff = 1.0;
-            for (int j = 0; j < m; ++j) ff *= (k - j);
-            r = r * u + ff * power[k];
-        }
-        return r;
-    }
+    Vec2 at(double u, int m = 0) const { return testing::powerAt(power, u, m); }
     Vec2 deCasteljau(double u) const {
         std::vector<Vec2> p = ctrl;
         for (std::size_t r = 1; r < p.size(); ++r)
@@ -456,9 +449,15 @@ TEST(FlattenCertificate, HigherDerivativeBoundsHoldOnDenseSamples) {
             }
             ASSERT_GE(b.fifth, fifth * (1.0 - 1e-12)) << "degree " << degree;
             ASSERT_GE(b.sixth, sixth * (1.0 - 1e-12)) << "degree " << degree;
-            if (degree < 5) EXPECT_EQ(b.fifth, 0.0);
-            if (degree < 6) EXPECT_EQ(b.sixth, 0.0);
-            if (degree == 6) EXPECT_NEAR(b.sixth, sixth, 1e-9 * sixth);  // constant: exact
+            if (degree < 5) {
+                EXPECT_EQ(b.fifth, 0.0);
+            }
+            if (degree < 6) {
+                EXPECT_EQ(b.sixth, 0.0);
+            }
+            if (degree == 6) {
+                EXPECT_NEAR(b.sixth, sixth, 1e-9 * sixth);  // constant: exact
+            }
         }
     }
 }
@@ -545,6 +544,58 @@ TEST(FlattenCertificate, HermitePieceIsExactOnCubicsWrittenAsQuintics) {
         EXPECT_LE(h, p * (1.0 + 1e-9)) << u0;
         EXPECT_GE(h, truth * (1.0 - 1e-9)) << u0;
         EXPECT_LE(h, truth * 1.02) << u0;
+    }
+}
+
+// Three pieces whose ends show nothing of what happens between them: f'' and f''' (or the
+// projection speed and its slope) are the same at both ends as for a straight, evenly run
+// chord. Only the certificate's smaller terms stand between them and a bound of 0 (or a
+// projection claimed to rise), so each of those terms is tested here: without it the bound
+// falls below the sampled truth.
+TEST(FlattenCertificate, HermitePieceSeesWhatTheEndsCannot) {
+    struct Outcome {
+        double cert;
+        Sampled s;
+    };
+    auto check = [](const char* what, const std::vector<Vec2>& power) {
+        const Bezier c(testing::bezierFromPower(power));
+        EXPECT_LT(glm::length(c.deCasteljau(0.37) - c.at(0.37)), 1e-12) << what;
+        const Vec2 a = c.at(0.0), d = c.at(1.0) - a;
+        const double cert = hermiteCert(c, higherBounds(c), d, 0.0, 1.0, 0.0, 0.0);
+        return Outcome{cert, sampleAgainstChord([&](double u) { return c.at(u); }, 0.0, 1.0, a, d, 20000)};
+    };
+    {
+        // f'' = K u^2 (1 - u)^2: zero with its slope at both ends, so the Hermite interpolant of
+        // f'' is 0 and the sixth-derivative remainder (max|f^(6)| / 3072 = 24 K / 3072) is the
+        // whole bound. Degree 6: y = K (u^4/12 - u^5/10 + u^6/30 - u/60), x = u.
+        const double K = 1.0;
+        const Outcome o = check("bulge", {Vec2(0.0), Vec2(1.0, -K / 60.0), Vec2(0.0), Vec2(0.0),
+                                          Vec2(0.0, K / 12.0), Vec2(0.0, -K / 10.0), Vec2(0.0, K / 30.0)});
+        EXPECT_NEAR(o.s.segment, 0.005729 * K, 1e-6);
+        EXPECT_GE(o.cert, o.s.segment * (1.0 - 1e-9)) << "the remainder term (sixth derivative)";
+        EXPECT_LE(o.cert, 1.5 * o.s.segment);
+    }
+    {
+        // f'' = K u (1 - u)^2: zero at both ends, slope K at u = 0 and 0 at u = 1, so
+        // alpha = K and beta = 0, and the Hermite correction |alpha| kHermiteCorrectionArc is
+        // the whole bound (degree 5: no remainder). y = K (u^3/6 - u^4/6 + u^5/20 - u/20), x = u.
+        const double K = 1.0;
+        const Outcome o = check("slope", {Vec2(0.0), Vec2(1.0, -K / 20.0), Vec2(0.0), Vec2(0.0, K / 6.0),
+                                          Vec2(0.0, -K / 6.0), Vec2(0.0, K / 20.0)});
+        EXPECT_NEAR(o.s.segment, 0.0132263 * K, 1e-6);
+        EXPECT_GE(o.cert, o.s.segment * (1.0 - 1e-9)) << "the Hermite correction (alpha, beta)";
+        EXPECT_LE(o.cert, 1.05 * o.s.segment);
+    }
+    {
+        // x' = 1 - 70 u^4 (1 - u)^2 on the x axis: speed 1 and slope 0 at both ends, but it runs
+        // past its end (x = 0.35 near u = 0.47, against x(1) = 1/3) and back. Only the
+        // fifth-derivative term of the projection test sees it, and the certificate must refuse.
+        // x = u - 70 (u^5/5 - u^6/3 + u^7/7).
+        const Outcome o = check("overshoot", {Vec2(0.0), Vec2(1.0, 0.0), Vec2(0.0), Vec2(0.0), Vec2(0.0),
+                                              Vec2(-14.0, 0.0), Vec2(70.0 / 3.0, 0.0), Vec2(-10.0, 0.0)});
+        EXPECT_FALSE(o.s.monotone);
+        EXPECT_GT(o.s.segment, 0.015);  // beyond the chord's end, though on its line
+        EXPECT_LT(o.cert, 0.0) << "the fifth-derivative term of the projection test";
     }
 }
 
