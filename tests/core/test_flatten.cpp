@@ -169,8 +169,9 @@ TEST(Flatten, NoChordSpansWhereACubicTurnsBackAlongItself) {
     // (y = e u^2): x runs out, back and out again, with the same speed at u = 0 and u = h.
     // A chord placed by the gentle curvature across that stretch looks fine at its two ends;
     // only the projection tests (the third-derivative term in the certificate, in the tight
-    // cubic loop and, with the curve cut in two past the dip, in the joint certificate) refuse
-    // it. Without one of them chords here end up to 160 eps off.
+    // cubic loop and, with the curve cut in two past the dip, in the joint certificate; the
+    // Hermite one for the same curve raised to degree 5) refuse it. Without one of them chords
+    // here end up to 160 eps off.
     const double S = 1000.0;
     int cases = 0;
     for (double h : {0.2, 0.3, 0.4}) {
@@ -180,9 +181,10 @@ TEST(Flatten, NoChordSpansWhereACubicTurnsBackAlongItself) {
                 // Power form c0 = 0, c1 = (S, 0), c2 = (-K h / 2, e), c3 = (K / 3, 0), as Bézier controls.
                 const Vec2 c1(S, 0.0), c2(-K * h / 2.0, e), c3(K / 3.0, 0.0);
                 const std::vector<Vec2> q = {Vec2(0.0), c1 / 3.0, 2.0 * c1 / 3.0 + c2 / 3.0, c1 + c2 + c3};
-                for (double cut : {0.0, 0.9 * h, 1.5 * h}) {
+                // Cut in two, or whole, or whole and raised to degree 5 (cut < 0).
+                for (double cut : {0.0, 0.9 * h, 1.5 * h, -1.0}) {
                     std::vector<BezierSegment> segs(1);
-                    segs[0].points = q;
+                    segs[0].points = cut < 0.0 ? testing::elevatedControls(q, 5) : q;
                     if (cut > 0.0) {  // de Casteljau at u = cut: two segments, a C-infinity joint
                         const auto lerp = [cut](Vec2 a, Vec2 b) { return a + cut * (b - a); };
                         const Vec2 a = lerp(q[0], q[1]), b = lerp(q[1], q[2]), c = lerp(q[2], q[3]);
@@ -202,7 +204,7 @@ TEST(Flatten, NoChordSpansWhereACubicTurnsBackAlongItself) {
             }
         }
     }
-    EXPECT_EQ(cases, 162);
+    EXPECT_EQ(cases, 216);
 }
 
 TEST(Flatten, NearlyFlatConicsWithADeepWeightDipStayWithinTolerance) {
@@ -229,6 +231,35 @@ TEST(Flatten, NearlyFlatConicsWithADeepWeightDipStayWithinTolerance) {
         worst = std::max(worst, err);
     }
     EXPECT_GT(worst, 0.9);  // not vacuous: some chords are placed close to the tolerance
+}
+
+TEST(Flatten, HighDegreeBendsThatTheEndsHideStayWithinTolerance) {
+    // Curves 1000 units wide whose bend is invisible to the chord from end to end at its two
+    // ends: y'' = K u (1 - u)^2 (degree 5: zero at both ends, its slope K at u = 0 seen only
+    // through p''') and y'' = K u^2 (1 - u)^2 (degree 6: zero with its slope at both ends, seen
+    // only through the sixth-derivative remainder). The curvature at u = 0 is 0, so the first
+    // chord tried is the whole curve; its bound must come from those terms (with p''' at the
+    // chord ends right) for it to be refused. Each bend is 1.05 to 4 eps high.
+    const double eps = 1.0;
+    for (double times : {1.05, 1.2, 1.5, 2.0, 4.0}) {
+        const double kSlope = times * eps / 0.0132263, kBulge = times * eps / 0.0057292;
+        const std::vector<std::vector<Vec2>> shapes = {
+            {Vec2(0.0), Vec2(1000.0, -kSlope / 20.0), Vec2(0.0), Vec2(0.0, kSlope / 6.0), Vec2(0.0, -kSlope / 6.0),
+             Vec2(0.0, kSlope / 20.0)},
+            {Vec2(0.0), Vec2(1000.0, -kBulge / 60.0), Vec2(0.0), Vec2(0.0), Vec2(0.0, kBulge / 12.0),
+             Vec2(0.0, -kBulge / 10.0), Vec2(0.0, kBulge / 30.0)},
+        };
+        for (const std::vector<Vec2>& power : shapes) {
+            BezierSegment seg;
+            seg.points = testing::bezierFromPower(power);
+            const std::span<const BezierSegment> segs(&seg, 1);
+            Result<Polyline> p = flatten(segs, eps);
+            ASSERT_TRUE(p.ok());
+            const Deviation d = measureDeviation(segs, *p, 20000);
+            EXPECT_LE(d.max(), eps) << "degree " << power.size() - 1 << ", bend " << times << " eps";
+            EXPECT_GE(p->chordCount(), 2u);
+        }
+    }
 }
 
 TEST(Flatten, ExactCuspIsHandled) {

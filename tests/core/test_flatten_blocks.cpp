@@ -328,17 +328,9 @@ TEST(PolynomialBlock, WhateverItTakesIsWithinTheToleranceAndASmoothStretchTakesF
 }
 
 TEST(PolynomialBlock, NeverSpansWhereTheCurveDoublesBack) {
-    // The doubling-back cubic of CubicBlock.NeverSpans... raised to degree 5 (controls
-    // Q_i = (i P_{i-1} + (5 - i) P_i) / 5 from the degree-4 ones, and so on).
-    std::vector<Vec2> p = {Vec2(0, 0), Vec2(600, 0), Vec2(-200, 0), Vec2(400, 0)};
-    while (p.size() < 6) {
-        const double n = static_cast<double>(p.size());  // new degree
-        std::vector<Vec2> q(p.size() + 1);
-        q.front() = p.front(), q.back() = p.back();
-        for (std::size_t i = 1; i + 1 < q.size(); ++i)
-            q[i] = (static_cast<double>(i) * p[i - 1] + (n - static_cast<double>(i)) * p[i]) / n;
-        p = q;
-    }
+    // The doubling-back cubic of CubicBlock.NeverSpans... raised to degree 5.
+    const std::vector<Vec2> p =
+        testing::elevatedControls({Vec2(0, 0), Vec2(600, 0), Vec2(-200, 0), Vec2(400, 0)}, 5);
     std::array<Vec3, 6> controls;
     for (int i = 0; i < 6; ++i) controls[i] = Vec3(p[i], 1.0);
     const Quintic w(controls);
