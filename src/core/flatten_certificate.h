@@ -238,9 +238,10 @@ inline double conicCertificate(const Vec3* h, Vec2 a, Vec2 d, double u0, double 
     if (!(wMin > 0.0)) return -1.0;
     // The projection dot(d, h - a w) / w rises where M'w - M w' > 0, a quadratic in u (the cubic
     // terms cancel); positive Bernstein coefficients over [u0, u1] show it. (The two ends alone
-    // already do: a conic arc with positive weights turns by less than half a turn, so a tangent
-    // with a positive component along d at both ends has one between them. The middle one is a redundant
-    // guard, kept because it is one comparison; no test can tell it is there.)
+    // already do: the piece is itself a conic arc, with positive weights w_i and control steps
+    // e_i = dot(d, P_(i+1) - P_i), and the coefficients are 2 w0 w1 e0, w0 w2 (e0 + e2) and
+    // 2 w1 w2 e2, so positive ends make a positive middle. That test is a redundant guard, kept
+    // because it is one comparison; in rounding it can only refuse a chord.)
     const double m0 = glm::dot(d, Vec2(h[0]) - a * h[0].z), m1 = glm::dot(d, Vec2(h[1]) - a * h[1].z),
                  m2 = glm::dot(d, Vec2(h[2]) - a * h[2].z);
     const double q0c = m1 * h[0].z - m0 * h[1].z, q1c = 2.0 * (m2 * h[0].z - m0 * h[2].z), q2c = m2 * h[1].z - m1 * h[2].z;

@@ -212,8 +212,8 @@ TEST(Flatten, NearlyFlatConicsWithADeepWeightDipStayWithinTolerance) {
     // curve there lies farther out than w at the ends suggests. Nearly flat (the middle control
     // 1 to 100 units off the base line of 1000), so that chords are long and the dip within
     // one is deep; only the certificates' dip term (w's convexity, du^2 h2.z / 4) keeps these
-    // within eps. A seeded scan: without that term in the tight conic loop, 14-20 of these 300
-    // curves went up to 1.11 eps.
+    // within eps. A seeded scan: without that term in the tight conic loop, 20 of these 300
+    // curves went up to 1.08 eps.
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     double worst = 0.0;

@@ -403,8 +403,9 @@ TEST(PolynomialBlock, SeesWhatTheChordEndsCannot) {
         const char* term;
         PowerCurve curve;
     };
-    // u^2 (u - h)^2 and u (u - h)^2 vanish at both ends (the first with its slope); scaled so
-    // that their bulge over the chord is 0.8 eps (maxima 0.005729 h^6 and 0.0132263 h^5).
+    // u^2 (u - h)^2, u (u - h)^2 and u^2 (h - u) vanish at both ends (the first with its slope,
+    // the other two with it at one end); scaled so that their bulge over the chord is 0.8 eps
+    // (maxima 0.005729 h^6 and 0.0132263 h^5).
     const double kBulge = 0.8 * eps / (0.005729 * std::pow(h, 6)), kSlope = 0.8 * eps / (0.0132263 * std::pow(h, 5));
     // x' = S (1 - 29 v^2 (1 - v)^2), v = u / h: speed S and slope 0 at both ends of the chord,
     // but x runs past both of its ends (by 0.117 S h, the chord being S h / 30 long) and back.
@@ -415,7 +416,8 @@ TEST(PolynomialBlock, SeesWhatTheChordEndsCannot) {
     overshoot[3].x = -M * h * h / 3.0, overshoot[4].x = M * 2.0 * h / 4.0, overshoot[5].x = -M / 5.0;
     const Case cases[] = {
         {"the sixth-derivative remainder", withCurvature({C, 0.0, kBulge * h * h, -2.0 * kBulge * h, kBulge})},
-        {"the Hermite correction", withCurvature({C, kSlope * h * h, -2.0 * kSlope * h, kSlope})},
+        {"the Hermite correction (alpha)", withCurvature({C, kSlope * h * h, -2.0 * kSlope * h, kSlope})},
+        {"the Hermite correction (beta)", withCurvature({C, 0.0, kSlope * h, -kSlope})},  // u^2 (h - u)
         {"the fifth-derivative term of the projection test", PowerCurve(overshoot)},
     };
     for (const Case& c : cases) {

@@ -547,11 +547,11 @@ TEST(FlattenCertificate, HermitePieceIsExactOnCubicsWrittenAsQuintics) {
     }
 }
 
-// Three pieces whose ends show nothing of what happens between them: f'' and f''' (or the
-// projection speed and its slope) are the same at both ends as for a straight, evenly run
-// chord. Only the certificate's smaller terms stand between them and a bound of 0 (or a
-// projection claimed to rise), so each of those terms is tested here: without it the bound
-// falls below the sampled truth.
+// Pieces whose chord ends show little of what happens between them: f'' is zero at both ends
+// (and f''' too, for the bulge), or the projection's speed and slope are those of an evenly run
+// chord. Only one of the certificate's smaller terms stands between each of them and a bound of
+// 0 (or a projection claimed to rise), so each of those terms is tested here: without it the
+// bound falls below the sampled truth.
 TEST(FlattenCertificate, HermitePieceSeesWhatTheEndsCannot) {
     struct Outcome {
         double cert;
@@ -583,12 +583,22 @@ TEST(FlattenCertificate, HermitePieceSeesWhatTheEndsCannot) {
         const Outcome o = check("slope", {Vec2(0.0), Vec2(1.0, -K / 20.0), Vec2(0.0), Vec2(0.0, K / 6.0),
                                           Vec2(0.0, -K / 6.0), Vec2(0.0, K / 20.0)});
         EXPECT_NEAR(o.s.segment, 0.0132263 * K, 1e-6);
-        EXPECT_GE(o.cert, o.s.segment * (1.0 - 1e-9)) << "the Hermite correction (alpha, beta)";
+        EXPECT_GE(o.cert, o.s.segment * (1.0 - 1e-9)) << "the Hermite correction (alpha)";
+        EXPECT_LE(o.cert, 1.05 * o.s.segment);
+    }
+    {
+        // Its mirror, f'' = K u^2 (1 - u): the slope -K at u = 1, so alpha = 0 and beta = K.
+        // y = K (u^4/12 - u^5/20 - u/30), x = u.
+        const double K = 1.0;
+        const Outcome o = check("slope at the end", {Vec2(0.0), Vec2(1.0, -K / 30.0), Vec2(0.0), Vec2(0.0),
+                                                     Vec2(0.0, K / 12.0), Vec2(0.0, -K / 20.0)});
+        EXPECT_NEAR(o.s.segment, 0.0132263 * K, 1e-6);
+        EXPECT_GE(o.cert, o.s.segment * (1.0 - 1e-9)) << "the Hermite correction (beta)";
         EXPECT_LE(o.cert, 1.05 * o.s.segment);
     }
     {
         // x' = 1 - 70 u^4 (1 - u)^2 on the x axis: speed 1 and slope 0 at both ends, but it runs
-        // past its end (x = 0.35 near u = 0.47, against x(1) = 1/3) and back. Only the
+        // past its end (x = 0.35 near u = 0.48, against x(1) = 1/3) and back. Only the
         // fifth-derivative term of the projection test sees it, and the certificate must refuse.
         // x = u - 70 (u^5/5 - u^6/3 + u^7/7).
         const Outcome o = check("overshoot", {Vec2(0.0), Vec2(1.0, 0.0), Vec2(0.0), Vec2(0.0), Vec2(0.0),
