@@ -1,4 +1,5 @@
-// Seeded random curves of every family for property tests (header-only, shared by core tests).
+// Seeded random curves of every family, and small polynomial helpers (power form, Bézier controls,
+// degree elevation) for property tests. Header-only, shared by core tests.
 #pragma once
 #include "core/curve.h"
 
