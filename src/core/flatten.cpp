@@ -510,8 +510,7 @@ public:
         for (;;) {
             const double here = reachOf(cur.d1, cur.d2);
             known = here;
-            if (blockReady && old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here &&
-                cur.u + kBlockChords * here < 1.0) {
+            if (blockReady && blocksFit(here, old, cur.u)) {
                 // Blocks of chords where the estimate changes slowly (flatten_blocks.h), up to
                 // kBlocks of them from one estimate.
                 CubicBlockVertex ends[kBlockChords * kBlocks];
@@ -593,7 +592,7 @@ public:
         if (!m_blockReady || beforeSeg != s || !(before < HUGE_VAL)) return Ok{};
         const double first = reachOf(cur.d1, cur.d2);
         known = first;
-        if (!(std::abs(first - before) <= kBlockChange * first) || !(cur.u + kBlockChords * first < 1.0)) return Ok{};
+        if (!blocksFit(first, before, cur.u)) return Ok{};
         const Window window = windowOf(s, target);
         if (!window.usable) return Ok{};
         const SegmentEnds& e = m_ends[s - m_begin];
@@ -626,6 +625,13 @@ public:
                 return Ok{};
             }
         }
+    }
+
+    // Whether blocks may start at u, the reach being `here` there and `old` at the chord start
+    // before (HUGE_VAL: none in this segment): it changes by at most kBlockChange of itself per
+    // chord, and four chords of it still fit in the segment.
+    static bool blocksFit(double here, double old, double u) {
+        return old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here && u + kBlockChords * here < 1.0;
     }
 
     // Up to kBlocks blocks of chords from `from` (reach r there, changing by delta per chord)
@@ -704,8 +710,7 @@ public:
         for (;;) {
             const double here = reach(H, D1);
             known = here;
-            if (blockReady && old < HUGE_VAL && std::abs(here - old) <= kBlockChange * here &&
-                cur.u + kBlockChords * here < 1.0) {
+            if (blockReady && blocksFit(here, old, cur.u)) {
                 ConicBlockVertex ends[kBlockChords * kBlocks];
                 auto one = [&](const ConicBlockVertex& from, double r, double delta, ConicBlockVertex* to) {
                     return conicBlock(block, from, r, delta, to);
