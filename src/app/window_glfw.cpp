@@ -107,8 +107,9 @@ int runWindow(const WindowOptions& options) {
             if (framesLeft > 0 || input.pending()) {
                 glfwPollEvents();
             } else {
-                // Idle: no redraw until the user does something, or an autosave falls due.
-                const double wait = editor.secondsUntilAutosave();
+                // Idle: no redraw until the user does something, or an autosave or the
+                // status bar's notice falls due.
+                const double wait = editor.secondsUntilDue();
                 if (std::isfinite(wait)) glfwWaitEventsTimeout(wait + 0.01);
                 else glfwWaitEvents();
                 framesLeft = kFramesAfterEvent;

@@ -105,9 +105,13 @@ void Editor::dropRecovery() {
     m_recoveryPath.reset();
 }
 
-double Editor::secondsUntilAutosave() const {
-    if (!m_recoveryEnabled || !m_model.needsAutosave()) return HUGE_VAL;
-    return std::max(0.0, kAutosaveInterval - m_sinceAutosave);
+double Editor::secondsUntilDue() const {
+    double due = HUGE_VAL;
+    if (m_recoveryEnabled && m_model.needsAutosave()) due = std::max(0.0, kAutosaveInterval - m_sinceAutosave);
+    // A notice on show: its fade is drawn frame by frame, and the frame after it ends takes it away.
+    if (!m_message.empty() && !m_messageIsError && !m_messageDismissed && m_messageAge < kNoticeSeconds)
+        due = std::min(due, std::max(0.0, kNoticeSeconds - 1.0 - m_messageAge));
+    return due;
 }
 
 void Editor::autosave() {
@@ -198,6 +202,8 @@ std::string Editor::windowTitle() const {
 void Editor::message(std::string text, bool error) {
     m_message = std::move(text);
     m_messageIsError = error;
+    m_messageAge = 0.0;
+    m_messageDismissed = false;
 }
 
 void Editor::report(const core::Status& status, const std::string& success) {
@@ -632,9 +638,16 @@ void Editor::layoutAndPanels(float menuHeight) {
         info.tessellation = StatusInfo::Tessellation{lecture.tolerancePx, m_lecture->adaptiveChords(),
                                                      m_lecture->uniformChords(), lecture.uniform};
     }
-    info.message = m_message;
-    info.messageIsError = m_messageIsError;
-    const float statusHeight = drawStatusBar(info, m_locator);
+    m_messageAge += ImGui::GetIO().DeltaTime;  // the time since the last frame, as the user saw it
+    const bool messageShown = !m_messageDismissed && (m_messageIsError || m_messageAge < kNoticeSeconds);
+    if (messageShown) {
+        info.message = m_message;
+        info.messageIsError = m_messageIsError;
+        if (!m_messageIsError) info.messageAlpha = static_cast<float>(std::min(1.0, kNoticeSeconds - m_messageAge));
+    }
+    const StatusBarResult bar = drawStatusBar(info, m_locator);
+    const float statusHeight = bar.height;
+    if (bar.messageDismissed) m_messageDismissed = true;
     m_status = std::move(info);
 
     const float top = vp->Pos.y + menuHeight;

@@ -76,9 +76,10 @@ public:
     void requestQuit();
     bool quitConfirmed() const { return m_quitConfirmed; }
     int exitCode() const { return 0; }
-    /// Seconds until a frame must run without input (an autosave falls due then), or +infinity
-    /// when nothing is pending: the window sleeps until then or until the user does something.
-    double secondsUntilAutosave() const;
+    /// Seconds until a frame must run without input (an autosave falls due, or a notice in the
+    /// status bar starts to fade; 0 while it fades), or +infinity when nothing is pending: the
+    /// window sleeps until then or until the user does something.
+    double secondsUntilDue() const;
     /// Autosave and recovery offers (on by default). `curvedit render` turns them off: a
     /// picture must not depend on, or leave, recovery files.
     void setRecoveryEnabled(bool enabled) { m_recoveryEnabled = enabled; }
@@ -115,7 +116,12 @@ public:
     core::Vec2 screenOf(std::size_t curve, model::ControlRef control) const;
     /// Frames the whole document in the canvas.
     void zoomToFit();
+    /// The latest message, shown or not (a notice goes after kNoticeSeconds, an error when
+    /// clicked; statusInfo().message is what the bar showed).
     const std::string& statusMessage() const { return m_message; }
+    /// A notice stays this long in the status bar, its last second fading out; an error stays
+    /// until it is clicked or another message replaces it (it may be the only word of what failed).
+    static constexpr double kNoticeSeconds = 6.0;
     /// What the status bar showed in the last frame.
     const StatusInfo& statusInfo() const { return m_status; }
     bool statusIsError() const { return m_messageIsError; }
@@ -199,6 +205,8 @@ private:
     std::optional<std::filesystem::path> m_recentStore;  // where m_recent is kept, if anywhere
     std::string m_message;
     bool m_messageIsError = false;
+    double m_messageAge = 0.0;       // seconds of ImGui time since it was set
+    bool m_messageDismissed = false; // clicked away
 };
 
 }  // namespace curvedit::ui

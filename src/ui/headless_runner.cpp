@@ -44,11 +44,11 @@ HeadlessRunner::~HeadlessRunner() {
     }
 }
 
-void HeadlessRunner::frame() {
+void HeadlessRunner::frame(float seconds) {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(m_options.width), static_cast<float>(m_options.height));
     io.DisplayFramebufferScale = ImVec2(m_options.scale, m_options.scale);
-    io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: the same frames give the same pixels
+    io.DeltaTime = seconds;  // a fixed clock: the same frames give the same pixels
     runFrame(*m_editor, {m_target.width(), m_target.height(), m_options.scale, m_target.drawFramebuffer()});
 }
 

@@ -34,9 +34,9 @@ public:
     /// GL_RENDERER of the context (tests insist on llvmpipe for reproducible pixels).
     std::string glRenderer() const { return m_context.renderer(); }
 
-    /// One frame with a fixed DeltaTime of 1/60 s; the caller sets ImGui's IO before (mouse,
-    /// keys). io.MouseWheel is consumed by the frame.
-    void frame();
+    /// One frame with a fixed DeltaTime of 1/60 s (or `seconds`: a frame after a pause); the
+    /// caller sets ImGui's IO before (mouse, keys). io.MouseWheel is consumed by the frame.
+    void frame(float seconds = 1.0f / 60.0f);
     /// The last frame's pixels, top row first.
     render::Image capture() const { return m_target.read(); }
 

@@ -4,14 +4,90 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace curvedit::ui {
+namespace {
 
-float drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
+constexpr float kGap = 24.0f;  // between the bar's fields
+const ImVec4 kDrawnColour(0.596f, 0.765f, 0.475f, 1.0f);  // 0x98c379, the tessellation view's drawn line
+const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
+
+// The selected curve's summary: with the tessellation view on, its two methods instead of the
+// canvas's own chords (the point is how many more chords uniform steps need for the same
+// tolerance), the one drawn in the colour of its line on the canvas.
+struct CurveField {
+    char head[160] = "";
+    char adaptive[48] = "";
+    char uniform[48] = "";
+    bool disabled = false;
+
+    explicit CurveField(const StatusInfo& info) {
+        const char* plural = info.segments == 1 ? "" : "s";
+        if (!info.curveType.empty() && info.tessellation) {
+            const StatusInfo::Tessellation& t = *info.tessellation;
+            std::snprintf(head, sizeof head, "%s, %zu segment%s; chords at %.2f px:", info.curveType.c_str(),
+                          info.segments, plural, t.tolerancePx);
+            std::snprintf(adaptive, sizeof adaptive, "adaptive %zu,", t.adaptive);
+            std::snprintf(uniform, sizeof uniform, "uniform %zu", t.uniform);
+        } else if (!info.curveType.empty()) {
+            std::snprintf(head, sizeof head, "%s, %zu segment%s, %zu chords", info.curveType.c_str(), info.segments,
+                          plural, info.chords);
+        } else {
+            std::snprintf(head, sizeof head, "no curve selected");
+            disabled = true;
+        }
+    }
+    float width() const {
+        float w = ImGui::CalcTextSize(head).x;
+        const float spacing = ImGui::GetStyle().ItemSpacing.x;
+        if (adaptive[0]) w += spacing + ImGui::CalcTextSize(adaptive).x + spacing + ImGui::CalcTextSize(uniform).x;
+        return w;
+    }
+    void draw(const StatusInfo& info) const {
+        if (disabled) {
+            ImGui::TextDisabled("%s", head);
+            return;
+        }
+        ImGui::TextUnformatted(head);
+        if (!adaptive[0]) return;
+        const bool uniformShown = info.tessellation->uniformShown;
+        ImGui::SameLine();
+        if (uniformShown) ImGui::TextUnformatted(adaptive);
+        else ImGui::TextColored(kDrawnColour, "%s", adaptive);
+        ImGui::SameLine();
+        if (uniformShown) ImGui::TextColored(kDrawnColour, "%s", uniform);
+        else ImGui::TextUnformatted(uniform);
+    }
+};
+
+// Which of the fields beside the message fit: dropped in the order tolerance, cursor, curve.
+struct Layout {
+    bool cursor = true, curve = true, tolerance = true;
+};
+Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, float messageW) {
+    Layout l;
+    if (messageW <= 0.0f) return l;  // no message: everything, cut at the edge as it comes
+    auto need = [&] {
+        float w = messageW;
+        for (auto [shown, width] : {std::pair{l.cursor, cursorW}, {l.curve, curveW}, {l.tolerance, toleranceW}})
+            if (shown) w += width + kGap;
+        return w;
+    };
+    if (need() > avail) l.tolerance = false;
+    if (need() > avail) l.cursor = false;
+    if (need() > avail) l.curve = false;
+    return l;
+}
+
+}  // namespace
+
+StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
+    StatusBarResult result;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float height = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
-    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - height));
-    ImGui::SetNextWindowSize(ImVec2(vp->Size.x, height));
+    result.height = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
+    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - result.height));
+    ImGui::SetNextWindowSize(ImVec2(vp->Size.x, result.height));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f, ImGui::GetStyle().WindowPadding.y * 0.5f));
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
@@ -19,59 +95,65 @@ float drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
     if (ImGui::Begin("##status", nullptr, flags)) {
         ImGui::AlignTextToFramePadding();
-        if (info.cursor) {
-            ImGui::Text("x %9.3f  y %9.3f", info.cursor->x, info.cursor->y);
-        } else {
-            ImGui::TextDisabled("x          -  y          -");
+        char cursor[64];
+        if (info.cursor) std::snprintf(cursor, sizeof cursor, "x %9.3f  y %9.3f", info.cursor->x, info.cursor->y);
+        else std::snprintf(cursor, sizeof cursor, "x          -  y          -");
+        char tolerance[96];
+        std::snprintf(tolerance, sizeof tolerance, "tolerance %.3g  zoom %.3g px/unit", info.tolerance, info.zoom);
+        const CurveField curve(info);
+        const float messageW = info.message.empty() ? 0.0f : ImGui::CalcTextSize(info.message.c_str()).x;
+        const Layout layout = layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x, curve.width(),
+                                        ImGui::CalcTextSize(tolerance).x, messageW);
+        bool first = true;
+        auto next = [&] {
+            if (!first) ImGui::SameLine(0, kGap);
+            first = false;
+        };
+        if (layout.cursor) {
+            next();
+            if (info.cursor) ImGui::TextUnformatted(cursor);
+            else ImGui::TextDisabled("%s", cursor);
+            locator.recordLastItem("Status/Cursor");
         }
-        ImGui::SameLine(0, 24);
-        if (!info.curveType.empty() && info.tessellation) {
-            // The view's two methods instead of the canvas's own chords: the point is how many
-            // more chords uniform steps need for the same tolerance. The one drawn is in the
-            // colour of its line on the canvas.
-            const StatusInfo::Tessellation& t = *info.tessellation;
-            const ImVec4 drawn(0.596f, 0.765f, 0.475f, 1.0f);  // 0x98c379
-            ImGui::Text("%s, %zu segment%s; chords at %.2f px:", info.curveType.c_str(), info.segments,
-                        info.segments == 1 ? "" : "s", t.tolerancePx);
-            ImGui::SameLine();
-            if (t.uniformShown) ImGui::Text("adaptive %zu,", t.adaptive);
-            else ImGui::TextColored(drawn, "adaptive %zu,", t.adaptive);
-            ImGui::SameLine();
-            if (t.uniformShown) ImGui::TextColored(drawn, "uniform %zu", t.uniform);
-            else ImGui::Text("uniform %zu", t.uniform);
-        } else if (!info.curveType.empty()) {
-            ImGui::Text("%s, %zu segment%s, %zu chords", info.curveType.c_str(), info.segments,
-                        info.segments == 1 ? "" : "s", info.chords);
-        } else {
-            ImGui::TextDisabled("no curve selected");
+        if (layout.curve) {
+            next();
+            const ImVec2 start = ImGui::GetCursorScreenPos();
+            curve.draw(info);
+            locator.record("Status/Curve", {start, ImGui::GetItemRectMax()});
         }
-        ImGui::SameLine(0, 24);
-        ImGui::Text("tolerance %.3g  zoom %.3g px/unit", info.tolerance, info.zoom);
+        if (layout.tolerance) {
+            next();
+            ImGui::TextUnformatted(tolerance);
+            locator.recordLastItem("Status/Tolerance");
+        }
         if (!info.message.empty()) {
-            ImGui::SameLine(0, 24);
-            const bool clipped = ImGui::CalcTextSize(info.message.c_str()).x > ImGui::GetContentRegionAvail().x;
-            if (info.messageIsError) {
-                ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.message.c_str());
-            } else {
-                ImGui::TextUnformatted(info.message.c_str());
-            }
+            next();
+            const bool clipped = messageW > ImGui::GetContentRegionAvail().x;
+            ImVec4 colour = info.messageIsError ? kErrorColour : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+            colour.w *= std::clamp(info.messageAlpha, 0.0f, 1.0f);
+            ImGui::TextColored(colour, "%s", info.message.c_str());
             locator.recordLastItem("Status/Message");
-            // A message longer than the bar is cut at the window's edge: all of it on hover.
-            // (By the rectangle: the bar never comes to the front, so ImGui's window under the
-            // mouse may be another.)
-            if (clipped && ImGui::IsMouseHoveringRect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax())) {
+            // By the rectangle: the bar never comes to the front, so ImGui's window under the
+            // mouse may be another.
+            const bool hovered = ImGui::IsMouseHoveringRect(ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+            result.messageDismissed = hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+            if (hovered) {
+                // All of a message that is cut at the window's edge, and how to put it away.
                 ImGui::BeginTooltip();
-                ImGui::PushTextWrapPos(std::min(vp->Size.x * 0.8f, 640.0f));  // wrapped inside the window
-                ImGui::TextUnformatted(info.message.c_str());
-                ImGui::PopTextWrapPos();
+                if (clipped) {
+                    ImGui::PushTextWrapPos(std::min(vp->Size.x * 0.8f, 640.0f));  // wrapped inside the window
+                    ImGui::TextUnformatted(info.message.c_str());
+                    ImGui::PopTextWrapPos();
+                    locator.recordLastItem("Status/Message in full");
+                }
+                ImGui::TextDisabled("click to dismiss");
                 ImGui::EndTooltip();
-                locator.recordLastItem("Status/Message in full");
             }
         }
     }
     ImGui::End();
     ImGui::PopStyleVar(2);
-    return height;
+    return result;
 }
 
 }  // namespace curvedit::ui

@@ -1,6 +1,12 @@
 // The status bar along the bottom: cursor position in document units, the selected curve's type
 // and segment count, the tessellation tolerance, the tessellation view's chord counts of both
 // methods while it is on, and the latest message (errors in red).
+//
+// A message is what the user must read now, so when the bar is too narrow for everything it
+// takes the room of the other fields for as long as it is shown: first of the tolerance and
+// zoom, then of the cursor position, then of the curve's summary. Only then is it cut, with all
+// of it in a tooltip on hover. The editor shows a notice for a few seconds and an error until
+// it is clicked or replaced (editor.h), so the fields come back.
 #pragma once
 #include "ui/item_locator.h"
 #include "core/vec.h"
@@ -25,11 +31,19 @@ struct StatusInfo {
         bool uniformShown = false;
     };
     std::optional<Tessellation> tessellation;
-    std::string message;
+    std::string message;         ///< "" when no message is shown
     bool messageIsError = false;
+    float messageAlpha = 1.0f;   ///< below 1 while a notice fades out
 };
 
-/// Draws the bar as a window docked at the bottom of the viewport; returns its height.
-float drawStatusBar(const StatusInfo& info, ItemLocator& locator);
+struct StatusBarResult {
+    float height = 0.0f;            ///< of the bar, ImGui units
+    bool messageDismissed = false;  ///< the message was clicked
+};
+
+/// Draws the bar as a window docked at the bottom of the viewport. Records the items it draws
+/// in the locator: Status/Cursor, Status/Curve, Status/Tolerance, Status/Message and, while its
+/// tooltip is up, Status/Message in full.
+StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator);
 
 }  // namespace curvedit::ui

@@ -63,6 +63,11 @@ void UiDriver::frames(int n) {
     }
 }
 
+void UiDriver::wait(float seconds) {
+    applyInput();
+    m_runner->frame(seconds);
+}
+
 void UiDriver::moveTo(core::Vec2 p) {
     m_mouse = p;
     frames(1);

@@ -28,6 +28,8 @@ public:
     void load(model::Document doc);
     /// Runs n frames with the input as it stands.
     void frames(int n = 1);
+    /// One frame that comes `seconds` after the last (the user waited), input as it stands.
+    void wait(float seconds);
 
     // ---- mouse (ImGui units) -------------------------------------------------------------
     void moveTo(core::Vec2 p);                       ///< one frame

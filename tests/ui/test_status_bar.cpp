@@ -1,0 +1,142 @@
+// The status bar's message through the real frame loop: it takes the room of the other fields
+// while it is shown, a notice goes after a few seconds (fading), an error stays until clicked.
+#include "ui/support_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace curvedit::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const ui::HeadlessOptions kNarrow{720, 480, 1.0f, 1};
+const ui::HeadlessOptions kWide{1280, 480, 1.0f, 1};
+
+// A copy of an example under `name`, opened: the notice "opened <name>".
+void openNamed(UiDriver& d, const std::string& name) {
+    const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_status_bar";
+    fs::create_directories(dir);
+    const fs::path file = dir / name;
+    fs::copy_file(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/bezier.json", file,
+                  fs::copy_options::overwrite_existing);
+    ASSERT_TRUE(d.editor().openFile(file).ok()) << d.editor().statusMessage();
+    d.moveTo({-500, -500});
+    d.frames(2);
+    ASSERT_EQ(d.editor().statusInfo().message, "opened " + name);
+    ASSERT_FALSE(d.editor().statusIsError());
+}
+void openShortNamed(UiDriver& d) { openNamed(d, "a.json"); }
+
+bool shown(UiDriver& d, const char* item) { return d.editor().locator().find(item).has_value(); }
+
+TEST(StatusBar, ANoticeInANarrowWindowTakesTheToleranceFieldsRoomAndIsReadWhole) {
+    UiDriver d(kNarrow);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.frames(2);
+    EXPECT_TRUE(shown(d, "Status/Tolerance")) << "no message: every field";
+    openShortNamed(d);
+    const auto message = d.editor().locator().find("Status/Message");
+    ASSERT_TRUE(message);
+    EXPECT_LE(message->max.x, static_cast<float>(kNarrow.width)) << "the whole message is inside the bar";
+    EXPECT_FALSE(shown(d, "Status/Tolerance")) << "the first field to make room";
+    EXPECT_TRUE(shown(d, "Status/Cursor"));
+    EXPECT_TRUE(shown(d, "Status/Curve")) << "only as much room as the message needs";
+    EXPECT_GT(message->min.x, d.editor().locator().find("Status/Curve")->max.x);
+}
+
+TEST(StatusBar, ALongMessageTakesEveryFieldsRoomInTurnAndIsThenCutWithATooltip) {
+    UiDriver d(kNarrow);
+    ASSERT_TRUE(d.ok()) << d.error();
+    // Over a hundred letters of file name: a notice longer than the whole bar.
+    openNamed(d, "a-document-whose-name-says-what-it-holds-at-great-length-as-some-people-like-"
+                 "to-name-their-files-so-that-nothing-is-left-unsaid.json");
+    EXPECT_FALSE(shown(d, "Status/Tolerance"));
+    EXPECT_FALSE(shown(d, "Status/Cursor"));
+    EXPECT_FALSE(shown(d, "Status/Curve"));
+    const auto message = d.editor().locator().find("Status/Message");
+    ASSERT_TRUE(message);
+    EXPECT_LT(message->min.x, 20.0f) << "the message starts the bar";
+    EXPECT_FALSE(shown(d, "Status/Message in full"));
+    d.moveTo({message->min.x + 3, message->center().y});
+    d.frames(2);
+    EXPECT_TRUE(shown(d, "Status/Message in full")) << "still longer than the bar: all of it on hover";
+}
+
+TEST(StatusBar, AMessageTakesTheCursorsRoomBeforeTheCurveSummarys) {
+    UiDriver d(kNarrow);
+    ASSERT_TRUE(d.ok()) << d.error();
+    openNamed(d, "a-name-of-fifty-letters-or-so-for-the-bar.json");
+    EXPECT_FALSE(shown(d, "Status/Tolerance"));
+    EXPECT_FALSE(shown(d, "Status/Cursor"));
+    EXPECT_TRUE(shown(d, "Status/Curve"));
+    const auto message = d.editor().locator().find("Status/Message");
+    ASSERT_TRUE(message);
+    EXPECT_LE(message->max.x, static_cast<float>(kNarrow.width));
+}
+
+TEST(StatusBar, AWideWindowKeepsEveryFieldBesideTheNotice) {
+    UiDriver d(kWide);
+    ASSERT_TRUE(d.ok()) << d.error();
+    openShortNamed(d);
+    EXPECT_TRUE(shown(d, "Status/Cursor"));
+    EXPECT_TRUE(shown(d, "Status/Curve"));
+    EXPECT_TRUE(shown(d, "Status/Tolerance"));
+    EXPECT_TRUE(shown(d, "Status/Message"));
+}
+
+TEST(StatusBar, ANoticeFadesAndGoesAndTheFieldsComeBack) {
+    UiDriver d(kNarrow);
+    ASSERT_TRUE(d.ok()) << d.error();
+    openShortNamed(d);
+    const float age = 3.0f / 60.0f;  // the frames openShortNamed ran
+    // The window sleeps while nothing happens; it must wake for the fade.
+    EXPECT_NEAR(d.editor().secondsUntilDue(), ui::Editor::kNoticeSeconds - 1.0 - age, 1e-3);
+    d.wait(static_cast<float>(ui::Editor::kNoticeSeconds) - 1.0f - age);
+    EXPECT_FLOAT_EQ(d.editor().statusInfo().messageAlpha, 1.0f) << "a second before the end: not yet fading";
+    d.wait(0.5f);
+    EXPECT_EQ(d.editor().statusInfo().message, "opened a.json");
+    EXPECT_NEAR(d.editor().statusInfo().messageAlpha, 0.5f, 0.02f) << "half way through its last second";
+    EXPECT_EQ(d.editor().secondsUntilDue(), 0.0) << "fading: a frame each time";
+    d.wait(0.6f);
+    EXPECT_EQ(d.editor().statusInfo().message, "") << "gone after kNoticeSeconds";
+    EXPECT_FALSE(shown(d, "Status/Message"));
+    EXPECT_TRUE(shown(d, "Status/Tolerance")) << "the field is back";
+    EXPECT_EQ(d.editor().statusMessage(), "opened a.json") << "the latest message is still known";
+    EXPECT_EQ(d.editor().secondsUntilDue(), HUGE_VAL) << "nothing more to draw";
+}
+
+TEST(StatusBar, AnErrorStaysUntilItIsClickedAndANewMessageShowsAgain) {
+    UiDriver d(kNarrow);
+    ASSERT_TRUE(d.ok()) << d.error();
+    const fs::path missing = fs::path(CURVEDIT_BINARY_DIR) / "ui_status_bar" / "missing.json";
+    fs::remove(missing);
+    EXPECT_FALSE(d.editor().openFile(missing).ok());
+    d.moveTo({-500, -500});
+    d.frames(2);
+    ASSERT_TRUE(d.editor().statusIsError());
+    const std::string error = d.editor().statusInfo().message;
+    EXPECT_NE(error.find("missing.json"), std::string::npos) << error;
+    d.wait(60.0f);
+    EXPECT_EQ(d.editor().statusInfo().message, error) << "a minute later";
+    EXPECT_FLOAT_EQ(d.editor().statusInfo().messageAlpha, 1.0f) << "errors do not fade";
+
+    const auto rect = d.editor().locator().find("Status/Message");
+    ASSERT_TRUE(rect);
+    d.moveTo({rect->min.x + 4, rect->center().y});
+    d.frames(2);
+    EXPECT_TRUE(shown(d, "Status/Message")) << "hovering does not dismiss";
+    d.click({rect->min.x + 4, rect->center().y});
+    d.moveTo({-500, -500});
+    d.frames(1);
+    EXPECT_EQ(d.editor().statusInfo().message, "") << "clicked away";
+    EXPECT_FALSE(shown(d, "Status/Message"));
+    EXPECT_EQ(d.editor().statusMessage(), error);
+
+    openShortNamed(d);  // asserts the new notice is shown
+}
+
+}  // namespace
+}  // namespace curvedit::testing
