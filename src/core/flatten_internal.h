@@ -64,7 +64,9 @@ void computeFormErrors(Prepared& p);
 /// eps finite, > 0 and >= 1e-9 * scale.
 Status checkTolerance(double tolerance, double scale);
 
-inline Vec2 project(Vec3 h) { return Vec2(h.x, h.y) / h.z; }
+/// (x, y) / w. Polynomial segments have w = 1 exactly, where the division changes nothing and
+/// is the slowest instruction of the per-joint and per-segment set-up: skipped there.
+inline Vec2 project(Vec3 h) { return h.z == 1.0 ? Vec2(h.x, h.y) : Vec2(h.x, h.y) / h.z; }
 
 /// Homogeneous point at u in [0,1] (end controls returned exactly at 0 and 1). scratch: n values.
 Vec3 pointAt(const Vec3* h, std::size_t n, double u, Vec3* scratch);
