@@ -46,11 +46,14 @@ struct Camera2D {
     /// Moves the view by a screen-space drag of `delta` pixels: the content follows the mouse.
     void panByPixels(core::Vec2 delta) { center -= core::Vec2(delta.x, -delta.y) / zoom; }
 
-    /// Shows the document box [lo, hi] whole, centred, leaving `marginPixels` on every side.
+    /// Shows the document box [lo, hi] whole, centred, leaving `marginPixels` on every side, or
+    /// a fifth of the viewport's smaller side where that is less (a small window's view is not
+    /// all margin).
     void fit(core::Vec2 lo, core::Vec2 hi, double marginPixels) {
         center = 0.5 * (lo + hi);
         const core::Vec2 extent = glm::max(hi - lo, core::Vec2(1e-9));
-        const core::Vec2 room = glm::max(viewportSize - 2.0 * marginPixels, core::Vec2(1.0));
+        const double margin = std::min(marginPixels, 0.2 * std::min(viewportSize.x, viewportSize.y));
+        const core::Vec2 room = glm::max(viewportSize - 2.0 * margin, core::Vec2(1.0));
         zoom = std::clamp(std::min(room.x / extent.x, room.y / extent.y), kMinZoom, kMaxZoom);
     }
 };

@@ -134,8 +134,8 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
 
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float unit = ImGui::GetFontSize() / 13.0f;
-    const ImVec2 size(std::max(40.0f, avail.x - kListWidth * unit - ImGui::GetStyle().ItemSpacing.x),
-                      std::max(30.0f, avail.y - KnotRuler::kHeight * unit - ImGui::GetStyle().ItemSpacing.y));
+    const ImVec2 size(std::max(kMinPlotWidth, avail.x - kListWidth * unit - ImGui::GetStyle().ItemSpacing.x),
+                      std::max(kMinPlotHeight, avail.y - KnotRuler::kHeight * unit - ImGui::GetStyle().ItemSpacing.y));
     ImGui::BeginGroup();
     ImGui::InvisibleButton("##basis plot", size);
     locator.recordLastItem("Basis/plot");

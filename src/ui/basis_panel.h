@@ -34,6 +34,13 @@ public:
     static constexpr float kMarginRight = 12.0f;
     static constexpr float kMarginTop = 10.0f;
     static constexpr float kMarginBottom = 20.0f;
+    /// The smallest plot image: its margins and 24 units of curves (a smaller window clips the
+    /// panel rather than squeezing the plot to nothing).
+    static constexpr float kMinPlotWidth = kMarginLeft + kMarginRight + 24.0f;
+    static constexpr float kMinPlotHeight = kMarginTop + kMarginBottom + 24.0f;
+    /// The panel's height that still holds the smallest plot with the line above it and the
+    /// knot ruler below.
+    static constexpr float kMinHeight = 150.0f;
 
     BasisPanel();
     ~BasisPanel();

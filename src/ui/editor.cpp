@@ -546,7 +546,8 @@ void Editor::buildUi() {
         if (ImGui::IsKeyPressed(key::Escape, false)) ImGui::ClosePopupsExceptModals();
         MenuBarResult bar = drawMenuBar(menuState(), m_locator);
         layoutAndPanels(bar.height);
-        m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_locator);
+        m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_basisPanelHeight,
+                          m_locator);
         if (m_showPatchView) m_patchView.draw(&m_showPatchView);
         if (bar.choice) perform(*bar.choice);
     }
@@ -654,7 +655,8 @@ void Editor::layoutAndPanels(float menuHeight) {
     const float bottom = vp->Pos.y + vp->Size.y - statusHeight;
     const float right = vp->Pos.x + vp->Size.x;
     m_canvasRect = {{vp->Pos.x, top}, {right - panelWidth, bottom}};
-    if (m_view.basisPanel) m_canvasRect.max.y -= LectureTools::panelHeight();  // the panel lies below
+    m_basisPanelHeight = m_view.basisPanel ? LectureTools::panelHeight(bottom - top) : 0.0f;
+    m_canvasRect.max.y -= m_basisPanelHeight;  // the panel lies below
 
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |

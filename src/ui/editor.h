@@ -112,6 +112,8 @@ public:
     const FileDialog& fileDialog() const { return m_fileDialog; }
     /// The canvas area of the last frame, ImGui units.
     Rect canvasRect() const { return m_canvasRect; }
+    /// The basis panel's height below it in the last frame (0 when the panel is off).
+    float basisPanelHeight() const { return m_basisPanelHeight; }
     /// Screen position (ImGui units) where a control is drawn (a Hermite tangent: its handle).
     core::Vec2 screenOf(std::size_t curve, model::ControlRef control) const;
     /// Frames the whole document in the canvas.
@@ -184,6 +186,7 @@ private:
     FileDialog m_fileDialog;
     ViewOptions m_view;
     Rect m_canvasRect;
+    float m_basisPanelHeight = 0.0f;
     StatusInfo m_status;  // of the last frame
     Dialog m_dialog = Dialog::None;
     Pending m_pending = Pending::None;

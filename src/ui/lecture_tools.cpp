@@ -282,10 +282,13 @@ void LectureTools::drawMenu(ItemLocator& locator) {
 // [SECTION] panel and badges
 // ---------------------------------------------------------------------------------------------
 
-float LectureTools::panelHeight() { return BasisPanel::kHeight * ImGui::GetFontSize() / 13.0f; }
+float LectureTools::panelHeight(float space) {
+    const float unit = ImGui::GetFontSize() / 13.0f;
+    return std::min(BasisPanel::kHeight * unit, std::max(BasisPanel::kMinHeight * unit, kPanelShare * space));
+}
 
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,
-                          bool basisPanel, ItemLocator& locator) {
+                          bool basisPanel, float panelHeight, ItemLocator& locator) {
     drawMenu(locator);
     if (m_options.tessellation) {
         char buf[128];
@@ -302,7 +305,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                 highlighted.push_back(model::coreIndex(m_model.entry(*c).spec, ref));
         }
         const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
-        const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + panelHeight());
+        const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + panelHeight);
         switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;

@@ -49,17 +49,22 @@ public:
     explicit LectureTools(model::Editor& model);
     ~LectureTools();
 
-    /// The "Lecture" menu (appended to the main menu bar), the basis panel over the bottom of
-    /// `canvas` when `basisPanel` is on, and the text badges. Between NewFrame and Render; needs GL.
+    /// The "Lecture" menu (appended to the main menu bar), the basis panel (panelHeight high)
+    /// below `canvas` when `basisPanel` is on, and the text badges. Between NewFrame and Render; needs GL.
     void drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera, bool basisPanel,
-                ItemLocator& locator);
+                float panelHeight, ItemLocator& locator);
     /// The overlays on the canvas, after the editor's own drawing (between the renderer's
     /// beginFrame and endFrame). `dragged`: the handle being dragged, if any.
     void paintCanvas(render::Renderer& renderer, const render::Camera2D& camera, bool basisPanel,
                      const std::optional<Handle>& dragged) const;
 
-    /// Height of the basis panel (ImGui units): the editor keeps it free below the canvas.
-    static float panelHeight();
+    /// Height of the basis panel (ImGui units) when the canvas column, menu bar to status bar,
+    /// is `space` high: its natural height, but at most kPanelShare of the space (and at least
+    /// what holds the smallest plot), so that in a small window the canvas keeps the larger part
+    /// (the plot shrinks with the panel). The editor keeps it free below the canvas and passes
+    /// it to drawUi.
+    static float panelHeight(float space);
+    static constexpr float kPanelShare = 0.45f;
 
     LectureOptions& options() { return m_options; }
     BasisPanel& basisPanel() { return m_panel; }

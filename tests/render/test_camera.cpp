@@ -79,6 +79,17 @@ TEST(Camera2D, FitShowsTheBoxWithItsMargin) {
     expectNear(c.worldToScreen({-10, 1.5}), {120.0, 320.0}, 1e-9);
 }
 
+TEST(Camera2D, FitInASmallViewportShrinksTheMarginToAFifthOfItsSmallerSide) {
+    Camera2D c = canvas();
+    c.viewportSize = {300.0, 100.0};
+    c.fit({0, 0}, {10, 10}, 48.0);
+    // A 48 px margin would leave 4 px of 100; a fifth of 100 (20 px) leaves 60: 6 px per unit.
+    EXPECT_NEAR(c.zoom, 6.0, 1e-12);
+    c.viewportSize = {800.0, 600.0};
+    c.fit({0, 0}, {10, 10}, 48.0);
+    EXPECT_NEAR(c.zoom, (600.0 - 96.0) / 10.0, 1e-12) << "a large viewport keeps the margin asked for";
+}
+
 TEST(View, FramebufferCoordinatesScaleWithHiDpiAndFlipY) {
     render::View v;
     v.camera = canvas();

@@ -439,7 +439,7 @@ TEST_F(LectureTest, TheStatusBarShowsBothTessellationCountsLiveWithTheSlider) {
     EXPECT_FLOAT_EQ(shown->tolerancePx, lecture().options().tolerancePx);
     // The bar is the last frame-height strip of the window.
     const render::Image shot = d.capture();
-    const int barTop = static_cast<int>(std::floor(d.editor().canvasRect().max.y + ui::LectureTools::panelHeight()));
+    const int barTop = static_cast<int>(std::floor(d.editor().canvasRect().max.y + d.editor().basisPanelHeight()));
     const render::Image bar = rows(shot, barTop, shot.height);
     EXPECT_TRUE(matchesGolden("lecture", "status_tessellation", bar));
 

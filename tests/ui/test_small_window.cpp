@@ -1,0 +1,79 @@
+// Small windows: the basis panel gives the canvas the larger part, its plot keeps a usable
+// size, and zoom to fit does not spend a small canvas on margins.
+#include "io/json_format.h"
+#include "ui/basis_panel.h"
+#include "ui/lecture_tools.h"
+#include "ui/support_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace curvedit::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The canvas column from the menu bar to the status bar: the canvas and the panel below it.
+float column(UiDriver& d) {
+    const ui::Rect canvas = d.editor().canvasRect();
+    return canvas.max.y - canvas.min.y + d.editor().basisPanelHeight();
+}
+
+void openArch(UiDriver& d) {
+    auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/bspline.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    d.load(doc.value());
+    d.moveTo({-500, -500});
+    d.frames(2);
+}
+
+// The plot was drawn, with no error in its place, and at least its smallest size.
+void expectPlotDrawn(UiDriver& d) {
+    EXPECT_EQ(d.editor().lecture().basisPanel().error(), "");
+    const auto plot = d.editor().locator().find("Basis/plot");
+    ASSERT_TRUE(plot);
+    EXPECT_GE(plot->max.y - plot->min.y, ui::BasisPanel::kMinPlotHeight);
+    EXPECT_GE(plot->max.x - plot->min.x, ui::BasisPanel::kMinPlotWidth);
+}
+
+TEST(SmallWindow, TheDefaultWindowKeepsTheBasisPanelsFullHeight) {
+    UiDriver d;  // 960 x 600
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    EXPECT_FLOAT_EQ(d.editor().basisPanelHeight(), ui::BasisPanel::kHeight);
+    expectPlotDrawn(d);
+}
+
+TEST(SmallWindow, At640x480TheCanvasKeepsTheLargerPartOfTheColumn) {
+    UiDriver d({640, 480, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    EXPECT_NEAR(d.editor().basisPanelHeight(), ui::LectureTools::kPanelShare * column(d), 0.01f);
+    EXPECT_LT(d.editor().basisPanelHeight(), ui::BasisPanel::kHeight);
+    const ui::Rect canvas = d.editor().canvasRect();
+    EXPECT_GT(canvas.max.y - canvas.min.y, d.editor().basisPanelHeight());
+    expectPlotDrawn(d);
+}
+
+TEST(SmallWindow, At420x300ThePanelKeepsItsSmallestPlotAndTheCurveFillsMoreThanHalfTheCanvas) {
+    UiDriver d({420, 300, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    EXPECT_FLOAT_EQ(d.editor().basisPanelHeight(), ui::BasisPanel::kMinHeight) << "not below the smallest panel";
+    expectPlotDrawn(d);
+    // Zoom to fit (on open): every control inside the canvas, and spanning most of its height.
+    const ui::Rect canvas = d.editor().canvasRect();
+    float top = 1e9f, bottom = -1e9f;
+    for (std::size_t i = 0; i < d.model().entry(0).spec.points.size(); ++i) {
+        const core::Vec2 p = d.screenOf(0, model::pointRef(i));
+        EXPECT_TRUE(canvas.contains(p)) << "point " << i;
+        top = std::min(top, static_cast<float>(p.y));
+        bottom = std::max(bottom, static_cast<float>(p.y));
+    }
+    EXPECT_GT(bottom - top, 0.5f * (canvas.max.y - canvas.min.y));
+}
+
+}  // namespace
+}  // namespace curvedit::testing
