@@ -288,7 +288,7 @@ float LectureTools::panelHeight(float space) {
 }
 
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,
-                          bool basisPanel, float panelHeight, ItemLocator& locator) {
+                          bool basisPanel, float basisPanelHeight, ItemLocator& locator) {
     drawMenu(locator);
     if (m_options.tessellation) {
         char buf[128];
@@ -305,7 +305,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                 highlighted.push_back(model::coreIndex(m_model.entry(*c).spec, ref));
         }
         const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
-        const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + panelHeight);
+        const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + basisPanelHeight);
         switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;

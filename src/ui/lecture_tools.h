@@ -49,10 +49,10 @@ public:
     explicit LectureTools(model::Editor& model);
     ~LectureTools();
 
-    /// The "Lecture" menu (appended to the main menu bar), the basis panel (panelHeight high)
+    /// The "Lecture" menu (appended to the main menu bar), the basis panel (basisPanelHeight high)
     /// below `canvas` when `basisPanel` is on, and the text badges. Between NewFrame and Render; needs GL.
     void drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera, bool basisPanel,
-                float panelHeight, ItemLocator& locator);
+                float basisPanelHeight, ItemLocator& locator);
     /// The overlays on the canvas, after the editor's own drawing (between the renderer's
     /// beginFrame and endFrame). `dragged`: the handle being dragged, if any.
     void paintCanvas(render::Renderer& renderer, const render::Camera2D& camera, bool basisPanel,
