@@ -109,8 +109,7 @@ double Editor::secondsUntilDue() const {
     double due = HUGE_VAL;
     if (m_recoveryEnabled && m_model.needsAutosave()) due = std::max(0.0, kAutosaveInterval - m_sinceAutosave);
     // A notice on show: its fade is drawn frame by frame, and the frame after it ends takes it away.
-    if (!m_message.empty() && !m_messageIsError && !m_messageDismissed && m_messageAge < kNoticeSeconds)
-        due = std::min(due, std::max(0.0, kNoticeSeconds - 1.0 - m_messageAge));
+    if (messageShown() && !m_messageIsError) due = std::min(due, std::max(0.0, kNoticeSeconds - 1.0 - m_messageAge));
     return due;
 }
 
@@ -197,6 +196,10 @@ void Editor::storeRecent() {
 std::string Editor::windowTitle() const {
     std::string name = m_path ? m_path->filename().string() : std::string("untitled");
     return name + (m_model.isDirty() ? " *" : "") + " - curvedit";
+}
+
+bool Editor::messageShown() const {
+    return !m_message.empty() && !m_messageDismissed && (m_messageIsError || m_messageAge < kNoticeSeconds);
 }
 
 void Editor::message(std::string text, bool error) {
@@ -640,8 +643,7 @@ void Editor::layoutAndPanels(float menuHeight) {
                                                      m_lecture->uniformChords(), lecture.uniform};
     }
     m_messageAge += ImGui::GetIO().DeltaTime;  // the time since the last frame, as the user saw it
-    const bool messageShown = !m_messageDismissed && (m_messageIsError || m_messageAge < kNoticeSeconds);
-    if (messageShown) {
+    if (messageShown()) {
         info.message = m_message;
         info.messageIsError = m_messageIsError;
         if (!m_messageIsError) info.messageAlpha = static_cast<float>(std::min(1.0, kNoticeSeconds - m_messageAge));

@@ -154,6 +154,9 @@ private:
     bool patchOwnsUndo() const { return m_showPatchView && m_patchView.ownsUndo(); }
     void report(const core::Status& status, const std::string& success = {});
     void message(std::string text, bool error);
+    /// Whether the status bar shows the message now (a notice until kNoticeSeconds, an error
+    /// until clicked).
+    bool messageShown() const;
     MenuState menuState() const;
     void handleShortcuts();
     void layoutAndPanels(float menuHeight);

@@ -64,18 +64,13 @@ inline Curve mustMake(const CurveSpec& s) {
     return std::move(r).value();
 }
 
-/// The same Bézier curve written with more controls: raised to `degree` one step at a time,
-/// Q_i = (i P_{i-1} + (n - i) P_i) / n for the new degree n.
+/// The same Bézier curve written with more controls: raised to `degree` by core::elevate, one
+/// step at a time.
 inline std::vector<Vec2> elevatedControls(std::vector<Vec2> p, std::size_t degree) {
-    while (!p.empty() && p.size() < degree + 1) {
-        const double n = static_cast<double>(p.size());  // the new degree
-        std::vector<Vec2> q(p.size() + 1);
-        q.front() = p.front(), q.back() = p.back();
-        for (std::size_t i = 1; i + 1 < q.size(); ++i)
-            q[i] = (static_cast<double>(i) * p[i - 1] + (n - static_cast<double>(i)) * p[i]) / n;
-        p = q;
-    }
-    return p;
+    BezierSegment s;
+    s.points = std::move(p);
+    while (!s.points.empty() && s.points.size() < degree + 1) s = elevate(s);
+    return s.points;
 }
 
 /// The m-th u-derivative at u of the polynomial with power coefficients c (p = sum c_k u^k), by

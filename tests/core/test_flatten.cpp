@@ -178,20 +178,16 @@ TEST(Flatten, NoChordSpansWhereACubicTurnsBackAlongItself) {
         for (double k : {5.5, 5.9}) {  // K h^2 / S: the dip (above 4) and x(h) > 0 (below 6)
             for (double e : {1.0, 3.0, 10.0}) {
                 const double K = k * S / (h * h);
-                // Power form c0 = 0, c1 = (S, 0), c2 = (-K h / 2, e), c3 = (K / 3, 0), as Bézier controls.
-                const Vec2 c1(S, 0.0), c2(-K * h / 2.0, e), c3(K / 3.0, 0.0);
-                const std::vector<Vec2> q = {Vec2(0.0), c1 / 3.0, 2.0 * c1 / 3.0 + c2 / 3.0, c1 + c2 + c3};
+                // Power form c0 = 0, c1 = (S, 0), c2 = (-K h / 2, e), c3 = (K / 3, 0).
+                const std::vector<Vec2> q =
+                    testing::bezierFromPower({Vec2(0.0), Vec2(S, 0.0), Vec2(-K * h / 2.0, e), Vec2(K / 3.0, 0.0)});
                 // Cut in two, or whole, or whole and raised to degree 5 (cut < 0).
                 for (double cut : {0.0, 0.9 * h, 1.5 * h, -1.0}) {
                     std::vector<BezierSegment> segs(1);
                     segs[0].points = cut < 0.0 ? testing::elevatedControls(q, 5) : q;
                     if (cut > 0.0) {  // de Casteljau at u = cut: two segments, a C-infinity joint
-                        const auto lerp = [cut](Vec2 a, Vec2 b) { return a + cut * (b - a); };
-                        const Vec2 a = lerp(q[0], q[1]), b = lerp(q[1], q[2]), c = lerp(q[2], q[3]);
-                        const Vec2 ab = lerp(a, b), bc = lerp(b, c), m = lerp(ab, bc);
-                        segs.resize(2);
-                        segs[0].points = {q[0], a, ab, m}, segs[0].t1 = cut;
-                        segs[1].points = {m, bc, c, q[3]}, segs[1].t0 = cut;
+                        const auto [left, right] = split(segs[0], cut);
+                        segs = {left, right};
                     }
                     for (double eps : {1.0, 0.3, 0.1}) {
                         Result<Polyline> p = flatten(segs, eps);
