@@ -83,7 +83,7 @@ Status checkTangentContinuity(const std::vector<BezierSegment>& segs, bool close
 // curve is too short for its new family; makeCurve says which.
 Result<CurveSpec> validated(CurveSpec spec) {
     if (Result<Curve> c = makeCurve(spec); !c)
-        return makeError(std::string("the converted ") + toString(spec.type) +
+        return makeError(std::string("the converted ") + displayName(spec.type) +
                          " curve is not valid: " + c.error().message);
     return spec;
 }
@@ -168,7 +168,7 @@ Result<Controls4> segmentControls(const Curve& curve, std::size_t k) {
             return Controls4{e[k], e[k + 1], e[k + 2], e[k + 3]};
         }
         default:
-            return makeError(std::string("a ") + toString(s.type) +
+            return makeError(std::string("a ") + displayName(s.type) +
                              " curve has no 4x4 geometry matrix of its own");
     }
 }

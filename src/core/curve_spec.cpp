@@ -15,6 +15,18 @@ const char* toString(CurveType t) {
     return "unknown";
 }
 
+const char* displayName(CurveType t) {
+    switch (t) {
+        case CurveType::Polyline: return "polyline";
+        case CurveType::Hermite: return "Hermite";
+        case CurveType::Bezier: return "B\xC3\xA9zier";
+        case CurveType::CatmullRom: return "Catmull-Rom";
+        case CurveType::BSpline: return "B-spline";
+        case CurveType::Nurbs: return "NURBS";
+    }
+    return "unknown";
+}
+
 const char* toString(JointMode m) {
     switch (m) {
         case JointMode::Free: return "free";

@@ -52,6 +52,9 @@ struct CurveSpec {
 };
 
 const char* toString(CurveType);
+/// The family's name for people (messages, labels): "Bézier", "B-spline", "polyline", ...;
+/// toString gives the document's spelling ("bezier", "bspline").
+const char* displayName(CurveType);
 const char* toString(JointMode);
 const char* toString(EndTangents);
 const char* toString(KnotKind);

@@ -85,7 +85,7 @@ Result<CurveSpec> elevateDegree(const Curve& curve, int times) {
             return toSpec(h);
         }
         default:
-            return makeError(std::string("a ") + toString(curve.type()) +
+            return makeError(std::string("a ") + displayName(curve.type()) +
                              " curve has a fixed degree: convert it to a Bézier curve "
                              "(toCompositeCubicBezier) to elevate it");
     }

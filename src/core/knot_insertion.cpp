@@ -13,7 +13,7 @@ namespace curvedit::core {
 Result<HomogeneousSpline> homogeneousSpline(const Curve& curve) {
     if (curve.type() != CurveType::BSpline && curve.type() != CurveType::Nurbs)
         return makeError(std::string("knot operations need a B-spline or NURBS, got ") +
-                         toString(curve.type()));
+                         displayName(curve.type()));
     HomogeneousSpline s;
     s.degree = curve.spec().degree;
     s.knots = curve.knots();

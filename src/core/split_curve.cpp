@@ -120,7 +120,7 @@ Result<CurveSpec> splitCurve(const Curve& curve, double t) {
     if (Result<Vec2> inside = curve.pointChecked(t); !inside) return inside.error();
     const CurveType type = curve.type();
     if (type == CurveType::Hermite || type == CurveType::CatmullRom)
-        return makeError(std::string("a ") + toString(type) +
+        return makeError(std::string("a ") + displayName(type) +
                          " curve cannot be split exactly in its own family: the halves of a "
                          "segment run at different speeds, so the new point would need two "
                          "tangents; split it as a composite Bézier (splitCurveAsBezier)");

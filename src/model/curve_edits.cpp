@@ -293,10 +293,58 @@ CurveSpec withType(const CurveSpec& spec, CurveType type) {
     return normalized(std::move(s));
 }
 
+namespace {
+
+// The values of the piecewise-linear function through (i, v[i]), i = 0..L-1, at count points
+// spread evenly from its first to its last index: a non-decreasing sequence stays one, with
+// the same first and last values.
+std::vector<double> resampled(const std::vector<double>& v, std::size_t count) {
+    std::vector<double> out(count);
+    const double last = static_cast<double>(v.size() - 1);
+    for (std::size_t j = 0; j < count; ++j) {
+        const double x = count > 1 ? last * static_cast<double>(j) / static_cast<double>(count - 1) : 0.0;
+        const std::size_t i = std::min(static_cast<std::size_t>(x), v.size() - 2);
+        const double f = x - static_cast<double>(i);
+        out[j] = f == 0.0 ? v[i] : v[i] + (v[i + 1] - v[i]) * f;
+    }
+    out.back() = v.back();
+    return out;
+}
+
+// Explicit knots for n points at another degree (n + degree + 1 of them). Clamped ends (the
+// old degree's p + 1 equal knots) stay clamped at the new multiplicity; the interior knots,
+// which the user may have spaced by hand, are resampled along their old spacing. Anything
+// else is resampled whole, keeping its first and last knot.
+std::vector<double> knotsForDegree(const std::vector<double>& knots, int oldDegree, std::size_t n, int degree) {
+    const std::size_t p = static_cast<std::size_t>(oldDegree), q = static_cast<std::size_t>(degree);
+    const std::size_t count = n + q + 1;
+    if (knots.size() < 2 || knots.size() != n + p + 1) return knots;  // not ours to mend
+    const auto ends = [&](std::size_t group) {
+        return knots.size() >= 2 * group &&
+               std::all_of(knots.begin(), knots.begin() + static_cast<std::ptrdiff_t>(group),
+                           [&](double k) { return k == knots.front(); }) &&
+               std::all_of(knots.end() - static_cast<std::ptrdiff_t>(group), knots.end(),
+                           [&](double k) { return k == knots.back(); });
+    };
+    if (!ends(p + 1) || count < 2 * (q + 1)) return resampled(knots, count);
+    // [a, interior..., b] resampled to the new interior count plus its two anchors.
+    std::vector<double> inner(knots.begin() + static_cast<std::ptrdiff_t>(p), knots.end() - static_cast<std::ptrdiff_t>(p));
+    const std::vector<double> middle = resampled(inner, count - 2 * q);
+    std::vector<double> out(q, knots.front());
+    out.insert(out.end(), middle.begin(), middle.end());
+    out.insert(out.end(), q, knots.back());
+    return out;
+}
+
+}  // namespace
+
 Result<CurveSpec> withDegree(const CurveSpec& spec, int degree) {
     if (!hasDegree(spec.type)) return onlyFor("degrees", "Bézier, B-spline and NURBS");
     CurveSpec s = spec;
     s.degree = degree;
+    if (hasKnots(s.type) && s.knotKind == KnotKind::Explicit && degree >= 1 && spec.degree >= 1 &&
+        static_cast<std::size_t>(degree) < s.points.size())
+        s.knots = knotsForDegree(spec.knots, spec.degree, s.points.size(), degree);
     if (s.type == CurveType::Bezier && !s.joints.empty() && s.joints.size() != jointCount(s))
         s.joints.clear();
     return s;
@@ -468,7 +516,7 @@ Result<CurveSpec> convertedTo(const core::Curve& curve, CurveType type) {
     case CurveType::Polyline: {
         if (curve.degree() != 1)
             return core::makeError(std::string("only curves of degree 1 are polylines exactly; this ") +
-                                   core::toString(spec.type) + " curve has degree " +
+                                   core::displayName(spec.type) + " curve has degree " +
                                    std::to_string(curve.degree()));
         CurveSpec s;
         s.type = CurveType::Polyline;

@@ -70,7 +70,9 @@ core::Result<core::CurveSpec> transformControls(const core::CurveSpec& spec, con
 core::CurveSpec withType(const core::CurveSpec& spec, core::CurveType type);
 
 /// Bézier, B-spline, NURBS only. Bézier joint modes are reset to free when their count no
-/// longer fits the new segment count.
+/// longer fits the new segment count. Explicit knots are made to fit the new degree: clamped
+/// ends stay clamped (degree + 1 equal knots) and the interior knots are resampled along their
+/// old spacing (piecewise linearly by index), so hand-spaced knots keep their distribution.
 core::Result<core::CurveSpec> withDegree(const core::CurveSpec& spec, int degree);
 
 /// B-spline, NURBS only. Explicit with no values starts from the knots the curve uses now.

@@ -405,7 +405,7 @@ Status Editor::deleteSelection() {
 
 Status Editor::changeType(std::size_t curve, core::CurveType type, TypeChange how) {
     if (auto st = checkCurve(curve); !st) return st;
-    const std::string name = core::toString(type);
+    const std::string name = core::displayName(type);
     if (how == TypeChange::KeepPoints)
         return commitSpec(curve, withType(m_doc.curves[curve].spec, type), "Change type to " + name);
     auto spec = convertedTo(m_slots[curve].curve, type);

@@ -10,6 +10,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +19,17 @@
 namespace curvedit::ui {
 
 namespace {
+
+// The slider works in float and rounds to the three decimals it shows: 1.966f is
+// 1.96599996... as a double. The document gets the decimal the user saw (1.966), the shortest
+// that reads back as the same float.
+double decimalOf(float value) {
+    char buf[32];
+    const auto end = std::to_chars(buf, buf + sizeof buf - 1, value).ptr;
+    *end = '\0';
+    return std::strtod(buf, nullptr);
+}
+
 
 // Ten hues that stay apart on the dark background; neighbours differ most.
 constexpr std::uint32_t kHues[] = {0xe06c75, 0xe5c07b, 0x98c379, 0x56b6c2, 0x61afef,
@@ -206,7 +219,7 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
         ImGui::SetNextItemWidth(-1.0f);
         ImGui::SliderFloat("##weight", &m_weight, kMinWeight, kMaxWeight, "w = %.3f", ImGuiSliderFlags_Logarithmic);
         locator.recordLastItem("Basis/weight");
-        if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, m_weight};
+        if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, decimalOf(m_weight)};
         if (ImGui::IsItemDeactivated()) {
             if (m_weightPreview && m_weightPreview->second != curve.spec().weights.at(i)) {
                 m_requestedWeight = *m_weightPreview;

@@ -493,8 +493,12 @@ void Editor::cancelDrag() {
 bool Editor::beginWeightDrag(std::size_t curve, std::size_t point) { return m_lecture->beginWeightDrag(curve, point); }
 void Editor::updateWeightDrag(double factor) { m_lecture->updateWeightDrag(factor); }
 void Editor::endWeightDrag() {
-    const core::Status status = m_lecture->endWeightDrag();
-    report(status, m_lecture->message());
+    m_lecture->endWeightDrag();
+    showLectureReport();
+}
+
+void Editor::showLectureReport() {
+    if (auto r = m_lecture->takeReport()) message(std::move(r->text), r->error);
 }
 void Editor::cancelWeightDrag() { m_lecture->cancelWeightDrag(); }
 
@@ -551,6 +555,7 @@ void Editor::buildUi() {
         layoutAndPanels(bar.height);
         m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_basisPanelHeight,
                           m_locator);
+        showLectureReport();
         if (m_showPatchView) m_patchView.draw(&m_showPatchView);
         if (bar.choice) perform(*bar.choice);
     }

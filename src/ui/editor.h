@@ -154,6 +154,8 @@ private:
     bool patchOwnsUndo() const { return m_showPatchView && m_patchView.ownsUndo(); }
     void report(const core::Status& status, const std::string& success = {});
     void message(std::string text, bool error);
+    /// A lecture action's result, if one came, onto the status bar.
+    void showLectureReport();
     /// Whether the status bar shows the message now (a notice until kNoticeSeconds, an error
     /// until clicked).
     bool messageShown() const;

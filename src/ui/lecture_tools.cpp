@@ -78,7 +78,7 @@ const core::Curve* LectureTools::selectedCurve() const {
 
 void LectureTools::report(const core::Status& status, const std::string& success) {
     m_message = status ? success : status.error().message;
-    m_panel.setNote(m_message, !status);
+    if (!m_message.empty()) m_report = Report{m_message, !status};
 }
 
 core::Status LectureTools::splitAtT() {
@@ -296,6 +296,8 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                       m_options.uniform ? "uniform shown" : "adaptive shown", m_adaptiveChords, m_uniformChords,
                       m_options.tolerancePx);
         m_panel.setNote(buf, false);
+    } else {
+        m_panel.setNote({}, false);
     }
     if (basisPanel) {
         std::vector<std::size_t> highlighted;
@@ -311,7 +313,9 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
             case BasisPanelRequest::SplitAtT: splitAtT(); break;
             case BasisPanelRequest::SetWeight: {
                 const auto [point, weight] = m_panel.requestedWeight();
-                report(m_model.setWeight(*c, point, weight), "weight " + core::formatNumber(weight));
+                char buf[48];
+                std::snprintf(buf, sizeof buf, "weight of P%zu: %.3f", point, weight);
+                report(m_model.setWeight(*c, point, weight), buf);
                 break;
             }
             case BasisPanelRequest::MoveKnots:

@@ -90,6 +90,13 @@ public:
     static std::size_t uniformSteps(const core::Curve& curve, double tolerance);
     /// What the last lecture action said (an error or what it did).
     const std::string& message() const { return m_message; }
+    /// A lecture action's result not yet shown: the editor moves it to the status bar (the one
+    /// place messages go, with its fade and dismissal), each result once.
+    struct Report {
+        std::string text;
+        bool error = false;
+    };
+    std::optional<Report> takeReport() { return std::exchange(m_report, std::nullopt); }
 
     /// The menu's actions at the panel's t, on the selected curve.
     core::Status splitAtT();
@@ -129,6 +136,7 @@ private:
     AffineGizmo m_gizmo;
     LectureOptions m_options;
     std::string m_message;
+    std::optional<Report> m_report;
     struct WeightDrag {
         std::size_t curve = 0, point = 0;
         double start = 1.0, weight = 1.0;

@@ -119,6 +119,44 @@ TEST(DeletePoints, ExplicitKnotsStayValidAndClamped) {
     EXPECT_EQ(ed.curve(kBsp).point(4.0), Vec2(70, 0));  // still clamped at the end
 }
 
+TEST(Degree, ExplicitKnotsFollowTheDegreeAndStayClamped) {
+    Editor ed = sampleEditor();
+    // An interior knot dragged by hand (0.4), as on the knot ruler.
+    ASSERT_TRUE(ed.setKnots(kBsp, KnotKind::Explicit, {0, 0, 0, 0, 0.4, 2, 3, 3, 3, 3}).ok());
+    const std::vector<Vec2> points = ed.entry(kBsp).spec.points;
+    ASSERT_TRUE(ed.setDegree(kBsp, 2).ok());
+    // [0, 0.4, 2, 3] resampled to five values at index steps of 3/4.
+    const std::vector<double> expected{0, 0, 0, 0.3, 1.2, 2.25, 3, 3, 3};
+    const std::vector<double>& knots = ed.entry(kBsp).spec.knots;
+    ASSERT_EQ(knots.size(), expected.size());
+    for (std::size_t j = 0; j < knots.size(); ++j) EXPECT_NEAR(knots[j], expected[j], 1e-12) << j;
+    EXPECT_EQ(ed.entry(kBsp).spec.knotKind, KnotKind::Explicit);
+    EXPECT_EQ(ed.curve(kBsp).point(0.0), points.front());
+    EXPECT_EQ(ed.curve(kBsp).point(3.0), points.back());
+    ASSERT_TRUE(ed.setDegree(kBsp, 5).ok());
+    EXPECT_EQ(ed.entry(kBsp).spec.knots, (std::vector<double>{0, 0, 0, 0, 0, 0, 3, 3, 3, 3, 3, 3}));
+    ASSERT_TRUE(ed.undo());
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(ed.entry(kBsp).spec.knots, (std::vector<double>{0, 0, 0, 0, 0.4, 2, 3, 3, 3, 3}));
+    EXPECT_EQ(ed.entry(kBsp).spec.degree, 3);
+}
+
+TEST(Degree, EvenlySpacedKnotsComeBackAfterARoundTrip) {
+    Editor ed = sampleEditor();
+    const std::vector<double> clamped{0, 0, 0, 0, 1, 2, 3, 3, 3, 3};
+    ASSERT_TRUE(ed.setKnots(kNrb, KnotKind::Explicit, clamped).ok());
+    ASSERT_TRUE(ed.setDegree(kNrb, 2).ok());
+    ASSERT_TRUE(ed.setDegree(kNrb, 3).ok());
+    EXPECT_EQ(ed.entry(kNrb).spec.knots, clamped);
+    // Unclamped ends are resampled whole: first and last knot kept, the spacing even.
+    const std::vector<double> open{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+    ASSERT_TRUE(ed.setKnots(kBsp, KnotKind::Explicit, open).ok());
+    ASSERT_TRUE(ed.setDegree(kBsp, 2).ok());
+    const std::vector<double>& k = ed.entry(kBsp).spec.knots;
+    ASSERT_EQ(k.size(), 9u);
+    for (std::size_t j = 0; j < k.size(); ++j) EXPECT_NEAR(k[j], 9.0 * double(j) / 8.0, 1e-12) << j;
+}
+
 TEST(DeletePoints, NurbsWeightsAndHermiteTangentsGoWithTheirPoints) {
     Editor ed = sampleEditor();
     ASSERT_TRUE(ed.deletePoints(kNrb, {1}).ok());

@@ -136,6 +136,24 @@ TEST_F(LectureTest, TheBasisPanelCanBeHiddenFromTheViewMenu) {
     EXPECT_GT(d.editor().canvasRect().max.y, canvasBottom) << "the canvas takes the panel's room";
 }
 
+TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden) {
+    ASSERT_TRUE(d.chooseMenu("View/Basis Functions"));
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusMessage(), "knot operations need a B-spline or NURBS, got Catmull-Rom");
+    EXPECT_EQ(d.editor().statusInfo().message, d.editor().statusMessage()) << "shown, not only kept";
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
+    // A success is a notice like any other: it goes after its time and does not come back.
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Elevate degree"));
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusInfo().message, "degree 4 (the curve is unchanged)");
+    d.wait(ui::Editor::kNoticeSeconds + 1.0);
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusInfo().message, "");
+}
+
 // ---- item 3: construction and split -----------------------------------------------------------
 
 TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
@@ -756,7 +774,13 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     d.moveTo(kAway);
     d.frames(2);
     ASSERT_EQ(d.model().entry(0).spec.weights.size(), 5u);
-    EXPECT_NEAR(d.model().entry(0).spec.weights[2], 2.0, 0.1) << lecture().message();
+    const double w = d.model().entry(0).spec.weights[2];
+    EXPECT_NEAR(w, 2.0, 0.1) << lecture().message();
+    // The document gets the three decimals the slider shows, not the float's long tail.
+    EXPECT_EQ(w, std::round(w * 1000.0) / 1000.0);
+    char said[48];
+    std::snprintf(said, sizeof said, "weight of P2: %.3f", w);
+    EXPECT_EQ(d.editor().statusMessage(), said);
     EXPECT_LT(glm::length(d.model().curve(0).point(t) - p2), before) << "a heavier point pulls the curve";
     const render::Image shot = d.capture();
     // The ring of P2 (17 px at weight 1) is sqrt(2) times wider: its outline ~12 px from the centre.
