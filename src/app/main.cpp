@@ -71,9 +71,13 @@ int main(int argc, char** argv) {
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        int code = cli.exit(e);
-        // CLI11 answers --help/--version with 0; every other parse problem is a usage error.
-        return code == 0 ? 0 : 2;
+        // CLI11 answers --help/--version with 0; every other parse problem is a usage error,
+        // said in one line that names the command like every other curvedit message.
+        if (e.get_exit_code() == 0) return cli.exit(e);
+        std::string command = "curvedit";
+        for (const CLI::App* sub : cli.get_subcommands()) command += " " + sub->get_name();
+        std::fprintf(stderr, "%s: %s (see %s --help)\n", command.c_str(), e.what(), command.c_str());
+        return 2;
     }
 
     if (documentExit >= 0) return documentExit;

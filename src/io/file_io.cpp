@@ -120,8 +120,11 @@ core::Status writeFileAtomically(const fs::path& requested, std::string_view con
         if (!ec) path = target;
     }
     const std::string name = requested.string();
+    // Where there was no file, "the old file is unchanged" would promise one that never was.
+    const bool existed = fs::exists(path, ec);
     const auto fail = [&](const std::string& why) {
-        return core::makeError("cannot save " + name + ": " + why + "; the old file is unchanged");
+        return core::makeError("cannot save " + name + ": " + why +
+                               (existed ? "; the old file is unchanged" : "; nothing was written"));
     };
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
     const std::string base = path.filename().string();

@@ -233,7 +233,7 @@ std::string describe(const json& v) {
         case json::value_t::null: return "null";
         case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
         case json::value_t::string: return "the string " + v.dump(-1, ' ', false, json::error_handler_t::replace);
-        case json::value_t::array: return "an array of " + std::to_string(v.size()) + " values";
+        case json::value_t::array: return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " value" : " values");
         case json::value_t::object: return "an object";
         case json::value_t::number_integer: return "the number " + std::to_string(v.get<std::int64_t>());
         case json::value_t::number_unsigned: return "the number " + std::to_string(v.get<std::uint64_t>());
@@ -321,8 +321,9 @@ private:
     }
 
     Vec2 vector(const json& v, const std::string& path) const {
-        if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-            fail(path, describe(v) + "; expected [x, y], two finite numbers");
+        // The right shape with a bad coordinate names that coordinate ("points[1][1]: the
+        // string "x""), not the pair, whose shape is fine.
+        if (!v.is_array() || v.size() != 2) fail(path, describe(v) + "; expected [x, y], two finite numbers");
         return {number(v[0], path + "[0]"), number(v[1], path + "[1]")};
     }
 

@@ -184,7 +184,8 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             ImGui::TreePop();
         }
     }
-    ImGui::TextDisabled("%zu points, %zu segments", spec.points.size(), curve ? curve->segmentCount() : 0u);
+    const std::size_t points = spec.points.size(), segments = curve ? curve->segmentCount() : 0u;
+    ImGui::TextDisabled("%zu point%s, %zu segment%s", points, points == 1 ? "" : "s", segments, segments == 1 ? "" : "s");
     return edit;
 }
 

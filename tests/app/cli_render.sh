@@ -33,10 +33,16 @@ cmp -s "$OUT/whole.png" "$OUT/canvas.png" && fail "--canvas-only drew the same p
 expect_exit 2 "render --size 10x10" "$BIN" render "$EXAMPLE" -o "$OUT/x.png" --size 10x10
 expect_exit 2 "render --size abc" "$BIN" render "$EXAMPLE" -o "$OUT/x.png" --size abc
 expect_exit 2 "render without -o" "$BIN" render "$EXAMPLE"
+grep -q "^curvedit render: .*--output is required (see curvedit render --help)$" "$OUT/stderr.txt" ||
+    fail "usage errors name the command in one line: $(cat "$OUT/stderr.txt")"
+expect_exit 2 "render --scale -1" "$BIN" render "$EXAMPLE" -o "$OUT/x.png" --scale -1
+grep -q "^curvedit render: .*not in range" "$OUT/stderr.txt" || fail "--scale -1 message: $(cat "$OUT/stderr.txt")"
+[ "$(wc -l < "$OUT/stderr.txt")" = 1 ] || fail "--scale -1 message is not one line: $(cat "$OUT/stderr.txt")"
 expect_exit 2 "unknown option" "$BIN" --no-such-option
 expect_exit 1 "render of a missing file" "$BIN" render "$OUT/missing.json" -o "$OUT/x.png"
 grep -q "missing.json" "$OUT/stderr.txt" || fail "the message does not name the file: $(cat "$OUT/stderr.txt")"
 expect_exit 1 "render into a missing folder" "$BIN" render "$EXAMPLE" -o "$OUT/no/such/dir/x.png"
+grep -q "nothing was written" "$OUT/stderr.txt" || fail "missing-folder message: $(cat "$OUT/stderr.txt")"
 # No GL: libglvnd finds no EGL vendor, so there is no headless context: a clear message, exit 1.
 expect_exit 1 "render without GL" env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$BIN" render "$EXAMPLE" -o "$OUT/x.png"
 grep -q "no headless OpenGL" "$OUT/stderr.txt" || fail "no-GL message: $(cat "$OUT/stderr.txt")"

@@ -74,7 +74,9 @@ TEST(AtomicSave, FolderGoneSaysWhy) {
     auto r = writeFileAtomically(dir / "gone" / "a.json", "x");
     ASSERT_FALSE(r.ok());
     EXPECT_CONTAINS(r.error().message, "cannot save " + (dir / "gone" / "a.json").string() + ": No such file or directory");
-    EXPECT_CONTAINS(r.error().message, "the old file is unchanged");
+    // There was no old file to keep: the message does not promise one.
+    EXPECT_CONTAINS(r.error().message, "; nothing was written");
+    EXPECT_EQ(r.error().message.find("old file"), std::string::npos) << r.error().message;
 }
 
 TEST(AtomicSave, RefusesToReplaceAFolder) {

@@ -356,9 +356,10 @@ TEST(JsonFormatRefuses, PointThatIsNotTwoFiniteNumbers) {
     const auto bad = [](const std::string& point) {
         return errorOf(withCurve(R"({"type": "polyline", "points": [[0,0],[1,1],)" + point + "]}"));
     };
-    EXPECT_CONTAINS(bad("[1]"), "curves[0].points[2]: an array of 1 values; expected [x, y], two finite numbers");
+    EXPECT_CONTAINS(bad("[1]"), "curves[0].points[2]: an array of 1 value; expected [x, y], two finite numbers");
     EXPECT_CONTAINS(bad("[1, 2, 3]"), "curves[0].points[2]: an array of 3 values");
-    EXPECT_CONTAINS(bad(R"(["1", 2])"), "curves[0].points[2]: an array of 2 values; expected [x, y]");
+    EXPECT_CONTAINS(bad(R"(["1", 2])"), "curves[0].points[2][0]: the string \"1\"; expected a finite number");
+    EXPECT_CONTAINS(bad(R"([100, "x"])"), "curves[0].points[2][1]: the string \"x\"; expected a finite number");
     EXPECT_CONTAINS(bad("null"), "curves[0].points[2]: null; expected [x, y]");
     EXPECT_CONTAINS(bad(R"({"x": 1, "y": 2})"), "curves[0].points[2]: an object");
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "hermite", "points": [[0,0],[1,1]], "tangents": [[0,0],[true,1]]})")),
