@@ -47,14 +47,45 @@ Status checkFrame(PlotFrame f) {
     return Ok{};
 }
 
-// The spec whose curve is basis function `control` in y: every control 0 except that one.
-CurveSpec indicatorSpec(const CurveSpec& spec, std::size_t control) {
+// The spec whose curve is 0 everywhere: every control 0 (Curve::moveControl then sets one
+// control to 1, so that the curve is that control's basis function in y).
+CurveSpec zeroSpec(const CurveSpec& spec) {
     CurveSpec s = spec;
     std::fill(s.points.begin(), s.points.end(), Vec2(0.0));
     std::fill(s.tangents.begin(), s.tangents.end(), Vec2(0.0));
-    if (control < s.points.size()) s.points[control] = Vec2(0.0, 1.0);
-    else s.tangents[control - s.points.size()] = Vec2(0.0, 1.0);
     return s;
+}
+
+// The graph of the basis function that `indicator` traces in y, in plot units: the segments of
+// its support (ascending, as Curve::supportSegments gives them) as graphs, and each stretch
+// outside it, where the function is 0, as one straight segment. O(support), not O(segments):
+// plotting every function of a long curve stays linear in its length.
+std::vector<BezierSegment> graphOf(const Curve& indicator, const std::vector<std::size_t>& support, PlotFrame frame) {
+    std::vector<BezierSegment> graph;
+    graph.reserve(2 * support.size() + 1);
+    auto zero = [&](std::size_t first, std::size_t last) {  // segments [first, last], inclusive
+        BezierSegment z;
+        z.t0 = indicator.segmentInterval(first).t0;
+        z.t1 = indicator.segmentInterval(last).t1;
+        z.points = {{frame.origin.x + frame.scale.x * z.t0, frame.origin.y},
+                    {frame.origin.x + frame.scale.x * z.t1, frame.origin.y}};
+        graph.push_back(z);
+    };
+    std::size_t next = 0;  // the first segment not yet in the graph
+    for (std::size_t k : support) {
+        if (k > next) zero(next, k - 1);
+        graph.push_back(graphSegment(indicator.bezierSegment(k), frame));
+        next = k + 1;
+    }
+    if (next < indicator.segmentCount()) zero(next, indicator.segmentCount() - 1);
+    return graph;
+}
+
+Result<Polyline> plotWith(Curve& indicator, std::size_t control, PlotFrame frame, double tolerance) {
+    if (Status ok = indicator.moveControl(control, Vec2(0.0, 1.0)); !ok) return ok.error();
+    const std::vector<BezierSegment> graph = graphOf(indicator, indicator.supportSegments(control), frame);
+    if (Status ok = indicator.moveControl(control, Vec2(0.0)); !ok) return ok.error();
+    return flatten(std::span<const BezierSegment>(graph), tolerance);
 }
 
 }  // namespace
@@ -64,34 +95,21 @@ Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, Plot
         return makeError("control " + std::to_string(control) + " does not exist: the curve has " +
                          std::to_string(curve.controlCount()) + " controls");
     if (Status ok = checkFrame(frame); !ok) return ok.error();
-    Result<Curve> indicator = makeCurve(indicatorSpec(curve.spec(), control));
+    Result<Curve> indicator = makeCurve(zeroSpec(curve.spec()));
     if (!indicator) return indicator.error();
-    // Outside the control's support the function is 0: straight segments there, which the
-    // flattener merges into single chords.
-    const std::vector<std::size_t> support = curve.supportSegments(control);
-    std::vector<BezierSegment> graph;
-    graph.reserve(curve.segmentCount());
-    for (std::size_t k = 0; k < curve.segmentCount(); ++k) {
-        if (std::binary_search(support.begin(), support.end(), k)) {
-            graph.push_back(graphSegment(indicator->bezierSegment(k), frame));
-        } else {
-            const Interval iv = curve.segmentInterval(k);
-            BezierSegment zero;
-            zero.t0 = iv.t0;
-            zero.t1 = iv.t1;
-            zero.points = {{frame.origin.x + frame.scale.x * iv.t0, frame.origin.y},
-                           {frame.origin.x + frame.scale.x * iv.t1, frame.origin.y}};
-            graph.push_back(zero);
-        }
-    }
-    return flatten(std::span<const BezierSegment>(graph), tolerance);
+    Curve zero = std::move(indicator).value();
+    return plotWith(zero, control, frame, tolerance);
 }
 
 Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame frame, double tolerance) {
+    if (Status ok = checkFrame(frame); !ok) return ok.error();
+    Result<Curve> indicator = makeCurve(zeroSpec(curve.spec()));
+    if (!indicator) return indicator.error();
+    Curve zero = std::move(indicator).value();
     std::vector<Polyline> out;
     out.reserve(curve.controlCount());
     for (std::size_t i = 0; i < curve.controlCount(); ++i) {
-        Result<Polyline> p = plotBasisFunction(curve, i, frame, tolerance);
+        Result<Polyline> p = plotWith(zero, i, frame, tolerance);
         if (!p) return p.error();
         out.push_back(std::move(p).value());
     }

@@ -27,11 +27,13 @@ struct PlotFrame {
 /// The graph of basis function `control` (< curve.controlCount(); Hermite: points, then
 /// tangents) over the whole domain, in plot units, within `tolerance` plot units of the true
 /// graph in both directions. params hold t. Cost: O(controls) to set the function up, then as
-/// flatten() on the graph.
+/// flatten() on its support (outside it the graph is one chord per stretch at 0).
 /// Errors: control out of range, a scale that is zero or not finite, a bad tolerance.
 Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, PlotFrame frame, double tolerance);
 
-/// All basis functions, in control order: O(controls^2), meant for the panel's small curves.
+/// All basis functions, in control order. Cost: O(controls) once, then each function as
+/// flatten() on its support plus one chord per stretch outside it (O(controls * degree) for
+/// B-splines), so a curve of 10,000 points is plotted as fast as its own flattening.
 Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame frame, double tolerance);
 
 }  // namespace curvedit::core

@@ -61,6 +61,12 @@ VertexRange TessellatedCurve::segmentRange(std::size_t k) const {
     return {m_blocks[k].first, m_blocks[k].count};
 }
 
+double TessellatedCurve::smallestTolerance(const Curve& curve) {
+    double most = 0.0;
+    for (std::size_t k = 0; k < curve.segmentCount(); ++k) most = std::max(most, floatRounding(curve.bezierSegment(k)));
+    return 2.0 * most;
+}
+
 Status TessellatedCurve::flattenSegment(std::size_t k, Polyline& out) {
     const BezierSegment s = m_curve.bezierSegment(k);
     const double eps = m_tolerance - floatRounding(s);

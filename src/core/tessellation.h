@@ -56,6 +56,10 @@ public:
     /// Flattens every segment of `curve` to `tolerance` (document units, > 0; see the header
     /// comment for the float32 budget). Errors: a bad tolerance, as flatten() reports it.
     static Result<TessellatedCurve> make(Curve curve, double tolerance, FlattenOptions options = {});
+    /// The smallest tolerance make() accepts for `curve`: twice the float32 rounding of its
+    /// largest Bézier control coordinate (above, the rounding takes at most half the budget).
+    /// A zoomed-in view asks for less; it must settle for this, or draw nothing.
+    static double smallestTolerance(const Curve& curve);
 
     TessellatedCurve(TessellatedCurve&&) noexcept;
     TessellatedCurve& operator=(TessellatedCurve&&) noexcept;

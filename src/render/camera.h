@@ -20,6 +20,9 @@ struct Camera2D {
     // Zoom is clamped so that the round trip world->screen->world stays meaningful in double.
     static constexpr double kMinZoom = 1e-6;
     static constexpr double kMaxZoom = 1e6;
+    /// This view's own upper limit, at most kMaxZoom: the editor lowers it to where float32
+    /// vertices of the document's coordinates still land within a fraction of a pixel.
+    double maxZoom = kMaxZoom;
 
     core::Vec2 viewportCenter() const { return viewportOrigin + 0.5 * viewportSize; }
 
@@ -38,7 +41,7 @@ struct Camera2D {
     /// where it is on screen.
     void zoomAbout(core::Vec2 cursor, double factor) {
         const core::Vec2 anchor = screenToWorld(cursor);
-        zoom = std::clamp(zoom * factor, kMinZoom, kMaxZoom);
+        zoom = std::clamp(zoom * factor, kMinZoom, std::max(kMinZoom, maxZoom));
         // Solve worldToScreen(anchor) == cursor for the new centre.
         const core::Vec2 d = cursor - viewportCenter();
         center = anchor - core::Vec2(d.x, -d.y) / zoom;
@@ -54,7 +57,7 @@ struct Camera2D {
         const core::Vec2 extent = glm::max(hi - lo, core::Vec2(1e-9));
         const double margin = std::min(marginPixels, 0.2 * std::min(viewportSize.x, viewportSize.y));
         const core::Vec2 room = glm::max(viewportSize - 2.0 * margin, core::Vec2(1.0));
-        zoom = std::clamp(std::min(room.x / extent.x, room.y / extent.y), kMinZoom, kMaxZoom);
+        zoom = std::clamp(std::min(room.x / extent.x, room.y / extent.y), kMinZoom, std::max(kMinZoom, maxZoom));
     }
 };
 

@@ -107,9 +107,16 @@ void CanvasPainter::upload(std::size_t index, std::size_t first, std::size_t old
 void CanvasPainter::reflatten(std::size_t index) {
     CurveGeometry& g = m_curves[index];
     const std::size_t oldCount = g.range.count;
-    auto tess = core::TessellatedCurve::make(m_model.curve(index), m_tolerance);
+    // Zoomed in past what float32 vertices resolve at this curve's coordinates, the curve is
+    // drawn at the finest tolerance they allow (a power of two, like the zoom's) rather than
+    // not at all. The camera's zoom limit (Editor) keeps that finer than a quarter pixel.
+    const core::Curve& curve = m_model.curve(index);
+    double tolerance = m_tolerance;
+    if (const double floor = core::TessellatedCurve::smallestTolerance(curve); tolerance < floor)
+        tolerance = std::exp2(std::ceil(std::log2(floor)));
+    auto tess = core::TessellatedCurve::make(curve, tolerance);
     if (tess) g.tess.emplace(std::move(tess).value());
-    else g.tess.reset();  // a tolerance below what float32 can hold: nothing to draw
+    else g.tess.reset();  // a curve make() refuses at any tolerance (non-finite): nothing to draw
     upload(index, 0, oldCount, g.tess ? g.tess->vertices().size() : 0);
     g.dirty = false;
 }
@@ -125,6 +132,11 @@ void CanvasPainter::update(double deviceZoom) {
     for (std::size_t i = 0; i < m_curves.size(); ++i) {
         if (m_curves[i].dirty) reflatten(i);
     }
+}
+
+double CanvasPainter::curveTolerance(std::size_t curve) const {
+    if (curve >= m_curves.size() || !m_curves[curve].tess) return m_tolerance;
+    return m_curves[curve].tess->tolerance();
 }
 
 std::size_t CanvasPainter::chordCount(std::size_t curve) const {

@@ -56,6 +56,9 @@ public:
     double tolerance() const { return m_tolerance; }
     /// Chords of curve i's tessellation (0 before the first update).
     std::size_t chordCount(std::size_t curve) const;
+    /// The tolerance curve i is drawn at: tolerance(), or the finest its float32 vertices hold
+    /// where that is coarser (see reflatten).
+    double curveTolerance(std::size_t curve) const;
     /// Vertex slots uploaded since the previous call of update() returned (what a drag costs).
     std::size_t lastUpdateVertices() const { return m_lastUpdateVertices; }
     /// Vertex slots uploaded so far by drag updates (controlsMoved), for tests of incrementality.

@@ -40,6 +40,18 @@ namespace {
 
 constexpr double kFitMarginPixels = 48.0;
 
+// How far the view may zoom in: until a float32 step at the largest coordinate of any handle
+// (2^-23 of it) is 1/8 of a device pixel, that is 2^20 / C device pixels per unit. Beyond it
+// the vertex buffers could not follow the view, and the tessellation's tolerance could not
+// shrink with the zoom (up to here TessellatedCurve::smallestTolerance is at most 1.5 times the
+// zoom's, so the painter draws within half a pixel at worst).
+double zoomLimit(const std::vector<Handle>& handles, double pixelScale) {
+    double most = 0.0;
+    for (const Handle& h : handles) most = std::max({most, std::abs(h.world.x), std::abs(h.world.y)});
+    if (!(most > 0.0)) return render::Camera2D::kMaxZoom;
+    return std::min(render::Camera2D::kMaxZoom, std::ldexp(1.0, 20) / (most * std::max(pixelScale, 1e-3)));
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -219,7 +231,9 @@ void Editor::zoomToFit() {
     core::BoundingBox box = core::boundingBox(m_model.curve(0));
     for (std::size_t i = 0; i < m_model.curveCount(); ++i) box.include(core::boundingBox(m_model.curve(i)));
     // Every handle too (control points, Hermite tangent handles): they must be reachable.
-    for (const Handle& h : m_painter->handles()) box.include(h.world);
+    const std::vector<Handle> handles = m_painter->handles();
+    for (const Handle& h : handles) box.include(h.world);
+    m_camera.maxZoom = zoomLimit(handles, m_pixelScale);
     m_camera.fit(box.min, box.max, kFitMarginPixels);
 }
 
@@ -640,8 +654,10 @@ void Editor::layoutAndPanels(float menuHeight) {
         info.curveType = typeLabel(m_model.entry(*c).spec.type);
         info.segments = m_model.curve(*c).segmentCount();
         info.chords = m_painter->chordCount(*c);
+        info.tolerance = m_painter->curveTolerance(*c);
+    } else {
+        info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom * m_pixelScale);
     }
-    info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom * m_pixelScale);
     info.zoom = m_camera.zoom;
     if (const LectureOptions& lecture = m_lecture->options(); lecture.tessellation && info.segments > 0) {
         info.tessellation = StatusInfo::Tessellation{lecture.tolerancePx, m_lecture->adaptiveChords(),
@@ -727,6 +743,7 @@ void Editor::canvasInput() {
     m_canvas.settings().gridSpacing = render::gridSpacing(m_camera.zoom).minor;
     CanvasScene scene;
     scene.handles = m_painter->handles();
+    m_camera.maxZoom = zoomLimit(scene.handles, m_pixelScale);
     scene.curves = m_painter->curves();
     m_canvas.update(in, scene, m_model.selection(), m_camera, *this);
     if (const auto box = m_canvas.selectionBox()) {

@@ -83,6 +83,32 @@ TEST(BasisPlot, EveryFamilyWithinToleranceInPlotUnits) {
     }
 }
 
+// A long curve's function is 0 outside its support: one chord on each side there, so that
+// plotting all of them stays linear in the curve's length (the panel plots them every frame).
+TEST(BasisPlot, OutsideItsSupportAFunctionIsOneChordEachSide) {
+    std::mt19937 rng(5);
+    const Curve c = mustMake(testing::randomSpec(rng, CurveType::BSpline, 2000, 3));
+    const PlotFrame frame{{0.0, 0.0}, {1.0, -100.0}};
+    Result<std::vector<Polyline>> all = plotBasisFunctions(c, frame, 0.05);
+    ASSERT_TRUE(all.ok()) << all.error().message;
+    std::size_t vertices = 0;
+    for (const Polyline& p : *all) vertices += p.points.size();
+    EXPECT_LT(vertices, 2000u * 40u) << "about a support's worth of vertices per function";
+    for (std::size_t i : {std::size_t{0}, std::size_t{1000}, std::size_t{1999}}) {
+        Result<Polyline> one = plotBasisFunction(c, i, frame, 0.05);
+        ASSERT_TRUE(one.ok());
+        EXPECT_EQ(one->points, (*all)[i].points) << "all at once = one by one, control " << i;
+        const Interval support = c.support(i);
+        std::size_t before = 0, after = 0;
+        for (double t : one->params) {
+            before += t < support.t0 ? 1 : 0;
+            after += t > support.t1 ? 1 : 0;
+        }
+        EXPECT_LE(before, 1u) << "control " << i;
+        EXPECT_LE(after, 1u) << "control " << i;
+    }
+}
+
 // A degree-1 B-spline's basis functions are hats: three chords up, down, and flat elsewhere,
 // with vertices exactly at the knots.
 TEST(BasisPlot, HatFunctionsKeepTheirCorners) {

@@ -90,6 +90,14 @@ TEST(Tessellation, Float32RoundingIsInTheBudget) {
     Result<TessellatedCurve> far = TessellatedCurve::make(mustMake(s), 0.01);
     ASSERT_FALSE(far.ok());
     EXPECT_NE(far.error().message.find("float32"), std::string::npos);
+    // smallestTolerance names the finest tolerance that is not refused there, and it is fine:
+    // the uploaded polyline keeps it.
+    const Curve curve = mustMake(s);
+    const double floor = TessellatedCurve::smallestTolerance(curve);
+    EXPECT_GT(floor, 0.01);
+    const TessellatedCurve atFloor = mustTessellate(curve, floor);
+    expectWithinTolerance(atFloor, floor);
+    EXPECT_FALSE(TessellatedCurve::make(curve, 0.9 * floor).ok());
 }
 
 // The contract: after any sequence of moves, the array equals a full re-flatten of the

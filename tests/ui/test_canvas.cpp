@@ -46,6 +46,73 @@ protected:
     UiDriver d;
 };
 
+// Zooming in as far as the wheel goes on a curve point: the curve is still drawn there (float32
+// vertices cannot resolve a quarter pixel at every zoom, so the zoom stops where they can).
+TEST_F(CanvasTest, ZoomingInAsFarAsTheWheelGoesKeepsTheCurveDrawn) {
+    d.click(rounded(d.screenOf(0, pointRef(0))));
+    const core::Curve& curve = d.model().curve(0);
+    const core::Interval dom = curve.domain();
+    const Vec2 on = curve.point(dom.t0 + 0.37 * dom.length());
+    for (int i = 0; i < 40; ++i) {
+        const Vec2 at = rounded(d.editor().camera().worldToScreen(on));
+        d.wheel(at, 5.0f);
+    }
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_GT(d.editor().camera().zoom, 100.0) << "the wheel zooms in far";
+    EXPECT_EQ(d.editor().camera().zoom, d.editor().camera().maxZoom) << "up to the limit";
+    EXPECT_LT(d.editor().camera().maxZoom, render::Camera2D::kMaxZoom) << "float32 sets the limit here";
+    EXPECT_GT(d.editor().statusInfo().chords, 0u) << "the curve has a tessellation at this zoom";
+    // The selected curve's amber within 2 px of where its point is drawn.
+    const render::Image shot = d.capture();
+    const Vec2 at = rounded(d.editor().camera().worldToScreen(on));
+    int closest = 255;
+    for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+            const std::uint8_t* px = shot.pixel(static_cast<int>(at.x) + dx, static_cast<int>(at.y) + dy);
+            const int want[3] = {0xf2, 0xb4, 0x50};
+            int worst = 0;
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
+            closest = std::min(closest, worst);
+        }
+    EXPECT_LE(closest, 40) << "the curve is drawn through its point, zoom " << d.editor().camera().zoom;
+}
+
+// A curve far from the origin (x near 1e7, where a float32 step is a whole unit): the zoom that
+// shows it whole asks for a tolerance float32 vertices cannot hold there. It is drawn at the
+// finest one they can, not left out, and the view does not zoom past what they resolve.
+TEST_F(CanvasTest, ACurveFarFromTheOriginIsDrawnAtTheFinestToleranceFloat32Holds) {
+    core::CurveSpec far;
+    far.type = core::CurveType::Bezier;
+    far.points = {{1e7, 0}, {1e7 + 300, 600}, {1e7 + 700, -600}, {1e7 + 1000, 0}};
+    model::Document doc;
+    doc.curves.push_back({"far", far, ""});
+    d.load(doc);
+    EXPECT_GT(d.editor().statusInfo().chords, 0u) << "drawn at tolerance " << d.editor().statusInfo().tolerance;
+    EXPECT_NEAR(d.editor().camera().maxZoom, std::ldexp(1.0, 20) / (1e7 + 1000), 1e-9);
+    EXPECT_LE(d.editor().camera().zoom, d.editor().camera().maxZoom);
+    const Vec2 mid = rounded(d.editor().camera().worldToScreen(d.model().curve(0).point(0.5)));
+    const render::Image shot = d.capture();
+    const std::uint8_t* px = shot.pixel(static_cast<int>(mid.x), static_cast<int>(mid.y));
+    EXPECT_GT(px[0], 0x80) << "the amber curve at its middle (" << mid.x << ", " << mid.y << ")";
+}
+
+// Zoomed in close, a point of another curve goes far out (an edit, a paste): that curve now
+// needs a coarser tolerance than the zoom's for its float32 vertices. It gets one and stays drawn.
+TEST_F(CanvasTest, ACurveEditedFarOutWhileZoomedInStaysDrawn) {
+    render::Camera2D& camera = d.editor().camera();
+    camera.zoomAbout(camera.worldToScreen(d.model().entry(0).spec.points[0]), 1000.0);
+    d.frames(2);
+    ASSERT_TRUE(d.model().setControl(1, pointRef(0), {3e5, 0}).ok());
+    d.model().selectCurve(1);
+    d.frames(2);
+    const double zoomTolerance = ui::CanvasPainter::toleranceForZoom(camera.zoom);
+    EXPECT_GT(d.editor().statusInfo().chords, 0u) << "curve 1 has a tessellation";
+    EXPECT_GT(d.editor().statusInfo().tolerance, zoomTolerance) << "at the coarser tolerance its floats hold";
+    EXPECT_GE(d.editor().statusInfo().tolerance,
+              core::TessellatedCurve::smallestTolerance(d.model().curve(1)));
+}
+
 TEST_F(CanvasTest, DraggingControlPointTwoMovesItByThePixelOffset) {
     const Vec2 before = d.model().entry(0).spec.points[2];
     const double zoom = d.editor().camera().zoom;
