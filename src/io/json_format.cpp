@@ -12,7 +12,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace curvedit::io {
 namespace {
@@ -96,7 +99,9 @@ bool startsWithAny(std::string_view s, std::initializer_list<std::string_view> p
 // ---------------------------------------------------------------------------------------------
 
 /// A SAX handler that only watches: nesting depth (nlohmann would parse 100,000 levels and the
-/// copies would then overflow the stack) and the number of values (bounds the DOM's memory).
+/// copies would then overflow the stack), the number of values (bounds the DOM's memory) and
+/// keys that appear twice in one object (the DOM would keep the last silently: a second
+/// "points" or "curves" would drop what the first held, and a save would lose it for good).
 class SyntaxChecker final : public nlohmann::json_sax<json> {
 public:
     SyntaxChecker(int maxDepth, std::size_t maxValues) : m_maxDepth(maxDepth), m_maxValues(maxValues) {}
@@ -108,10 +113,19 @@ public:
     bool number_float(number_float_t, const string_t&) override { return count(); }
     bool string(string_t&) override { return count(); }
     bool binary(binary_t&) override { return count(); }
-    bool start_object(std::size_t) override { return open(); }
-    bool key(string_t&) override { return true; }
+    bool start_object(std::size_t) override { return open(true); }
+    bool key(string_t& k) override {
+        Level& top = m_levels.back();
+        if (!top.keys.insert(k).second) {
+            const std::string where = path();
+            m_duplicate = where + (where.empty() ? "" : ": ") + "the key \"" + k + "\" appears twice";
+            return false;
+        }
+        top.key = k;
+        return true;
+    }
     bool end_object() override { return close(); }
-    bool start_array(std::size_t) override { return open(); }
+    bool start_array(std::size_t) override { return open(false); }
     bool end_array() override { return close(); }
     bool parse_error(std::size_t position, const std::string& lastToken,
                      const nlohmann::detail::exception& ex) override {
@@ -124,6 +138,8 @@ public:
     }
 
     bool tooDeep() const { return m_tooDeep; }
+    /// "curves[0]: the key "points" appears twice" (no path at the top level), or "".
+    const std::string& duplicateKey() const { return m_duplicate; }
     bool tooManyValues() const { return m_tooMany; }
     bool syntaxError() const { return m_syntaxError; }
     std::size_t position() const { return m_position; }
@@ -132,23 +148,46 @@ public:
     const std::string& what() const { return m_what; }
 
 private:
+    // An open object (its keys so far) or array (how many values it has so far).
+    struct Level {
+        bool object = false;
+        std::set<std::string> keys;
+        std::string key;  ///< the latest, whose value is being read
+        std::size_t values = 0;
+    };
     bool count() {
+        if (!m_levels.empty() && !m_levels.back().object) ++m_levels.back().values;
         if (++m_values > m_maxValues) m_tooMany = true;
         return !m_tooMany;
     }
-    bool open() {
+    bool open(bool object) {
         if (++m_depth > m_maxDepth) m_tooDeep = true;
-        return !m_tooDeep && count();
+        if (m_tooDeep || !count()) return false;
+        m_levels.push_back({object, {}, {}, 0});
+        return true;
     }
     bool close() {
         --m_depth;
+        m_levels.pop_back();
         return true;
+    }
+    // Where the innermost open object is, as the loader's messages name places: curves[0].extra.
+    std::string path() const {
+        std::string out;
+        for (std::size_t i = 0; i + 1 < m_levels.size(); ++i) {
+            const Level& l = m_levels[i];
+            if (l.object) out += (out.empty() ? "" : ".") + l.key;
+            else out += "[" + std::to_string(l.values - 1) + "]";
+        }
+        return out;
     }
 
     int m_maxDepth;
     std::size_t m_maxValues;
     int m_depth = 0;
     std::size_t m_values = 0;
+    std::vector<Level> m_levels;
+    std::string m_duplicate;
     bool m_tooDeep = false;
     bool m_tooMany = false;
     bool m_syntaxError = false;
@@ -197,6 +236,8 @@ std::string checkSyntax(std::string_view text, const std::string& source, const 
         return at(source, text, offsetOfDepth(text, limits.maxDepth + 1)) + "nesting deeper than " +
                std::to_string(limits.maxDepth) + " levels; a curvedit document is at most " +
                std::to_string(limits.maxDepth) + " arrays or objects deep";
+    if (!checker.duplicateKey().empty())
+        return source + ": " + printable(checker.duplicateKey()) + "; a key may appear once in an object";
     if (checker.tooManyValues())
         return source + ": more than " + std::to_string(maxValues) +
                " JSON values; a curvedit document holds at most " + std::to_string(limits.maxTotalPoints) +

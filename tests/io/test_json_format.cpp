@@ -352,6 +352,21 @@ TEST(JsonFormatRefuses, WrongWeightCount) {
     EXPECT_CONTAINS(m, "weight");
 }
 
+// A key twice in one object: the DOM would keep the last, so the first value (a curve's points,
+// the whole list of curves) would be dropped without a word and lost on the next save.
+TEST(JsonFormatRefuses, AKeyTwiceInOneObject) {
+    EXPECT_EQ(errorOf(R"({"format": "curvedit", "version": 1, "curves": [{"type": "polyline",
+                          "points": [[0,0],[1,1]]}], "curves": []})"),
+              "doc.json: the key \"curves\" appears twice; a key may appear once in an object");
+    EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "polyline", "points": [[0,0],[1,1]], "points": [[5,5],[6,6]]})")),
+                    "doc.json: curves[0]: the key \"points\" appears twice");
+    EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "polyline", "points": [[0,0],[1,1]], "extra": {"k": 1, "k": 2}})")),
+                    "doc.json: curves[0].extra: the key \"k\" appears twice");
+    // The same key in two objects is fine.
+    EXPECT_TRUE(parseDocument(R"({"format": "curvedit", "version": 1, "curves": [{"type": "polyline", "points": [[0,0],[1,1]]},
+                                 {"type": "polyline", "points": [[2,2],[3,3]]}]})", "doc.json").ok());
+}
+
 TEST(JsonFormatRefuses, PointThatIsNotTwoFiniteNumbers) {
     const auto bad = [](const std::string& point) {
         return errorOf(withCurve(R"({"type": "polyline", "points": [[0,0],[1,1],)" + point + "]}"));
