@@ -59,10 +59,17 @@ Status checkWeights(const std::vector<double>& weights, std::size_t n) {
     if (weights.size() != n)
         return makeError("NURBS needs one weight per point: " + count(n) + " points, " +
                          count(weights.size()) + " weights");
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
         if (!std::isfinite(weights[i]) || !(weights[i] > 0.0))
             return makeError("weights[" + count(i) + "] = " + formatNumber(weights[i]) +
                              ": weights must be finite and greater than 0");
+        // Weights only matter relative to each other, and a ratio past about 1e12 squeezes part
+        // of the curve into a parameter interval double precision cannot resolve (flattening
+        // then takes minutes); tiny equal weights underflow the denominator to 0.
+        if (weights[i] < kMinWeight || weights[i] > kMaxWeight)
+            return makeError("weights[" + count(i) + "] = " + formatNumber(weights[i]) +
+                             ": weights must be from 1e-6 to 1e6");
+    }
     return Ok{};
 }
 

@@ -38,6 +38,11 @@ enum class KnotKind {
     Explicit,  ///< CurveSpec::knots: n+p+1 non-decreasing values, multiplicity at most p+1
 };
 
+/// The range of a NURBS weight (makeCurve refuses others): weights act only through their
+/// ratios, and beyond a ratio of 1e12 double precision cannot follow the curve.
+inline constexpr double kMinWeight = 1e-6;
+inline constexpr double kMaxWeight = 1e6;
+
 struct CurveSpec {
     CurveType type = CurveType::BSpline;
     std::vector<Vec2> points;    ///< control points, document units
@@ -46,7 +51,7 @@ struct CurveSpec {
     std::vector<JointMode> joints;  ///< composite Bézier: one per inner joint; empty means all Free
     KnotKind knotKind = KnotKind::Clamped;
     std::vector<double> knots;      ///< only with KnotKind::Explicit
-    std::vector<double> weights;    ///< NURBS only: one positive weight per point
+    std::vector<double> weights;    ///< NURBS only: one weight per point, kMinWeight..kMaxWeight
     bool closed = false;            ///< closed loop (see makeCurve for each family)
     EndTangents endTangents = EndTangents::Extrapolate;  ///< Catmull-Rom, open curves only
 };

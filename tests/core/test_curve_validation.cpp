@@ -90,6 +90,14 @@ TEST(CurveValidation, NurbsWeights) {
     EXPECT_EQ(errorOf(s), "weights[3] = nan: weights must be finite and greater than 0");
     s.weights = {std::numeric_limits<double>::infinity(), 1, 1, 1};
     EXPECT_EQ(errorOf(s), "weights[0] = inf: weights must be finite and greater than 0");
+    // Beyond a ratio of 1e12 flattening took minutes (the curve runs through a parameter
+    // interval double cannot resolve); equal denormal weights gave infinite points.
+    s.weights = {1, 1e20, 1, 1};
+    EXPECT_EQ(errorOf(s), "weights[1] = 1e+20: weights must be from 1e-6 to 1e6");
+    s.weights = {5e-324, 5e-324, 5e-324, 5e-324};
+    EXPECT_EQ(errorOf(s), "weights[0] = 5e-324: weights must be from 1e-6 to 1e6");
+    s.weights = {kMinWeight, kMaxWeight, kMinWeight, kMaxWeight};
+    EXPECT_TRUE(makeCurve(s).ok()) << "the ends of the range are allowed";
 }
 
 TEST(CurveValidation, ClosedBSplineNeedsUniformKnots) {
