@@ -4,6 +4,7 @@
 #include "core/curve.h"
 #include "core/number_format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -13,10 +14,16 @@ namespace {
 std::string count(std::size_t n) { return std::to_string(n); }
 
 Status checkFinite(const std::vector<Vec2>& values, const char* name) {
-    for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t i = 0; i < values.size(); ++i) {
         if (!isFinite(values[i]))
             return makeError(std::string(name) + "[" + count(i) + "] = " + formatPoint(values[i]) +
                              ": coordinates must be finite numbers");
+        // Squares and sums of coordinates near 1e308 overflow: such a curve evaluates to inf
+        // and draws nothing. Far below that, 1e15 still keeps whole units exact in double.
+        if (std::abs(values[i].x) > kMaxCoordinate || std::abs(values[i].y) > kMaxCoordinate)
+            return makeError(std::string(name) + "[" + count(i) + "] = " + formatPoint(values[i]) +
+                             ": coordinates must be within -1e15 to 1e15");
+    }
     return Ok{};
 }
 
@@ -52,6 +59,14 @@ Status checkKnots(const std::vector<double>& knots, std::size_t n, int p) {
         return makeError("empty domain: knots[" + std::to_string(p) + "] = " +
                          formatNumber(knots[static_cast<std::size_t>(p)]) + " must be less than knots[" +
                          count(n) + "] = " + formatNumber(knots[n]));
+    // A domain whose width overflows (knots near +-1e308) makes every t NaN; one narrower than
+    // double can step through (5e-324) makes the basis infinite.
+    const double lo = knots[static_cast<std::size_t>(p)], hi = knots[n];
+    const double width = hi - lo, size = std::max({1.0, std::abs(lo), std::abs(hi)});
+    if (!std::isfinite(width) || width < 1e-12 * size)
+        return makeError("domain [" + formatNumber(lo) + ", " + formatNumber(hi) +
+                         "] (knots[" + std::to_string(p) + "] to knots[" + count(n) +
+                         "]): its width must be finite and at least 1e-12 of its largest end (or of 1)");
     return Ok{};
 }
 

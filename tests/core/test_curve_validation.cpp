@@ -34,6 +34,15 @@ TEST(CurveValidation, InfiniteCoordinate) {
     EXPECT_EQ(errorOf(s), "points[1] = (1, -inf): coordinates must be finite numbers");
 }
 
+// Near 1e308 squares overflow: the curve evaluated to inf and drew nothing, yet it was valid.
+TEST(CurveValidation, HugeCoordinate) {
+    CurveSpec s = bspline(5, 3);
+    s.points[2] = Vec2(1e308, 0);
+    EXPECT_EQ(errorOf(s), "points[2] = (1e+308, 0): coordinates must be within -1e15 to 1e15");
+    s.points[2] = Vec2(-kMaxCoordinate, kMaxCoordinate);
+    EXPECT_EQ(errorOf(s), "<no error>");
+}
+
 TEST(CurveValidation, TooFewPointsForTheDegree) {
     EXPECT_EQ(errorOf(bspline(2, 3)), "a B-spline of degree 3 needs at least 4 points, got 2");
 }
@@ -75,6 +84,21 @@ TEST(CurveValidation, EmptyDomain) {
     s.knotKind = KnotKind::Explicit;
     s.knots = {0, 0, 1, 1, 1, 2};
     EXPECT_EQ(errorOf(s), "empty domain: knots[2] = 1 must be less than knots[3] = 1");
+}
+
+// A width that overflows made every t NaN; one below what double steps through, an infinite basis.
+TEST(CurveValidation, DomainWidthDoubleCanWorkWith) {
+    CurveSpec s = bspline(4, 3);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {-1e308, -1e308, -1e308, -1e308, 1e308, 1e308, 1e308, 1e308};
+    EXPECT_EQ(errorOf(s), "domain [-1e+308, 1e+308] (knots[3] to knots[4]): its width must be finite and at "
+                          "least 1e-12 of its largest end (or of 1)");
+    s.knots = {0, 0, 0, 0, 5e-324, 5e-324, 5e-324, 5e-324};
+    EXPECT_NE(errorOf(s).find("its width must be finite"), std::string::npos);
+    s.knots = {1e6, 1e6, 1e6, 1e6, 1e6 + 1e-7, 1e6 + 1e-7, 1e6 + 1e-7, 1e6 + 1e-7};
+    EXPECT_NE(errorOf(s).find("its width must be finite"), std::string::npos) << "relative to its ends";
+    s.knots = {0, 0, 0, 0, 1e-10, 1e-10, 1e-10, 1e-10};
+    EXPECT_EQ(errorOf(s), "<no error>") << "a small domain is fine";
 }
 
 TEST(CurveValidation, NurbsWeights) {

@@ -65,7 +65,7 @@ model::Document everyFamily() {
     auto add = [&](const std::string& name, core::CurveSpec s) { d.curves.push_back({name, std::move(s), ""}); };
     core::CurveSpec s;
     s.type = CurveType::Polyline;
-    s.points = {{0, 0}, {10.5, 20}, {-3e-7, 1e21}};
+    s.points = {{0, 0}, {10.5, 20}, {-3e-7, 1e15}};
     add("poly", s);
     s = {};
     s.type = CurveType::Hermite;
