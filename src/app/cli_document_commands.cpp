@@ -23,6 +23,22 @@
 namespace curvedit::app {
 namespace {
 
+// A curve's name as the terminal should show it: in quotes, with control characters escaped as
+// JSON escapes them (a NUL or a line break would split the report) and the bidirectional
+// overrides too (U+202A-U+202E, U+2066-U+2069 reorder what follows on the screen).
+std::string quotedName(const std::string& name) {
+    std::string out = nlohmann::json(name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    static const char* const kBidi[][2] = {{"\xE2\x80\xAA", "\\u202a"}, {"\xE2\x80\xAB", "\\u202b"},
+                                           {"\xE2\x80\xAC", "\\u202c"}, {"\xE2\x80\xAD", "\\u202d"},
+                                           {"\xE2\x80\xAE", "\\u202e"}, {"\xE2\x81\xA6", "\\u2066"},
+                                           {"\xE2\x81\xA7", "\\u2067"}, {"\xE2\x81\xA8", "\\u2068"},
+                                           {"\xE2\x81\xA9", "\\u2069"}};
+    for (const auto& [raw, escaped] : kBidi)
+        for (std::size_t at = out.find(raw); at != std::string::npos; at = out.find(raw, at + 6))
+            out.replace(at, 3, escaped);
+    return out;
+}
+
 std::string num(double x) { return core::formatNumber(x == 0.0 ? 0.0 : x); }
 
 /// Options of all four commands; kept alive by the callbacks that share them.
@@ -48,7 +64,7 @@ core::Result<std::size_t> findCurve(const model::Document& doc, const std::strin
     const auto [end, ec] = std::from_chars(wanted.data(), wanted.data() + wanted.size(), index);
     if (ec == std::errc() && end == wanted.data() + wanted.size() && index < doc.curves.size()) return index;
     std::string names;
-    for (std::size_t i = 0; i < doc.curves.size() && i < 10; ++i) names += (i ? ", " : "") + std::to_string(i) + " \"" + doc.curves[i].name + "\"";
+    for (std::size_t i = 0; i < doc.curves.size() && i < 10; ++i) names += (i ? ", " : "") + std::to_string(i) + " " + quotedName(doc.curves[i].name);
     if (doc.curves.size() > 10) names += ", ...";
     return core::makeError(file + ": no curve named or numbered \"" + wanted + "\" (the curves: " + names + ")");
 }
@@ -78,7 +94,7 @@ int runSample(const Settings& s, std::ostream& out, std::ostream& err) {
         }
     } else {
         auto polyline = core::flatten(curve.value(), *s.tolerance);
-        if (!polyline.ok()) return err << "curvedit sample: " << s.file << ": curve \"" << entry.name << "\": " << polyline.error().message << "\n", 1;
+        if (!polyline.ok()) return err << "curvedit sample: " << s.file << ": curve " << quotedName(entry.name) << ": " << polyline.error().message << "\n", 1;
         for (std::size_t i = 0; i < polyline->points.size(); ++i) vertices.push_back({polyline->points[i], polyline->params[i]});
     }
 
@@ -87,7 +103,7 @@ int runSample(const Settings& s, std::ostream& out, std::ostream& err) {
         text = "x,y,t\n";
         for (const Vertex& v : vertices) text += num(v.p.x) + "," + num(v.p.y) + "," + num(v.t) + "\n";
     } else {
-        const std::string name = nlohmann::json(entry.name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        const std::string name = quotedName(entry.name);
         text = "{\"curve\": " + name + ", \"columns\": [\"x\", \"y\", \"t\"], \"vertices\": [";
         for (std::size_t i = 0; i < vertices.size(); ++i)
             text += (i ? ",\n  [" : "\n  [") + num(vertices[i].p.x) + ", " + num(vertices[i].p.y) + ", " + num(vertices[i].t) + "]";
@@ -131,7 +147,7 @@ int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
         if (!curve.ok()) return err << "curvedit check: " << s.file << ": " << curve.error().message << "\n", 1;
         const core::Curve& c = curve.value();
         const std::size_t segments = c.segmentCount();
-        text += "curve " + std::to_string(i) + " \"" + entry.name + "\": " + core::toString(c.type()) + (c.closed() ? " (closed)" : "") +
+        text += "curve " + std::to_string(i) + " " + quotedName(entry.name) + ": " + core::toString(c.type()) + (c.closed() ? " (closed)" : "") +
                 ", degree " + std::to_string(c.degree()) + ", domain [" + num(c.domain().t0) + ", " + num(c.domain().t1) + "], " +
                 std::to_string(segments) + (segments == 1 ? " segment\n" : " segments\n");
         const auto joints = core::analyzeContinuity(c);

@@ -41,9 +41,10 @@ enum class KnotKind {
 /// The range of a NURBS weight (makeCurve refuses others): weights act only through their
 /// ratios, and beyond a ratio of 1e12 double precision cannot follow the curve.
 inline constexpr double kMinWeight = 1e-6;
-/// The largest |coordinate| of a point or tangent makeCurve takes.
-inline constexpr double kMaxCoordinate = 1e15;
 inline constexpr double kMaxWeight = 1e6;
+/// The largest |coordinate| of a point or tangent makeCurve takes: squares of coordinates near
+/// 1e308 overflow, and up to 1e15 whole units stay exact in double.
+inline constexpr double kMaxCoordinate = 1e15;
 
 struct CurveSpec {
     CurveType type = CurveType::BSpline;

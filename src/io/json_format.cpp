@@ -325,10 +325,15 @@ public:
                                "; expected \"curvedit\" (is this a curvedit document?)");
         const auto version = root.find("version");
         if (version == root.end()) fail("version", "missing; expected " + std::to_string(kFormatVersion));
-        if (!version->is_number_integer() || version->get<std::int64_t>() < 1)
-            fail("version", describe(*version) + "; expected a whole number from 1 to " + std::to_string(kFormatVersion));
-        if (version->get<std::int64_t>() > kFormatVersion)
-            fail("version", "the file is of version " + std::to_string(version->get<std::int64_t>()) +
+        // 1.0 is the version 1 (JSON has one kind of number); 1.5 or "1" is no version at all.
+        const std::string expected = kFormatVersion == 1 ? std::string("expected 1")
+                                                         : "expected a whole number from 1 to " + std::to_string(kFormatVersion);
+        if (!version->is_number()) fail("version", describe(*version) + "; " + expected);
+        const double number = version->get<double>();
+        if (number != std::floor(number)) fail("version", describe(*version) + " is not a whole number; " + expected);
+        if (number < 1) fail("version", describe(*version) + "; " + expected);
+        if (number > kFormatVersion)
+            fail("version", "the file is of version " + core::formatNumber(number) +
                                 ", newer than this curvedit reads (up to " + std::to_string(kFormatVersion) +
                                 "); open it with a newer curvedit");
         const auto curves = root.find("curves");

@@ -109,7 +109,7 @@ void CanvasPainter::reflatten(std::size_t index) {
     const std::size_t oldCount = g.range.count;
     // Zoomed in past what float32 vertices resolve at this curve's coordinates, the curve is
     // drawn at the finest tolerance they allow (a power of two, like the zoom's) rather than
-    // not at all. The camera's zoom limit (Editor) keeps that finer than a quarter pixel.
+    // not at all. Up to the camera's zoom limit (Editor) that stays within half a pixel.
     const core::Curve& curve = m_model.curve(index);
     double tolerance = m_tolerance;
     if (const double floor = core::TessellatedCurve::smallestTolerance(curve); tolerance < floor)

@@ -187,6 +187,19 @@ TEST_F(Cli, CheckDescribesEveryCurve) {
     EXPECT_NE(r.out.find("  joint t=2 C1"), std::string::npos) << r.out;
 }
 
+// A name is printed quoted and escaped: a line break or NUL in it would split the report, and a
+// right-to-left override would reorder the terminal line after it.
+TEST_F(Cli, CheckEscapesControlAndBidiCharactersInNames) {
+    io::test::writeText(m_dir / "names.json", "{\"format\": \"curvedit\", \"version\": 1, \"curves\": [{\"name\": "
+                                              "\"B\u00f6gen\\n2\\u0000 \u202e!\", \"type\": \"polyline\", "
+                                              "\"points\": [[0,0],[1,1]]}]}");
+    const Outcome r = run({"check", (m_dir / "names.json").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto rows = lines(r.out);
+    ASSERT_GE(rows.size(), 2u) << r.out;
+    EXPECT_EQ(rows[1], "curve 0 \"B\u00f6gen\\n2\\u0000 \\u202e!\": polyline, degree 1, domain [0, 1], 1 segment");
+}
+
 TEST_F(Cli, CheckNamesJointsByTheirExactKnot) {
     // Six significant digits would print 0.123457 and merge knots that differ past them.
     io::test::writeText(m_dir / "knots.json", R"({"format": "curvedit", "version": 1, "curves": [

@@ -255,8 +255,12 @@ TEST(JsonFormatRefuses, NewerVersion) {
 }
 
 TEST(JsonFormatRefuses, BadVersionValues) {
-    EXPECT_CONTAINS(errorOf(R"({"format": "curvedit", "version": "1", "curves": []})"), "version: the string \"1\"; expected a whole number");
-    EXPECT_CONTAINS(errorOf(R"({"format": "curvedit", "version": 1.5, "curves": []})"), "version: the number 1.5");
+    EXPECT_CONTAINS(errorOf(R"({"format": "curvedit", "version": "1", "curves": []})"), "version: the string \"1\"; expected 1");
+    EXPECT_CONTAINS(errorOf(R"({"format": "curvedit", "version": 1.5, "curves": []})"),
+                    "version: the number 1.5 is not a whole number; expected 1");
+    EXPECT_CONTAINS(errorOf(R"({"format": "curvedit", "version": 0, "curves": []})"), "version: the number 0; expected 1");
+    // JSON has one kind of number: 1.0 is the version 1 (it read "the number 1; expected ... 1 to 1").
+    EXPECT_TRUE(parseDocument(R"({"format": "curvedit", "version": 1.0, "curves": []})", "doc.json").ok());
     EXPECT_CONTAINS(errorOf(R"({"format": "curvedit", "curves": []})"), "version: missing");
 }
 
