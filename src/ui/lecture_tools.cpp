@@ -284,7 +284,10 @@ void LectureTools::drawMenu(ItemLocator& locator) {
 
 float LectureTools::panelHeight(float space) {
     const float unit = ImGui::GetFontSize() / 13.0f;
-    return std::min(BasisPanel::kHeight * unit, std::max(BasisPanel::kMinHeight * unit, kPanelShare * space));
+    const float wanted = std::min(BasisPanel::kHeight * unit, std::max(BasisPanel::kMinHeight * unit, kPanelShare * space));
+    // Never taller than the column: in a window too small for even the smallest panel it would
+    // reach over the menu bar (at 200x150 only "...ine View" of the menus was left).
+    return std::min(wanted, std::max(space, 0.0f));
 }
 
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,

@@ -57,6 +57,19 @@ TEST(SmallWindow, At640x480TheCanvasKeepsTheLargerPartOfTheColumn) {
     expectPlotDrawn(d);
 }
 
+// Below the panel's smallest height the panel takes the whole column and no more: the menu bar
+// stays where it is, whole.
+TEST(SmallWindow, At200x150ThePanelStaysBelowTheMenuBar) {
+    UiDriver d({200, 150, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    EXPECT_LE(d.editor().basisPanelHeight(), column(d) + 0.01f);
+    EXPECT_GE(d.editor().canvasRect().max.y, d.editor().canvasRect().min.y) << "an empty canvas, not a negative one";
+    const auto file = d.editor().locator().find("File");
+    ASSERT_TRUE(file) << "the File menu is drawn";
+    EXPECT_LE(file->max.y, d.editor().canvasRect().min.y + 0.01f) << "and above the column";
+}
+
 TEST(SmallWindow, At420x300ThePanelKeepsItsSmallestPlotAndTheCurveFillsMoreThanHalfTheCanvas) {
     UiDriver d({420, 300, 1.0f, 1});
     ASSERT_TRUE(d.ok()) << d.error();
