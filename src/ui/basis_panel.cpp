@@ -105,6 +105,9 @@ render::Rgba basisColour(std::size_t control, std::size_t points) {
 struct BasisPanel::Gpu {
     render::Renderer renderer;
     std::optional<render::TextureTarget> target;
+    // Every graph's vertices back to back, uploaded once a frame: one upload per graph cost a
+    // GL buffer each, which with 10,000 controls took seconds a frame.
+    render::VertexBuffer graphs;
 };
 
 BasisPanel::BasisPanel() = default;
@@ -258,7 +261,7 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     if (!m_gpu) {
         auto renderer = render::Renderer::create();
         if (!renderer) return renderer.error();
-        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt});
+        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt, {}});
     }
     const double s = pixelScale > 0.0f ? pixelScale : 1.0;
     const int w = std::max(1, static_cast<int>(std::lround(size.x * s)));
@@ -314,14 +317,19 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     }
     // The graphs: the highlighted ones last and wider, so they stay on top.
     const std::size_t n = curve.points().size();
+    std::vector<render::Vertex> all;
+    std::vector<render::Range> ranges;
+    ranges.reserve(plots->size());
+    for (const core::Polyline& plot : *plots) {
+        ranges.push_back({all.size(), plot.points.size()});
+        for (const core::Vec2& p : plot.points) all.push_back(vertex(p.x, p.y));
+    }
+    m_gpu->graphs.assign(all);
     for (int pass = 0; pass < 2; ++pass) {
         for (std::size_t i = 0; i < plots->size(); ++i) {
             const bool hiLight = contains(highlighted, i);
             if (hiLight != (pass == 1)) continue;
-            std::vector<render::Vertex> v;
-            v.reserve((*plots)[i].points.size());
-            for (const core::Vec2& p : (*plots)[i].points) v.push_back(vertex(p.x, p.y));
-            r.drawLine(v, {basisColour(i, n), hiLight ? 4.0f : 1.75f});
+            r.drawLine(m_gpu->graphs, ranges[i], {basisColour(i, n), hiLight ? 4.0f : 1.75f});
         }
     }
     // The marker: a vertical line at t and a dot on every graph at b_i(t).
