@@ -105,8 +105,8 @@ render::Rgba basisColour(std::size_t control, std::size_t points) {
 struct BasisPanel::Gpu {
     render::Renderer renderer;
     std::optional<render::TextureTarget> target;
-    // Every graph's vertices back to back, uploaded once a frame: one upload per graph cost a
-    // GL buffer each, which with 10,000 controls took seconds a frame.
+    // Every graph's vertices back to back, uploaded once a frame and drawn a range per graph:
+    // one upload, where each graph used to make its own.
     render::VertexBuffer graphs;
 };
 
