@@ -251,6 +251,8 @@ std::string checkSyntax(std::string_view text, const std::string& source, const 
     }
     const std::size_t offset = position > 0 ? position - 1 : 0;
     const std::string_view here = text.substr(std::min(offset, text.size()));
+    if (startsWithAny(here, {"//", "/*"}))
+        return at(source, text, offset) + "a comment; JSON has no comments (remove it or keep the note in a \"name\")";
     if (startsWithAny(here, {"NaN", "nan", "Infinity", "-Infinity", "inf", "-inf"}))
         return at(source, text, offset) + "NaN and Infinity are not JSON numbers; expected a finite number";
     if (position > text.size())
@@ -393,14 +395,21 @@ private:
         return v.get<std::string>();
     }
 
+    // The allowed keywords as every message lists them: "a" | "b" | "c".
     template <class Enum, std::size_t N>
-    Enum choice(const json& v, const std::string& path, const std::array<std::pair<Enum, const char*>, N>& names) const {
-        std::string expected;
-        for (const auto& [value, name] : names) {
+    static std::string keywords(const std::array<std::pair<Enum, const char*>, N>& names) {
+        std::string list;
+        for (const auto& entry : names) list += std::string(list.empty() ? "" : " | ") + "\"" + entry.second + "\"";
+        return list;
+    }
+
+    // otherForm: what else the key may hold besides a keyword, for the message ("an array ...").
+    template <class Enum, std::size_t N>
+    Enum choice(const json& v, const std::string& path, const std::array<std::pair<Enum, const char*>, N>& names,
+                const char* otherForm = nullptr) const {
+        for (const auto& [value, name] : names)
             if (v.is_string() && v.get<std::string>() == name) return value;
-            expected += std::string(expected.empty() ? "" : " | ") + "\"" + name + "\"";
-        }
-        fail(path, describe(v) + "; expected " + expected);
+        fail(path, describe(v) + "; expected " + keywords(names) + (otherForm ? std::string(" | ") + otherForm : ""));
     }
 
     int degree(const json& v, const std::string& path, int minimum) const {
@@ -423,7 +432,7 @@ private:
     model::CurveEntry curve(const json& c, const std::string& path, const model::Document& sofar) {
         if (!c.is_object()) fail(path, describe(c) + "; expected a curve object {\"type\": ..., \"points\": [...]}");
         const auto typeIt = c.find("type");
-        if (typeIt == c.end()) fail(path, "missing \"type\"; expected polyline | hermite | bezier | catmull-rom | bspline | nurbs");
+        if (typeIt == c.end()) fail(path, "missing \"type\"; expected " + keywords(kTypeNames));
         CurveSpec spec;
         spec.type = choice(*typeIt, path + ".type", kTypeNames);
 
@@ -444,9 +453,9 @@ private:
             case CurveType::Bezier:
                 if (const json* d = option("degree")) spec.degree = degree(*d, path + ".degree", 1);
                 if (const json* j = option("joints")) {
-                    if (!j->is_array()) fail(path + ".joints", describe(*j) + "; expected an array of \"free\" | \"aligned\" | \"mirrored\"");
                     static const std::array<std::pair<core::JointMode, const char*>, 3> modes = {{
                         {core::JointMode::Free, "free"}, {core::JointMode::Aligned, "aligned"}, {core::JointMode::Mirrored, "mirrored"}}};
+                    if (!j->is_array()) fail(path + ".joints", describe(*j) + "; expected an array of " + keywords(modes));
                     for (std::size_t i = 0; i < j->size(); ++i)
                         spec.joints.push_back(choice((*j)[i], path + ".joints[" + std::to_string(i) + "]", modes));
                 }
@@ -470,8 +479,7 @@ private:
                     } else {
                         static const std::array<std::pair<core::KnotKind, const char*>, 2> kinds = {{
                             {core::KnotKind::Clamped, "clamped"}, {core::KnotKind::Uniform, "uniform"}}};
-                        if (!k->is_string()) fail(path + ".knots", describe(*k) + "; expected \"clamped\" | \"uniform\" | an array of knot values");
-                        spec.knotKind = choice(*k, path + ".knots", kinds);
+                        spec.knotKind = choice(*k, path + ".knots", kinds, "an array of knot values");
                     }
                 }
                 if (spec.type == CurveType::Nurbs) {

@@ -244,6 +244,15 @@ TEST(JsonFormatRefuses, NaNToken) {
     EXPECT_CONTAINS(m, "doc.json:1:");
 }
 
+TEST(JsonFormatRefuses, CommentsWithTheirPlace) {
+    EXPECT_EQ(errorOf("{\"format\": \"curvedit\",\n  // a note\n  \"version\": 1, \"curves\": []}"),
+              "doc.json:2:3: a comment; JSON has no comments (remove it or keep the note in a \"name\")");
+    EXPECT_CONTAINS(errorOf("/* header */ {\"format\": \"curvedit\", \"version\": 1, \"curves\": []}"),
+                    "doc.json:1:1: a comment");
+    // A slash inside a string is no comment.
+    EXPECT_TRUE(parseDocument(withCurve(R"({"name": "a // b", "type": "polyline", "points": [[0,0],[1,1]]})"), "doc.json").ok());
+}
+
 TEST(JsonFormatRefuses, InfinityTokens) {
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "polyline", "points": [[0,0],[Infinity,1]]})")), "NaN and Infinity");
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "polyline", "points": [[0,0],[-Infinity,1]]})")), "NaN and Infinity");
@@ -278,7 +287,7 @@ TEST(JsonFormatRefuses, WrongValueTypes) {
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "bspline", "knots": 5, "points": [[0,0],[1,1]]})")),
                     "curves[0].knots: the number 5; expected \"clamped\" | \"uniform\" | an array");
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "bspline", "knots": "even", "points": [[0,0],[1,1]]})")),
-                    "curves[0].knots: the string \"even\"");
+                    "curves[0].knots: the string \"even\"; expected \"clamped\" | \"uniform\" | an array of knot values");
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "bezier", "joints": ["smooth"], "points": [[0,0],[1,1]]})")),
                     "curves[0].joints[0]: the string \"smooth\"; expected \"free\" | \"aligned\" | \"mirrored\"");
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "catmull-rom", "endTangents": null, "points": [[0,0],[1,1]]})")),
@@ -286,7 +295,9 @@ TEST(JsonFormatRefuses, WrongValueTypes) {
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "hermite", "points": [[0,0],[1,1]]})")),
                     "curves[0]: missing \"tangents\"");
     EXPECT_CONTAINS(errorOf(withCurve(R"({"type": "nurbs", "points": [[0,0],[1,1]]})")), "curves[0]: missing \"weights\"");
-    EXPECT_CONTAINS(errorOf(withCurve(R"({"points": [[0,0],[1,1]]})")), "curves[0]: missing \"type\"");
+    EXPECT_CONTAINS(errorOf(withCurve(R"({"points": [[0,0],[1,1]]})")),
+                    "curves[0]: missing \"type\"; expected \"polyline\" | \"hermite\" | \"bezier\" | \"catmull-rom\" | "
+                    "\"bspline\" | \"nurbs\"");
 }
 
 TEST(JsonFormatRefuses, FractionalDegree) {
