@@ -139,8 +139,7 @@ int runImport(const Settings& s, std::ostream&, std::ostream& err) {
 int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
     auto doc = io::loadDocument(s.file);
     if (!doc.ok()) return err << "curvedit check: " << doc.error().message << "\n", 1;
-    std::string text = s.file + ": valid curvedit document, " + std::to_string(doc->curves.size()) +
-                       (doc->curves.size() == 1 ? " curve\n" : " curves\n");
+    std::string text = s.file + ": valid curvedit document, " + core::counted(doc->curves.size(), "curve") + "\n";
     for (std::size_t i = 0; i < doc->curves.size(); ++i) {
         const model::CurveEntry& entry = doc->curves[i];
         auto curve = core::makeCurve(entry.spec);  // loadDocument has validated it: cannot fail
@@ -149,7 +148,7 @@ int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
         const std::size_t segments = c.segmentCount();
         text += "curve " + std::to_string(i) + " " + quotedName(entry.name) + ": " + core::toString(c.type()) + (c.closed() ? " (closed)" : "") +
                 ", degree " + std::to_string(c.degree()) + ", domain [" + num(c.domain().t0) + ", " + num(c.domain().t1) + "], " +
-                std::to_string(segments) + (segments == 1 ? " segment\n" : " segments\n");
+                core::counted(segments, "segment") + "\n";
         const auto joints = core::analyzeContinuity(c);
         if (joints.empty()) text += "  joints: none\n";
         for (const auto& j : joints) text += "  joint " + core::describeContinuity(j) + "\n";

@@ -276,7 +276,7 @@ std::string describe(const json& v) {
         case json::value_t::null: return "null";
         case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
         case json::value_t::string: return "the string " + v.dump(-1, ' ', false, json::error_handler_t::replace);
-        case json::value_t::array: return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " value" : " values");
+        case json::value_t::array: return "an array of " + core::counted(v.size(), "value");
         case json::value_t::object: return "an object";
         case json::value_t::number_integer: return "the number " + std::to_string(v.get<std::int64_t>());
         case json::value_t::number_unsigned: return "the number " + std::to_string(v.get<std::uint64_t>());

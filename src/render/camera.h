@@ -25,6 +25,8 @@ struct Camera2D {
     double maxZoom = kMaxZoom;
 
     core::Vec2 viewportCenter() const { return viewportOrigin + 0.5 * viewportSize; }
+    /// z within [kMinZoom, maxZoom] (a maxZoom below kMinZoom counts as kMinZoom).
+    double limited(double z) const { return std::clamp(z, kMinZoom, std::max(kMinZoom, maxZoom)); }
 
     core::Vec2 worldToScreen(core::Vec2 world) const {
         const core::Vec2 d = (world - center) * zoom;
@@ -41,7 +43,7 @@ struct Camera2D {
     /// where it is on screen.
     void zoomAbout(core::Vec2 cursor, double factor) {
         const core::Vec2 anchor = screenToWorld(cursor);
-        zoom = std::clamp(zoom * factor, kMinZoom, std::max(kMinZoom, maxZoom));
+        zoom = limited(zoom * factor);
         // Solve worldToScreen(anchor) == cursor for the new centre.
         const core::Vec2 d = cursor - viewportCenter();
         center = anchor - core::Vec2(d.x, -d.y) / zoom;
@@ -57,7 +59,7 @@ struct Camera2D {
         const core::Vec2 extent = glm::max(hi - lo, core::Vec2(1e-9));
         const double margin = std::min(marginPixels, 0.2 * std::min(viewportSize.x, viewportSize.y));
         const core::Vec2 room = glm::max(viewportSize - 2.0 * margin, core::Vec2(1.0));
-        zoom = std::clamp(std::min(room.x / extent.x, room.y / extent.y), kMinZoom, std::max(kMinZoom, maxZoom));
+        zoom = limited(std::min(room.x / extent.x, room.y / extent.y));
     }
 };
 

@@ -2,6 +2,7 @@
 // Enter is pressed, so that typing "12.5" is one undo step and not four.
 #include "ui/inspector.h"
 
+#include "core/number_format.h"
 #include "model/joints.h"
 #include "ui/menus.h"
 
@@ -185,7 +186,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         }
     }
     const std::size_t points = spec.points.size(), segments = curve ? curve->segmentCount() : 0u;
-    ImGui::TextDisabled("%zu point%s, %zu segment%s", points, points == 1 ? "" : "s", segments, segments == 1 ? "" : "s");
+    ImGui::TextDisabled("%s, %s", core::counted(points, "point").c_str(), core::counted(segments, "segment").c_str());
     return edit;
 }
 

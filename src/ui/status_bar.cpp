@@ -1,6 +1,8 @@
 // The status bar window.
 #include "ui/status_bar.h"
 
+#include "core/number_format.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -23,16 +25,16 @@ struct CurveField {
     bool disabled = false;
 
     explicit CurveField(const StatusInfo& info) {
-        const char* plural = info.segments == 1 ? "" : "s";
+        const std::string segments = core::counted(info.segments, "segment");
         if (!info.curveType.empty() && info.tessellation) {
             const StatusInfo::Tessellation& t = *info.tessellation;
-            std::snprintf(head, sizeof head, "%s, %zu segment%s; chords at %.2f px:", info.curveType.c_str(),
-                          info.segments, plural, t.tolerancePx);
+            std::snprintf(head, sizeof head, "%s, %s; chords at %.2f px:", info.curveType.c_str(), segments.c_str(),
+                          t.tolerancePx);
             std::snprintf(adaptive, sizeof adaptive, "adaptive %zu,", t.adaptive);
             std::snprintf(uniform, sizeof uniform, "uniform %zu", t.uniform);
         } else if (!info.curveType.empty()) {
-            std::snprintf(head, sizeof head, "%s, %zu segment%s, %zu chords", info.curveType.c_str(), info.segments,
-                          plural, info.chords);
+            std::snprintf(head, sizeof head, "%s, %s, %s", info.curveType.c_str(), segments.c_str(),
+                          core::counted(info.chords, "chord").c_str());
         } else {
             std::snprintf(head, sizeof head, "no curve selected");
             disabled = true;

@@ -1,0 +1,44 @@
+// Numbers in messages: the shortest text that reads back as the same double, and counts with
+// their noun.
+#include "core/number_format.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+namespace curvedit::core {
+namespace {
+
+TEST(FormatNumber, IsTheShortestTextThatReadsBackExactly) {
+    EXPECT_EQ(formatNumber(2.5), "2.5");
+    EXPECT_EQ(formatNumber(0.1), "0.1");
+    EXPECT_EQ(formatNumber(1.0 / 3.0), "0.3333333333333333");
+    EXPECT_EQ(formatNumber(-0.0), "-0");
+    EXPECT_EQ(formatNumber(1e21), "1e+21");
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> exponent(-300.0, 300.0), mantissa(-1.0, 1.0);
+    for (int i = 0; i < 2000; ++i) {
+        const double x = mantissa(rng) * std::pow(10.0, exponent(rng));
+        EXPECT_EQ(std::stod(formatNumber(x)), x) << formatNumber(x);
+    }
+}
+
+TEST(FormatNumber, NonFiniteValuesHaveNames) {
+    EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
+    EXPECT_EQ(formatNumber(HUGE_VAL), "inf");
+    EXPECT_EQ(formatNumber(-HUGE_VAL), "-inf");
+    EXPECT_EQ(formatPoint(Vec2(1.5, -2.0)), "(1.5, -2)");
+}
+
+TEST(Counted, OneIsSingularAndEveryOtherCountPlural) {
+    EXPECT_EQ(counted(0, "segment"), "0 segments");
+    EXPECT_EQ(counted(1, "segment"), "1 segment");
+    EXPECT_EQ(counted(2, "point"), "2 points");
+    EXPECT_EQ(counted(1000000, "chord"), "1000000 chords");
+}
+
+}  // namespace
+}  // namespace curvedit::core
