@@ -58,9 +58,11 @@ CurveSpec zeroSpec(const CurveSpec& spec) {
 
 // The graph of the basis function that `indicator` traces in y, in plot units: the segments of
 // its support (ascending, as Curve::supportSegments gives them) as graphs, and each stretch
-// outside it, where the function is 0, as one straight segment. O(support), not O(segments):
-// plotting every function of a long curve stays linear in its length.
-std::vector<BezierSegment> graphOf(const Curve& indicator, const std::vector<std::size_t>& support, PlotFrame frame) {
+// outside it, where the function is 0, as one straight segment (the stretches before and after
+// the support only for PlotExtent::Domain). O(support), not O(segments): plotting every
+// function of a long curve stays linear in its length.
+std::vector<BezierSegment> graphOf(const Curve& indicator, const std::vector<std::size_t>& support, PlotFrame frame,
+                                   PlotExtent extent) {
     std::vector<BezierSegment> graph;
     graph.reserve(2 * support.size() + 1);
     auto zero = [&](std::size_t first, std::size_t last) {  // segments [first, last], inclusive
@@ -72,25 +74,27 @@ std::vector<BezierSegment> graphOf(const Curve& indicator, const std::vector<std
         graph.push_back(z);
     };
     std::size_t next = 0;  // the first segment not yet in the graph
+    const bool ends = extent == PlotExtent::Domain;
     for (std::size_t k : support) {
-        if (k > next) zero(next, k - 1);
+        if (k > next && (ends || !graph.empty())) zero(next, k - 1);
         graph.push_back(graphSegment(indicator.bezierSegment(k), frame));
         next = k + 1;
     }
-    if (next < indicator.segmentCount()) zero(next, indicator.segmentCount() - 1);
+    if (next < indicator.segmentCount() && (ends || graph.empty())) zero(next, indicator.segmentCount() - 1);
     return graph;
 }
 
-Result<Polyline> plotWith(Curve& indicator, std::size_t control, PlotFrame frame, double tolerance) {
+Result<Polyline> plotWith(Curve& indicator, std::size_t control, PlotFrame frame, double tolerance, PlotExtent extent) {
     if (Status ok = indicator.moveControl(control, Vec2(0.0, 1.0)); !ok) return ok.error();
-    const std::vector<BezierSegment> graph = graphOf(indicator, indicator.supportSegments(control), frame);
+    const std::vector<BezierSegment> graph = graphOf(indicator, indicator.supportSegments(control), frame, extent);
     if (Status ok = indicator.moveControl(control, Vec2(0.0)); !ok) return ok.error();
     return flatten(std::span<const BezierSegment>(graph), tolerance);
 }
 
 }  // namespace
 
-Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, PlotFrame frame, double tolerance) {
+Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, PlotFrame frame, double tolerance,
+                                   PlotExtent extent) {
     if (control >= curve.controlCount())
         return makeError("control " + std::to_string(control) + " does not exist: the curve has " +
                          std::to_string(curve.controlCount()) + " controls");
@@ -98,10 +102,11 @@ Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, Plot
     Result<Curve> indicator = makeCurve(zeroSpec(curve.spec()));
     if (!indicator) return indicator.error();
     Curve zero = std::move(indicator).value();
-    return plotWith(zero, control, frame, tolerance);
+    return plotWith(zero, control, frame, tolerance, extent);
 }
 
-Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame frame, double tolerance) {
+Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame frame, double tolerance,
+                                                 PlotExtent extent) {
     if (Status ok = checkFrame(frame); !ok) return ok.error();
     Result<Curve> indicator = makeCurve(zeroSpec(curve.spec()));
     if (!indicator) return indicator.error();
@@ -109,7 +114,7 @@ Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame f
     std::vector<Polyline> out;
     out.reserve(curve.controlCount());
     for (std::size_t i = 0; i < curve.controlCount(); ++i) {
-        Result<Polyline> p = plotWith(zero, i, frame, tolerance);
+        Result<Polyline> p = plotWith(zero, i, frame, tolerance, extent);
         if (!p) return p.error();
         out.push_back(std::move(p).value());
     }

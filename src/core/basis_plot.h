@@ -24,16 +24,24 @@ struct PlotFrame {
     Vec2 scale{1.0, 1.0};
 };
 
+/// How much of the domain a graph covers. A basis function is 0 outside the segments of its
+/// support: Domain draws that as one chord on each side, Support leaves it out (the graph runs
+/// from the first segment of its support to the last; a plot of thousands of functions draws
+/// the b = 0 line once rather than once per function).
+enum class PlotExtent { Domain, Support };
+
 /// The graph of basis function `control` (< curve.controlCount(); Hermite: points, then
-/// tangents) over the whole domain, in plot units, within `tolerance` plot units of the true
-/// graph in both directions. params hold t. Cost: O(controls) to set the function up, then as
-/// flatten() on its support (outside it the graph is one chord per stretch at 0).
-/// Errors: control out of range, a scale that is zero or not finite, a bad tolerance.
-Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, PlotFrame frame, double tolerance);
+/// tangents) over the whole domain (or its support), in plot units, within `tolerance` plot
+/// units of the true graph in both directions. params hold t. Cost: O(controls) to set the
+/// function up, then as flatten() on its support (outside it the graph is one chord per stretch
+/// at 0). Errors: control out of range, a scale that is zero or not finite, a bad tolerance.
+Result<Polyline> plotBasisFunction(const Curve& curve, std::size_t control, PlotFrame frame, double tolerance,
+                                   PlotExtent extent = PlotExtent::Domain);
 
 /// All basis functions, in control order. Cost: O(controls) once, then each function as
 /// flatten() on its support plus one chord per stretch outside it (O(controls * degree) for
 /// B-splines), so a curve of 10,000 points is plotted as fast as its own flattening.
-Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame frame, double tolerance);
+Result<std::vector<Polyline>> plotBasisFunctions(const Curve& curve, PlotFrame frame, double tolerance,
+                                                 PlotExtent extent = PlotExtent::Domain);
 
 }  // namespace curvedit::core

@@ -30,6 +30,11 @@ double decimalOf(float value) {
     return std::strtod(buf, nullptr);
 }
 
+// Past this many functions the panel cannot tell them apart, and each graph is drawn over its
+// support only (core::PlotExtent::Support): a graph is 0 over the rest of the domain, and n
+// strokes along the b = 0 line (which is drawn anyway) cost n full-width lines of fragments a
+// frame; for 10,000 points, seconds a frame under llvmpipe. The knot lines, as many, go too.
+constexpr std::size_t kManyFunctions = 256;
 
 // Ten hues that stay apart on the dark background; neighbours differ most.
 constexpr std::uint32_t kHues[] = {0xe06c75, 0xe5c07b, 0x98c379, 0x56b6c2, 0x61afef,
@@ -105,9 +110,9 @@ render::Rgba basisColour(std::size_t control, std::size_t points) {
 struct BasisPanel::Gpu {
     render::Renderer renderer;
     std::optional<render::TextureTarget> target;
-    // Every graph's vertices back to back, uploaded once a frame and drawn a range per graph:
-    // one upload, where each graph used to make its own.
-    render::VertexBuffer graphs;
+    // Every graph's vertices back to back, uploaded once a frame and drawn a range per graph,
+    // and the knots and dots likewise: one upload each, not one per graph, line or dot.
+    render::VertexBuffer graphs, dots, knotLines, knotDots;
 };
 
 BasisPanel::BasisPanel() = default;
@@ -261,7 +266,7 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     if (!m_gpu) {
         auto renderer = render::Renderer::create();
         if (!renderer) return renderer.error();
-        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt, {}});
+        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt, {}, {}, {}, {}});
     }
     const double s = pixelScale > 0.0f ? pixelScale : 1.0;
     const int w = std::max(1, static_cast<int>(std::lround(size.x * s)));
@@ -295,7 +300,8 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     core::PlotFrame frame;
     frame.origin = {kMarginLeft - dom.t0 * sx, kMarginBottom - m_yMin * sy};
     frame.scale = {sx, sy};
-    auto plots = core::plotBasisFunctions(curve, frame, 0.2 / s);
+    const bool many = curve.controlCount() > kManyFunctions;
+    auto plots = core::plotBasisFunctions(curve, frame, 0.2 / s, many ? core::PlotExtent::Support : core::PlotExtent::Domain);
     if (!plots) return plots.error();
     auto X = [&](double t) { return frame.origin.x + sx * t; };
     auto Y = [&](double b) { return frame.origin.y + sy * b; };
@@ -304,16 +310,27 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     render::Renderer& r = m_gpu->renderer;
     r.beginFrame(render::fullView({W * 0.5, H * 0.5}, 1.0, w, h, s), render::kDarkPalette.background);
     const render::Palette& pal = render::kDarkPalette;
-    // The lines b = 0 and b = 1, and the knots as vertical lines with a mark sized by multiplicity.
+    // The lines b = 0 and b = 1, and the knots as vertical lines (not when there are many: they
+    // would fill the plot) with a mark sized by multiplicity below the plot. Marks and lines do
+    // not overlap, so all lines go first and then the marks, a run of equal marks a call.
     for (double b : {0.0, 1.0}) {
         const render::Vertex line[] = {vertex(X(dom.t0), Y(b)), vertex(X(dom.t1), Y(b))};
         r.drawLine(line, {pal.gridMajor, 1.0f});
     }
-    for (const auto& [k, mult] : knotMarks(curve)) {
-        const render::Vertex line[] = {vertex(X(k), Y(m_yMin)), vertex(X(k), Y(m_yMax))};
-        r.drawLine(line, {pal.gridMinor, 1.0f});
-        const render::Vertex mark[] = {vertex(X(k), kMarginBottom * 0.5)};
-        r.drawPoints(mark, {pal.controlPolygon, pal.pointOutline, 5.0f + 2.0f * static_cast<float>(mult - 1), 1.0f});
+    const auto marks = knotMarks(curve);
+    std::vector<render::Vertex> knotLines, knotDots;
+    for (const auto& [k, mult] : marks) {
+        if (!many) knotLines.insert(knotLines.end(), {vertex(X(k), Y(m_yMin)), vertex(X(k), Y(m_yMax))});
+        knotDots.push_back(vertex(X(k), kMarginBottom * 0.5));
+    }
+    m_gpu->knotLines.assign(knotLines);
+    for (std::size_t k = 0; k < knotLines.size(); k += 2) r.drawLine(m_gpu->knotLines, {k, 2}, {pal.gridMinor, 1.0f});
+    m_gpu->knotDots.assign(knotDots);
+    for (std::size_t first = 0, k = 1; k <= marks.size(); ++k) {
+        if (k < marks.size() && marks[k].second == marks[first].second) continue;
+        const float size = 5.0f + 2.0f * static_cast<float>(marks[first].second - 1);
+        r.drawPoints(m_gpu->knotDots, {first, k - first}, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
+        first = k;
     }
     // The graphs: the highlighted ones last and wider, so they stay on top.
     const std::size_t n = curve.points().size();
@@ -335,10 +352,20 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     // The marker: a vertical line at t and a dot on every graph at b_i(t).
     const render::Vertex marker[] = {vertex(X(m_t), Y(m_yMin)), vertex(X(m_t), Y(m_yMax))};
     r.drawLine(marker, {render::withAlpha(pal.pointFill, 0.7f), 1.5f});
+    // (With many functions, only the dots of those that are not 0 at t: the rest would pile up
+    // at one spot of the b = 0 line.)
     const std::vector<double> values = curve.basis(m_t);
+    std::vector<render::Vertex> dots;
+    std::vector<std::size_t> dotOf;
     for (std::size_t i = 0; i < values.size(); ++i) {
-        const render::Vertex dot[] = {vertex(X(m_t), Y(values[i]))};
-        r.drawPoints(dot, {basisColour(i, n), pal.pointOutline, contains(highlighted, i) ? 9.0f : 7.0f, 1.0f});
+        if (many && values[i] == 0.0 && !contains(highlighted, i)) continue;
+        dots.push_back(vertex(X(m_t), Y(values[i])));
+        dotOf.push_back(i);
+    }
+    m_gpu->dots.assign(dots);
+    for (std::size_t k = 0; k < dots.size(); ++k) {
+        const std::size_t i = dotOf[k];
+        r.drawPoints(m_gpu->dots, {k, 1}, {basisColour(i, n), pal.pointOutline, contains(highlighted, i) ? 9.0f : 7.0f, 1.0f});
     }
     r.endFrame();
     m_gpu->target->resolve();

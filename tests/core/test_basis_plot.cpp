@@ -125,6 +125,50 @@ TEST(BasisPlot, HatFunctionsKeepTheirCorners) {
     for (std::size_t j = 0; j < expected.size(); ++j) EXPECT_LT(glm::length(p->points[j] - expected[j]), 1e-12);
 }
 
+// PlotExtent::Support leaves out the stretches at 0 before and after the support; a support
+// that wraps round a closed curve keeps the stretch at 0 between its two parts (no jump).
+TEST(BasisPlot, TheSupportExtentRunsFromTheSupportsFirstSegmentToItsLast) {
+    CurveSpec s;
+    s.type = CurveType::BSpline;
+    s.degree = 1;
+    s.knotKind = KnotKind::Clamped;
+    s.points = {{0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}};
+    const Curve hats = mustMake(s);
+    Result<Polyline> hat = plotBasisFunction(hats, 2, PlotFrame{}, 1e-3, PlotExtent::Support);
+    ASSERT_TRUE(hat.ok());
+    ASSERT_EQ(hat->points.size(), 3u);
+    const std::vector<Vec2> expected = {{1, 0}, {2, 1}, {3, 0}};
+    for (std::size_t j = 0; j < expected.size(); ++j) EXPECT_LT(glm::length(hat->points[j] - expected[j]), 1e-12);
+
+    std::mt19937 rng(6);
+    const Curve c = mustMake(testing::randomSpec(rng, CurveType::BSpline, 400, 3));
+    const PlotFrame frame{{10.0, 200.0}, {2.0, -100.0}};
+    Result<std::vector<Polyline>> all = plotBasisFunctions(c, frame, 0.05, PlotExtent::Support);
+    ASSERT_TRUE(all.ok()) << all.error().message;
+    for (std::size_t i = 0; i < all->size(); ++i) {
+        const Polyline& p = (*all)[i];
+        const Interval support = c.support(i);
+        ASSERT_GE(p.points.size(), 2u);
+        EXPECT_EQ(p.params.front(), std::max(support.t0, c.domain().t0)) << "control " << i;
+        EXPECT_EQ(p.params.back(), std::min(support.t1, c.domain().t1)) << "control " << i;
+        EXPECT_TRUE(p.jumps.empty());
+        for (std::size_t k = 0; k < p.points.size(); ++k)
+            ASSERT_NEAR(p.points[k].y, frame.origin.y + frame.scale.y * c.basis(p.params[k])[i], 1e-9) << i;
+    }
+
+    CurveSpec closed = testing::randomSpec(rng, CurveType::BSpline, 12, 3);
+    closed.closed = true;
+    closed.knotKind = KnotKind::Uniform;
+    const Curve loop = mustMake(closed);
+    Result<Polyline> wrapped = plotBasisFunction(loop, 0, PlotFrame{}, 1e-3, PlotExtent::Support);
+    ASSERT_TRUE(wrapped.ok());
+    const Result<Polyline> whole = plotBasisFunction(loop, 0, PlotFrame{}, 1e-3);
+    EXPECT_TRUE(wrapped->jumps.empty()) << "the zero stretch between the two parts is kept";
+    EXPECT_EQ(wrapped->params.front(), loop.domain().t0);
+    EXPECT_EQ(wrapped->params.back(), loop.domain().t1);
+    EXPECT_EQ(wrapped->points, whole->points) << "a wrapped support spans the domain";
+}
+
 TEST(BasisPlot, Errors) {
     std::mt19937 rng(22);
     const Curve c = mustMake(testing::randomSpec(rng, CurveType::BSpline, 6, 3));
