@@ -111,13 +111,18 @@ TEST(BasisPlot, OutsideItsSupportAFunctionIsOneChordEachSide) {
 
 // A degree-1 B-spline's basis functions are hats: three chords up, down, and flat elsewhere,
 // with vertices exactly at the knots.
-TEST(BasisPlot, HatFunctionsKeepTheirCorners) {
+// Knots 0 0 1 2 3 4 4, domain [0, 4]: b_2 is the hat over [1, 3].
+Curve hatCurve() {
     CurveSpec s;
     s.type = CurveType::BSpline;
     s.degree = 1;
     s.knotKind = KnotKind::Clamped;
     s.points = {{0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}};
-    const Curve c = mustMake(s);  // knots 0 0 1 2 3 4 4, domain [0, 4]
+    return mustMake(s);
+}
+
+TEST(BasisPlot, HatFunctionsKeepTheirCorners) {
+    const Curve c = hatCurve();
     Result<Polyline> p = plotBasisFunction(c, 2, PlotFrame{}, 1e-3);
     ASSERT_TRUE(p.ok());
     ASSERT_EQ(p->points.size(), 5u);
@@ -128,12 +133,7 @@ TEST(BasisPlot, HatFunctionsKeepTheirCorners) {
 // PlotExtent::Support leaves out the stretches at 0 before and after the support; a support
 // that wraps round a closed curve keeps the stretch at 0 between its two parts (no jump).
 TEST(BasisPlot, TheSupportExtentRunsFromTheSupportsFirstSegmentToItsLast) {
-    CurveSpec s;
-    s.type = CurveType::BSpline;
-    s.degree = 1;
-    s.knotKind = KnotKind::Clamped;
-    s.points = {{0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}};
-    const Curve hats = mustMake(s);
+    const Curve hats = hatCurve();
     Result<Polyline> hat = plotBasisFunction(hats, 2, PlotFrame{}, 1e-3, PlotExtent::Support);
     ASSERT_TRUE(hat.ok());
     ASSERT_EQ(hat->points.size(), 3u);
