@@ -20,7 +20,10 @@ flat out vec4 v_tintB;
 const float kSamePointPx = 1e-3;
 
 int wrapped(int k) { return u_closed ? (k + u_count) % u_count : k; }
-bool exists(int k) { return u_closed || (k >= 0 && k < u_count); }
+// A vertex with t = +inf (render::breakAfter) ends one polyline and the next starts after it:
+// many polylines in one draw. The segments touching it draw nothing and it is nobody's neighbour.
+bool isBreak(int k) { return fetchVertex(u_first + wrapped(k)).z > 3.0e38; }
+bool exists(int k) { return (u_closed || (k >= 0 && k < u_count)) && !isBreak(k); }
 vec2 pixelsOf(int k) { return worldToPixels(fetchVertex(u_first + wrapped(k)).xy); }
 bool samePoint(vec2 p, vec2 q) { return distance(p, q) < kSamePointPx; }
 
@@ -65,6 +68,10 @@ bool nextDistinct(int k, vec2 b, out vec2 n) {
 
 void main() {
     int k = gl_InstanceID;
+    if (isBreak(k) || isBreak(k + 1)) {
+        gl_Position = vec4(0.0, 0.0, 0.0, 1.0);  // all four corners at one point: no area
+        return;
+    }
     vec2 a = pixelsOf(k);
     vec2 b = pixelsOf(k + 1);
     v_a = a;

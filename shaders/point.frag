@@ -5,6 +5,7 @@ uniform float u_radius;        // framebuffer pixels, outer edge
 uniform float u_outlineWidth;  // framebuffer pixels; 0 for a plain disc
 
 flat in vec2 v_centre;
+flat in vec4 v_tint;  // multiplies fill and outline (one draw for markers of many colours)
 out vec4 o_colour;
 
 void main() {
@@ -12,5 +13,5 @@ void main() {
     float outer = strokeCoverage(d, u_radius);
     float inner = strokeCoverage(d, u_radius - u_outlineWidth);
     if (outer <= 0.0) discard;
-    o_colour = mix(premultiply(u_outline), premultiply(u_fill), inner) * outer;
+    o_colour = mix(premultiply(u_outline * v_tint), premultiply(u_fill * v_tint), inner) * outer;
 }

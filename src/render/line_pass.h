@@ -22,8 +22,10 @@ class LinePass {
 public:
     static core::Result<LinePass> create();
 
-    /// Draws vertices[range] as one polyline. `tint`, when given, is parallel to `vertices`
-    /// and multiplies the colour per vertex (interpolated along each segment).
+    /// Draws vertices[range] as one polyline, or as several where it holds break vertices
+    /// (isBreak: one draw for many polylines, each with open ends). `tint`, when given, is
+    /// parallel to `vertices` and multiplies the colour per vertex (interpolated along each
+    /// segment).
     void draw(const View& view, const VertexBuffer& vertices, Range range, const LineStyle& style,
               const ColourBuffer* tint = nullptr);
     /// Convenience for small, changing polylines (control polygons, handles): streams `vertices`

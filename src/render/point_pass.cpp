@@ -21,10 +21,12 @@ PointPass::PointPass(Program program) : m_program(std::move(program)), m_vao(mak
     m_fill = glGetUniformLocation(p, "u_fill");
     m_outline = glGetUniformLocation(p, "u_outline");
     m_outlineWidth = glGetUniformLocation(p, "u_outlineWidth");
+    m_useTint = glGetUniformLocation(p, "u_useTint");
+    m_tints = glGetUniformLocation(p, "u_tints");
 }
 
-void PointPass::draw(const View& view, const VertexBuffer& vertices, Range range,
-                     const PointStyle& style) {
+void PointPass::draw(const View& view, const VertexBuffer& vertices, Range range, const PointStyle& style,
+                     const ColourBuffer* tint) {
     const std::size_t count =
         std::min(range.count, vertices.size() - std::min(range.first, vertices.size()));
     if (count == 0) return;
@@ -36,7 +38,10 @@ void PointPass::draw(const View& view, const VertexBuffer& vertices, Range range
     glUniform1f(m_outlineWidth, style.outlineWidthPx * scale);
     setColour(m_fill, style.fill);
     setColour(m_outline, style.outline);
+    glUniform1i(m_useTint, tint != nullptr ? 1 : 0);
+    glUniform1i(m_tints, 1);
     bindTextureBuffer(0, vertices.texture());
+    if (tint != nullptr) bindTextureBuffer(1, tint->texture());
     glBindVertexArray(m_vao.get());
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
     glBindVertexArray(0);

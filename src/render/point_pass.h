@@ -22,8 +22,10 @@ class PointPass {
 public:
     static core::Result<PointPass> create();
 
-    /// One marker at each of vertices[range] (t is ignored).
-    void draw(const View& view, const VertexBuffer& vertices, Range range, const PointStyle& style);
+    /// One marker at each of vertices[range] (t is ignored). `tint`, when given, is parallel to
+    /// `vertices` and multiplies the fill and outline colours per point.
+    void draw(const View& view, const VertexBuffer& vertices, Range range, const PointStyle& style,
+              const ColourBuffer* tint = nullptr);
     /// Streams `points` through a buffer the pass owns (control points change every drag frame).
     void draw(const View& view, std::span<const Vertex> points, const PointStyle& style);
 
@@ -34,7 +36,7 @@ private:
     VertexArray m_vao;
     VertexBuffer m_scratch;
     ViewUniforms m_view;
-    GLint m_first, m_radius, m_fill, m_outline, m_outlineWidth;
+    GLint m_first, m_radius, m_fill, m_outline, m_outlineWidth, m_useTint, m_tints;
 };
 
 }  // namespace curvedit::render

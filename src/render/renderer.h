@@ -42,8 +42,9 @@ public:
     void drawLine(std::span<const Vertex> vertices, const LineStyle& style) {
         m_line.draw(m_view, vertices, style);
     }
-    void drawPoints(const VertexBuffer& vertices, Range range, const PointStyle& style) {
-        m_point.draw(m_view, vertices, range, style);
+    void drawPoints(const VertexBuffer& vertices, Range range, const PointStyle& style,
+                    const ColourBuffer* tint = nullptr) {
+        m_point.draw(m_view, vertices, range, style, tint);
     }
     void drawPoints(std::span<const Vertex> points, const PointStyle& style) {
         m_point.draw(m_view, points, style);

@@ -3,9 +3,13 @@
 #pragma once
 #include "core/tessellation.h"
 #include "render/gl_objects.h"
+#include "render/palette.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -15,12 +19,23 @@ namespace curvedit::render {
 /// in document units and the curve parameter t, 12 bytes, tightly packed.
 using Vertex = core::TessVertex;
 
+/// A vertex that ends one polyline of a line draw and starts the next (LinePass): t = +inf, its
+/// position that of `last` (the vertex before it) so that bounds stay finite.
+inline Vertex breakAfter(const Vertex& last) { return {last.x, last.y, std::numeric_limits<float>::infinity()}; }
+inline bool isBreak(const Vertex& v) { return v.t == std::numeric_limits<float>::infinity(); }
+
 /// A per-vertex colour tint, multiplied into a line's colour.
 struct Rgba8 {
     std::uint8_t r = 255, g = 255, b = 255, a = 255;
     bool operator==(const Rgba8&) const = default;
 };
 static_assert(sizeof(Rgba8) == 4);
+
+/// The nearest 8-bit colour (channels clamped to [0, 1]).
+inline Rgba8 toRgba8(const Rgba& c) {
+    auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    return {byte(c.r), byte(c.g), byte(c.b), byte(c.a)};
+}
 
 /// A run of elements [first, first + count) in a buffer: one polyline, one polygon, a point set
 /// (core's VertexRange, so TessellatedCurve::segmentRange and lastChange pass straight in).

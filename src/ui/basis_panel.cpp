@@ -113,6 +113,7 @@ struct BasisPanel::Gpu {
     // Every graph's vertices back to back, uploaded once a frame and drawn a range per graph,
     // and the knots and dots likewise: one upload each, not one per graph, line or dot.
     render::VertexBuffer graphs, dots, knotLines, knotDots;
+    render::ColourBuffer graphTints;
 };
 
 BasisPanel::BasisPanel() = default;
@@ -266,7 +267,7 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     if (!m_gpu) {
         auto renderer = render::Renderer::create();
         if (!renderer) return renderer.error();
-        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt, {}, {}, {}, {}});
+        m_gpu = std::make_unique<Gpu>(Gpu{std::move(renderer).value(), std::nullopt, {}, {}, {}, {}, {}});
     }
     const double s = pixelScale > 0.0f ? pixelScale : 1.0;
     const int w = std::max(1, static_cast<int>(std::lround(size.x * s)));
@@ -332,23 +333,26 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
         r.drawPoints(m_gpu->knotDots, {first, k - first}, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
         first = k;
     }
-    // The graphs: the highlighted ones last and wider, so they stay on top.
+    // The graphs: the highlighted ones last and wider, so they stay on top. Each width is one
+    // draw: the graphs back to back with a break between them, coloured by per-vertex tints.
     const std::size_t n = curve.points().size();
     std::vector<render::Vertex> all;
-    std::vector<render::Range> ranges;
-    ranges.reserve(plots->size());
-    for (const core::Polyline& plot : *plots) {
-        ranges.push_back({all.size(), plot.points.size()});
-        for (const core::Vec2& p : plot.points) all.push_back(vertex(p.x, p.y));
+    std::vector<render::Rgba8> tints;
+    render::Range widths[2];
+    for (int pass = 0; pass < 2; ++pass) {
+        widths[pass].first = all.size();
+        for (std::size_t i = 0; i < plots->size(); ++i) {
+            if (contains(highlighted, i) != (pass == 1) || (*plots)[i].points.empty()) continue;
+            if (all.size() > widths[pass].first) all.push_back(render::breakAfter(all.back())), tints.push_back({});
+            for (const core::Vec2& p : (*plots)[i].points) all.push_back(vertex(p.x, p.y));
+            tints.resize(all.size(), render::toRgba8(basisColour(i, n)));
+        }
+        widths[pass].count = all.size() - widths[pass].first;
     }
     m_gpu->graphs.assign(all);
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t i = 0; i < plots->size(); ++i) {
-            const bool hiLight = contains(highlighted, i);
-            if (hiLight != (pass == 1)) continue;
-            r.drawLine(m_gpu->graphs, ranges[i], {basisColour(i, n), hiLight ? 4.0f : 1.75f});
-        }
-    }
+    m_gpu->graphTints.assign(tints);
+    for (int pass = 0; pass < 2; ++pass)
+        r.drawLine(m_gpu->graphs, widths[pass], {{1, 1, 1, 1}, pass == 1 ? 4.0f : 1.75f}, &m_gpu->graphTints);
     // The marker: a vertical line at t and a dot on every graph at b_i(t).
     const render::Vertex marker[] = {vertex(X(m_t), Y(m_yMin)), vertex(X(m_t), Y(m_yMax))};
     r.drawLine(marker, {render::withAlpha(pal.pointFill, 0.7f), 1.5f});

@@ -64,6 +64,11 @@ constexpr render::Rgba kSegmentHullOutline[2] = {render::rgb(0x61afef, 0.6f), re
 
 }  // namespace
 
+struct LectureTools::Rings {
+    render::VertexBuffer points;
+    render::ColourBuffer colours;
+};
+
 LectureTools::LectureTools(model::Editor& model) : m_model(model) {}
 LectureTools::~LectureTools() = default;
 
@@ -573,6 +578,9 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     // Each control ringed in its basis function's colour (without the panel, only the point
     // whose weight is being dragged), and the panel's t on the curve.
     const std::size_t n = curve->points().size();
+    std::vector<render::Vertex> rings;
+    std::vector<render::Rgba8> colours;
+    std::vector<float> diameters;
     for (std::size_t i = 0; i < curve->controlCount(); ++i) {
         const model::ControlRef ref = model::refOfCoreIndex(curve->spec(), i);
         const bool weighted = weightPreview && ref.kind == model::ControlKind::Point && ref.index == weightPreview->first;
@@ -585,8 +593,21 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             const double w = weighted ? weightPreview->second : curve->spec().weights[ref.index];
             diameter *= static_cast<float>(std::clamp(std::sqrt(w), 0.6, 3.0));
         }
-        const render::Vertex ring[] = {vertex(at)};
-        r.drawPoints(ring, {render::withAlpha(basisColour(i, n), 0.0f), basisColour(i, n), diameter, 2.5f});
+        rings.push_back(vertex(at));
+        colours.push_back(render::toRgba8(basisColour(i, n)));
+        diameters.push_back(diameter);
+    }
+    if (!rings.empty()) {
+        if (!m_rings) m_rings = std::make_unique<Rings>();
+        m_rings->points.assign(rings);
+        m_rings->colours.assign(colours);
+        const render::Rgba white{1, 1, 1, 1};
+        for (std::size_t first = 0, k = 1; k <= rings.size(); ++k) {
+            if (k < rings.size() && diameters[k] == diameters[first]) continue;
+            r.drawPoints(m_rings->points, {first, k - first}, {render::withAlpha(white, 0.0f), white, diameters[first], 2.5f},
+                         &m_rings->colours);
+            first = k;
+        }
     }
     if (basisPanel) {
         const render::Vertex marker[] = {vertex(curve->point(parameter()))};

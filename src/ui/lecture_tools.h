@@ -15,6 +15,7 @@
 #include "ui/lecture_gizmo.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -143,6 +144,11 @@ private:
     };
     std::optional<WeightDrag> m_weightDrag;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
+    // The rings round the controls, uploaded once a frame and drawn a run of equal sizes a call
+    // (a curve of thousands of points made as many draws). Made at the first paint, when a GL
+    // context is current.
+    struct Rings;
+    mutable std::unique_ptr<Rings> m_rings;
 };
 
 }  // namespace curvedit::ui

@@ -119,6 +119,42 @@ TEST_F(LinePassTest, PerVertexTintIsInterpolatedAlongTheLine) {
     EXPECT_TRUE(pixelNear(pixelAtWorld(image, view(), {59.5, 0.5}), {2, 0, 253, 255}, 2));
 }
 
+// Break vertices put many polylines in one draw (the basis panel's thousands of graphs): the
+// same pixels as one draw per polyline, in the same order, with round caps at every break.
+TEST_F(LinePassTest, BreakVerticesDrawLikeSeparatePolylines) {
+    const std::vector<r::Vertex> first = {{-60, -30, 0}, {-10, 20, 1}, {20, -25, 2}};
+    const std::vector<r::Vertex> second = {{-40, 35, 0}, {0, -40, 1}, {50, 30, 2}, {55, -30, 3}};
+    const r::Rgba8 red{255, 40, 40, 255}, blue{60, 90, 255, 255};
+    const r::LineStyle style{{1, 1, 1, 0.6f}, 6.0f, false};
+    r::OffscreenTarget& t = target(160, 120);
+    auto drawn = [&](const std::vector<std::pair<std::vector<r::Vertex>, std::vector<r::Rgba8>>>& lines) {
+        renderer().beginFrame(view(), kBlack);
+        for (const auto& [line, tints] : lines) {
+            r::VertexBuffer vertices;
+            r::ColourBuffer colours;
+            vertices.assign(line);
+            colours.assign(tints);
+            renderer().drawLine(vertices, {0, line.size()}, style, &colours);
+        }
+        renderer().endFrame();
+        return t.read();
+    };
+    std::vector<r::Vertex> both = first;
+    both.push_back(r::breakAfter(first.back()));
+    both.insert(both.end(), second.begin(), second.end());
+    std::vector<r::Rgba8> tints(first.size(), red);
+    tints.push_back(red);
+    tints.insert(tints.end(), second.size(), blue);
+    ASSERT_TRUE(r::isBreak(both[3]));
+    const r::Image apart = drawn({{first, std::vector<r::Rgba8>(first.size(), red)},
+                                  {second, std::vector<r::Rgba8>(second.size(), blue)}});
+    const r::Image together = drawn({{both, tints}});
+    EXPECT_EQ(together.rgba, apart.rgba);
+    // Not vacuous: the break's two sides are not joined (the gap between the ends stays black).
+    EXPECT_EQ(pixelAtWorld(together, view(), {-10.5, 4.5})[0], 0);
+    EXPECT_GT(pixelAtWorld(together, view(), {-35.5, -5.5})[0], 100);
+}
+
 TEST_F(LinePassTest, RunsOfRepeatsLikeCoresBlockPaddingAreJoinedAcross) {
     // core's tessellation repeats the last vertex of each segment's block to fill its slack.
     std::vector<r::Vertex> plain, padded;
