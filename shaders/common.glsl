@@ -1,7 +1,7 @@
 // Shared by every pass (prepended to each stage by loadProgram): the view transform and helpers.
 // Positions are worked in framebuffer pixels (origin bottom-left, y up, like gl_FragCoord):
 // document y is up as well, so document -> pixels is one uniform scale and a shift.
-uniform vec2 u_center;    // a document point (the camera centre)...
+uniform vec2 u_center;    // a document point (the camera centre, relative to the vertex origin)...
 uniform vec2 u_origin;    // ...and where it lands, in framebuffer pixels
 uniform float u_zoom;     // framebuffer pixels per document unit
 uniform vec4 u_viewport;  // the canvas rectangle in framebuffer pixels: x, y, width, height

@@ -310,7 +310,7 @@ bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Ve
 Status checkTolerance(double tolerance, double scale) {
     if (!std::isfinite(tolerance) || !(tolerance > 0.0))
         return makeError("tolerance " + formatNumber(tolerance) + " must be a finite number > 0");
-    if (tolerance < 1e-9 * scale)
+    if (tolerance < kProvableFraction * scale)
         return makeError("tolerance " + formatNumber(tolerance) + " is below what double precision can prove "
                          "at coordinates up to " + formatNumber(scale) + " (needs >= 1e-9 of them)");
     return Ok{};

@@ -61,7 +61,10 @@ Result<Prepared> prepare(std::span<const BezierSegment> segments);
 Status prepareInto(std::span<const BezierSegment> segments, Prepared& p);
 /// Fills p.formError.
 void computeFormErrors(Prepared& p);
-/// eps finite, > 0 and >= 1e-9 * scale.
+/// The smallest tolerance the proofs accept at coordinates up to `scale`: double precision
+/// leaves them no room below 1e-9 of it.
+inline constexpr double kProvableFraction = 1e-9;
+/// eps finite, > 0 and >= kProvableFraction * scale.
 Status checkTolerance(double tolerance, double scale);
 
 /// (x, y) / w. Polynomial segments have w = 1 exactly, where the division changes nothing and

@@ -21,24 +21,30 @@ namespace {
 std::uint32_t slack(std::size_t count) { return static_cast<std::uint32_t>(std::max<std::size_t>(4, count / 4)); }
 
 // Largest float32 rounding of any point in the hull of the segment's controls (both axes).
-double floatRounding(const BezierSegment& s) {
+// How far float32 can move a vertex whose coordinates are at most m from the origin.
+double floatRounding(double m) { return std::sqrt(2.0) * std::ldexp(m, -24); }
+
+// The largest coordinate of s's controls about `origin` (they bound the segment: convex hull).
+double extent(const BezierSegment& s, Vec2 origin) {
     double m = 0.0;
-    for (Vec2 p : s.points) m = std::max({m, std::abs(p.x), std::abs(p.y)});
-    return std::sqrt(2.0) * std::ldexp(m, -24);
+    for (Vec2 p : s.points) m = std::max({m, std::abs(p.x - origin.x), std::abs(p.y - origin.y)});
+    return m;
 }
 
 }  // namespace
 
-TessellatedCurve::TessellatedCurve(Curve curve, double tolerance, FlattenOptions options)
-    : m_curve(std::move(curve)), m_tolerance(tolerance), m_options(options), m_scratch(std::make_unique<Scratch>()) {}
+TessellatedCurve::TessellatedCurve(Curve curve, double tolerance, Vec2 origin, FlattenOptions options)
+    : m_curve(std::move(curve)), m_tolerance(tolerance), m_origin(origin), m_options(options),
+      m_scratch(std::make_unique<Scratch>()) {}
 
 TessellatedCurve::TessellatedCurve(TessellatedCurve&&) noexcept = default;
 TessellatedCurve& TessellatedCurve::operator=(TessellatedCurve&&) noexcept = default;
 TessellatedCurve::~TessellatedCurve() = default;
 
-Result<TessellatedCurve> TessellatedCurve::make(Curve curve, double tolerance, FlattenOptions options) {
+Result<TessellatedCurve> TessellatedCurve::make(Curve curve, double tolerance, Vec2 origin, FlattenOptions options) {
     if (Status ok = flat::checkTolerance(tolerance, 0.0); !ok) return ok.error();
-    TessellatedCurve tc(std::move(curve), tolerance, options);
+    if (!isFinite(origin)) return makeError("the vertex origin " + formatPoint(origin) + " is not finite");
+    TessellatedCurve tc(std::move(curve), tolerance, origin, options);
     const std::size_t n = tc.m_curve.segmentCount();
     tc.m_blocks.resize(n);
     tc.m_scratch->polys.resize(1);
@@ -61,15 +67,24 @@ VertexRange TessellatedCurve::segmentRange(std::size_t k) const {
     return {m_blocks[k].first, m_blocks[k].count};
 }
 
-double TessellatedCurve::smallestTolerance(const Curve& curve) {
+double TessellatedCurve::toleranceFloor(double fromOrigin, double absolute) {
+    // Half the budget goes to float32 (about the origin); the other half must still be provable
+    // in double at the absolute coordinates (flatten's own floor).
+    return 2.0 * std::max(floatRounding(fromOrigin), flat::kProvableFraction * absolute);
+}
+
+double TessellatedCurve::smallestTolerance(const Curve& curve, Vec2 origin) {
     double most = 0.0;
-    for (std::size_t k = 0; k < curve.segmentCount(); ++k) most = std::max(most, floatRounding(curve.bezierSegment(k)));
-    return 2.0 * most;
+    for (std::size_t k = 0; k < curve.segmentCount(); ++k) {
+        const BezierSegment s = curve.bezierSegment(k);
+        most = std::max(most, toleranceFloor(extent(s, origin), extent(s, Vec2(0.0))));
+    }
+    return most;
 }
 
 Status TessellatedCurve::flattenSegment(std::size_t k, Polyline& out) {
     const BezierSegment s = m_curve.bezierSegment(k);
-    const double eps = m_tolerance - floatRounding(s);
+    const double eps = m_tolerance - floatRounding(extent(s, m_origin));
     if (eps < 0.5 * m_tolerance)
         return makeError("tolerance " + formatNumber(m_tolerance) + " is below float32 resolution at the " +
                          "coordinates of segment " + std::to_string(k));
@@ -83,7 +98,7 @@ void TessellatedCurve::writeBlock(std::size_t k, const Polyline& poly) {
     m_vertexCount += b.count;
     TessVertex* v = m_vertices.data() + b.first;
     for (std::size_t i = 0; i < poly.points.size(); ++i)
-        v[i] = {static_cast<float>(poly.points[i].x), static_cast<float>(poly.points[i].y),
+        v[i] = {static_cast<float>(poly.points[i].x - m_origin.x), static_cast<float>(poly.points[i].y - m_origin.y),
                 static_cast<float>(poly.params[i])};
     std::fill(v + b.count, v + b.capacity, v[b.count - 1]);
 }

@@ -15,11 +15,15 @@
 // slack absorbs the count changes of a drag. lastChange() tells the renderer which slots to
 // re-upload.
 //
+// Origin. Vertices are stored relative to a document point chosen at make() (the renderer adds
+// it back in double): float32 resolves coordinates near the origin finely, so a small curve far
+// from (0, 0) keeps every digit its size needs when the origin is put near it.
+//
 // Tolerance. Vertices are computed in double and proven within eps there; rounding to float32
-// moves a vertex by up to |coordinate| 2^-24 per axis. That rounding is taken out of the budget:
-// each segment is flattened to eps - sqrt(2) 2^-24 max|control coordinate|, so the uploaded
-// polyline keeps eps too. If that leaves less than half of eps (coordinates beyond ~2.9e6 eps),
-// the tolerance is refused.
+// moves a vertex by up to |coordinate - origin| 2^-24 per axis. That rounding is taken out of
+// the budget: each segment is flattened to eps - sqrt(2) 2^-24 max|control - origin|, so the
+// uploaded polyline keeps eps too. If that leaves less than half of eps (controls beyond ~2.9e6
+// eps of the origin), the tolerance is refused.
 //
 // The t of a vertex is the float32 of the curve parameter (exact to 2^-24 relative).
 #pragma once
@@ -35,7 +39,8 @@
 
 namespace curvedit::core {
 
-/// One vertex as uploaded: position in document units and the curve parameter.
+/// One vertex as uploaded: position in document units (relative to an origin the uploader
+/// names; TessellatedCurve::origin) and the curve parameter.
 struct TessVertex {
     float x = 0.0f;
     float y = 0.0f;
@@ -54,12 +59,19 @@ struct VertexRange {
 class TessellatedCurve {
 public:
     /// Flattens every segment of `curve` to `tolerance` (document units, > 0; see the header
-    /// comment for the float32 budget). Errors: a bad tolerance, as flatten() reports it.
-    static Result<TessellatedCurve> make(Curve curve, double tolerance, FlattenOptions options = {});
-    /// The smallest tolerance make() accepts for `curve`: twice the float32 rounding of its
-    /// largest Bézier control coordinate (above, the rounding takes at most half the budget).
-    /// A zoomed-in view asks for less; it must settle for this, or draw nothing.
-    static double smallestTolerance(const Curve& curve);
+    /// comment for the float32 budget), vertices relative to `origin` (finite). Errors: a bad
+    /// tolerance, as flatten() reports it.
+    static Result<TessellatedCurve> make(Curve curve, double tolerance, Vec2 origin = Vec2(0.0),
+                                         FlattenOptions options = {});
+    /// The smallest tolerance make() accepts for `curve` about `origin`: twice the float32
+    /// rounding of its Bézier control farthest from it (above, the rounding takes at most half
+    /// the budget), and twice what double precision can prove at its largest coordinate
+    /// (flatten's floor, 1e-9 of it; this one does not move with the origin). A zoomed-in view
+    /// asks for less; it must settle for this, or draw nothing.
+    static double smallestTolerance(const Curve& curve, Vec2 origin = Vec2(0.0));
+    /// The same for controls whose coordinates are at most `fromOrigin` from the origin and at
+    /// most `absolute` from 0 (a zoom limit can be set from it before anything is flattened).
+    static double toleranceFloor(double fromOrigin, double absolute);
 
     TessellatedCurve(TessellatedCurve&&) noexcept;
     TessellatedCurve& operator=(TessellatedCurve&&) noexcept;
@@ -67,6 +79,8 @@ public:
 
     const Curve& curve() const { return m_curve; }
     double tolerance() const { return m_tolerance; }
+    /// The document point the vertices are relative to.
+    Vec2 origin() const { return m_origin; }
     std::size_t segmentCount() const { return m_blocks.size(); }
 
     /// Every slot, padding included: one line strip.
@@ -94,12 +108,13 @@ private:
         std::uint32_t capacity = 0;
     };
 
-    TessellatedCurve(Curve curve, double tolerance, FlattenOptions options);
+    TessellatedCurve(Curve curve, double tolerance, Vec2 origin, FlattenOptions options);
     Status flattenSegment(std::size_t k, Polyline& out);
     void writeBlock(std::size_t k, const Polyline& poly);  // poly must fit block k's capacity
 
     Curve m_curve;
     double m_tolerance;
+    Vec2 m_origin;
     FlattenOptions m_options;
     std::vector<TessVertex> m_vertices;
     std::vector<Block> m_blocks;

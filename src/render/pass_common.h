@@ -17,12 +17,13 @@ struct ViewUniforms {
     }
 
     /// Sets the transform for `view` (program must be in use). Vertex data comes from texture
-    /// unit 0 where a pass uses it.
+    /// unit 0 where a pass uses it. Vertices are relative to view.vertexOrigin, so the centre
+    /// is too (the difference taken in double: the shader's float never sees the far origin).
     void set(const View& view) const {
         const core::Vec2 origin = view.centerOnFramebuffer();
         const auto rect = view.viewportRect();
-        glUniform2f(center, static_cast<float>(view.camera.center.x),
-                    static_cast<float>(view.camera.center.y));
+        const core::Vec2 c = view.camera.center - view.vertexOrigin;
+        glUniform2f(center, static_cast<float>(c.x), static_cast<float>(c.y));
         glUniform2f(this->origin, static_cast<float>(origin.x), static_cast<float>(origin.y));
         glUniform1f(zoom, static_cast<float>(view.framebufferZoom()));
         glUniform4f(viewport, static_cast<float>(rect[0]), static_cast<float>(rect[1]),

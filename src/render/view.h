@@ -13,6 +13,9 @@ struct View {
     double pixelScale = 1.0;     ///< framebuffer pixels per logical pixel (2 on a HiDPI screen)
     int framebufferWidth = 1;    ///< the whole framebuffer, device pixels
     int framebufferHeight = 1;
+    /// The document point that vertex coordinates are relative to: float32 vertices keep their
+    /// precision near it (core::TessellatedCurve::origin; the canvas puts it near the document).
+    core::Vec2 vertexOrigin{0.0, 0.0};
 
     /// Framebuffer coordinates (device pixels, origin bottom-left, y up as in GL) of a document
     /// point. Document y is up too, so this map is a uniform scale plus a shift.

@@ -6,6 +6,9 @@
 #include "model/joints.h"
 #include "render/palette.h"
 
+#include <glm/common.hpp>
+
+#include <algorithm>
 #include <cmath>
 
 namespace curvedit::ui {
@@ -13,10 +16,6 @@ namespace curvedit::ui {
 namespace {
 
 using render::Vertex;
-
-Vertex vertexOf(core::Vec2 p, double t = 0.0) {
-    return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(t)};
-}
 
 bool drawsControlPolygon(core::CurveType type) {
     // A Hermite curve's points are not a control polygon: its tangent handles are drawn instead.
@@ -37,13 +36,35 @@ double CanvasPainter::toleranceForZoom(double deviceZoom) {
     return std::exp2(std::floor(std::log2(wanted)));
 }
 
+core::Vec2 CanvasPainter::vertexOriginFor(std::span<const core::Vec2> points) {
+    if (points.empty()) return core::Vec2(0.0);
+    core::Vec2 lo = points.front(), hi = points.front();
+    for (core::Vec2 p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    const double size = std::max({hi.x - lo.x, hi.y - lo.y, 1.0});
+    const double cell = 4.0 * std::exp2(std::ceil(std::log2(size)));
+    const core::Vec2 centre = 0.5 * (lo + hi);
+    return {cell * std::round(centre.x / cell), cell * std::round(centre.y / cell)};
+}
+
+Vertex CanvasPainter::vertexOf(core::Vec2 p) const {
+    return {static_cast<float>(p.x - m_origin.x), static_cast<float>(p.y - m_origin.y), 0.0f};
+}
+
+void CanvasPainter::chooseOrigin() {
+    std::vector<core::Vec2> points;
+    for (const Handle& h : handles()) points.push_back(h.world);
+    m_origin = vertexOriginFor(points);
+}
+
 void CanvasPainter::documentReset() {
     m_curves.clear();
     m_curves.resize(m_model.curveCount());
     m_vertices.assign({});
+    chooseOrigin();
 }
 
 void CanvasPainter::curveInserted(std::size_t index) {
+    if (m_model.curveCount() == 1) chooseOrigin();  // the first curve of an empty document
     const std::size_t first = index < m_curves.size() ? m_curves[index].range.first : m_vertices.size();
     CurveGeometry g;
     g.range = {first, 0};
@@ -112,9 +133,9 @@ void CanvasPainter::reflatten(std::size_t index) {
     // not at all. Up to the camera's zoom limit (Editor) that stays within half a pixel.
     const core::Curve& curve = m_model.curve(index);
     double tolerance = m_tolerance;
-    if (const double floor = core::TessellatedCurve::smallestTolerance(curve); tolerance < floor)
+    if (const double floor = core::TessellatedCurve::smallestTolerance(curve, m_origin); tolerance < floor)
         tolerance = std::exp2(std::ceil(std::log2(floor)));
-    auto tess = core::TessellatedCurve::make(curve, tolerance);
+    auto tess = core::TessellatedCurve::make(curve, tolerance, m_origin);
     if (tess) g.tess.emplace(std::move(tess).value());
     else g.tess.reset();  // a curve make() refuses at any tolerance (non-finite): nothing to draw
     upload(index, 0, oldCount, g.tess ? g.tess->vertices().size() : 0);

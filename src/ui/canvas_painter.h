@@ -54,6 +54,14 @@ public:
     std::vector<const core::Curve*> curves() const;
 
     double tolerance() const { return m_tolerance; }
+    /// The document point every canvas vertex is relative to (render::View::vertexOrigin):
+    /// near the document, so that float32 vertices keep their precision however far from (0, 0)
+    /// it lies. Chosen when a document is loaded (or gets its first curve) by vertexOriginFor.
+    core::Vec2 origin() const { return m_origin; }
+    /// The centre of the points' bounding box on a grid of 4 times its size rounded up to a power
+    /// of two: (0, 0) for any document that lies near the origin (as every example does), and
+    /// within a few of its sizes from each of its points otherwise. (0, 0) for no points.
+    static core::Vec2 vertexOriginFor(std::span<const core::Vec2> points);
     /// Chords of curve i's tessellation (0 before the first update).
     std::size_t chordCount(std::size_t curve) const;
     /// The tolerance curve i is drawn at: tolerance(), or the finest its float32 vertices hold
@@ -81,11 +89,14 @@ private:
     /// Replaces oldCount slots from `first` of curve index's range by newCount slots of its
     /// tessellation from `first`, shifting the curves after it when the length changes.
     void upload(std::size_t index, std::size_t first, std::size_t oldCount, std::size_t newCount);
+    render::Vertex vertexOf(core::Vec2 p) const;
+    void chooseOrigin();
 
     model::Editor& m_model;
     render::VertexBuffer m_vertices;
     std::vector<CurveGeometry> m_curves;
     double m_tolerance = 0.0;
+    core::Vec2 m_origin{0.0, 0.0};
     std::size_t m_lastUpdateVertices = 0;
     std::size_t m_incrementalUploads = 0;
 };

@@ -40,16 +40,22 @@ namespace {
 
 constexpr double kFitMarginPixels = 48.0;
 
-// How far the view may zoom in: until a float32 step at the largest coordinate of any handle
-// (2^-23 of it) is 1/8 of a device pixel, that is 2^20 / C device pixels per unit. Beyond it
-// the vertex buffers could not follow the view, and the tessellation's tolerance could not
-// shrink with the zoom (up to here TessellatedCurve::smallestTolerance is at most 1.5 times the
-// zoom's, so the painter draws within half a pixel at worst).
-double zoomLimit(const std::vector<Handle>& handles, double pixelScale) {
-    double most = 0.0;
-    for (const Handle& h : handles) most = std::max({most, std::abs(h.world.x), std::abs(h.world.y)});
-    if (!(most > 0.0)) return render::Camera2D::kMaxZoom;
-    return std::min(render::Camera2D::kMaxZoom, std::ldexp(1.0, 20) / (most * std::max(pixelScale, 1e-3)));
+// How far the view may zoom in: until the tessellation's floor for the handles' coordinates
+// (TessellatedCurve::toleranceFloor: float32 about the vertex origin, double proofs at the
+// absolute coordinates) is 2^-2.5 of a device pixel. For the float32 part that is where a float
+// step at the handle coordinate C farthest from the origin (2^-23 C) is 1/8 of a device pixel,
+// 2^20 / C device pixels per unit. Beyond it the tessellation's tolerance could not shrink with
+// the zoom (up to here TessellatedCurve::smallestTolerance is at most 1.5 times the zoom's, so
+// the painter draws within half a pixel at worst).
+double zoomLimit(const std::vector<Handle>& handles, core::Vec2 origin, double pixelScale) {
+    double fromOrigin = 0.0, absolute = 0.0;
+    for (const Handle& h : handles) {
+        fromOrigin = std::max({fromOrigin, std::abs(h.world.x - origin.x), std::abs(h.world.y - origin.y)});
+        absolute = std::max({absolute, std::abs(h.world.x), std::abs(h.world.y)});
+    }
+    const double floor = core::TessellatedCurve::toleranceFloor(fromOrigin, absolute);
+    if (!(floor > 0.0)) return render::Camera2D::kMaxZoom;
+    return std::min(render::Camera2D::kMaxZoom, std::exp2(-2.5) / (floor * std::max(pixelScale, 1e-3)));
 }
 
 }  // namespace
@@ -233,7 +239,7 @@ void Editor::zoomToFit() {
     // Every handle too (control points, Hermite tangent handles): they must be reachable.
     const std::vector<Handle> handles = m_painter->handles();
     for (const Handle& h : handles) box.include(h.world);
-    m_camera.maxZoom = zoomLimit(handles, m_pixelScale);
+    m_camera.maxZoom = zoomLimit(handles, m_painter->origin(), m_pixelScale);
     m_camera.fit(box.min, box.max, kFitMarginPixels);
 }
 
@@ -743,7 +749,7 @@ void Editor::canvasInput() {
     m_canvas.settings().gridSpacing = render::gridSpacing(m_camera.zoom).minor;
     CanvasScene scene;
     scene.handles = m_painter->handles();
-    m_camera.maxZoom = zoomLimit(scene.handles, m_pixelScale);
+    m_camera.maxZoom = zoomLimit(scene.handles, m_painter->origin(), m_pixelScale);
     scene.curves = m_painter->curves();
     m_canvas.update(in, scene, m_model.selection(), m_camera, *this);
     if (const auto box = m_canvas.selectionBox()) {
@@ -818,6 +824,7 @@ void Editor::renderCanvas(const FrameTarget& target) {
     view.pixelScale = target.pixelScale;
     view.framebufferWidth = target.width;
     view.framebufferHeight = target.height;
+    view.vertexOrigin = m_painter->origin();
     m_pixelScale = target.pixelScale;
     m_painter->update(m_camera.zoom * target.pixelScale);  // 0.25 device pixels
     m_renderer->beginFrame(view);

@@ -33,12 +33,15 @@ namespace curvedit::ui {
 
 namespace {
 
-render::Vertex vertex(core::Vec2 p) { return {static_cast<float>(p.x), static_cast<float>(p.y), 0.0f}; }
+// Canvas vertices are relative to the view's vertex origin (render::View::vertexOrigin).
+render::Vertex vertex(core::Vec2 p, core::Vec2 origin) {
+    return {static_cast<float>(p.x - origin.x), static_cast<float>(p.y - origin.y), 0.0f};
+}
 
-std::vector<render::Vertex> vertices(const std::vector<core::Vec2>& points) {
+std::vector<render::Vertex> vertices(const std::vector<core::Vec2>& points, core::Vec2 origin) {
     std::vector<render::Vertex> v;
     v.reserve(points.size());
-    for (const core::Vec2& p : points) v.push_back(vertex(p));
+    for (const core::Vec2& p : points) v.push_back(vertex(p, origin));
     return v;
 }
 
@@ -453,6 +456,7 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
 
 void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& camera, bool basisPanel,
                                const std::optional<Handle>& dragged) const {
+    const core::Vec2 o = r.view().vertexOrigin;
     const core::Curve* curve = selectedCurve();
     if (!curve) return;
     const render::Palette& pal = render::kDarkPalette;
@@ -461,7 +465,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     if (m_options.segmentHulls) {
         const auto hulls = core::segmentControlHulls(*curve);
         for (std::size_t k = 0; k < hulls.size(); ++k) {
-            const auto v = vertices(hulls[k]);
+            const auto v = vertices(hulls[k], o);
             const render::Range range{0, v.size()};
             r.drawHull(v, std::span(&range, 1), {kSegmentHullFill[k % 2], kSegmentHullOutline[k % 2], 1.0f});
         }
@@ -473,7 +477,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             for (std::size_t k : curve->supportSegments(control)) {
                 const core::BezierSegment seg = curve->bezierSegment(k);
                 if (auto line = core::flatten(std::span(&seg, 1), tolerance))
-                    r.drawLine(vertices(line->points), {render::rgb(0xf2b450, 0.35f), 10.0f});
+                    r.drawLine(vertices(line->points, o), {render::rgb(0xf2b450, 0.35f), 10.0f});
             }
         }
     }
@@ -487,9 +491,9 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             std::vector<render::Vertex> tips;
             for (const core::CombTooth& tooth : teeth) {
                 const core::Vec2 tip = tooth.base + (tooth.tip - tooth.base) * scale;
-                const render::Vertex line[] = {vertex(tooth.base), vertex(tip)};
+                const render::Vertex line[] = {vertex(tooth.base, o), vertex(tip, o)};
                 r.drawLine(line, {render::rgb(0x56b6c2, 0.55f), 1.0f});
-                tips.push_back(vertex(tip));
+                tips.push_back(vertex(tip, o));
             }
             r.drawLine(tips, {render::rgb(0x56b6c2, 0.9f), 1.5f});
         }
@@ -501,7 +505,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         for (const core::Vec2& p : box) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
         const core::HullContainment inHull = core::checkCurveInHull(*curve, 1e-9 * extent);
         if (inHull.firstExitT) {
-            const render::Vertex mark[] = {vertex(curve->point(*inHull.firstExitT))};
+            const render::Vertex mark[] = {vertex(curve->point(*inHull.firstExitT), o)};
             const render::Rgba red = render::rgb(kHullExitColour);
             r.drawPoints(mark, {render::withAlpha(red, 0.0f), red, 22.0f, 3.0f});
         }
@@ -511,7 +515,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         auto cubic = core::toCubicBezierSegments(*curve);
         const std::vector<core::BezierSegment> segments = cubic ? std::move(cubic).value() : curve->bezierSegments();
         for (const core::BezierSegment& seg : segments) {
-            const auto v = vertices(seg.points);
+            const auto v = vertices(seg.points, o);
             r.drawLine(v, {render::rgb(0xc678dd, 0.8f), 1.25f});
             r.drawPoints(v, {render::rgb(0xc678dd), pal.pointOutline, 7.0f, 1.0f});
         }
@@ -527,7 +531,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         const std::vector<core::Vec2>* shown = m_options.uniform ? (uniform ? &uniform.value() : nullptr)
                                                                  : (adaptive ? &adaptive->points : nullptr);
         if (shown) {
-            const auto v = vertices(*shown);
+            const auto v = vertices(*shown, o);
             r.drawLine(v, {render::rgb(0x98c379), 1.25f});
             r.drawPoints(v, {pal.tessellationVertex, pal.tessellationVertex, 4.0f, 0.0f});
         }
@@ -535,7 +539,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     if (m_options.construction) {
         const core::Construction c = core::constructionAt(*curve, parameter());
         for (std::size_t level = 0; level < c.levels.size(); ++level) {
-            const auto v = vertices(c.levels[level]);
+            const auto v = vertices(c.levels[level], o);
             const render::Rgba colour = levelColour(level, c.levels.size());
             if (v.size() >= 2) r.drawLine(v, {colour, 2.0f});
             r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
@@ -552,7 +556,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (auto made = core::makeCurve(std::move(spec.value()))) moved = std::move(made.value());
         }
         if (moved) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
     // The weight being dragged (Alt+drag on the canvas, or the panel's slider), if any.
@@ -563,7 +567,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         const auto [point, weight] = *weightPreview;
         if (point < spec.weights.size()) spec.weights[point] = weight;
         if (auto moved = core::makeCurve(std::move(spec))) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
     if (basisPanel && m_panel.ruler().preview()) {
@@ -572,7 +576,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         spec.knotKind = core::KnotKind::Explicit;
         spec.knots = *m_panel.ruler().preview();
         if (auto moved = core::makeCurve(std::move(spec))) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points), {render::rgb(0xffffff, 0.75f), 1.5f});
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
     // Each control ringed in its basis function's colour (without the panel, only the point
@@ -593,7 +597,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             const double w = weighted ? weightPreview->second : curve->spec().weights[ref.index];
             diameter *= static_cast<float>(std::clamp(std::sqrt(w), 0.6, 3.0));
         }
-        rings.push_back(vertex(at));
+        rings.push_back(vertex(at, o));
         colours.push_back(render::toRgba8(basisColour(i, n)));
         diameters.push_back(diameter);
     }
@@ -610,7 +614,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         }
     }
     if (basisPanel) {
-        const render::Vertex marker[] = {vertex(curve->point(parameter()))};
+        const render::Vertex marker[] = {vertex(curve->point(parameter()), o)};
         r.drawPoints(marker, {pal.pointHovered, pal.pointOutline, 11.0f, 2.0f});
     }
 }

@@ -49,7 +49,7 @@ void expectWithinTolerance(const TessellatedCurve& t, double eps) {
     for (std::size_t k = 0; k < t.segmentCount(); ++k) {
         Polyline p;
         for (const TessVertex& v : segmentVertices(t, k)) {
-            p.points.push_back(Vec2(v.x, v.y));
+            p.points.push_back(t.origin() + Vec2(v.x, v.y));  // vertices are relative to it
             p.params.push_back(v.t);
         }
         BezierSegment s = t.curve().bezierSegment(k);
@@ -98,6 +98,29 @@ TEST(Tessellation, Float32RoundingIsInTheBudget) {
     const TessellatedCurve atFloor = mustTessellate(curve, floor);
     expectWithinTolerance(atFloor, floor);
     EXPECT_FALSE(TessellatedCurve::make(curve, 0.9 * floor).ok());
+}
+
+// About an origin near the curve the float32 budget is that of its distance from the origin:
+// a small curve 1e6 out, refused at 0.01 about (0, 0), is accepted, and keeps the tolerance.
+TEST(Tessellation, VerticesRelativeToAnOriginNearTheCurveKeepFineTolerances) {
+    std::mt19937 rng(12);
+    CurveSpec s = testing::randomSpec(rng, CurveType::BSpline, 12, 3);
+    for (Vec2& p : s.points) p += Vec2(1e6, -1e6);
+    const Curve curve = mustMake(s);
+    const Vec2 origin = s.points[3];
+    EXPECT_FALSE(TessellatedCurve::make(curve, 0.01).ok());
+    // About the origin only double precision at 1e6 bounds it (2e-9 of the coordinates).
+    EXPECT_LT(TessellatedCurve::smallestTolerance(curve, origin), 0.02 * TessellatedCurve::smallestTolerance(curve));
+    Result<TessellatedCurve> near = TessellatedCurve::make(curve, 0.01, origin);
+    ASSERT_TRUE(near.ok()) << near.error().message;
+    EXPECT_EQ(near->origin(), origin);
+    expectWithinTolerance(*near, 0.01);
+    const TessVertex first = near->vertices().front();
+    EXPECT_EQ(first.x, static_cast<float>(curve.point(curve.domain().t0).x - origin.x));
+    // A drag keeps the origin and the budget.
+    ASSERT_TRUE(near->moveControl(5, s.points[5] + Vec2(3.0, -2.0)).ok());
+    expectWithinTolerance(*near, 0.01);
+    EXPECT_FALSE(TessellatedCurve::make(curve, 0.01, Vec2(std::nan(""), 0.0)).ok());
 }
 
 // The contract: after any sequence of moves, the array equals a full re-flatten of the

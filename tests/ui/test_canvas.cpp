@@ -43,6 +43,33 @@ protected:
         d.editor().viewOptions().basisPanel = false;
         d.load(sampleDocument());
     }
+    // Wheels in at `on` (a point of the selected curve) as far as the view goes (at least to
+    // `atLeast` px per unit); the curve must still be drawn through it.
+    void zoomAllTheWayInAt(Vec2 on, double atLeast) {
+        for (int i = 0; i < 40; ++i) {
+            const Vec2 at = rounded(d.editor().camera().worldToScreen(on));
+            d.wheel(at, 5.0f);
+        }
+        d.moveTo(kAway);
+        d.frames(2);
+        EXPECT_GT(d.editor().camera().zoom, atLeast) << "the wheel zooms in far";
+        EXPECT_EQ(d.editor().camera().zoom, d.editor().camera().maxZoom) << "up to the limit";
+        EXPECT_LT(d.editor().camera().maxZoom, render::Camera2D::kMaxZoom) << "precision sets the limit here";
+        EXPECT_GT(d.editor().statusInfo().chords, 0u) << "the curve has a tessellation at this zoom";
+        // The selected curve's amber within 2 px of where its point is drawn.
+        const render::Image shot = d.capture();
+        const Vec2 at = rounded(d.editor().camera().worldToScreen(on));
+        int closest = 255;
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx) {
+                const std::uint8_t* px = shot.pixel(static_cast<int>(at.x) + dx, static_cast<int>(at.y) + dy);
+                const int want[3] = {0xf2, 0xb4, 0x50};
+                int worst = 0;
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
+                closest = std::min(closest, worst);
+            }
+        EXPECT_LE(closest, 40) << "the curve is drawn through its point, zoom " << d.editor().camera().zoom;
+    }
     UiDriver d;
 };
 
@@ -53,48 +80,71 @@ TEST_F(CanvasTest, ZoomingInAsFarAsTheWheelGoesKeepsTheCurveDrawn) {
     const core::Curve& curve = d.model().curve(0);
     const core::Interval dom = curve.domain();
     const Vec2 on = curve.point(dom.t0 + 0.37 * dom.length());
-    for (int i = 0; i < 40; ++i) {
-        const Vec2 at = rounded(d.editor().camera().worldToScreen(on));
-        d.wheel(at, 5.0f);
-    }
-    d.moveTo(kAway);
-    d.frames(2);
-    EXPECT_GT(d.editor().camera().zoom, 100.0) << "the wheel zooms in far";
-    EXPECT_EQ(d.editor().camera().zoom, d.editor().camera().maxZoom) << "up to the limit";
-    EXPECT_LT(d.editor().camera().maxZoom, render::Camera2D::kMaxZoom) << "float32 sets the limit here";
-    EXPECT_GT(d.editor().statusInfo().chords, 0u) << "the curve has a tessellation at this zoom";
-    // The selected curve's amber within 2 px of where its point is drawn.
-    const render::Image shot = d.capture();
-    const Vec2 at = rounded(d.editor().camera().worldToScreen(on));
-    int closest = 255;
-    for (int dy = -2; dy <= 2; ++dy)
-        for (int dx = -2; dx <= 2; ++dx) {
-            const std::uint8_t* px = shot.pixel(static_cast<int>(at.x) + dx, static_cast<int>(at.y) + dy);
-            const int want[3] = {0xf2, 0xb4, 0x50};
-            int worst = 0;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
-            closest = std::min(closest, worst);
-        }
-    EXPECT_LE(closest, 40) << "the curve is drawn through its point, zoom " << d.editor().camera().zoom;
+    zoomAllTheWayInAt(on, 100.0);
 }
 
-// A curve far from the origin (x near 1e7, where a float32 step is a whole unit): the zoom that
-// shows it whole asks for a tolerance float32 vertices cannot hold there. It is drawn at the
-// finest one they can, not left out, and the view does not zoom past what they resolve.
-TEST_F(CanvasTest, ACurveFarFromTheOriginIsDrawnAtTheFinestToleranceFloat32Holds) {
-    core::CurveSpec far;
-    far.type = core::CurveType::Bezier;
-    far.points = {{1e7, 0}, {1e7 + 300, 600}, {1e7 + 700, -600}, {1e7 + 1000, 0}};
-    model::Document doc;
-    doc.curves.push_back({"far", far, ""});
-    d.load(doc);
-    EXPECT_GT(d.editor().statusInfo().chords, 0u) << "drawn at tolerance " << d.editor().statusInfo().tolerance;
-    EXPECT_NEAR(d.editor().camera().maxZoom, std::ldexp(1.0, 20) / (1e7 + 1000), 1e-9);
-    EXPECT_LE(d.editor().camera().zoom, d.editor().camera().maxZoom);
-    const Vec2 mid = rounded(d.editor().camera().worldToScreen(d.model().curve(0).point(0.5)));
-    const render::Image shot = d.capture();
-    const std::uint8_t* px = shot.pixel(static_cast<int>(mid.x), static_cast<int>(mid.y));
-    EXPECT_GT(px[0], 0x80) << "the amber curve at its middle (" << mid.x << ", " << mid.y << ")";
+// Vertices are relative to an origin near the document (CanvasPainter::vertexOriginFor), so a
+// small curve ten million units out is drawn exactly as the same curve near (0, 0), and may be
+// zoomed into as far. (With vertices in absolute float32 it could be shown about 50 px wide.)
+TEST_F(CanvasTest, ACurveFarFromTheOriginIsDrawnLikeTheSameCurveNearIt) {
+    d.editor().viewOptions().grid = false;  // grid lines and axes fall elsewhere on the document
+    const std::vector<Vec2> shape = {{0, 0}, {300, 600}, {700, -600}, {1000, 0}};
+    auto load = [&](Vec2 offset) {
+        core::CurveSpec s;
+        s.type = core::CurveType::Bezier;
+        for (Vec2 p : shape) s.points.push_back(p + offset);
+        model::Document doc;
+        doc.curves.push_back({"far", s, ""});
+        d.load(doc);
+        d.moveTo(kAway);
+        d.frames(2);
+        return cropped(d.capture(), d.editor().canvasRect());
+    };
+    const render::Image far = load({1e7, 3e6});
+    const Vec2 origin = d.editor().painter().origin();
+    EXPECT_EQ(origin, ui::CanvasPainter::vertexOriginFor(d.model().entry(0).spec.points));
+    EXPECT_LT(glm::length(origin - Vec2(1e7 + 500, 3e6)), 4096.0) << "the origin is near the curve";
+    EXPECT_GT(d.editor().statusInfo().chords, 0u);
+    const double farZoom = d.editor().camera().zoom, farLimit = d.editor().camera().maxZoom;
+    // The zoom limit is now that of double precision at 1e7 (the proofs need a tolerance of
+    // 1e-9 of the coordinates), 84 times deeper than float32 about (0, 0) allowed.
+    EXPECT_NEAR(farLimit, std::exp2(-2.5) / core::TessellatedCurve::toleranceFloor(3000.0, 1e7 + 1000), 1e-9 * farLimit);
+    EXPECT_GT(farLimit, 50.0 * std::ldexp(1.0, 20) / (1e7 + 1000));
+    {
+        SCOPED_TRACE("zoomed all the way in");
+        d.click(rounded(d.editor().camera().worldToScreen(Vec2(1e7, 3e6))));  // selects the curve
+        zoomAllTheWayInAt(d.model().curve(0).point(0.37), 8.0);
+        d.editor().zoomToFit();
+    }
+
+    // The same curve shifted so that its vertices are the same floats, about an origin of 0.
+    const render::Image near = load(Vec2(1e7, 3e6) - origin);
+    EXPECT_EQ(d.editor().painter().origin(), Vec2(0.0));
+    EXPECT_NEAR(d.editor().camera().zoom, farZoom, 1e-9 * farZoom);
+    EXPECT_GT(d.editor().camera().maxZoom, farLimit) << "near (0, 0) float32 alone limits it";
+    // Within one level: the flattening itself runs in double at the far coordinates, whose
+    // last bits round differently (seen: 4 pixels 1 level apart).
+    const testing::ImageDifference diff = testing::compareImages(near, far, 1);
+    EXPECT_EQ(diff.pixelsOver, 0) << "largest delta " << diff.largestDelta;
+    int amber = 0;
+    for (std::size_t i = 0; i < far.rgba.size(); i += 4) amber += far.rgba[i] > 0xc0 && far.rgba[i + 2] < 0x80 ? 1 : 0;
+    EXPECT_GT(amber, 500) << "the curve is there, not just background";
+}
+
+// The origin rule: (0, 0) for documents near it, a point near the document otherwise.
+TEST(VertexOrigin, IsZeroNearTheOriginAndNearTheDocumentElsewhere) {
+    using ui::CanvasPainter;
+    EXPECT_EQ(CanvasPainter::vertexOriginFor({}), Vec2(0.0));
+    const std::vector<Vec2> example = {{0, 0}, {900, 0}, {450, 600}};
+    EXPECT_EQ(CanvasPainter::vertexOriginFor(example), Vec2(0.0));
+    const std::vector<Vec2> offCentre = {{-1500, 1000}, {-500, 1500}};
+    EXPECT_EQ(CanvasPainter::vertexOriginFor(offCentre), Vec2(0.0)) << "centre within half a cell (4096) of 0";
+    const std::vector<Vec2> beside = {{-3000, 2000}, {-2000, 2500}};
+    EXPECT_EQ(CanvasPainter::vertexOriginFor(beside), Vec2(-4096, 4096));
+    const std::vector<Vec2> tiny = {{5e8, -5e8}, {5e8 + 0.5, -5e8 + 0.25}};
+    const Vec2 o = CanvasPainter::vertexOriginFor(tiny);
+    EXPECT_LE(std::abs(o.x - 5e8), 2.0);
+    EXPECT_LE(std::abs(o.y + 5e8), 2.0);
 }
 
 // Zoomed in close, a point of another curve goes far out (an edit, a paste): that curve now
