@@ -313,7 +313,8 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     const render::Palette& pal = render::kDarkPalette;
     // The lines b = 0 and b = 1, and the knots as vertical lines (not when there are many: they
     // would fill the plot) with a mark sized by multiplicity below the plot. Marks and lines do
-    // not overlap, so all lines go first and then the marks, a run of equal marks a call.
+    // not overlap, so all lines go first, in one draw (a break between them), and then the
+    // marks, a run of equal marks a draw.
     for (double b : {0.0, 1.0}) {
         const render::Vertex line[] = {vertex(X(dom.t0), Y(b)), vertex(X(dom.t1), Y(b))};
         r.drawLine(line, {pal.gridMajor, 1.0f});
@@ -321,11 +322,14 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     const auto marks = knotMarks(curve);
     std::vector<render::Vertex> knotLines, knotDots;
     for (const auto& [k, mult] : marks) {
-        if (!many) knotLines.insert(knotLines.end(), {vertex(X(k), Y(m_yMin)), vertex(X(k), Y(m_yMax))});
+        if (!many) {
+            if (!knotLines.empty()) knotLines.push_back(render::breakAfter(knotLines.back()));
+            knotLines.insert(knotLines.end(), {vertex(X(k), Y(m_yMin)), vertex(X(k), Y(m_yMax))});
+        }
         knotDots.push_back(vertex(X(k), kMarginBottom * 0.5));
     }
     m_gpu->knotLines.assign(knotLines);
-    for (std::size_t k = 0; k < knotLines.size(); k += 2) r.drawLine(m_gpu->knotLines, {k, 2}, {pal.gridMinor, 1.0f});
+    r.drawLine(m_gpu->knotLines, {0, knotLines.size()}, {pal.gridMinor, 1.0f});
     m_gpu->knotDots.assign(knotDots);
     for (std::size_t first = 0, k = 1; k <= marks.size(); ++k) {
         if (k < marks.size() && marks[k].second == marks[first].second) continue;
@@ -356,8 +360,9 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     // The marker: a vertical line at t and a dot on every graph at b_i(t).
     const render::Vertex marker[] = {vertex(X(m_t), Y(m_yMin)), vertex(X(m_t), Y(m_yMax))};
     r.drawLine(marker, {render::withAlpha(pal.pointFill, 0.7f), 1.5f});
-    // (With many functions, only the dots of those that are not 0 at t: the rest would pile up
-    // at one spot of the b = 0 line.)
+    // With many functions, only those that are not 0 at t get a dot (at most degree + 1): the
+    // rest would pile up at one spot of the b = 0 line. A draw per dot, as a tint would colour
+    // the dark outline too.
     const std::vector<double> values = curve.basis(m_t);
     std::vector<render::Vertex> dots;
     std::vector<std::size_t> dotOf;
