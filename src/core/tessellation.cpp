@@ -20,7 +20,6 @@ namespace {
 // Slack slots a block gets when it is (re)sized: a drag's count changes then rarely shift.
 std::uint32_t slack(std::size_t count) { return static_cast<std::uint32_t>(std::max<std::size_t>(4, count / 4)); }
 
-// Largest float32 rounding of any point in the hull of the segment's controls (both axes).
 // How far float32 can move a vertex whose coordinates are at most m from the origin.
 double floatRounding(double m) { return std::sqrt(2.0) * std::ldexp(m, -24); }
 

@@ -59,8 +59,8 @@ struct VertexRange {
 class TessellatedCurve {
 public:
     /// Flattens every segment of `curve` to `tolerance` (document units, > 0; see the header
-    /// comment for the float32 budget), vertices relative to `origin` (finite). Errors: a bad
-    /// tolerance, as flatten() reports it.
+    /// comment for the float32 budget), vertices relative to `origin`. Errors: a bad tolerance,
+    /// as flatten() reports it, or an origin that is not finite.
     static Result<TessellatedCurve> make(Curve curve, double tolerance, Vec2 origin = Vec2(0.0),
                                          FlattenOptions options = {});
     /// The smallest tolerance make() accepts for `curve` about `origin`: twice the float32

@@ -110,8 +110,9 @@ render::Rgba basisColour(std::size_t control, std::size_t points) {
 struct BasisPanel::Gpu {
     render::Renderer renderer;
     std::optional<render::TextureTarget> target;
-    // Every graph's vertices back to back, uploaded once a frame and drawn a range per graph,
-    // and the knots and dots likewise: one upload each, not one per graph, line or dot.
+    // Every graph's vertices back to back (a break between two graphs) and their colours,
+    // uploaded once a frame and drawn in one draw per line width; the knot lines, knot marks
+    // and dots likewise uploaded once each, not once per line or dot.
     render::VertexBuffer graphs, dots, knotLines, knotDots;
     render::ColourBuffer graphTints;
 };
