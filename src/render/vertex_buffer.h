@@ -41,6 +41,18 @@ inline Rgba8 toRgba8(const Rgba& c) {
 /// (core's VertexRange, so TessellatedCurve::segmentRange and lastChange pass straight in).
 using Range = core::VertexRange;
 
+/// Calls draw(Range) for each maximal run of elements [0, count) that can share one draw call:
+/// element k joins the run starting at `first` while same(first, k). In order, so the picture is
+/// that of one draw per element.
+template <class Same, class Draw>
+void forEachRun(std::size_t count, Same same, Draw draw) {
+    for (std::size_t first = 0, k = 1; k <= count; ++k) {
+        if (k < count && same(first, k)) continue;
+        draw(Range{first, k - first});
+        first = k;
+    }
+}
+
 /// Byte counts for checking that edits stay incremental (cumulative since creation).
 struct UploadStats {
     std::size_t bytesUploaded = 0;  ///< through glBufferData and glBufferSubData

@@ -332,12 +332,11 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     m_gpu->knotLines.assign(knotLines);
     r.drawLine(m_gpu->knotLines, {0, knotLines.size()}, {pal.gridMinor, 1.0f});
     m_gpu->knotDots.assign(knotDots);
-    for (std::size_t first = 0, k = 1; k <= marks.size(); ++k) {
-        if (k < marks.size() && marks[k].second == marks[first].second) continue;
-        const float size = 5.0f + 2.0f * static_cast<float>(marks[first].second - 1);
-        r.drawPoints(m_gpu->knotDots, {first, k - first}, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
-        first = k;
-    }
+    render::forEachRun(marks.size(), [&](std::size_t a, std::size_t b) { return marks[a].second == marks[b].second; },
+                       [&](render::Range run) {
+                           const float size = 5.0f + 2.0f * static_cast<float>(marks[run.first].second - 1);
+                           r.drawPoints(m_gpu->knotDots, run, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
+                       });
     // The graphs: the highlighted ones last and wider, so they stay on top. Each width is one
     // draw: the graphs back to back with a break between them, coloured by per-vertex tints.
     const std::size_t n = curve.points().size();

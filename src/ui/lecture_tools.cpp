@@ -606,12 +606,12 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         m_rings->points.assign(rings);
         m_rings->colours.assign(colours);
         const render::Rgba white{1, 1, 1, 1};
-        for (std::size_t first = 0, k = 1; k <= rings.size(); ++k) {
-            if (k < rings.size() && diameters[k] == diameters[first]) continue;
-            r.drawPoints(m_rings->points, {first, k - first}, {render::withAlpha(white, 0.0f), white, diameters[first], 2.5f},
-                         &m_rings->colours);
-            first = k;
-        }
+        render::forEachRun(rings.size(), [&](std::size_t a, std::size_t b) { return diameters[a] == diameters[b]; },
+                           [&](render::Range run) {
+                               r.drawPoints(m_rings->points, run,
+                                            {render::withAlpha(white, 0.0f), white, diameters[run.first], 2.5f},
+                                            &m_rings->colours);
+                           });
     }
     if (basisPanel) {
         const render::Vertex marker[] = {vertex(curve->point(parameter()), o)};
