@@ -19,6 +19,12 @@ namespace curvedit::render {
 /// in document units and the curve parameter t, 12 bytes, tightly packed.
 using Vertex = core::TessVertex;
 
+/// The vertex of document point p stored relative to `origin` (View::vertexOrigin), t = 0: the
+/// difference is taken in double, so only the small offset is rounded to float.
+inline Vertex vertexAbout(core::Vec2 p, core::Vec2 origin) {
+    return {static_cast<float>(p.x - origin.x), static_cast<float>(p.y - origin.y), 0.0f};
+}
+
 /// A vertex that ends one polyline of a line draw and starts the next (LinePass): t = +inf, its
 /// position that of `last` (the vertex before it) so that bounds stay finite.
 inline Vertex breakAfter(const Vertex& last) { return {last.x, last.y, std::numeric_limits<float>::infinity()}; }

@@ -46,9 +46,7 @@ core::Vec2 CanvasPainter::vertexOriginFor(std::span<const core::Vec2> points) {
     return {cell * std::round(centre.x / cell), cell * std::round(centre.y / cell)};
 }
 
-Vertex CanvasPainter::vertexOf(core::Vec2 p) const {
-    return {static_cast<float>(p.x - m_origin.x), static_cast<float>(p.y - m_origin.y), 0.0f};
-}
+Vertex CanvasPainter::vertexOf(core::Vec2 p) const { return render::vertexAbout(p, m_origin); }
 
 void CanvasPainter::chooseOrigin() {
     std::vector<core::Vec2> points;

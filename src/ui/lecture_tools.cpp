@@ -34,14 +34,10 @@ namespace curvedit::ui {
 namespace {
 
 // Canvas vertices are relative to the view's vertex origin (render::View::vertexOrigin).
-render::Vertex vertex(core::Vec2 p, core::Vec2 origin) {
-    return {static_cast<float>(p.x - origin.x), static_cast<float>(p.y - origin.y), 0.0f};
-}
-
 std::vector<render::Vertex> vertices(const std::vector<core::Vec2>& points, core::Vec2 origin) {
     std::vector<render::Vertex> v;
     v.reserve(points.size());
-    for (const core::Vec2& p : points) v.push_back(vertex(p, origin));
+    for (const core::Vec2& p : points) v.push_back(render::vertexAbout(p, origin));
     return v;
 }
 
@@ -491,9 +487,9 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             std::vector<render::Vertex> tips;
             for (const core::CombTooth& tooth : teeth) {
                 const core::Vec2 tip = tooth.base + (tooth.tip - tooth.base) * scale;
-                const render::Vertex line[] = {vertex(tooth.base, o), vertex(tip, o)};
+                const render::Vertex line[] = {render::vertexAbout(tooth.base, o), render::vertexAbout(tip, o)};
                 r.drawLine(line, {render::rgb(0x56b6c2, 0.55f), 1.0f});
-                tips.push_back(vertex(tip, o));
+                tips.push_back(render::vertexAbout(tip, o));
             }
             r.drawLine(tips, {render::rgb(0x56b6c2, 0.9f), 1.5f});
         }
@@ -505,7 +501,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         for (const core::Vec2& p : box) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
         const core::HullContainment inHull = core::checkCurveInHull(*curve, 1e-9 * extent);
         if (inHull.firstExitT) {
-            const render::Vertex mark[] = {vertex(curve->point(*inHull.firstExitT), o)};
+            const render::Vertex mark[] = {render::vertexAbout(curve->point(*inHull.firstExitT), o)};
             const render::Rgba red = render::rgb(kHullExitColour);
             r.drawPoints(mark, {render::withAlpha(red, 0.0f), red, 22.0f, 3.0f});
         }
@@ -597,7 +593,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             const double w = weighted ? weightPreview->second : curve->spec().weights[ref.index];
             diameter *= static_cast<float>(std::clamp(std::sqrt(w), 0.6, 3.0));
         }
-        rings.push_back(vertex(at, o));
+        rings.push_back(render::vertexAbout(at, o));
         colours.push_back(render::toRgba8(basisColour(i, n)));
         diameters.push_back(diameter);
     }
@@ -614,7 +610,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
                            });
     }
     if (basisPanel) {
-        const render::Vertex marker[] = {vertex(curve->point(parameter()), o)};
+        const render::Vertex marker[] = {render::vertexAbout(curve->point(parameter()), o)};
         r.drawPoints(marker, {pal.pointHovered, pal.pointOutline, 11.0f, 2.0f});
     }
 }
