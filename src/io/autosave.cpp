@@ -3,6 +3,7 @@
 
 #include "io/file_io.h"
 #include "io/json_format.h"
+#include "io/json_members.h"
 
 #include <nlohmann/json.hpp>
 
@@ -77,14 +78,12 @@ fs::path untitledRecoveryPath() {
 
 core::Status writeRecovery(const model::Document& doc, const std::optional<fs::path>& document, const fs::path& recoveryPath) {
     model::Document copy = doc;
-    json extra = json::object();
-    if (!copy.extraJson.empty()) {
-        extra = json::parse(copy.extraJson, nullptr, false);
-        if (!extra.is_object()) return core::makeError("cannot write recovery file " + recoveryPath.string() + ": the document's extra JSON is not an object");
-    }
+    if (!copy.extraJson.empty() && !json::parse(copy.extraJson, nullptr, false).is_object())
+        return core::makeError("cannot write recovery file " + recoveryPath.string() + ": the document's extra JSON is not an object");
     const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-    extra[kMetaKey] = {{"document", document ? json(absoluteOf(*document).string()) : json(nullptr)}, {"savedAt", seconds}};
-    copy.extraJson = extra.dump(-1, ' ', false, json::error_handler_t::replace);
+    const json meta = {{"document", document ? json(absoluteOf(*document).string()) : json(nullptr)}, {"savedAt", seconds}};
+    // The document's own unknown keys go through as written, beside the meta key.
+    copy.extraJson = withMember(copy.extraJson, kMetaKey, meta.dump(-1, ' ', false, json::error_handler_t::replace));
     if (auto folder = ensurePrivateFolderFor(recoveryPath); !folder)
         return core::makeError("cannot write recovery file " + recoveryPath.string() + ": " + folder.error().message);
     return saveDocument(copy, recoveryPath);
@@ -104,8 +103,7 @@ core::Result<model::Document> readRecovery(const fs::path& recoveryPath, Recover
         const auto savedAt = meta->find("savedAt");
         info->savedAt = savedAt != meta->end() && savedAt->is_number_integer() ? savedAt->get<std::int64_t>() : 0;
     }
-    extra.erase(kMetaKey);
-    doc->extraJson = extra.empty() ? std::string() : extra.dump();
+    doc->extraJson = withoutMember(doc->extraJson, kMetaKey);
     return doc;
 }
 

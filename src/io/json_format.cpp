@@ -6,6 +6,7 @@
 #include "core/curve.h"
 #include "core/number_format.h"
 #include "io/file_io.h"
+#include "io/json_members.h"
 
 #include <nlohmann/json.hpp>
 
@@ -318,7 +319,8 @@ class Reader {
 public:
     Reader(const std::string& source, const LoadLimits& limits) : m_source(source), m_limits(limits) {}
 
-    model::Document document(const json& root) {
+    /// root: the parsed text; text: the same as written, where unknown keys are taken from.
+    model::Document document(const json& root, std::string_view text) {
         if (!root.is_object())
             fail("", "the top level is " + describe(root) + "; expected an object {\"format\": \"curvedit\", ...}");
         const auto format = root.find("format");
@@ -342,10 +344,16 @@ public:
         if (curves == root.end()) fail("curves", "missing; expected an array of curves (it may be empty)");
         if (!curves->is_array()) fail("curves", describe(*curves) + "; expected an array of curves");
 
+        const std::vector<JsonMember> members = objectMembers(text);
+        const auto curvesText = std::find_if(members.begin(), members.end(), [](const JsonMember& m) { return m.key == "curves"; });
+        const std::vector<std::string_view> curveTexts =
+            curvesText == members.end() ? std::vector<std::string_view>{} : arrayElements(curvesText->valueText);
+        // Cannot happen for text nlohmann parsed; a wrong index would read outside the text.
+        if (curveTexts.size() != curves->size()) fail("curves", "the text and its parse disagree on the number of curves");
         model::Document doc;
         for (std::size_t i = 0; i < curves->size(); ++i)
-            doc.curves.push_back(curve((*curves)[i], "curves[" + std::to_string(i) + "]", doc));
-        doc.extraJson = extraKeys(root, kTopLevelKeys);
+            doc.curves.push_back(curve((*curves)[i], curveTexts[i], "curves[" + std::to_string(i) + "]", doc));
+        doc.extraJson = extraKeys(members, kTopLevelKeys);
         return doc;
     }
 
@@ -354,11 +362,10 @@ private:
         throw Failure{m_source + ": " + (path.empty() ? "" : path + ": ") + what};
     }
 
-    static std::string extraKeys(const json& object, const std::vector<std::string_view>& known) {
-        json extra = json::object();
-        for (auto it = object.begin(); it != object.end(); ++it)
-            if (!isKnown(known, it.key())) extra[it.key()] = it.value();
-        return extra.empty() ? std::string() : extra.dump();
+    // The unknown members as written (compacted), in the file's order; "" for none.
+    static std::string extraKeys(std::vector<JsonMember> members, const std::vector<std::string_view>& known) {
+        std::erase_if(members, [&](const JsonMember& m) { return isKnown(known, m.key); });
+        return members.empty() ? std::string() : objectText(members);
     }
 
     double number(const json& v, const std::string& path) const {
@@ -429,7 +436,7 @@ private:
         return out;
     }
 
-    model::CurveEntry curve(const json& c, const std::string& path, const model::Document& sofar) {
+    model::CurveEntry curve(const json& c, std::string_view text, const std::string& path, const model::Document& sofar) {
         if (!c.is_object()) fail(path, describe(c) + "; expected a curve object {\"type\": ..., \"points\": [...]}");
         const auto typeIt = c.find("type");
         if (typeIt == c.end()) fail(path, "missing \"type\"; expected " + keywords(kTypeNames));
@@ -502,7 +509,7 @@ private:
             throw Failure{m_source + ": " + path + (named ? "." : ": ") + m};
         }
         entry.spec = std::move(spec);
-        entry.extraJson = extraKeys(c, knownKeys(entry.spec.type));
+        entry.extraJson = extraKeys(objectMembers(text), knownKeys(entry.spec.type));
         return entry;
     }
 
@@ -618,8 +625,9 @@ private:
         m_out += "\n    }";
     }
 
-    /// The unknown keys kept from loading, after the known ones; a key that is known now (say,
-    /// "weights" kept from a B-spline that has become a NURBS) yields to the real value.
+    /// The unknown keys kept from loading, after the known ones, each as it was written; a key
+    /// that is known now (say, "weights" kept from a B-spline that has become a NURBS) yields
+    /// to the real value.
     void extras(const std::string& text, const std::vector<std::string_view>& known, const char* indent,
                 const std::string& path) {
         if (text.empty()) return;
@@ -630,11 +638,14 @@ private:
             throw Failure{path + ": not valid JSON (" + std::string(e.what()) + ")"};
         }
         if (!extra.is_object()) throw Failure{path + ": " + describe(extra) + "; expected a JSON object"};
-        for (auto it = extra.begin(); it != extra.end(); ++it) {
-            if (isKnown(known, it.key())) continue;
+        std::set<std::string> seen;  // the parser above keeps the last of two; the file would not load
+        for (const JsonMember& m : objectMembers(text)) {
+            if (!seen.insert(m.key).second) throw Failure{path + ": the key " + quoted(m.key) + " appears twice"};
+            if (isKnown(known, m.key)) continue;
             m_out += ",\n";
             m_out += indent;
-            m_out += quoted(it.key()) + ": " + it.value().dump(-1, ' ', false, json::error_handler_t::replace);
+            m_out.append(m.keyText);
+            m_out += ": " + compactJson(m.valueText);
         }
     }
 
@@ -654,7 +665,9 @@ core::Result<model::Document> parseDocument(std::string_view text, const std::st
     try {
         const json root = json::parse(text);
         Reader reader(sourceName, limits);
-        return reader.document(root);
+        // nlohmann skips a byte order mark; the raw text the unknown keys come from must too.
+        const std::string_view bom = "\xEF\xBB\xBF";
+        return reader.document(root, text.starts_with(bom) ? text.substr(bom.size()) : text);
     } catch (const Failure& f) {
         return core::makeError(f.message);
     } catch (const std::exception& e) {

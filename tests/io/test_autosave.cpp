@@ -25,7 +25,8 @@ model::Document sample(double shift) {
     s.type = core::CurveType::Polyline;
     s.points = {{shift, 0}, {100, 200}, {300, 100}};
     d.curves.push_back({"line", s, R"({"color":"red"})"});
-    d.extraJson = R"({"view":{"zoom":2}})";
+    // Written as the user wrote it: a recovery must not turn 2.50 into 2.5 or reorder keys.
+    d.extraJson = R"({"view":{"zoom":2.50,"id":12345678901234567890123},"a":1})";
     return d;
 }
 

@@ -141,6 +141,40 @@ TEST(JsonFormat, UnknownKeysSurviveLoadAndSave) {
     EXPECT_EQ(serializeDocument(again.value()).value(), saved.value());
 }
 
+TEST(JsonFormat, UnknownKeysKeepTheirNumbersDigitForDigitAndTheirOrder) {
+    // A double would turn 1.10 into 1.1, 1e2 into 100 and the 23-digit id into 1.2345678901234568e+22.
+    const std::string text = R"({"format": "curvedit", "version": 1, "zz": {"scale": 1.10, "id": 12345678901234567890123},
+        "aa": [1e2, -0, 0.30000000000000000001, "caf\u00e9"],
+        "curves": [{"name": "a", "type": "polyline", "points": [[0,0],[1,1]], "z": 2.50, "b": 7E-1}]})";
+    auto loaded = parseDocument(text, "doc.json");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->extraJson, R"({"zz":{"scale":1.10,"id":12345678901234567890123},"aa":[1e2,-0,0.30000000000000000001,"caf\u00e9"]})");
+    EXPECT_EQ(loaded->curves[0].extraJson, R"({"z":2.50,"b":7E-1})");
+    auto saved = serializeDocument(loaded.value());
+    ASSERT_TRUE(saved.ok()) << saved.error().message;
+    EXPECT_CONTAINS(saved.value(), "\n  \"zz\": {\"scale\":1.10,\"id\":12345678901234567890123},\n  \"aa\": [1e2,-0,");
+    EXPECT_CONTAINS(saved.value(), "\n      \"z\": 2.50,\n      \"b\": 7E-1\n    }");
+    auto again = parseDocument(saved.value(), "doc.json");
+    ASSERT_TRUE(again.ok()) << again.error().message;
+    EXPECT_TRUE(again.value() == loaded.value());
+    EXPECT_EQ(serializeDocument(again.value()).value(), saved.value());
+}
+
+TEST(JsonFormat, AByteOrderMarkIsSkippedAndTheUnknownKeysStillFound) {
+    auto loaded = parseDocument("\xEF\xBB\xBF" + withCurve(R"({"type": "polyline", "points": [[0,0],[1,1]], "z": 1.50})"), "doc.json");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->curves[0].extraJson, R"({"z":1.50})");
+}
+
+TEST(JsonFormatSave, RefusesExtraJsonWithAKeyTwice) {
+    // nlohmann would read it (keeping the last); the file we wrote would then not load.
+    model::Document d;
+    d.extraJson = R"({"a":1,"a":2})";
+    auto r = serializeDocument(d);
+    ASSERT_FALSE(r.ok());
+    EXPECT_CONTAINS(r.error().message, "extraJson: the key \"a\" appears twice");
+}
+
 TEST(JsonFormat, AKeyKeptAsUnknownYieldsWhenItBecomesKnown) {
     // A polyline kept "weights" verbatim; turned into a NURBS it has real weights: one key only.
     auto loaded = parseDocument(withCurve(R"({"name": "a", "type": "polyline", "points": [[0,0],[1,1],[2,0]], "weights": [9, 9]})"), "d");
