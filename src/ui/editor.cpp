@@ -264,7 +264,9 @@ MenuState Editor::menuState() const {
     if (s.hasCurve) s.curve = m_model.entry(*curve).spec;
     s.controlPolygon = m_view.controlPolygon;
     s.hull = m_view.hull;
-    s.basisPanel = m_view.basisPanel;
+    s.basisPanel = m_view.showsBasisPanel();
+    s.inspector = m_view.showsInspector();
+    s.panelsHidden = m_view.panelsHidden;
     s.tessellation = m_view.tessellation;
     s.grid = m_view.grid;
     s.patchView = m_showPatchView;
@@ -333,7 +335,16 @@ void Editor::perform(const MenuChoice& choice) {
             break;
         case Action::ToggleControlPolygon: m_view.controlPolygon = !m_view.controlPolygon; break;
         case Action::ToggleHull: m_view.hull = !m_view.hull; break;
-        case Action::ToggleBasisPanel: m_view.basisPanel = !m_view.basisPanel; break;
+        // A panel asked for while Tab has them put away comes back with the other as it was.
+        case Action::ToggleBasisPanel:
+            m_view.basisPanel = m_view.panelsHidden || !m_view.basisPanel;
+            m_view.panelsHidden = false;
+            break;
+        case Action::ToggleInspector:
+            m_view.inspector = m_view.panelsHidden || !m_view.inspector;
+            m_view.panelsHidden = false;
+            break;
+        case Action::TogglePanels: m_view.panelsHidden = !m_view.panelsHidden; break;
         case Action::ToggleTessellation: m_view.tessellation = !m_view.tessellation; break;
         case Action::ToggleGrid: m_view.grid = !m_view.grid; break;
         case Action::TogglePatchView: m_showPatchView = !m_showPatchView; break;
@@ -356,6 +367,9 @@ void Editor::handleShortcuts() {
         if (pressed('Q')) perform({Action::Quit});
     } else if (!io.KeyAlt) {
         if (pressed(key::F)) perform({Action::ZoomToFit});
+        if (pressed(key::B)) perform({Action::ToggleBasisPanel});
+        if (pressed(key::I)) perform({Action::ToggleInspector});
+        if (pressed(key::Tab)) perform({Action::TogglePanels});
     }
 }
 
@@ -573,7 +587,7 @@ void Editor::buildUi() {
         if (ImGui::IsKeyPressed(key::Escape, false)) ImGui::ClosePopupsExceptModals();
         MenuBarResult bar = drawMenuBar(menuState(), m_locator);
         layoutAndPanels(bar.height);
-        m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.basisPanel, m_basisPanelHeight,
+        m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.showsBasisPanel(), m_basisPanelHeight,
                           m_locator);
         showLectureReport();
         if (m_showPatchView) m_patchView.draw(&m_showPatchView);
@@ -651,7 +665,7 @@ void Editor::drawRecoveryOffer() {
 void Editor::layoutAndPanels(float menuHeight) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float unit = ImGui::GetFontSize() / 13.0f;  // 1 at the default scale
-    const float panelWidth = std::min(320.0f * unit, vp->Size.x * 0.4f);
+    const float panelWidth = m_view.showsInspector() ? std::min(320.0f * unit, vp->Size.x * 0.4f) : 0.0f;
 
     StatusInfo info;
     const ImVec2 mouse = ImGui::GetIO().MousePos;
@@ -684,8 +698,9 @@ void Editor::layoutAndPanels(float menuHeight) {
     const float bottom = vp->Pos.y + vp->Size.y - statusHeight;
     const float right = vp->Pos.x + vp->Size.x;
     m_canvasRect = {{vp->Pos.x, top}, {right - panelWidth, bottom}};
-    m_basisPanelHeight = m_view.basisPanel ? LectureTools::panelHeight(bottom - top) : 0.0f;
+    m_basisPanelHeight = m_view.showsBasisPanel() ? LectureTools::panelHeight(bottom - top) : 0.0f;
     m_canvasRect.max.y -= m_basisPanelHeight;  // the panel lies below
+    if (!m_view.showsInspector()) return;
 
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
@@ -836,7 +851,7 @@ void Editor::renderCanvas(const FrameTarget& target) {
     options.hovered = m_canvas.hovered();
     options.hoveredCurve = m_canvas.hoveredCurve();
     m_painter->paint(*m_renderer, options);
-    m_lecture->paintCanvas(*m_renderer, m_camera, m_view.basisPanel && !m_view.canvasOnly,
+    m_lecture->paintCanvas(*m_renderer, m_camera, m_view.showsBasisPanel(),
                            m_canvas.dragging() ? m_canvas.hovered() : std::nullopt);
     m_renderer->endFrame();
 }

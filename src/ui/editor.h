@@ -35,9 +35,15 @@ struct ViewOptions {
     bool controlPolygon = true;
     bool hull = false;
     bool basisPanel = true;
+    bool inspector = true;
+    /// Tab: both panels out of the way for the canvas, each keeping its own setting for Tab again.
+    bool panelsHidden = false;
     bool tessellation = false;
     bool grid = true;
     bool canvasOnly = false;  ///< no menus or panels: the canvas fills the frame
+
+    bool showsBasisPanel() const { return basisPanel && !panelsHidden && !canvasOnly; }
+    bool showsInspector() const { return inspector && !panelsHidden && !canvasOnly; }
 };
 
 /// A rectangle in ImGui units (logical pixels, y down).

@@ -128,7 +128,9 @@ void viewMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice
     MenuScope m(locator, "View");
     if (m.item("Control Polygon", nullptr, s.controlPolygon)) choice = {Action::ToggleControlPolygon};
     if (m.item("Convex Hull", nullptr, s.hull)) choice = {Action::ToggleHull};
-    if (m.item("Basis Functions", nullptr, s.basisPanel)) choice = {Action::ToggleBasisPanel};
+    if (m.item("Basis Functions", "B", s.basisPanel)) choice = {Action::ToggleBasisPanel};
+    if (m.item("Inspector", "I", s.inspector)) choice = {Action::ToggleInspector};
+    if (m.item("Hide Panels", "Tab", s.panelsHidden)) choice = {Action::TogglePanels};
     if (m.item("Tessellation Vertices", nullptr, s.tessellation)) choice = {Action::ToggleTessellation};
     if (m.item("Grid", nullptr, s.grid)) choice = {Action::ToggleGrid};
     if (m.item("B-spline Patch (3D)", nullptr, s.patchView)) choice = {Action::TogglePatchView};

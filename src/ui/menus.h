@@ -14,8 +14,8 @@ enum class Action {
     New, Open, OpenRecent, Save, SaveAs, ImportSvg, ExportSvg, ExportPng, Quit,
     Undo, Redo, Delete, SelectAll,
     SetType, SetDegree, SetKnots, ToggleClosed, SetEndTangents,
-    ToggleControlPolygon, ToggleHull, ToggleBasisPanel, ToggleTessellation, ToggleGrid, ZoomToFit,
-    TogglePatchView,
+    ToggleControlPolygon, ToggleHull, ToggleBasisPanel, ToggleInspector, TogglePanels, ToggleTessellation,
+    ToggleGrid, ZoomToFit, TogglePatchView,
 };
 
 /// A chosen action and its argument (the type, degree, knot kind, end tangents or recent index).
@@ -34,7 +34,9 @@ struct MenuState {
     core::CurveSpec curve;      ///< the selected curve's spec (valid when hasCurve)
     bool controlPolygon = true;
     bool hull = false;
-    bool basisPanel = true;
+    bool basisPanel = true;     ///< shown (not only switched on)
+    bool inspector = true;      ///< shown
+    bool panelsHidden = false;  ///< Tab has put both panels away
     bool tessellation = false;
     bool grid = true;
     bool patchView = false;  ///< the 3D B-spline patch window

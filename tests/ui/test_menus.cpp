@@ -81,7 +81,7 @@ TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
         "Spline/Polyline", "Spline/Hermite", "Spline/B\xC3\xA9zier", "Spline/Catmull-Rom",
         "Spline/B-spline", "Spline/NURBS", "Spline/Degree", "Spline/Knots", "Spline/Closed",
         "Spline/End Tangents",
-        "View/Control Polygon", "View/Convex Hull", "View/Basis Functions",
+        "View/Control Polygon", "View/Convex Hull", "View/Basis Functions", "View/Inspector", "View/Hide Panels",
         "View/Tessellation Vertices", "View/Grid", "View/Zoom to Fit",
     };
     for (const char* menu : {"File", "Edit", "Spline", "View"}) {

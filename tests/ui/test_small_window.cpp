@@ -2,6 +2,7 @@
 // size, and zoom to fit does not spend a small canvas on margins.
 #include "io/json_format.h"
 #include "ui/basis_panel.h"
+#include "ui/keys.h"
 #include "ui/lecture_tools.h"
 #include "ui/support_driver.h"
 
@@ -86,6 +87,45 @@ TEST(SmallWindow, At420x300ThePanelKeepsItsSmallestPlotAndTheCurveFillsMoreThanH
         bottom = std::max(bottom, static_cast<float>(p.y));
     }
     EXPECT_GT(bottom - top, 0.5f * (canvas.max.y - canvas.min.y));
+}
+
+// Tab puts both panels away and the canvas takes the window from the menu bar to the status bar;
+// Tab again brings them back as they were. I and B each toggle one, and bring the other back too.
+TEST(SmallWindow, TabGivesTheCanvasTheWholeWindowAndIAndBToggleOnePanel) {
+    UiDriver d({420, 300, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    const ui::Rect withPanels = d.editor().canvasRect();
+    ASSERT_LT(withPanels.max.x, 300.0) << "the inspector takes the right";
+    auto hasPanels = [&](bool basis, bool inspector) {
+        EXPECT_EQ(d.editor().locator().find("Basis/plot").has_value(), basis);
+        EXPECT_EQ(d.editor().locator().find("Inspector/Name").has_value(), inspector);
+        EXPECT_EQ(d.editor().basisPanelHeight() > 0.0f, basis);
+        const ui::Rect c = d.editor().canvasRect();
+        EXPECT_EQ(c.max.x, inspector ? withPanels.max.x : 420.0);
+        EXPECT_EQ(c.min.y, withPanels.min.y) << "the menu bar stays";
+        EXPECT_EQ(column(d), withPanels.max.y - withPanels.min.y + ui::BasisPanel::kMinHeight);
+    };
+    hasPanels(true, true);
+    auto tap = [&](int key, bool basis, bool inspector) {
+        d.tap(key);
+        d.frames(2);
+        hasPanels(basis, inspector);
+    };
+    tap(ui::key::Tab, false, false);
+    EXPECT_TRUE(d.editor().viewOptions().panelsHidden);
+    tap(ui::key::Tab, true, true);
+    tap(ui::key::I, true, false);
+    tap(ui::key::B, false, false);
+    EXPECT_FALSE(d.editor().viewOptions().panelsHidden) << "each switched off, not put away";
+    tap(ui::key::I, false, true);
+
+    // Put away, then asked for one: it comes back and so does the other as it was (off here).
+    tap(ui::key::Tab, false, false);
+    ASSERT_TRUE(d.chooseMenu("View/Basis Functions"));
+    d.frames(2);
+    hasPanels(true, true);
+    EXPECT_FALSE(d.editor().viewOptions().panelsHidden);
 }
 
 }  // namespace
