@@ -16,6 +16,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -47,6 +48,23 @@ constexpr int kFramesAfterEvent = 3;
 bool g_refreshRequested = false;
 void requestRefresh(GLFWwindow*) { g_refreshRequested = true; }
 
+// The window's logical size: as asked, but never larger than the monitor's work area (a
+// 1280x800 window on a 1366x768 laptop would hide the status bar below the screen's edge).
+// GLFW_SCALE_TO_MONITOR multiplies the logical size by the content scale, hence the division.
+void fitToWorkArea(int& width, int& height) {
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (!monitor) return;
+    int x = 0, y = 0, w = 0, h = 0;
+    glfwGetMonitorWorkarea(monitor, &x, &y, &w, &h);
+    float sx = 1.0f, sy = 1.0f;
+    glfwGetMonitorContentScale(monitor, &sx, &sy);
+    if (w <= 0 || h <= 0 || !(sx > 0.0f) || !(sy > 0.0f)) return;
+    // A little room for the title bar and borders a window manager adds.
+    constexpr float kShare = 0.95f;
+    width = std::max(1, std::min(width, static_cast<int>(kShare * static_cast<float>(w) / sx)));
+    height = std::max(1, std::min(height, static_cast<int>(kShare * static_cast<float>(h) / sy)));
+}
+
 }  // namespace
 
 int runWindow(const WindowOptions& options) {
@@ -63,7 +81,9 @@ int runWindow(const WindowOptions& options) {
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SAMPLES, 4);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    GLFWwindow* window = glfwCreateWindow(options.width, options.height, "curvedit", nullptr, nullptr);
+    int width = options.width, height = options.height;
+    fitToWorkArea(width, height);
+    GLFWwindow* window = glfwCreateWindow(width, height, "curvedit", nullptr, nullptr);
     if (!window) {
         std::fprintf(stderr, "curvedit: cannot create a window with an OpenGL 3.3 core context\n");
         glfwTerminate();

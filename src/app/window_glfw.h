@@ -7,7 +7,9 @@
 namespace curvedit::app {
 
 struct WindowOptions {
-    int width = 1280;   ///< logical size (screen coordinates), scaled by the monitor's content scale
+    /// Logical size (screen coordinates), scaled by the monitor's content scale; made smaller
+    /// where the monitor's work area is (to 95% of it).
+    int width = 1280;
     int height = 800;
     std::optional<std::filesystem::path> file;  ///< document to open; none: the built-in sample
     bool vsync = true;

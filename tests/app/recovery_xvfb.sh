@@ -13,7 +13,8 @@
 # Usage: recovery_xvfb.sh CURVEDIT EXAMPLE.json OUTDIR     (exit 77: skipped, tools missing)
 set -u
 BIN=$1 EXAMPLE=$2 OUT=$3
-W=1280 H=800
+W=1280 H=800  # the window; the screen is larger, so that it opens at this size
+SW=1400 SH=900
 for tool in xvfb-run xdotool import; do
     command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install xvfb xdotool imagemagick)"; exit 77; }
 done
@@ -26,7 +27,7 @@ if [ "${RECOVERY_INSIDE:-}" != 1 ]; then
     rm -rf "$OUT/state" "$RECOVERY" "$OUT"/window_*.png "$OUT"/app*.log
     cp "$EXAMPLE" "$DOC"
     "$BIN" render "$DOC" -o "$OUT/render.png" --size ${W}x${H} --print-handles > "$OUT/handles_before.txt" || exit 1
-    RECOVERY_INSIDE=1 timeout 240 xvfb-run -a -s "-screen 0 ${W}x${H}x24" "$0" "$BIN" "$EXAMPLE" "$OUT"
+    RECOVERY_INSIDE=1 timeout 240 xvfb-run -a -s "-screen 0 ${SW}x${SH}x24" "$0" "$BIN" "$EXAMPLE" "$OUT"
     status=$?
     [ "$status" = 0 ] || { echo "FAIL: the session under Xvfb failed ($status)"; tail -n 5 "$OUT"/app*.log; exit 1; }
 
@@ -58,10 +59,7 @@ APP=""
 trap '[ -n "$APP" ] && kill -9 $APP 2> /dev/null' EXIT
 
 start() {  # start LOG: runs curvedit on DOC and waits for its window
-    "$BIN" "$DOC" > "$OUT/$1" 2>&1 &
-    APP=$!
-    WID=$(timeout 30 xdotool search --sync --onlyvisible --name 'curvedit' | head -1)
-    [ -n "$WID" ] || { echo "FAIL: no curvedit window appeared ($1)"; exit 1; }
+    start_curvedit "$OUT/$1" "$DOC"
     xdotool mousemove $((W - 1)) $((H - 1))  # the pointer on the status bar: nothing hovered
     sleep 1
 }

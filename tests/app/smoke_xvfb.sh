@@ -7,7 +7,8 @@
 # Usage: smoke_xvfb.sh CURVEDIT EXAMPLE.json OUTDIR      (exit 77: skipped, tools missing)
 set -u
 BIN=$1 EXAMPLE=$2 OUT=$3
-W=1280 H=800
+W=1280 H=800  # the window; the screen is larger, so that it opens at this size
+SW=1400 SH=900
 for tool in xvfb-run xdotool import compare; do
     command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install xvfb xdotool imagemagick)"; exit 77; }
 done
@@ -19,7 +20,7 @@ if [ "${1:-}" != "--inside" ] && [ "${SMOKE_INSIDE:-}" != 1 ]; then
     cp "$EXAMPLE" "$DOC"
     rm -f "$OUT"/.smoke.json.recovery "$OUT"/window_*.png
     "$BIN" render "$DOC" -o "$OUT/render.png" --size ${W}x${H} --print-handles > "$OUT/handles_before.txt" || exit 1
-    SMOKE_INSIDE=1 timeout 120 xvfb-run -a -s "-screen 0 ${W}x${H}x24" "$0" "$BIN" "$DOC" "$OUT"
+    SMOKE_INSIDE=1 timeout 120 xvfb-run -a -s "-screen 0 ${SW}x${SH}x24" "$0" "$BIN" "$DOC" "$OUT"
     status=$?
     [ "$status" = 0 ] || { echo "FAIL: the session under Xvfb failed ($status)"; cat "$OUT/app.log"; exit 1; }
 
@@ -54,11 +55,9 @@ fi
 # ---- inside Xvfb ---------------------------------------------------------------------------
 . "$(dirname "$0")/x_input.sh"
 DOC=$2
-"$BIN" "$DOC" > "$OUT/app.log" 2>&1 &
-APP=$!
-trap 'kill $APP 2> /dev/null' EXIT
-WID=$(timeout 30 xdotool search --sync --onlyvisible --name 'curvedit' | head -1)
-[ -n "$WID" ] || { echo "FAIL: no curvedit window appeared"; exit 1; }
+APP=""
+trap '[ -n "$APP" ] && kill $APP 2> /dev/null' EXIT
+start_curvedit "$OUT/app.log" "$DOC"
 xdotool getwindowgeometry "$WID" > "$OUT/geometry.txt"
 xdotool mousemove $((W - 1)) $((H - 1))  # park the pointer on the status bar: nothing hovered
 sleep 2

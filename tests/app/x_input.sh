@@ -17,3 +17,14 @@ press_and_drag() {
         sleep 0.05
     done
 }
+
+# start_curvedit LOG [ARGS...]: runs $BIN with ARGS, its output into LOG; sets APP (the pid) and
+# WID (its window, once mapped), or ends the script when no window appears.
+start_curvedit() {
+    local log=$1
+    shift
+    "$BIN" "$@" > "$log" 2>&1 &
+    APP=$!
+    WID=$(timeout 30 xdotool search --sync --onlyvisible --name 'curvedit' | head -1)
+    [ -n "$WID" ] || { echo "FAIL: no curvedit window appeared ($log)"; exit 1; }
+}
