@@ -257,8 +257,13 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
         if (i < n) sum += m_values[i];
     }
     ImGui::Separator();
-    // Affine invariance needs the point weights to sum to 1 (Hermite tangents are vectors).
-    ImGui::TextDisabled("sum of point weights %.4f", sum);
+    // Affine invariance needs the points' basis values to sum to 1 (Hermite tangents are
+    // vectors). Not "weights": a NURBS has weights of its own, shown just above.
+    ImGui::TextDisabled("partition of unity %.4f", sum);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
+                          "by the same affine map moves the curve by it%s",
+                          curve.type() == core::CurveType::Hermite ? " (the tangents are vectors, not counted)" : "");
     return request;
 }
 

@@ -225,11 +225,21 @@ void Editor::message(std::string text, bool error) {
     m_messageIsError = error;
     m_messageAge = 0.0;
     m_messageDismissed = false;
+    m_messageIsRefusal = false;
 }
 
 void Editor::report(const core::Status& status, const std::string& success) {
-    if (!status) message(status.error().message, true);
-    else if (!success.empty()) message(success, false);
+    if (!status) {
+        message(status.error().message, true);
+        m_messageIsRefusal = true;
+    } else if (!success.empty()) {
+        message(success, false);
+    } else if (m_messageIsRefusal) {
+        // An edit that went through answers the refusal of an earlier one ("a NURBS of degree 5
+        // needs at least 6 points" is stale once the knots changed). Other errors (a failed
+        // autosave or load) stay until clicked or replaced.
+        m_messageDismissed = true;
+    }
 }
 
 void Editor::zoomToFit() {
@@ -241,6 +251,7 @@ void Editor::zoomToFit() {
     for (const Handle& h : handles) box.include(h.world);
     m_camera.maxZoom = zoomLimit(handles, m_painter->origin(), m_pixelScale);
     m_camera.fit(box.min, box.max, kFitMarginPixels);
+    m_fitted = m_camera;
 }
 
 core::Vec2 Editor::screenOf(std::size_t curve, model::ControlRef control) const {
@@ -595,6 +606,11 @@ void Editor::buildUi() {
     }
     m_camera.viewportOrigin = m_canvasRect.min;
     m_camera.viewportSize = glm::max(m_canvasRect.size(), core::Vec2(1.0));
+    // A view the user has not zoomed or panned since it was fitted stays fitted when the canvas
+    // changes size (the window resized, a panel shown or put away); one they chose stays put.
+    if (m_fitted && m_fitted->viewportSize != m_camera.viewportSize && m_fitted->center == m_camera.center &&
+        m_fitted->zoom == m_camera.zoom)
+        m_fitPending = true;
     if (m_fitPending) {
         zoomToFit();
         m_fitPending = false;

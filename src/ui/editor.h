@@ -205,6 +205,7 @@ private:
     bool m_confirmRequested = false;
     bool m_quitConfirmed = false;
     bool m_fitPending = true;
+    std::optional<render::Camera2D> m_fitted;  // the camera as the last zoom to fit left it
     bool m_dragTangent = false;              // the current drag moves a Hermite tangent handle
     double m_pixelScale = 1.0;               // device pixels per ImGui unit, of the last frame drawn
     std::optional<core::Vec2> m_firstPoint;  // first Ctrl+click of a new curve
@@ -221,6 +222,7 @@ private:
     bool m_messageIsError = false;
     double m_messageAge = 0.0;       // seconds of ImGui time since it was set
     bool m_messageDismissed = false; // clicked away
+    bool m_messageIsRefusal = false; // an edit's error (report()), which the next edit that works dismisses
 };
 
 }  // namespace curvedit::ui

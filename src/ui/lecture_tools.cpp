@@ -248,7 +248,13 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             if (chosen && toggle) *toggle = !*toggle;
             return chosen;
         };
-        item("Construction at t", &m_options.construction);
+        if (item("Construction at t", &m_options.construction) && m_options.construction) {
+            // At an end of the domain every level collapses onto an end point: nothing to see.
+            if (const core::Curve* curve = selectedCurve()) {
+                const core::Interval d = curve->domain();
+                if (parameter() <= d.t0 || parameter() >= d.t1) m_panel.setParameter(0.5 * (d.t0 + d.t1));
+            }
+        }
         if (item("Split at t", nullptr, hasCurve)) splitAtT();
         if (item("Insert knot at t", nullptr, hasCurve)) insertKnotAtT();
         if (item("Elevate degree", nullptr, hasCurve)) elevateDegree();

@@ -99,9 +99,11 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         ImGui::AlignTextToFramePadding();
         char cursor[64];
         if (info.cursor) std::snprintf(cursor, sizeof cursor, "x %9.3f  y %9.3f", info.cursor->x, info.cursor->y);
-        else std::snprintf(cursor, sizeof cursor, "x          -  y          -");
+        else std::snprintf(cursor, sizeof cursor, "x %9s  y %9s", "-", "-");  // as wide: nothing shifts
         char tolerance[96];
-        std::snprintf(tolerance, sizeof tolerance, "tolerance %.3g  zoom %.3g px/unit", info.tolerance, info.zoom);
+        // "units": the Lecture's tessellation view has a tolerance of its own, in pixels, shown
+        // beside this one; the two must not read as one number.
+        std::snprintf(tolerance, sizeof tolerance, "tolerance %.3g units  zoom %.3g px/unit", info.tolerance, info.zoom);
         const CurveField curve(info);
         const float messageW = info.message.empty() ? 0.0f : ImGui::CalcTextSize(info.message.c_str()).x;
         const Layout layout = layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x, curve.width(),

@@ -182,6 +182,20 @@ TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
     EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
 }
 
+// At t = t0 every level of the construction collapses onto P0: turned on there, it moves t to the
+// middle of the domain so that there is something to see; a t the user chose inside stays.
+TEST_F(LectureTest, ConstructionTurnedOnAtAnEndOfTheDomainStartsAtItsMiddle) {
+    const core::Interval dom = d.model().curve(0).domain();
+    ASSERT_EQ(lecture().parameter(), dom.t0);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
+    EXPECT_DOUBLE_EQ(lecture().parameter(), 0.5 * (dom.t0 + dom.t1));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
+    d.drag(plotPoint(0.5, dom), plotPoint(0.3, dom));
+    const double chosen = lecture().parameter();
+    ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
+    EXPECT_EQ(lecture().parameter(), chosen);
+}
+
 TEST_F(LectureTest, DeCasteljauOfAQuarticBezierAtADraggedT) {
     // One Bézier of degree 4: de Casteljau's levels of 5, 4, 3, 2 and 1 points, the last on the curve.
     model::Document doc;

@@ -73,6 +73,32 @@ TEST_F(MenuTest, SubmenusChangeDegreeAndKnots) {
     EXPECT_EQ(d.model().history().undoCount(), 3u);
 }
 
+// A refused edit's error answers that edit; once another edit works it is stale and goes. An
+// error that is not an edit's (a file that would not open) stays until clicked or replaced.
+TEST_F(MenuTest, AnEditThatWorksDismissesTheRefusalOfAnEarlierOne) {
+    d.model().selectCurve(0);
+    ASSERT_EQ(d.model().entry(0).spec.type, CurveType::BSpline);
+    ASSERT_LT(d.model().entry(0).spec.points.size(), 8u) << "too few points for degree 7";
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/7"));
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(d.editor().statusIsError()) << d.editor().statusMessage();
+    EXPECT_EQ(d.editor().statusInfo().message, d.editor().statusMessage());
+    ASSERT_TRUE(d.chooseMenu("Spline/Knots/Uniform"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusInfo().message, "") << "the refusal is stale";
+
+    const std::filesystem::path missing = std::filesystem::path(CURVEDIT_BINARY_DIR) / "ui_menus" / "missing.json";
+    std::filesystem::remove(missing);
+    EXPECT_FALSE(d.editor().openFile(missing).ok());
+    const std::string error = d.editor().statusMessage();
+    ASSERT_TRUE(d.chooseMenu("Spline/Knots/Clamped"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusInfo().message, error) << "not an edit's error: it stays";
+}
+
 TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
     const char* items[] = {
         "File/New", "File/Open...", "File/Open Recent", "File/Save", "File/Save As...",

@@ -128,5 +128,29 @@ TEST(SmallWindow, TabGivesTheCanvasTheWholeWindowAndIAndBToggleOnePanel) {
     EXPECT_FALSE(d.editor().viewOptions().panelsHidden);
 }
 
+// A view still as zoom to fit left it is fitted again when the canvas changes size (a window
+// resized, the panels put away); one the user zoomed stays as they chose it.
+TEST(SmallWindow, AFittedViewFollowsTheCanvasSizeAndAZoomedOneStaysPut) {
+    UiDriver d({420, 300, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    const double fitted = d.editor().camera().zoom;
+    d.tap(ui::key::Tab);
+    d.frames(2);
+    EXPECT_GT(d.editor().camera().zoom, 1.2 * fitted) << "fitted to the whole window";
+    d.tap(ui::key::Tab);
+    d.frames(2);
+    EXPECT_DOUBLE_EQ(d.editor().camera().zoom, fitted) << "and to the canvas beside the panels again";
+
+    const ui::Rect canvas = d.editor().canvasRect();
+    d.wheel(0.5 * (canvas.min + canvas.max), 1.0f);
+    d.frames(2);
+    const double chosen = d.editor().camera().zoom;
+    ASSERT_NE(chosen, fitted);
+    d.tap(ui::key::Tab);
+    d.frames(2);
+    EXPECT_EQ(d.editor().camera().zoom, chosen) << "the user's zoom is kept";
+}
+
 }  // namespace
 }  // namespace curvedit::testing
