@@ -201,18 +201,27 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         list->AddText(ImVec2(pmin.x + 8.0f, pmin.y + 8.0f), IM_COL32(224, 108, 117, 255), m_error.c_str());
     }
 
-    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, locator); asked.knots) {
+    // The ruler shares the plot's x axis: its domain spans the plot's, between the margins.
+    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, pmin.x + kMarginLeft, pmin.x + size.x - kMarginRight, locator);
+        asked.knots) {
         m_requestedKnots = std::move(*asked.knots);
         request = BasisPanelRequest::MoveKnots;
-    } else if (asked.preset) {
-        m_requestedKnotKind = *asked.preset;
-        request = BasisPanelRequest::SetKnotKind;
     }
     ImGui::EndGroup();
     ImGui::SameLine();
-    ImGui::BeginChild("##basis values", ImVec2(0.0f, avail.y), false);
+    // Beside the plot the list, and beside the ruler its presets (B-splines and NURBS).
+    const bool knots = curve->type() == core::CurveType::BSpline || curve->type() == core::CurveType::Nurbs;
+    ImGui::BeginGroup();
+    ImGui::BeginChild("##basis values", ImVec2(0.0f, knots ? size.y : avail.y), false);
     if (const auto r = drawList(*curve, highlighted, locator); r != BasisPanelRequest::None) request = r;
     ImGui::EndChild();
+    if (knots) {
+        if (KnotRulerRequest asked = m_ruler.drawPresets(*curve, ImGui::GetContentRegionAvail().x, locator); asked.preset) {
+            m_requestedKnotKind = *asked.preset;
+            request = BasisPanelRequest::SetKnotKind;
+        }
+    }
+    ImGui::EndGroup();
     ImGui::End();
     ImGui::PopStyleVar();
     return request;

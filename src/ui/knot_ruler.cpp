@@ -14,14 +14,32 @@
 
 namespace curvedit::ui {
 
+namespace {
+
+// v on the line through (a, xa) and (b, xb) (xa where a = b), and back: a > b is fine.
+float along(double v, double a, double b, float xa, float xb) {
+    return b != a ? xa + static_cast<float>((v - a) / (b - a)) * (xb - xa) : xa;
+}
+double back(float x, float xa, float xb, double a, double b) {
+    return xb != xa ? a + static_cast<double>((x - xa) / (xb - xa)) * (b - a) : a;
+}
+
+}  // namespace
+
 float KnotRuler::xOf(double u) const {
-    const double span = m_u1 > m_u0 ? m_u1 - m_u0 : 1.0;
-    return m_x0 + static_cast<float>((u - m_u0) / span) * (m_x1 - m_x0);
+    if (u < m_t0) return along(u, m_t0, m_u0, m_x0, m_left);
+    if (u > m_t1) return along(u, m_t1, m_u1, m_x1, m_right);
+    return along(u, m_t0, m_t1, m_x0, m_x1);
+}
+
+double KnotRuler::uOf(float x) const {
+    if (x < m_x0 && m_u0 < m_t0) return back(x, m_x0, m_left, m_t0, m_u0);
+    if (x > m_x1 && m_u1 > m_t1) return back(x, m_x1, m_right, m_t1, m_u1);
+    return back(x, m_x0, m_x1, m_t0, m_t1);
 }
 
 namespace {
 
-// The presets, stacked in a column at the right end of the ruler's row.
 constexpr std::pair<core::KnotKind, const char*> kPresets[] = {
     {core::KnotKind::Clamped, "Clamped"},
     {core::KnotKind::Uniform, "Uniform"},
@@ -29,7 +47,8 @@ constexpr std::pair<core::KnotKind, const char*> kPresets[] = {
 
 }  // namespace
 
-KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, ItemLocator& locator) {
+KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float domainX0, float domainX1,
+                                 ItemLocator& locator) {
     const bool spline = curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs;
     if (!spline) {
         m_dragging = false;
@@ -41,20 +60,19 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, ItemLoca
     // A closed curve's knots are uniform by rule (curve.h): shown, not editable.
     const bool editable = !curve.closed();
     const std::vector<double>& current = m_dragging ? m_original : curve.knots();
-    m_u0 = current.front();
-    m_u1 = current.back();
+    const core::Interval dom = curve.domain();
+    m_u0 = std::min(current.front(), dom.t0);
+    m_u1 = std::max(current.back(), dom.t1);
+    m_t0 = dom.t0;
+    m_t1 = dom.t1;
 
-    const ImGuiStyle& style = ImGui::GetStyle();
-    float presetWidth = 0.0f;
-    for (const auto& [kind, label] : kPresets)
-        presetWidth = std::max(presetWidth, ImGui::CalcTextSize(label).x + 2.0f * style.FramePadding.x);
-    const float rulerWidth = std::max(4.0f * kMargin, width - presetWidth - style.ItemSpacing.x);
-    const ImVec2 rowStart = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("##knot ruler", ImVec2(rulerWidth, kHeight));
+    ImGui::InvisibleButton("##knot ruler", ImVec2(std::max(width, 1.0f), kHeight));
     locator.recordLastItem("Basis/knot ruler");
     const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
-    m_x0 = min.x + kMargin;
-    m_x1 = max.x - kMargin;
+    m_left = min.x + kEndPad;
+    m_right = max.x - kEndPad;
+    m_x0 = std::clamp(domainX0, m_left, m_right);
+    m_x1 = std::clamp(domainX1, m_x0, m_right);
     m_lineY = max.y - 7.0f;
     const float mouseX = ImGui::GetIO().MousePos.x;
 
@@ -80,7 +98,7 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, ItemLoca
         const auto runs = core::knotRuns(m_original);
         const core::KnotRun run = runs[std::min(m_run, runs.size() - 1)];
         const float dx = mouseX - m_pressX;
-        const double value = run.value + dx / (m_x1 - m_x0) * (m_u1 - m_u0);
+        const double value = run.value + (uOf(mouseX) - uOf(m_pressX));
         // Leaving a run: the copy on the side of the move goes, the others stay.
         const std::size_t index = dx > 0 ? run.first + run.multiplicity - 1 : run.first;
         auto moved = core::moveKnot(m_original, curve.degree(), curve.points().size(), index, value);
@@ -97,9 +115,8 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, ItemLoca
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImU32 dim = IM_COL32(90, 98, 112, 255), bright = IM_COL32(141, 150, 168, 255);
     const ImU32 amber = IM_COL32(242, 180, 80, 255);
-    list->AddLine(ImVec2(m_x0, m_lineY), ImVec2(m_x1, m_lineY), dim, 1.0f);
-    const core::Interval dom = curve.domain();
-    list->AddLine(ImVec2(xOf(dom.t0), m_lineY), ImVec2(xOf(dom.t1), m_lineY), bright, 2.0f);
+    list->AddLine(ImVec2(xOf(m_u0), m_lineY), ImVec2(xOf(m_u1), m_lineY), dim, 1.0f);
+    list->AddLine(ImVec2(m_x0, m_lineY), ImVec2(m_x1, m_lineY), bright, 2.0f);
     const auto runs = core::knotRuns(shown);
     for (std::size_t r = 0; r < runs.size(); ++r) {
         const float x = std::round(xOf(runs[r].value));
@@ -115,29 +132,31 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, ItemLoca
         std::snprintf(buf, sizeof buf, "%zu distinct knots", runsNow.size());
         list->AddText(ImVec2(m_x1 - ImGui::CalcTextSize(buf).x, min.y), amber, buf);
     }
+    return request;
+}
 
-    // The presets, one column beside the line; the kind in use looks pressed. They wait while a
-    // knot is being dragged, so a drag and a preset never ask at once.
-    const ImVec2 after = ImGui::GetCursorScreenPos();
-    ImGui::BeginDisabled(!editable || m_dragging);
-    // Two rows of text in the ruler's height: no vertical padding, as ImGui's small buttons.
-    ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(style.FramePadding.x, 0.0f));
-    float y = rowStart.y;
+KnotRulerRequest KnotRuler::drawPresets(const core::Curve& curve, float width, ItemLocator& locator) {
+    KnotRulerRequest request;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const bool editable = !curve.closed();
+    // The kind in use looks pressed. They wait while a knot is being dragged, so that a drag and
+    // a preset never ask at once.
+    const float each = std::max(1.0f, 0.5f * (width - style.ItemSpacing.x));
+    bool first = true;
     for (const auto& [kind, label] : kPresets) {
-        ImGui::SetCursorScreenPos(ImVec2(rowStart.x + rulerWidth + style.ItemSpacing.x, y));
+        if (!first) ImGui::SameLine();
+        first = false;
+        ImGui::BeginDisabled(!editable || m_dragging);
         const bool inUse = curve.spec().knotKind == kind;
         if (inUse) ImGui::PushStyleColor(ImGuiCol_Button, style.Colors[ImGuiCol_ButtonActive]);
         const std::string id = std::string(label) + "##knot preset";
-        if (ImGui::Button(id.c_str(), ImVec2(presetWidth, 0.5f * (kHeight - style.ItemSpacing.y))))
-            request.preset = kind;
+        if (ImGui::Button(id.c_str(), ImVec2(each, 0.0f))) request.preset = kind;
         if (inUse) ImGui::PopStyleColor();
+        ImGui::EndDisabled();
         locator.recordLastItem(std::string("Basis/") + label);
-        y += 0.5f * (kHeight + style.ItemSpacing.y);
+        if (!editable && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("a closed curve's knots are uniform (periodic) by rule");
     }
-    ImGui::PopStyleVar();
-    ImGui::EndDisabled();
-    // The row ends where the ruler does, as one item of kHeight would.
-    ImGui::SetCursorScreenPos(after);
     return request;
 }
 

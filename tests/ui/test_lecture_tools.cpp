@@ -500,6 +500,36 @@ TEST_F(LectureTest, TheStatusBarShowsBothTessellationCountsLiveWithTheSlider) {
 
 // ---- item 9: the knot ruler ---------------------------------------------------------------------
 
+// The ruler shares the plot's x axis: each knot's tick is under the plot's knot line. An
+// unclamped vector's knots outside the domain fit in the row beyond the domain's ends, in order.
+TEST_F(LectureTest, TheRulersTicksAreUnderThePlotsKnotLines) {
+    const ui::KnotRuler& ruler = lecture().basisPanel().ruler();
+    const auto row = d.editor().locator().find("Basis/knot ruler");
+    ASSERT_TRUE(row);
+    auto expectAligned = [&] {
+        const core::Curve& c = d.model().curve(0);
+        const core::Interval dom = c.domain();
+        for (double k : c.knots())
+            if (k >= dom.t0 && k <= dom.t1) EXPECT_NEAR(ruler.xOf(k), plotX(k, dom), 0.01) << "knot " << k;
+        float last = -1e9f;
+        for (double k : c.knots()) {
+            const float x = ruler.xOf(k);
+            EXPECT_GE(x, row->min.x) << "knot " << k;
+            EXPECT_LE(x, row->max.x) << "knot " << k;
+            EXPECT_GE(x, last) << "in order: knot " << k;
+            EXPECT_NEAR(ruler.uOf(x), k, 1e-4 * dom.length()) << "and back: knot " << k;
+            last = x;
+        }
+    };
+    expectAligned();
+    ASSERT_TRUE(d.clickItem("Basis/Uniform"));
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_EQ(d.model().curve(0).knots().front(), 0.0);
+    ASSERT_GT(d.model().curve(0).domain().t0, 0.0) << "knots outside the domain";
+    expectAligned();
+}
+
 TEST_F(LectureTest, TheRulersPresetsSetUniformAndClampedKnotsAsOneUndoStepEach) {
     const std::vector<double> clamped = d.model().curve(0).knots();
     ASSERT_EQ(clamped, (std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2, 2}));
