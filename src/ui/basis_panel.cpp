@@ -103,6 +103,12 @@ render::Rgba basisColour(std::size_t control, std::size_t points) {
     const bool tangent = points > 0 && control >= points;
     const std::size_t k = tangent ? control - points : control;
     render::Rgba c = render::rgb(kHues[k % std::size(kHues)]);
+    // Past ten points the hues come round again: every second round paler, so that P10 is not
+    // taken for P0 (and the same ring on the canvas for the same graph).
+    if ((k / std::size(kHues)) % 2 == 1) {
+        constexpr float kPale = 0.45f;
+        c = {c.r + (1.0f - c.r) * kPale, c.g + (1.0f - c.g) * kPale, c.b + (1.0f - c.b) * kPale, 1.0f};
+    }
     if (tangent) c = {c.r * 0.62f, c.g * 0.62f, c.b * 0.62f, 1.0f};
     return c;
 }

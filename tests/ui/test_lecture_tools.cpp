@@ -110,6 +110,18 @@ TEST_F(LectureTest, DraggingInTheBasisPanelMovesTheMarkerAndListsEveryBasisValue
     EXPECT_TRUE(matchesGolden("lecture", "basis_panel_bspline", shot));
 }
 
+// Twenty points, twenty colours: past ten the hues come round paler, so P10 is not P0's red.
+// (The ten hues' closest pair, P3 and P8, is 0.17 apart in summed RGB; paling keeps 55% of it.)
+TEST(BasisColours, TwentyPointsHaveTwentyDifferentColours) {
+    auto apart = [](std::size_t i, std::size_t j) {
+        const render::Rgba a = ui::basisColour(i, 20), b = ui::basisColour(j, 20);
+        return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+    };
+    for (std::size_t i = 0; i < 20; ++i)
+        for (std::size_t j = i + 1; j < 20; ++j) EXPECT_GT(apart(i, j), 0.09f) << "P" << i << " and P" << j;
+    for (std::size_t i = 0; i < 10; ++i) EXPECT_GT(apart(i, i + 10), 0.3f) << "P" << i << " and P" << i + 10;
+}
+
 TEST_F(LectureTest, HermitePanelShowsTheTangentFunctionsToo) {
     d.load(hermiteDocument());
     d.moveTo(kAway);
