@@ -1,5 +1,5 @@
 // A scanner over well-formed JSON: it only finds where strings and brackets end. The callers
-// have checked the text (the loader's syntax pass, or nlohmann::json::accept), so it needs no
+// have checked the text (the loader's syntax pass, or nlohmann's parser), so it needs no
 // error handling of its own; on text that is not JSON it stops at the end without reading past it.
 #include "io/json_members.h"
 

@@ -216,7 +216,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::EndGroup();
     ImGui::SameLine();
     // Beside the plot the list, and beside the ruler its presets (B-splines and NURBS).
-    const bool knots = curve->type() == core::CurveType::BSpline || curve->type() == core::CurveType::Nurbs;
+    const bool knots = KnotRuler::appliesTo(*curve);
     ImGui::BeginGroup();
     ImGui::BeginChild("##basis values", ImVec2(0.0f, knots ? size.y : avail.y), false);
     if (const auto r = drawList(*curve, highlighted, locator); r != BasisPanelRequest::None) request = r;

@@ -49,8 +49,7 @@ constexpr std::pair<core::KnotKind, const char*> kPresets[] = {
 
 KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float domainX0, float domainX1,
                                  ItemLocator& locator) {
-    const bool spline = curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs;
-    if (!spline) {
+    if (!appliesTo(curve)) {
         m_dragging = false;
         m_preview.reset();
         ImGui::Dummy(ImVec2(width, kHeight * 0.5f));

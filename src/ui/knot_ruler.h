@@ -29,6 +29,11 @@ public:
     static constexpr float kEndPad = 4.0f;      ///< the outermost knots stay this far inside the row
     static constexpr float kPickRadius = 7.0f;  ///< how near a tick a press must be
 
+    /// B-splines and NURBS: the curves with knots.
+    static bool appliesTo(const core::Curve& curve) {
+        return curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs;
+    }
+
     /// Draws the ruler in a row `width` wide at the cursor (recorded as "Basis/knot ruler"),
     /// with the curve's domain from screen x domainX0 to domainX1 (the plot's). Returns knots
     /// from a finished drag.
