@@ -521,8 +521,11 @@ TEST_F(LectureTest, TheRulersTicksAreUnderThePlotsKnotLines) {
     auto expectAligned = [&] {
         const core::Curve& c = d.model().curve(0);
         const core::Interval dom = c.domain();
-        for (double k : c.knots())
-            if (k >= dom.t0 && k <= dom.t1) EXPECT_NEAR(ruler.xOf(k), plotX(k, dom), 0.01) << "knot " << k;
+        for (double k : c.knots()) {
+            if (k >= dom.t0 && k <= dom.t1) {
+                EXPECT_NEAR(ruler.xOf(k), plotX(k, dom), 0.01) << "knot " << k;
+            }
+        }
         float last = -1e9f;
         for (double k : c.knots()) {
             const float x = ruler.xOf(k);
