@@ -4,6 +4,7 @@
 
 #include "core/number_format.h"
 #include "model/joints.h"
+#include "ui/canvas_painter.h"
 #include "ui/menus.h"
 
 #include <imgui.h>
@@ -214,6 +215,9 @@ std::optional<InspectorEdit> controlSection(std::size_t curveIndex, const core::
         if (vec2Field("Tangent", m, locator)) {
             edit = InspectorEdit{InspectorEdit::Kind::SetControl, curveIndex, i, 0, model::tangentRef(i), m, {}, {}};
         }
+        // The canvas's handle is a third as long: without this the two look inconsistent.
+        static_assert(kTangentHandleScale == 1.0 / 3.0, "the hint below says m/3");
+        ImGui::TextDisabled("its handle: P + m/3, the Bezier control");
     }
     if (spec.type == CurveType::Nurbs && i < spec.weights.size()) {
         labelColumn("Weight");
