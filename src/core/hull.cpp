@@ -21,11 +21,11 @@ bool leftTurn(Vec2 a, Vec2 b, Vec2 c) {
     return l - r > kOrientationMargin * (std::abs(l) + std::abs(r));
 }
 
-double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
+Vec2 closestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
     const Vec2 e = b - a;
     const double len2 = glm::dot(e, e);
     const double s = len2 > 0.0 ? std::clamp(glm::dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + s * e));
+    return a + s * e;
 }
 
 // Appends the roots of f to `out`.
@@ -111,22 +111,31 @@ std::vector<Vec2> convexHull(std::span<const Vec2> points) {
     return hull;
 }
 
-double distanceToHull(std::span<const Vec2> hull, Vec2 p) {
-    if (hull.empty()) return 0.0;
-    if (hull.size() == 1) return glm::length(p - hull[0]);
-    if (hull.size() == 2) return distanceToSegment(p, hull[0], hull[1]);
-    bool inside = true;
+Vec2 closestPointOfHull(std::span<const Vec2> hull, Vec2 p) {
+    if (hull.empty()) return p;
+    if (hull.size() == 1) return hull[0];
+    bool inside = hull.size() > 2;
     for (std::size_t i = 0; i < hull.size() && inside; ++i) {
         const Vec2 a = hull[i];
         const Vec2 b = hull[(i + 1) % hull.size()];
         if (cross(b - a, p - a) < 0.0) inside = false;
     }
-    if (inside) return 0.0;
-    double d = distanceToSegment(p, hull.back(), hull.front());
-    for (std::size_t i = 0; i + 1 < hull.size(); ++i) {
-        d = std::min(d, distanceToSegment(p, hull[i], hull[i + 1]));
+    if (inside) return p;
+    // A segment has one edge; a polygon closes back to its first vertex.
+    const std::size_t edges = hull.size() == 2 ? 1 : hull.size();
+    Vec2 best = hull[0];
+    double bestDistance = HUGE_VAL;
+    for (std::size_t i = 0; i < edges; ++i) {
+        const Vec2 q = closestOnSegment(p, hull[i], hull[(i + 1) % hull.size()]);
+        const double d = glm::length(p - q);
+        if (d < bestDistance) bestDistance = d, best = q;
     }
-    return d;
+    return best;
+}
+
+double distanceToHull(std::span<const Vec2> hull, Vec2 p) {
+    if (hull.empty()) return 0.0;
+    return glm::length(p - closestPointOfHull(hull, p));
 }
 
 HullContainment checkCurveInHull(const Curve& curve, double tolerance) {

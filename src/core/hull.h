@@ -31,6 +31,9 @@ std::vector<Vec2> convexHull(std::span<const Vec2> points);
 /// Euclidean distance (document units) from p to the convex polygon `hull` as returned by
 /// convexHull (a point, a segment or a CCW polygon): 0 inside or on it. An empty hull gives 0.
 double distanceToHull(std::span<const Vec2> hull, Vec2 p);
+/// The point of that polygon (inside included) nearest to p: p itself inside or on it, else a
+/// point of its boundary. An empty hull gives p.
+Vec2 closestPointOfHull(std::span<const Vec2> hull, Vec2 p);
 
 /// The answer of checkCurveInHull. All t are curve parameters in the curve's domain.
 struct HullContainment {

@@ -78,4 +78,24 @@ std::optional<NearestPoint> nearestWithin(const Curve& curve, Vec2 p, double rad
     return searchSegments(curve, p, radius);
 }
 
+double followParameter(const Curve& before, double t, const Curve& after) {
+    const Interval from = before.domain(), to = after.domain();
+    t = std::clamp(t, from.t0, from.t1);
+    const Vec2 target = before.point(t);
+    double size = 1.0;
+    for (const Vec2& q : before.points()) size = std::max({size, std::abs(q.x), std::abs(q.y)});
+    const double tolerance = 1e-9 * size;
+    auto reaches = [&](double s) { return glm::length(after.point(s) - target) <= tolerance; };
+    if (t >= to.t0 && t <= to.t1 && reaches(t)) return t;
+    if (before.segmentCount() == after.segmentCount()) {
+        const std::size_t k = before.segmentAt(t);
+        const Interval a = before.segmentInterval(k), b = after.segmentInterval(k);
+        const double u = a.length() > 0.0 ? (t - a.t0) / a.length() : 0.0;
+        const double s = std::clamp(b.t0 + u * b.length(), to.t0, to.t1);
+        if (reaches(s)) return s;
+    }
+    if (auto nearest = nearestPoint(after, target); nearest && nearest->distance <= tolerance) return nearest->t;
+    return std::clamp(t, to.t0, to.t1);
+}
+
 }  // namespace curvedit::core

@@ -41,4 +41,15 @@ Result<NearestPoint> nearestPoint(const Curve& curve, Vec2 p);
 /// non-finite p or a negative or NaN radius finds nothing; an infinite radius is nearestPoint.
 std::optional<NearestPoint> nearestWithin(const Curve& curve, Vec2 p, double radius);
 
+/// After an edit that keeps a curve's points but may change its parameter (conversion to another
+/// family, a split that stretches a unit segment), the parameter on `after` of the point that was
+/// at t on `before`, so that a marker stays where it was. Tried in order, each checked to reach
+/// that point within 1e-9 of the curves' size:
+///  - t itself (knot insertion and degree elevation keep the parameter);
+///  - the same local u in the same segment, where both have as many segments (a conversion maps
+///    segment k to segment k, affinely);
+///  - the nearest point of `after` (a split point, now an end).
+/// Where none reaches it (the curve itself changed), t clamped into after's domain.
+double followParameter(const Curve& before, double t, const Curve& after);
+
 }  // namespace curvedit::core

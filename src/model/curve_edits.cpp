@@ -340,6 +340,8 @@ std::vector<double> knotsForDegree(const std::vector<double>& knots, int oldDegr
 
 Result<CurveSpec> withDegree(const CurveSpec& spec, int degree) {
     if (!hasDegree(spec.type)) return onlyFor("degrees", "Bézier, B-spline and NURBS");
+    // Degree 0 is a lecture's step function, not an editable curve: its pieces do not meet.
+    if (degree < 1) return core::makeError("degree 1 is the lowest: its curve is the control polygon");
     CurveSpec s = spec;
     s.degree = degree;
     if (hasKnots(s.type) && s.knotKind == KnotKind::Explicit && degree >= 1 && spec.degree >= 1 &&

@@ -69,7 +69,7 @@ core::Result<core::CurveSpec> transformControls(const core::CurveSpec& spec, con
 /// else 1. The curve's shape changes: this reinterprets the points.
 core::CurveSpec withType(const core::CurveSpec& spec, core::CurveType type);
 
-/// Bézier, B-spline, NURBS only. Bézier joint modes are reset to free when their count no
+/// Bézier, B-spline, NURBS only, degree >= 1. Bézier joint modes are reset to free when their count no
 /// longer fits the new segment count. Explicit knots are made to fit the new degree: clamped
 /// ends stay clamped (degree + 1 equal knots) and the interior knots are resampled along their
 /// old spacing (piecewise linearly by index), so hand-spaced knots keep their distribution.

@@ -21,6 +21,7 @@ PointPass::PointPass(Program program) : m_program(std::move(program)), m_vao(mak
     m_fill = glGetUniformLocation(p, "u_fill");
     m_outline = glGetUniformLocation(p, "u_outline");
     m_outlineWidth = glGetUniformLocation(p, "u_outlineWidth");
+    m_diamond = glGetUniformLocation(p, "u_diamond");
     m_useTint = glGetUniformLocation(p, "u_useTint");
     m_tints = glGetUniformLocation(p, "u_tints");
 }
@@ -36,6 +37,7 @@ void PointPass::draw(const View& view, const VertexBuffer& vertices, Range range
     glUniform1i(m_first, static_cast<GLint>(range.first));
     glUniform1f(m_radius, 0.5f * style.diameterPx * scale);
     glUniform1f(m_outlineWidth, style.outlineWidthPx * scale);
+    glUniform1i(m_diamond, style.shape == PointShape::Diamond ? 1 : 0);
     setColour(m_fill, style.fill);
     setColour(m_outline, style.outline);
     glUniform1i(m_useTint, tint != nullptr ? 1 : 0);

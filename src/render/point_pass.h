@@ -1,4 +1,4 @@
-// PointPass: round anti-aliased point markers (filled, outlined or both) of a size in pixels.
+// PointPass: round (or diamond) anti-aliased point markers (filled, outlined or both) of a size in pixels.
 #pragma once
 #include "core/result.h"
 #include "render/gl_objects.h"
@@ -11,11 +11,16 @@
 
 namespace curvedit::render {
 
+/// A disc for control points; a diamond (a square on its corner) for markers that must not be
+/// taken for one, such as the parameter t on the curve.
+enum class PointShape { Disc, Diamond };
+
 struct PointStyle {
     Rgba fill = kDarkPalette.pointFill;        ///< alpha 0 for an outlined ring
     Rgba outline = kDarkPalette.pointOutline;
     float diameterPx = 9.0f;                   ///< logical pixels, outer edge to outer edge
     float outlineWidthPx = 1.5f;               ///< 0 for a plain disc
+    PointShape shape = PointShape::Disc;       ///< diameterPx is then corner to corner
 };
 
 class PointPass {
@@ -36,7 +41,7 @@ private:
     VertexArray m_vao;
     VertexBuffer m_scratch;
     ViewUniforms m_view;
-    GLint m_first, m_radius, m_fill, m_outline, m_outlineWidth, m_useTint, m_tints;
+    GLint m_first, m_radius, m_fill, m_outline, m_outlineWidth, m_diamond, m_useTint, m_tints;
 };
 
 }  // namespace curvedit::render

@@ -105,7 +105,8 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
     if (hasDegree) {
         labelColumn("Degree");
         int degree = spec.degree;
-        if (ImGui::InputInt("##degree", &degree, 1, 1) && degree != spec.degree && degree >= 1) {
+        // Below 1 too: the model refuses it with a reason, where the button would do nothing.
+        if (ImGui::InputInt("##degree", &degree, 1, 1) && degree != spec.degree) {
             edit = make(InspectorEdit::Kind::SetDegree);
             edit->integer = degree;
         }

@@ -14,12 +14,13 @@ struct PartInfo {
     GizmoPart part;
     const char* id;
     const char* label;  // locator path
+    const char* tip;    // what dragging it does, shown on hover
 };
 constexpr PartInfo kParts[] = {
-    {GizmoPart::Move, "##gizmo move", "Gizmo/Move"},
-    {GizmoPart::Rotate, "##gizmo rotate", "Gizmo/Rotate"},
-    {GizmoPart::Scale, "##gizmo scale", "Gizmo/Scale"},
-    {GizmoPart::Shear, "##gizmo shear", "Gizmo/Shear"},
+    {GizmoPart::Move, "##gizmo move", "Gizmo/Move", "move: a translation"},
+    {GizmoPart::Rotate, "##gizmo rotate", "Gizmo/Rotate", "rotate about the centre"},
+    {GizmoPart::Scale, "##gizmo scale", "Gizmo/Scale", "scale about the centre, the same both ways"},
+    {GizmoPart::Shear, "##gizmo shear", "Gizmo/Shear", "shear sideways about the centre's horizontal"},
 };
 
 ImVec2 im(core::Vec2 v) { return ImVec2(static_cast<float>(v.x), static_cast<float>(v.y)); }
@@ -91,6 +92,8 @@ std::optional<core::Affine2> AffineGizmo::draw(core::Vec2 centre, const render::
                 m_centre = centre;
                 m_pressWorld = camera.screenToWorld(mouse);
             }
+            if (m_active == GizmoPart::None && ImGui::IsItemHovered())
+                ImGui::SetTooltip("%s (the curve is mapped exactly: affine invariance)", info.tip);
             if (m_active == info.part && ImGui::IsItemActive())
                 m_preview = mapFor(info.part, m_pressWorld, camera.screenToWorld(mouse));
             if (m_active == info.part && ImGui::IsItemDeactivated()) {

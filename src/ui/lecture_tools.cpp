@@ -88,10 +88,13 @@ void LectureTools::report(const core::Status& status, const std::string& success
 core::Status LectureTools::splitAtT() {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
+    const core::Curve before = *selectedCurve();
     auto status = m_model.splitCurve(*c, parameter());
     char buf[64];
     std::snprintf(buf, sizeof buf, "split at t = %.4f", parameter());
     report(status, buf);
+    // The first part stays selected; t stays on the split point, its end now.
+    if (status) followPoint(before);
     return status;
 }
 
@@ -181,9 +184,15 @@ core::Status LectureTools::perspectiveDemo() {
 core::Status LectureTools::convertTo(core::CurveType type) {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
+    const core::Curve before = *selectedCurve();
     auto status = m_model.changeType(*c, type, model::TypeChange::Convert);
     report(status, std::string("converted to ") + typeLabel(type) + " (the same curve)");
+    if (status) followPoint(before);
     return status;
+}
+
+void LectureTools::followPoint(const core::Curve& before) {
+    if (const core::Curve* after = selectedCurve()) m_panel.setParameter(core::followParameter(before, parameter(), *after));
 }
 
 bool LectureTools::beginWeightDrag(std::size_t curve, std::size_t point) {
@@ -242,13 +251,18 @@ void LectureTools::drawMenu(ItemLocator& locator) {
     locator.recordLastItem("Lecture");
     if (open) {
         const bool hasCurve = selectedCurve() != nullptr;
-        auto item = [&](const char* label, bool* toggle, bool enabled = true) {
+        // tip: what the item shows or does, on hover (the overlays have no legend of their own).
+        auto item = [&](const char* label, bool* toggle, bool enabled = true, const char* tip = nullptr) {
             const bool chosen = ImGui::MenuItem(label, nullptr, toggle ? *toggle : false, enabled);
             locator.recordLastItem(std::string("Lecture/") + label);
+            if (tip && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tip);
             if (chosen && toggle) *toggle = !*toggle;
             return chosen;
         };
-        if (item("Construction at t", &m_options.construction) && m_options.construction) {
+        if (item("Construction at t", &m_options.construction, true,
+                 "The de Casteljau (Bezier) or de Boor (B-spline) levels at the basis panel's t.\n"
+                 "Drag t in the panel, or the diamond on the curve.") &&
+            m_options.construction) {
             // At an end of the domain every level collapses onto an end point: nothing to see.
             if (const core::Curve* curve = selectedCurve()) {
                 const core::Interval d = curve->domain();
@@ -263,26 +277,37 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         const bool convertOpen = ImGui::BeginMenu("Convert to", hasCurve);
         locator.recordLastItem("Lecture/Convert to");
         if (convertOpen) {
+            // The curve's own family is ticked and off: converting to it would change nothing.
+            const core::CurveType current = hasCurve ? selectedCurve()->type() : core::CurveType::Polyline;
             for (core::CurveType type : {core::CurveType::Bezier, core::CurveType::BSpline,
                                          core::CurveType::CatmullRom, core::CurveType::Hermite}) {
-                const bool chosen = ImGui::MenuItem(typeLabel(type));
+                const bool chosen = ImGui::MenuItem(typeLabel(type), nullptr, type == current, type != current);
                 locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(type));
                 if (chosen) convertTo(type);
             }
             ImGui::EndMenu();
         }
         ImGui::Separator();
-        item("Affine gizmo", &m_options.gizmo);
-        item("Equivalent Bezier controls", &m_options.bezierControls);
-        item("Tessellation view", &m_options.tessellation);
-        item("Uniform steps (forward differencing)", &m_options.uniform);
+        item("Affine gizmo", &m_options.gizmo, true,
+             "Move, rotate, scale or shear the curve (or the selected points) by its handles:\n"
+             "the curve of the mapped controls is the mapped curve.");
+        item("Equivalent Bezier controls", &m_options.bezierControls, true,
+             "Purple: each segment's controls as a Bezier curve (P1 = M1^-1 M2 P2).");
+        item("Tessellation view", &m_options.tessellation, true,
+             "The chords the curve is drawn with at the tolerance below: adaptive, or uniform steps.");
+        item("Uniform steps (forward differencing)", &m_options.uniform, true,
+             "Show uniform steps in t (forward differencing) instead of the adaptive chords.");
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
         ImGui::SliderFloat("Tolerance (px)", &m_options.tolerancePx, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         locator.recordLastItem("Lecture/Tolerance (px)");
-        item("Continuity badges", &m_options.continuity);
-        item("Curvature comb", &m_options.comb);
-        item("Local control tint", &m_options.supportTint);
-        item("Segment hulls and exit", &m_options.segmentHulls);
+        item("Continuity badges", &m_options.continuity, true,
+             "At each joint: the highest C^k (or G1), and the jump of the first derivative that breaks.");
+        item("Curvature comb", &m_options.comb, true, "Teeth along the normal, as long as the curvature there.");
+        item("Local control tint", &m_options.supportTint, true,
+             "While a point is dragged: the part of the curve that point can change.");
+        item("Segment hulls and exit", &m_options.segmentHulls, true,
+             "Each segment's Bezier controls' hull: the segment lies inside it.\n"
+             "Red: where the curve leaves the hull of all its points, and by how much.");
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
@@ -344,6 +369,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     if (const auto w = weightDragPreview()) ImGui::SetTooltip("P%zu  w = %.3f  (up: heavier)", w->first, w->second);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
+    drawHullOvershoot(camera, canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         if (auto map = m_gizmo.draw(gizmoCentre(), camera, locator)) {
@@ -389,30 +415,35 @@ core::Vec2 LectureTools::gizmoCentre(const core::Curve& curve) {
 }
 
 void LectureTools::drawMarkerHandle(const core::Curve& curve, const render::Camera2D& camera, ItemLocator& locator) {
-    constexpr float kSize = 14.0f;
     const core::Vec2 at = camera.worldToScreen(curve.point(parameter()));
-    // Control points win: where one lies under the marker (t at a clamped end) the marker is
-    // not a handle, so the point can still be dragged.
+    // Control points keep the pixels nearer to them than to the marker: its handle shrinks to
+    // about half the way to the nearest one, and goes where one lies under it (t at a clamped
+    // end), so that every point can still be dragged.
+    double half = kMarkerHandleHalfSize;
     for (std::size_t i = 0; i < curve.controlCount(); ++i) {
         const model::ControlRef ref = model::refOfCoreIndex(curve.spec(), i);
         core::Vec2 p = curve.spec().points[ref.index];
         if (ref.kind == model::ControlKind::Tangent) p += kTangentHandleScale * curve.spec().tangents[ref.index];
-        if (glm::length(camera.worldToScreen(p) - at) < kSize) return;
+        half = std::min(half, 0.35 * glm::length(camera.worldToScreen(p) - at));
     }
+    if (half < 2.0) return;
+    const float size = static_cast<float>(2.0 * half);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(at.x) - kSize * 0.5f, static_cast<float>(at.y) - kSize * 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(kSize, kSize));
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(at.x - half), static_cast<float>(at.y - half)));
+    ImGui::SetNextWindowSize(ImVec2(size, size));
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
     if (ImGui::Begin("##t marker", nullptr, flags)) {
-        ImGui::InvisibleButton("marker", ImVec2(kSize, kSize));
+        ImGui::InvisibleButton("marker", ImVec2(size, size));
         locator.recordLastItem("Canvas/t marker");
         if (ImGui::IsItemActive()) {
             const ImVec2 m = ImGui::GetIO().MousePos;
             if (auto nearest = core::nearestPoint(curve, camera.screenToWorld({m.x, m.y}))) m_panel.setParameter(nearest->t);
+        } else if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("t = %.4f (drag along the curve)", parameter());
         }
     }
     ImGui::End();
@@ -449,6 +480,39 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
                       badgeColour(j), 3.0f);
         list->AddText(at, badgeColour(j), text.c_str());
     }
+    list->PopClipRect();
+}
+
+void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) {
+    m_overshoot.reset();
+    const core::Curve* curve = selectedCurve();
+    if (!m_options.segmentHulls || !curve) return;
+    double extent = 1.0;
+    for (const core::Vec2& p : curve->points()) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+    core::HullContainment inHull = core::checkCurveInHull(*curve, 1e-9 * extent);
+    if (inHull.inside) return;
+    HullOvershoot o;
+    o.point = curve->point(inHull.maxOutsideT);
+    o.onHull = core::closestPointOfHull(inHull.hull, o.point);
+    o.distance = inHull.maxOutsideDistance;
+    o.hull = std::move(inHull.hull);
+    m_overshoot = std::move(o);
+
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g outside the hull of its points", m_overshoot->distance);
+    // Beyond the curve point, away from the hull, where the label covers neither.
+    const core::Vec2 s = camera.worldToScreen(m_overshoot->point), h = camera.worldToScreen(m_overshoot->onHull);
+    const core::Vec2 away = glm::length(s - h) > 0.5 ? glm::normalize(s - h) : core::Vec2(0.0, -1.0);
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const core::Vec2 centre = s + away * (16.0 + 0.5 * std::abs(away.x) * size.x + 0.5 * std::abs(away.y) * size.y);
+    const ImVec2 at(static_cast<float>(std::round(centre.x - 0.5 * size.x)), static_cast<float>(std::round(centre.y - 0.5 * size.y)));
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
+                       ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
+    const ImU32 red = IM_COL32((kHullExitColour >> 16) & 0xff, (kHullExitColour >> 8) & 0xff, kHullExitColour & 0xff, 255);
+    list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
+                        IM_COL32(21, 23, 28, 220), 3.0f);
+    list->AddText(at, red, text);
     list->PopClipRect();
 }
 
@@ -500,17 +564,14 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             r.drawLine(tips, {render::rgb(0x56b6c2, 0.9f), 1.5f});
         }
     }
-    if (m_options.segmentHulls) {
-        // Where the curve first leaves the hull of its points (Catmull-Rom overshoots it).
-        const auto box = curve->points();
-        double extent = 1.0;
-        for (const core::Vec2& p : box) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
-        const core::HullContainment inHull = core::checkCurveInHull(*curve, 1e-9 * extent);
-        if (inHull.firstExitT) {
-            const render::Vertex mark[] = {render::vertexAbout(curve->point(*inHull.firstExitT), o)};
-            const render::Rgba red = render::rgb(kHullExitColour);
-            r.drawPoints(mark, {render::withAlpha(red, 0.0f), red, 22.0f, 3.0f});
-        }
+    if (m_options.segmentHulls && m_overshoot) {
+        // The hull of the points, and how far the curve gets out of it: a gap from the hull to
+        // the farthest curve point, ringed (drawUi found it this frame).
+        const render::Rgba red = render::rgb(kHullExitColour);
+        r.drawLine(vertices(m_overshoot->hull, o), {render::withAlpha(red, 0.55f), 1.25f, true});
+        const render::Vertex gap[] = {render::vertexAbout(m_overshoot->onHull, o), render::vertexAbout(m_overshoot->point, o)};
+        r.drawLine(gap, {red, 2.0f});
+        r.drawPoints(std::span(gap + 1, 1), {render::withAlpha(red, 0.0f), red, 16.0f, 2.5f});
     }
     if (m_options.bezierControls) {
         // Polynomial curves of degree <= 3 as cubic Béziers; anything else as its own segments.
@@ -616,8 +677,10 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
                            });
     }
     if (basisPanel) {
+        // A hollow diamond: no control point is one, and a point under it still shows.
         const render::Vertex marker[] = {render::vertexAbout(curve->point(parameter()), o)};
-        r.drawPoints(marker, {pal.pointHovered, pal.pointOutline, 11.0f, 2.0f});
+        r.drawPoints(marker, {render::withAlpha(pal.pointHovered, 0.0f), pal.pointHovered, kMarkerDiameter, 2.0f,
+                              render::PointShape::Diamond});
     }
 }
 

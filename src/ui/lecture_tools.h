@@ -44,8 +44,12 @@ public:
     /// Teeth of the curvature comb reach this far (logical pixels) where the curvature is largest.
     static constexpr double kCombPixels = 60.0;
     static constexpr int kCombSamplesPerSegment = 24;
-    /// The ring where the curve first leaves its hull (0xRRGGBB): a red no control point uses.
+    /// The overshoot out of the hull of the points (0xRRGGBB): a red no control point uses.
     static constexpr std::uint32_t kHullExitColour = 0xff4040;
+    /// The t marker on the canvas: a diamond this wide, corner to corner (logical pixels), and
+    /// its handle at most this far from it either way (less where a control point is near).
+    static constexpr float kMarkerDiameter = 17.0f;
+    static constexpr double kMarkerHandleHalfSize = 8.0;
 
     explicit LectureTools(model::Editor& model);
     ~LectureTools();
@@ -124,13 +128,28 @@ public:
     /// (point, weight) of the Alt+drag going on, for the selected curve.
     std::optional<std::pair<std::size_t, double>> weightDragPreview() const;
 
+    /// With segment hulls on, where the selected curve strays farthest outside the hull of its
+    /// points (a Catmull-Rom can; a Bezier or B-spline cannot), found by drawUi each frame:
+    /// that curve point, the hull point nearest to it and their distance (document units).
+    struct HullOvershoot {
+        core::Vec2 point{0.0}, onHull{0.0};
+        double distance = 0.0;
+        std::vector<core::Vec2> hull;
+    };
+    const std::optional<HullOvershoot>& hullOvershoot() const { return m_overshoot; }
+
 private:
     const core::Curve* selectedCurve() const;
+    /// After an exact edit of the selected curve, which was `before`: t moves to the parameter
+    /// of the point it marked (core::followParameter), so the marker stays where it was.
+    void followPoint(const core::Curve& before);
     void report(const core::Status& status, const std::string& success);
     void drawMenu(ItemLocator& locator);
     /// The marker p(t) on the canvas as a handle: dragging it slides t along the curve.
     void drawMarkerHandle(const core::Curve& curve, const render::Camera2D& camera, ItemLocator& locator);
     void drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const;
+    /// Finds the overshoot (hullOvershoot) and labels it on the canvas.
+    void drawHullOvershoot(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax);
 
     model::Editor& m_model;
     BasisPanel m_panel;
@@ -143,6 +162,7 @@ private:
         double start = 1.0, weight = 1.0;
     };
     std::optional<WeightDrag> m_weightDrag;
+    std::optional<HullOvershoot> m_overshoot;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
     // The rings round the controls, uploaded once a frame and drawn a run of equal sizes a call
     // (a curve of thousands of points made as many draws). Made at the first paint, when a GL

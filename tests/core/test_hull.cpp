@@ -122,6 +122,35 @@ TEST(ConvexHull, DistanceToHull) {
     EXPECT_DOUBLE_EQ(distanceToHull(std::vector<Vec2>{{1, 1}}, Vec2(4, 5)), 5.0);
 }
 
+TEST(ConvexHull, ClosestPointIsTheNearestOfTheWholeBoundary) {
+    // Against 4000 samples of the boundary, from points all round a pentagon, a segment and a point.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> coord(-300.0, 300.0);
+    const std::vector<std::vector<Vec2>> hulls = {
+        convexHull(std::vector<Vec2>{{0, 0}, {100, -20}, {160, 80}, {60, 150}, {-40, 90}}),
+        {{0, 0}, {100, 50}},
+        {{20, 30}}};
+    for (const std::vector<Vec2>& hull : hulls) {
+        for (int i = 0; i < 200; ++i) {
+            const Vec2 p(coord(rng), coord(rng));
+            const Vec2 q = closestPointOfHull(hull, p);
+            double sampled = HUGE_VAL;
+            const std::size_t edges = hull.size() <= 2 ? 1 : hull.size();
+            for (std::size_t e = 0; e < edges; ++e)
+                for (int k = 0; k <= 4000; ++k)
+                    sampled = std::min(sampled, glm::length(p - glm::mix(hull[e], hull[(e + 1) % hull.size()], k / 4000.0)));
+            if (distanceToHull(hull, p) == 0.0) {
+                EXPECT_EQ(q, p) << "inside: the point itself";
+                continue;
+            }
+            EXPECT_NEAR(glm::length(p - q), distanceToHull(hull, p), 1e-9);
+            EXPECT_LE(glm::length(p - q), sampled + 1e-12) << "no boundary sample is nearer";
+            EXPECT_GE(glm::length(p - q), sampled - 0.1) << "and it is on the boundary";
+        }
+    }
+    EXPECT_EQ(closestPointOfHull({}, Vec2(3, 4)), Vec2(3, 4));
+}
+
 TEST(HullContainment, FamiliesWithNonNegativeBasesStayInside) {
     std::mt19937 rng(44);
     for (int trial = 0; trial < 6; ++trial) {

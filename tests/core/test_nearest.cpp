@@ -1,6 +1,9 @@
 // Nearest point on a curve: against brute-force dense sampling for every family, on loops and
 // cusps, on the circle's centre (every point is nearest), and the picking variant.
 #include "core/nearest.h"
+#include "core/convert.h"
+#include "core/knot_insertion.h"
+#include "core/split_curve.h"
 
 #include "analysis_fixtures.h"
 
@@ -136,6 +139,56 @@ TEST(Nearest, NonFiniteQueryIsAnError) {
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().message.find("finite"), std::string::npos) << r.error().message;
     EXPECT_FALSE(nearestPoint(c, Vec2(0.0, INFINITY)).ok());
+}
+
+// ---- followParameter: a marker's t through edits that keep the curve ---------------------------
+
+TEST(FollowParameter, AConversionToBezierMovesTToTheSamePoint) {
+    CurveSpec spec;
+    spec.type = CurveType::BSpline;
+    spec.degree = 3;
+    spec.knotKind = KnotKind::Explicit;
+    spec.points = {{0, 0}, {100, 200}, {300, 200}, {400, 0}, {520, 120}, {600, -40}};
+    spec.knots = {0, 0, 0, 0, 0.7, 2.5, 3, 3, 3, 3};  // uneven spans: Bezier t is not B-spline t
+    const Curve before = mustMake(spec);
+    auto converted = toCompositeBezier(before);
+    ASSERT_TRUE(converted) << converted.error().message;
+    const Curve after = mustMake(converted.value());
+    for (double t : {0.0, 0.3, 0.7, 1.4886, 2.5, 2.9, 3.0}) {
+        const double s = followParameter(before, t, after);
+        EXPECT_LT(glm::length(after.point(s) - before.point(t)), 1e-9) << "t = " << t << " -> " << s;
+    }
+    EXPECT_NE(followParameter(before, 1.4886, after), 1.4886) << "the parameter did change";
+}
+
+TEST(FollowParameter, KnotInsertionKeepsTExactly) {
+    std::mt19937 rng(7);
+    const Curve before = mustMake(randomSpec(rng, CurveType::BSpline, 8, 3));
+    auto inserted = insertKnot(before, 0.5 * (before.domain().t0 + before.domain().t1));
+    ASSERT_TRUE(inserted);
+    const Curve after = mustMake(inserted.value());
+    const double t = before.domain().t0 + 0.3 * before.domain().length();
+    EXPECT_EQ(followParameter(before, t, after), t);
+}
+
+TEST(FollowParameter, TheSplitPointOfAStretchedSegmentIsTheFirstPartsEnd) {
+    // Composite Bezier segment 1 on [1, 2] cut at 1.25: the first part's last segment is that
+    // quarter stretched over [1, 2], so t = 1.25 now marks the point at 2, its end.
+    const Curve before = mustMake(bezierSpec({{0, 0}, {50, 100}, {150, 100}, {200, 0}, {250, -100}, {350, -100}, {400, 0}}, 3));
+    auto parts = cutCurve(before, 1.25);
+    ASSERT_TRUE(parts);
+    const Curve first = mustMake(parts->first);
+    EXPECT_DOUBLE_EQ(followParameter(before, 1.25, first), first.domain().t1);
+    // A point before the cut: segment 0 did not change, nor its parameter.
+    EXPECT_DOUBLE_EQ(followParameter(before, 0.4, first), 0.4);
+}
+
+TEST(FollowParameter, ACurveThatChangedKeepsTClampedIntoItsDomain) {
+    const Curve before = mustMake(bezierSpec({{0, 0}, {50, 100}, {150, 100}, {200, 0}}, 3));
+    const Curve moved = mustMake(bezierSpec({{0, 10}, {50, 110}, {150, 110}, {200, 10}}, 3));
+    EXPECT_EQ(followParameter(before, 0.25, moved), 0.25);
+    const Curve longer = mustMake(bezierSpec({{0, 10}, {50, 110}, {150, 110}, {200, 10}, {250, 0}, {300, 0}, {400, 9}}, 3));
+    EXPECT_EQ(followParameter(longer, 1.75, moved), 1.0) << "clamped to the shorter domain";
 }
 
 }  // namespace

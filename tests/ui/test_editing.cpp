@@ -46,6 +46,39 @@ void typeText(UiDriver& d, const std::string& text) {
     }
 }
 
+// The degree field's step buttons: "-" at degree 1 says why nothing happened, as "+" past the
+// point count does, instead of doing nothing without a word.
+TEST(Editing, TheDegreeStepButtonsRefuseWithAReasonAtBothEnds) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());  // "arch": a cubic B-spline of 5 points
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    const auto field = d.editor().locator().find("Inspector/Degree");
+    ASSERT_TRUE(field);
+    // InputInt's buttons sit at its right end, "-" then "+", each a frame high and square.
+    const float button = ImGui::GetFrameHeight(), gap = ImGui::GetStyle().ItemInnerSpacing.x;
+    const float y = std::round(field->center().y);
+    const Vec2 minus{std::round(field->max.x - button - gap - 0.5f * button), y};
+    const Vec2 plus{std::round(field->max.x - 0.5f * button), y};
+    d.click(plus);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 4);
+    d.click(plus);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 4) << "5 points hold degree 4 at most";
+    d.frames(2);
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
+    for (int k = 0; k < 3; ++k) d.click(minus);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 1);
+    d.frames(2);
+    EXPECT_FALSE(d.editor().statusInfo().messageIsError) << "edits that work dismiss the refusal";
+    d.click(minus);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 1);
+    d.frames(2);
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
+    EXPECT_NE(d.editor().statusInfo().message.find("degree 1 is the lowest"), std::string::npos)
+        << d.editor().statusInfo().message;
+    EXPECT_EQ(d.model().history().undoCount(), 4u) << "the refused steps are not undo steps";
+}
+
 TEST(Editing, DraggingABezierHandleKeepsItsJointMirrored) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();

@@ -103,10 +103,22 @@ TEST_F(LectureTest, DraggingInTheBasisPanelMovesTheMarkerAndListsEveryBasisValue
     for (double b : listed) sum += b;
     EXPECT_NEAR(sum, 1.0, 1e-12);
 
-    // The marker on the curve: a white disc centred on p(t).
+    // The marker on the curve: a hollow white diamond centred on p(t), 17 px corner to corner.
+    // Along the axes its white reaches the corners (8.5 px out), along the diagonals only the
+    // edges' middles (6 px out): a disc would reach as far both ways.
     const render::Image shot = d.capture();
     const Vec2 onCurve = d.editor().camera().worldToScreen(d.model().curve(0).point(t));
-    EXPECT_LE(distanceTo(shot, onCurve, 0xffffff), 2) << "marker at p(t) = " << onCurve.x << "," << onCurve.y;
+    auto reach = [&](Vec2 dir) {
+        double farthest = 0.0;
+        for (double r = 0.0; r <= 12.0; r += 0.25)
+            if (distanceTo(shot, onCurve + r * dir, 0xffffff) <= 40) farthest = r;
+        return farthest;
+    };
+    const double axis = 0.5 * (reach({1, 0}) + reach({0, -1}));
+    const double diagonal = 0.5 * (reach(glm::normalize(Vec2(1, 1))) + reach(glm::normalize(Vec2(-1, -1))));
+    EXPECT_NEAR(axis, 7.5, 1.5) << "corners on the axes, at p(t) = " << onCurve.x << "," << onCurve.y;
+    EXPECT_GT(axis - diagonal, 0.75) << "edges across the diagonals, " << diagonal << " px out";
+    EXPECT_GT(distanceTo(shot, onCurve, 0xffffff), 60) << "hollow: the curve shows through its middle";
     EXPECT_TRUE(matchesGolden("lecture", "basis_panel_bspline", shot));
 }
 
@@ -190,6 +202,7 @@ TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
     const Vec2 end = d.model().curve(0).point(d.model().curve(0).domain().t1);
     EXPECT_NEAR(end.x, cut.x, 1e-9);
     EXPECT_NEAR(end.y, cut.y, 1e-9);
+    EXPECT_DOUBLE_EQ(lecture().parameter(), d.model().curve(0).domain().t1) << "t stays on the cut, the first part's end";
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
 }
@@ -248,6 +261,39 @@ TEST_F(LectureTest, TheMarkerOnTheCurveCanBeDraggedAlongIt) {
     EXPECT_NEAR(lecture().parameter(), 1.4, 0.02) << "t follows the nearest curve point to the mouse";
     EXPECT_EQ(d.model().entry(0).spec.points, points) << "sliding the marker edits nothing";
     EXPECT_EQ(d.model().history().undoCount(), 0u);
+}
+
+TEST_F(LectureTest, TheMarkerNextToAControlPointIsStillAHandleAndThePointIsToo) {
+    // t where the marker sits about 11 px from the nearest point, Pk: the old marker (a 14 px
+    // handle that stood down for any control within 14 px) could not be dragged there.
+    const core::Curve& c = d.model().curve(0);
+    const auto& cam = d.editor().camera();
+    double t = c.domain().t0;
+    std::size_t k = 0;
+    for (double s = c.domain().t0 + 1e-4; s <= c.domain().t1 && t == c.domain().t0; s += 1e-4) {
+        double gap = HUGE_VAL;
+        for (std::size_t i = 0; i < c.points().size(); ++i) {
+            const double g = glm::length(cam.worldToScreen(c.point(s)) - cam.worldToScreen(c.points()[i]));
+            if (g < gap) gap = g, k = i;
+        }
+        if (gap > 10.5 && gap < 11.5) t = s;
+    }
+    ASSERT_GT(t, c.domain().t0) << "the curve passes about 11 px from a point";
+    const Vec2 pk = cam.worldToScreen(c.points()[k]);
+    lecture().basisPanel().setParameter(t);
+    d.frames(2);
+    const std::vector<Vec2> points = d.model().entry(0).spec.points;
+    const Vec2 marker = cam.worldToScreen(c.point(t));
+    // Pressed on the marker's own side: t slides and nothing is edited.
+    d.drag(rounded(marker + 0.2 * (marker - pk)), rounded(cam.worldToScreen(c.point(1.4))), 12);
+    EXPECT_NEAR(lecture().parameter(), 1.4, 0.02) << "t follows the mouse from a marker 11 px from P" << k;
+    EXPECT_EQ(d.model().entry(0).spec.points, points) << "sliding the marker edits nothing";
+    // Put back; pressed on Pk itself: the point moves, t stays.
+    lecture().basisPanel().setParameter(t);
+    d.frames(2);
+    d.drag(rounded(pk), rounded(pk + Vec2(0, -30)), 6);
+    EXPECT_DOUBLE_EQ(lecture().parameter(), t) << "a press on the point is the point's";
+    EXPECT_NE(d.model().entry(0).spec.points[k], points[k]) << "P" << k << " was dragged";
 }
 
 // ---- item 12: knot insertion and degree elevation ----------------------------------------------
@@ -321,8 +367,12 @@ TEST_F(LectureTest, ConvertCatmullRomToBezierKeepsTheCurveAndShowsTheControls) {
 TEST_F(LectureTest, ConvertThroughEveryExactFamilyTracesTheSameCurve) {
     // Catmull-Rom -> Hermite -> Bézier -> B-spline, each through the menu, each exactly the same
     // point set (every sample of the original within 1e-9 of the converted curve); one undo each.
+    // The marker at t = 1.37 stays on its point through every conversion, although the
+    // parameter it has there changes (core::followParameter).
     ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
     const core::Curve original = d.model().curve(1);
+    lecture().basisPanel().setParameter(1.37);
+    const Vec2 marked = original.point(1.37);
     std::size_t steps = 0;
     for (core::CurveType type : {core::CurveType::Hermite, core::CurveType::Bezier, core::CurveType::BSpline}) {
         SCOPED_TRACE(ui::typeLabel(type));
@@ -335,6 +385,8 @@ TEST_F(LectureTest, ConvertThroughEveryExactFamilyTracesTheSameCurve) {
             ASSERT_TRUE(nearest);
             EXPECT_LT(nearest->distance, 1e-9) << "t = " << t;
         }
+        EXPECT_LT(glm::length(d.model().curve(1).point(lecture().parameter()) - marked), 1e-9)
+            << "the marker moved to t = " << lecture().parameter();
     }
     d.moveTo(kAway);
     d.frames(2);
@@ -421,11 +473,28 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
     d.frames(2);
     const core::HullContainment h = core::checkCurveInHull(d.model().curve(0), 1e-6);
     ASSERT_TRUE(h.firstExitT) << "this Catmull-Rom overshoots the hull of its points";
+    // The overshoot: the farthest curve point outside the hull, ringed in its own red and tied
+    // to the hull point nearest to it by a line (its length is the distance the label gives).
+    const auto& over = lecture().hullOvershoot();
+    ASSERT_TRUE(over);
+    EXPECT_DOUBLE_EQ(over->distance, h.maxOutsideDistance);
+    EXPECT_NEAR(glm::length(over->point - over->onHull), h.maxOutsideDistance, 1e-9);
+    EXPECT_GT(over->point.y, 220.0) << "over the top edge, between the two top points";
     const render::Image shot = d.capture();
-    // The exit marker is a ring (outer radius 11 px, 3 px wide) in its own red.
-    const Vec2 exit = d.editor().camera().worldToScreen(d.model().curve(0).point(*h.firstExitT));
-    EXPECT_LE(distanceTo(shot, exit + Vec2(0, 9.5), ui::LectureTools::kHullExitColour), 24)
-        << "exit ring at " << exit.x << "," << exit.y;
+    const auto& cam = d.editor().camera();
+    const Vec2 ring = cam.worldToScreen(over->point);
+    EXPECT_LE(distanceTo(shot, ring + Vec2(0, 7), ui::LectureTools::kHullExitColour), 30)
+        << "ring at " << ring.x << "," << ring.y;
+    const Vec2 gap = cam.worldToScreen(0.5 * (over->point + over->onHull));
+    if (glm::length(ring - cam.worldToScreen(over->onHull)) > 20.0)
+        EXPECT_LE(distanceTo(shot, gap, ui::LectureTools::kHullExitColour), 40) << "the gap's line";
+    // With the hulls off there is nothing to find.
+    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
+    d.frames(1);
+    EXPECT_FALSE(lecture().hullOvershoot());
+    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
+    d.moveTo(kAway);
+    d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "segment_hulls_catmull_rom", shot));
 }
 
