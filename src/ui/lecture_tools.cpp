@@ -505,7 +505,10 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     const core::Vec2 away = glm::length(s - h) > 0.5 ? glm::normalize(s - h) : core::Vec2(0.0, -1.0);
     const ImVec2 size = ImGui::CalcTextSize(text);
     const core::Vec2 centre = s + away * (16.0 + 0.5 * std::abs(away.x) * size.x + 0.5 * std::abs(away.y) * size.y);
-    const ImVec2 at(static_cast<float>(std::round(centre.x - 0.5 * size.x)), static_cast<float>(std::round(centre.y - 0.5 * size.y)));
+    // Kept whole inside the canvas, where the point is near its edge.
+    const double x = std::clamp(centre.x - 0.5 * size.x, canvasMin.x + 4.0, std::max(canvasMin.x + 4.0, canvasMax.x - size.x - 4.0));
+    const double y = std::clamp(centre.y - 0.5 * size.y, canvasMin.y + 2.0, std::max(canvasMin.y + 2.0, canvasMax.y - size.y - 2.0));
+    const ImVec2 at(static_cast<float>(std::round(x)), static_cast<float>(std::round(y)));
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
                        ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
