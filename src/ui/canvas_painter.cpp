@@ -224,7 +224,7 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
         if (m_curves[c].range.count >= 2) r.drawLine(m_vertices, m_curves[c].range, style);
         if (o.tessellation && m_curves[c].range.count > 0) {
             r.drawPoints(m_vertices, m_curves[c].range,
-                         render::PointStyle{pal.tessellationVertex, pal.tessellationVertex, 3.5f, 0.0f});
+                         render::PointStyle{pal.tessellationVertex, pal.pointOutline, 5.0f, 1.0f});
         }
     }
 

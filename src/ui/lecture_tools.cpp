@@ -599,7 +599,8 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         if (shown) {
             const auto v = vertices(*shown, o);
             r.drawLine(v, {render::rgb(0x98c379), 1.25f});
-            r.drawPoints(v, {pal.tessellationVertex, pal.tessellationVertex, 4.0f, 0.0f});
+            // Outlined in the dark of the point outlines, so they stand out on any curve colour.
+            r.drawPoints(v, {pal.tessellationVertex, pal.pointOutline, 6.0f, 1.25f});
         }
     }
     if (m_options.construction) {
@@ -645,26 +646,30 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
         }
     }
-    // Each control ringed in its basis function's colour (without the panel, only the point
-    // whose weight is being dragged), and the panel's t on the curve.
+    // Each control ringed in its basis function's colour, and the panel's t on the curve.
+    // Without the panel the colours key nothing, but a NURBS weight still shows in the ring's
+    // size: then the points of weight other than 1 are ringed, in the control polygon's grey,
+    // and the point whose weight is being dragged in its colour.
     const std::size_t n = curve->points().size();
+    const bool nurbs = curve->type() == core::CurveType::Nurbs;
     std::vector<render::Vertex> rings;
     std::vector<render::Rgba8> colours;
     std::vector<float> diameters;
     for (std::size_t i = 0; i < curve->controlCount(); ++i) {
         const model::ControlRef ref = model::refOfCoreIndex(curve->spec(), i);
         const bool weighted = weightPreview && ref.kind == model::ControlKind::Point && ref.index == weightPreview->first;
-        if (!basisPanel && !weighted) continue;
+        const bool unitWeight = !nurbs || ref.index >= curve->spec().weights.size() || curve->spec().weights[ref.index] == 1.0;
+        if (!basisPanel && !weighted && unitWeight) continue;
         core::Vec2 at = curve->spec().points[ref.index];
         if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
         // A NURBS weight shows in the ring's size (sqrt: weights span orders of magnitude).
         float diameter = 17.0f;
-        if (curve->type() == core::CurveType::Nurbs && ref.index < curve->spec().weights.size()) {
+        if (nurbs && ref.index < curve->spec().weights.size()) {
             const double w = weighted ? weightPreview->second : curve->spec().weights[ref.index];
             diameter *= static_cast<float>(std::clamp(std::sqrt(w), 0.6, 3.0));
         }
         rings.push_back(render::vertexAbout(at, o));
-        colours.push_back(render::toRgba8(basisColour(i, n)));
+        colours.push_back(render::toRgba8(basisPanel || weighted ? basisColour(i, n) : render::withAlpha(pal.controlPolygon, 1.0f)));
         diameters.push_back(diameter);
     }
     if (!rings.empty()) {

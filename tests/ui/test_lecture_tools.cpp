@@ -919,6 +919,32 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
 }
 
+// With the basis panel put away its colour key goes, but a NURBS weight still shows: the points
+// of weight other than 1 keep a ring of their weight's size, in grey; the others have none.
+TEST_F(LectureTest, WithoutTheBasisPanelTheHeavyNurbsPointsKeepTheirRings) {
+    ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));
+    ASSERT_TRUE(d.model().setWeight(0, 2, 4.0).ok());
+    d.tap(ui::key::B);
+    ASSERT_FALSE(d.editor().viewOptions().showsBasisPanel());
+    d.moveTo(kAway);
+    d.frames(2);
+    const render::Image shot = d.capture();
+    // A ring of 17 sqrt(4) = 34 px, 2.5 px wide: its middle line 15.75 px from the centre. Eight
+    // directions, so that the polygon's lines through the point cannot fake it.
+    auto ringed = [&](std::size_t point, double radius) {
+        const Vec2 at = d.screenOf(0, pointRef(point));
+        int grey = 0;
+        for (int k = 0; k < 8; ++k) {
+            const double a = k * 0.7853981633974483 + 0.3;
+            if (distanceTo(shot, at + radius * Vec2(std::cos(a), std::sin(a)), 0x8d96a8) <= 30) ++grey;
+        }
+        return grey;
+    };
+    EXPECT_GE(ringed(2, 15.75), 6) << "P2, weight 4: a grey ring twice the usual size";
+    EXPECT_EQ(ringed(1, 7.25), 0) << "P1, weight 1: no ring (a 17 px one would be here)";
+    EXPECT_EQ(ringed(1, 15.75), 0);
+}
+
 TEST_F(LectureTest, AltDraggingANurbsPointUpMakesItHeavierAsOneUndoStep) {
     // On a B-spline (no weights) Alt+drag is the ordinary drag: the point moves.
     const Vec2 p1 = d.model().entry(0).spec.points[1];

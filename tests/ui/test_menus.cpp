@@ -139,6 +139,17 @@ TEST_F(MenuTest, ViewTogglesChangeWhatTheCanvasShows) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_EQ(compareImages(plain, d.capture()).pixelsOver, 0u) << "and gone again";
+    // The tessellation's vertices: a dot of 5 px at each of the chords' ends, on both curves.
+    ASSERT_TRUE(d.chooseMenu("View/Tessellation Vertices"));
+    EXPECT_TRUE(d.editor().viewOptions().tessellation);
+    d.moveTo(kAway);
+    d.frames(2);
+    const std::size_t chords = d.editor().statusInfo().chords;
+    EXPECT_GT(compareImages(plain, d.capture()).pixelsOver, 8 * chords) << "about 20 pixels a dot, " << chords << " chords";
+    ASSERT_TRUE(d.chooseMenu("View/Tessellation Vertices"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(compareImages(plain, d.capture()).pixelsOver, 0u);
 }
 
 TEST_F(MenuTest, KeyboardShortcutsUndoRedoAndNewAsksAboutUnsavedChanges) {
