@@ -22,8 +22,13 @@ void applyTheme(ImGuiStyle& style) {
     style.WindowPadding = ImVec2(8, 8);
     style.ItemSpacing = ImVec2(8, 5);
     ImVec4* c = style.Colors;
-    c[ImGuiCol_WindowBg] = ImVec4(0.11f, 0.12f, 0.14f, 0.96f);
-    c[ImGuiCol_PopupBg] = ImVec4(0.13f, 0.14f, 0.16f, 0.98f);
+    // Opaque: a modal dialog (the file dialog, the unsaved-changes question) is a window, and
+    // the curve showed through it; menus and tooltips too.
+    c[ImGuiCol_WindowBg] = ImVec4(0.11f, 0.12f, 0.14f, 1.0f);
+    c[ImGuiCol_PopupBg] = ImVec4(0.13f, 0.14f, 0.16f, 1.0f);
+    // Behind a modal dialog the window darkens (the dark theme's default greyed it lighter,
+    // so the dialog hardly stood out from it).
+    c[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.5f);
     c[ImGuiCol_MenuBarBg] = ImVec4(0.16f, 0.17f, 0.20f, 1.0f);
     c[ImGuiCol_TitleBg] = ImVec4(0.14f, 0.15f, 0.18f, 1.0f);
     c[ImGuiCol_TitleBgActive] = ImVec4(0.18f, 0.20f, 0.25f, 1.0f);
