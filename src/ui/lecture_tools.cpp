@@ -455,9 +455,9 @@ std::string LectureTools::badgeText(const core::JointContinuity& j) {
     // Below C2 the jump of the first derivative that breaks says how far from smooth it is.
     if (!j.c2) {
         char buf[48];
-        if (!j.c0) std::snprintf(buf, sizeof buf, " |dp|=%.3g", j.positionJump);
-        else if (!j.c1) std::snprintf(buf, sizeof buf, " |dp'|=%.3g", j.firstDerivativeJump);
-        else std::snprintf(buf, sizeof buf, " |dp''|=%.3g", j.secondDerivativeJump);
+        if (!j.c0) std::snprintf(buf, sizeof buf, ": p jumps by %.3g", j.positionJump);
+        else if (!j.c1) std::snprintf(buf, sizeof buf, ": p' jumps by %.3g", j.firstDerivativeJump);
+        else std::snprintf(buf, sizeof buf, ": p'' jumps by %.3g", j.secondDerivativeJump);
         text += buf;
     }
     return text;

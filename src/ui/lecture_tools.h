@@ -77,7 +77,7 @@ public:
     /// Where the gizmo is centred for a curve: the middle of its control points' box.
     static core::Vec2 gizmoCentre(const core::Curve& curve);
     /// A joint's badge: its class (core::continuityLabel) and, below C2, the jump of the lowest
-    /// derivative that breaks (|dp|, |dp'| or |dp''|).
+    /// derivative that breaks, |p(t+) - p(t-)| of p, p' or p'' ("C1: p'' jumps by 2.2e+03").
     static std::string badgeText(const core::JointContinuity& joint);
     /// What the gizmo moves: the selected controls when some but not all are selected (then it
     /// sits at the centre of their box), else nothing, meaning the whole curve.

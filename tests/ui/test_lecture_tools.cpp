@@ -426,9 +426,9 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     ASSERT_EQ(joints.size(), 2u);
     const std::string smooth = ui::LectureTools::badgeText(joints[0]), corner = ui::LectureTools::badgeText(joints[1]);
     EXPECT_EQ(smooth.rfind("C1", 0), 0u) << smooth;
-    EXPECT_NE(smooth.find("|dp''|="), std::string::npos) << smooth;
+    EXPECT_NE(smooth.find(": p'' jumps by "), std::string::npos) << smooth;
     EXPECT_EQ(corner.rfind("C0", 0), 0u) << corner;
-    EXPECT_NE(corner.find("|dp'|="), std::string::npos) << corner;
+    EXPECT_NE(corner.find(": p' jumps by "), std::string::npos) << corner;
 }
 
 TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
@@ -486,8 +486,8 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
     EXPECT_LE(distanceTo(shot, ring + Vec2(0, 7), ui::LectureTools::kHullExitColour), 30)
         << "ring at " << ring.x << "," << ring.y;
     const Vec2 gap = cam.worldToScreen(0.5 * (over->point + over->onHull));
-    if (glm::length(ring - cam.worldToScreen(over->onHull)) > 20.0)
-        EXPECT_LE(distanceTo(shot, gap, ui::LectureTools::kHullExitColour), 40) << "the gap's line";
+    ASSERT_GT(glm::length(ring - cam.worldToScreen(over->onHull)), 20.0) << "a gap that shows beyond the ring";
+    EXPECT_LE(distanceTo(shot, gap, ui::LectureTools::kHullExitColour), 40) << "the gap's line";
     // With the hulls off there is nothing to find.
     ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
     d.frames(1);
