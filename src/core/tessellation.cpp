@@ -73,6 +73,21 @@ double TessellatedCurve::toleranceFloor(double fromOrigin, double absolute) {
 }
 
 double TessellatedCurve::smallestTolerance(const Curve& curve, Vec2 origin) {
+    if (curve.type() != CurveType::Hermite && curve.type() != CurveType::CatmullRom) {
+        // Every basis function is non-negative: each segment's Bezier controls are convex
+        // combinations of the curve's points (of the weighted points, for a NURBS), so the points
+        // bound them and no segment need be extracted (for a million points that took half as
+        // long as the tessellation itself). The margin covers an extraction's rounding, which
+        // can put a control an ulp or so past its points.
+        constexpr double kRounding = 1.0 + 1e-12;
+        double fromOrigin = 0.0, absolute = 0.0;
+        for (const Vec2& p : curve.points()) {
+            fromOrigin = std::max({fromOrigin, std::abs(p.x - origin.x), std::abs(p.y - origin.y)});
+            absolute = std::max({absolute, std::abs(p.x), std::abs(p.y)});
+        }
+        return toleranceFloor(kRounding * fromOrigin, kRounding * absolute);
+    }
+    // Hermite and Catmull-Rom handles, p +- m/3, reach past their points: from the segments.
     double most = 0.0;
     for (std::size_t k = 0; k < curve.segmentCount(); ++k) {
         const BezierSegment s = curve.bezierSegment(k);

@@ -63,11 +63,13 @@ public:
     /// as flatten() reports it, or an origin that is not finite.
     static Result<TessellatedCurve> make(Curve curve, double tolerance, Vec2 origin = Vec2(0.0),
                                          FlattenOptions options = {});
-    /// The smallest tolerance make() accepts for `curve` about `origin`: twice the float32
-    /// rounding of its Bézier control farthest from it (above, the rounding takes at most half
-    /// the budget), and twice what double precision can prove at its largest coordinate
-    /// (flatten's floor, 1e-9 of it; this one does not move with the origin). A zoomed-in view
-    /// asks for less; it must settle for this, or draw nothing.
+    /// The smallest tolerance make() accepts for `curve` about `origin`, or a little more: twice
+    /// the float32 rounding of its Bézier control farthest from it (above, the rounding takes at
+    /// most half the budget), and twice what double precision can prove at its largest
+    /// coordinate (flatten's floor, 1e-9 of it; this one does not move with the origin). The
+    /// farthest control is bounded by the farthest point, without extracting a segment, except
+    /// for Hermite and Catmull-Rom curves, whose handles reach past their points. A zoomed-in
+    /// view asks for less; it must settle for this, or draw nothing.
     static double smallestTolerance(const Curve& curve, Vec2 origin = Vec2(0.0));
     /// The same for controls whose coordinates are at most `fromOrigin` from the origin and at
     /// most `absolute` from 0 (a zoom limit can be set from it before anything is flattened).

@@ -100,6 +100,33 @@ TEST(Tessellation, Float32RoundingIsInTheBudget) {
     EXPECT_FALSE(TessellatedCurve::make(curve, 0.9 * floor).ok());
 }
 
+// The floor of every family, far out (float32 rounding then decides it), with its vertices
+// about an origin and about (0, 0): make() accepts it, keeps it, and refuses a quarter of it.
+// For the families with non-negative bases it comes from the points, not the extracted
+// segments: it may be higher than theirs, but never lower.
+TEST(Tessellation, EveryFamilyIsAcceptedAtItsFloor) {
+    std::mt19937 rng(31);
+    std::size_t checked = 0;
+    for (const CurveType type : {CurveType::Polyline, CurveType::Hermite, CurveType::Bezier, CurveType::CatmullRom,
+                                 CurveType::BSpline, CurveType::Nurbs}) {
+        for (const Vec2 offset : {Vec2(3e6, -2e6), Vec2(-7.5e5, 1.25e5)}) {
+            CurveSpec s = testing::randomSpec(rng, type, 8, 3);
+            for (Vec2& p : s.points) p += offset;
+            const Curve curve = mustMake(s);
+            for (const Vec2 origin : {Vec2(0.0), s.points[2]}) {
+                SCOPED_TRACE(std::string(toString(type)) + " about " + std::to_string(origin.x));
+                const double floor = TessellatedCurve::smallestTolerance(curve, origin);
+                Result<TessellatedCurve> t = TessellatedCurve::make(curve, floor, origin);
+                ASSERT_TRUE(t.ok()) << t.error().message;
+                expectWithinTolerance(*t, floor);
+                if (origin == Vec2(0.0)) EXPECT_FALSE(TessellatedCurve::make(curve, 0.25 * floor, origin).ok());
+                ++checked;
+            }
+        }
+    }
+    EXPECT_EQ(checked, 24u);
+}
+
 // About an origin near the curve the float32 budget is that of its distance from the origin:
 // a small curve 1e6 out, refused at 0.01 about (0, 0), is accepted, and keeps the tolerance.
 TEST(Tessellation, VerticesRelativeToAnOriginNearTheCurveKeepFineTolerances) {
