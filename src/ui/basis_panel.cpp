@@ -241,8 +241,13 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
         // The selected point's weight; committed as one edit when the slider is let go.
         const std::size_t i = highlighted.front();
         if (!m_weightPreview) m_weight = static_cast<float>(curve.spec().weights.at(i));
+        // The value beside the slider, not on it: its grab covered a digit.
+        ImGui::AlignTextToFramePadding();
+        ImGui::Text("w = %.3f", m_weight);
+        ImGui::SameLine();
         ImGui::SetNextItemWidth(-1.0f);
-        ImGui::SliderFloat("##weight", &m_weight, kMinWeight, kMaxWeight, "w = %.3f", ImGuiSliderFlags_Logarithmic);
+        ImGui::SliderFloat("##weight", &m_weight, kMinWeight, kMaxWeight, "",
+                           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
         locator.recordLastItem("Basis/weight");
         if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, decimalOf(m_weight)};
         if (ImGui::IsItemDeactivated()) {
