@@ -57,6 +57,34 @@ ImU32 badgeColour(const core::JointContinuity& j) {
     return IM_COL32(209, 154, 102, 255);              // a corner
 }
 
+// The top-left corner of a label of `size` put `gap` pixels from `anchor` towards `away` (a unit
+// screen direction), its box's near side facing the anchor, and kept whole inside the canvas.
+ImVec2 labelCorner(core::Vec2 anchor, core::Vec2 away, ImVec2 size, double gap, core::Vec2 canvasMin, core::Vec2 canvasMax) {
+    const core::Vec2 centre = anchor + away * (gap + 0.5 * std::abs(away.x) * size.x + 0.5 * std::abs(away.y) * size.y);
+    const double x = std::clamp(centre.x - 0.5 * size.x, canvasMin.x + 4.0, std::max(canvasMin.x + 4.0, canvasMax.x - size.x - 4.0));
+    const double y = std::clamp(centre.y - 0.5 * size.y, canvasMin.y + 2.0, std::max(canvasMin.y + 2.0, canvasMax.y - size.y - 2.0));
+    return ImVec2(static_cast<float>(std::round(x)), static_cast<float>(std::round(y)));
+}
+
+// The screen direction at a joint where the curve is not. At a corner: away from both its
+// arriving and its leaving branch (their directions sampled a little way off). Where it runs on
+// smoothly: to the outside of its bend, or, with the curvature comb drawn there, to the inside;
+// where it runs straight through, to the side above it.
+core::Vec2 awayFromJoint(const core::Curve& curve, const core::JointContinuity& j, const render::Camera2D& camera,
+                         bool combShown) {
+    const core::Interval left = curve.segmentInterval(j.leftSegment), right = curve.segmentInterval(j.rightSegment);
+    const core::Vec2 at = camera.worldToScreen(j.point);
+    auto direction = [&](double t) {
+        const core::Vec2 d = camera.worldToScreen(curve.point(t)) - at;
+        return glm::length(d) > 0.0 ? glm::normalize(d) : core::Vec2(0.0);
+    };
+    const core::Vec2 in = direction(left.t1 - 0.05 * left.length()), out = direction(right.t0 + 0.05 * right.length());
+    const core::Vec2 both = in + out;
+    if (glm::length(both) > 0.2) return j.g1 && combShown ? glm::normalize(both) : -glm::normalize(both);
+    const core::Vec2 side(out.y, -out.x);  // perpendicular; screen y grows downwards
+    return glm::length(side) == 0.0 ? core::Vec2(0.0, -1.0) : side.y <= 0.0 ? side : -side;
+}
+
 // Hull fills alternate between two tints so that neighbouring segments' hulls are told apart.
 constexpr render::Rgba kSegmentHullFill[2] = {render::rgb(0x61afef, 0.12f), render::rgb(0xc678dd, 0.12f)};
 constexpr render::Rgba kSegmentHullOutline[2] = {render::rgb(0x61afef, 0.6f), render::rgb(0xc678dd, 0.6f)};
@@ -368,7 +396,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     }
     if (const auto w = weightDragPreview()) ImGui::SetTooltip("P%zu  w = %.3f  (up: heavier)", w->first, w->second);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
-    if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax);
+    if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
     drawHullOvershoot(camera, canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
@@ -463,22 +491,26 @@ std::string LectureTools::badgeText(const core::JointContinuity& j) {
     return text;
 }
 
-void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const {
+void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax,
+                              ItemLocator& locator) const {
     const core::Curve* curve = selectedCurve();
     if (!curve) return;
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
                        ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
-    for (const core::JointContinuity& j : core::analyzeContinuity(*curve)) {
+    const std::vector<core::JointContinuity> joints = core::analyzeContinuity(*curve);
+    for (const core::JointContinuity& j : joints) {
         const std::string text = badgeText(j);
-        const core::Vec2 s = camera.worldToScreen(j.point);
+        // Where the curve is not, so that the badge covers neither branch at its joint.
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-        const ImVec2 at(static_cast<float>(std::round(s.x + 8.0)), static_cast<float>(std::round(s.y - 10.0 - size.y)));
+        const ImVec2 at = labelCorner(camera.worldToScreen(j.point), awayFromJoint(*curve, j, camera, m_options.comb), size, 12.0,
+                                      canvasMin, canvasMax);
         list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
                             IM_COL32(21, 23, 28, 220), 3.0f);
         list->AddRect(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
                       badgeColour(j), 3.0f);
         list->AddText(at, badgeColour(j), text.c_str());
+        locator.record("Canvas/badge " + std::to_string(&j - joints.data()), ItemRect{at, ImVec2(at.x + size.x, at.y + size.y)});
     }
     list->PopClipRect();
 }
@@ -504,11 +536,7 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     const core::Vec2 s = camera.worldToScreen(m_overshoot->point), h = camera.worldToScreen(m_overshoot->onHull);
     const core::Vec2 away = glm::length(s - h) > 0.5 ? glm::normalize(s - h) : core::Vec2(0.0, -1.0);
     const ImVec2 size = ImGui::CalcTextSize(text);
-    const core::Vec2 centre = s + away * (16.0 + 0.5 * std::abs(away.x) * size.x + 0.5 * std::abs(away.y) * size.y);
-    // Kept whole inside the canvas, where the point is near its edge.
-    const double x = std::clamp(centre.x - 0.5 * size.x, canvasMin.x + 4.0, std::max(canvasMin.x + 4.0, canvasMax.x - size.x - 4.0));
-    const double y = std::clamp(centre.y - 0.5 * size.y, canvasMin.y + 2.0, std::max(canvasMin.y + 2.0, canvasMax.y - size.y - 2.0));
-    const ImVec2 at(static_cast<float>(std::round(x)), static_cast<float>(std::round(y)));
+    const ImVec2 at = labelCorner(s, away, size, 16.0, canvasMin, canvasMax);
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
                        ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);

@@ -147,7 +147,9 @@ private:
     void drawMenu(ItemLocator& locator);
     /// The marker p(t) on the canvas as a handle: dragging it slides t along the curve.
     void drawMarkerHandle(const core::Curve& curve, const render::Camera2D& camera, ItemLocator& locator);
-    void drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax) const;
+    /// The badges; each one's text box recorded as "Canvas/badge k" (joint k of analyzeContinuity).
+    void drawBadges(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax,
+                    ItemLocator& locator) const;
     /// Finds the overshoot (hullOvershoot) and labels it on the canvas.
     void drawHullOvershoot(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax);
 

@@ -431,6 +431,40 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     EXPECT_NE(corner.find(": p' jumps by "), std::string::npos) << corner;
 }
 
+// A badge covers neither branch at its joint: at a corner whose leaving branch runs up and to the
+// right, where a badge put at a fixed place up and to the right of the joint lay on it, and at a
+// smooth joint, with and without the comb.
+TEST_F(LectureTest, ContinuityBadgesKeepOffTheCurve) {
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = "corner";
+    e.spec.type = core::CurveType::Bezier;
+    e.spec.degree = 3;
+    e.spec.points = {{0, 0}, {100, 0}, {200, 0}, {300, 0}, {350, 50}, {400, 100}, {450, 150},
+                     {500, 200}, {550, 250}, {650, 250}};
+    doc.curves.push_back(e);
+    d.load(doc);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Continuity badges"));
+    const core::Curve& curve = d.model().curve(0);
+    ASSERT_EQ(core::analyzeContinuity(curve).size(), 2u);
+    for (bool comb : {false, true}) {
+        SCOPED_TRACE(comb ? "with the comb" : "without the comb");
+        lecture().options().comb = comb;
+        d.moveTo(kAway);
+        d.frames(2);
+        for (int k = 0; k < 2; ++k) {
+            const auto box = d.editor().locator().find("Canvas/badge " + std::to_string(k));
+            ASSERT_TRUE(box) << "badge " << k;
+            int inside = 0;
+            for (int i = 0; i <= 4000; ++i) {
+                const Vec2 s = d.editor().camera().worldToScreen(curve.point(curve.domain().length() * i / 4000.0));
+                inside += s.x > box->min.x - 2 && s.x < box->max.x + 2 && s.y > box->min.y - 2 && s.y < box->max.y + 2;
+            }
+            EXPECT_EQ(inside, 0) << "badge " << k << " at " << box->min.x << "," << box->min.y;
+        }
+    }
+}
+
 TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
     // P0 of the clamped cubic arch reaches only the span [0, 1].
     const core::Curve& c = d.model().curve(0);
