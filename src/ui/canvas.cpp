@@ -59,7 +59,7 @@ core::Vec2 CanvasController::snap(core::Vec2 world) const {
     return {std::round(world.x / g) * g, std::round(world.y / g) * g};
 }
 
-void CanvasController::startPress(const CanvasInput& input, const CanvasScene& scene,
+bool CanvasController::startPress(const CanvasInput& input, const CanvasScene& scene,
                                   const model::Selection& selection, const render::Camera2D& camera,
                                   CanvasTarget& target) {
     const core::Vec2 world = camera.screenToWorld(input.mouse);
@@ -70,13 +70,13 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
         // The first click of the pair already selected the curve; the second inserts a point.
         if (auto hit = pickCurve(scene, camera, input.mouse); hit && !pickHandle(scene, camera, input.mouse, selection)) {
             target.insertPoint(hit->curve, hit->t);
-            return;
+            return true;
         }
     }
     if (input.ctrl && !pickHandle(scene, camera, input.mouse, selection)) {
         // No curve selected: the target starts a new one from this point.
         target.appendPoint(selection.curve.value_or(kNoCurve), input.shift ? snap(world) : world);
-        return;
+        return true;
     }
     if (auto handle = pickHandle(scene, camera, input.mouse, selection)) {
         if (input.alt && handle->control.kind == model::ControlKind::Point &&
@@ -85,7 +85,7 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
             m_grabbed = handle;
             m_weightMoved = false;
             m_mode = Mode::Weighting;
-            return;
+            return false;
         }
         std::vector<model::ControlRef> grabbed;
         const bool isPoint = handle->control.kind == model::ControlKind::Point;
@@ -115,15 +115,16 @@ void CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
         m_grabbed = handle;
         m_mode = Mode::Pressed;
         target.beginDrag(handle->curve, grabbed);
-        return;
+        return false;
     }
     if (auto hit = pickCurve(scene, camera, input.mouse)) {
         target.select(model::Selection{hit->curve, {}});
-        return;
+        return false;
     }
     // Empty canvas: a rubber band, or on release without moving, a click that clears the selection.
     m_mode = Mode::Boxing;
     m_additive = input.shift;
+    return false;
 }
 
 std::optional<std::pair<core::Vec2, core::Vec2>> CanvasController::selectionBox() const {
@@ -164,6 +165,9 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
                               CanvasTarget& target) {
     const core::Vec2 mouseDelta = input.mouse - m_lastMouse;
     m_lastMouse = input.mouse;
+    // Whether a point was inserted or appended, or the selection deleted, this frame. (A drag's
+    // end replaces its curve in place: the scene's pointers stay good.)
+    bool edited = false;
 
     // Zoom about the cursor: the document point under it stays under it.
     if (input.mouseInside && input.wheel != 0.0f && m_mode != Mode::Dragging && m_mode != Mode::Weighting) {
@@ -176,7 +180,7 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
                 m_mode = Mode::Panning;
                 m_panButton = input.pressed[kMiddle] ? kMiddle : kLeft;
             } else if (input.mouseInside && input.pressed[kLeft]) {
-                startPress(input, scene, selection, camera, target);
+                edited = startPress(input, scene, selection, camera, target);
             }
             break;
         case Mode::Panning:
@@ -235,7 +239,19 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
         }
     }
 
-    if (m_mode == Mode::Idle && input.deletePressed && !selection.empty()) target.deleteSelection();
+    if (m_mode == Mode::Idle && input.deletePressed && !selection.empty()) {
+        target.deleteSelection();
+        edited = true;
+    }
+
+    if (edited) {
+        // The scene (handles, curve pointers into the model) was taken before an edit that may
+        // have removed or added a curve (and moved the others): nothing is hovered until the
+        // next frame takes a fresh one.
+        m_hovered.reset();
+        m_hoveredCurve.reset();
+        return;
+    }
 
     if (m_mode == Mode::Dragging || m_mode == Mode::Pressed || m_mode == Mode::Weighting) {
         m_hovered = m_grabbed;

@@ -121,7 +121,8 @@ public:
 
 private:
     enum class Mode { Idle, Pressed, Dragging, Panning, Weighting, Boxing };
-    void startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
+    /// The press's action; true when it edited the document (inserted or appended a point).
+    bool startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
                     const render::Camera2D& camera, CanvasTarget& target);
     // What the rubber band selects on release (the current selection kept or cleared when it holds no point).
     model::Selection boxSelection(const CanvasScene& scene, const render::Camera2D& camera,

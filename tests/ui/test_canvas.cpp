@@ -452,5 +452,60 @@ TEST_F(CanvasTest, MiddleDragAndSpaceDragPan) {
     EXPECT_EQ(d.model().history().undoCount(), 0u) << "panning edits nothing";
 }
 
+// Delete with a curve selected (no points) deletes the curve. The canvas took its picture of
+// the curves before the edit, and with the mouse over the canvas it picked from that picture
+// right after: from a curve that was no more (a crash found by driving the real window).
+TEST_F(CanvasTest, DeletingACurveWithTheMouseOverTheCanvasPicksNothingStale) {
+    // Two B-splines (the crash's case; the sanitizer build sees any stale read).
+    model::Document doc = sampleDocument();
+    doc.curves[1].spec = doc.curves[0].spec;
+    for (core::Vec2& p : doc.curves[1].spec.points) p += core::Vec2(0, -300);
+    for (std::size_t which : {std::size_t{1}, std::size_t{0}}) {
+        SCOPED_TRACE(which);
+        d.load(doc);
+        ASSERT_TRUE(d.clickItem(which == 0 ? "Inspector/Curves/arch" : "Inspector/Curves/wave"));
+        ASSERT_TRUE(d.model().selection().curve);
+        ASSERT_TRUE(d.model().selection().controls.empty());
+        // Over the remaining curve, so that picking looks at every curve near the mouse.
+        const std::size_t other = 1 - which;
+        const core::Curve& stays = d.model().curve(other);
+        d.moveTo(d.editor().camera().worldToScreen(stays.point(stays.domain().t0 + 0.5 * stays.domain().length())));
+        d.frames(1);
+        d.tap(ui::key::Delete);
+        d.frames(2);
+        ASSERT_EQ(d.model().curveCount(), 1u);
+        EXPECT_EQ(d.model().entry(0).name, which == 0 ? "wave" : "arch");
+    }
+    // Ctrl+clicks on empty canvas with nothing selected start new curves (the second click of a
+    // pair adds one, the model's curves may move in memory): the same holds there, with the
+    // mouse over the canvas. Three new curves, each after a click that clears the selection.
+    // A spot of the canvas 60 px and more from the remaining curve and its points.
+    const auto canvas = d.editor().canvasRect();
+    core::Vec2 empty(0.0);
+    double clearest = 0.0;
+    for (double x = canvas.min.x + 80; x < canvas.max.x - 140; x += 10) {
+        for (double y = canvas.min.y + 80; y < canvas.max.y - 80; y += 10) {
+            double gap = HUGE_VAL;
+            for (int i = 0; i <= 200; ++i) {
+                const core::Curve& c = d.model().curve(0);
+                gap = std::min(gap, glm::length(d.editor().camera().worldToScreen(c.point(c.domain().length() * i / 200.0)) - Vec2(x, y)));
+            }
+            for (const Vec2& p : d.model().entry(0).spec.points) gap = std::min(gap, glm::length(d.editor().camera().worldToScreen(p) - Vec2(x, y)));
+            if (gap > clearest) clearest = gap, empty = Vec2(x, y);
+        }
+    }
+    ASSERT_GT(clearest, 60.0) << empty.x << "," << empty.y;
+    for (int k = 0; k < 3; ++k) {
+        d.click(rounded(empty));
+        ASSERT_FALSE(d.model().selection().curve);
+        d.keyDown(ui::key::LeftControl);
+        d.click(rounded(empty + Vec2(40.0 + 25.0 * k, 0)));
+        d.click(rounded(empty + Vec2(40.0 + 25.0 * k, 40)));
+        d.keyUp(ui::key::LeftControl);
+        d.frames(2);
+        EXPECT_EQ(d.model().curveCount(), 2u + k);
+    }
+}
+
 }  // namespace
 }  // namespace curvedit::testing
