@@ -3,6 +3,7 @@
 #include "model/editor.h"
 
 #include "core/knot_insertion.h"
+#include "core/number_format.h"
 #include "model/curve_edits.h"
 
 #include <algorithm>
@@ -300,8 +301,13 @@ Status Editor::updateDrag(Vec2 offset) {
     const std::size_t i = m_drag->curve;
     const std::vector<Vec2> values =
         dragValues(m_drag->plan, m_drag->start, m_doc.curves[i].spec, offset, m_drag->tangentScale);
-    for (const Vec2& v : values)
+    for (const Vec2& v : values) {
         if (!core::isFinite(v)) return core::makeError("the drag would move a control past the finite range");
+        // The curve's own limit (makeCurve, Curve::moveControl): past it no document holds it.
+        if (std::abs(v.x) > core::kMaxCoordinate || std::abs(v.y) > core::kMaxCoordinate)
+            return core::makeError("a control would move to " + core::formatPoint(v) +
+                                   ": coordinates must be within -1e15 to 1e15");
+    }
     m_drag->offset = offset;
     m_drag->moved = true;
     writeControls(i, m_drag->controls, values);

@@ -306,18 +306,26 @@ void Editor::perform(const MenuChoice& choice) {
         case Action::ExportSvg: openDialog(Dialog::ExportSvg); break;
         case Action::ExportPng: openDialog(Dialog::ExportPng); break;
         case Action::Quit: requestQuit(); break;
+        // At an end of the history the key still answers, or the last "undid ..." would seem to
+        // have happened again.
         case Action::Undo:
             if (patchOwnsUndo()) {
                 if (std::string label = m_patchView.undoLabel(); m_patchView.undo()) message("undid " + label + " (patch)", false);
+                else message("nothing to undo (patch)", false);
             } else if (std::string label = m_model.undoLabel(); m_model.undo()) {
                 message("undid " + label, false);
+            } else {
+                message("nothing to undo", false);
             }
             break;
         case Action::Redo:
             if (patchOwnsUndo()) {
                 if (std::string label = m_patchView.redoLabel(); m_patchView.redo()) message("redid " + label + " (patch)", false);
+                else message("nothing to redo (patch)", false);
             } else if (std::string label = m_model.redoLabel(); m_model.redo()) {
                 message("redid " + label, false);
+            } else {
+                message("nothing to redo", false);
             }
             break;
         case Action::Delete: deleteSelection(); break;

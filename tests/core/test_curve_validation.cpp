@@ -173,6 +173,9 @@ TEST(CurveValidation, MoveControlRefusesNonFiniteAndMissingControls) {
     ASSERT_TRUE(c.ok());
     EXPECT_EQ(c->moveControl(9, Vec2(0, 0)).error().message, "control 9 does not exist: the curve has 5 controls");
     EXPECT_EQ(c->moveControl(1, Vec2(INFINITY, 0)).error().message, "control 1 = (inf, 0): coordinates must be finite numbers");
+    EXPECT_EQ(c->moveControl(1, Vec2(1e20, 250)).error().message,
+              "control 1 = (1e+20, 250): coordinates must be within -1e15 to 1e15");
+    EXPECT_TRUE(c->moveControl(1, Vec2(-1e15, 1e15)).ok()) << "the limit itself is allowed, as makeCurve allows it";
     EXPECT_TRUE(c->moveControl(1, Vec2(3, 4)).ok());
     EXPECT_EQ(c->points()[1], Vec2(3, 4));
 }

@@ -58,6 +58,8 @@ TEST(Refused, InvalidCurvesAndNonsense) {
         {"no such curve to move", [](Editor& e) { return e.moveControls(9, {pointRef(0)}, {1, 1}); }},
         {"non-finite move", [](Editor& e) { return e.moveControls(kPoly, {pointRef(0)}, {INFINITY, 1}); }},
         {"non-finite set", [](Editor& e) { return e.setControl(kPoly, pointRef(0), {NAN, 1}); }},
+        {"set beyond the file limit", [](Editor& e) { return e.setControl(kBsp, pointRef(3), {1e20, 250}); }},
+        {"move beyond the file limit", [](Editor& e) { return e.moveControls(kNrb, {pointRef(1)}, {0, 2e15}); }},
         {"replace with nonsense", [](Editor& e) { return e.setSpec(kBez, CurveSpec{}, "x"); }},
     };
     for (const Case& c : cases) {

@@ -60,6 +60,15 @@ TEST_F(MenuTest, SplineBSplineChangesTheTypeAndUndoBringsBackThePicture) {
     EXPECT_NE(d.editor().statusMessage().find("undid"), std::string::npos) << d.editor().statusMessage();
     const ImageDifference diff = compareImages(topRows(before, aboveStatus), topRows(undone, aboveStatus), 0);
     EXPECT_EQ(diff.pixelsOver, 0u) << "largest delta " << diff.largestDelta;
+    // At the ends of the history the keys say so, rather than leave "undid ..." as if it happened
+    // again.
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.editor().statusMessage(), "nothing to undo");
+    d.tap(ui::key::Z, true, true);
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::BSpline);
+    EXPECT_NE(d.editor().statusMessage().find("redid"), std::string::npos) << d.editor().statusMessage();
+    d.tap(ui::key::Z, true, true);
+    EXPECT_EQ(d.editor().statusMessage(), "nothing to redo");
 }
 
 TEST_F(MenuTest, SubmenusChangeDegreeAndKnots) {
