@@ -585,10 +585,15 @@ void Editor::appendPoint(std::size_t curve, core::Vec2 world) {
 void Editor::deleteSelection() {
     const model::Selection& sel = m_model.selection();
     if (sel.empty()) return;
-    if (sel.controls.empty()) {
-        report(m_model.deleteCurve(*sel.curve), "deleted the curve");
+    const std::size_t points = static_cast<std::size_t>(std::count_if(
+        sel.controls.begin(), sel.controls.end(), [](const model::ControlRef& r) { return r.kind == model::ControlKind::Point; }));
+    // A curve selected as a whole, or with every one of its points: no curve is left without its
+    // points, so the curve goes (one undo step, like any other).
+    if (sel.controls.empty() || points == m_model.entry(*sel.curve).spec.points.size()) {
+        const std::string name = m_model.entry(*sel.curve).name;
+        report(m_model.deleteCurve(*sel.curve), "deleted the curve \"" + name + "\"");
     } else {
-        report(m_model.deleteSelection(), "deleted");
+        report(m_model.deleteSelection(), points == 1 ? "deleted 1 point" : "deleted " + std::to_string(points) + " points");
     }
 }
 

@@ -415,6 +415,23 @@ TEST_F(CanvasTest, CtrlClickAppendsAndDeleteRemoves) {
     const ui::Rect canvas = d.editor().canvasRect();
     const ImageDifference diff = compareImages(cropped(before, canvas), cropped(deleted, canvas), 0);
     EXPECT_EQ(diff.pixelsOver, 0u) << "largest delta " << diff.largestDelta;
+    EXPECT_EQ(d.editor().statusMessage(), "deleted 1 point");
+}
+
+// Every point selected (Ctrl+A) and Delete: the curve goes, as when it is selected alone (a
+// curve with no points cannot be; this was refused with "needs at least 4 points, got 0").
+TEST_F(CanvasTest, DeletingEveryPointDeletesTheCurveAsOneUndoStep) {
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    d.tap(ui::key::A, true);
+    ASSERT_EQ(d.model().selection().controls.size(), d.model().entry(0).spec.points.size());
+    d.moveTo(kAway);
+    d.tap(ui::key::Delete);
+    ASSERT_EQ(d.model().curveCount(), 1u);
+    EXPECT_EQ(d.model().entry(0).name, "wave");
+    EXPECT_EQ(d.editor().statusMessage(), "deleted the curve \"arch\"");
+    d.tap(ui::key::Z, true);
+    ASSERT_EQ(d.model().curveCount(), 2u);
+    EXPECT_EQ(d.model().entry(0).name, "arch");
 }
 
 TEST_F(CanvasTest, ShiftSnapsTheDraggedPointToTheGrid) {
