@@ -16,6 +16,8 @@ void FileDialog::open(Mode mode, std::string title, std::string extension, const
     m_title = std::move(title);
     m_extension = std::move(extension);
     m_error.clear();
+    m_replaceAsked.clear();
+    m_replaceConfirmed.clear();
     std::error_code ec;
     fs::path folder = start;
     if (!fs::is_directory(folder, ec)) {
@@ -58,14 +60,22 @@ void FileDialog::list(const fs::path& folder) {
     });
 }
 
-std::optional<fs::path> FileDialog::validate() {
+fs::path FileDialog::resolved() const {
     std::error_code ec;
     fs::path path = m_pathField;
+    if (path.is_relative()) path = m_folder / path;
+    if (m_mode == Mode::Save && !m_extension.empty() && path.extension().empty() && !fs::is_directory(path, ec))
+        path += m_extension;
+    return path;
+}
+
+std::optional<fs::path> FileDialog::validate() {
+    std::error_code ec;
     if (m_pathField.empty()) {
         m_error = "Type a file name or choose a file.";
         return std::nullopt;
     }
-    if (path.is_relative()) path = m_folder / path;
+    fs::path path = resolved();
     if (fs::is_directory(path, ec)) {
         // Confirming a folder opens it, as in every desktop file dialog.
         list(path);
@@ -82,10 +92,15 @@ std::optional<fs::path> FileDialog::validate() {
             return std::nullopt;
         }
     } else {
-        if (!m_extension.empty() && path.extension().empty()) path += m_extension;
         fs::path parent = path.parent_path();
         if (!fs::is_directory(parent, ec)) {
             m_error = "No such folder: " + parent.string();
+            return std::nullopt;
+        }
+        // Another file is not replaced on one click: the first confirm asks, a second one on the
+        // same path replaces it.
+        if (fs::exists(path, ec) && m_replaceConfirmed != path) {
+            m_replaceAsked = path;
             return std::nullopt;
         }
     }
@@ -108,7 +123,10 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
         return std::nullopt;
     }
     ImGui::TextDisabled("%s", m_folder.string().c_str());
-    if (ImGui::Button("Up")) list(m_folder.parent_path());
+    if (ImGui::Button("Up")) {
+        list(m_folder.parent_path());
+        m_pathField = m_folder.string() + "/";  // the field follows, as it does into a folder
+    }
     locator.recordLastItem("File dialog/Up");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
@@ -116,7 +134,7 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
     locator.recordLastItem("File dialog/Path");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
 
-    const float footer = ImGui::GetFrameHeightWithSpacing() * (m_error.empty() ? 1.0f : 2.0f);
+    const float footer = ImGui::GetFrameHeightWithSpacing() * (m_error.empty() && m_replaceAsked.empty() ? 1.0f : 2.0f);
     if (ImGui::BeginChild("listing", ImVec2(0, -footer), true)) {
         // Copy: clicking a folder re-lists m_entries while we iterate.
         std::vector<Entry> entries = m_entries;
@@ -137,14 +155,23 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
         }
     }
     ImGui::EndChild();
-    if (!m_error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", m_error.c_str());
-    bool confirm = ImGui::Button(m_mode == Mode::Open ? "Open" : "Save", ImVec2(100, 0)) || enter;
+    // The question stands only while the field names the file it is about.
+    const bool asking = !m_replaceAsked.empty() && resolved() == m_replaceAsked;
+    if (!asking) m_replaceAsked.clear();
+    if (asking) {
+        ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.35f, 1.0f), "%s already exists. Replace it?",
+                           m_replaceAsked.filename().string().c_str());
+    } else if (!m_error.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", m_error.c_str());
+    }
+    bool confirm = ImGui::Button(m_mode == Mode::Open ? "Open" : asking ? "Replace" : "Save", ImVec2(100, 0)) || enter;
     locator.recordLastItem("File dialog/OK");
     ImGui::SameLine();
     bool cancel = ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
     locator.recordLastItem("File dialog/Cancel");
     if (confirm) {
         m_error.clear();
+        if (asking) m_replaceConfirmed = m_replaceAsked;
         chosen = validate();
     }
     if (chosen || cancel) {

@@ -1,5 +1,5 @@
 // An in-window file dialog: a path field, the folder's listing, OK/Cancel, and a message when the
-// path cannot be used. Made with ImGui alone so that it works headless and looks the same anywhere.
+// path cannot be used; saving over an existing file asks first. Made with ImGui alone so that it works headless and looks the same anywhere.
 #pragma once
 #include "ui/item_locator.h"
 
@@ -31,6 +31,9 @@ private:
     };
     void list(const std::filesystem::path& folder);
     std::optional<std::filesystem::path> validate();
+    /// The file the path field names: relative to the listed folder, with the extension a saved
+    /// name gets.
+    std::filesystem::path resolved() const;
 
     Mode m_mode = Mode::Open;
     bool m_open = false;
@@ -41,6 +44,9 @@ private:
     std::string m_pathField;
     std::string m_error;
     std::vector<Entry> m_entries;
+    /// Save mode: the existing file the dialog asks about replacing, and the one the user said
+    /// to replace (a second confirm on the same path).
+    std::filesystem::path m_replaceAsked, m_replaceConfirmed;
 };
 
 }  // namespace curvedit::ui

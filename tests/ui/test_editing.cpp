@@ -135,6 +135,58 @@ TEST(Editing, SaveAsThroughTheFileDialogWritesTheDocument) {
     EXPECT_EQ(d.editor().windowTitle(), "saved.json - curvedit");
 }
 
+// Saving over another file asks first: the dialog stays, nothing is written, and its button
+// says Replace; a second confirm on the same path replaces it. Another path asks afresh.
+TEST(Editing, SaveAsOverAnExistingFileAsksBeforeReplacingIt) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    const fs::path target = freshFolder("save_over") / "taken.json";
+    { std::ofstream(target) << "precious"; }
+    d.tap(ui::key::S, true, true);
+    ASSERT_TRUE(d.clickItem("File dialog/Path"));
+    d.tap(ui::key::A, true);
+    typeText(d, target.string());
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    ASSERT_TRUE(d.editor().locator().find("File dialog/OK")) << "the dialog is still open";
+    std::ifstream in(target);
+    const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(kept, "precious") << "not replaced on the first confirm";
+    EXPECT_NE(d.editor().windowTitle(), "taken.json - curvedit");
+    ASSERT_TRUE(d.clickItem("File dialog/OK"));  // now "Replace"
+    d.frames(2);
+    EXPECT_FALSE(d.editor().locator().find("File dialog/OK"));
+    auto saved = io::loadDocument(target);
+    ASSERT_TRUE(saved.ok()) << d.editor().statusMessage();
+    EXPECT_EQ(saved.value(), d.model().document());
+    EXPECT_FALSE(d.model().isDirty());
+}
+
+// "Up" lists the parent folder, and the path field follows it (Open would have used the old one).
+TEST(Editing, TheFileDialogsUpButtonMovesThePathFieldToo) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    const fs::path folder = freshFolder("dialog_up");
+    fs::create_directories(folder / "inner");
+    d.load(sampleDocument());
+    d.tap(ui::key::S, true, true);
+    ASSERT_TRUE(d.clickItem("File dialog/Path"));
+    d.tap(ui::key::A, true);
+    typeText(d, (folder / "inner").string());
+    d.tap(ui::key::Enter);  // a folder: confirming opens it
+    d.frames(2);
+    ASSERT_TRUE(d.clickItem("File dialog/Up"));
+    d.frames(1);
+    ASSERT_TRUE(d.clickItem("File dialog/Path"));
+    d.tap(ui::key::End);
+    typeText(d, "up.json");
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    EXPECT_TRUE(fs::exists(folder / "up.json")) << d.editor().statusMessage();
+    EXPECT_FALSE(fs::exists(folder / "inner" / "up.json"));
+}
+
 // A document may state a joint mode its handles miss (written by hand or by another tool): the
 // editor opens it as written, says so in the status bar and the inspector, and the first drag of
 // one of the joint's handles makes the joint obey.
