@@ -457,7 +457,14 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             if (!openFile(path)) m_fileDialog.reopenWithError(m_message);
             break;
         case Dialog::SaveAs:
-            if (!saveFile(path)) m_fileDialog.reopenWithError(m_message);
+            if (!saveFile(path)) {
+                m_fileDialog.reopenWithError(m_message);
+            } else if (m_afterSaveAs) {
+                // The unsaved-changes question's Save on an untitled document: now what was asked.
+                const auto [pending, argument] = *m_afterSaveAs;
+                m_afterSaveAs.reset();
+                runPending(pending, argument);
+            }
             break;
         case Dialog::ImportSvg: {
             auto doc = io::importSvgFile(path);
@@ -817,6 +824,8 @@ void Editor::drawDialogs() {
         const Dialog dialog = m_dialog;
         fileChosen(dialog, *chosen);
     }
+    // A Save As cancelled: what was waiting for the save (Quit, New, Open) is called off too.
+    if (!m_fileDialog.isOpen()) m_afterSaveAs.reset();
 }
 
 void Editor::drawConfirmUnsaved() {
@@ -837,8 +846,12 @@ void Editor::drawConfirmUnsaved() {
     bool close = false;
     if (ImGui::Button("Save", ImVec2(110, 0))) {
         close = true;
-        if (m_path && saveFile(*m_path)) runPending(pending, argument);
-        else if (!m_path) openDialog(Dialog::SaveAs);
+        if (m_path && saveFile(*m_path)) {
+            runPending(pending, argument);
+        } else if (!m_path) {
+            openDialog(Dialog::SaveAs);
+            m_afterSaveAs = std::pair{pending, argument};
+        }
     }
     m_locator.recordLastItem("Unsaved changes/Save");
     ImGui::SameLine();

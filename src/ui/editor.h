@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -202,6 +203,8 @@ private:
     Dialog m_dialog = Dialog::None;
     Pending m_pending = Pending::None;
     int m_pendingArgument = 0;
+    /// What runs once the Save As that the unsaved-changes question opened has saved.
+    std::optional<std::pair<Pending, int>> m_afterSaveAs;
     bool m_confirmRequested = false;
     bool m_quitConfirmed = false;
     bool m_fitPending = true;

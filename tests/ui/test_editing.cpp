@@ -163,6 +163,42 @@ TEST(Editing, SaveAsOverAnExistingFileAsksBeforeReplacingIt) {
     EXPECT_FALSE(d.model().isDirty());
 }
 
+// Quit on an untitled document with changes, and Save: the Save As dialog, and once it has saved,
+// the quit goes on (it stayed open). Cancelling that Save As calls the quit off, and a later Save
+// As does not bring it back.
+TEST(Editing, QuitThenSaveOnAnUntitledDocumentQuitsOnceSaved) {
+    const fs::path folder = freshFolder("quit_save");
+    for (bool cancel : {false, true}) {
+        SCOPED_TRACE(cancel ? "Save As cancelled" : "Save As confirmed");
+        UiDriver d(kSmall);
+        ASSERT_TRUE(d.ok()) << d.error();
+        d.load(sampleDocument());
+        ASSERT_TRUE(d.model().setDegree(0, 2).ok());
+        ASSERT_TRUE(d.model().isDirty());
+        d.editor().requestQuit();
+        d.frames(3);  // the question sizes itself to its text in its first frames
+        ASSERT_TRUE(d.clickItem("Unsaved changes/Save"));
+        d.frames(2);
+        ASSERT_TRUE(d.editor().locator().find("File dialog/OK"))
+            << "an untitled document: Save As";
+        EXPECT_FALSE(d.editor().quitConfirmed());
+        if (cancel) {
+            ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
+            d.frames(1);
+            d.tap(ui::key::S, true, true);
+        }
+        const fs::path target = folder / (cancel ? "later.json" : "quit.json");
+        ASSERT_TRUE(d.clickItem("File dialog/Path"));
+        d.tap(ui::key::A, true);
+        typeText(d, target.string());
+        d.tap(ui::key::Enter);
+        d.frames(2);
+        ASSERT_TRUE(fs::exists(target)) << d.editor().statusMessage();
+        EXPECT_FALSE(d.model().isDirty());
+        EXPECT_EQ(d.editor().quitConfirmed(), !cancel);
+    }
+}
+
 // "Up" lists the parent folder, and the path field follows it (Open would have used the old one).
 TEST(Editing, TheFileDialogsUpButtonMovesThePathFieldToo) {
     UiDriver d(kSmall);
