@@ -46,6 +46,16 @@ void typeText(UiDriver& d, const std::string& text) {
     }
 }
 
+// Types `path` over the file dialog's path field and confirms it with Enter.
+::testing::AssertionResult enterPath(UiDriver& d, const std::string& path) {
+    if (auto clicked = d.clickItem("File dialog/Path"); !clicked) return clicked;
+    d.tap(ui::key::A, true);
+    typeText(d, path);
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    return ::testing::AssertionSuccess();
+}
+
 // The degree field's step buttons: "-" at degree 1 says why nothing happened, as "+" past the
 // point count does, instead of doing nothing without a word.
 TEST(Editing, TheDegreeStepButtonsRefuseWithAReasonAtBothEnds) {
@@ -122,11 +132,7 @@ TEST(Editing, SaveAsThroughTheFileDialogWritesTheDocument) {
     d.load(sampleDocument());
     const fs::path target = freshFolder("save_as") / "saved.json";
     d.tap(ui::key::S, true, true);  // Ctrl+Shift+S
-    ASSERT_TRUE(d.clickItem("File dialog/Path"));
-    d.tap(ui::key::A, true);
-    typeText(d, target.string());
-    d.tap(ui::key::Enter);
-    d.frames(2);
+    ASSERT_TRUE(enterPath(d, target.string()));
     ASSERT_TRUE(fs::exists(target)) << d.editor().statusMessage();
     auto saved = io::loadDocument(target);
     ASSERT_TRUE(saved.ok());
@@ -144,11 +150,7 @@ TEST(Editing, SaveAsOverAnExistingFileAsksBeforeReplacingIt) {
     const fs::path target = freshFolder("save_over") / "taken.json";
     { std::ofstream(target) << "precious"; }
     d.tap(ui::key::S, true, true);
-    ASSERT_TRUE(d.clickItem("File dialog/Path"));
-    d.tap(ui::key::A, true);
-    typeText(d, target.string());
-    d.tap(ui::key::Enter);
-    d.frames(2);
+    ASSERT_TRUE(enterPath(d, target.string()));
     ASSERT_TRUE(d.editor().locator().find("File dialog/OK")) << "the dialog is still open";
     std::ifstream in(target);
     const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -188,11 +190,7 @@ TEST(Editing, QuitThenSaveOnAnUntitledDocumentQuitsOnceSaved) {
             d.tap(ui::key::S, true, true);
         }
         const fs::path target = folder / (cancel ? "later.json" : "quit.json");
-        ASSERT_TRUE(d.clickItem("File dialog/Path"));
-        d.tap(ui::key::A, true);
-        typeText(d, target.string());
-        d.tap(ui::key::Enter);
-        d.frames(2);
+        ASSERT_TRUE(enterPath(d, target.string()));
         ASSERT_TRUE(fs::exists(target)) << d.editor().statusMessage();
         EXPECT_FALSE(d.model().isDirty());
         EXPECT_EQ(d.editor().quitConfirmed(), !cancel);
@@ -207,11 +205,7 @@ TEST(Editing, TheFileDialogsUpButtonMovesThePathFieldToo) {
     fs::create_directories(folder / "inner");
     d.load(sampleDocument());
     d.tap(ui::key::S, true, true);
-    ASSERT_TRUE(d.clickItem("File dialog/Path"));
-    d.tap(ui::key::A, true);
-    typeText(d, (folder / "inner").string());
-    d.tap(ui::key::Enter);  // a folder: confirming opens it
-    d.frames(2);
+    ASSERT_TRUE(enterPath(d, (folder / "inner").string()));  // a folder: confirming opens it
     ASSERT_TRUE(d.clickItem("File dialog/Up"));
     d.frames(1);
     ASSERT_TRUE(d.clickItem("File dialog/Path"));
