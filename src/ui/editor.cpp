@@ -30,6 +30,7 @@
 #include <imgui_internal.h>  // ClosePopupsExceptModals: Escape closes menus (no keyboard nav)
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace curvedit::ui {
@@ -242,6 +243,20 @@ void Editor::report(const core::Status& status, const std::string& success) {
     }
 }
 
+void Editor::reportEdit(const core::Status& status, std::uint64_t revisionBefore) {
+    // The edit's own undo label, so that it says what it did as its undo will ("set degree 4");
+    // an edit that changed nothing says nothing.
+    // Nor does it take the place of an error that is not an edit's (a failed open or autosave),
+    // which stays until clicked or replaced by another error.
+    const bool standingError = m_messageIsError && !m_messageIsRefusal && !m_messageDismissed;
+    std::string done;
+    if (status && m_model.revision() != revisionBefore && !standingError) {
+        done = m_model.undoLabel();
+        if (!done.empty()) done[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(done[0])));
+    }
+    report(status, done);
+}
+
 void Editor::zoomToFit() {
     if (m_model.curveCount() == 0) return;
     core::BoundingBox box = core::boundingBox(m_model.curve(0));
@@ -292,7 +307,8 @@ void Editor::perform(const MenuChoice& choice) {
             message("select a curve first", true);
             return;
         }
-        report(command(*selected));
+        const std::uint64_t before = m_model.revision();
+        reportEdit(command(*selected), before);
     };
     switch (choice.action) {
         case Action::New: guardUnsaved(Pending::New); break;
@@ -751,6 +767,8 @@ void Editor::layoutAndPanels(float menuHeight) {
         input.selection = &m_model.selection();
         if (auto edit = drawInspector(input, m_locator)) {
             const std::size_t c = edit->curve;
+            const std::uint64_t before = m_model.revision();
+            auto report = [&](const core::Status& status) { reportEdit(status, before); };
             switch (edit->kind) {
                 using K = InspectorEdit::Kind;
                 case K::SelectCurve: m_model.selectCurve(c); break;

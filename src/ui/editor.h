@@ -18,6 +18,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <string>
@@ -160,6 +161,9 @@ private:
     /// Edit > Undo and Ctrl+Z go to the patch window's own history while the user works there.
     bool patchOwnsUndo() const { return m_showPatchView && m_patchView.ownsUndo(); }
     void report(const core::Status& status, const std::string& success = {});
+    /// report() for a menu or inspector edit: when it changed the document (its revision moved
+    /// from revisionBefore), its undo label is the message.
+    void reportEdit(const core::Status& status, std::uint64_t revisionBefore);
     void message(std::string text, bool error);
     /// A lecture action's result, if one came, onto the status bar.
     void showLectureReport();

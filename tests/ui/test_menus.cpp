@@ -96,7 +96,8 @@ TEST_F(MenuTest, AnEditThatWorksDismissesTheRefusalOfAnEarlierOne) {
     ASSERT_TRUE(d.chooseMenu("Spline/Knots/Uniform"));
     d.moveTo(kAway);
     d.frames(2);
-    EXPECT_EQ(d.editor().statusInfo().message, "") << "the refusal is stale";
+    EXPECT_EQ(d.editor().statusInfo().message, "set uniform knots") << "the refusal is stale: the edit says what it did";
+    EXPECT_FALSE(d.editor().statusIsError());
 
     const std::filesystem::path missing = std::filesystem::path(CURVEDIT_BINARY_DIR) / "ui_menus" / "missing.json";
     std::filesystem::remove(missing);
@@ -106,6 +107,26 @@ TEST_F(MenuTest, AnEditThatWorksDismissesTheRefusalOfAnEarlierOne) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_EQ(d.editor().statusInfo().message, error) << "not an edit's error: it stays";
+}
+
+// An edit from the inspector or a menu says what it did, in the words of its undo; one that
+// changes nothing says nothing.
+TEST_F(MenuTest, InspectorAndMenuEditsSayWhatTheyDid) {
+    d.model().selectCurve(0);
+    d.frames(1);
+    ASSERT_TRUE(d.clickItem("Inspector/Closed"));
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(d.model().entry(0).spec.closed);
+    EXPECT_EQ(d.editor().statusMessage(), "close curve");
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/2"));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusMessage(), "set degree 2");
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/2"));  // already 2
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(d.model().history().undoCount(), 2u) << "no edit";
 }
 
 TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
