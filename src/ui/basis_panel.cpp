@@ -152,7 +152,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
 
     ImGui::Text("t = %.4f", m_t);
     ImGui::SameLine();
-    ImGui::TextDisabled("p(t) = (%.2f, %.2f)", curve->point(m_t).x, curve->point(m_t).y);
+    ImGui::TextDisabled("%s", pointText(*curve, m_t).c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("Split at t")) request = BasisPanelRequest::SplitAtT;
     locator.recordLastItem("Basis/Split at t");
@@ -231,6 +231,19 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::End();
     ImGui::PopStyleVar();
     return request;
+}
+
+std::string BasisPanel::pointText(const core::Curve& curve, double t) {
+    // Two decimals at the usual sizes, more for a small curve (one 0.003 wide read (0.00, 0.00)
+    // at every t): steps of at most a hundredth of the points' extent.
+    double extent = 0.0;
+    const core::Vec2 p0 = curve.points().front();
+    for (const core::Vec2& q : curve.points()) extent = std::max({extent, std::abs(q.x - p0.x), std::abs(q.y - p0.y)});
+    const int decimals = extent > 0.0 ? std::clamp(2 + static_cast<int>(std::ceil(std::log10(100.0 / extent))), 2, 12) : 2;
+    const core::Vec2 at = curve.point(t);
+    char text[96];
+    std::snprintf(text, sizeof text, "p(t) = (%.*f, %.*f)", decimals, at.x, decimals, at.y);
+    return text;
 }
 
 BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,

@@ -52,6 +52,8 @@ public:
     BasisPanelRequest draw(const core::Curve* curve, const std::vector<std::size_t>& highlighted,
                            ImVec2 min, ImVec2 max, ItemLocator& locator);
 
+    /// "p(t) = (x, y)", with as many decimals as the curve's size needs (two from 100 units up).
+    static std::string pointText(const core::Curve& curve, double t);
     /// The marker's parameter (clamped into the curve's domain by every draw).
     double parameter() const { return m_t; }
     void setParameter(double t) { m_t = t; }

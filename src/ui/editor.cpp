@@ -405,6 +405,9 @@ void Editor::handleShortcuts() {
         if (pressed(key::B)) perform({Action::ToggleBasisPanel});
         if (pressed(key::I)) perform({Action::ToggleInspector});
         if (pressed(key::Tab)) perform({Action::TogglePanels});
+        // Escape that closed no menu clears the selection (the curve's and its points').
+        if (pressed(key::Escape) && !m_escapeClosedPopup && !m_model.selection().empty() && !m_model.dragging())
+            m_model.setSelection({});
     }
 }
 
@@ -631,7 +634,11 @@ void Editor::buildUi() {
         m_canvasRect = {{vp->Pos.x, vp->Pos.y}, {vp->Pos.x + vp->Size.x, vp->Pos.y + vp->Size.y}};
     } else {
         // Keyboard navigation is off (Space pans), so ImGui would not close a menu on Escape.
-        if (ImGui::IsKeyPressed(key::Escape, false)) ImGui::ClosePopupsExceptModals();
+        m_escapeClosedPopup = false;
+        if (ImGui::IsKeyPressed(key::Escape, false)) {
+            m_escapeClosedPopup = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+            ImGui::ClosePopupsExceptModals();
+        }
         MenuBarResult bar = drawMenuBar(menuState(), m_locator);
         layoutAndPanels(bar.height);
         m_lecture->drawUi(m_canvasRect.min, m_canvasRect.max, m_camera, m_view.showsBasisPanel(), m_basisPanelHeight,

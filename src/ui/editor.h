@@ -229,6 +229,7 @@ private:
     bool m_messageIsError = false;
     double m_messageAge = 0.0;       // seconds of ImGui time since it was set
     bool m_messageDismissed = false; // clicked away
+    bool m_escapeClosedPopup = false; // this frame's Escape closed a menu (it clears nothing else)
     bool m_messageIsRefusal = false; // an edit's error (report()), which the next edit that works dismisses
 };
 

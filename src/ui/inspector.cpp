@@ -251,7 +251,12 @@ std::optional<InspectorEdit> drawInspector(const InspectorInput& input, ItemLoca
             locator.recordLastItem("Inspector/Curves/" + doc.curves[i].name);
             ImGui::PopID();
         }
-        if (doc.curves.empty()) ImGui::TextDisabled("No curves. File > Open... or Ctrl+click to draw.");
+        if (doc.curves.empty()) {
+            // Wrapped: the inspector is narrower than the line.
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+            ImGui::TextWrapped("No curves. File > Open... or Ctrl+click to draw.");
+            ImGui::PopStyleColor();
+        }
     }
     if (!selection.curve || *selection.curve >= doc.curves.size()) return edit;
     const std::size_t c = *selection.curve;

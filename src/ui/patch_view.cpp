@@ -449,7 +449,9 @@ void PatchView::draw(bool* open) {
     ImGui::SetNextWindowSize(ImVec2(620.0f, 560.0f), ImGuiCond_FirstUseEver);
     // No scrolling: the wheel zooms the view, and the view takes whatever room is left.
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
-    if (!ImGui::Begin("B-spline patch", open, flags)) {
+    // The title names the patch's type; "###patch" keeps the window the same one when it changes.
+    const char* title = m_grid.type() == core::PatchType::BSpline ? "B-spline patch###patch" : "Bézier patch###patch";
+    if (!ImGui::Begin(title, open, flags)) {
         m_ownsUndo = false;  // collapsed: undoing what cannot be seen would surprise
         ImGui::End();
         return;

@@ -434,6 +434,22 @@ TEST_F(CanvasTest, DeletingEveryPointDeletesTheCurveAsOneUndoStep) {
     EXPECT_EQ(d.model().entry(0).name, "arch");
 }
 
+// Escape clears the selection; an Escape that closes a menu clears nothing else.
+TEST_F(CanvasTest, EscapeClearsTheSelectionUnlessItClosesAMenu) {
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    ASSERT_EQ(d.model().selection().controls.size(), 1u);
+    ASSERT_TRUE(d.clickItem("Edit"));
+    d.frames(1);
+    ASSERT_TRUE(d.editor().locator().find("Edit/Undo"));
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(d.editor().locator().find("Edit/Undo")) << "the menu closed";
+    EXPECT_EQ(d.model().selection().controls.size(), 1u) << "and the selection stays";
+    d.moveTo(kAway);
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(d.model().selection().curve);
+    EXPECT_TRUE(d.model().selection().controls.empty());
+}
+
 TEST_F(CanvasTest, ShiftSnapsTheDraggedPointToTheGrid) {
     const Vec2 start = rounded(d.screenOf(0, pointRef(2)));
     d.keyDown(ui::key::LeftShift);

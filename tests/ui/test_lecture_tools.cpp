@@ -122,6 +122,21 @@ TEST_F(LectureTest, DraggingInTheBasisPanelMovesTheMarkerAndListsEveryBasisValue
     EXPECT_TRUE(matchesGolden("lecture", "basis_panel_bspline", shot));
 }
 
+// The panel's p(t): two decimals for a curve of 100 units and more, enough for a small one to
+// tell its points apart (one 0.003 wide read "(0.00, 0.00)" at every t).
+TEST(BasisPanelText, PointOfASmallCurveHasTheDecimalsItNeeds) {
+    core::CurveSpec s;
+    s.type = core::CurveType::Polyline;
+    s.points = {{0, 0}, {300, 100}};
+    auto big = core::makeCurve(s);
+    ASSERT_TRUE(big);
+    EXPECT_EQ(ui::BasisPanel::pointText(*big, 0.5), "p(t) = (150.00, 50.00)");
+    s.points = {{0.001, 0.0012}, {0.004, 0.0021}};
+    auto tiny = core::makeCurve(s);
+    ASSERT_TRUE(tiny);
+    EXPECT_EQ(ui::BasisPanel::pointText(*tiny, 0.5), "p(t) = (0.0025000, 0.0016500)");
+}
+
 // Twenty points, twenty colours: past ten the hues come round paler, so P10 is not P0's red.
 // (The ten hues' closest pair, P3 and P8, is 0.17 apart in summed RGB; paling keeps 55% of it.)
 TEST(BasisColours, TwentyPointsHaveTwentyDifferentColours) {
