@@ -200,7 +200,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
         bool closed;
     };
     std::vector<Item> items;
-    Vec2 lo{0.0, 0.0}, hi{options.canvasWidth, options.canvasHeight};
+    Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
     for (std::size_t i = 0; i < doc.curves.size(); ++i) {
         const auto& entry = doc.curves[i];
         auto curve = core::makeCurve(entry.spec);
@@ -214,8 +214,29 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
             for (const Vec2 p : entry.spec.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
         items.push_back({&entry, std::move(segments.value()), curve->closed()});
     }
+    if (items.empty()) lo = hi = Vec2(0.0);
+    if (!std::isfinite(hi.x - lo.x) || !std::isfinite(hi.y - lo.y))
+        return core::makeError("the curves reach beyond the range of numbers");
+    // The picture: the editor's canvas grown to hold the curves, as the editor frames them. A
+    // document that does not meet the canvas (far from the origin) or is a small speck in it
+    // gets a picture of its own, its box and a margin; else its lines would be as wide as the
+    // distance from the origin, or too thin to see.
+    const Vec2 canvas{options.canvasWidth, options.canvasHeight};
+    const Vec2 size = hi - lo;
+    const bool meetsCanvas = lo.x <= canvas.x && lo.y <= canvas.y && hi.x >= 0.0 && hi.y >= 0.0;
+    const bool speck = size.x < canvas.x / 20.0 && size.y < canvas.y / 20.0;
+    if (meetsCanvas && !speck) {
+        lo = glm::min(lo, Vec2(0.0));
+        hi = glm::max(hi, canvas);
+    } else {
+        const double margin = 0.05 * std::max({size.x, size.y, 1e-12});
+        lo -= Vec2(margin);
+        hi += Vec2(margin);
+    }
     const double width = hi.x - lo.x, height = hi.y - lo.y;
-    if (!std::isfinite(width) || !std::isfinite(height)) return core::makeError("the curves reach beyond the range of numbers");
+    // The page's displayed size: the picture's units as pixels, except that a small one is shown
+    // 1000 pixels across (the viewBox keeps the document's units either way).
+    const double display = std::max(width, height) < 100.0 ? 1000.0 / std::max(width, height) : 1.0;
     const Flip flip{lo.y + hi.y};
     // Line widths in the picture's units, as the editor's are in pixels of a 1000-wide canvas.
     const double stroke = std::max(width, height) / 500.0;
@@ -224,7 +245,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
     svg += "<!-- curvedit export: document y points up, so y here is " + num(flip.ySum) +
            " - y; curves of degree <= 3 are exact, others within " + num(options.tolerance) + " units -->\n";
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"";
-    svg += " version=\"1.1\" width=\"" + num(width) + "\" height=\"" + num(height) + "\" viewBox=\"" + num(lo.x) + " " +
+    svg += " version=\"1.1\" width=\"" + num(width * display) + "\" height=\"" + num(height * display) + "\" viewBox=\"" + num(lo.x) + " " +
            num(lo.y) + " " + num(width) + " " + num(height) + "\">\n";
     if (options.controlPolygons) {
         svg += "  <g id=\"control-polygons\" class=\"curvedit-helper\" inkscape:groupmode=\"layer\" inkscape:label=\"Control polygons\" fill=\"none\" "

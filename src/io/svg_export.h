@@ -16,8 +16,9 @@ struct SvgExportOptions {
     double tolerance = 0.01;      ///< document units: how far approximated curves may stray
     bool controlPolygons = false;  ///< a layer with each curve's control polygon (and tangents)
     bool controlPoints = false;    ///< a layer with a dot at each control point
-    /// The editor's canvas, always inside the picture so that it frames the curves as the editor
-    /// does; curves beyond it widen the picture.
+    /// The editor's canvas, inside the picture so that it frames the curves as the editor does;
+    /// curves beyond it widen the picture. A document that does not meet it, or is a speck in it
+    /// (under 1/20 of it both ways), gets a picture of its own box with a 5% margin instead.
     double canvasWidth = 1000.0;
     double canvasHeight = 700.0;
 };

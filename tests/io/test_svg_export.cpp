@@ -207,6 +207,23 @@ TEST(SvgExport, StronglyRationalAndHighDegreeFitsHoldEverywhere) {
     }
 }
 
+// A document far from the canvas, or a speck in it, gets a picture of its own box with a 5%
+// margin, and lines of a 500th of it: the page was 10 million units wide with a 20,000-unit
+// stroke for a curve 400 wide at 1e7, and a curve 0.003 wide was one dot on a 1000x700 page.
+TEST(SvgExport, AFarOrTinyDocumentGetsAPictureOfItsOwnSize) {
+    core::CurveSpec s;
+    s.type = CurveType::Polyline;
+    s.points = {{1e7, 1e7}, {1e7 + 400, 1e7 + 200}};
+    const std::string far = svgOf(one(s));
+    EXPECT_CONTAINS(far, "viewBox=\"9999980 9999980 440 240\"");
+    EXPECT_CONTAINS(far, "stroke-width=\"0.88\"");
+    s.points = {{0.001, 0.001}, {0.004, 0.0025}};
+    const std::string tiny = svgOf(one(s));
+    EXPECT_CONTAINS(tiny, " 0.0033 0.0018\">");  // viewBox from 0.00085 (to rounding), in document units
+    EXPECT_CONTAINS(tiny, "width=\"1000\" height=\"545.4545454545455\"") << "shown 1000 px across";
+    EXPECT_CONTAINS(tiny, "stroke-width=\"6.6e-06\"");
+}
+
 TEST(SvgExport, PictureGrowsBeyondTheCanvasAndLayersAreOptional) {
     core::CurveSpec s;
     s.type = CurveType::Polyline;
