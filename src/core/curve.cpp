@@ -328,9 +328,8 @@ Status Curve::moveControl(std::size_t control, Vec2 value) {
         return makeError("control " + std::to_string(control) + " = " + formatPoint(value) +
                          ": coordinates must be finite numbers");
     // makeCurve's limit too, or a moved point would make a curve no document can hold.
-    if (std::abs(value.x) > kMaxCoordinate || std::abs(value.y) > kMaxCoordinate)
-        return makeError("control " + std::to_string(control) + " = " + formatPoint(value) +
-                         ": coordinates must be within -1e15 to 1e15");
+    if (!withinCoordinateLimit(value))
+        return makeError("control " + std::to_string(control) + " = " + formatPoint(value) + ": " + kCoordinateLimitRule);
     if (control >= controlCount())
         return makeError("control " + std::to_string(control) + " does not exist: the curve has " +
                          std::to_string(controlCount()) + " controls");

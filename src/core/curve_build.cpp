@@ -20,9 +20,9 @@ Status checkFinite(const std::vector<Vec2>& values, const char* name) {
                              ": coordinates must be finite numbers");
         // Squares and sums of coordinates near 1e308 overflow: such a curve evaluates to inf
         // and draws nothing. Far below that, 1e15 still keeps whole units exact in double.
-        if (std::abs(values[i].x) > kMaxCoordinate || std::abs(values[i].y) > kMaxCoordinate)
-            return makeError(std::string(name) + "[" + count(i) + "] = " + formatPoint(values[i]) +
-                             ": coordinates must be within -1e15 to 1e15");
+        if (!withinCoordinateLimit(values[i]))
+            return makeError(std::string(name) + "[" + count(i) + "] = " + formatPoint(values[i]) + ": " +
+                             kCoordinateLimitRule);
     }
     return Ok{};
 }

@@ -3,6 +3,8 @@
 #pragma once
 #include "core/vec.h"
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -45,6 +47,9 @@ inline constexpr double kMaxWeight = 1e6;
 /// The largest |coordinate| of a point or tangent makeCurve takes: squares of coordinates near
 /// 1e308 overflow, and up to 1e15 whole units stay exact in double.
 inline constexpr double kMaxCoordinate = 1e15;
+/// Whether p is inside that range, and the rule as the errors state it.
+inline bool withinCoordinateLimit(Vec2 p) { return std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate; }
+inline constexpr const char* kCoordinateLimitRule = "coordinates must be within -1e15 to 1e15";
 
 struct CurveSpec {
     CurveType type = CurveType::BSpline;

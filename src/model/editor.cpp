@@ -304,9 +304,8 @@ Status Editor::updateDrag(Vec2 offset) {
     for (const Vec2& v : values) {
         if (!core::isFinite(v)) return core::makeError("the drag would move a control past the finite range");
         // The curve's own limit (makeCurve, Curve::moveControl): past it no document holds it.
-        if (std::abs(v.x) > core::kMaxCoordinate || std::abs(v.y) > core::kMaxCoordinate)
-            return core::makeError("a control would move to " + core::formatPoint(v) +
-                                   ": coordinates must be within -1e15 to 1e15");
+        if (!core::withinCoordinateLimit(v))
+            return core::makeError("a control would move to " + core::formatPoint(v) + ": " + core::kCoordinateLimitRule);
     }
     m_drag->offset = offset;
     m_drag->moved = true;

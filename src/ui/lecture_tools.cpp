@@ -66,6 +66,14 @@ ImVec2 labelCorner(core::Vec2 anchor, core::Vec2 away, ImVec2 size, double gap, 
     return ImVec2(static_cast<float>(std::round(x)), static_cast<float>(std::round(y)));
 }
 
+// A label's text on a dark box (the badges outline theirs in the text's colour).
+void drawLabel(ImDrawList* list, ImVec2 at, ImVec2 size, ImU32 colour, const char* text, bool outlined) {
+    const ImVec2 lo(at.x - 3.0f, at.y - 1.0f), hi(at.x + size.x + 3.0f, at.y + size.y + 1.0f);
+    list->AddRectFilled(lo, hi, IM_COL32(21, 23, 28, 220), 3.0f);
+    if (outlined) list->AddRect(lo, hi, colour, 3.0f);
+    list->AddText(at, colour, text);
+}
+
 // The screen direction at a joint where the curve is not. At a corner: away from both its
 // arriving and its leaving branch (their directions sampled a little way off). Where it runs on
 // smoothly: to the outside of its bend, or, with the curvature comb drawn there, to the inside;
@@ -505,11 +513,7 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
         const ImVec2 at = labelCorner(camera.worldToScreen(j.point), awayFromJoint(*curve, j, camera, m_options.comb), size, 12.0,
                                       canvasMin, canvasMax);
-        list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
-                            IM_COL32(21, 23, 28, 220), 3.0f);
-        list->AddRect(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
-                      badgeColour(j), 3.0f);
-        list->AddText(at, badgeColour(j), text.c_str());
+        drawLabel(list, at, size, badgeColour(j), text.c_str(), true);
         locator.record("Canvas/badge " + std::to_string(&j - joints.data()), ItemRect{at, ImVec2(at.x + size.x, at.y + size.y)});
     }
     list->PopClipRect();
@@ -541,9 +545,7 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
                        ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
     const ImU32 red = IM_COL32((kHullExitColour >> 16) & 0xff, (kHullExitColour >> 8) & 0xff, kHullExitColour & 0xff, 255);
-    list->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f),
-                        IM_COL32(21, 23, 28, 220), 3.0f);
-    list->AddText(at, red, text);
+    drawLabel(list, at, size, red, text, false);
     list->PopClipRect();
 }
 

@@ -119,7 +119,9 @@ TEST(Tessellation, EveryFamilyIsAcceptedAtItsFloor) {
                 Result<TessellatedCurve> t = TessellatedCurve::make(curve, floor, origin);
                 ASSERT_TRUE(t.ok()) << t.error().message;
                 expectWithinTolerance(*t, floor);
-                if (origin == Vec2(0.0)) EXPECT_FALSE(TessellatedCurve::make(curve, 0.25 * floor, origin).ok());
+                if (origin == Vec2(0.0)) {
+                    EXPECT_FALSE(TessellatedCurve::make(curve, 0.25 * floor, origin).ok());
+                }
                 ++checked;
             }
         }
