@@ -4,7 +4,6 @@
 #include "core/vec.h"
 
 #include <cmath>
-
 #include <string>
 #include <vector>
 
