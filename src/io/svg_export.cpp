@@ -224,7 +224,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
     const Vec2 canvas{options.canvasWidth, options.canvasHeight};
     const Vec2 size = hi - lo;
     const bool meetsCanvas = lo.x <= canvas.x && lo.y <= canvas.y && hi.x >= 0.0 && hi.y >= 0.0;
-    const bool speck = size.x < canvas.x / 20.0 && size.y < canvas.y / 20.0;
+    const bool speck = !items.empty() && size.x < canvas.x / 20.0 && size.y < canvas.y / 20.0;
     if (meetsCanvas && !speck) {
         lo = glm::min(lo, Vec2(0.0));
         hi = glm::max(hi, canvas);

@@ -222,6 +222,8 @@ TEST(SvgExport, AFarOrTinyDocumentGetsAPictureOfItsOwnSize) {
     EXPECT_CONTAINS(tiny, " 0.0033 0.0018\">");  // viewBox from 0.00085 (to rounding), in document units
     EXPECT_CONTAINS(tiny, "width=\"1000\" height=\"545.4545454545455\"") << "shown 1000 px across";
     EXPECT_CONTAINS(tiny, "stroke-width=\"6.6e-06\"");
+    // No curves at all: the canvas, as before.
+    EXPECT_CONTAINS(svgOf(model::Document{}), "viewBox=\"0 0 1000 700\"");
 }
 
 TEST(SvgExport, PictureGrowsBeyondTheCanvasAndLayersAreOptional) {

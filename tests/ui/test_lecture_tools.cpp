@@ -48,6 +48,18 @@ render::Image rows(const render::Image& image, int y0, int y1) {
     return strip;
 }
 
+// One composite cubic Bézier (3k + 1 points).
+model::Document cubicBezierDocument(const std::string& name, std::vector<Vec2> points) {
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = name;
+    e.spec.type = core::CurveType::Bezier;
+    e.spec.degree = 3;
+    e.spec.points = std::move(points);
+    doc.curves.push_back(e);
+    return doc;
+}
+
 model::Document hermiteDocument() {
     model::Document doc;
     model::CurveEntry e;
@@ -423,15 +435,8 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     EXPECT_TRUE(matchesGolden("lecture", "continuity_comb", d.capture()));
 
     // A composite Bézier with a smooth joint and a corner: two different badges, a comb jump.
-    model::Document doc;
-    model::CurveEntry e;
-    e.name = "joints";
-    e.spec.type = core::CurveType::Bezier;
-    e.spec.degree = 3;
-    e.spec.points = {{0, 0}, {60, 120}, {140, 120}, {200, 60}, {260, 0}, {320, 40}, {380, 140},
-                     {420, 40}, {480, 40}, {520, 120}};
-    doc.curves.push_back(e);
-    d.load(doc);
+    d.load(cubicBezierDocument("joints", {{0, 0}, {60, 120}, {140, 120}, {200, 60}, {260, 0}, {320, 40}, {380, 140},
+                                          {420, 40}, {480, 40}, {520, 120}}));
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(lecture().options().continuity) << "the options outlive the document";
@@ -450,15 +455,8 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
 // right, where a badge put at a fixed place up and to the right of the joint lay on it, and at a
 // smooth joint, with and without the comb.
 TEST_F(LectureTest, ContinuityBadgesKeepOffTheCurve) {
-    model::Document doc;
-    model::CurveEntry e;
-    e.name = "corner";
-    e.spec.type = core::CurveType::Bezier;
-    e.spec.degree = 3;
-    e.spec.points = {{0, 0}, {100, 0}, {200, 0}, {300, 0}, {350, 50}, {400, 100}, {450, 150},
-                     {500, 200}, {550, 250}, {650, 250}};
-    doc.curves.push_back(e);
-    d.load(doc);
+    d.load(cubicBezierDocument("corner", {{0, 0}, {100, 0}, {200, 0}, {300, 0}, {350, 50}, {400, 100}, {450, 150},
+                                          {500, 200}, {550, 250}, {650, 250}}));
     ASSERT_TRUE(d.chooseMenu("Lecture/Continuity badges"));
     const core::Curve& curve = d.model().curve(0);
     ASSERT_EQ(core::analyzeContinuity(curve).size(), 2u);
