@@ -91,7 +91,10 @@ bool CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
         const bool isPoint = handle->control.kind == model::ControlKind::Point;
         const bool sameCurve = selection.curve == handle->curve;
         const bool inSelection = sameCurve && selection.contains(handle->control);
-        m_deselectOnClick = input.shift && inSelection;
+        m_clickOnSelected = !inSelection ? ClickOnSelected::Nothing
+                            : input.shift ? ClickOnSelected::Deselect
+                            : selection.controls.size() > 1 ? ClickOnSelected::SelectOnly
+                                                            : ClickOnSelected::Nothing;
         model::Selection grabbing = selection;
         if (input.shift && sameCurve && !inSelection && isPoint) {
             // Shift+click adds a point to the selection (and a drag then moves them all).
@@ -224,14 +227,15 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
                     target.endDrag();
                 } else {
                     target.cancelDrag();
-                    if (m_deselectOnClick && m_grabbed) {
-                        // Shift+click on a selected point takes it out of the selection.
+                    if (m_grabbed && m_clickOnSelected == ClickOnSelected::Deselect) {
                         model::Selection fewer = selection;
                         std::erase(fewer.controls, m_grabbed->control);
                         target.select(fewer);
+                    } else if (m_grabbed && m_clickOnSelected == ClickOnSelected::SelectOnly) {
+                        target.select(model::Selection{m_grabbed->curve, {m_grabbed->control}});
                     }
                 }
-                m_deselectOnClick = false;
+                m_clickOnSelected = ClickOnSelected::Nothing;
                 m_mode = Mode::Idle;
                 m_grabbed.reset();
             }

@@ -135,8 +135,11 @@ private:
     core::Vec2 m_pressWorld{0, 0};
     core::Vec2 m_pressMouse{0, 0};
     std::optional<Handle> m_grabbed;
-    // Shift+press on a point already selected: a click (no drag) takes it out of the selection.
-    bool m_deselectOnClick = false;
+    // What a press on a point already selected does when it turns out to be a click (no drag):
+    // Shift takes the point out of the selection; a plain click on one of several selected points
+    // makes it the only one (the press kept them all, in case it became a drag of all of them).
+    enum class ClickOnSelected { Nothing, Deselect, SelectOnly };
+    ClickOnSelected m_clickOnSelected = ClickOnSelected::Nothing;
     bool m_additive = false;  // Shift held when the rubber band started: it adds to the selection
     bool m_weightMoved = false;  // the Alt+drag left its press point (else it was a click)
     std::optional<Handle> m_hovered;

@@ -359,6 +359,21 @@ TEST_F(CanvasTest, ShiftClickAddsAPointToTheSelectionAndADragMovesThemAll) {
     EXPECT_EQ(d.model().entry(0).spec.points, after);
 }
 
+TEST_F(CanvasTest, APlainClickOnOneOfSeveralSelectedPointsSelectsItAlone) {
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    d.keyUp(ui::key::LeftShift);
+    ASSERT_EQ(d.model().selection().controls.size(), 2u);
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(3)}))
+        << "a click, unlike a drag, is about that one point";
+    EXPECT_EQ(d.model().entry(0).spec.points, before);
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+}
+
 TEST_F(CanvasTest, ARubberBandOnEmptyCanvasSelectsThePointsInsideIt) {
     // From the canvas's empty top-left corner to just past point 2 of the arch.
     const Vec2 from = d.editor().canvasRect().min + Vec2(8, 8);
