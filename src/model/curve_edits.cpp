@@ -1,6 +1,7 @@
 // Pure spec-to-spec edits of one curve; validation (makeCurve) is left to the caller.
 #include "model/curve_edits.h"
 
+#include "core/bounds.h"
 #include "core/convert.h"
 #include "core/knot_insertion.h"
 #include "core/number_format.h"
@@ -419,6 +420,32 @@ Result<CurveSpec> transformControls(const CurveSpec& spec, const std::vector<Con
     return s;
 }
 
+namespace {
+
+// Whether the last segment of a closed composite Bézier of degree d, from points[size - d + 1]
+// back to points[0], is a straight line run forwards: its inner controls on the chord, in order
+// (the segment that withClosed adds, up to where the user slid them along it).
+bool closingSegmentIsStraight(const std::vector<Vec2>& points, std::size_t d) {
+    const Vec2 a = points[points.size() - d], b = points.front();
+    const Vec2 chord = b - a;
+    const double length = glm::length(chord);
+    double scale = 1.0;
+    for (const Vec2& p : points) scale = std::max({scale, std::abs(p.x), std::abs(p.y)});
+    const double slack = 1e-12 * scale;
+    if (length <= slack) return false;
+    double along = 0.0;
+    for (std::size_t i = points.size() - d + 1; i < points.size(); ++i) {
+        const Vec2 q = points[i] - a;
+        const double off = std::abs(chord.x * q.y - chord.y * q.x) / length;
+        const double at = glm::dot(chord, q) / length;
+        if (off > slack || at < along - slack || at > length + slack) return false;
+        along = at;
+    }
+    return true;
+}
+
+}  // namespace
+
 Result<CurveSpec> withClosed(const CurveSpec& spec, bool closed) {
     CurveSpec s = spec;
     if (spec.closed == closed) return s;
@@ -441,8 +468,14 @@ Result<CurveSpec> withClosed(const CurveSpec& spec, bool closed) {
             for (std::size_t i = 1; i < d; ++i) s.points.push_back(last + (first - last) * (double(i) / double(d)));
             if (!s.joints.empty()) s.joints.insert(s.joints.end(), 2, JointMode::Free);
         }
+    } else if (m >= 2 && closingSegmentIsStraight(spec.points, d)) {
+        // The straight segment that closing adds: opening takes it away again, so that the
+        // Closed switch toggles back and forth like a switch.
+        s.points.resize(s.points.size() - (d - 1));
+        if (s.joints.size() >= 2) s.joints.resize(s.joints.size() - 2);
     } else {
-        // Cut at the seam: points[0] again at the end keeps the shape.
+        // A curved closing segment is the user's work: cut at the seam instead (points[0] again
+        // at the end) and keep the shape.
         s.points.push_back(s.points.front());
         if (!s.joints.empty()) s.joints.pop_back();
     }
@@ -454,6 +487,19 @@ Result<CurveSpec> withEndTangents(const CurveSpec& spec, core::EndTangents ends)
     CurveSpec s = spec;
     s.endTangents = ends;
     return s;
+}
+
+bool tracesAlike(const core::Curve& a, const core::Curve& b) {
+    const core::BoundingBox ba = core::boundingBox(a), bb = core::boundingBox(b);
+    const double size = std::max(glm::length(ba.max - ba.min), glm::length(bb.max - bb.min));
+    const double slack = 1e-9 * std::max(size, 1e-300);
+    const core::Interval da = a.domain(), db = b.domain();
+    for (int i = 0; i <= 64; ++i) {
+        const double f = i / 64.0;
+        const Vec2 pa = a.point(da.t0 + f * (da.t1 - da.t0)), pb = b.point(db.t0 + f * (db.t1 - db.t0));
+        if (!(glm::length(pa - pb) <= slack)) return false;
+    }
+    return true;
 }
 
 Result<CurveSpec> bsplineFromBezier(const CurveSpec& bezier) {

@@ -89,7 +89,8 @@ core::Result<core::CurveSpec> withJointMode(const core::CurveSpec& spec, std::si
                                             core::JointMode mode);
 
 /// Opens or closes the curve. Bézier: closing drops a last point equal to the first, else adds
-/// a straight closing segment; opening duplicates points[0] at the end (same shape).
+/// a straight closing segment; opening takes a straight closing segment away again, and cuts a
+/// curved one at the seam (points[0] again at the end: the same shape).
 /// B-spline/NURBS: closing needs uniform knots, so the knots become uniform.
 core::Result<core::CurveSpec> withClosed(const core::CurveSpec& spec, bool closed);
 
@@ -107,6 +108,11 @@ core::Result<core::CurveSpec> withEndTangents(const core::CurveSpec& spec, core:
 ///  - NURBS: the B-spline above with all weights 1.
 ///  - Polyline: curves of degree 1 only, through their segment ends.
 core::Result<core::CurveSpec> convertedTo(const core::Curve& curve, core::CurveType type);
+
+/// Whether two curves trace the same path alike: their points at 65 equal fractions of their
+/// domains agree to 1e-9 of the larger one's size. (A type change that keeps the points keeps
+/// the shape only in a few cases, B-spline to NURBS for one; this tells the user which.)
+bool tracesAlike(const core::Curve& a, const core::Curve& b);
 
 /// A composite Bézier spec as the B-spline of the same degree with a knot of multiplicity d at
 /// each joint: exactly the same curve (closed curves come back open at points[0]).

@@ -15,6 +15,7 @@
 #include "io/recent_files.h"
 #include "io/svg_export.h"
 #include "io/svg_import.h"
+#include "model/curve_edits.h"
 #include "model/joints.h"
 #include "render/offscreen.h"
 #include "render/grid_spacing.h"
@@ -243,7 +244,7 @@ void Editor::report(const core::Status& status, const std::string& success) {
     }
 }
 
-void Editor::reportEdit(const core::Status& status, std::uint64_t revisionBefore) {
+void Editor::reportEdit(const core::Status& status, std::uint64_t revisionBefore, const char* aside) {
     // The edit's own undo label, so that it says what it did as its undo will ("set degree 4");
     // an edit that changed nothing says nothing.
     // Nor does it take the place of an error that is not an edit's (a failed open or autosave),
@@ -253,6 +254,7 @@ void Editor::reportEdit(const core::Status& status, std::uint64_t revisionBefore
     if (status && m_model.revision() != revisionBefore && !standingError) {
         done = m_model.undoLabel();
         if (!done.empty()) done[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(done[0])));
+        if (!done.empty() && aside) done += std::string(" (") + aside + ")";
     }
     report(status, done);
 }
@@ -350,9 +352,17 @@ void Editor::perform(const MenuChoice& choice) {
             m_model.selectAll();
             break;
         case Action::SetType:
-            onCurve([&](std::size_t c) {
-                return m_model.changeType(c, static_cast<core::CurveType>(choice.argument), model::TypeChange::KeepPoints);
-            });
+            if (!selected) {
+                message("select a curve first", true);
+            } else {
+                // The points stay; the status line says so when the curve's shape did not.
+                const std::uint64_t before = m_model.revision();
+                const core::Curve old = m_model.curve(*selected);
+                const core::Status done = m_model.changeType(*selected, static_cast<core::CurveType>(choice.argument),
+                                                             model::TypeChange::KeepPoints);
+                const bool reshaped = done && !model::tracesAlike(old, m_model.curve(*selected));
+                reportEdit(done, before, reshaped ? kTypeKeepsPointsAside : nullptr);
+            }
             break;
         case Action::SetDegree:
             onCurve([&](std::size_t c) { return m_model.setDegree(c, choice.argument); });

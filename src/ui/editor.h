@@ -163,7 +163,7 @@ private:
     void report(const core::Status& status, const std::string& success = {});
     /// report() for a menu or inspector edit: when it changed the document (its revision moved
     /// from revisionBefore), its undo label is the message.
-    void reportEdit(const core::Status& status, std::uint64_t revisionBefore);
+    void reportEdit(const core::Status& status, std::uint64_t revisionBefore, const char* aside = nullptr);
     void message(std::string text, bool error);
     /// A lecture action's result, if one came, onto the status bar.
     void showLectureReport();

@@ -94,6 +94,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                 edit = make(InspectorEdit::Kind::SetType);
                 edit->integer = static_cast<int>(t);
             }
+            if (t != spec.type && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTypeKeepsPointsTip);
             locator.recordLastItem(std::string("Inspector/Type/") + typeLabel(t));
         }
         ImGui::EndCombo();

@@ -85,6 +85,7 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
         if (m.item(typeLabel(t), nullptr, s.hasCurve && c.type == t, s.hasCurve)) {
             choice = {Action::SetType, static_cast<int>(t)};
         }
+        if (s.hasCurve && c.type != t && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTypeKeepsPointsTip);
     }
     ImGui::Separator();
     bool hasDegree = s.hasCurve && (c.type == core::CurveType::Bezier || c.type == core::CurveType::BSpline ||

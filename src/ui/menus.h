@@ -45,6 +45,12 @@ struct MenuState {
 
 /// Labels as the menus show them (also used by the status bar and the inspector).
 const char* typeLabel(core::CurveType type);
+/// What choosing a type does, for the type items' tooltips and the status line after: the
+/// control points stay and the curve becomes the new family's curve through them.
+inline constexpr const char* kTypeKeepsPointsTip =
+    "Keeps the control points; the curve becomes this family's curve of them.\n"
+    "Lecture > Convert to... keeps the shape instead.";
+inline constexpr const char* kTypeKeepsPointsAside = "the same points; Lecture > Convert to keeps the shape";
 
 struct MenuBarResult {
     std::optional<MenuChoice> choice;  ///< the item chosen this frame, if any

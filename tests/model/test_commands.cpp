@@ -1,4 +1,5 @@
 // What each command does to the curve: exact where it says exact, refusals that change nothing.
+#include "model/curve_edits.h"
 #include "model/joints.h"
 #include "model_fixtures.h"
 
@@ -181,6 +182,16 @@ TEST(ChangeType, KeepPointsReinterpretsThem) {
     EXPECT_TRUE(sameSpec(ed.entry(kCr).spec, [&] { CurveSpec s; s.type = CurveType::Polyline; s.points = points; return s; }()));
 }
 
+TEST(ChangeType, TracesAlikeTellsAKeptShapeFromANewOne) {
+    Editor ed = sampleEditor();
+    const core::Curve bspline = ed.curve(kBsp);
+    ASSERT_TRUE(ed.changeType(kBsp, CurveType::Nurbs, TypeChange::KeepPoints).ok());
+    EXPECT_TRUE(tracesAlike(bspline, ed.curve(kBsp))) << "weights 1: the same curve";
+    ASSERT_TRUE(ed.changeType(kBsp, CurveType::Bezier, TypeChange::KeepPoints).ok());
+    EXPECT_FALSE(tracesAlike(bspline, ed.curve(kBsp)));
+    EXPECT_TRUE(tracesAlike(ed.curve(kBsp), ed.curve(kBsp)));
+}
+
 TEST(ChangeType, ConvertIsExact) {
     Editor ed = sampleEditor();
     const core::Curve cr = ed.curve(kCr), poly = ed.curve(kPoly), bsp = ed.curve(kBsp), bez = ed.curve(kBez);
@@ -207,12 +218,27 @@ TEST(ChangeType, ConvertIsExact) {
     expectSameTrace(bsp, 0, 3, ed.curve(kBsp), 0, 3);
 }
 
-TEST(Closed, BezierOpensAndClosesWithoutChangingShape) {
+TEST(Closed, ClosingABezierAddsAStraightSegmentAndOpeningTakesItAway) {
     Editor ed = sampleEditor();
+    const core::CurveSpec open = ed.entry(kBez).spec;
+    const core::Curve before = ed.curve(kBez);
     ASSERT_TRUE(ed.setClosed(kBez, true).ok());
     const core::Curve closed = ed.curve(kBez);
     EXPECT_EQ(closed.segmentCount(), 3u);  // a straight closing segment was added
     EXPECT_EQ(ed.entry(kBez).spec.joints.size(), 3u);
+    expectSameTrace(before, 0, 2, closed, 0, 2);
+    ASSERT_TRUE(ed.setClosed(kBez, false).ok());
+    EXPECT_EQ(ed.entry(kBez).spec.points, open.points) << "on, then off: the curve as it was";
+    EXPECT_EQ(ed.entry(kBez).spec.joints, open.joints);
+}
+
+TEST(Closed, OpeningACurvedClosingSegmentCutsAtTheSeamAndKeepsTheShape) {
+    Editor ed = sampleEditor();
+    ASSERT_TRUE(ed.setClosed(kBez, true).ok());
+    // Bend the closing segment: it is no longer the straight one that closing added.
+    const std::size_t inner = ed.entry(kBez).spec.points.size() - 1;
+    ASSERT_TRUE(ed.moveControls(kBez, {ControlRef{ControlKind::Point, inner}}, core::Vec2(-40.0, 90.0)).ok());
+    const core::Curve closed = ed.curve(kBez);
     ASSERT_TRUE(ed.setClosed(kBez, false).ok());
     expectSameTrace(closed, 0, 3, ed.curve(kBez), 0, 3);
     ASSERT_TRUE(ed.setClosed(kBez, true).ok());  // last point on the first: it becomes the seam

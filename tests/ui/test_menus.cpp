@@ -1,5 +1,6 @@
 // Menus, shortcuts, undo and the whole editor's pixels, driven by the mouse through ImGui's IO.
 #include "io/recent_files.h"
+#include "model/curve_edits.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
 #include "ui/support_driver.h"
@@ -45,6 +46,9 @@ TEST_F(MenuTest, SplineBSplineChangesTheTypeAndUndoBringsBackThePicture) {
     ASSERT_TRUE(d.chooseMenu("Spline/B-spline"));
     EXPECT_EQ(d.model().entry(1).spec.type, CurveType::BSpline);
     EXPECT_EQ(d.model().entry(1).spec.points.size(), 5u) << "the control points are kept";
+    EXPECT_EQ(d.editor().statusMessage(),
+              "change type to B-spline (the same points; Lecture > Convert to keeps the shape)")
+        << "the curve changed shape: the status line says so, and where the shape is kept";
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("ui", "menu_bspline", d.capture()));
@@ -69,6 +73,13 @@ TEST_F(MenuTest, SplineBSplineChangesTheTypeAndUndoBringsBackThePicture) {
     EXPECT_NE(d.editor().statusMessage().find("redid"), std::string::npos) << d.editor().statusMessage();
     d.tap(ui::key::Z, true, true);
     EXPECT_EQ(d.editor().statusMessage(), "nothing to redo");
+
+    // B-spline to NURBS keeps the shape too (all weights 1): nothing to warn about.
+    const core::Curve bspline = d.model().curve(1);
+    ASSERT_TRUE(d.chooseMenu("Spline/NURBS"));
+    EXPECT_EQ(d.model().entry(1).spec.type, CurveType::Nurbs);
+    EXPECT_TRUE(model::tracesAlike(bspline, d.model().curve(1)));
+    EXPECT_EQ(d.editor().statusMessage(), "change type to NURBS");
 }
 
 TEST_F(MenuTest, SubmenusChangeDegreeAndKnots) {
