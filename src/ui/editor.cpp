@@ -483,11 +483,11 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
     switch (dialog) {
         case Dialog::None: break;
         case Dialog::Open:
-            if (!openFile(path)) m_fileDialog.reopenWithError(m_message);
+            if (!openFile(path)) reopenDialogWithError();
             break;
         case Dialog::SaveAs:
             if (!saveFile(path)) {
-                m_fileDialog.reopenWithError(m_message);
+                reopenDialogWithError();
             } else if (m_afterSaveAs) {
                 // The unsaved-changes question's Save on an untitled document: now what was asked.
                 const auto [pending, argument] = *m_afterSaveAs;
@@ -499,7 +499,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             auto doc = io::importSvgFile(path);
             if (!doc) {
                 message(doc.error().message, true);
-                m_fileDialog.reopenWithError(m_message);
+                reopenDialogWithError();
                 break;
             }
             // Imported curves join the open document, each as an undoable step.
@@ -519,7 +519,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             options.canvasWidth = m_canvasRect.size().x / m_camera.zoom;
             options.canvasHeight = m_canvasRect.size().y / m_camera.zoom;
             report(io::exportSvgFile(m_model.document(), path, options), "exported " + path.filename().string());
-            if (m_messageIsError) m_fileDialog.reopenWithError(m_message);
+            if (m_messageIsError) reopenDialogWithError();
             break;
         }
         case Dialog::ExportPng: {
@@ -527,7 +527,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             core::Status status = image ? io::writePng(path, image->width, image->height, image->rgba)
                                         : core::Status(image.error());
             report(status, "exported " + path.filename().string());
-            if (m_messageIsError) m_fileDialog.reopenWithError(m_message);
+            if (m_messageIsError) reopenDialogWithError();
             break;
         }
     }
@@ -854,10 +854,21 @@ void Editor::canvasInput() {
     else if (m_canvas.hovered() || m_canvas.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
 }
 
+void Editor::reopenDialogWithError() {
+    m_fileDialog.reopenWithError(m_message);
+    m_dialogError = m_message;
+}
+
 void Editor::drawDialogs() {
     if (auto chosen = m_fileDialog.draw(m_locator)) {
         const Dialog dialog = m_dialog;
         fileChosen(dialog, *chosen);
+    }
+    // The status bar repeats the error the dialog came back with, until the dialog says something
+    // else (the user tried another path) or closes: then it is not the news any more.
+    if (!m_dialogError.empty() && (!m_fileDialog.isOpen() || m_fileDialog.error() != m_dialogError)) {
+        if (m_messageIsError && m_message == m_dialogError && m_fileDialog.isOpen()) m_messageDismissed = true;
+        m_dialogError.clear();
     }
     // A Save As cancelled: what was waiting for the save (Quit, New, Open) is called off too.
     if (!m_fileDialog.isOpen()) m_afterSaveAs.reset();

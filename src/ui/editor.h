@@ -163,6 +163,8 @@ private:
     void report(const core::Status& status, const std::string& success = {});
     /// report() for a menu or inspector edit: when it changed the document (its revision moved
     /// from revisionBefore), its undo label is the message.
+    /// Keeps the file dialog open with the current (error) message, which the status bar shows too.
+    void reopenDialogWithError();
     void reportEdit(const core::Status& status, std::uint64_t revisionBefore, const char* aside = nullptr);
     void message(std::string text, bool error);
     /// A lecture action's result, if one came, onto the status bar.
@@ -200,6 +202,7 @@ private:
     CanvasController m_canvas;
     ItemLocator m_locator;
     FileDialog m_fileDialog;
+    std::string m_dialogError;  // the error the file dialog was reopened with (also in the status bar)
     ViewOptions m_view;
     Rect m_canvasRect;
     float m_basisPanelHeight = 0.0f;

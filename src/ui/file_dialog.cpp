@@ -84,17 +84,17 @@ std::optional<fs::path> FileDialog::validate() {
     }
     if (m_mode == Mode::Open) {
         if (!fs::exists(path, ec)) {
-            m_error = "No such file: " + path.string();
+            m_error = path.string() + ": No such file or directory";
             return std::nullopt;
         }
         if (!fs::is_regular_file(path, ec)) {
-            m_error = "Not a regular file: " + path.string();
+            m_error = path.string() + ": is not a regular file";
             return std::nullopt;
         }
     } else {
         fs::path parent = path.parent_path();
         if (!fs::is_directory(parent, ec)) {
-            m_error = "No such folder: " + parent.string();
+            m_error = "cannot save " + path.string() + ": the folder " + parent.string() + " does not exist";
             return std::nullopt;
         }
         // Another file is not replaced on one click: the first confirm asks, a second one on the

@@ -266,6 +266,34 @@ TEST_F(MenuTest, OpeningABrokenFileKeepsTheDocumentAndSaysWhereAndWhy) {
     EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
 }
 
+TEST_F(MenuTest, TheStatusBarDropsTheDialogsOldErrorWhenTheDialogHasANewOne) {
+    const std::filesystem::path dir = std::filesystem::path(CURVEDIT_BINARY_DIR) / "ui_menus";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path bad = dir / "broken_twice.json";
+    std::ofstream(bad) << "{\"format\": \"curvedit\", \"version\": 1, \"curves\": [}";
+    ImGuiIO& io = ImGui::GetIO();
+    auto enter = [&](const std::string& path) {
+        ASSERT_TRUE(d.clickItem("File dialog/Path"));
+        d.tap(ui::key::A, true);
+        for (char c : path) {
+            io.AddInputCharacter(static_cast<unsigned>(c));
+            d.frames(1);
+        }
+        d.tap(ui::key::Enter);
+        d.frames(2);
+    };
+    ASSERT_TRUE(d.chooseMenu("File/Open..."));
+    enter(bad.string());
+    const std::string loadError = d.editor().fileDialog().error();
+    EXPECT_NE(loadError.find("broken_twice.json"), std::string::npos) << loadError;
+    EXPECT_EQ(d.editor().statusInfo().message, loadError) << "the status bar says it too";
+
+    enter("/no/such/file.json");
+    EXPECT_EQ(d.editor().fileDialog().error(), "/no/such/file.json: No such file or directory");
+    d.frames(1);
+    EXPECT_EQ(d.editor().statusInfo().message, "") << "not the first file's error beside the dialog's new one";
+}
+
 TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {
     ASSERT_TRUE(d.chooseMenu("File/Open..."));
     ASSERT_TRUE(d.clickItem("File dialog/Path"));
@@ -278,7 +306,8 @@ TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {
     }
     d.tap(ui::key::Enter);
     EXPECT_NE(d.editor().locator().find("File dialog/OK"), std::nullopt) << "the dialog stays open";
-    EXPECT_EQ(d.editor().fileDialog().error(), "No such file: /no/such/file.json");
+    EXPECT_EQ(d.editor().fileDialog().error(), "/no/such/file.json: No such file or directory")
+        << "in the words the loader uses";
     EXPECT_EQ(d.model().curveCount(), 2u) << "the open document is kept";
     d.frames(1);
     d.moveTo(kAway);
