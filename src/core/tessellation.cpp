@@ -57,6 +57,7 @@ Result<TessellatedCurve> TessellatedCurve::make(Curve curve, double tolerance, V
         tc.m_vertices.resize(b.first + b.capacity);
         tc.writeBlock(k, tc.m_scratch->polys[0]);
     }
+    for (std::size_t k = 0; k < n; ++k) tc.markGapAfter(k);
     tc.m_lastChange = {0, tc.m_vertices.size()};
     return tc;
 }
@@ -115,6 +116,20 @@ void TessellatedCurve::writeBlock(std::size_t k, const Polyline& poly) {
         v[i] = {static_cast<float>(poly.points[i].x - m_origin.x), static_cast<float>(poly.points[i].y - m_origin.y),
                 static_cast<float>(poly.params[i])};
     std::fill(v + b.count, v + b.capacity, v[b.count - 1]);
+    b.head = poly.points.front();
+    b.tail = poly.points.back();
+}
+
+void TessellatedCurve::markGapAfter(std::size_t k) {
+    const Block& b = m_blocks[k];
+    TessVertex& slot = m_vertices[b.first + b.capacity - 1];
+    slot = m_vertices[b.first + b.count - 1];
+    if (k + 1 >= m_blocks.size()) return;
+    // Consecutive segments of a continuous curve meet to rounding (each is extracted on its
+    // own); a jump is what is visibly more.
+    const Vec2 next = m_blocks[k + 1].head;
+    const double scale = 1.0 + std::max({std::abs(b.tail.x), std::abs(b.tail.y), std::abs(next.x), std::abs(next.y)});
+    if (glm::length(next - b.tail) > 1e-12 * scale) slot.t = kBreakT;
 }
 
 Status TessellatedCurve::moveControl(std::size_t control, Vec2 value) {
@@ -140,7 +155,7 @@ Status TessellatedCurve::moveControl(std::size_t control, Vec2 value) {
         const std::size_t k = segs[j];
         const std::size_t count = m_scratch->polys[j].points.size();
         Block& b = m_blocks[k];
-        if (count > b.capacity) {
+        if (count >= b.capacity) {
             // Outgrown: give the block new slack and shift the tail (the one O(n) step).
             const std::uint32_t grown = static_cast<std::uint32_t>(count) + slack(count);
             const std::size_t delta = grown - b.capacity;
@@ -151,12 +166,18 @@ Status TessellatedCurve::moveControl(std::size_t control, Vec2 value) {
         }
         writeBlock(k, m_scratch->polys[j]);
     }
+    // A rewritten segment's ends decide the gaps on both its sides.
+    for (const std::size_t k : segs) {
+        if (k > 0) markGapAfter(k - 1);
+        markGapAfter(k);
+    }
 
     m_lastShifted = shifted;
     if (segs.empty()) {
         m_lastChange = {0, 0};
     } else {
-        const std::size_t lo = m_blocks[segs.front()].first;  // segs ascend
+        // segs ascend; the block before the first holds its gap slot at its end.
+        const std::size_t lo = segs.front() > 0 ? m_blocks[segs.front()].first - 1 : 0;
         const Block& last = m_blocks[segs.back()];
         const std::size_t hi = shifted ? m_vertices.size() : last.first + last.capacity;
         m_lastChange = {lo, hi - lo};

@@ -3,9 +3,14 @@
 //
 // Layout. Segment k owns a block of slots [first_k, first_k + capacity_k). Its polyline (the
 // adaptive flattening of that segment alone, flatten.h, both end points included) fills the
-// first count_k >= 2 slots; the rest of the block repeats the last vertex. So the whole array is
-// one valid line strip (repeated vertices draw nothing), and segmentRange(k) names the exact
-// vertices of segment k for multi-draw or highlighting. Blocks are consecutive and in order.
+// first count_k >= 2 slots; the rest of the block (at least one slot) repeats the last vertex.
+// So the whole array is one valid line strip (repeated vertices draw nothing), and
+// segmentRange(k) names the exact vertices of segment k for multi-draw or highlighting. Blocks
+// are consecutive and in order.
+//
+// Gaps. Where the curve jumps from the end of segment k to a different start of segment k+1 (a
+// knot of multiplicity degree+1, every knot of a degree 0 B-spline), the last slot of block k is
+// a break vertex (kBreakT): the strip is not joined across the gap, as the curve is not.
 //
 // Incremental update. moveControl(i) moves the control (Curve::moveControl, O(1)), re-extracts
 // and re-flattens only Curve::supportSegments(i) (at most degree+1 segments for B-splines) and
@@ -33,6 +38,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -48,6 +54,11 @@ struct TessVertex {
     bool operator==(const TessVertex&) const = default;
 };
 static_assert(sizeof(TessVertex) == 12, "three packed floats, the renderer's vertex layout");
+
+/// The t of a break vertex: it ends one polyline of the strip and the next starts after it (its
+/// position repeats the vertex before it, so that bounds stay finite).
+inline constexpr float kBreakT = std::numeric_limits<float>::infinity();
+inline bool isBreak(const TessVertex& v) { return v.t == kBreakT; }
 
 /// A range of vertex slots [first, first + count).
 struct VertexRange {
@@ -85,7 +96,7 @@ public:
     Vec2 origin() const { return m_origin; }
     std::size_t segmentCount() const { return m_blocks.size(); }
 
-    /// Every slot, padding included: one line strip.
+    /// Every slot, padding and break vertices included: one line strip, broken at gaps.
     std::span<const TessVertex> vertices() const { return m_vertices; }
     /// The vertices of segment k (k < segmentCount()): count >= 2, from its start to its end.
     VertexRange segmentRange(std::size_t k) const;
@@ -97,8 +108,8 @@ public:
     /// large for the float32 budget.
     Status moveControl(std::size_t control, Vec2 value);
     /// Slots written by the last successful moveControl() (the whole array after make()): the
-    /// smallest range holding every rewritten block, to the end of the array if the tail was
-    /// shifted. A closed curve's support wrapping around the seam makes it span nearly all.
+    /// smallest range holding every rewritten block (and the gap slot just before the first), to
+    /// the end of the array if the tail was shifted. A closed curve's support wrapping around the seam makes it span nearly all.
     VertexRange lastChange() const { return m_lastChange; }
     /// Whether the last moveControl() shifted the tail (some block outgrew its capacity).
     bool lastChangeShifted() const { return m_lastShifted; }
@@ -107,12 +118,15 @@ private:
     struct Block {
         std::size_t first = 0;
         std::uint32_t count = 0;
-        std::uint32_t capacity = 0;
+        std::uint32_t capacity = 0;  // > count: the last slot may be a break
+        Vec2 head{0.0}, tail{0.0};   // the segment's end points, in double
     };
 
     TessellatedCurve(Curve curve, double tolerance, Vec2 origin, FlattenOptions options);
     Status flattenSegment(std::size_t k, Polyline& out);
     void writeBlock(std::size_t k, const Polyline& poly);  // poly must fit block k's capacity
+    // Block k's last slot: a break where the curve jumps from segment k to k+1, else padding.
+    void markGapAfter(std::size_t k);
 
     Curve m_curve;
     double m_tolerance;

@@ -31,9 +31,17 @@ void expectLayout(const TessellatedCurve& t) {
         const VertexRange r = t.segmentRange(k);
         ASSERT_GE(r.count, 2u);
         ASSERT_GE(r.first, expectedFirst);
-        // Padding between blocks repeats the previous block's last vertex: one valid strip.
-        for (std::size_t i = expectedFirst; i < r.first; ++i) ASSERT_EQ(t.vertices()[i], t.vertices()[expectedFirst - 1]);
         const BezierSegment s = t.curve().bezierSegment(k);
+        // Padding between blocks repeats the previous block's last vertex: one valid strip. Its
+        // last slot is a break where the curve jumps (and only there).
+        if (k > 0) {
+            ASSERT_GT(r.first, expectedFirst) << "a block keeps a slot for its gap";
+            const Vec2 end = t.curve().bezierSegment(k - 1).points.back();
+            TessVertex last = t.vertices()[expectedFirst - 1];
+            if (glm::length(end - s.points.front()) > 1e-9) last.t = kBreakT;
+            for (std::size_t i = expectedFirst; i + 1 < r.first; ++i) ASSERT_EQ(t.vertices()[i], t.vertices()[expectedFirst - 1]);
+            ASSERT_EQ(t.vertices()[r.first - 1], last) << "the slot before segment " << k;
+        }
         EXPECT_EQ(t.vertices()[r.first].x, static_cast<float>(s.points.front().x));
         EXPECT_EQ(t.vertices()[r.first + r.count - 1].y, static_cast<float>(s.points.back().y));
         EXPECT_EQ(t.vertices()[r.first].t, static_cast<float>(s.t0));
@@ -207,6 +215,47 @@ TEST(Tessellation, IncrementalUpdateEqualsFullReflatten) {
     }
 }
 
+// A curve that jumps (a knot of multiplicity degree+1; any knot of a degree 0 B-spline) is drawn
+// with a break at each gap, where the strip would otherwise join the pieces; a drag keeps the
+// breaks where a full re-flatten puts them.
+TEST(Tessellation, GapsAreBreaksInTheStrip) {
+    auto breaks = [](const TessellatedCurve& t) {
+        std::size_t n = 0;
+        for (const TessVertex& v : t.vertices()) n += isBreak(v) ? 1 : 0;
+        return n;
+    };
+    CurveSpec gap;
+    gap.type = CurveType::BSpline;
+    gap.degree = 2;
+    gap.knotKind = KnotKind::Explicit;
+    gap.knots = {0, 0, 0, 1, 1, 1, 2, 2, 2};
+    gap.points = {{0, 0}, {100, 200}, {200, 0}, {400, 50}, {500, 250}, {600, 50}};
+    TessellatedCurve t = mustTessellate(mustMake(gap), 0.1);
+    ASSERT_EQ(t.segmentCount(), 2u);
+    EXPECT_EQ(breaks(t), 1u);
+    EXPECT_TRUE(isBreak(t.vertices()[t.segmentRange(1).first - 1]));
+    expectLayout(t);
+    // Moving the second piece's first point onto the first's end closes the gap, and back.
+    ASSERT_TRUE(t.moveControl(3, Vec2(200, 0)).ok());
+    EXPECT_EQ(breaks(t), 0u);
+    expectLayout(t);
+    ASSERT_TRUE(t.moveControl(3, Vec2(400, 50)).ok());
+    EXPECT_EQ(breaks(t), 1u);
+    expectLayout(t);
+
+    CurveSpec steps = gap;
+    steps.degree = 0;
+    steps.knots = {0, 1, 2, 3, 4, 5, 6};
+    const TessellatedCurve dots = mustTessellate(mustMake(steps), 0.1);
+    EXPECT_EQ(dots.segmentCount(), 6u);
+    EXPECT_EQ(breaks(dots), 5u) << "order 1: six constant pieces, each apart";
+    expectLayout(dots);
+
+    // A continuous curve has none.
+    std::mt19937 rng(21);
+    EXPECT_EQ(breaks(mustTessellate(mustMake(testing::randomSpec(rng, CurveType::BSpline, 40, 3)), 0.1)), 0u);
+}
+
 TEST(Tessellation, OnlyTheSupportIsRewritten) {
     std::mt19937 rng(14);
     const Curve c = mustMake(testing::randomSpec(rng, CurveType::BSpline, 200, 3));
@@ -215,8 +264,9 @@ TEST(Tessellation, OnlyTheSupportIsRewritten) {
     ASSERT_TRUE(t.moveControl(i, c.points()[i] + Vec2(0.5, -0.5)).ok());
     const std::vector<std::size_t> segs = c.supportSegments(i);
     ASSERT_FALSE(t.lastChangeShifted());
-    const VertexRange expected{t.segmentRange(segs.front()).first,
-                               t.segmentRange(segs.back() + 1).first - t.segmentRange(segs.front()).first};
+    // From the gap slot before the first rewritten block to the end of the last.
+    const VertexRange expected{t.segmentRange(segs.front()).first - 1,
+                               t.segmentRange(segs.back() + 1).first - t.segmentRange(segs.front()).first + 1};
     EXPECT_EQ(t.lastChange(), expected);
     EXPECT_LT(t.lastChange().count, t.vertices().size() / 20);
 }
