@@ -134,6 +134,29 @@ core::Status LectureTools::splitAtT() {
     return status;
 }
 
+core::Status LectureTools::subdivideAtT() {
+    const auto c = m_model.selection().curve;
+    if (!selectedCurve()) return core::makeError("select a curve first");
+    const core::Curve before = *selectedCurve();
+    auto status = m_model.insertPointAt(*c, parameter());
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "subdivided at t = %.4f (the same curve, a new joint)", parameter());
+    report(status, buf);
+    if (status) followPoint(before);
+    return status;
+}
+
+double LectureTools::constructionParameter(const core::Curve& curve, double t) {
+    // At a domain end or a joint every level of the construction collapses onto one point:
+    // nothing to see. The middle of the segment nearest the domain's middle shows it all.
+    const core::Interval d = curve.domain();
+    const std::vector<double> joints = curve.joints();
+    const bool degenerate = t <= d.t0 || t >= d.t1 || std::find(joints.begin(), joints.end(), t) != joints.end();
+    if (!degenerate) return t;
+    const core::Interval s = curve.segmentInterval(curve.segmentAt(0.5 * (d.t0 + d.t1)));
+    return 0.5 * (s.t0 + s.t1);
+}
+
 core::Status LectureTools::insertKnotAtT() {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
@@ -299,27 +322,53 @@ void LectureTools::drawMenu(ItemLocator& locator) {
                  "The de Casteljau (Bezier) or de Boor (B-spline) levels at the basis panel's t.\n"
                  "Drag t in the panel, or the diamond on the curve.") &&
             m_options.construction) {
-            // At an end of the domain every level collapses onto an end point: nothing to see.
-            if (const core::Curve* curve = selectedCurve()) {
-                const core::Interval d = curve->domain();
-                if (parameter() <= d.t0 || parameter() >= d.t1) m_panel.setParameter(0.5 * (d.t0 + d.t1));
-            }
+            if (const core::Curve* curve = selectedCurve()) m_panel.setParameter(constructionParameter(*curve, parameter()));
         }
-        if (item("Split at t", nullptr, hasCurve)) splitAtT();
-        if (item("Insert knot at t", nullptr, hasCurve)) insertKnotAtT();
-        if (item("Elevate degree", nullptr, hasCurve)) elevateDegree();
-        if (item("Seeing the basis functions", nullptr, hasCurve)) seeBasisFunction();
-        if (item("Perspective demo", nullptr, hasCurve)) perspectiveDemo();
+        const core::CurveType type = hasCurve ? selectedCurve()->type() : core::CurveType::Polyline;
+        const bool knotted = type == core::CurveType::BSpline || type == core::CurveType::Nurbs;
+        const bool elevatable = knotted || type == core::CurveType::Bezier;
+        if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier,
+                 "De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
+                 "The same curve, one more segment (double-click on a curve does it where you click).")) {
+            subdivideAtT();
+        }
+        if (item("Split at t", nullptr, hasCurve,
+                 "Cuts the curve in two at t: two curves, each exactly its part of this one.")) {
+            splitAtT();
+        }
+        if (item("Insert knot at t", nullptr, hasCurve && knotted,
+                 "B-splines and NURBS: t joins the knot vector and one control point becomes two\n"
+                 "(Boehm's knot insertion). The same curve.")) {
+            insertKnotAtT();
+        }
+        if (item("Elevate degree", nullptr, hasCurve && elevatable,
+                 "Bezier, B-spline, NURBS: the same curve written with one degree more\n"
+                 "(and more control points). The Degree field changes the curve instead.")) {
+            elevateDegree();
+        }
+        if (item("Seeing the basis functions", nullptr, hasCurve,
+                 "Replaces the curve by one whose points lie on a line, all at height 0 but the selected one\n"
+                 "(or P0), lifted: the curve then draws that point's basis function. Ctrl+Z brings it back.")) {
+            seeBasisFunction();
+        }
+        if (item("Perspective demo", nullptr, hasCurve,
+                 "Projects the curve through a perspective map (its box onto a trapezoid) and writes the\n"
+                 "image as a NURBS: projected points with new weights, exactly the projected curve.\n"
+                 "Projecting the points alone (weights kept) would not be. Ctrl+Z brings it back.")) {
+            perspectiveDemo();
+        }
         const bool convertOpen = ImGui::BeginMenu("Convert to", hasCurve);
         locator.recordLastItem("Lecture/Convert to");
+        if (!convertOpen && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("The same curve in another family, exactly (P1 = M1^-1 M2 P2),\n"
+                              "or a reason why it cannot be.");
         if (convertOpen) {
             // The curve's own family is ticked and off: converting to it would change nothing.
-            const core::CurveType current = hasCurve ? selectedCurve()->type() : core::CurveType::Polyline;
-            for (core::CurveType type : {core::CurveType::Bezier, core::CurveType::BSpline,
-                                         core::CurveType::CatmullRom, core::CurveType::Hermite}) {
-                const bool chosen = ImGui::MenuItem(typeLabel(type), nullptr, type == current, type != current);
-                locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(type));
-                if (chosen) convertTo(type);
+            for (core::CurveType to : {core::CurveType::Bezier, core::CurveType::BSpline, core::CurveType::CatmullRom,
+                                       core::CurveType::Hermite}) {
+                const bool chosen = ImGui::MenuItem(typeLabel(to), nullptr, to == type, to != type);
+                locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(to));
+                if (chosen) convertTo(to);
             }
             ImGui::EndMenu();
         }
@@ -336,6 +385,10 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
         ImGui::SliderFloat("Tolerance (px)", &m_options.tolerancePx, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         locator.recordLastItem("Lecture/Tolerance (px)");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The tessellation view's tolerance, in screen pixels: how far its chords may\n"
+                              "stray from the curve. (The canvas itself draws to a quarter pixel: the\n"
+                              "status bar's \"tolerance\", in document units.)");
         item("Continuity badges", &m_options.continuity, true,
              "At each joint: the highest C^k (or G1), and the jump of the first derivative that breaks.");
         item("Curvature comb", &m_options.comb, true, "Teeth along the normal, as long as the curvature there.");

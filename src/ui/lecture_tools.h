@@ -104,6 +104,8 @@ public:
     std::optional<Report> takeReport() { return std::exchange(m_report, std::nullopt); }
 
     /// The menu's actions at the panel's t, on the selected curve.
+    /// Bézier: the segment under t split by de Casteljau, a new joint at t (one curve).
+    core::Status subdivideAtT();
     core::Status splitAtT();
     core::Status insertKnotAtT();
     core::Status elevateDegree();
@@ -113,6 +115,9 @@ public:
     /// The perspective demo: the curve seen on a receding plane (its bounding box mapped to a
     /// trapezoid whose top is narrower), as an exact NURBS (core::projectCurve). One undo step.
     core::Status perspectiveDemo();
+    /// Where Construction at t puts t: t itself, unless every level would collapse there (a
+    /// domain end or a joint); then the middle of the segment nearest the domain's middle.
+    static double constructionParameter(const core::Curve& curve, double t);
     /// The map perspectiveDemo uses for a curve: the box's top edge shrunk to 55% about its middle.
     static core::Result<core::Homography> perspectiveFor(const core::Curve& curve);
     /// Convert to...: the same curve in another family, exactly, or an error saying why not.

@@ -190,9 +190,17 @@ TEST_F(LectureTest, TheBasisPanelCanBeHiddenFromTheViewMenu) {
 TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden) {
     ASSERT_TRUE(d.chooseMenu("View/Basis Functions"));
     ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
-    ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
+    // Knot insertion does not apply to a Catmull-Rom: the item is off, and choosing it does nothing.
+    const core::CurveSpec wave = d.model().entry(1).spec;
+    d.chooseMenu("Lecture/Insert knot at t");
     d.frames(2);
-    EXPECT_EQ(d.editor().statusMessage(), "knot operations need a B-spline or NURBS, got Catmull-Rom");
+    EXPECT_EQ(d.model().entry(1).spec.points, wave.points);
+    EXPECT_EQ(d.model().entry(1).spec.type, wave.type);
+    EXPECT_EQ(d.editor().statusMessage(), "");
+    // A refusal of an item that does apply says why, on the status bar.
+    ASSERT_TRUE(d.chooseMenu("Lecture/Split at t"));  // t = 0, the curve's start
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusMessage(), "t = 0 is not inside the curve's domain: a curve is cut between its ends");
     EXPECT_EQ(d.editor().statusInfo().message, d.editor().statusMessage()) << "shown, not only kept";
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
     // A success is a notice like any other: it goes after its time and does not come back.
@@ -234,13 +242,49 @@ TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
     EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
 }
 
-// At t = t0 every level of the construction collapses onto P0: turned on there, it moves t to the
-// middle of the domain so that there is something to see; a t the user chose inside stays.
+// The lecture's subdivision of a Bezier curve: one curve, one more segment, the same trace, and t
+// still on its point (the new joint).
+TEST_F(LectureTest, SubdivideAtTSplitsTheBezierSegmentUnderTIntoTwo) {
+    d.load(cubicBezierDocument("s", {{0, 0}, {60, 200}, {300, 200}, {360, 0}}));
+    const core::Interval dom = d.model().curve(0).domain();
+    d.drag(plotPoint(0.1, dom), plotPoint(0.3, dom));
+    const double t = lecture().parameter();
+    ASSERT_GT(t, 0.2);
+    const core::Curve before = d.model().curve(0);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Subdivide at t"));
+    d.frames(2);
+    ASSERT_EQ(d.model().curveCount(), 1u) << "one curve, not two";
+    const core::Curve& after = d.model().curve(0);
+    EXPECT_EQ(after.segmentCount(), 2u);
+    for (int i = 0; i <= 40; ++i) {
+        const double u = after.domain().t0 + i / 40.0 * (after.domain().t1 - after.domain().t0);
+        const auto near = core::nearestPoint(before, after.point(u));
+        ASSERT_TRUE(near.ok());
+        EXPECT_LT(near->distance, 1e-9) << "the same curve, sample " << i;
+    }
+    const Vec2 at = before.point(t);
+    EXPECT_LT(glm::length(after.point(lecture().parameter()) - at), 1e-9) << "t follows its point";
+    EXPECT_LT(glm::length(after.point(after.joints().front()) - at), 1e-9) << "the new joint is there";
+    EXPECT_NE(d.editor().statusMessage().find("subdivided"), std::string::npos) << d.editor().statusMessage();
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curve(0).segmentCount(), 1u) << "one undo step";
+}
+
+// At t = t0 every level of the construction collapses onto P0 (at a joint, onto the joint):
+// turned on there, it moves t to the middle of the segment nearest the domain's middle, so that
+// there is something to see; a t the user chose inside stays.
 TEST_F(LectureTest, ConstructionTurnedOnAtAnEndOfTheDomainStartsAtItsMiddle) {
     const core::Interval dom = d.model().curve(0).domain();
     ASSERT_EQ(lecture().parameter(), dom.t0);
     ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
-    EXPECT_DOUBLE_EQ(lecture().parameter(), 0.5 * (dom.t0 + dom.t1));
+    // Not the domain's middle, a joint here, where every level collapses onto one point: the
+    // middle of the segment nearest it.
+    const core::Curve& arch = d.model().curve(0);
+    const std::vector<double> joints = arch.joints();
+    ASSERT_NE(std::find(joints.begin(), joints.end(), 0.5 * (dom.t0 + dom.t1)), joints.end());
+    const core::Interval segment = arch.segmentInterval(arch.segmentAt(lecture().parameter()));
+    EXPECT_DOUBLE_EQ(lecture().parameter(), 0.5 * (segment.t0 + segment.t1));
+    EXPECT_LT(std::abs(lecture().parameter() - 0.5 * (dom.t0 + dom.t1)), segment.t1 - segment.t0);
     ASSERT_TRUE(d.chooseMenu("Lecture/Construction at t"));
     d.drag(plotPoint(0.5, dom), plotPoint(0.3, dom));
     const double chosen = lecture().parameter();
