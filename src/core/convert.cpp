@@ -14,10 +14,6 @@
 namespace curvedit::core {
 namespace {
 
-std::string jointName(std::size_t j, bool seam) {
-    return seam ? "the seam joint (t = " + std::to_string(j) + ", back to t = 0)"
-                : "joint " + std::to_string(j) + " (t = " + std::to_string(j) + ")";
-}
 
 bool isUniformCubicBSpline(const Curve& c) {
     return c.type() == CurveType::BSpline && c.spec().degree == 3 &&
@@ -66,15 +62,22 @@ std::vector<Joint> jointsOf(std::size_t m, bool closed) {
     return out;
 }
 
+// "joint 2 (t = 5)", in the parameter of the curve the segments came from (their t0, t1).
+std::string jointName(const Joint& J, const std::vector<BezierSegment>& segs) {
+    return J.seam ? "the seam joint (t = " + formatNumber(segs[J.left].t1) + ", back to t = " +
+                        formatNumber(segs[J.right].t0) + ")"
+                  : "joint " + std::to_string(J.index) + " (t = " + formatNumber(segs[J.right].t0) + ")";
+}
+
 Status checkTangentContinuity(const std::vector<BezierSegment>& segs, bool closed, double eps,
                               const char* why) {
     for (const Joint& J : jointsOf(segs.size(), closed)) {
         const Vec2 a = firstDerivativeAtEnd(segs[J.left]);
         const Vec2 b = firstDerivativeAtStart(segs[J.right]);
         if (glm::length(a - b) > eps)
-            return makeError(jointName(J.index, J.seam) + ": the tangent jumps from " +
-                             formatPoint(a) + " to " + formatPoint(b) + " (by " +
-                             formatNumber(glm::length(a - b)) + "): " + why);
+            return makeError(jointName(J, segs) + ": the tangent jumps from " +
+                             formatReadablePoint(a) + " to " + formatReadablePoint(b) + " (by " +
+                             formatReadable(glm::length(a - b)) + "): " + why);
     }
     return Ok{};
 }
@@ -104,6 +107,13 @@ Result<C1Segments> c1Segments(const Curve& curve, double relativeTolerance, cons
     if (!unit) return unit.error();
     C1Segments out{unit->bezierSegments(), bez->closed,
                    relativeTolerance * controlScale(curve.spec())};
+    // Segment k is the source's segment k (toCompositeCubicBezier): messages name its t.
+    if (out.segs.size() == curve.segmentCount()) {
+        for (std::size_t k = 0; k < out.segs.size(); ++k) {
+            out.segs[k].t0 = curve.segmentInterval(k).t0;
+            out.segs[k].t1 = curve.segmentInterval(k).t1;
+        }
+    }
     if (out.closed && out.segs.size() < minClosedSegments)
         return makeError(std::string("a closed ") + family + " needs at least " +
                          std::to_string(minClosedSegments) + " points, i.e. as many segments; " +
@@ -231,7 +241,7 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
                              "curve has no weights");
         for (Vec2 q : segs[j].points)
             if (!isFinite(q))
-                return makeError("segment " + std::to_string(j) + " has a control " + formatPoint(q) +
+                return makeError("segment " + std::to_string(j) + " has a control " + formatReadablePoint(q) +
                                  ": coordinates must be finite numbers");
     }
     const double eps = relativeTolerance * scale;
@@ -247,9 +257,9 @@ Result<CurveSpec> compositeBezierFromSegments(const std::vector<BezierSegment>& 
         const BezierSegment& b = segs[J.right];
         const Vec2 gap = b.points[0] - a.points[du];
         if (glm::length(gap) > eps)
-            return makeError(jointName(J.index, J.seam) + ": the curve jumps by " +
-                             formatNumber(glm::length(gap)) + " from " + formatPoint(a.points[du]) +
-                             " to " + formatPoint(b.points[0]) +
+            return makeError(jointName(J, segs) + ": the curve jumps by " +
+                             formatReadable(glm::length(gap)) + " from " + formatReadablePoint(a.points[du]) +
+                             " to " + formatReadablePoint(b.points[0]) +
                              ": a composite Bézier curve is continuous");
         spec.joints.push_back(
             jointModeOf(a.points[du] - a.points[du - 1], b.points[1] - b.points[0], eps));
@@ -325,9 +335,9 @@ Result<CurveSpec> toUniformBSpline(const Curve& curve, double relativeTolerance)
         const Vec2 a = secondDerivativeAtEnd(segs[J.left]);
         const Vec2 b = secondDerivativeAtStart(segs[J.right]);
         if (glm::length(a - b) > r->eps)
-            return makeError(jointName(J.index, J.seam) + ": the second derivative jumps from " +
-                             formatPoint(a) + " to " + formatPoint(b) + " (by " +
-                             formatNumber(glm::length(a - b)) + "): " + why);
+            return makeError(jointName(J, segs) + ": the second derivative jumps from " +
+                             formatReadablePoint(a) + " to " + formatReadablePoint(b) + " (by " +
+                             formatReadable(glm::length(a - b)) + "): " + why);
     }
     // C2 everywhere: the B-spline controls implied by neighbouring segments coincide, so each
     // segment contributes its first control (and the last open segment all four).
@@ -373,9 +383,11 @@ Result<CurveSpec> toCatmullRom(const Curve& curve, double relativeTolerance) {
         const Vec2 expected = 0.5 * (p[(k + 1) % n] - p[(k + n - 1) % n]);
         const Vec2 have = tangentAt(k);
         if (glm::length(have - expected) > eps)
-            return makeError("point " + std::to_string(k) + " (t = " + std::to_string(k) +
-                             "): the tangent is " + formatPoint(have) +
-                             ", Catmull-Rom needs (p[k+1] - p[k-1]) / 2 = " + formatPoint(expected));
+            return makeError("not a Catmull-Rom curve: at point " + std::to_string(k) + " (t = " +
+                             formatNumber(k < m ? segs[k].t0 : segs[m - 1].t1) + ") its tangent is " +
+                             formatReadablePoint(have) + " per segment, a Catmull-Rom's (p[k+1] - p[k-1]) / 2 = " +
+                             formatReadablePoint(expected) + ", " + formatReadable(glm::length(have - expected)) +
+                             " away");
     }
     if (!closed) {
         const Vec2 v0 = tangentAt(0), v1 = tangentAt(n - 1);
@@ -385,9 +397,9 @@ Result<CurveSpec> toCatmullRom(const Curve& curve, double relativeTolerance) {
         } else if (glm::length(v0 - e0) <= eps && glm::length(v1 - e1) <= eps) {
             spec.endTangents = EndTangents::Extrapolate;
         } else {
-            return makeError("the end tangents " + formatPoint(v0) + " and " + formatPoint(v1) +
+            return makeError("the end tangents " + formatReadablePoint(v0) + " and " + formatReadablePoint(v1) +
                              " match neither Catmull-Rom end condition: zero, or extrapolated " +
-                             formatPoint(e0) + " and " + formatPoint(e1));
+                             formatReadablePoint(e0) + " and " + formatReadablePoint(e1));
         }
     }
     return validated(std::move(spec));

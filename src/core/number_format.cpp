@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace curvedit::core {
 
@@ -15,6 +16,17 @@ std::string formatNumber(double value) {
 }
 
 std::string formatPoint(Vec2 p) { return "(" + formatNumber(p.x) + ", " + formatNumber(p.y) + ")"; }
+
+std::string formatReadable(double value) {
+    if (!std::isfinite(value)) return formatNumber(value);
+    char buffer[64];
+    const double a = std::abs(value);
+    if (a >= 1e4 && a < 1e15) std::snprintf(buffer, sizeof buffer, "%.0f", value);
+    else std::snprintf(buffer, sizeof buffer, "%.4g", value == 0.0 ? 0.0 : value);  // no "-0"
+    return buffer;
+}
+
+std::string formatReadablePoint(Vec2 p) { return "(" + formatReadable(p.x) + ", " + formatReadable(p.y) + ")"; }
 
 std::string counted(std::size_t n, std::string_view noun) {
     return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");

@@ -13,6 +13,12 @@ namespace curvedit::core {
 std::string formatNumber(double value);
 /// "(x, y)" with both coordinates in formatNumber form.
 std::string formatPoint(Vec2 p);
+/// A computed value for a person to read: 4 significant digits ("143.3", "0.001235"), whole
+/// numbers from 10,000 up to 1e15 ("16900"), else exponent form. Not for values a user typed,
+/// which messages quote back exactly (formatNumber).
+std::string formatReadable(double value);
+/// "(x, y)" in formatReadable form.
+std::string formatReadablePoint(Vec2 p);
 /// "1 segment", "0 segments", "3 segments": n and the noun, with an s unless n is 1 (regular
 /// nouns only).
 std::string counted(std::size_t n, std::string_view noun);

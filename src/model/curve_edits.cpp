@@ -341,11 +341,14 @@ std::vector<double> knotsForDegree(const std::vector<double>& knots, int oldDegr
 
 Result<CurveSpec> withDegree(const CurveSpec& spec, int degree) {
     if (!hasDegree(spec.type)) return onlyFor("degrees", "Bézier, B-spline and NURBS");
-    // Degree 0 is a lecture's step function, not an editable curve: its pieces do not meet.
-    if (degree < 1) return core::makeError("degree 1 is the lowest: its curve is the control polygon");
+    // A B-spline of degree 0 (order 1) is the lecture's step function: each piece is a point.
+    // A Bézier segment of degree 0 would be nothing at all.
+    if (spec.type == CurveType::Bezier && degree < 1)
+        return core::makeError("degree 1 is the lowest for a Bézier curve: its curve is the control polygon");
+    if (degree < 0) return core::makeError("degree 0 (order 1: each piece a constant, a point) is the lowest");
     CurveSpec s = spec;
     s.degree = degree;
-    if (hasKnots(s.type) && s.knotKind == KnotKind::Explicit && degree >= 1 && spec.degree >= 1 &&
+    if (hasKnots(s.type) && s.knotKind == KnotKind::Explicit && spec.degree >= 0 &&
         static_cast<std::size_t>(degree) < s.points.size())
         s.knots = knotsForDegree(spec.knots, spec.degree, s.points.size(), degree);
     if (s.type == CurveType::Bezier && !s.joints.empty() && s.joints.size() != jointCount(s))

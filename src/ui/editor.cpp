@@ -244,6 +244,16 @@ void Editor::report(const core::Status& status, const std::string& success) {
     }
 }
 
+core::Status Editor::setDegree(std::size_t curve, int degree) {
+    const core::CurveSpec& spec = m_model.entry(curve).spec;
+    const bool raisingBezier = spec.type == core::CurveType::Bezier && degree > spec.degree;
+    core::Status status = m_model.setDegree(curve, degree);
+    // A Bézier's degree fixes its point count: the refusal names the lecture's way up.
+    if (!status && raisingBezier)
+        return core::makeError(status.error().message + "; Lecture > Elevate degree raises it and keeps the shape");
+    return status;
+}
+
 void Editor::reportEdit(const core::Status& status, std::uint64_t revisionBefore, const char* aside) {
     // The edit's own undo label, so that it says what it did as its undo will ("set degree 4");
     // an edit that changed nothing says nothing.
@@ -365,7 +375,7 @@ void Editor::perform(const MenuChoice& choice) {
             }
             break;
         case Action::SetDegree:
-            onCurve([&](std::size_t c) { return m_model.setDegree(c, choice.argument); });
+            onCurve([&](std::size_t c) { return setDegree(c, choice.argument); });
             break;
         case Action::SetKnots:
             onCurve([&](std::size_t c) { return m_model.setKnots(c, static_cast<core::KnotKind>(choice.argument)); });
@@ -791,7 +801,7 @@ void Editor::layoutAndPanels(float menuHeight) {
                 case K::SelectCurve: m_model.selectCurve(c); break;
                 case K::Rename: report(m_model.rename(c, edit->text)); break;
                 case K::SetType: perform({Action::SetType, edit->integer}); break;
-                case K::SetDegree: report(m_model.setDegree(c, edit->integer)); break;
+                case K::SetDegree: report(setDegree(c, edit->integer)); break;
                 case K::SetKnotKind:
                     report(m_model.setKnots(c, static_cast<core::KnotKind>(edit->integer)));
                     break;

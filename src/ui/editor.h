@@ -163,6 +163,8 @@ private:
     void report(const core::Status& status, const std::string& success = {});
     /// report() for a menu or inspector edit: when it changed the document (its revision moved
     /// from revisionBefore), its undo label is the message.
+    /// The model's setDegree; a Bézier's refusal to go up also names Lecture > Elevate degree.
+    core::Status setDegree(std::size_t curve, int degree);
     /// Keeps the file dialog open with the current (error) message, which the status bar shows too.
     void reopenDialogWithError();
     void reportEdit(const core::Status& status, std::uint64_t revisionBefore, const char* aside = nullptr);

@@ -543,11 +543,9 @@ std::string LectureTools::badgeText(const core::JointContinuity& j) {
     std::string text = core::continuityLabel(j);
     // Below C2 the jump of the first derivative that breaks says how far from smooth it is.
     if (!j.c2) {
-        char buf[48];
-        if (!j.c0) std::snprintf(buf, sizeof buf, ": p jumps by %.3g", j.positionJump);
-        else if (!j.c1) std::snprintf(buf, sizeof buf, ": p' jumps by %.3g", j.firstDerivativeJump);
-        else std::snprintf(buf, sizeof buf, ": p'' jumps by %.3g", j.secondDerivativeJump);
-        text += buf;
+        if (!j.c0) text += ": p jumps by " + core::formatReadable(j.positionJump);
+        else if (!j.c1) text += ": p' jumps by " + core::formatReadable(j.firstDerivativeJump);
+        else text += ": p'' jumps by " + core::formatReadable(j.secondDerivativeJump);
     }
     return text;
 }

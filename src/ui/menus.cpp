@@ -92,7 +92,8 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
                                     c.type == core::CurveType::Nurbs);
     if (m.beginSubmenu("Degree", hasDegree)) {
         MenuScope d = m.sub("Degree");
-        for (int degree = 1; degree <= 7; ++degree) {
+        // Degree 0 (order 1, piecewise constant) exists for B-splines only.
+        for (int degree = c.type == core::CurveType::Bezier ? 1 : 0; degree <= 7; ++degree) {
             std::string label = std::to_string(degree);
             if (d.item(label.c_str(), nullptr, c.degree == degree)) choice = {Action::SetDegree, degree};
         }

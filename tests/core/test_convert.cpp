@@ -4,6 +4,7 @@
 #include "core/convert.h"
 
 #include "core/knot_insertion.h"
+#include "core/number_format.h"
 #include "core/shape_test_support.h"
 
 namespace curvedit::core {
@@ -330,9 +331,15 @@ TEST(ConvertErrors, ClosedBSplineNeedsFourSegments) {
 TEST(ConvertErrors, WrongTangentRefusesCatmullRom) {
     std::mt19937 rng(112);
     // A uniform B-spline is C1 but its tangents are not (p[k+1] - p[k-1]) / 2 of its joints.
-    Result<CurveSpec> cr = toCatmullRom(curveOf(bspline(rng, 3, 7, KnotKind::Uniform)));
+    const Curve source = curveOf(bspline(rng, 3, 7, KnotKind::Uniform));
+    Result<CurveSpec> cr = toCatmullRom(source);
     ASSERT_FALSE(cr.ok());
-    EXPECT_NE(cr.error().message.find("point 1 (t = 1)"), std::string::npos) << cr.error().message;
+    // Point 1 is the first inner joint; t is the curve's own parameter there (its domain starts
+    // at knot 3), and the numbers are for reading (4 digits), not 17.
+    const std::string at = "point 1 (t = " + formatNumber(source.joints().front()) + ")";
+    EXPECT_NE(cr.error().message.find(at), std::string::npos) << cr.error().message;
+    EXPECT_EQ(cr.error().message.find("0000000"), std::string::npos) << cr.error().message;
+    EXPECT_LT(cr.error().message.size(), 200u) << cr.error().message;
 }
 
 TEST(ConvertErrors, MixedEndConditionsRefuseCatmullRom) {

@@ -33,6 +33,18 @@ TEST(FormatNumber, NonFiniteValuesHaveNames) {
     EXPECT_EQ(formatPoint(Vec2(1.5, -2.0)), "(1.5, -2)");
 }
 
+TEST(FormatReadable, FourDigitsOrTheWholeNumber) {
+    EXPECT_EQ(formatReadable(143.33333333333331), "143.3");
+    EXPECT_EQ(formatReadable(-93.333333333333258), "-93.33");
+    EXPECT_EQ(formatReadable(0.0012345678), "0.001235");
+    EXPECT_EQ(formatReadable(3771.4), "3771");
+    EXPECT_EQ(formatReadable(16904.7), "16905");
+    EXPECT_EQ(formatReadable(2.5e17), "2.5e+17");
+    EXPECT_EQ(formatReadable(-0.0), "0");
+    EXPECT_EQ(formatReadable(HUGE_VAL), "inf");
+    EXPECT_EQ(formatReadablePoint(Vec2(135.27777777777774, -41.111111111111086)), "(135.3, -41.11)");
+}
+
 TEST(Counted, OneIsSingularAndEveryOtherCountPlural) {
     EXPECT_EQ(counted(0, "segment"), "0 segments");
     EXPECT_EQ(counted(1, "segment"), "1 segment");

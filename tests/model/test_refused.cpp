@@ -20,7 +20,7 @@ TEST(Refused, InvalidCurvesAndNonsense) {
     const std::vector<Case> cases = {
         {"degree above the point count", [](Editor& e) { return e.setDegree(kBsp, 6); }},
         {"negative degree", [](Editor& e) { return e.setDegree(kNrb, -1); }},
-        {"degree 0", [](Editor& e) { return e.setDegree(kBsp, 0); }},
+        {"Bézier degree 0", [](Editor& e) { return e.setDegree(kBez, 0); }},
         {"Bézier degree that does not fit the points", [](Editor& e) { return e.setDegree(kBez, 4); }},
         {"degree of a polyline", [](Editor& e) { return e.setDegree(kPoly, 2); }},
         {"zero weight", [](Editor& e) { return e.setWeight(kNrb, 2, 0.0); }},

@@ -56,8 +56,8 @@ void typeText(UiDriver& d, const std::string& text) {
     return ::testing::AssertionSuccess();
 }
 
-// The degree field's step buttons: "-" at degree 1 says why nothing happened, as "+" past the
-// point count does, instead of doing nothing without a word.
+// The degree field's step buttons: "-" at degree 0 (order 1) says why nothing happened, as "+"
+// past the point count does, instead of doing nothing without a word.
 TEST(Editing, TheDegreeStepButtonsRefuseWithAReasonAtBothEnds) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();
@@ -76,17 +76,35 @@ TEST(Editing, TheDegreeStepButtonsRefuseWithAReasonAtBothEnds) {
     EXPECT_EQ(d.model().entry(0).spec.degree, 4) << "5 points hold degree 4 at most";
     d.frames(2);
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
-    for (int k = 0; k < 3; ++k) d.click(minus);
-    EXPECT_EQ(d.model().entry(0).spec.degree, 1);
+    for (int k = 0; k < 4; ++k) d.click(minus);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 0) << "order 1, the lecture's step function";
     d.frames(2);
     EXPECT_FALSE(d.editor().statusInfo().messageIsError) << "edits that work dismiss the refusal";
     d.click(minus);
-    EXPECT_EQ(d.model().entry(0).spec.degree, 1);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 0);
     d.frames(2);
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
-    EXPECT_NE(d.editor().statusInfo().message.find("degree 1 is the lowest"), std::string::npos)
+    EXPECT_NE(d.editor().statusInfo().message.find("degree 0 (order 1"), std::string::npos)
         << d.editor().statusInfo().message;
-    EXPECT_EQ(d.model().history().undoCount(), 4u) << "the refused steps are not undo steps";
+    EXPECT_EQ(d.model().history().undoCount(), 5u) << "the refused steps are not undo steps";
+}
+
+// A Bézier's degree fixes its point count, so raising it is refused; the refusal names what does
+// raise it (and keeps the shape).
+TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(example("glyph.json"));
+    d.model().selectCurve(0);
+    ASSERT_EQ(d.model().entry(0).spec.type, core::CurveType::Bezier);
+    const int degree = d.model().entry(0).spec.degree;
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/" + std::to_string(degree + 1)));
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.degree, degree);
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
+    EXPECT_NE(d.editor().statusMessage().find("Lecture > Elevate degree raises it and keeps the shape"),
+              std::string::npos)
+        << d.editor().statusMessage();
 }
 
 TEST(Editing, DraggingABezierHandleKeepsItsJointMirrored) {
