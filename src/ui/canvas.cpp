@@ -27,7 +27,8 @@ std::optional<Handle> CanvasController::pickHandle(const CanvasScene& scene, con
         if (d > m_settings.pointHitRadius) continue;
         // The selected curve's handles win ties and near-ties: they are what the user works on.
         if (selection.curve && *selection.curve == h.curve) d -= 0.5;
-        if (d < bestDistance) {
+        // Of handles at one place the last wins: it is drawn last, on top (its ring is the one seen).
+        if (d <= bestDistance) {
             bestDistance = d;
             best = h;
         }

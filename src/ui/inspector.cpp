@@ -130,12 +130,17 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             edit->integer = static_cast<int>(current == 0 ? core::EndTangents::Zero : core::EndTangents::Extrapolate);
         }
         locator.recordLastItem("Inspector/Ends");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The tangent at each end point, where (p[k+1] - p[k-1]) / 2 has no neighbour:\n"
+                              "zero tangent, or extrapolate from the phantom point 2 p0 - p1 (end: 2 pn - pn-1),\n"
+                              "which makes the end tangent p1 - p0.");
     }
 
     if (spec.type == CurveType::Bezier) {
         const std::size_t joints = model::jointCount(spec);
         const double extent = model::controlExtent(spec);  // once per frame, not once per joint
-        const char* modes[] = {"free", "aligned", "mirrored"};
+        // The lecture's names beside the document's: what each mode keeps at the joint.
+        const char* modes[] = {"free (C0)", "aligned (G1)", "mirrored (C1)"};
         for (std::size_t j = 0; j < joints; ++j) {
             char label[32];
             std::snprintf(label, sizeof label, "Joint %zu", j + 1);
@@ -153,7 +158,8 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                 // As loaded from a file: kept, and said (jointModeWarning) until a drag or a
                 // choice of the mode makes it hold.
                 ImGui::SetCursorPosX(90);
-                ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "not held: off by %.3g", model::jointModeMiss(spec, j));
+                ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "not held: off by %s",
+                                   core::formatReadable(model::jointModeMiss(spec, j)).c_str());
                 locator.recordLastItem(std::string("Inspector/") + label + " not held");
             }
         }

@@ -373,9 +373,12 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             ImGui::EndMenu();
         }
         ImGui::Separator();
-        item("Affine gizmo", &m_options.gizmo, true,
-             "Move, rotate, scale or shear the curve (or the selected points) by its handles:\n"
-             "the curve of the mapped controls is the mapped curve.");
+        if (item("Affine gizmo", &m_options.gizmo, true,
+                 "Move, rotate, scale or shear the curve (or the selected points) by its handles:\n"
+                 "the curve of the mapped controls is the mapped curve.") &&
+            m_options.gizmo && !hasCurve) {
+            report(core::Ok{}, "affine gizmo: select a curve (or some of its points) to map");
+        }
         item("Equivalent Bezier controls", &m_options.bezierControls, true,
              "Purple: each segment's controls as a Bezier curve (P1 = M1^-1 M2 P2).");
         item("Tessellation view", &m_options.tessellation, true,

@@ -320,6 +320,21 @@ TEST_F(CanvasTest, DoubleClickOnTheCurveInsertsAPointOnIt) {
     EXPECT_TRUE(matchesGolden("ui", "double_click_insert", d.capture()));
 }
 
+// Points at one place are drawn in order, the last on top: a click takes that one, the point
+// whose ring the user sees.
+TEST_F(CanvasTest, OfCoincidentPointsAClickTakesTheOneDrawnOnTop) {
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = "pinched";
+    e.spec.type = core::CurveType::Bezier;
+    e.spec.degree = 3;
+    e.spec.points = {{0, 0}, {150, 200}, {150, 200}, {300, 0}};
+    doc.curves.push_back(e);
+    d.load(doc);
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(2)}));
+}
+
 TEST_F(CanvasTest, ClickSelectsCurveAndEmptyClickClears) {
     const core::Curve& wave = d.model().curve(1);
     d.click(rounded(d.editor().camera().worldToScreen(wave.point(2.5))));
