@@ -178,8 +178,11 @@ core::Status Editor::saveFile(const fs::path& path) {
 void Editor::newDocument() {
     dropRecovery();
     setDocument(model::Document{}, std::nullopt);
-    m_camera.center = {0, 0};
-    m_camera.zoom = 1.0;
+    // The page every example and an SVG export of an empty document use, 1000 x 700 from the
+    // origin: the first points land at the coordinates documents have, not about (0, 0).
+    const io::SvgExportOptions page;
+    m_camera.fit({0.0, 0.0}, {page.canvasWidth, page.canvasHeight}, kFitMarginPixels);
+    m_fitted = m_camera;
     m_fitPending = false;
     message("new document: Ctrl+click on the canvas to add points", false);
 }

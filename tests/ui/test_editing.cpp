@@ -107,6 +107,26 @@ TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
         << d.editor().statusMessage();
 }
 
+// A new document shows the page documents are drawn on (0..1000 x 0..700, as the examples and an
+// empty document's SVG): the first Ctrl+clicks land at such coordinates, not about (0, 0).
+TEST(Editing, ANewDocumentShowsThePageFromTheOrigin) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(example("glyph.json"));
+    ASSERT_TRUE(d.chooseMenu("File/New"));
+    d.frames(2);
+    ASSERT_EQ(d.model().curveCount(), 0u);
+    const ui::Rect canvas = d.editor().canvasRect();
+    const render::Camera2D& camera = d.editor().camera();
+    EXPECT_TRUE(canvas.contains(camera.worldToScreen({0, 0})));
+    EXPECT_TRUE(canvas.contains(camera.worldToScreen({1000, 700})));
+    const Vec2 middle = camera.worldToScreen({500, 350}) - 0.5 * (canvas.min + canvas.max);
+    EXPECT_LT(glm::length(middle), 1.0) << "the page in the middle of the canvas";
+    const double across = (camera.worldToScreen({1000, 0}).x - camera.worldToScreen({0, 0}).x) / canvas.size().x;
+    const double up = std::abs(camera.worldToScreen({0, 700}).y - camera.worldToScreen({0, 0}).y) / canvas.size().y;
+    EXPECT_GE(std::max(across, up), 0.59) << "and filling most of it (up to its margins)";
+}
+
 TEST(Editing, DraggingABezierHandleKeepsItsJointMirrored) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();
