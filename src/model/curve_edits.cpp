@@ -4,6 +4,7 @@
 #include "core/bounds.h"
 #include "core/convert.h"
 #include "core/knot_insertion.h"
+#include "core/knot_removal.h"
 #include "core/number_format.h"
 #include "core/split_curve.h"
 #include "model/joints.h"
@@ -521,6 +522,25 @@ Result<CurveSpec> bsplineFromBezier(const CurveSpec& bezier) {
     return s;
 }
 
+namespace {
+
+// A B-spline made from Bézier segments has a knot of multiplicity d at each joint, as if every
+// joint were a corner; the knots carry the continuity, so each joint keeps only the
+// multiplicity its smoothness needs (d - k at a C^k joint, knot_removal.h). The same curve and
+// parameter, fewer controls, and a drag afterwards keeps the smoothness the curve had.
+Result<CurveSpec> withFewestKnots(Result<CurveSpec> spec) {
+    if (!spec) return spec;
+    auto curve = core::makeCurve(*spec);
+    if (!curve) return spec;
+    auto raw = core::homogeneousSpline(*curve);
+    if (!raw) return spec;
+    core::HomogeneousSpline fewer = std::move(raw).value();
+    core::removeRemovableKnots(fewer, core::kExactnessTolerance * core::controlScale(*spec));
+    return core::toSpec(fewer);
+}
+
+}  // namespace
+
 Result<CurveSpec> convertedTo(const core::Curve& curve, CurveType type) {
     const CurveSpec& spec = curve.spec();
     if (spec.type == type) return spec;
@@ -542,10 +562,10 @@ Result<CurveSpec> convertedTo(const core::Curve& curve, CurveType type) {
             auto uniform = core::toUniformBSpline(curve);
             if (uniform) return normalized(std::move(uniform.value()));
         }
-        if (spec.type == CurveType::Bezier) return bsplineFromBezier(spec);
+        if (spec.type == CurveType::Bezier) return withFewestKnots(bsplineFromBezier(spec));
         auto bezier = core::toCompositeCubicBezier(curve);
         if (!bezier) return bezier.error();
-        return bsplineFromBezier(bezier.value());
+        return withFewestKnots(bsplineFromBezier(bezier.value()));
     };
     Result<CurveSpec> out = core::makeError("unknown curve type");
     switch (type) {

@@ -104,7 +104,9 @@ core::Result<core::CurveSpec> withEndTangents(const core::CurveSpec& spec, core:
 ///  - Hermite, Catmull-Rom: core::toHermite, core::toCatmullRom.
 ///  - B-spline: a uniform cubic where the curve is C2 (core::toUniformBSpline), else its
 ///    composite Bézier as a B-spline with knots of multiplicity d at the joints (exact for any
-///    polynomial curve; a closed one is opened at its seam). NURBS: only with equal weights.
+///    polynomial curve; a closed one is opened at its seam), then each joint's knot removed as
+///    often as the curve allows (d - k left at a C^k joint: a Catmull-Rom gets double knots).
+///    NURBS: only with equal weights.
 ///  - NURBS: the B-spline above with all weights 1.
 ///  - Polyline: curves of degree 1 only, through their segment ends.
 core::Result<core::CurveSpec> convertedTo(const core::Curve& curve, core::CurveType type);

@@ -5,6 +5,7 @@
 #include "core/construction.h"
 #include "core/continuity.h"
 #include "core/hull.h"
+#include "core/knot_insertion.h"
 #include "core/nearest.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
@@ -459,6 +460,11 @@ TEST_F(LectureTest, ConvertThroughEveryExactFamilyTracesTheSameCurve) {
         EXPECT_LT(glm::length(d.model().curve(1).point(lecture().parameter()) - marked), 1e-9)
             << "the marker moved to t = " << lecture().parameter();
     }
+    // The knots carry the continuity: a C1 curve's joints need double knots, not the triple ones
+    // of its Bézier segments (a joint where it happens to be C2 needs one).
+    const core::Curve& bspline = d.model().curve(1);
+    for (const double joint : bspline.joints()) EXPECT_LE(core::knotMultiplicity(bspline.knots(), joint), 2) << joint;
+    EXPECT_LT(bspline.points().size(), 3 * bspline.segmentCount() + 1);
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "convert_to_bspline", d.capture()));
