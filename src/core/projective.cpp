@@ -42,7 +42,11 @@ Result<Homography> homographyFromSquare(const Vec2 c[4]) {
     return H;
 }
 
-Result<CurveSpec> projectCurve(const Curve& curve, const Homography& H) {
+namespace {
+
+// The curve as one NURBS spec in the plane (points, weights, knots), then its points mapped by
+// H; the weights are multiplied by each point's W when `exact`, else kept.
+Result<CurveSpec> projected(const Curve& curve, const Homography& H, bool exact) {
     CurveSpec out;
     out.type = CurveType::Nurbs;
     std::vector<Vec2> pts;
@@ -78,9 +82,17 @@ Result<CurveSpec> projectCurve(const Curve& curve, const Homography& H) {
             return makeError("points[" + std::to_string(i) + "] = " + formatPoint(pts[i]) +
                              " lies on or beyond the horizon of the perspective map (w = " + formatNumber(W) + ")");
         out.points.push_back(H.apply(pts[i]));
-        out.weights.push_back(weights[i] * W);
+        out.weights.push_back(exact ? weights[i] * W : weights[i]);
     }
     return out;
+}
+
+}  // namespace
+
+Result<CurveSpec> projectCurve(const Curve& curve, const Homography& H) { return projected(curve, H, true); }
+
+Result<CurveSpec> projectPointsKeepingWeights(const Curve& curve, const Homography& H) {
+    return projected(curve, H, false);
 }
 
 }  // namespace curvedit::core

@@ -31,4 +31,9 @@ Result<Homography> homographyFromSquare(const Vec2 corners[4]);
 /// positive weights (it would pass through infinity).
 Result<CurveSpec> projectCurve(const Curve& curve, const Homography& H);
 
+/// What projecting the control points alone gives: the same NURBS as projectCurve but with the
+/// weights the curve had (1 for polynomial curves). Not the image of the curve unless H is
+/// affine; the lecture's contrast to the exact one. Errors: as projectCurve.
+Result<CurveSpec> projectPointsKeepingWeights(const Curve& curve, const Homography& H);
+
 }  // namespace curvedit::core

@@ -93,6 +93,10 @@ core::Vec2 awayFromJoint(const core::Curve& curve, const core::JointContinuity& 
     return glm::length(side) == 0.0 ? core::Vec2(0.0, -1.0) : side.y <= 0.0 ? side : -side;
 }
 
+// The perspective demo's contrast curve (points projected, weights kept): a light grey, apart
+// from the control polygon's darker one.
+constexpr std::uint32_t kPerspectiveGhostColour = 0xc8ccd4;
+
 // Hull fills alternate between two tints so that neighbouring segments' hulls are told apart.
 constexpr render::Rgba kSegmentHullFill[2] = {render::rgb(0x61afef, 0.12f), render::rgb(0xc678dd, 0.12f)};
 constexpr render::Rgba kSegmentHullOutline[2] = {render::rgb(0x61afef, 0.6f), render::rgb(0xc678dd, 0.6f)};
@@ -235,8 +239,20 @@ core::Status LectureTools::perspectiveDemo() {
         report(spec.error(), "");
         return spec.error();
     }
+    // The contrast: the points alone projected, weights kept, trace another curve.
+    std::vector<core::Vec2> naive;
+    if (auto keep = core::projectPointsKeepingWeights(*curve, *h)) {
+        if (auto naiveCurve = core::makeCurve(std::move(keep).value())) {
+            const core::BoundingBox box = core::boundingBox(*naiveCurve);
+            if (auto line = core::flatten(*naiveCurve, 1e-4 * std::max(1e-6, glm::length(box.max - box.min))))
+                naive = std::move(line->points);
+        }
+    }
     auto status = m_model.setSpec(*c, std::move(spec).value(), "perspective");
-    report(status, "seen in perspective: an exact NURBS (weights changed)");
+    report(status, "seen in perspective: an exact NURBS (weights times w of the map); grey: the points projected "
+                   "with their weights kept, another curve");
+    m_ghost.reset();
+    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive)};
     return status;
 }
 
@@ -354,7 +370,8 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         if (item("Perspective demo", nullptr, hasCurve,
                  "Projects the curve through a perspective map (its box onto a trapezoid) and writes the\n"
                  "image as a NURBS: projected points with new weights, exactly the projected curve.\n"
-                 "Projecting the points alone (weights kept) would not be. Ctrl+Z brings it back.")) {
+                 "Projecting the points alone (weights kept) would not be: that curve is drawn in grey.\n"
+                 "Ctrl+Z brings the curve back.")) {
             perspectiveDemo();
         }
         const bool convertOpen = ImGui::BeginMenu("Convert to", hasCurve);
@@ -615,6 +632,8 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     const render::Palette& pal = render::kDarkPalette;
     const double tolerance = 0.25 / (camera.zoom * r.view().pixelScale);
 
+    if (m_ghost && m_ghost->revision == m_model.revision() && m_model.selection().curve == m_ghost->curve)
+        r.drawLine(vertices(m_ghost->line, o), {render::rgb(kPerspectiveGhostColour, 0.85f), 2.0f});
     if (m_options.segmentHulls) {
         const auto hulls = core::segmentControlHulls(*curve);
         for (std::size_t k = 0; k < hulls.size(); ++k) {

@@ -170,6 +170,14 @@ private:
     };
     std::optional<WeightDrag> m_weightDrag;
     std::optional<HullOvershoot> m_overshoot;
+    // After the perspective demo, until the curve is edited again: the curve of the projected
+    // points with their weights kept (not the image), drawn beside the exact one.
+    struct PerspectiveGhost {
+        std::size_t curve = 0;
+        std::uint64_t revision = 0;
+        std::vector<core::Vec2> line;
+    };
+    std::optional<PerspectiveGhost> m_ghost;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
     // The rings round the controls, uploaded once a frame and drawn a run of equal sizes a call
     // (a curve of thousands of points made as many draws). Made at the first paint, when a GL

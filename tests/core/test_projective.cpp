@@ -67,6 +67,31 @@ TEST(Projective, PolynomialCurvesAreNotPerspectiveInvariant) {
     EXPECT_GT(worst, 1.0);
 }
 
+// Projecting the points and keeping the weights is the exact image for an affine map only.
+TEST(Projective, KeepingTheWeightsIsExactOnlyForAffineMaps) {
+    std::mt19937 rng(61);
+    CurveSpec spec = randomSpec(rng, CurveType::Nurbs, 7, 3);
+    for (auto& p : spec.points) p = p / 200.0 + Vec2(0.5);
+    const Curve c = mustMake(spec);
+    Homography affine;
+    affine.h[0][0] = 120.0, affine.h[0][1] = 30.0, affine.h[0][2] = -40.0;
+    affine.h[1][0] = -20.0, affine.h[1][1] = 90.0, affine.h[1][2] = 15.0;
+    auto worst = [&](const Homography& H) {
+        const auto kept = projectPointsKeepingWeights(c, H);
+        EXPECT_TRUE(kept.ok());
+        const Curve q = mustMake(*kept);
+        EXPECT_EQ(q.spec().weights, spec.weights) << "the weights are the curve's";
+        double most = 0.0;
+        for (int i = 0; i <= 100; ++i) {
+            const double t = c.domain().t0 + c.domain().length() * i / 100.0;
+            most = std::max(most, glm::length(q.point(t) - H.apply(c.point(t))));
+        }
+        return most;
+    };
+    EXPECT_LT(worst(affine), 1e-9);
+    EXPECT_GT(worst(frame()), 1.0);
+}
+
 TEST(Projective, RefusesControlsBeyondTheHorizon) {
     Homography H;
     H.h[2][0] = 1.0;  // W = x + 1: the horizon is the line x = -1

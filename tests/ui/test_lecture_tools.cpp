@@ -807,9 +807,29 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     }
     d.moveTo(kAway);
     d.frames(2);
-    EXPECT_TRUE(matchesGolden("lecture", "perspective_nurbs", d.capture()));
+    const render::Image shot = d.capture();
+    EXPECT_TRUE(matchesGolden("lecture", "perspective_nurbs", shot));
+    // Beside it, in grey, the curve of the projected points with their weights kept: another
+    // curve. Where it is farthest from the exact one it is drawn, not the background.
+    auto kept = core::projectPointsKeepingWeights(before, *h);
+    ASSERT_TRUE(kept);
+    auto keptCurve = core::makeCurve(std::move(kept).value());
+    ASSERT_TRUE(keptCurve);
+    double farthest = 0.0;
+    Vec2 where{0, 0};
+    for (int k = 0; k <= 64; ++k) {
+        const Vec2 p = keptCurve->point(keptCurve->domain().t0 + keptCurve->domain().length() * k / 64.0);
+        const auto near = core::nearestPoint(after, p);
+        ASSERT_TRUE(near);
+        if (near->distance > farthest) farthest = near->distance, where = p;
+    }
+    const Vec2 pixel = rounded(d.editor().camera().worldToScreen(where));
+    ASSERT_GT(farthest * d.editor().camera().zoom, 6.0) << "the two curves are visibly apart";
+    EXPECT_GT(distanceTo(shot, pixel, 0x1b1e24), 40) << "the grey curve at " << pixel.x << "," << pixel.y;
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curve(0).type(), core::CurveType::BSpline);
+    d.frames(2);
+    EXPECT_LT(distanceTo(d.capture(), pixel, 0x1b1e24), 40) << "gone with the edit it went with";
 }
 
 // ---- item 8: the affine gizmo ---------------------------------------------------------------------
