@@ -93,6 +93,41 @@ core::Vec2 awayFromJoint(const core::Curve& curve, const core::JointContinuity& 
     return glm::length(side) == 0.0 ? core::Vec2(0.0, -1.0) : side.y <= 0.0 ? side : -side;
 }
 
+// Badge placement: the samples of each of a joint's two segments it keeps off, the distance
+// from which a leader ties it to its joint, and the places tried (turns of the preferred
+// direction, at two distances).
+constexpr int kBadgeCurveSamples = 24;
+constexpr double kBadgeLeaderFrom = 16.0, kBadgeLeaderStart = 10.0;
+constexpr double kBadgeTurns[] = {0.0, 0.7, -0.7, 1.4, -1.4, 2.1, -2.1, 3.14159265358979};
+constexpr double kBadgeGaps[] = {12.0, 34.0};
+
+bool boxHits(const ImVec2& lo, const ImVec2& hi, core::Vec2 p, double margin) {
+    return p.x > lo.x - margin && p.x < hi.x + margin && p.y > lo.y - margin && p.y < hi.y + margin;
+}
+
+// The first place, in kBadgeTurns x kBadgeGaps order, where a badge of `size` covers no control
+// point, no curve sample and no badge already placed; the preferred one when none is free.
+ImVec2 badgeCorner(core::Vec2 joint, core::Vec2 away, ImVec2 size, const std::vector<core::Vec2>& points,
+                   const std::vector<core::Vec2>& curve, const std::vector<ItemRect>& placed, core::Vec2 canvasMin,
+                   core::Vec2 canvasMax) {
+    for (const double gap : kBadgeGaps) {
+        for (const double turn : kBadgeTurns) {
+            const double c = std::cos(turn), s = std::sin(turn);
+            const core::Vec2 dir(c * away.x - s * away.y, s * away.x + c * away.y);
+            const ImVec2 at = labelCorner(joint, dir, size, gap, canvasMin, canvasMax);
+            const ImVec2 lo(at.x - 3.0f, at.y - 1.0f), hi(at.x + size.x + 3.0f, at.y + size.y + 1.0f);
+            const auto hit = [&](const std::vector<core::Vec2>& v, double margin) {
+                return std::any_of(v.begin(), v.end(), [&](core::Vec2 p) { return boxHits(lo, hi, p, margin); });
+            };
+            const bool overBadge = std::any_of(placed.begin(), placed.end(), [&](const ItemRect& r) {
+                return lo.x < r.max.x + 6.0f && hi.x > r.min.x - 6.0f && lo.y < r.max.y + 4.0f && hi.y > r.min.y - 4.0f;
+            });
+            if (!overBadge && !hit(points, 9.0) && !hit(curve, 2.0)) return at;
+        }
+    }
+    return labelCorner(joint, away, size, kBadgeGaps[0], canvasMin, canvasMax);
+}
+
 // The perspective demo's contrast curve (points projected, weights kept): a light grey, apart
 // from the control polygon's darker one.
 constexpr std::uint32_t kPerspectiveGhostColour = 0xc8ccd4;
@@ -578,14 +613,40 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
     list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
                        ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
     const std::vector<core::JointContinuity> joints = core::analyzeContinuity(*curve);
+    // What a badge must not cover: the control points, the curve near its joint (its two
+    // segments, sampled), and the badges placed before it.
+    std::vector<core::Vec2> points;
+    for (const core::Vec2& p : curve->points()) points.push_back(camera.worldToScreen(p));
+    std::vector<ItemRect> placed;
     for (const core::JointContinuity& j : joints) {
         const std::string text = badgeText(j);
-        // Where the curve is not, so that the badge covers neither branch at its joint.
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-        const ImVec2 at = labelCorner(camera.worldToScreen(j.point), awayFromJoint(*curve, j, camera, m_options.comb), size, 12.0,
+        const core::Vec2 joint = camera.worldToScreen(j.point);
+        // Only what a badge near its joint could reach.
+        const double reach = kBadgeGaps[1] + size.x + size.y + 20.0;
+        std::vector<core::Vec2> near, nearPoints;
+        for (const core::Vec2& p : points) {
+            if (glm::length(p - joint) < reach) nearPoints.push_back(p);
+        }
+        for (const std::size_t k : {j.leftSegment, j.rightSegment}) {
+            const core::Interval span = curve->segmentInterval(k);
+            for (int i = 0; i <= kBadgeCurveSamples; ++i)
+                near.push_back(camera.worldToScreen(curve->point(span.t0 + span.length() * i / kBadgeCurveSamples)));
+        }
+        const ImVec2 at = badgeCorner(joint, awayFromJoint(*curve, j, camera, m_options.comb), size, nearPoints, near, placed,
                                       canvasMin, canvasMax);
-        drawLabel(list, at, size, badgeColour(j), text.c_str(), true);
-        locator.record("Canvas/badge " + std::to_string(&j - joints.data()), ItemRect{at, ImVec2(at.x + size.x, at.y + size.y)});
+        const ItemRect box{at, ImVec2(at.x + size.x, at.y + size.y)};
+        const ImU32 colour = badgeColour(j);
+        // Tied to its joint by a leader once it is not right beside it.
+        const core::Vec2 nearest(std::clamp(joint.x, double(box.min.x) - 3.0, double(box.max.x) + 3.0),
+                                 std::clamp(joint.y, double(box.min.y) - 1.0, double(box.max.y) + 1.0));
+        if (const double apart = glm::length(nearest - joint); apart > kBadgeLeaderFrom) {
+            const core::Vec2 from = joint + (nearest - joint) * (kBadgeLeaderStart / apart);  // outside the point's ring
+            list->AddLine(ImVec2(float(from.x), float(from.y)), ImVec2(float(nearest.x), float(nearest.y)), colour, 1.0f);
+        }
+        drawLabel(list, at, size, colour, text.c_str(), true);
+        placed.push_back(box);
+        locator.record("Canvas/badge " + std::to_string(&j - joints.data()), box);
     }
     list->PopClipRect();
 }

@@ -528,6 +528,42 @@ TEST_F(LectureTest, ContinuityBadgesKeepOffTheCurve) {
     }
 }
 
+// Joints close together: each badge finds a place of its own, over no control point and no
+// other badge, and a leader ties a badge that had to move away to its joint.
+TEST_F(LectureTest, CrowdedBadgesCoverNeitherEachOtherNorThePoints) {
+    // Short cubic segments with corners and smooth joints mixed, 50-60 units apart, then one long
+    // one: fitted to the view, the short ones' joints are a few badge heights apart.
+    d.load(cubicBezierDocument("zigzag", {{0, 0}, {20, 40}, {40, 40}, {60, 0}, {80, -40}, {100, -40}, {120, 0},
+                                          {130, 40}, {150, 40}, {170, 0}, {190, -40}, {200, -40}, {220, 0},
+                                          {500, 0}, {800, 0}, {1000, 0}}));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Continuity badges"));
+    d.moveTo(kAway);
+    d.frames(2);
+    const core::Curve& curve = d.model().curve(0);
+    const std::size_t n = core::analyzeContinuity(curve).size();
+    ASSERT_EQ(n, 4u);
+    std::vector<ui::ItemRect> boxes;
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto box = d.editor().locator().find("Canvas/badge " + std::to_string(k));
+        ASSERT_TRUE(box) << "badge " << k;
+        boxes.push_back(*box);
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+        for (std::size_t b = a + 1; b < n; ++b) {
+            const bool overlap = boxes[a].min.x < boxes[b].max.x && boxes[b].min.x < boxes[a].max.x &&
+                                 boxes[a].min.y < boxes[b].max.y && boxes[b].min.y < boxes[a].max.y;
+            EXPECT_FALSE(overlap) << "badges " << a << " and " << b;
+        }
+        for (std::size_t i = 0; i < curve.points().size(); ++i) {
+            const Vec2 p = d.editor().camera().worldToScreen(curve.points()[i]);
+            const bool covered = p.x > boxes[a].min.x - 6 && p.x < boxes[a].max.x + 6 && p.y > boxes[a].min.y - 6 &&
+                                 p.y < boxes[a].max.y + 6;
+            EXPECT_FALSE(covered) << "badge " << a << " covers P" << i;
+        }
+    }
+    EXPECT_TRUE(matchesGolden("lecture", "badges_crowded", d.capture()));
+}
+
 TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
     // P0 of the clamped cubic arch reaches only the span [0, 1].
     const core::Curve& c = d.model().curve(0);
