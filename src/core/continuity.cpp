@@ -133,12 +133,19 @@ std::string continuityLabel(const JointContinuity& j) {
 
 std::string describeContinuity(const JointContinuity& j) {
     // t names the joint (a knot value), so it is exact; the measures are magnitudes.
+    // Without a direction on a side (p' = 0 there) there is no angle to speak of, and the ratio
+    // only says that one side halts: "angle=none" rather than a made-up pi.
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s %s: dp=%.3g dp'=%.3g dp''=%.3g angle=%.6g ratio=%.6g%s",
-                  j.seam ? " (seam)" : "", continuityLabel(j).c_str(), j.positionJump,
-                  j.firstDerivativeJump, j.secondDerivativeJump, j.tangentAngle, j.tangentLengthRatio,
-                  j.halts ? " (halts)" : "");
-    return "t=" + formatNumber(j.t) + buf;
+    std::snprintf(buf, sizeof buf, "%s %s: dp=%.3g dp'=%.3g dp''=%.3g", j.seam ? " (seam)" : "",
+                  continuityLabel(j).c_str(), j.positionJump, j.firstDerivativeJump, j.secondDerivativeJump);
+    std::string out = "t=" + formatNumber(j.t) + buf;
+    if (j.tangentDefined && !j.halts) {
+        std::snprintf(buf, sizeof buf, " angle=%.6g ratio=%.6g", j.tangentAngle, j.tangentLengthRatio);
+        out += buf;
+    } else {
+        out += " angle=none (halts)";
+    }
+    return out;
 }
 
 }  // namespace curvedit::core

@@ -773,7 +773,9 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             const auto v = vertices(c.levels[level], o);
             const render::Rgba colour = levelColour(level, c.levels.size());
             if (v.size() >= 2) r.drawLine(v, {colour, 2.0f});
-            r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
+            // Level 0 is the control points themselves, already drawn (and showing whether they
+            // are selected): dots there would hide that.
+            if (level > 0) r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
         }
     }
     if (m_gizmo.preview()) {

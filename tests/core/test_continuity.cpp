@@ -217,7 +217,8 @@ TEST(Continuity, SingleSegmentHasNoJointsAndDescribeNamesTheFigures) {
     const auto j = analyze(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3));
     const std::string line = describeContinuity(j[0]);
     EXPECT_NE(line.find("t=1 C1 !G1"), std::string::npos) << line;
-    EXPECT_NE(line.find("(halts)"), std::string::npos) << line;
+    EXPECT_NE(line.find("angle=none (halts)"), std::string::npos) << "no angle where p' = 0: " << line;
+    EXPECT_EQ(line.find("3.14159"), std::string::npos) << line;
 }
 
 }  // namespace
