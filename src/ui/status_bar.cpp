@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace curvedit::ui {
@@ -84,6 +85,17 @@ Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, flo
 
 }  // namespace
 
+std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom) {
+    char buf[96];
+    if (!cursor) {
+        std::snprintf(buf, sizeof buf, "x %9s  y %9s", "-", "-");  // as wide: nothing shifts
+        return buf;
+    }
+    const int decimals = std::isfinite(zoom) && zoom > 1.0 ? std::min(9, static_cast<int>(std::ceil(std::log10(zoom)))) : 0;
+    std::snprintf(buf, sizeof buf, "x %9.*f  y %9.*f", decimals, cursor->x, decimals, cursor->y);
+    return buf;
+}
+
 StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
     StatusBarResult result;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -97,9 +109,8 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
     if (ImGui::Begin("##status", nullptr, flags)) {
         ImGui::AlignTextToFramePadding();
-        char cursor[64];
-        if (info.cursor) std::snprintf(cursor, sizeof cursor, "x %9.3f  y %9.3f", info.cursor->x, info.cursor->y);
-        else std::snprintf(cursor, sizeof cursor, "x %9s  y %9s", "-", "-");  // as wide: nothing shifts
+        const std::string cursorField = cursorText(info.cursor, info.zoom);
+        const char* cursor = cursorField.c_str();
         char tolerance[96];
         // "units": the Lecture's tessellation view has a tolerance of its own, in pixels, shown
         // beside this one; the two must not read as one number.

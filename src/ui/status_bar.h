@@ -41,6 +41,11 @@ struct StatusBarResult {
     bool messageDismissed = false;  ///< the message was clicked
 };
 
+/// The cursor field: "x 123.45  y -6.78", with the decimals that tell one pixel from the next at
+/// `zoom` px per unit (none at 1 px per unit or less, up to 9), each coordinate at least 9 wide so
+/// that the field keeps its width as the mouse moves; "-" without a cursor.
+std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom);
+
 /// Draws the bar as a window docked at the bottom of the viewport. Records the items it draws
 /// in the locator: Status/Cursor, Status/Curve, Status/Tolerance, Status/Message and, while its
 /// tooltip is up, Status/Message in full.

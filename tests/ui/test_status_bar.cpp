@@ -1,5 +1,6 @@
 // The status bar's message through the real frame loop: it takes the room of the other fields
 // while it is shown, a notice goes after a few seconds (fading), an error stays until clicked.
+#include "ui/status_bar.h"
 #include "ui/support_driver.h"
 
 #include <gtest/gtest.h>
@@ -31,6 +32,18 @@ void openNamed(UiDriver& d, const std::string& name) {
 void openShortNamed(UiDriver& d) { openNamed(d, "a.json"); }
 
 bool shown(UiDriver& d, const char* item) { return d.editor().locator().find(item).has_value(); }
+
+// The cursor's decimals follow the zoom: enough to tell one pixel from the next, no more.
+TEST(StatusBar, TheCursorHasTheDecimalsItsZoomResolves) {
+    const core::Vec2 p(123.456789, -6.5);
+    EXPECT_EQ(ui::cursorText(p, 0.8), "x       123  y        -6") << "a pixel is more than a unit";
+    EXPECT_EQ(ui::cursorText(p, 8.0), "x     123.5  y      -6.5");
+    EXPECT_EQ(ui::cursorText(p, 250.0), "x   123.457  y    -6.500");
+    EXPECT_EQ(ui::cursorText(p, 1e7), "x 123.4567890  y -6.5000000");
+    EXPECT_EQ(ui::cursorText(std::nullopt, 8.0), "x         -  y         -");
+    EXPECT_EQ(ui::cursorText(std::nullopt, 8.0).size(), ui::cursorText(core::Vec2(1, 2), 0.5).size())
+        << "as wide with the cursor as without, at the usual zooms";
+}
 
 TEST(StatusBar, ANoticeInANarrowWindowTakesTheToleranceFieldsRoomAndIsReadWhole) {
     UiDriver d(kNarrow);
