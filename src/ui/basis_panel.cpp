@@ -253,7 +253,8 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     if (curve.type() == core::CurveType::Nurbs && highlighted.size() == 1 && highlighted.front() < points) {
         // The selected point's weight; committed as one edit when the slider is let go.
         const std::size_t i = highlighted.front();
-        if (!m_weightPreview) m_weight = static_cast<float>(curve.spec().weights.at(i));
+        if (!m_weightPreview)
+            m_weight = static_cast<float>(m_followed && m_followed->first == i ? m_followed->second : curve.spec().weights.at(i));
         // The value beside the slider, not on it: its grab covered a digit.
         ImGui::AlignTextToFramePadding();
         ImGui::Text("w = %.3f", m_weight);

@@ -69,6 +69,11 @@ public:
     /// NURBS: the weight slider of the one selected point. While it is dragged, (point, weight)
     /// for the canvas's preview; with BasisPanelRequest::SetWeight, the weight to commit.
     std::optional<std::pair<std::size_t, double>> weightPreview() const { return m_weightPreview; }
+    /// A weight being changed elsewhere (the canvas's Alt+drag): the slider follows it while it
+    /// lasts. Set before draw(), each frame.
+    void followWeight(std::optional<std::pair<std::size_t, double>> preview) { m_followed = preview; }
+    /// The weight the slider shows.
+    float shownWeight() const { return m_weight; }
     std::pair<std::size_t, double> requestedWeight() const { return m_requestedWeight; }
     static constexpr float kMinWeight = 0.1f, kMaxWeight = 40.0f;
     /// The last rendered plot, top row first (for tests).
@@ -93,6 +98,7 @@ private:
     core::KnotKind m_requestedKnotKind = core::KnotKind::Clamped;
     float m_weight = 1.0f;  // the slider's value
     std::optional<std::pair<std::size_t, double>> m_weightPreview;
+    std::optional<std::pair<std::size_t, double>> m_followed;  // followWeight's
     std::pair<std::size_t, double> m_requestedWeight{0, 1.0};
     std::unique_ptr<Gpu> m_gpu;
     std::string m_error;

@@ -795,6 +795,7 @@ void Editor::layoutAndPanels(float menuHeight) {
         input.doc = &m_model.document();
         input.curves = m_painter->curves();
         input.selection = &m_model.selection();
+        input.weightPreview = m_lecture->weightDragPreview();
         if (auto edit = drawInspector(input, m_locator)) {
             const std::size_t c = edit->curve;
             const std::uint64_t before = m_model.revision();

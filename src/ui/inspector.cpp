@@ -200,7 +200,9 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
 }
 
 std::optional<InspectorEdit> controlSection(std::size_t curveIndex, const core::CurveSpec& spec,
-                                            const model::Selection& selection, ItemLocator& locator) {
+                                            const model::Selection& selection,
+                                            const std::optional<std::pair<std::size_t, double>>& weightPreview,
+                                            ItemLocator& locator) {
     std::optional<InspectorEdit> edit;
     if (selection.controls.size() != 1) {
         if (selection.controls.size() > 1) ImGui::TextDisabled("%zu controls selected", selection.controls.size());
@@ -229,7 +231,7 @@ std::optional<InspectorEdit> controlSection(std::size_t curveIndex, const core::
     }
     if (spec.type == CurveType::Nurbs && i < spec.weights.size()) {
         labelColumn("Weight");
-        double w = spec.weights[i];
+        double w = weightPreview && weightPreview->first == i ? weightPreview->second : spec.weights[i];
         if (numberField("##weight", w, locator)) {
             edit = InspectorEdit{InspectorEdit::Kind::SetWeight, curveIndex, i, 0, ref, {}, {w}, {}};
         }
@@ -272,7 +274,7 @@ std::optional<InspectorEdit> drawInspector(const InspectorInput& input, ItemLoca
         if (auto e = curveSection(c, doc.curves[c], curve, locator)) edit = e;
     }
     if (!selection.controls.empty() && ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (auto e = controlSection(c, doc.curves[c].spec, selection, locator)) edit = e;
+        if (auto e = controlSection(c, doc.curves[c].spec, selection, input.weightPreview, locator)) edit = e;
     }
     return edit;
 }

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace curvedit::ui {
@@ -43,6 +44,9 @@ struct InspectorInput {
     const model::Document* doc = nullptr;
     std::vector<const core::Curve*> curves;
     const model::Selection* selection = nullptr;
+    /// An Alt+drag's weight (point, weight) of the selected curve: shown in the weight field in
+    /// place of the document's while the drag lasts.
+    std::optional<std::pair<std::size_t, double>> weightPreview;
 };
 
 /// Draws the inspector's content inside the current ImGui window; at most one edit per frame.

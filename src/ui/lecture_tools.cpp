@@ -490,6 +490,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         }
         const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
         const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + basisPanelHeight);
+        m_panel.followWeight(weightDragPreview());
         switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;

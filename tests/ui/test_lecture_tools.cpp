@@ -1132,7 +1132,9 @@ TEST_F(LectureTest, AltDraggingANurbsPointUpMakesItHeavierAsOneUndoStep) {
     EXPECT_NEAR(lecture().weightDragPreview()->second, 2.0, 1e-12);
     EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0) << "previewed, committed on release";
     EXPECT_EQ(d.model().entry(0).spec.points, points) << "an Alt+drag does not move the point";
-    // The preview curve, P2's ring at the previewed size and the weight's tooltip.
+    EXPECT_FLOAT_EQ(lecture().basisPanel().shownWeight(), 2.0f) << "the weight slider follows the drag";
+    // The preview curve, P2's ring at the previewed size, the weight's tooltip, and the inspector's
+    // weight field and the slider reading the previewed weight.
     EXPECT_TRUE(matchesGolden("lecture", "weight_alt_drag", d.capture()));
     d.release();
     d.keyUp(ui::key::LeftAlt);
