@@ -139,11 +139,11 @@ std::string describeContinuity(const JointContinuity& j) {
     std::snprintf(buf, sizeof buf, "%s %s: dp=%.3g dp'=%.3g dp''=%.3g", j.seam ? " (seam)" : "",
                   continuityLabel(j).c_str(), j.positionJump, j.firstDerivativeJump, j.secondDerivativeJump);
     std::string out = "t=" + formatNumber(j.t) + buf;
-    if (j.tangentDefined && !j.halts) {
+    if (j.halts) {
+        out += " angle=none (halts)";
+    } else {
         std::snprintf(buf, sizeof buf, " angle=%.6g ratio=%.6g", j.tangentAngle, j.tangentLengthRatio);
         out += buf;
-    } else {
-        out += " angle=none (halts)";
     }
     return out;
 }

@@ -3,10 +3,10 @@
 //
 // Removing one occurrence of an interior knot t (multiplicity s) from a B-spline of degree p
 // asks for the controls q that, with t inserted again, give back the controls d. Insertion
-// writes p - s' + 1 controls from p - s' unknowns (s' = s - 1, the multiplicity left):
+// writes p - s' controls (s' = s - 1, the multiplicity left), the equations
 //     d_i = a_i q_i + (1 - a_i) q_{i-1},   k-p+1 <= i <= k-s',   a_i = (t - u_i) / (u_{i+p} - u_i)
-// on the reduced knots u, with the controls outside that window unchanged. One equation too
-// many: the knot is removable exactly when all of them hold, that is when the curve is
+// on the reduced knots u, from p - s' - 1 unknowns q (the controls outside that window stay).
+// One equation too many: the knot is removable exactly when all of them hold, that is when the curve is
 // C^(p-s+1) at t, one order smoother than multiplicity s promises. The unknowns are solved
 // from both ends towards the middle (Tiller's scheme, which keeps the divisions by a_i and
 // 1 - a_i away from small values), then the removal is checked by inserting t again.

@@ -349,8 +349,7 @@ Result<CurveSpec> withDegree(const CurveSpec& spec, int degree) {
     if (degree < 0) return core::makeError("degree 0 (order 1: each piece a constant, a point) is the lowest");
     CurveSpec s = spec;
     s.degree = degree;
-    if (hasKnots(s.type) && s.knotKind == KnotKind::Explicit && spec.degree >= 0 &&
-        static_cast<std::size_t>(degree) < s.points.size())
+    if (hasKnots(s.type) && s.knotKind == KnotKind::Explicit && static_cast<std::size_t>(degree) < s.points.size())
         s.knots = knotsForDegree(spec.knots, spec.degree, s.points.size(), degree);
     if (s.type == CurveType::Bezier && !s.joints.empty() && s.joints.size() != jointCount(s))
         s.joints.clear();
@@ -424,32 +423,6 @@ Result<CurveSpec> transformControls(const CurveSpec& spec, const std::vector<Con
     return s;
 }
 
-namespace {
-
-// Whether the last segment of a closed composite Bézier of degree d, from points[size - d + 1]
-// back to points[0], is a straight line run forwards: its inner controls on the chord, in order
-// (the segment that withClosed adds, up to where the user slid them along it).
-bool closingSegmentIsStraight(const std::vector<Vec2>& points, std::size_t d) {
-    const Vec2 a = points[points.size() - d], b = points.front();
-    const Vec2 chord = b - a;
-    const double length = glm::length(chord);
-    double scale = 1.0;
-    for (const Vec2& p : points) scale = std::max({scale, std::abs(p.x), std::abs(p.y)});
-    const double slack = 1e-12 * scale;
-    if (length <= slack) return false;
-    double along = 0.0;
-    for (std::size_t i = points.size() - d + 1; i < points.size(); ++i) {
-        const Vec2 q = points[i] - a;
-        const double off = std::abs(chord.x * q.y - chord.y * q.x) / length;
-        const double at = glm::dot(chord, q) / length;
-        if (off > slack || at < along - slack || at > length + slack) return false;
-        along = at;
-    }
-    return true;
-}
-
-}  // namespace
-
 Result<CurveSpec> withClosed(const CurveSpec& spec, bool closed) {
     CurveSpec s = spec;
     if (spec.closed == closed) return s;
@@ -472,14 +445,9 @@ Result<CurveSpec> withClosed(const CurveSpec& spec, bool closed) {
             for (std::size_t i = 1; i < d; ++i) s.points.push_back(last + (first - last) * (double(i) / double(d)));
             if (!s.joints.empty()) s.joints.insert(s.joints.end(), 2, JointMode::Free);
         }
-    } else if (m >= 2 && closingSegmentIsStraight(spec.points, d)) {
-        // The straight segment that closing adds: opening takes it away again, so that the
-        // Closed switch toggles back and forth like a switch.
-        s.points.resize(s.points.size() - (d - 1));
-        if (s.joints.size() >= 2) s.joints.resize(s.joints.size() - 2);
     } else {
-        // A curved closing segment is the user's work: cut at the seam instead (points[0] again
-        // at the end) and keep the shape.
+        // Cut at the seam: points[0] again at the end keeps the shape. (Opening right after
+        // closing gives back what closing added: Editor::setClosed remembers it.)
         s.points.push_back(s.points.front());
         if (!s.joints.empty()) s.joints.pop_back();
     }

@@ -89,8 +89,8 @@ core::Result<core::CurveSpec> withJointMode(const core::CurveSpec& spec, std::si
                                             core::JointMode mode);
 
 /// Opens or closes the curve. Bézier: closing drops a last point equal to the first, else adds
-/// a straight closing segment; opening takes a straight closing segment away again, and cuts a
-/// curved one at the seam (points[0] again at the end: the same shape).
+/// a straight closing segment; opening cuts at the seam (points[0] again at the end: the same
+/// shape).
 /// B-spline/NURBS: closing needs uniform knots, so the knots become uniform.
 core::Result<core::CurveSpec> withClosed(const core::CurveSpec& spec, bool closed);
 

@@ -455,9 +455,21 @@ Status Editor::setJointMode(std::size_t curve, std::size_t joint, core::JointMod
 
 Status Editor::setClosed(std::size_t curve, bool closed) {
     if (auto st = checkCurve(curve); !st) return st;
-    auto spec = withClosed(m_doc.curves[curve].spec, closed);
+    // Closed off right after Closed on (nothing else changed since) gives back the curve as it
+    // was, without the segment closing added: the switch goes back and forth. Any other opening
+    // cuts at the seam and keeps the shape (withClosed).
+    if (!closed && m_lastClosing && m_lastClosing->id == m_slots[curve].id && m_lastClosing->revision == m_revision) {
+        core::CurveSpec open = std::move(m_lastClosing->open);
+        m_lastClosing.reset();
+        return commitSpec(curve, std::move(open), "Open curve");
+    }
+    core::CurveSpec before = m_doc.curves[curve].spec;
+    auto spec = withClosed(before, closed);
     if (!spec) return spec.error();
-    return commitSpec(curve, std::move(spec.value()), closed ? "Close curve" : "Open curve");
+    const std::uint64_t was = m_revision;
+    Status status = commitSpec(curve, std::move(spec.value()), closed ? "Close curve" : "Open curve");
+    if (status && closed && m_revision != was) m_lastClosing = Closing{m_slots[curve].id, m_revision, std::move(before)};
+    return status;
 }
 
 Status Editor::setEndTangents(std::size_t curve, core::EndTangents ends) {

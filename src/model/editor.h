@@ -218,6 +218,13 @@ private:
     std::optional<Drag> m_drag;
     std::vector<DocumentObserver*> m_observers;
     std::uint64_t m_revision = 0;
+    // The last setClosed(true) that changed a curve: which, at what revision, and the spec before.
+    struct Closing {
+        CurveId id = 0;
+        std::uint64_t revision = 0;
+        core::CurveSpec open;
+    };
+    std::optional<Closing> m_lastClosing;
     CurveId m_nextId = 1;
     std::uint64_t m_savedState = 0;      // History::state() when last saved
     std::uint64_t m_autosavedState = 0;  // History::state() when last autosaved

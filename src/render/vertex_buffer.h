@@ -27,8 +27,9 @@ inline Vertex vertexAbout(core::Vec2 p, core::Vec2 origin) {
 
 /// A vertex that ends one polyline of a line draw and starts the next (LinePass): t = +inf, its
 /// position that of `last` (the vertex before it) so that bounds stay finite.
-inline Vertex breakAfter(const Vertex& last) { return {last.x, last.y, std::numeric_limits<float>::infinity()}; }
-inline bool isBreak(const Vertex& v) { return v.t == std::numeric_limits<float>::infinity(); }
+/// The same convention as core's tessellation (core::kBreakT), whose vertices are uploaded as they are.
+inline Vertex breakAfter(const Vertex& last) { return {last.x, last.y, core::kBreakT}; }
+inline bool isBreak(const Vertex& v) { return v.t == core::kBreakT; }
 
 /// A per-vertex colour tint, multiplied into a line's colour.
 struct Rgba8 {

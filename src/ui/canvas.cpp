@@ -27,8 +27,11 @@ std::optional<Handle> CanvasController::pickHandle(const CanvasScene& scene, con
         if (d > m_settings.pointHitRadius) continue;
         // The selected curve's handles win ties and near-ties: they are what the user works on.
         if (selection.curve && *selection.curve == h.curve) d -= 0.5;
-        // Of handles at one place the last wins: it is drawn last, on top (its ring is the one seen).
-        if (d <= bestDistance) {
+        // Of points at one place the last wins: it is drawn last, on top (its ring is the one
+        // seen). A point still wins over a Hermite tangent handle lying on it (a zero tangent).
+        const bool tie = d == bestDistance && best &&
+                         !(best->control.kind == model::ControlKind::Point && h.control.kind == model::ControlKind::Tangent);
+        if (d < bestDistance || tie) {
             bestDistance = d;
             best = h;
         }

@@ -84,7 +84,8 @@ std::optional<fs::path> FileDialog::validate() {
     }
     if (m_mode == Mode::Open) {
         if (!fs::exists(path, ec)) {
-            m_error = path.string() + ": No such file or directory";
+            // In the words the loader would use (its strerror).
+            m_error = path.string() + ": " + std::make_error_code(std::errc::no_such_file_or_directory).message();
             return std::nullopt;
         }
         if (!fs::is_regular_file(path, ec)) {

@@ -26,6 +26,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 
@@ -160,29 +161,27 @@ void LectureTools::report(const core::Status& status, const std::string& success
     if (!m_message.empty()) m_report = Report{m_message, !status};
 }
 
-core::Status LectureTools::splitAtT() {
+core::Status LectureTools::cutAtT(const std::function<core::Status(std::size_t, double)>& cut, const char* verb,
+                                  const char* note) {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
     const core::Curve before = *selectedCurve();
-    auto status = m_model.splitCurve(*c, parameter());
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "split at t = %.4f", parameter());
-    report(status, buf);
-    // The first part stays selected; t stays on the split point, its end now.
+    char at[48];
+    std::snprintf(at, sizeof at, " at t = %.4f", parameter());
+    auto status = cut(*c, parameter());
+    report(status, std::string(verb) + at + note);
+    // t stays on its point: the first part's end after a split, the new joint after a subdivision.
     if (status) followPoint(before);
     return status;
 }
 
+core::Status LectureTools::splitAtT() {
+    return cutAtT([&](std::size_t c, double t) { return m_model.splitCurve(c, t); }, "split", "");
+}
+
 core::Status LectureTools::subdivideAtT() {
-    const auto c = m_model.selection().curve;
-    if (!selectedCurve()) return core::makeError("select a curve first");
-    const core::Curve before = *selectedCurve();
-    auto status = m_model.insertPointAt(*c, parameter());
-    char buf[80];
-    std::snprintf(buf, sizeof buf, "subdivided at t = %.4f (the same curve, a new joint)", parameter());
-    report(status, buf);
-    if (status) followPoint(before);
-    return status;
+    return cutAtT([&](std::size_t c, double t) { return m_model.insertPointAt(c, t); }, "subdivided",
+                  " (the same curve, a new joint)");
 }
 
 double LectureTools::constructionParameter(const core::Curve& curve, double t) {
@@ -616,8 +615,11 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
     const std::vector<core::JointContinuity> joints = core::analyzeContinuity(*curve);
     // What a badge must not cover: the control points, the curve near its joint (its two
     // segments, sampled), and the badges placed before it.
+    // Sorted by x, so that each badge looks only at the points within its reach.
     std::vector<core::Vec2> points;
+    points.reserve(curve->points().size());
     for (const core::Vec2& p : curve->points()) points.push_back(camera.worldToScreen(p));
+    std::sort(points.begin(), points.end(), [](core::Vec2 a, core::Vec2 b) { return a.x < b.x; });
     std::vector<ItemRect> placed;
     for (const core::JointContinuity& j : joints) {
         const std::string text = badgeText(j);
@@ -626,8 +628,10 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
         // Only what a badge near its joint could reach.
         const double reach = kBadgeGaps[1] + size.x + size.y + 20.0;
         std::vector<core::Vec2> near, nearPoints;
-        for (const core::Vec2& p : points) {
-            if (glm::length(p - joint) < reach) nearPoints.push_back(p);
+        const auto first = std::lower_bound(points.begin(), points.end(), joint.x - reach,
+                                            [](core::Vec2 p, double x) { return p.x < x; });
+        for (auto p = first; p != points.end() && p->x <= joint.x + reach; ++p) {
+            if (std::abs(p->y - joint.y) < reach) nearPoints.push_back(*p);
         }
         for (const std::size_t k : {j.leftSegment, j.rightSegment}) {
             const core::Interval span = curve->segmentInterval(k);

@@ -15,6 +15,7 @@
 #include "ui/lecture_gizmo.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -144,6 +145,9 @@ public:
     const std::optional<HullOvershoot>& hullOvershoot() const { return m_overshoot; }
 
 private:
+    /// Split and Subdivide at t: `cut` on the selected curve at t, reported as "<verb> at t = ..<note>",
+    /// t kept on its point.
+    core::Status cutAtT(const std::function<core::Status(std::size_t, double)>& cut, const char* verb, const char* note);
     const core::Curve* selectedCurve() const;
     /// After an exact edit of the selected curve, which was `before`: t moves to the parameter
     /// of the point it marked (core::followParameter), so the marker stays where it was.

@@ -92,7 +92,10 @@ std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom) {
         return buf;
     }
     const int decimals = std::isfinite(zoom) && zoom > 1.0 ? std::min(9, static_cast<int>(std::ceil(std::log10(zoom)))) : 0;
-    std::snprintf(buf, sizeof buf, "x %9.*f  y %9.*f", decimals, cursor->x, decimals, cursor->y);
+    // A coordinate that rounds to zero reads 0, not -0.
+    const double unit = std::pow(10.0, -decimals);
+    const auto shown = [&](double v) { return std::abs(v) < 0.5 * unit ? 0.0 : v; };
+    std::snprintf(buf, sizeof buf, "x %9.*f  y %9.*f", decimals, shown(cursor->x), decimals, shown(cursor->y));
     return buf;
 }
 

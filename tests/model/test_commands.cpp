@@ -232,6 +232,21 @@ TEST(Closed, ClosingABezierAddsAStraightSegmentAndOpeningTakesItAway) {
     EXPECT_EQ(ed.entry(kBez).spec.joints, open.joints);
 }
 
+// A closed shape drawn as an open curve ending on its start: closing makes that point the seam,
+// and opening right after gives back the same open curve, its last edge kept.
+TEST(Closed, OpeningRightAfterClosingACurveThatEndsOnItsStartKeepsItsLastEdge) {
+    Editor ed = sampleEditor();
+    CurveSpec triangle;
+    triangle.type = CurveType::Bezier;
+    triangle.degree = 1;
+    triangle.points = {{0, 0}, {100, 0}, {50, 80}, {0, 0}};
+    ASSERT_TRUE(ed.setSpec(kBez, triangle, "triangle").ok());
+    ASSERT_TRUE(ed.setClosed(kBez, true).ok());
+    EXPECT_EQ(ed.entry(kBez).spec.points.size(), 3u) << "the end on the start became the seam";
+    ASSERT_TRUE(ed.setClosed(kBez, false).ok());
+    EXPECT_EQ(ed.entry(kBez).spec.points, triangle.points);
+}
+
 TEST(Closed, OpeningACurvedClosingSegmentCutsAtTheSeamAndKeepsTheShape) {
     Editor ed = sampleEditor();
     ASSERT_TRUE(ed.setClosed(kBez, true).ok());

@@ -333,6 +333,16 @@ TEST_F(CanvasTest, OfCoincidentPointsAClickTakesTheOneDrawnOnTop) {
     d.load(doc);
     d.click(rounded(d.screenOf(0, pointRef(1))));
     EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(2)}));
+
+    // A Hermite point with a zero tangent: its tangent handle lies on it, and the point wins.
+    e.spec = {};
+    e.spec.type = core::CurveType::Hermite;
+    e.spec.points = {{0, 0}, {150, 200}, {300, 0}};
+    e.spec.tangents = {{100, 0}, {0, 0}, {100, 0}};
+    doc.curves = {e};
+    d.load(doc);
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(1)}));
 }
 
 TEST_F(CanvasTest, ClickSelectsCurveAndEmptyClickClears) {

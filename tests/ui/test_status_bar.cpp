@@ -40,6 +40,8 @@ TEST(StatusBar, TheCursorHasTheDecimalsItsZoomResolves) {
     EXPECT_EQ(ui::cursorText(p, 8.0), "x     123.5  y      -6.5");
     EXPECT_EQ(ui::cursorText(p, 250.0), "x   123.457  y    -6.500");
     EXPECT_EQ(ui::cursorText(p, 1e7), "x 123.4567890  y -6.5000000");
+    EXPECT_EQ(ui::cursorText(core::Vec2(-0.153, -0.04), 8.0), "x      -0.2  y       0.0") << "no -0";
+    EXPECT_EQ(ui::cursorText(core::Vec2(-0.153, 0.4), 0.8), "x         0  y         0");
     EXPECT_EQ(ui::cursorText(std::nullopt, 8.0), "x         -  y         -");
     EXPECT_EQ(ui::cursorText(std::nullopt, 8.0).size(), ui::cursorText(core::Vec2(1, 2), 0.5).size())
         << "as wide with the cursor as without, at the usual zooms";
