@@ -14,7 +14,6 @@
 namespace curvedit::core {
 namespace {
 
-
 bool isUniformCubicBSpline(const Curve& c) {
     return c.type() == CurveType::BSpline && c.spec().degree == 3 &&
            c.spec().knotKind == KnotKind::Uniform;

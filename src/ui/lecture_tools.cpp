@@ -67,9 +67,17 @@ ImVec2 labelCorner(core::Vec2 anchor, core::Vec2 away, ImVec2 size, double gap, 
     return ImVec2(static_cast<float>(std::round(x)), static_cast<float>(std::round(y)));
 }
 
+// The box drawn round a label's text of `size` at `at`: a little padding on each side.
+struct LabelBox {
+    ImVec2 lo, hi;
+};
+LabelBox labelBox(ImVec2 at, ImVec2 size) {
+    return {ImVec2(at.x - 3.0f, at.y - 1.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 1.0f)};
+}
+
 // A label's text on a dark box (the badges outline theirs in the text's colour).
 void drawLabel(ImDrawList* list, ImVec2 at, ImVec2 size, ImU32 colour, const char* text, bool outlined) {
-    const ImVec2 lo(at.x - 3.0f, at.y - 1.0f), hi(at.x + size.x + 3.0f, at.y + size.y + 1.0f);
+    const auto [lo, hi] = labelBox(at, size);
     list->AddRectFilled(lo, hi, IM_COL32(21, 23, 28, 220), 3.0f);
     if (outlined) list->AddRect(lo, hi, colour, 3.0f);
     list->AddText(at, colour, text);
@@ -116,7 +124,7 @@ ImVec2 badgeCorner(core::Vec2 joint, core::Vec2 away, ImVec2 size, const std::ve
             const double c = std::cos(turn), s = std::sin(turn);
             const core::Vec2 dir(c * away.x - s * away.y, s * away.x + c * away.y);
             const ImVec2 at = labelCorner(joint, dir, size, gap, canvasMin, canvasMax);
-            const ImVec2 lo(at.x - 3.0f, at.y - 1.0f), hi(at.x + size.x + 3.0f, at.y + size.y + 1.0f);
+            const auto [lo, hi] = labelBox(at, size);
             const auto hit = [&](const std::vector<core::Vec2>& v, double margin) {
                 return std::any_of(v.begin(), v.end(), [&](core::Vec2 p) { return boxHits(lo, hi, p, margin); });
             };
@@ -187,9 +195,9 @@ core::Status LectureTools::subdivideAtT() {
 double LectureTools::constructionParameter(const core::Curve& curve, double t) {
     // At a domain end or a joint every level of the construction collapses onto one point:
     // nothing to see. The middle of the segment nearest the domain's middle shows it all.
+    // (A joint belongs to the segment after it: there t is that segment's start.)
     const core::Interval d = curve.domain();
-    const std::vector<double> joints = curve.joints();
-    const bool degenerate = t <= d.t0 || t >= d.t1 || std::find(joints.begin(), joints.end(), t) != joints.end();
+    const bool degenerate = t <= d.t0 || t >= d.t1 || curve.segmentInterval(curve.segmentAt(t)).t0 == t;
     if (!degenerate) return t;
     const core::Interval s = curve.segmentInterval(curve.segmentAt(0.5 * (d.t0 + d.t1)));
     return 0.5 * (s.t0 + s.t1);

@@ -161,6 +161,17 @@ void UiDriver::tap(int key, bool ctrl, bool shift) {
     return ::testing::AssertionSuccess();
 }
 
+model::Document cubicBezierDocument(const std::string& name, std::vector<core::Vec2> points) {
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = name;
+    e.spec.type = core::CurveType::Bezier;
+    e.spec.degree = 3;
+    e.spec.points = std::move(points);
+    doc.curves.push_back(e);
+    return doc;
+}
+
 model::Document sampleDocument() {
     model::Document doc;
     model::CurveEntry arch;

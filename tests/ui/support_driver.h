@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace curvedit::testing {
 
@@ -72,5 +73,7 @@ private:
 
 /// A small document for tests: an open cubic B-spline "arch" of 5 points and a Catmull-Rom "wave".
 model::Document sampleDocument();
+/// A document of one composite cubic Bézier curve (3k + 1 points).
+model::Document cubicBezierDocument(const std::string& name, std::vector<core::Vec2> points);
 
 }  // namespace curvedit::testing

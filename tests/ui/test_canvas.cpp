@@ -323,23 +323,14 @@ TEST_F(CanvasTest, DoubleClickOnTheCurveInsertsAPointOnIt) {
 // Points at one place are drawn in order, the last on top: a click takes that one, the point
 // whose ring the user sees.
 TEST_F(CanvasTest, OfCoincidentPointsAClickTakesTheOneDrawnOnTop) {
-    model::Document doc;
-    model::CurveEntry e;
-    e.name = "pinched";
-    e.spec.type = core::CurveType::Bezier;
-    e.spec.degree = 3;
-    e.spec.points = {{0, 0}, {150, 200}, {150, 200}, {300, 0}};
-    doc.curves.push_back(e);
-    d.load(doc);
+    d.load(cubicBezierDocument("pinched", {{0, 0}, {150, 200}, {150, 200}, {300, 0}}));
     d.click(rounded(d.screenOf(0, pointRef(1))));
     EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(2)}));
 
     // A Hermite point with a zero tangent: its tangent handle lies on it, and the point wins.
-    e.spec = {};
-    e.spec.type = core::CurveType::Hermite;
-    e.spec.points = {{0, 0}, {150, 200}, {300, 0}};
-    e.spec.tangents = {{100, 0}, {0, 0}, {100, 0}};
-    doc.curves = {e};
+    model::Document doc = cubicBezierDocument("zero tangent", {{0, 0}, {150, 200}, {300, 0}});
+    doc.curves[0].spec.type = core::CurveType::Hermite;
+    doc.curves[0].spec.tangents = {{100, 0}, {0, 0}, {100, 0}};
     d.load(doc);
     d.click(rounded(d.screenOf(0, pointRef(1))));
     EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(1)}));

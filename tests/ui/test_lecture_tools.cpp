@@ -49,18 +49,6 @@ render::Image rows(const render::Image& image, int y0, int y1) {
     return strip;
 }
 
-// One composite cubic Bézier (3k + 1 points).
-model::Document cubicBezierDocument(const std::string& name, std::vector<Vec2> points) {
-    model::Document doc;
-    model::CurveEntry e;
-    e.name = name;
-    e.spec.type = core::CurveType::Bezier;
-    e.spec.degree = 3;
-    e.spec.points = std::move(points);
-    doc.curves.push_back(e);
-    return doc;
-}
-
 model::Document hermiteDocument() {
     model::Document doc;
     model::CurveEntry e;
