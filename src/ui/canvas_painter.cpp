@@ -5,6 +5,7 @@
 #include "core/hull.h"
 #include "model/joints.h"
 #include "render/palette.h"
+#include "ui/point_rings.h"
 
 #include <glm/common.hpp>
 
@@ -230,17 +231,37 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
 
     // Markers last, so that they sit on top of every line. Grouped by style: one draw each.
     std::vector<Vertex> plain, handleMarks, selectedMarks, hoveredMarks;
+    std::vector<std::pair<float, Vertex>> halos;  // diameter, centre
     for (const Handle& h : handles()) {
         const core::CurveSpec& spec = m_model.entry(h.curve).spec;
         const bool isHandle = h.control.kind == model::ControlKind::Tangent ||
                               (spec.type == core::CurveType::Bezier && !model::isAnchor(spec, h.control.index));
         const bool isHovered = o.hovered && o.hovered->curve == h.curve && o.hovered->control == h.control;
         const bool isSelected = sel.curve == h.curve && sel.contains(h.control);
+        if (isSelected) {
+            const bool weighted = spec.type == core::CurveType::Nurbs && h.control.kind == model::ControlKind::Point &&
+                                  h.control.index < spec.weights.size();
+            const bool previewed = o.weightPreview && o.weightPreview->first == h.control.index;
+            const float ring = !weighted ? kRingDiameter
+                               : weightRingDiameter(previewed ? o.weightPreview->second : spec.weights[h.control.index]);
+            halos.push_back({selectionHaloDiameter(ring), vertexOf(h.world)});
+        }
         if (isHovered) hoveredMarks.push_back(vertexOf(h.world));
         else if (isSelected) selectedMarks.push_back(vertexOf(h.world));
         else if (isHandle) handleMarks.push_back(vertexOf(h.world));
         else plain.push_back(vertexOf(h.world));
     }
+    // A selected point's amber centre alone is 3 px of colour: a halo in the selection colour,
+    // just outside its basis or weight ring, shows the selection at a glance and over any curve.
+    std::sort(halos.begin(), halos.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Vertex> haloCentres;
+    for (const auto& [diameter, centre] : halos) haloCentres.push_back(centre);
+    render::forEachRun(halos.size(), [&](std::size_t a, std::size_t b) { return halos[a].first == halos[b].first; },
+                       [&](render::Range run) {
+                           r.drawPoints(std::span(haloCentres.data() + run.first, run.count),
+                                        render::PointStyle{render::withAlpha(pal.pointSelected, 0.0f), pal.pointSelected,
+                                                           halos[run.first].first, 2.0f});
+                       });
     if (!handleMarks.empty()) r.drawPoints(handleMarks, render::PointStyle{pal.handle, pal.pointOutline, 7.0f, 1.25f});
     if (!plain.empty()) r.drawPoints(plain, render::PointStyle{pal.pointFill, pal.pointOutline, 9.0f, 1.5f});
     if (!selectedMarks.empty()) r.drawPoints(selectedMarks, render::PointStyle{pal.pointSelected, pal.pointOutline, 10.0f, 1.5f});

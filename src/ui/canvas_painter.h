@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace curvedit::ui {
@@ -27,6 +28,9 @@ struct PaintOptions {
     bool grid = true;
     std::optional<Handle> hovered;
     std::optional<std::size_t> hoveredCurve;
+    /// A weight of the selected curve being dragged (point, weight): its ring, and so the
+    /// selection halo around it, grows before the edit is made.
+    std::optional<std::pair<std::size_t, double>> weightPreview;
 };
 
 class CanvasPainter : public model::DocumentObserver {

@@ -799,7 +799,7 @@ void Editor::layoutAndPanels(float menuHeight) {
         input.doc = &m_model.document();
         input.curves = m_painter->curves();
         input.selection = &m_model.selection();
-        input.weightPreview = m_lecture->weightDragPreview();
+        input.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
         if (auto edit = drawInspector(input, m_locator)) {
             const std::size_t c = edit->curve;
             const std::uint64_t before = m_model.revision();
@@ -956,6 +956,7 @@ void Editor::renderCanvas(const FrameTarget& target) {
     options.grid = m_view.grid;
     options.hovered = m_canvas.hovered();
     options.hoveredCurve = m_canvas.hoveredCurve();
+    options.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
     m_painter->paint(*m_renderer, options);
     m_lecture->paintCanvas(*m_renderer, m_camera, m_view.showsBasisPanel(),
                            m_canvas.dragging() ? m_canvas.hovered() : std::nullopt);

@@ -5,6 +5,7 @@
 // [SECTION] panel and badges
 // [SECTION] canvas overlays
 #include "ui/lecture_tools.h"
+#include "ui/point_rings.h"
 
 #include "core/construction.h"
 #include "core/basis_demo.h"
@@ -345,6 +346,11 @@ void LectureTools::cancelWeightDrag() { m_weightDrag.reset(); }
 std::optional<std::pair<std::size_t, double>> LectureTools::weightDragPreview() const {
     if (!m_weightDrag || m_model.selection().curve != m_weightDrag->curve) return std::nullopt;
     return std::pair<std::size_t, double>{m_weightDrag->point, m_weightDrag->weight};
+}
+
+std::optional<std::pair<std::size_t, double>> LectureTools::weightPreview(bool basisPanel) const {
+    if (m_weightDrag) return weightDragPreview();
+    return basisPanel ? m_panel.weightPreview() : std::nullopt;
 }
 
 std::size_t LectureTools::uniformSteps(const core::Curve& curve, double tolerance) {
@@ -806,7 +812,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         }
     }
     // The weight being dragged (Alt+drag on the canvas, or the panel's slider), if any.
-    const auto weightPreview = m_weightDrag ? weightDragPreview() : basisPanel ? m_panel.weightPreview() : std::nullopt;
+    const auto weightPreview = this->weightPreview(basisPanel);
     if (weightPreview) {
         // The curve with the weight being dragged, before the edit is committed.
         core::CurveSpec spec = curve->spec();
@@ -841,12 +847,9 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         if (!basisPanel && !weighted && unitWeight) continue;
         core::Vec2 at = curve->spec().points[ref.index];
         if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
-        // A NURBS weight shows in the ring's size (sqrt: weights span orders of magnitude).
-        float diameter = 17.0f;
-        if (nurbs && ref.index < curve->spec().weights.size()) {
-            const double w = weighted ? weightPreview->second : curve->spec().weights[ref.index];
-            diameter *= static_cast<float>(std::clamp(std::sqrt(w), 0.6, 3.0));
-        }
+        float diameter = kRingDiameter;
+        if (nurbs && ref.index < curve->spec().weights.size())
+            diameter = weightRingDiameter(weighted ? weightPreview->second : curve->spec().weights[ref.index]);
         rings.push_back(render::vertexAbout(at, o));
         colours.push_back(render::toRgba8(basisPanel || weighted ? basisColour(i, n) : render::withAlpha(pal.controlPolygon, 1.0f)));
         diameters.push_back(diameter);

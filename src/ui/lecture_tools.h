@@ -133,6 +133,9 @@ public:
     void cancelWeightDrag();
     /// (point, weight) of the Alt+drag going on, for the selected curve.
     std::optional<std::pair<std::size_t, double>> weightDragPreview() const;
+    /// The weight being dragged by either route (Alt+drag on the canvas, or the basis panel's
+    /// slider while the panel is shown): what every view of that weight shows until the edit.
+    std::optional<std::pair<std::size_t, double>> weightPreview(bool basisPanel) const;
 
     /// With segment hulls on, where the selected curve strays farthest outside the hull of its
     /// points (a Catmull-Rom can; a Bezier or B-spline cannot), found by drawUi each frame:

@@ -390,6 +390,32 @@ TEST_F(CanvasTest, APlainClickOnOneOfSeveralSelectedPointsSelectsItAlone) {
     EXPECT_EQ(d.model().history().undoCount(), 0u);
 }
 
+// How many pixels on a circle of radius r about p are within 40 of the selection amber.
+int amberOnCircle(const render::Image& shot, Vec2 p, double r) {
+    int count = 0;
+    for (int k = 0; k < 72; ++k) {
+        const double a = k * (2.0 * M_PI / 72.0);
+        const std::uint8_t* px = shot.pixel(static_cast<int>(std::lround(p.x + r * std::cos(a))),
+                                            static_cast<int>(std::lround(p.y + r * std::sin(a))));
+        const int want[3] = {0xf2, 0xb4, 0x50};
+        int worst = 0;
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
+        if (worst <= 40) ++count;
+    }
+    return count;
+}
+
+TEST_F(CanvasTest, ASelectedPointWearsAnAmberHaloAndAnUnselectedOneDoesNot) {
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.moveTo(kAway);
+    d.frames(2);
+    const render::Image shot = d.capture();
+    // The halo: 24 px across, 2 px wide, so its middle is 11 px out; outside the 17 px ring.
+    EXPECT_GE(amberOnCircle(shot, d.screenOf(0, pointRef(2)), 11.0), 48) << "all round the selected point, but where lines cross it";
+    EXPECT_LE(amberOnCircle(shot, d.screenOf(0, pointRef(1)), 11.0), 12) << "the unselected point has none";
+    EXPECT_LE(amberOnCircle(shot, d.screenOf(1, pointRef(2)), 11.0), 12) << "nor has a point of another curve";
+}
+
 TEST_F(CanvasTest, ARubberBandOnEmptyCanvasSelectsThePointsInsideIt) {
     // From the canvas's empty top-left corner to just past point 2 of the arch.
     const Vec2 from = d.editor().canvasRect().min + Vec2(8, 8);
