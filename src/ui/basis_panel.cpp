@@ -10,7 +10,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cstdlib>
 #include <cmath>
 #include <cstdint>
@@ -20,15 +19,9 @@ namespace curvedit::ui {
 
 namespace {
 
-// The slider works in float and rounds to the three decimals it shows: 1.966f is
-// 1.96599996... as a double. The document gets the decimal the user saw (1.966), the shortest
-// that reads back as the same float.
-double decimalOf(float value) {
-    char buf[32];
-    const auto end = std::to_chars(buf, buf + sizeof buf - 1, value).ptr;
-    *end = '\0';
-    return std::strtod(buf, nullptr);
-}
+// The slider works in float, and its value is shown beside it with three decimals ("w =
+// 2.225"): the document gets that decimal, not the float's tail (2.2250630855560303...).
+double shownDecimal(float value) { return std::round(static_cast<double>(value) * 1000.0) / 1000.0; }
 
 // Past this many functions the panel cannot tell them apart, and each graph is drawn over its
 // support only (core::PlotExtent::Support): a graph is 0 over the rest of the domain, and n
@@ -260,10 +253,14 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
         ImGui::Text("w = %.3f", m_weight);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-1.0f);
-        ImGui::SliderFloat("##weight", &m_weight, kMinWeight, kMaxWeight, "",
+        // The range comes from the stored weight, which stays put while the slider is held.
+        const float stored = static_cast<float>(curve.spec().weights.at(i));
+        const float lo = std::clamp(stored / kSliderSpan, kMinWeight, kMaxWeight / kSliderSpan);
+        const float hi = std::clamp(stored * kSliderSpan, kMinWeight * kSliderSpan, kMaxWeight);
+        ImGui::SliderFloat("##weight", &m_weight, std::min(lo, stored), std::max(hi, stored), "",
                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
         locator.recordLastItem("Basis/weight");
-        if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, decimalOf(m_weight)};
+        if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, shownDecimal(m_weight)};
         if (ImGui::IsItemDeactivated()) {
             if (m_weightPreview && m_weightPreview->second != curve.spec().weights.at(i)) {
                 m_requestedWeight = *m_weightPreview;

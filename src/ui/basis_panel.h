@@ -76,6 +76,10 @@ public:
     float shownWeight() const { return m_weight; }
     std::pair<std::size_t, double> requestedWeight() const { return m_requestedWeight; }
     static constexpr float kMinWeight = 0.1f, kMaxWeight = 40.0f;
+    /// The slider spans the weight it starts from divided and multiplied by this (within
+    /// [kMinWeight, kMaxWeight]), so that a pixel changes it by a few percent, not by 20: its
+    /// middle is the weight as it is, and each drag can go on from where the last one ended.
+    static constexpr float kSliderSpan = 4.0f;
     /// The last rendered plot, top row first (for tests).
     render::Image readback() const;
     const std::string& error() const { return m_error; }

@@ -137,6 +137,14 @@ void UiDriver::tap(int key, bool ctrl, bool shift) {
     return ::testing::AssertionSuccess();
 }
 
+::testing::AssertionResult UiDriver::clickItemAt(const std::string& path, float fraction) {
+    auto rect = editor().locator().find(path);
+    if (!rect) return ::testing::AssertionFailure() << "no widget \"" << path << "\" in the last frame";
+    const ImVec2 c = rect->center();
+    click({std::round(rect->min.x + fraction * (rect->max.x - rect->min.x)), c.y});
+    return ::testing::AssertionSuccess();
+}
+
 ::testing::AssertionResult UiDriver::chooseMenu(const std::string& path) {
     std::vector<std::string> parts;
     std::stringstream in(path);

@@ -54,6 +54,8 @@ public:
     ::testing::AssertionResult chooseMenu(const std::string& path);
     /// Clicks the widget recorded under this path (e.g. "Inspector/Curves/arch").
     ::testing::AssertionResult clickItem(const std::string& path);
+    /// A click at this fraction of the widget's width (0 its left edge), on its middle line.
+    ::testing::AssertionResult clickItemAt(const std::string& path, float fraction);
 
     /// The last frame's pixels.
     render::Image capture() const { return m_runner->capture(); }

@@ -1038,13 +1038,22 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     const Vec2 p2 = d.model().entry(0).spec.points[2];
     const double t = 1.0;  // the middle of the arch
     const double before = glm::length(d.model().curve(0).point(t) - p2);
-    // The slider is logarithmic over [0.1, 40]: its middle is w = 2.
+    // The slider is logarithmic over [w / 4, 4 w] of the weight it starts from: its middle
+    // leaves the weight as it is, and three quarters along doubles it.
     ASSERT_TRUE(d.clickItem("Basis/weight"));
     d.moveTo(kAway);
     d.frames(2);
     ASSERT_EQ(d.model().entry(0).spec.weights.size(), 5u);
+    EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0) << "the middle is the weight as it was";
+    EXPECT_EQ(d.model().history().undoCount(), 1u) << "only the type change: an unchanged weight is no edit";
+    // (The grab's own width makes three quarters of the widget a little more than three
+    // quarters of the range.)
+    ASSERT_TRUE(d.clickItemAt("Basis/weight", 0.75f));
+    d.moveTo(kAway);
+    d.frames(2);
     const double w = d.model().entry(0).spec.weights[2];
-    EXPECT_NEAR(w, 2.0, 0.1) << lecture().message();
+    EXPECT_GT(w, 1.8) << lecture().message();
+    EXPECT_LT(w, 2.5) << lecture().message();
     // The document gets the three decimals the slider shows, not the float's long tail.
     EXPECT_EQ(w, std::round(w * 1000.0) / 1000.0);
     char said[48];
