@@ -142,6 +142,14 @@ double controlScale(const CurveSpec& spec) {
     return std::max({diagonal, largest, 1e-300});
 }
 
+std::optional<std::pair<Vec2, Vec2>> catmullRomPhantoms(const CurveSpec& spec) {
+    const std::vector<Vec2>& p = spec.points;
+    const std::size_t n = p.size();
+    if (spec.type != CurveType::CatmullRom || spec.closed || n < 2) return std::nullopt;
+    if (spec.endTangents == EndTangents::Zero) return std::pair{p[1], p[n - 2]};
+    return std::pair{2.0 * p[0] - p[1], 2.0 * p[n - 1] - p[n - 2]};
+}
+
 Result<Controls4> segmentControls(const Curve& curve, std::size_t k) {
     if (k >= curve.segmentCount())
         return makeError("segment " + std::to_string(k) + " does not exist: the curve has " +
@@ -156,12 +164,12 @@ Result<Controls4> segmentControls(const Curve& curve, std::size_t k) {
         }
         case CurveType::CatmullRom: {
             // q(i) for i in [-1, n]: wrapped when closed, phantom points at the open ends.
+            const auto phantoms = catmullRomPhantoms(s);
             const auto q = [&](long i) -> Vec2 {
                 const long nn = static_cast<long>(n);
                 if (s.closed) return p[static_cast<std::size_t>(((i % nn) + nn) % nn)];
-                const bool zero = s.endTangents == EndTangents::Zero;
-                if (i < 0) return zero ? p[1] : 2.0 * p[0] - p[1];
-                if (i >= nn) return zero ? p[n - 2] : 2.0 * p[n - 1] - p[n - 2];
+                if (i < 0) return phantoms->first;
+                if (i >= nn) return phantoms->second;
                 return p[static_cast<std::size_t>(i)];
             };
             const long kk = static_cast<long>(k);

@@ -21,6 +21,8 @@
 #include "core/matrices.h"
 #include "core/result.h"
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace curvedit::core {
@@ -33,6 +35,12 @@ inline constexpr double kExactnessTolerance = 1e-9;
 /// bounding-box diagonal and their largest coordinate, with Hermite tangents / 3 (the Bézier
 /// handles they become) counted as offsets. Never 0 (at least 1e-300).
 double controlScale(const CurveSpec& spec);
+
+/// The phantom points p[-1] and p[n] that give an open Catmull-Rom its end tangents, the
+/// tangent at p[0] being (p[1] - p[-1]) / 2 like any other: Extrapolate puts p[-1] at
+/// 2p[0] - p[1] (tangent p[1] - p[0]), Zero on p[1] (tangent 0). Nothing for a closed curve
+/// (its neighbours wrap round), another family or fewer than 2 points.
+std::optional<std::pair<Vec2, Vec2>> catmullRomPhantoms(const CurveSpec& spec);
 
 /// The four controls of segment k of a Hermite, Catmull-Rom or uniform cubic B-spline curve in
 /// that family's own basis (see matrices.h), closed curves wrapped and Catmull-Rom end

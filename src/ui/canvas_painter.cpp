@@ -2,6 +2,7 @@
 // buffer; a changed curve splices only its own range (the renderer uploads from there on).
 #include "ui/canvas_painter.h"
 
+#include "core/convert.h"
 #include "core/hull.h"
 #include "model/joints.h"
 #include "render/palette.h"
@@ -202,12 +203,26 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
         if (!polygons.empty()) r.drawHull(verts, polygons);
     }
 
+    // An open Catmull-Rom's end tangents come from phantom points beyond its ends (extrapolated:
+    // 2 p0 - p1), drawn faint and hollow so that the end condition can be seen. With zero end
+    // tangents they lie on p1 and p[n-2], and are not drawn over them.
+    std::vector<Vertex> phantoms;
+    const render::Rgba phantomGrey = render::withAlpha(pal.controlPolygon, 0.45f);
     for (std::size_t c = 0; c < m_model.curveCount(); ++c) {
         const core::CurveSpec& spec = m_model.entry(c).spec;
         if (o.controlPolygon && drawsControlPolygon(spec.type) && spec.points.size() >= 2) {
             std::vector<Vertex> polygon;
             for (core::Vec2 p : spec.points) polygon.push_back(vertexOf(p));
             r.drawLine(polygon, render::LineStyle{pal.controlPolygon, 1.25f, spec.closed});
+            const auto phantom = core::catmullRomPhantoms(spec);
+            if (phantom && spec.endTangents == core::EndTangents::Extrapolate) {
+                const Vertex start[2] = {vertexOf(phantom->first), polygon.front()};
+                const Vertex end[2] = {polygon.back(), vertexOf(phantom->second)};
+                r.drawLine(start, render::LineStyle{phantomGrey, 1.0f, false});
+                r.drawLine(end, render::LineStyle{phantomGrey, 1.0f, false});
+                phantoms.push_back(start[0]);
+                phantoms.push_back(end[1]);
+            }
         }
         if (spec.type == core::CurveType::Hermite) {
             for (std::size_t i = 0; i < spec.tangents.size() && i < spec.points.size(); ++i) {
@@ -262,6 +277,8 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
                                         render::PointStyle{render::withAlpha(pal.pointSelected, 0.0f), pal.pointSelected,
                                                            halos[run.first].first, 2.0f});
                        });
+    if (!phantoms.empty())
+        r.drawPoints(phantoms, render::PointStyle{render::withAlpha(phantomGrey, 0.0f), phantomGrey, 8.0f, 1.25f});
     if (!handleMarks.empty()) r.drawPoints(handleMarks, render::PointStyle{pal.handle, pal.pointOutline, 7.0f, 1.25f});
     if (!plain.empty()) r.drawPoints(plain, render::PointStyle{pal.pointFill, pal.pointOutline, 9.0f, 1.5f});
     if (!selectedMarks.empty()) r.drawPoints(selectedMarks, render::PointStyle{pal.pointSelected, pal.pointOutline, 10.0f, 1.5f});

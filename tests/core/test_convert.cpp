@@ -405,6 +405,33 @@ TEST(ConvertErrors, ClosedHermiteNeedsTwoSegments) {
     EXPECT_NE(h.error().message.find("at least 2"), std::string::npos) << h.error().message;
 }
 
+// The phantom points are the neighbours the end tangents come from: the curve's tangent at
+// each end is (next - previous) / 2 with the phantom as the missing neighbour, as inside.
+TEST(CatmullRomPhantoms, GiveTheEndTangentsAsAnyOtherNeighbourWould) {
+    std::mt19937 rng(118);
+    for (EndTangents ends : {EndTangents::Extrapolate, EndTangents::Zero}) {
+        for (std::size_t n : {2u, 3u, 7u}) {
+            const CurveSpec s = catmullRom(rng, n, ends);
+            const auto phantom = catmullRomPhantoms(s);
+            ASSERT_TRUE(phantom.has_value());
+            const Curve c = curveOf(s);
+            const Vec2 start = 0.5 * (s.points[1] - phantom->first);
+            const Vec2 end = 0.5 * (phantom->second - s.points[n - 2]);
+            const Vec2 d0 = c.derivative(c.domain().t0), d1 = c.derivative(c.domain().t1);
+            EXPECT_NEAR(glm::length(d0 - start), 0.0, 1e-9) << n << " points";
+            EXPECT_NEAR(glm::length(d1 - end), 0.0, 1e-9) << n << " points";
+            if (ends == EndTangents::Extrapolate) {
+                EXPECT_GT(glm::length(d0), 0.0);
+                EXPECT_EQ(phantom->first, 2.0 * s.points[0] - s.points[1]);
+            } else {
+                EXPECT_EQ(glm::length(d0), 0.0);
+            }
+        }
+    }
+    EXPECT_FALSE(catmullRomPhantoms(catmullRom(rng, 5, EndTangents::Extrapolate, true))) << "closed: none";
+    EXPECT_FALSE(catmullRomPhantoms(hermite(rng, 3))) << "another family: none";
+}
+
 TEST(ConvertErrors, SegmentControlsOnlyForMatrixFamilies) {
     std::mt19937 rng(117);
     EXPECT_FALSE(segmentControls(curveOf(bezier(rng, 3, 2)), 0).ok());
