@@ -275,18 +275,40 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     const float h = ImGui::GetTextLineHeight();
     double sum = 0.0;
     const std::size_t n = curve.points().size();
-    for (std::size_t i = 0; i < m_values.size(); ++i) {
-        const ImVec2 at = ImGui::GetCursorScreenPos();
-        list->AddRectFilled(ImVec2(at.x, at.y + 2.0f), ImVec2(at.x + h - 4.0f, at.y + h - 2.0f),
-                            imColour(basisColour(i, n)));
-        ImGui::Dummy(ImVec2(h, h));
-        ImGui::SameLine();
-        const std::string name = controlName(curve, i);
-        const bool hi = contains(highlighted, i);
-        if (hi) ImGui::TextColored(ImVec4(0.95f, 0.71f, 0.31f, 1.0f), "%s  %.4f  <", name.c_str(), m_values[i]);
-        else ImGui::Text("%s  %.4f", name.c_str(), m_values[i]);
-        if (i < n) sum += m_values[i];
+    const std::size_t count = m_values.size();
+    // The entries close together (2 px apart), in one column while they fit above the sum
+    // line; then in two, read down (P0 .. P4, then P5 ..), with three decimals and the colour
+    // alone marking the highlighted ones, so that both fit; past that the list scrolls.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(style.ItemSpacing.x, 2.0f));
+    const float line = h + 2.0f;
+    const ImVec2 room = ImGui::GetContentRegionAvail();
+    const float entryWidth = h + style.ItemSpacing.x + ImGui::CalcTextSize("P00 0.000").x;
+    const bool twoColumns = static_cast<float>(count) * line > room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing() &&
+                            room.x >= 2.0f * entryWidth + style.ItemSpacing.x;
+    const std::size_t columns = twoColumns ? 2 : 1, rows = (count + columns - 1) / columns;
+    m_legend = {columns, static_cast<float>(rows) * line <= room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing()};
+    ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(0.0f, 0.0f));
+    const bool table = twoColumns && ImGui::BeginTable("##legend", 2, ImGuiTableFlags_SizingStretchSame);
+    for (std::size_t row = 0; row < rows; ++row) {
+        for (std::size_t column = 0; column < columns; ++column) {
+            const std::size_t i = row + column * rows;
+            if (table) ImGui::TableNextColumn();
+            if (i >= count) continue;
+            const ImVec2 at = ImGui::GetCursorScreenPos();
+            list->AddRectFilled(ImVec2(at.x, at.y + 2.0f), ImVec2(at.x + h - 4.0f, at.y + h - 2.0f), imColour(basisColour(i, n)));
+            ImGui::Dummy(ImVec2(h, h));
+            ImGui::SameLine();
+            const std::string name = controlName(curve, i);
+            const bool hi = contains(highlighted, i);
+            const ImVec4 colour = hi ? ImVec4(0.95f, 0.71f, 0.31f, 1.0f) : style.Colors[ImGuiCol_Text];
+            if (twoColumns) ImGui::TextColored(colour, "%s %.3f", name.c_str(), m_values[i]);
+            else ImGui::TextColored(colour, "%s  %.4f%s", name.c_str(), m_values[i], hi ? "  <" : "");
+            if (i < n) sum += m_values[i];
+        }
     }
+    if (table) ImGui::EndTable();
+    ImGui::PopStyleVar(2);
     ImGui::Separator();
     // Affine invariance needs the points' basis values to sum to 1 (Hermite tangents are
     // vectors). Not "weights": a NURBS has weights of its own, shown just above.

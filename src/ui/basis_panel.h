@@ -80,6 +80,13 @@ public:
     /// [kMinWeight, kMaxWeight]), so that a pixel changes it by a few percent, not by 20: its
     /// middle is the weight as it is, and each drag can go on from where the last one ended.
     static constexpr float kSliderSpan = 4.0f;
+    /// How the last frame laid out the list of basis values: in one or two columns, and
+    /// whether all of it fitted above the sum line without scrolling.
+    struct LegendLayout {
+        std::size_t columns = 1;
+        bool fits = true;
+    };
+    LegendLayout legendLayout() const { return m_legend; }
     /// The last rendered plot, top row first (for tests).
     render::Image readback() const;
     const std::string& error() const { return m_error; }
@@ -102,6 +109,7 @@ private:
     core::KnotKind m_requestedKnotKind = core::KnotKind::Clamped;
     float m_weight = 1.0f;  // the slider's value
     std::optional<std::pair<std::size_t, double>> m_weightPreview;
+    LegendLayout m_legend;
     std::optional<std::pair<std::size_t, double>> m_followed;  // followWeight's
     std::pair<std::size_t, double> m_requestedWeight{0, 1.0};
     std::unique_ptr<Gpu> m_gpu;

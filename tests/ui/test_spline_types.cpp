@@ -2,6 +2,8 @@
 // its control polygon, convex hull and basis panel, compared with a golden per type.
 #include "io/json_format.h"
 #include "render/support_golden.h"
+#include "ui/basis_panel.h"
+#include "ui/lecture_tools.h"
 #include "ui/support_driver.h"
 
 #include <gtest/gtest.h>
@@ -48,6 +50,12 @@ TEST_P(SplineTypes, ExampleWithPolygonHullAndBasisPanel) {
         EXPECT_GT(distanceFromBackground(shot, at), 40) << name << ": nothing drawn at p(" << t << ")";
     }
     EXPECT_TRUE(matchesGolden("ui", "type_" + name, shot));
+    // Every basis value is in view: the list takes two columns rather than scroll (the glyph
+    // has 18 points), one where one fits.
+    const ui::BasisPanel::LegendLayout legend = d.editor().lecture().basisPanel().legendLayout();
+    EXPECT_TRUE(legend.fits) << name << ": " << legend.columns << " columns";
+    if (name == "glyph") EXPECT_EQ(legend.columns, 2u) << "18 values";
+    if (name == "bspline") EXPECT_EQ(legend.columns, 1u) << "7 values, in one column while they fit";
 }
 
 // How far the pixels on a small circle about p stray from the canvas colour, at most.
