@@ -740,14 +740,17 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         if (most > 0.0) {
             // Scaled so that the largest tooth is kCombPixels long whatever the zoom.
             const double scale = kCombPixels / camera.zoom / most;
-            std::vector<render::Vertex> tips;
+            // The teeth in one draw, each its own stroke (a break vertex after it).
+            std::vector<render::Vertex> tips, strokes;
             for (const core::CombTooth& tooth : teeth) {
                 const core::Vec2 tip = tooth.base + (tooth.tip - tooth.base) * scale;
-                const render::Vertex line[] = {render::vertexAbout(tooth.base, o), render::vertexAbout(tip, o)};
-                r.drawLine(line, {render::rgb(0x56b6c2, 0.55f), 1.0f});
-                tips.push_back(render::vertexAbout(tip, o));
+                strokes.push_back(render::vertexAbout(tooth.base, o));
+                strokes.push_back(render::vertexAbout(tip, o));
+                strokes.push_back(render::breakAfter(strokes.back()));
+                tips.push_back(strokes[strokes.size() - 2]);
             }
-            r.drawLine(tips, {render::rgb(0x56b6c2, 0.9f), 1.5f});
+            r.drawLine(strokes, {render::rgb(kCombColour, 0.55f), 1.0f});
+            r.drawLine(tips, {render::rgb(kCombColour, 0.9f), 1.5f});
         }
     }
     if (m_options.segmentHulls && m_overshoot) {

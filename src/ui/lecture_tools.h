@@ -47,6 +47,9 @@ public:
     static constexpr int kCombSamplesPerSegment = 24;
     /// The overshoot out of the hull of the points (0xRRGGBB): a red no control point uses.
     static constexpr std::uint32_t kHullExitColour = 0xff4040;
+    /// The curvature comb's light grey: no hue, so that it is not taken for the hull's mint, a
+    /// badge's colour or a point's ring.
+    static constexpr std::uint32_t kCombColour = 0xc8cdd8;
     /// The t marker on the canvas: a diamond this wide, corner to corner (logical pixels), and
     /// its handle at most this far from it either way (less where a control point is near).
     static constexpr float kMarkerDiameter = 17.0f;
