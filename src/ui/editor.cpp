@@ -347,7 +347,7 @@ void Editor::perform(const MenuChoice& choice) {
             if (patchOwnsUndo()) {
                 if (std::string label = m_patchView.undoLabel(); m_patchView.undo()) message("undid " + label + " (patch)", false);
                 else message("nothing to undo (patch)", false);
-            } else if (std::string label = m_model.undoLabel(); m_model.undo()) {
+            } else if (std::string label = m_model.undoLabel(); m_lecture->keepingTOnItsPoint([&] { return m_model.undo(); })) {
                 message("undid " + label, false);
             } else {
                 message("nothing to undo", false);
@@ -357,7 +357,7 @@ void Editor::perform(const MenuChoice& choice) {
             if (patchOwnsUndo()) {
                 if (std::string label = m_patchView.redoLabel(); m_patchView.redo()) message("redid " + label + " (patch)", false);
                 else message("nothing to redo (patch)", false);
-            } else if (std::string label = m_model.redoLabel(); m_model.redo()) {
+            } else if (std::string label = m_model.redoLabel(); m_lecture->keepingTOnItsPoint([&] { return m_model.redo(); })) {
                 message("redid " + label, false);
             } else {
                 message("nothing to redo", false);

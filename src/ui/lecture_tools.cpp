@@ -174,13 +174,12 @@ core::Status LectureTools::cutAtT(const std::function<core::Status(std::size_t, 
                                   const char* note) {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
-    const core::Curve before = *selectedCurve();
     char at[48];
     std::snprintf(at, sizeof at, " at t = %.4f", parameter());
-    auto status = cut(*c, parameter());
-    report(status, std::string(verb) + at + note);
     // t stays on its point: the first part's end after a split, the new joint after a subdivision.
-    if (status) followPoint(before);
+    core::Status status = core::Ok{};
+    keepingTOnItsPoint([&] { return (status = cut(*c, parameter())).ok(); });
+    report(status, std::string(verb) + at + note);
     return status;
 }
 
@@ -302,15 +301,20 @@ core::Status LectureTools::perspectiveDemo() {
 core::Status LectureTools::convertTo(core::CurveType type) {
     const auto c = m_model.selection().curve;
     if (!selectedCurve()) return core::makeError("select a curve first");
-    const core::Curve before = *selectedCurve();
-    auto status = m_model.changeType(*c, type, model::TypeChange::Convert);
+    core::Status status = core::Ok{};
+    keepingTOnItsPoint([&] { return (status = m_model.changeType(*c, type, model::TypeChange::Convert)).ok(); });
     report(status, std::string("converted to ") + typeLabel(type) + " (the same curve)");
-    if (status) followPoint(before);
     return status;
 }
 
-void LectureTools::followPoint(const core::Curve& before) {
-    if (const core::Curve* after = selectedCurve()) m_panel.setParameter(core::followParameter(before, parameter(), *after));
+bool LectureTools::keepingTOnItsPoint(const std::function<bool()>& edit) {
+    // The copy costs a curve per undo, not per frame.
+    std::optional<core::Curve> before;
+    if (const core::Curve* curve = selectedCurve()) before = *curve;
+    const bool done = edit();
+    if (const core::Curve* after = selectedCurve(); done && before)
+        m_panel.setParameter(core::followParameter(*before, parameter(), *after));
+    return done;
 }
 
 bool LectureTools::beginWeightDrag(std::size_t curve, std::size_t point) {

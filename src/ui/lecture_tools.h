@@ -150,14 +150,17 @@ public:
     };
     const std::optional<HullOvershoot>& hullOvershoot() const { return m_overshoot; }
 
+    /// Runs `edit` of the selected curve (a cut, a conversion, or an undo or redo, whichever
+    /// change that makes) and, if it returns true, moves t to the parameter of the point it
+    /// marked (core::followParameter): the marker stays where it was, and undoing a split puts
+    /// it back where the split was made. Returns what edit returned.
+    bool keepingTOnItsPoint(const std::function<bool()>& edit);
+
 private:
     /// Split and Subdivide at t: `cut` on the selected curve at t, reported as "<verb> at t = ..<note>",
     /// t kept on its point.
     core::Status cutAtT(const std::function<core::Status(std::size_t, double)>& cut, const char* verb, const char* note);
     const core::Curve* selectedCurve() const;
-    /// After an exact edit of the selected curve, which was `before`: t moves to the parameter
-    /// of the point it marked (core::followParameter), so the marker stays where it was.
-    void followPoint(const core::Curve& before);
     void report(const core::Status& status, const std::string& success);
     void drawMenu(ItemLocator& locator);
     /// The marker p(t) on the canvas as a handle: dragging it slides t along the curve.

@@ -229,6 +229,10 @@ TEST_F(LectureTest, ConstructionAtTIsDrawnAndSplitAtTCutsThere) {
     EXPECT_DOUBLE_EQ(lecture().parameter(), d.model().curve(0).domain().t1) << "t stays on the cut, the first part's end";
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curveCount(), 2u) << "the split is one undo step";
+    EXPECT_NEAR(lecture().parameter(), t, 1e-9) << "undo puts t back where the split was made";
+    d.tap(ui::key::Y, true);
+    ASSERT_EQ(d.model().curveCount(), 3u);
+    EXPECT_NEAR(lecture().parameter(), d.model().curve(0).domain().t1, 1e-9) << "and redo on the cut again";
 }
 
 // The lecture's subdivision of a Bezier curve: one curve, one more segment, the same trace, and t
@@ -257,6 +261,7 @@ TEST_F(LectureTest, SubdivideAtTSplitsTheBezierSegmentUnderTIntoTwo) {
     EXPECT_NE(d.editor().statusMessage().find("subdivided"), std::string::npos) << d.editor().statusMessage();
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curve(0).segmentCount(), 1u) << "one undo step";
+    EXPECT_NEAR(lecture().parameter(), t, 1e-9) << "undo puts t back on its point";
 }
 
 // At t = t0 every level of the construction collapses onto P0 (at a joint, onto the joint):
