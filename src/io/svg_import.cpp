@@ -5,6 +5,8 @@
 #include "core/convert.h"
 #include "core/curve.h"
 #include "io/file_io.h"
+#include "io/svg_attributes.h"
+#include "io/svg_shapes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,8 +42,6 @@ struct Affine {
     }
 };
 
-bool isSpace(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f'; }
-
 /// Text from the file as it may appear in a one-line message: control characters as \xNN,
 /// and at most 80 bytes of it.
 std::string quotedForMessage(std::string_view s) {
@@ -60,36 +60,21 @@ std::string quotedForMessage(std::string_view s) {
     return out;
 }
 
-void skipSeparators(std::string_view s, std::size_t& pos) {
-    while (pos < s.size() && (isSpace(s[pos]) || s[pos] == ',')) ++pos;
-}
-
-/// Numbers separated by white space or commas: "0 0 100 70" (viewBox), "1,0,0,1,5,5".
-std::vector<double> numberList(std::string_view s, std::size_t& pos) {
-    std::vector<double> out;
-    double value = 0.0;
-    for (;;) {
-        skipSeparators(s, pos);
-        if (!readSvgNumber(s, pos, value)) return out;
-        out.push_back(value);
-    }
-}
-
 /// "translate(10 20) rotate(45, 5, 5) scale(2)": the product, left to right.
 std::optional<Affine> parseTransform(std::string_view s) {
     Affine total;
     std::size_t pos = 0;
     for (;;) {
-        skipSeparators(s, pos);
+        skipSvgSeparators(s, pos);
         if (pos == s.size()) return total;
         const std::size_t nameStart = pos;
         while (pos < s.size() && std::isalpha(static_cast<unsigned char>(s[pos]))) ++pos;
         const std::string_view name = s.substr(nameStart, pos - nameStart);
-        while (pos < s.size() && isSpace(s[pos])) ++pos;
+        while (pos < s.size() && isSvgSpace(s[pos])) ++pos;
         if (pos == s.size() || s[pos] != '(') return std::nullopt;
         ++pos;
-        const std::vector<double> v = numberList(s, pos);
-        skipSeparators(s, pos);
+        const std::vector<double> v = svgNumberList(s, pos);
+        skipSvgSeparators(s, pos);
         if (pos == s.size() || s[pos] != ')') return std::nullopt;
         ++pos;
         const double deg = std::numbers::pi / 180.0;
@@ -115,21 +100,6 @@ std::optional<Affine> parseTransform(std::string_view s) {
         }
         total = total * m;
     }
-}
-
-/// A length in user units: "700", "700px", "210mm" (CSS units at 96 per inch); nullopt for
-/// percentages and garbage.
-std::optional<double> parseLength(std::string_view s) {
-    std::size_t pos = 0;
-    skipSeparators(s, pos);
-    double value = 0.0;
-    if (!readSvgNumber(s, pos, value)) return std::nullopt;
-    const std::string_view unit = s.substr(pos, s.find_last_not_of(" \t\r\n") + 1 - pos);
-    static const std::map<std::string_view, double> units = {
-        {"", 1.0}, {"px", 1.0}, {"in", 96.0}, {"cm", 96.0 / 2.54}, {"mm", 96.0 / 25.4}, {"pt", 96.0 / 72.0}, {"pc", 16.0}};
-    const auto it = units.find(unit);
-    if (it == units.end()) return std::nullopt;
-    return value * it->second;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -243,7 +213,7 @@ private:
     }
 
     void spaces() {
-        while (m_pos < m_s.size() && isSpace(m_s[m_pos])) ++m_pos;
+        while (m_pos < m_s.size() && isSvgSpace(m_s[m_pos])) ++m_pos;
     }
 
     Tag tag() {
@@ -375,6 +345,7 @@ struct Frame {
 };
 
 struct ImportedPath {
+    std::string element;  ///< "path", or the basic shape it was ("circle")
     std::string name;
     std::vector<Subpath> subpaths;
     Affine transform;
@@ -418,7 +389,8 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
     std::optional<double> flipSum;  // minY + maxY of the root viewport in user units
     try {
         std::vector<Frame> stack;
-        std::size_t pathCount = 0, segmentCount = 0;
+        std::map<std::string, std::size_t> elementCount;  // paths and each kind of basic shape, for names
+        std::size_t segmentCount = 0;
         bool sawSvg = false;
         while (auto tag = xml.next()) {
             const std::size_t line = xml.lineOf(tag->offset);
@@ -447,23 +419,32 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
                 sawSvg = true;
                 if (const std::string* vb = attr("viewBox")) {
                     std::size_t pos = 0;
-                    const auto v = numberList(*vb, pos);
+                    const auto v = svgNumberList(*vb, pos);
                     if (v.size() == 4 && v[3] > 0) flipSum = 2.0 * v[1] + v[3];
                 } else if (const std::string* h = attr("height")) {
-                    if (const auto height = parseLength(*h)) flipSum = *height;
+                    if (const auto height = parseSvgLength(*h)) flipSum = *height;
                 }
             }
-            if (tag->name == "path" && !frame.hidden) {
-                ++pathCount;
+            const bool shape = isSvgBasicShape(tag->name);
+            if ((tag->name == "path" || shape) && !frame.hidden) {
+                const std::size_t count = ++elementCount[tag->name];
                 const std::string* id = attr("id");
                 const std::string* label = attr("inkscape:label");
-                std::string name = label ? *label : id ? *id : "path " + std::to_string(pathCount);
-                const std::string* d = attr("d");
-                auto parsed = parsePathData(d ? *d : "", 1'000'000 - std::min<std::size_t>(segmentCount, 999'999));
-                if (!parsed.ok())
-                    throw Failure{sourceName + ":" + std::to_string(line) + ": path '" + quotedForMessage(name) + "': " + parsed.error().message};
+                std::string name = label ? *label : id ? *id : tag->name + " " + std::to_string(count);
+                const auto where = [&] { return sourceName + ":" + std::to_string(line) + ": " + tag->name + " '" + quotedForMessage(name) + "': "; };
+                // A basic shape is the path SVG defines it to be.
+                std::string data;
+                if (shape) {
+                    auto d = svgBasicShapePathData(tag->name, attr);
+                    if (!d.ok()) throw Failure{where() + d.error().message};
+                    data = std::move(d.value());
+                } else if (const std::string* d = attr("d")) {
+                    data = *d;
+                }
+                auto parsed = parsePathData(data, 1'000'000 - std::min<std::size_t>(segmentCount, 999'999));
+                if (!parsed.ok()) throw Failure{where() + parsed.error().message};
                 for (const auto& s : parsed.value()) segmentCount += s.segments.size();
-                if (!parsed->empty()) paths.push_back({std::move(name), std::move(parsed.value()), frame.transform, line});
+                if (!parsed->empty()) paths.push_back({tag->name, std::move(name), std::move(parsed.value()), frame.transform, line});
             }
             if (!tag->selfClosing) stack.push_back(std::move(frame));
         }
@@ -485,7 +466,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
         for (std::size_t k = 0; k < path.subpaths.size(); ++k) {
             auto spec = curveFromSubpath(path.subpaths[k], local);
             if (!spec.ok())
-                return core::makeError(sourceName + ":" + std::to_string(path.line) + ": path '" + quotedForMessage(path.name) + "' subpath " +
+                return core::makeError(sourceName + ":" + std::to_string(path.line) + ": " + path.element + " '" + quotedForMessage(path.name) + "' subpath " +
                                        std::to_string(k + 1) + ": " + spec.error().message);
             for (Vec2& p : spec->points) {
                 p = path.transform.apply(p);

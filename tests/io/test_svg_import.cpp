@@ -3,6 +3,7 @@
 #include "io/svg_export.h"
 #include "io/svg_import.h"
 
+#include "core/bounds.h"
 #include "core/curve.h"
 
 #include "io_test_support.h"
@@ -149,6 +150,74 @@ TEST(SvgImport, SkipsNonRenderedContainersAndEntities) {
         <clipPath><path d="M0 0 L1 1"/></clipPath><path id="a&amp;b" d="M0&#x20;0 L 5 5"/>)"));
     ASSERT_EQ(d.curves.size(), 1u);
     EXPECT_EQ(d.curves[0].name, "a&b");
+}
+
+// The basic shapes are the paths SVG 2 defines them to be: a circle is an exact NURBS circle, a
+// rounded rect has elliptical corners, and their transforms apply as to a path.
+TEST(SvgImport, BasicShapesAreTheirEquivalentPaths) {
+    const auto d = imported(svgWith(R"~(
+        <circle id="c" cx="500" cy="350" r="100"/>
+        <ellipse cx="200" cy="300" rx="80" ry="40"/>
+        <rect x="10" y="20" width="300" height="100"/>
+        <rect x="10" y="200" width="300" height="100" rx="20"/>
+        <line x1="0" y1="0" x2="50mm" y2="0"/>
+        <polyline points="0,0 10,10 20,0"/>
+        <polygon points="0 0, 10 0 10 10" transform="translate(100 0)"/>
+        <circle r="0"/><rect width="10"/><polyline points="5 5"/>)~"));
+    ASSERT_EQ(d.curves.size(), 7u) << "the shapes that draw nothing give no curve";
+    auto curve = [&](std::size_t i) {
+        auto c = core::makeCurve(d.curves[i].spec);
+        EXPECT_TRUE(c.ok()) << d.curves[i].name;
+        return c.value();
+    };
+    // The circle: y flipped about 350, so the same centre.
+    EXPECT_EQ(d.curves[0].name, "c");
+    EXPECT_EQ(d.curves[0].spec.type, CurveType::Nurbs);
+    EXPECT_LE(worstRadiusError(curve(0), {500, 350}, 100), 1e-10);
+    EXPECT_EQ(d.curves[0].spec.points.front(), d.curves[0].spec.points.back()) << "all the way round";
+    // The ellipse: (x - 200)^2 / 80^2 + (y - 400)^2 / 40^2 = 1 all round.
+    EXPECT_EQ(d.curves[1].name, "ellipse 1");
+    {
+        const core::Curve e = curve(1);
+        for (int i = 0; i <= 200; ++i) {
+            const Vec2 p = e.point(e.domain().t0 + e.domain().length() * i / 200.0);
+            const double q = std::pow((p.x - 200) / 80, 2) + std::pow((p.y - 400) / 40, 2);
+            EXPECT_NEAR(q, 1.0, 1e-10) << i;
+        }
+    }
+    // A plain rect: a closed polyline through its corners.
+    EXPECT_EQ(d.curves[2].name, "rect 1");
+    EXPECT_EQ(d.curves[2].spec.type, CurveType::Polyline);
+    EXPECT_TRUE(d.curves[2].spec.closed);
+    EXPECT_EQ(d.curves[2].spec.points, (std::vector<Vec2>{{10, 680}, {310, 680}, {310, 580}, {10, 580}}));
+    // A rounded one: rx alone stands for ry too; the corner arc is a quarter circle of radius 20.
+    EXPECT_EQ(d.curves[3].name, "rect 2");
+    {
+        const core::Curve r = curve(3);
+        const core::BoundingBox box = core::boundingBox(r);
+        EXPECT_NEAR(box.min.x, 10, 1e-9);
+        EXPECT_NEAR(box.max.x, 310, 1e-9);
+        EXPECT_NEAR(box.min.y, 700 - 300, 1e-9);
+        EXPECT_NEAR(box.max.y, 700 - 200, 1e-9);
+        double nearCorner = 1e9;  // the curve's nearest approach to the sharp corner (10, 500)
+        for (int i = 0; i <= 2000; ++i)
+            nearCorner = std::min(nearCorner, glm::length(r.point(r.domain().t0 + r.domain().length() * i / 2000.0) - Vec2(10, 500)));
+        EXPECT_NEAR(nearCorner, 20.0 * (std::sqrt(2.0) - 1.0), 1e-3) << "a quarter circle of radius 20 at the corner";
+    }
+    // A line with a length unit, a polyline, a polygon with its transform.
+    EXPECT_EQ(d.curves[4].spec.points, (std::vector<Vec2>{{0, 700}, {50 * 96 / 25.4, 700}}));
+    EXPECT_EQ(d.curves[5].spec.points, (std::vector<Vec2>{{0, 700}, {10, 690}, {20, 700}}));
+    EXPECT_FALSE(d.curves[5].spec.closed);
+    EXPECT_EQ(d.curves[6].name, "polygon 1");
+    EXPECT_TRUE(d.curves[6].spec.closed);
+    EXPECT_EQ(d.curves[6].spec.points.front(), Vec2(100, 700));
+}
+
+TEST(SvgImport, ABasicShapeWithABadLengthNamesItsAttribute) {
+    EXPECT_CONTAINS(errorOf(svgWith("<rect\n width=\"50%\" height=\"10\"/>")),
+                    "in.svg:4: rect 'rect 1': width=\"50%\": not a length (percentages are not supported)");
+    EXPECT_CONTAINS(errorOf(svgWith("<circle id=\"dot\" r=\"big\"/>")), "circle 'dot': r=\"big\": not a length");
+    EXPECT_CONTAINS(errorOf(svgWith("<polygon points=\"0 0 1 x\"/>")), "polygon 'polygon 1': points=\"0 0 1 x\": not a list of numbers");
 }
 
 TEST(SvgImport, Errors) {
