@@ -29,8 +29,9 @@ struct CurveField {
         const std::string segments = core::counted(info.segments, "segment");
         if (!info.curveType.empty() && info.tessellation) {
             const StatusInfo::Tessellation& t = *info.tessellation;
-            std::snprintf(head, sizeof head, "%s, %s; chords at %.2f px:", info.curveType.c_str(), segments.c_str(),
-                          t.tolerancePx);
+            // In units too, as the canvas's own tolerance beside it is: 0.25 px is not 0.25 units.
+            std::snprintf(head, sizeof head, "%s, %s; at %.2f px (%.3g units):", info.curveType.c_str(),
+                          segments.c_str(), t.tolerancePx, info.zoom > 0.0 ? t.tolerancePx / info.zoom : 0.0);
             std::snprintf(adaptive, sizeof adaptive, "adaptive %zu,", t.adaptive);
             std::snprintf(uniform, sizeof uniform, "uniform %zu", t.uniform);
         } else if (!info.curveType.empty()) {
