@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <string>
 
@@ -47,6 +48,23 @@ constexpr int kFramesAfterEvent = 3;
 // polling processes in the middle of the active frames must still lead to fresh frames.
 bool g_refreshRequested = false;
 void requestRefresh(GLFWwindow*) { g_refreshRequested = true; }
+
+// A stop signal (SIGTERM from a logout or `kill`, SIGINT from a terminal, SIGHUP when it
+// closes), taken in the loop: the handler only notes it, as a handler may do nothing more.
+volatile std::sig_atomic_t g_stopSignal = 0;
+void noteStopSignal(int signal) { g_stopSignal = signal; }
+constexpr int kStopSignals[] = {SIGTERM, SIGINT, SIGHUP};
+const char* signalName(int signal) { return signal == SIGTERM ? "SIGTERM" : signal == SIGINT ? "SIGINT" : "SIGHUP"; }
+// The idle wait wakes at least this often (seconds) to see whether a signal came: GLFW's wait
+// goes on through one.
+constexpr double kSignalPollInterval = 0.25;
+
+void installStopHandlers() {
+    struct sigaction action {};
+    action.sa_handler = noteStopSignal;
+    sigemptyset(&action.sa_mask);
+    for (int signal : kStopSignals) sigaction(signal, &action, nullptr);
+}
 
 // The window's logical size: as asked, but never larger than the monitor's work area (a
 // 1280x800 window on a 1366x768 laptop would hide the status bar below the screen's edge).
@@ -92,6 +110,9 @@ int runWindow(const WindowOptions& options) {
     glfwMakeContextCurrent(window);
     glfwSwapInterval(options.vsync ? 1 : 0);
     glfwSetWindowRefreshCallback(window, requestRefresh);
+    // A new size or scale is redrawn as a refresh is (the idle wait looks for these).
+    glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { requestRefresh(w); });
+    glfwSetWindowContentScaleCallback(window, [](GLFWwindow* w, float, float) { requestRefresh(w); });
 
     ui::UiScale scale = scaleOf(window);
     ui::createImGui(scale);
@@ -122,17 +143,29 @@ int runWindow(const WindowOptions& options) {
         std::string title = editor.windowTitle();
         glfwSetWindowTitle(window, title.c_str());
 
+        installStopHandlers();
         int framesLeft = kFramesAfterEvent;
         while (!editor.quitConfirmed()) {
             if (framesLeft > 0 || input.pending()) {
                 glfwPollEvents();
             } else {
-                // Idle: no redraw until the user does something, or an autosave or the
-                // status bar's notice falls due.
-                const double wait = editor.secondsUntilDue();
-                if (std::isfinite(wait)) glfwWaitEventsTimeout(wait + 0.01);
-                else glfwWaitEvents();
+                // Idle: no redraw until the user does something (input, a refresh, a close
+                // request), or an autosave or the status bar's notice falls due. The wait is
+                // cut into slices so that a stop signal is seen soon; a slice that ends with
+                // none of these draws nothing.
+                const double due = glfwGetTime() + editor.secondsUntilDue() + 0.01;
+                for (;;) {
+                    glfwWaitEventsTimeout(std::clamp(due - glfwGetTime(), 1e-3, kSignalPollInterval));
+                    if (g_stopSignal || input.pending() || g_refreshRequested || glfwWindowShouldClose(window) ||
+                        glfwGetTime() >= due)
+                        break;
+                }
                 framesLeft = kFramesAfterEvent;
+            }
+            if (const int signal = g_stopSignal) {
+                const std::string line = editor.stopForSignal(signalName(signal), 128 + signal);
+                std::fprintf(stderr, "curvedit: %s\n", line.c_str());
+                break;
             }
             --framesLeft;
             if (g_refreshRequested) {

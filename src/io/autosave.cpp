@@ -76,12 +76,14 @@ fs::path untitledRecoveryPath() {
                                std::to_string(counter.fetch_add(1)) + kSuffix);
 }
 
-core::Status writeRecovery(const model::Document& doc, const std::optional<fs::path>& document, const fs::path& recoveryPath) {
+core::Status writeRecovery(const model::Document& doc, const std::optional<fs::path>& document, const fs::path& recoveryPath,
+                           const std::optional<std::string>& stoppedBy) {
     model::Document copy = doc;
     if (!copy.extraJson.empty() && !json::parse(copy.extraJson, nullptr, false).is_object())
         return core::makeError("cannot write recovery file " + recoveryPath.string() + ": the document's extra JSON is not an object");
     const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-    const json meta = {{"document", document ? json(absoluteOf(*document).string()) : json(nullptr)}, {"savedAt", seconds}};
+    json meta = {{"document", document ? json(absoluteOf(*document).string()) : json(nullptr)}, {"savedAt", seconds}};
+    if (stoppedBy) meta["stoppedBy"] = *stoppedBy;
     // The document's own unknown keys go through as written, beside the meta key.
     copy.extraJson = withMember(copy.extraJson, kMetaKey, meta.dump(-1, ' ', false, json::error_handler_t::replace));
     if (auto folder = ensurePrivateFolderFor(recoveryPath); !folder)
@@ -102,6 +104,8 @@ core::Result<model::Document> readRecovery(const fs::path& recoveryPath, Recover
         info->document = document != meta->end() && document->is_string() ? std::optional<fs::path>(document->get<std::string>()) : std::nullopt;
         const auto savedAt = meta->find("savedAt");
         info->savedAt = savedAt != meta->end() && savedAt->is_number_integer() ? savedAt->get<std::int64_t>() : 0;
+        const auto stoppedBy = meta->find("stoppedBy");
+        info->stoppedBy = stoppedBy != meta->end() && stoppedBy->is_string() ? std::optional(stoppedBy->get<std::string>()) : std::nullopt;
     }
     doc->extraJson = withoutMember(doc->extraJson, kMetaKey);
     return doc;
@@ -144,7 +148,8 @@ std::string savedAtText(std::int64_t unixSeconds) {
 
 std::string describeRecovery(const RecoveryFile& recovery) {
     const std::string what = recovery.document ? recovery.document->string() : std::string("an untitled document");
-    return "unsaved changes to " + what + " from " + savedAtText(recovery.savedAt) + " in " + recovery.path.string();
+    const std::string why = recovery.stoppedBy ? " (kept when curvedit was stopped by " + *recovery.stoppedBy + ")" : "";
+    return "unsaved changes to " + what + " from " + savedAtText(recovery.savedAt) + why + " in " + recovery.path.string();
 }
 
 core::Status removeRecovery(const fs::path& recoveryPath) {

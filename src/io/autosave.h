@@ -29,13 +29,19 @@ std::filesystem::path untitledRecoveryPath();
 
 /// Writes the document with its recovery metadata atomically (temp, fsync, rename) to
 /// recoveryPath, creating the state directory if needed (mode 0700: documents are private).
+/// stoppedBy: the signal that is ending the editor ("SIGTERM"), for the next start to say why
+/// the changes were left (the metadata's "stoppedBy"); none for an autosave.
 core::Status writeRecovery(const model::Document& doc, const std::optional<std::filesystem::path>& document,
-                           const std::filesystem::path& recoveryPath);
+                           const std::filesystem::path& recoveryPath,
+                           const std::optional<std::string>& stoppedBy = std::nullopt);
 
 struct RecoveryFile {
     std::filesystem::path path;                     ///< the recovery file itself
     std::optional<std::filesystem::path> document;  ///< what it recovers; none for untitled
     std::int64_t savedAt = 0;                       ///< unix seconds, as written
+    /// The signal the editor was stopped by, when it wrote this file on its way out; none when
+    /// the file is an autosave the editor left by crashing (or being killed outright).
+    std::optional<std::string> stoppedBy;
 };
 
 /// Loads a recovery file as the document it holds (the metadata key removed), validated like

@@ -440,6 +440,19 @@ void Editor::handleShortcuts() {
 
 void Editor::requestQuit() { guardUnsaved(Pending::Quit); }
 
+std::string Editor::stopForSignal(const std::string& signalName, int exitCode) {
+    m_quitConfirmed = true;
+    m_exitCode = exitCode;
+    const std::string stopped = "stopped by " + signalName;
+    if (!m_model.isDirty()) return stopped + "; nothing was unsaved";
+    if (!m_recoveryEnabled) return stopped + "; unsaved changes were not kept (recovery is off)";
+    if (!m_recoveryPath) m_recoveryPath = m_path ? io::recoveryPathFor(*m_path) : io::untitledRecoveryPath();
+    if (auto status = io::writeRecovery(m_model.document(), m_path, *m_recoveryPath, signalName); !status)
+        return stopped + "; could not keep the unsaved changes: " + status.error().message;
+    m_model.markAutosaved();
+    return stopped + "; unsaved changes kept in " + m_recoveryPath->string() + " (the next start offers them)";
+}
+
 void Editor::guardUnsaved(Pending pending, int argument) {
     if (m_model.isDirty()) {
         m_pending = pending;
@@ -712,7 +725,10 @@ void Editor::drawRecoveryOffer() {
     }
     const io::RecoveryFile offer = *m_recoveryOffer;
     const std::string name = offer.document ? offer.document->filename().string() : std::string("an untitled document");
-    ImGui::Text("curvedit did not close normally while %s had unsaved changes.", name.c_str());
+    if (offer.stoppedBy)
+        ImGui::Text("curvedit was stopped (%s) while %s had unsaved changes.", offer.stoppedBy->c_str(), name.c_str());
+    else
+        ImGui::Text("curvedit did not close normally while %s had unsaved changes.", name.c_str());
     ImGui::Text("Recover unsaved changes from %s?", io::savedAtText(offer.savedAt).c_str());
     ImGui::TextDisabled("They are kept in %s until you choose.", offer.path.filename().string().c_str());
     ImGui::Spacing();

@@ -83,7 +83,13 @@ public:
     /// The window's close button: asks about unsaved changes first.
     void requestQuit();
     bool quitConfirmed() const { return m_quitConfirmed; }
-    int exitCode() const { return 0; }
+    int exitCode() const { return m_exitCode; }
+    /// The process is being stopped by a signal (SIGTERM from a logout or `kill`, SIGINT,
+    /// SIGHUP): nobody can answer a dialog now, so unsaved changes go to the recovery file at
+    /// once, marked with the signal (the next start offers them and says why), and the editor
+    /// quits with exitCode. Returns the line to print: what was kept where, or that nothing was
+    /// unsaved. A recovery offer not yet answered stays on disk for the next start.
+    std::string stopForSignal(const std::string& signalName, int exitCode);
     /// Seconds until a frame must run without input (an autosave falls due, or a notice in the
     /// status bar starts to fade; 0 while it fades), or +infinity when nothing is pending: the
     /// window sleeps until then or until the user does something.
@@ -216,6 +222,7 @@ private:
     std::optional<std::pair<Pending, int>> m_afterSaveAs;
     bool m_confirmRequested = false;
     bool m_quitConfirmed = false;
+    int m_exitCode = 0;
     bool m_fitPending = true;
     std::optional<render::Camera2D> m_fitted;  // the camera as the last zoom to fit left it
     bool m_dragTangent = false;              // the current drag moves a Hermite tangent handle

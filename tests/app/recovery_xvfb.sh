@@ -15,11 +15,8 @@ set -u
 BIN=$1 EXAMPLE=$2 OUT=$3
 W=1280 H=800  # the window; the screen is larger, so that it opens at this size
 SW=1400 SH=900
-for tool in xvfb-run xdotool import; do
-    command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install xvfb xdotool imagemagick)"; exit 77; }
-done
-mkdir -p "$OUT"
-export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe XDG_STATE_HOME="$OUT/state"
+. "$(dirname "$0")/xvfb_prologue.sh"
+xvfb_prologue "$OUT"
 DOC="$OUT/recover.json"
 RECOVERY="$OUT/.recover.json.recovery"
 
@@ -27,9 +24,7 @@ if [ "${RECOVERY_INSIDE:-}" != 1 ]; then
     rm -rf "$OUT/state" "$RECOVERY" "$OUT"/window_*.png "$OUT"/app*.log
     cp "$EXAMPLE" "$DOC"
     "$BIN" render "$DOC" -o "$OUT/render.png" --size ${W}x${H} --print-handles > "$OUT/handles_before.txt" || exit 1
-    RECOVERY_INSIDE=1 timeout 240 xvfb-run -a -s "-screen 0 ${SW}x${SH}x24" "$0" "$BIN" "$EXAMPLE" "$OUT"
-    status=$?
-    [ "$status" = 0 ] || { echo "FAIL: the session under Xvfb failed ($status)"; tail -n 5 "$OUT"/app*.log; exit 1; }
+    rerun_under_xvfb "$0" 240 RECOVERY_INSIDE "$BIN" "$EXAMPLE" "$OUT"
 
     # The saved document is the recovered one: the kept copy of the recovery file is a document
     # too, and both sample to the same text; the example itself samples differently.

@@ -10,11 +10,8 @@
 set -u
 BIN=$1 EXAMPLE=$2 OUT=$3
 SW=800 SH=500 W=760 H=475
-for tool in xvfb-run xdotool import compare; do
-    command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install xvfb xdotool imagemagick)"; exit 77; }
-done
-mkdir -p "$OUT"
-export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe XDG_STATE_HOME="$OUT/state"
+. "$(dirname "$0")/xvfb_prologue.sh"
+xvfb_prologue "$OUT" compare
 
 if [ "${SMALL_INSIDE:-}" != 1 ]; then
     rm -f "$OUT"/window_*.png "$OUT/geometry.txt"

@@ -9,11 +9,8 @@ set -u
 BIN=$1 EXAMPLE=$2 OUT=$3
 W=1280 H=800  # the window; the screen is larger, so that it opens at this size
 SW=1400 SH=900
-for tool in xvfb-run xdotool import compare; do
-    command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install xvfb xdotool imagemagick)"; exit 77; }
-done
-mkdir -p "$OUT"
-export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe XDG_STATE_HOME="$OUT/state"
+. "$(dirname "$0")/xvfb_prologue.sh"
+xvfb_prologue "$OUT" compare
 
 if [ "${1:-}" != "--inside" ] && [ "${SMOKE_INSIDE:-}" != 1 ]; then
     DOC="$OUT/smoke.json"

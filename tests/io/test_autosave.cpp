@@ -130,6 +130,26 @@ TEST_F(Autosave, TheOfferNamesTheDocumentAndTheTime) {
     EXPECT_EQ(line.find("unknown"), std::string::npos) << line;
 }
 
+// A recovery file written as the editor is stopped by a signal says so, and the offer repeats
+// it; an autosave left by a crash says nothing of the kind.
+TEST_F(Autosave, ARecoveryWrittenOnAStopSignalNamesTheSignal) {
+    const auto docPath = m_dir / "docs" / "arch.json";
+    ASSERT_TRUE(writeRecovery(sample(1), docPath, recoveryPathFor(docPath)).ok());
+    auto found = findRecovery(docPath);
+    ASSERT_TRUE(found);
+    EXPECT_FALSE(found->stoppedBy);
+    EXPECT_EQ(describeRecovery(*found).find("stopped"), std::string::npos);
+    ASSERT_TRUE(writeRecovery(sample(2), docPath, recoveryPathFor(docPath), std::string("SIGTERM")).ok());
+    found = findRecovery(docPath);
+    ASSERT_TRUE(found);
+    EXPECT_EQ(found->stoppedBy, std::optional<std::string>("SIGTERM"));
+    EXPECT_CONTAINS(describeRecovery(*found), " (kept when curvedit was stopped by SIGTERM) in ");
+    RecoveryFile info;
+    auto doc = readRecovery(found->path, &info);
+    ASSERT_TRUE(doc.ok());
+    EXPECT_TRUE(doc.value() == sample(2)) << "the metadata stays out of the document: " << doc->extraJson;
+}
+
 TEST_F(Autosave, NotARecoveryFile) {
     const auto docPath = m_dir / "docs" / "plain.json";
     ASSERT_TRUE(saveDocument(sample(1), docPath).ok());
