@@ -82,6 +82,9 @@ std::vector<std::pair<double, int>> knotMarks(const core::Curve& curve) {
     return marks;
 }
 
+// A knot's dot on the plot's bottom line grows with its multiplicity (logical pixels).
+float knotDotDiameter(int multiplicity) { return 5.0f + 2.0f * static_cast<float>(multiplicity - 1); }
+
 std::string controlName(const core::Curve& curve, std::size_t i) {
     const std::size_t n = curve.points().size();
     char buf[32];
@@ -192,7 +195,11 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
             char buf[16];
             std::snprintf(buf, sizeof buf, "x%d", mult);
             const float x = pmin.x + kMarginLeft + static_cast<float>((k - dom.t0) / (dom.t1 - dom.t0) * inner);
-            list->AddText(ImVec2(x + 3.0f, pmin.y + size.y - h - 1.0f), grey, buf);
+            // Clear of the knot's dot (knotDotDiameter), and left of it at the domain's end,
+            // where the plot ends.
+            const float clear = 0.5f * knotDotDiameter(mult) + 2.0f;
+            const float left = k == dom.t1 ? x - clear - ImGui::CalcTextSize(buf).x : x + clear;
+            list->AddText(ImVec2(left, pmin.y + size.y - h - 1.0f), grey, buf);
         }
     } else {
         m_error = status.error().message;
@@ -392,7 +399,7 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     m_gpu->knotDots.assign(knotDots);
     render::forEachRun(marks.size(), [&](std::size_t a, std::size_t b) { return marks[a].second == marks[b].second; },
                        [&](render::Range run) {
-                           const float size = 5.0f + 2.0f * static_cast<float>(marks[run.first].second - 1);
+                           const float size = knotDotDiameter(marks[run.first].second);
                            r.drawPoints(m_gpu->knotDots, run, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
                        });
     // The graphs: the highlighted ones last and wider, so they stay on top. Each width is one
