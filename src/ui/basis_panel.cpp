@@ -137,7 +137,12 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
-    if (!ImGui::Begin("Basis functions", nullptr, flags) || !curve) {
+    // A NURBS plots its rational functions, not the B-spline ones its weights divide (one
+    // window whatever the title: "###").
+    const bool rational = curve && curve->type() == core::CurveType::Nurbs;
+    const char* title = rational ? "Basis functions: rational, R_i = w_i N_i / sum_j w_j N_j###Basis functions"
+                                 : "Basis functions###Basis functions";
+    if (!ImGui::Begin(title, nullptr, flags) || !curve) {
         if (!curve) ImGui::TextDisabled("Select a curve to see its basis functions.");
         ImGui::End();
         ImGui::PopStyleVar();

@@ -112,6 +112,10 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             edit->integer = degree;
         }
         locator.recordLastItem("Inspector/Degree");
+        // The lecture counts B-splines by their order k as often as by degree.
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)",
+                              spec.degree, spec.degree, spec.degree + 1);
     }
 
     bool closed = spec.closed;

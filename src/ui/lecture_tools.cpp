@@ -450,7 +450,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         }
         item("Equivalent Bezier controls", &m_options.bezierControls, true,
              "Purple: each segment's controls as a Bezier curve (P1 = M1^-1 M2 P2).");
-        item("Tessellation view", &m_options.tessellation, true,
+        item("Flattening: adaptive vs uniform", &m_options.tessellation, true,
              "The chords the curve is drawn with at the tolerance below: adaptive, or uniform steps.");
         item("Uniform steps (forward differencing)", &m_options.uniform, true,
              "Show uniform steps in t (forward differencing) instead of the adaptive chords.");
@@ -458,7 +458,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         ImGui::SliderFloat("Tolerance (px)", &m_options.tolerancePx, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         locator.recordLastItem("Lecture/Tolerance (px)");
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("The tessellation view's tolerance, in screen pixels: how far its chords may\n"
+            ImGui::SetTooltip("The flattening view's tolerance, in screen pixels: how far its chords may\n"
                               "stray from the curve. (The canvas itself draws to a quarter pixel: the\n"
                               "status bar's \"tolerance\", in document units.)");
         item("Continuity badges", &m_options.continuity, true,
@@ -466,7 +466,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         item("Curvature comb", &m_options.comb, true, "Teeth along the normal, as long as the curvature there.");
         item("Local control tint", &m_options.supportTint, true,
              "While a point is dragged: the part of the curve that point can change.");
-        item("Segment hulls and exit", &m_options.segmentHulls, true,
+        item("Segment hulls (and overshoot)", &m_options.segmentHulls, true,
              "Each segment's Bezier controls' hull: the segment lies inside it.\n"
              "Red: where the curve leaves the hull of all its points, and by how much.");
         ImGui::EndMenu();

@@ -593,7 +593,7 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
     peak.spec.points = {{0, 0}, {150, 220}, {260, 220}, {420, 0}};
     doc.curves.push_back(peak);
     d.load(doc);
-    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls (and overshoot)"));
     EXPECT_TRUE(lecture().options().segmentHulls);
     d.moveTo(kAway);
     d.frames(2);
@@ -615,10 +615,10 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
     ASSERT_GT(glm::length(ring - cam.worldToScreen(over->onHull)), 20.0) << "a gap that shows beyond the ring";
     EXPECT_LE(distanceTo(shot, gap, ui::LectureTools::kHullExitColour), 40) << "the gap's line";
     // With the hulls off there is nothing to find.
-    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls (and overshoot)"));
     d.frames(1);
     EXPECT_FALSE(lecture().hullOvershoot());
-    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls and exit"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Segment hulls (and overshoot)"));
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "segment_hulls_catmull_rom", shot));
@@ -627,7 +627,7 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
 // ---- item 10: tessellation view -----------------------------------------------------------------
 
 TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlider) {
-    ASSERT_TRUE(d.chooseMenu("Lecture/Tessellation view"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
     d.moveTo(kAway);
     d.frames(2);
     const std::size_t adaptive = lecture().adaptiveChords(), uniform = lecture().uniformChords();
@@ -665,7 +665,7 @@ TEST_F(LectureTest, TheStatusBarShowsBothTessellationCountsLiveWithTheSlider) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_FALSE(d.editor().statusInfo().tessellation) << "only while the tessellation view is on";
-    ASSERT_TRUE(d.chooseMenu("Lecture/Tessellation view"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
     d.moveTo(kAway);
     d.frames(2);
     const auto& shown = d.editor().statusInfo().tessellation;
@@ -699,7 +699,7 @@ TEST_F(LectureTest, TheStatusBarShowsBothTessellationCountsLiveWithTheSlider) {
     d.frames(2);
     ASSERT_TRUE(shown);
     EXPECT_TRUE(shown->uniformShown);
-    ASSERT_TRUE(d.chooseMenu("Lecture/Tessellation view"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_FALSE(d.editor().statusInfo().tessellation);
