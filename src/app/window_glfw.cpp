@@ -59,9 +59,12 @@ const char* signalName(int signal) { return signal == SIGTERM ? "SIGTERM" : sign
 // goes on through one.
 constexpr double kSignalPollInterval = 0.25;
 
+// Once: a second signal of the kind takes its default action, so that an editor whose loop is
+// stuck still stops. SA_RESTART: the autosave's writes are not cut short by one.
 void installStopHandlers() {
     struct sigaction action {};
     action.sa_handler = noteStopSignal;
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
     sigemptyset(&action.sa_mask);
     for (int signal : kStopSignals) sigaction(signal, &action, nullptr);
 }
@@ -153,7 +156,8 @@ int runWindow(const WindowOptions& options) {
                 // request), or an autosave or the status bar's notice falls due. The wait is
                 // cut into slices so that a stop signal is seen soon; a slice that ends with
                 // none of these draws nothing.
-                const double due = glfwGetTime() + editor.secondsUntilDue() + 0.01;
+                const double until = editor.secondsUntilDue();
+                const double due = glfwGetTime() + (until >= 0.0 ? until : 0.0) + 0.01;  // NaN: now
                 for (;;) {
                     glfwWaitEventsTimeout(std::clamp(due - glfwGetTime(), 1e-3, kSignalPollInterval));
                     if (g_stopSignal || input.pending() || g_refreshRequested || glfwWindowShouldClose(window) ||
@@ -206,6 +210,12 @@ int runWindow(const WindowOptions& options) {
     ui::destroyImGui();
     glfwDestroyWindow(window);
     glfwTerminate();
+    // Stopped by a signal: once the changes are kept and the window is gone, die of it as the
+    // sender expects (a shell running the editor sees the signal, not an exit status).
+    if (const int signal = g_stopSignal) {
+        std::signal(signal, SIG_DFL);
+        std::raise(signal);
+    }
     return exitCode;
 }
 

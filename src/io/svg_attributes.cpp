@@ -2,6 +2,8 @@
 
 #include "io/svg_path.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 
 namespace curvedit::io {
@@ -20,6 +22,26 @@ std::vector<double> svgNumberList(std::string_view s, std::size_t& pos) {
         if (!readSvgNumber(s, pos, value)) return out;
         out.push_back(value);
     }
+}
+
+std::string quotedForSvgMessage(std::string_view s) {
+    std::size_t cut = std::min<std::size_t>(s.size(), 80);
+    // Not in the middle of a UTF-8 sequence: back to the start of the last one if it is cut.
+    if (cut < s.size())
+        while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+    std::string out;
+    for (const char c : s.substr(0, cut)) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7f) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\x%02x", u);
+            out += buffer;
+        } else {
+            out += c;
+        }
+    }
+    if (cut < s.size()) out += "...";
+    return out;
 }
 
 std::optional<double> parseSvgLength(std::string_view s) {

@@ -42,24 +42,6 @@ struct Affine {
     }
 };
 
-/// Text from the file as it may appear in a one-line message: control characters as \xNN,
-/// and at most 80 bytes of it.
-std::string quotedForMessage(std::string_view s) {
-    std::string out;
-    for (const char c : s.substr(0, 80)) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 || u == 0x7f) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\x%02x", u);
-            out += buffer;
-        } else {
-            out += c;
-        }
-    }
-    if (s.size() > 80) out += "...";
-    return out;
-}
-
 /// "translate(10 20) rotate(45, 5, 5) scale(2)": the product, left to right.
 std::optional<Affine> parseTransform(std::string_view s) {
     Affine total;
@@ -412,7 +394,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
             if (const std::string* cls = attr("class"); cls && cls->find("curvedit-helper") != std::string::npos) frame.hidden = true;
             if (const std::string* t = attr("transform")) {
                 const auto m = parseTransform(*t);
-                if (!m) throw Failure{sourceName + ":" + std::to_string(line) + ": <" + tag->name + "> transform=\"" + quotedForMessage(*t) + "\": not an SVG transform list"};
+                if (!m) throw Failure{sourceName + ":" + std::to_string(line) + ": <" + tag->name + "> transform=\"" + quotedForSvgMessage(*t) + "\": not an SVG transform list"};
                 frame.transform = frame.transform * *m;
             }
             if (tag->name == "svg" && !sawSvg) {
@@ -431,7 +413,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
                 const std::string* id = attr("id");
                 const std::string* label = attr("inkscape:label");
                 std::string name = label ? *label : id ? *id : tag->name + " " + std::to_string(count);
-                const auto where = [&] { return sourceName + ":" + std::to_string(line) + ": " + tag->name + " '" + quotedForMessage(name) + "': "; };
+                const auto where = [&] { return sourceName + ":" + std::to_string(line) + ": " + tag->name + " '" + quotedForSvgMessage(name) + "': "; };
                 // A basic shape is the path SVG defines it to be.
                 std::string data;
                 if (shape) {
@@ -466,7 +448,7 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
         for (std::size_t k = 0; k < path.subpaths.size(); ++k) {
             auto spec = curveFromSubpath(path.subpaths[k], local);
             if (!spec.ok())
-                return core::makeError(sourceName + ":" + std::to_string(path.line) + ": " + path.element + " '" + quotedForMessage(path.name) + "' subpath " +
+                return core::makeError(sourceName + ":" + std::to_string(path.line) + ": " + path.element + " '" + quotedForSvgMessage(path.name) + "' subpath " +
                                        std::to_string(k + 1) + ": " + spec.error().message);
             for (Vec2& p : spec->points) {
                 p = path.transform.apply(p);
@@ -483,12 +465,12 @@ core::Result<model::Document> importSvg(std::string_view svg, const std::string&
     for (auto& c : doc.curves) {
         for (Vec2& p : c.spec.points) {
             p.y = sum - p.y;
-            if (!core::isFinite(p)) return core::makeError(sourceName + ": path '" + quotedForMessage(c.name) + "': coordinates overflow after the transform");
+            if (!core::isFinite(p)) return core::makeError(sourceName + ": path '" + quotedForSvgMessage(c.name) + "': coordinates overflow after the transform");
         }
         // A transform with a reflection or the flip may reverse the turning sense; geometry is
         // unchanged, and makeCurve is the final judge of the spec.
         if (auto made = core::makeCurve(c.spec); !made.ok())
-            return core::makeError(sourceName + ": path '" + quotedForMessage(c.name) + "': " + made.error().message);
+            return core::makeError(sourceName + ": path '" + quotedForSvgMessage(c.name) + "': " + made.error().message);
     }
     return doc;
 }

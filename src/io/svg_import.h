@@ -30,8 +30,9 @@ core::Result<core::CurveSpec> curveFromSubpath(const Subpath& subpath, const Svg
 /// the picture keeps its look with the document's y axis pointing up (y_doc = minY + maxY - y
 /// of the viewBox; without one, of height, else of the paths' own extent). Curves are named after
 /// the element's inkscape:label or id, else its kind and number ("circle 2"). Errors name the
-/// source, the line and the element: "in.svg:12: path 'logo': at offset 17 ('C'): expected a
-/// number", "in.svg:3: rect 'rect 1': width="50%": not a length (percentages are not supported)".
+/// source, the line and the element: "in.svg:12: path 'logo': path data at offset 17: expected
+/// a number after 'C', found 'x'", "in.svg:3: rect 'rect 1': width="50%": not a length
+/// (percentages are not supported)".
 core::Result<model::Document> importSvg(std::string_view svg, const std::string& sourceName,
                                         const SvgImportOptions& options = {});
 

@@ -41,7 +41,8 @@ struct Subpath {
 bool readSvgNumber(std::string_view text, std::size_t& pos, double& value);
 
 /// Parses path data. Subpaths without a drawing command (a lone "M x y") are dropped. Errors name
-/// the byte offset: "at offset 17 ('C'): expected a number" and numbers out of range (1e999).
+/// the byte offset: "path data at offset 17: expected a number after 'C', found 'x'", and
+/// numbers out of range (1e999).
 /// maxSegments bounds the work (and the memory) a hostile input can ask for.
 core::Result<std::vector<Subpath>> parsePathData(std::string_view data, std::size_t maxSegments = 1'000'000);
 

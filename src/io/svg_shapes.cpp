@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -36,17 +38,27 @@ struct PathText {
     }
 };
 
-// A length attribute: absent gives `fallback`; present but unreadable, an error.
+// A length attribute: nullopt when absent or "auto" (SVG 2: rx, ry, width and height may say
+// so; the callers apply what auto means); an error when it is not a length, or too large to
+// stay finite in user units.
 core::Result<std::optional<double>> length(const SvgAttributeLookup& attribute, const char* name) {
     const std::string* text = attribute(name);
     if (!text) return std::optional<double>{};
-    if (const auto v = parseSvgLength(*text)) return std::optional<double>{*v};
+    std::size_t pos = 0;
+    skipSvgSeparators(*text, pos);
+    if (std::string_view(*text).substr(pos).starts_with("auto") &&
+        std::all_of(text->begin() + static_cast<std::ptrdiff_t>(pos + 4), text->end(), isSvgSpace))
+        return std::optional<double>{};
+    const std::string quoted = std::string(name) + "=\"" + quotedForSvgMessage(*text) + "\": ";
+    if (const auto v = parseSvgLength(*text)) {
+        if (!std::isfinite(*v)) return core::makeError(quoted + "too large");
+        return std::optional<double>{*v};
+    }
     const bool percent = text->find('%') != std::string::npos;
-    return core::makeError(std::string(name) + "=\"" + text->substr(0, 40) + "\": not a length" +
-                           (percent ? " (percentages are not supported)" : ""));
+    return core::makeError(quoted + "not a length" + (percent ? " (percentages are not supported)" : ""));
 }
 
-// Each named length, 0 where absent (SVG's initial value for all of them), into out.
+// Each named length (nullopt where absent or auto) into out.
 template <std::size_t N>
 core::Status lengths(const SvgAttributeLookup& attribute, const std::array<const char*, N>& names,
                      std::array<std::optional<double>, N>& out) {
@@ -59,7 +71,7 @@ core::Status lengths(const SvgAttributeLookup& attribute, const std::array<const
 }
 
 std::string ellipsePath(double cx, double cy, double rx, double ry) {
-    if (!(rx > 0.0) || !(ry > 0.0)) return "";
+    if (!(rx > 0.0) || !(ry > 0.0) || !std::isfinite(cx + rx) || !std::isfinite(cy + ry)) return "";
     PathText p;
     p.command('M').pair(cx + rx, cy);
     p.arc(rx, ry, cx, cy + ry).arc(rx, ry, cx - rx, cy).arc(rx, ry, cx, cy - ry).arc(rx, ry, cx + rx, cy);
@@ -67,7 +79,7 @@ std::string ellipsePath(double cx, double cy, double rx, double ry) {
 }
 
 std::string rectPath(double x, double y, double w, double h, std::optional<double> rxIn, std::optional<double> ryIn) {
-    if (!(w > 0.0) || !(h > 0.0)) return "";
+    if (!(w > 0.0) || !(h > 0.0) || !std::isfinite(x + w) || !std::isfinite(y + h)) return "";
     // One radius given stands for both; a negative one counts as absent; each at most half a side.
     const std::optional<double> rxGiven = rxIn && *rxIn >= 0.0 ? rxIn : std::nullopt;
     const std::optional<double> ryGiven = ryIn && *ryIn >= 0.0 ? ryIn : std::nullopt;
@@ -79,10 +91,19 @@ std::string rectPath(double x, double y, double w, double h, std::optional<doubl
         p.command(' ').command('L').pair(x, y + h);
         return p.command(' ').command('Z').d;
     }
-    p.command('M').pair(x + rx, y).command(' ').command('L').pair(x + w - rx, y);
-    p.arc(rx, ry, x + w, y + ry).command('L').pair(x + w, y + h - ry);
-    p.arc(rx, ry, x + w - rx, y + h).command('L').pair(x + rx, y + h);
-    p.arc(rx, ry, x, y + h - ry).command('L').pair(x, y + ry);
+    // A side the corners use up entirely (rx = w / 2) gets no line of no length.
+    const bool across = w > 2.0 * rx, down = h > 2.0 * ry;
+    auto side = [&](bool keep, double sx, double sy) {
+        if (keep) p.command('L').pair(sx, sy).command(' ');
+    };
+    p.command('M').pair(x + rx, y).command(' ');
+    side(across, x + w - rx, y);
+    p.arc(rx, ry, x + w, y + ry);
+    side(down, x + w, y + h - ry);
+    p.arc(rx, ry, x + w - rx, y + h);
+    side(across, x + rx, y + h);
+    p.arc(rx, ry, x, y + h - ry);
+    side(down, x, y + ry);
     p.arc(rx, ry, x + rx, y);
     return p.command('Z').d;
 }
@@ -94,7 +115,7 @@ core::Result<std::string> pointsPath(const SvgAttributeLookup& attribute, bool c
     std::vector<double> v = svgNumberList(*text, pos);
     skipSvgSeparators(*text, pos);
     if (pos != text->size())
-        return core::makeError("points=\"" + text->substr(0, 40) + "\": not a list of numbers at offset " + std::to_string(pos));
+        return core::makeError("points=\"" + quotedForSvgMessage(*text) + "\": not a list of numbers at offset " + std::to_string(pos));
     // An odd count: SVG draws the pairs before the lone number.
     if (v.size() < 4) return std::string();
     PathText p;
@@ -122,9 +143,12 @@ core::Result<std::string> svgBasicShapePathData(std::string_view tag, const SvgA
         return ellipsePath(v[0].value_or(0.0), v[1].value_or(0.0), v[2].value_or(0.0), v[2].value_or(0.0));
     }
     if (tag == "ellipse") {
-        // SVG 2: a radius that is absent ("auto") takes the other's value.
+        // SVG 2: a radius that is absent or auto takes the other's value, and so does a
+        // negative one (an invalid value falls back to auto).
         std::array<std::optional<double>, 4> v;
         if (auto ok = lengths(attribute, std::array{"cx", "cy", "rx", "ry"}, v); !ok) return ok.error();
+        for (std::size_t r : {2u, 3u})
+            if (v[r] && *v[r] < 0.0) v[r].reset();
         const double rx = v[2].value_or(v[3].value_or(0.0)), ry = v[3].value_or(v[2].value_or(0.0));
         return ellipsePath(v[0].value_or(0.0), v[1].value_or(0.0), rx, ry);
     }

@@ -19,9 +19,14 @@ namespace curvedit::ui {
 
 namespace {
 
-// The slider works in float, and its value is shown beside it with three decimals ("w =
-// 2.225"): the document gets that decimal, not the float's tail (2.2250630855560303...).
-double shownDecimal(float value) { return std::round(static_cast<double>(value) * 1000.0) / 1000.0; }
+// The slider works in float, and its value is shown beside it to 4 significant digits ("w =
+// 2.225", "0.7071"): the document gets that decimal, not the float's tail (2.2250630855...).
+constexpr const char* kWeightFormat = "%#.4g";
+double shownDecimal(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, kWeightFormat, static_cast<double>(value));
+    return std::strtod(text, nullptr);
+}
 
 // Past this many functions the panel cannot tell them apart, and each graph is drawn over its
 // support only (core::PlotExtent::Support): a graph is 0 over the rest of the domain, and n
@@ -262,19 +267,28 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
             m_weight = static_cast<float>(m_followed && m_followed->first == i ? m_followed->second : curve.spec().weights.at(i));
         // The value beside the slider, not on it: its grab covered a digit.
         ImGui::AlignTextToFramePadding();
-        ImGui::Text("w = %.3f", m_weight);
+        char shown[32];
+        std::snprintf(shown, sizeof shown, kWeightFormat, static_cast<double>(m_weight));
+        ImGui::Text("w = %s", shown);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-1.0f);
         // The range comes from the stored weight, which stays put while the slider is held.
         const float stored = static_cast<float>(curve.spec().weights.at(i));
         const float lo = std::clamp(stored / kSliderSpan, kMinWeight, kMaxWeight / kSliderSpan);
         const float hi = std::clamp(stored * kSliderSpan, kMinWeight * kSliderSpan, kMaxWeight);
-        ImGui::SliderFloat("##weight", &m_weight, std::min(lo, stored), std::max(hi, stored), "",
-                           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
+        const float low = std::min(lo, stored), high = std::max(hi, stored);
+        ImGui::SliderFloat("##weight", &m_weight, low, high, "", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
         locator.recordLastItem("Basis/weight");
+        // A click on the grab, without a drag, keeps the weight as it is: ImGui would set it to
+        // the value under the mouse, a few percent off (an exact conic's 0.70710678... lost).
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const float track = std::max(1.0f, ImGui::GetItemRectSize().x - 2.0f * style.FramePadding.x - style.GrabMinSize);
+        const double perPixel = std::log(static_cast<double>(high) / low) / track;
+        const bool clickOnGrab = ImGui::GetIO().MouseDragMaxDistanceSqr[0] < 9.0f &&
+                                 std::abs(std::log(static_cast<double>(m_weight) / stored)) <= perPixel * (0.5 * style.GrabMinSize + 1.0);
         if (ImGui::IsItemActive()) m_weightPreview = std::pair<std::size_t, double>{i, shownDecimal(m_weight)};
         if (ImGui::IsItemDeactivated()) {
-            if (m_weightPreview && m_weightPreview->second != curve.spec().weights.at(i)) {
+            if (m_weightPreview && !clickOnGrab && m_weightPreview->second != curve.spec().weights.at(i)) {
                 m_requestedWeight = *m_weightPreview;
                 request = BasisPanelRequest::SetWeight;
             }
@@ -298,10 +312,11 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     const float entryWidth = h + style.ItemSpacing.x + ImGui::CalcTextSize("P00 0.000").x;
     const bool twoColumns = static_cast<float>(count) * line > room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing() &&
                             room.x >= 2.0f * entryWidth + style.ItemSpacing.x;
-    const std::size_t columns = twoColumns ? 2 : 1, rows = (count + columns - 1) / columns;
-    m_legend = {columns, static_cast<float>(rows) * line <= room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing()};
     ImGui::PushStyleVar(ImGuiStyleVar_CellPadding, ImVec2(0.0f, 0.0f));
+    // (A table ImGui does not lay out, in a clipped window, falls back to one column.)
     const bool table = twoColumns && ImGui::BeginTable("##legend", 2, ImGuiTableFlags_SizingStretchSame);
+    const std::size_t columns = table ? 2 : 1, rows = (count + columns - 1) / columns;
+    m_legend = {columns, static_cast<float>(rows) * line <= room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing()};
     for (std::size_t row = 0; row < rows; ++row) {
         for (std::size_t column = 0; column < columns; ++column) {
             const std::size_t i = row + column * rows;
@@ -314,7 +329,7 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
             const std::string name = controlName(curve, i);
             const bool hi = contains(highlighted, i);
             const ImVec4 colour = hi ? ImVec4(0.95f, 0.71f, 0.31f, 1.0f) : style.Colors[ImGuiCol_Text];
-            if (twoColumns) ImGui::TextColored(colour, "%s %.3f", name.c_str(), m_values[i]);
+            if (table) ImGui::TextColored(colour, "%s %.3f", name.c_str(), m_values[i]);
             else ImGui::TextColored(colour, "%s  %.4f%s", name.c_str(), m_values[i], hi ? "  <" : "");
             if (i < n) sum += m_values[i];
         }

@@ -77,8 +77,8 @@ public:
     std::pair<std::size_t, double> requestedWeight() const { return m_requestedWeight; }
     static constexpr float kMinWeight = 0.1f, kMaxWeight = 40.0f;
     /// The slider spans the weight it starts from divided and multiplied by this (within
-    /// [kMinWeight, kMaxWeight]), so that a pixel changes it by a few percent, not by 20: its
-    /// middle is the weight as it is, and each drag can go on from where the last one ended.
+    /// [kMinWeight, kMaxWeight], which may move the weight off its middle), so that a pixel
+    /// changes it by a few percent, not by 20, and each drag goes on from where the last ended.
     static constexpr float kSliderSpan = 4.0f;
     /// How the last frame laid out the list of basis values: in one or two columns, and
     /// whether all of it fitted above the sum line without scrolling.

@@ -206,7 +206,8 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
     // An open Catmull-Rom's end tangents come from phantom points beyond its ends (extrapolated:
     // 2 p0 - p1), drawn faint and hollow so that the end condition can be seen. With zero end
     // tangents they lie on p1 and p[n-2], and are not drawn over them.
-    std::vector<Vertex> phantoms;
+    // Strokes of one style go in one draw, a break vertex after each.
+    std::vector<Vertex> phantoms, phantomStrokes, tangentStrokes;
     const render::Rgba phantomGrey = render::withAlpha(pal.controlPolygon, 0.45f);
     for (std::size_t c = 0; c < m_model.curveCount(); ++c) {
         const core::CurveSpec& spec = m_model.entry(c).spec;
@@ -216,22 +217,21 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
             r.drawLine(polygon, render::LineStyle{pal.controlPolygon, 1.25f, spec.closed});
             const auto phantom = core::catmullRomPhantoms(spec);
             if (phantom && spec.endTangents == core::EndTangents::Extrapolate) {
-                const Vertex start[2] = {vertexOf(phantom->first), polygon.front()};
-                const Vertex end[2] = {polygon.back(), vertexOf(phantom->second)};
-                r.drawLine(start, render::LineStyle{phantomGrey, 1.0f, false});
-                r.drawLine(end, render::LineStyle{phantomGrey, 1.0f, false});
-                phantoms.push_back(start[0]);
-                phantoms.push_back(end[1]);
+                const Vertex start = vertexOf(phantom->first), end = vertexOf(phantom->second);
+                phantoms.insert(phantoms.end(), {start, end});
+                phantomStrokes.insert(phantomStrokes.end(), {start, polygon.front(), render::breakAfter(polygon.front()),
+                                                             polygon.back(), end, render::breakAfter(end)});
             }
         }
         if (spec.type == core::CurveType::Hermite) {
             for (std::size_t i = 0; i < spec.tangents.size() && i < spec.points.size(); ++i) {
-                const Vertex seg[2] = {vertexOf(spec.points[i]),
-                                       vertexOf(spec.points[i] + kTangentHandleScale * spec.tangents[i])};
-                r.drawLine(seg, render::LineStyle{pal.handle, 1.25f, false});
+                const Vertex tip = vertexOf(spec.points[i] + kTangentHandleScale * spec.tangents[i]);
+                tangentStrokes.insert(tangentStrokes.end(), {vertexOf(spec.points[i]), tip, render::breakAfter(tip)});
             }
         }
     }
+    if (!phantomStrokes.empty()) r.drawLine(phantomStrokes, render::LineStyle{phantomGrey, 1.0f, false});
+    if (!tangentStrokes.empty()) r.drawLine(tangentStrokes, render::LineStyle{pal.handle, 1.25f, false});
 
     for (std::size_t c = 0; c < m_curves.size() && c < m_model.curveCount(); ++c) {
         const bool selected = sel.curve == c;
@@ -253,14 +253,7 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
                               (spec.type == core::CurveType::Bezier && !model::isAnchor(spec, h.control.index));
         const bool isHovered = o.hovered && o.hovered->curve == h.curve && o.hovered->control == h.control;
         const bool isSelected = sel.curve == h.curve && sel.contains(h.control);
-        if (isSelected) {
-            const bool weighted = spec.type == core::CurveType::Nurbs && h.control.kind == model::ControlKind::Point &&
-                                  h.control.index < spec.weights.size();
-            const bool previewed = o.weightPreview && o.weightPreview->first == h.control.index;
-            const float ring = !weighted ? kRingDiameter
-                               : weightRingDiameter(previewed ? o.weightPreview->second : spec.weights[h.control.index]);
-            halos.push_back({selectionHaloDiameter(ring), vertexOf(h.world)});
-        }
+        if (isSelected) halos.push_back({selectionHaloDiameter(ringDiameter(spec, h.control, o.weightPreview)), vertexOf(h.world)});
         if (isHovered) hoveredMarks.push_back(vertexOf(h.world));
         else if (isSelected) selectedMarks.push_back(vertexOf(h.world));
         else if (isHandle) handleMarks.push_back(vertexOf(h.world));

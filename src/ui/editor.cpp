@@ -444,6 +444,11 @@ std::string Editor::stopForSignal(const std::string& signalName, int exitCode) {
     m_quitConfirmed = true;
     m_exitCode = exitCode;
     const std::string stopped = "stopped by " + signalName;
+    // A weight being dragged is only a preview until the release (a point's drag is already in
+    // the document): it is kept as if released now.
+    if (const auto curve = m_model.selection().curve)
+        if (const auto weight = m_lecture->weightPreview(m_view.showsBasisPanel()))
+            m_model.setWeight(*curve, weight->first, weight->second);
     if (!m_model.isDirty()) return stopped + "; nothing was unsaved";
     if (!m_recoveryEnabled) return stopped + "; unsaved changes were not kept (recovery is off)";
     if (!m_recoveryPath) m_recoveryPath = m_path ? io::recoveryPathFor(*m_path) : io::untitledRecoveryPath();
@@ -782,8 +787,8 @@ void Editor::layoutAndPanels(float menuHeight) {
     }
     info.zoom = m_camera.zoom;
     if (const LectureOptions& lecture = m_lecture->options(); lecture.tessellation && info.segments > 0) {
-        info.tessellation = StatusInfo::Tessellation{lecture.tolerancePx, m_lecture->adaptiveChords(),
-                                                     m_lecture->uniformChords(), lecture.uniform};
+        info.tessellation = StatusInfo::Tessellation{lecture.tolerancePx, m_lecture->flatteningToleranceUnits(),
+                                                     m_lecture->adaptiveChords(), m_lecture->uniformChords(), lecture.uniform};
     }
     m_messageAge += ImGui::GetIO().DeltaTime;  // the time since the last frame, as the user saw it
     if (messageShown()) {

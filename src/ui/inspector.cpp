@@ -137,8 +137,8 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("The tangent at each end point, where (p[k+1] - p[k-1]) / 2 has no neighbour:\n"
                               "zero tangent, or extrapolate from the phantom point 2 p0 - p1 (end: 2 pn - pn-1),\n"
-                              "which makes the end tangent p1 - p0. The canvas draws the phantom points as\n"
-                              "faint hollow rings beyond the ends.");
+                              "which makes the end tangent p1 - p0. With the control polygon shown, the canvas\n"
+                              "draws the phantom points as faint hollow rings beyond the ends.");
     }
 
     if (spec.type == CurveType::Bezier) {

@@ -777,9 +777,11 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         }
     }
     m_adaptiveChords = m_uniformChords = 0;
+    m_flatteningTolerance = 0.0;
     if (m_options.tessellation) {
         // Both methods at the same tolerance, for the counts; the chosen one drawn.
         const double tol = std::max(0.01f, m_options.tolerancePx) / (camera.zoom * r.view().pixelScale);
+        m_flatteningTolerance = tol;
         auto adaptive = core::flatten(*curve, tol);
         auto uniform = core::sampleCurve(*curve, uniformSteps(*curve, tol));
         if (adaptive) m_adaptiveChords = adaptive->points.size() - 1;
@@ -854,9 +856,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         if (!basisPanel && !weighted && unitWeight) continue;
         core::Vec2 at = curve->spec().points[ref.index];
         if (ref.kind == model::ControlKind::Tangent) at += kTangentHandleScale * curve->spec().tangents[ref.index];
-        float diameter = kRingDiameter;
-        if (nurbs && ref.index < curve->spec().weights.size())
-            diameter = weightRingDiameter(weighted ? weightPreview->second : curve->spec().weights[ref.index]);
+        const float diameter = ringDiameter(curve->spec(), ref, weightPreview);
         rings.push_back(render::vertexAbout(at, o));
         colours.push_back(render::toRgba8(basisPanel || weighted ? basisColour(i, n) : render::withAlpha(pal.controlPolygon, 1.0f)));
         diameters.push_back(diameter);

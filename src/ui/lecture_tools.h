@@ -47,8 +47,8 @@ public:
     static constexpr int kCombSamplesPerSegment = 24;
     /// The overshoot out of the hull of the points (0xRRGGBB): a red no control point uses.
     static constexpr std::uint32_t kHullExitColour = 0xff4040;
-    /// The curvature comb's light grey: no hue, so that it is not taken for the hull's mint, a
-    /// badge's colour or a point's ring.
+    /// The curvature comb's light grey (barely blue), so that it is not taken for the hull's
+    /// mint, a badge's colour or a point's ring.
     static constexpr std::uint32_t kCombColour = 0xc8cdd8;
     /// The t marker on the canvas: a diamond this wide, corner to corner (logical pixels), and
     /// its handle at most this far from it either way (less where a control point is near).
@@ -92,6 +92,9 @@ public:
     /// Chords of the tessellation view's two methods at its tolerance (last paint; 0 when off).
     std::size_t adaptiveChords() const { return m_adaptiveChords; }
     std::size_t uniformChords() const { return m_uniformChords; }
+    /// The flattening view's tolerance in document units at the last paint (its pixels over the
+    /// zoom and the device pixel scale; 0 when off).
+    double flatteningToleranceUnits() const { return m_flatteningTolerance; }
     /// Uniform steps per segment that keep every chord within `tolerance` of a polynomial
     /// segment: a chord over h of u is off by at most h^2/8 max|p''|, and |p''| <= d(d-1)
     /// max|second difference of the controls| (rational segments: of their projected controls,
@@ -192,6 +195,7 @@ private:
     };
     std::optional<PerspectiveGhost> m_ghost;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
+    mutable double m_flatteningTolerance = 0.0;
     // The rings round the controls, uploaded once a frame and drawn a run of equal sizes a call
     // (a curve of thousands of points made as many draws). Made at the first paint, when a GL
     // context is current.

@@ -31,7 +31,7 @@ struct CurveField {
             const StatusInfo::Tessellation& t = *info.tessellation;
             // In units too, as the canvas's own tolerance beside it is: 0.25 px is not 0.25 units.
             std::snprintf(head, sizeof head, "%s, %s; at %.2f px (%.3g units):", info.curveType.c_str(),
-                          segments.c_str(), t.tolerancePx, info.zoom > 0.0 ? t.tolerancePx / info.zoom : 0.0);
+                          segments.c_str(), t.tolerancePx, t.toleranceUnits);
             std::snprintf(adaptive, sizeof adaptive, "adaptive %zu,", t.adaptive);
             std::snprintf(uniform, sizeof uniform, "uniform %zu", t.uniform);
         } else if (!info.curveType.empty()) {

@@ -27,6 +27,7 @@ struct StatusInfo {
     /// The Lecture tessellation view (when on): its tolerance and the chords of each method.
     struct Tessellation {
         float tolerancePx = 0.0f;
+        double toleranceUnits = 0.0;  ///< the same tolerance in document units
         std::size_t adaptive = 0, uniform = 0;
         bool uniformShown = false;
     };

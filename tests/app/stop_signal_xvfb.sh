@@ -79,5 +79,6 @@ cmp -s "$RECOVERY" "$OUT/recovery_copy.json" || { echo "FAIL: the recovery file 
 # 3. Nothing edited: SIGHUP leaves no recovery file.
 start app3.log "$CLEAN"
 stop_with HUP 129 app3.log
+grep -q "stopped by SIGHUP; nothing was unsaved" "$OUT/app3.log" || { echo "FAIL: SIGHUP was not handled:"; cat "$OUT/app3.log"; exit 1; }
 [ ! -e "$OUT/.clean.json.recovery" ] || { echo "FAIL: a recovery file for a document with no changes"; exit 1; }
 exit 0

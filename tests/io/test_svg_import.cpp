@@ -213,11 +213,54 @@ TEST(SvgImport, BasicShapesAreTheirEquivalentPaths) {
     EXPECT_EQ(d.curves[6].spec.points.front(), Vec2(100, 700));
 }
 
+// SVG 2's rules at the edges: auto and negative radii, corners that use a whole side, elliptical
+// corners, an odd count of polyline numbers.
+TEST(SvgImport, BasicShapesFollowSvgsRulesAtTheEdges) {
+    const auto d = imported(svgWith(R"~(
+        <ellipse cx="100" cy="100" rx="auto" ry="30"/>
+        <ellipse cx="100" cy="100" rx="-5" ry="30"/>
+        <rect x="0" y="0" width="20" height="20" rx="10"/>
+        <rect x="0" y="0" width="100" height="40" rx="auto" ry="10"/>
+        <rect x="0" y="0" width="100" height="40" rx="30" ry="10"/>
+        <rect x="0" y="0" width="100" height="40" rx="-3"/>
+        <polyline points="0 0 10 0 10 10 7"/>
+        <rect width="auto" height="10"/>)~"));
+    ASSERT_EQ(d.curves.size(), 7u) << "width=auto is 0 for a rect: nothing drawn";
+    auto curve = [&](std::size_t i) { return core::makeCurve(d.curves[i].spec).value(); };
+    auto radiusError = [&](std::size_t i, Vec2 centre, double r) { return worstRadiusError(curve(i), centre, r); };
+    EXPECT_LE(radiusError(0, {100, 600}, 30), 1e-10) << "rx=auto: a circle of ry";
+    EXPECT_LE(radiusError(1, {100, 600}, 30), 1e-10) << "a negative rx falls back to auto";
+    EXPECT_LE(radiusError(2, {10, 690}, 10), 1e-10) << "rx = w/2 on a square: a circle, no sides";
+    // No two consecutive equal control points anywhere: no side of no length.
+    for (std::size_t i = 0; i + 1 < d.curves[2].spec.points.size(); ++i)
+        EXPECT_GT(glm::length(d.curves[2].spec.points[i + 1] - d.curves[2].spec.points[i]), 1e-9) << i;
+    // Elliptical corners: the top-left corner's arc from (0, 30) to (30, 40) in SVG terms
+    // lies on the ellipse ((x - 30)/30)^2 + ((y - 10)/10)^2 = 1 (here y flipped about 350).
+    for (std::size_t k : {3u, 4u}) {
+        const double rx = k == 3 ? 10.0 : 30.0;
+        const core::Curve r = curve(k);
+        int onCorner = 0;
+        for (int i = 0; i <= 4000; ++i) {
+            const Vec2 p = r.point(r.domain().t0 + r.domain().length() * i / 4000.0);
+            const double sx = p.x, sy = 700 - p.y;
+            if (sx < rx && sy < 10) {
+                ++onCorner;
+                EXPECT_NEAR(std::pow((sx - rx) / rx, 2) + std::pow((sy - 10) / 10, 2), 1.0, 1e-9) << k << " at " << sx << ", " << sy;
+            }
+        }
+        EXPECT_GT(onCorner, 10) << k;
+    }
+    EXPECT_EQ(d.curves[5].spec.type, CurveType::Polyline) << "a negative rx counts as absent: square corners";
+    EXPECT_EQ(d.curves[6].spec.points, (std::vector<Vec2>{{0, 700}, {10, 700}, {10, 690}})) << "the lone 7 is dropped";
+}
+
 TEST(SvgImport, ABasicShapeWithABadLengthNamesItsAttribute) {
     EXPECT_CONTAINS(errorOf(svgWith("<rect\n width=\"50%\" height=\"10\"/>")),
                     "in.svg:4: rect 'rect 1': width=\"50%\": not a length (percentages are not supported)");
     EXPECT_CONTAINS(errorOf(svgWith("<circle id=\"dot\" r=\"big\"/>")), "circle 'dot': r=\"big\": not a length");
     EXPECT_CONTAINS(errorOf(svgWith("<polygon points=\"0 0 1 x\"/>")), "polygon 'polygon 1': points=\"0 0 1 x\": not a list of numbers");
+    EXPECT_CONTAINS(errorOf(svgWith("<rect width=\"1e308in\" height=\"1\"/>")), "rect 'rect 1': width=\"1e308in\": too large");
+    EXPECT_CONTAINS(errorOf(svgWith("<circle r=\"\x01" "big\"/>")), "r=\"\\x01big\": not a length") << "control characters quoted";
 }
 
 TEST(SvgImport, Errors) {

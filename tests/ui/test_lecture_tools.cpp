@@ -1059,8 +1059,8 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     const double w = d.model().entry(0).spec.weights[2];
     EXPECT_GT(w, 1.8) << lecture().message();
     EXPECT_LT(w, 2.5) << lecture().message();
-    // The document gets the three decimals the slider shows, not the float's long tail.
-    EXPECT_EQ(w, std::round(w * 1000.0) / 1000.0);
+    // The document gets the 4 significant digits the slider shows, not the float's long tail.
+    EXPECT_EQ(w, std::round(w * 1000.0) / 1000.0) << "4 digits, 3 of them decimals, for w in [1, 10)";
     char said[48];
     std::snprintf(said, sizeof said, "weight of P2: %.3f", w);
     EXPECT_EQ(d.editor().statusMessage(), said);
@@ -1072,6 +1072,34 @@ TEST_F(LectureTest, TheWeightSliderPullsTheNurbsTowardsItsPointAndTheRingGrows) 
     EXPECT_TRUE(matchesGolden("lecture", "nurbs_weight", shot));
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
+}
+
+// A click on the slider's grab that does not drag keeps the weight as it is: an exact conic's
+// 1/sqrt(2) must not become the 0.7071 the slider shows.
+TEST_F(LectureTest, AClickOnTheWeightSlidersGrabKeepsAnExactWeight) {
+    ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));
+    const double exact = 1.0 / std::sqrt(2.0);
+    ASSERT_TRUE(d.model().setWeight(0, 2, exact).ok());
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.frames(2);
+    const std::size_t steps = d.model().history().undoCount();
+    for (float at : {0.5f, 0.47f, 0.53f}) {  // the grab's middle and a few pixels either side
+        ASSERT_TRUE(d.clickItemAt("Basis/weight", at));
+        d.moveTo(kAway);
+        d.frames(2);
+        EXPECT_EQ(d.model().entry(0).spec.weights[2], exact) << "a click at " << at << " of the slider";
+    }
+    EXPECT_EQ(d.model().history().undoCount(), steps) << "no edit";
+    // A click away from the grab sets the value there, to the digits shown.
+    ASSERT_TRUE(d.clickItemAt("Basis/weight", 0.9f));
+    d.moveTo(kAway);
+    d.frames(2);
+    const double w = d.model().entry(0).spec.weights[2];
+    EXPECT_GT(w, 1.5 * exact);
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%#.4g", w);
+    EXPECT_EQ(w, std::strtod(shown, nullptr)) << "4 significant digits";
+    EXPECT_EQ(d.model().history().undoCount(), steps + 1);
 }
 
 // With the basis panel put away its colour key goes, but a NURBS weight still shows: the points

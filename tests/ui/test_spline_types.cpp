@@ -54,8 +54,12 @@ TEST_P(SplineTypes, ExampleWithPolygonHullAndBasisPanel) {
     // has 18 points), one where one fits.
     const ui::BasisPanel::LegendLayout legend = d.editor().lecture().basisPanel().legendLayout();
     EXPECT_TRUE(legend.fits) << name << ": " << legend.columns << " columns";
-    if (name == "glyph") EXPECT_EQ(legend.columns, 2u) << "18 values";
-    if (name == "bspline") EXPECT_EQ(legend.columns, 1u) << "7 values, in one column while they fit";
+    if (name == "glyph") {
+        EXPECT_EQ(legend.columns, 2u) << "18 values";
+    }
+    if (name == "bspline") {
+        EXPECT_EQ(legend.columns, 1u) << "7 values, in one column while they fit";
+    }
 }
 
 // How far the pixels on a small circle about p stray from the canvas colour, at most.
