@@ -179,13 +179,19 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             edit->integer = kind;
         }
         locator.recordLastItem("Inspector/Knots");
-        if (ImGui::TreeNode("Knot values")) {
+        const bool knotsOpen = ImGui::TreeNode("Knot values");
+        locator.recordLastItem("Inspector/Knot values");
+        if (knotsOpen) {
             // Editing any knot makes the vector explicit; the model refuses invalid vectors
             // (decreasing, multiplicity above the order) with a message.
             std::vector<double> knots = curve->knots();
+            // In the label column of the rows above, not indented: "knots[10]" fills it.
+            const float indent = ImGui::GetStyle().IndentSpacing;
+            ImGui::Unindent(indent);
             for (std::size_t i = 0; i < knots.size(); ++i) {
+                // Named as the file and the model's messages name them ("knots[5] = 0.5 < ...").
                 char label[32];
-                std::snprintf(label, sizeof label, "u%zu", i);
+                std::snprintf(label, sizeof label, "knots[%zu]", i);
                 labelColumn(label);
                 char id[32];
                 std::snprintf(id, sizeof id, "##knot%zu", i);
@@ -196,6 +202,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                     edit->values = knots;
                 }
             }
+            ImGui::Indent(indent);
             ImGui::TreePop();
         }
     }

@@ -353,6 +353,35 @@ TEST(Editing, TypingACoordinateInTheInspectorMovesThePoint) {
 namespace curvedit::testing {
 namespace {
 
+// Knot values typed in the inspector: a valid one makes the vector explicit (one undo step); an
+// invalid one is refused with the model's message, which names the knot as the field's label
+// does ("knots[4]").
+TEST(Editing, TypingAKnotValueInTheInspectorMakesTheKnotsExplicitOrSaysWhyNot) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.model().selectCurve(0);
+    d.frames(2);
+    ASSERT_EQ(d.model().curve(0).knots(), (std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2, 2}));
+    ASSERT_TRUE(d.clickItem("Inspector/Knot values"));
+    d.frames(2);
+    auto typeKnot = [&](const char* text) {
+        EXPECT_TRUE(d.clickItem("Inspector/##knot4"));
+        d.tap(ui::key::A, true);
+        typeText(d, text);
+        d.tap(ui::key::Enter);
+        d.frames(2);
+    };
+    typeKnot("1.5");
+    EXPECT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Explicit) << d.editor().statusMessage();
+    EXPECT_EQ(d.model().curve(0).knots(), (std::vector<double>{0, 0, 0, 0, 1.5, 2, 2, 2, 2}));
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+    typeKnot("3");
+    EXPECT_EQ(d.model().curve(0).knots()[4], 1.5) << "refused";
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+    EXPECT_NE(d.editor().statusMessage().find("knots[4] = 3"), std::string::npos) << d.editor().statusMessage();
+}
+
 TEST(Editing, CtrlClicksOnAnEmptyDocumentDrawANewCurve) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();
