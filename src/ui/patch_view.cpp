@@ -430,6 +430,9 @@ void PatchView::drawControls() {
 
 void PatchView::drawSelectedControl(const core::PatchGrid& before) {
     if (m_selected < 0 || m_selected >= m_grid.rows() * m_grid.cols()) {
+        // As tall as the fields that replace it, so that selecting a control leaves the view's
+        // size, and everything on it, where it was.
+        ImGui::AlignTextToFramePadding();
         ImGui::TextDisabled("%d x %d patches, %zu triangles. Drag a control point to move it.",
                             m_grid.patchesU(), m_grid.patchesV(), m_scene.mesh.indices.size() / 3);
         return;

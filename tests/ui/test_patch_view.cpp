@@ -271,6 +271,39 @@ TEST(PatchViewWindow, DragsAControlThroughImGuiAndShowsIt) {
     EXPECT_EQ(h.view().grid().controls(), controls);
 }
 
+// The row under the toolbar shows a hint, or the selected control's fields: both take one frame
+// height, so selecting a control (or losing the selection) leaves the view's size, and with it
+// every other control's place on screen, where it was.
+TEST(PatchViewWindow, SelectingAControlDoesNotMoveTheView) {
+    ImGuiPatchHarness h;
+    ASSERT_TRUE(h.ok()) << h.error();
+    for (int i = 0; i < 3; ++i) h.frame();
+    const glm::dvec2 viewport = h.view().camera().viewportSize, origin = h.view().viewOrigin();
+    const int other = 4 * 6 + 1;
+    const glm::dvec2 otherAt = h.view().viewOrigin() + screenOf(h.view(), other);
+    const int index = 2 * 6 + 3;
+    const glm::dvec2 at = glm::round(h.view().viewOrigin() + screenOf(h.view(), index));
+    h.moveTo(at);
+    h.button(true);
+    h.button(false);
+    for (int i = 0; i < 2; ++i) h.frame();
+    ASSERT_EQ(h.view().selected(), index);
+    EXPECT_EQ(h.view().camera().viewportSize, viewport);
+    EXPECT_EQ(h.view().viewOrigin(), origin);
+    const glm::dvec2 otherNow = h.view().viewOrigin() + screenOf(h.view(), other);
+    EXPECT_NEAR(otherNow.x, otherAt.x, 1e-9);
+    EXPECT_NEAR(otherNow.y, otherAt.y, 1e-9);
+
+    // A click on empty space clears the selection: the hint comes back in the same room.
+    const glm::dvec2 corner = h.view().viewOrigin() + glm::dvec2(12.0, 12.0);
+    h.moveTo(corner);
+    h.button(true);
+    h.button(false);
+    for (int i = 0; i < 2; ++i) h.frame();
+    ASSERT_EQ(h.view().selected(), -1);
+    EXPECT_EQ(h.view().camera().viewportSize, viewport);
+}
+
 TEST(PatchViewWindow, TheTypeComboAndTheSizeSliderWorkThroughImGui) {
     ImGuiPatchHarness h;
     ASSERT_TRUE(h.ok()) << h.error();
