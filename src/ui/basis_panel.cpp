@@ -155,6 +155,8 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     }
     const core::Interval dom = curve->domain();
     m_t = std::clamp(m_t, dom.t0, dom.t1);
+    m_marginRight = marginRight(*curve);
+    const float marginRight = m_marginRight;
 
     ImGui::Text("t = %.4f", m_t);
     ImGui::SameLine();
@@ -178,7 +180,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     m_plotRect = {pmin, ImGui::GetItemRectMax()};
     // Drag (or click) the marker: x maps linearly onto the domain between the margins.
     if (ImGui::IsItemActive()) {
-        const double inner = std::max(1.0f, size.x - kMarginLeft - kMarginRight);
+        const double inner = std::max(1.0f, size.x - kMarginLeft - marginRight);
         const double u = (ImGui::GetIO().MousePos.x - pmin.x - kMarginLeft) / inner;
         m_t = dom.t0 + std::clamp(u, 0.0, 1.0) * (dom.t1 - dom.t0);
     }
@@ -199,7 +201,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         const ImU32 grey = IM_COL32(141, 150, 168, 255);
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
-        const double inner = size.x - kMarginLeft - kMarginRight;
+        const double inner = size.x - kMarginLeft - marginRight;
         for (const auto& [k, mult] : knotMarks(*curve)) {
             if (mult < 2) continue;
             char buf[16];
@@ -218,7 +220,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     }
 
     // The ruler shares the plot's x axis: its domain spans the plot's, between the margins.
-    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, pmin.x + kMarginLeft, pmin.x + size.x - kMarginRight, locator);
+    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, pmin.x + kMarginLeft, pmin.x + size.x - marginRight, locator);
         asked.knots) {
         m_requestedKnots = std::move(*asked.knots);
         request = BasisPanelRequest::MoveKnots;
@@ -241,6 +243,11 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::End();
     ImGui::PopStyleVar();
     return request;
+}
+
+float BasisPanel::marginRight(const core::Curve& curve) {
+    if (!KnotRuler::appliesTo(curve) || curve.knots().empty()) return kMarginRight;
+    return curve.knots().back() > curve.domain().t1 ? kMarginLeft : kMarginRight;
 }
 
 std::string BasisPanel::pointText(const core::Curve& curve, double t) {
@@ -382,7 +389,7 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
 
     // Plot units = logical pixels of the image, y up, origin at its bottom-left corner.
     const double W = size.x, H = size.y;
-    const double sx = (W - kMarginLeft - kMarginRight) / (dom.t1 - dom.t0);
+    const double sx = (W - kMarginLeft - m_marginRight) / (dom.t1 - dom.t0);
     const double sy = (H - kMarginTop - kMarginBottom) / (m_yMax - m_yMin);
     core::PlotFrame frame;
     frame.origin = {kMarginLeft - dom.t0 * sx, kMarginBottom - m_yMin * sy};

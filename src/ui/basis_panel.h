@@ -31,12 +31,15 @@ public:
     static constexpr float kListWidth = 190.0f;
     /// Inside the plot image: room for the axis labels and the knot marks.
     static constexpr float kMarginLeft = 30.0f;
+    /// The right margin, widened to the left one's width where knots reach past the domain's
+    /// end (periodic and uniform vectors): the ruler below shares the plot's x axis and puts
+    /// those knots in the margin, and they need the room the ones on the left have.
     static constexpr float kMarginRight = 12.0f;
     static constexpr float kMarginTop = 10.0f;
     static constexpr float kMarginBottom = 20.0f;
     /// The smallest plot image: its margins and 24 units of curves (a smaller window clips the
     /// panel rather than squeezing the plot to nothing).
-    static constexpr float kMinPlotWidth = kMarginLeft + kMarginRight + 24.0f;
+    static constexpr float kMinPlotWidth = kMarginLeft + kMarginLeft + 24.0f;
     static constexpr float kMinPlotHeight = kMarginTop + kMarginBottom + 24.0f;
     /// The panel's height that still holds the smallest plot with the line above it and the
     /// knot ruler below.
@@ -61,6 +64,12 @@ public:
     const std::vector<double>& values() const { return m_values; }
     /// The plot image of the last draw, ImGui units (also recorded as "Basis/plot").
     ItemRect plotRect() const { return m_plotRect; }
+    /// The right margin inside the plot for this curve: kMarginRight, or kMarginLeft where its
+    /// knots reach past the domain's end.
+    static float marginRight(const core::Curve& curve);
+    /// The plot's margins of the last draw: the domain runs from plotRect().min.x + kMarginLeft
+    /// to plotRect().max.x - plotMarginRight().
+    float plotMarginRight() const { return m_marginRight; }
     /// The knots a finished ruler drag asks for (with BasisPanelRequest::MoveKnots).
     const std::vector<double>& requestedKnots() const { return m_requestedKnots; }
     /// The preset a ruler button asks for (with BasisPanelRequest::SetKnotKind).
@@ -103,6 +112,7 @@ private:
     double m_t = 0.0;
     std::vector<double> m_values;
     ItemRect m_plotRect{};
+    float m_marginRight = kMarginRight;  // of the last draw (marginRight)
     double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
     KnotRuler m_ruler;
     std::vector<double> m_requestedKnots;

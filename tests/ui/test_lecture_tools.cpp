@@ -70,7 +70,7 @@ protected:
     /// Screen x in the plot image for parameter t of a curve with the given domain.
     float plotX(double t, core::Interval dom) {
         const ui::ItemRect r = lecture().basisPanel().plotRect();
-        const double inner = (r.max.x - r.min.x) - ui::BasisPanel::kMarginLeft - ui::BasisPanel::kMarginRight;
+        const double inner = (r.max.x - r.min.x) - ui::BasisPanel::kMarginLeft - lecture().basisPanel().plotMarginRight();
         return static_cast<float>(r.min.x + ui::BasisPanel::kMarginLeft + (t - dom.t0) / dom.length() * inner);
     }
     Vec2 plotPoint(double t, core::Interval dom) {
@@ -92,7 +92,7 @@ TEST_F(LectureTest, DraggingInTheBasisPanelMovesTheMarkerAndListsEveryBasisValue
     d.drag(plotPoint(0.25, dom), plotPoint(1.5, dom));
     const double t = lecture().parameter();
     const ui::ItemRect r = lecture().basisPanel().plotRect();
-    const double pixelInT = dom.length() / (r.max.x - r.min.x - ui::BasisPanel::kMarginLeft - ui::BasisPanel::kMarginRight);
+    const double pixelInT = dom.length() / (r.max.x - r.min.x - ui::BasisPanel::kMarginLeft - lecture().basisPanel().plotMarginRight());
     EXPECT_NEAR(t, 1.5, pixelInT) << "the marker follows the mouse to a pixel";
     EXPECT_EQ(d.model().selection().controls.size(), 1u) << "a drag in the panel leaves the canvas selection";
 
@@ -738,6 +738,17 @@ TEST_F(LectureTest, TheRulersTicksAreUnderThePlotsKnotLines) {
     ASSERT_EQ(d.model().curve(0).knots().front(), 0.0);
     ASSERT_GT(d.model().curve(0).domain().t0, 0.0) << "knots outside the domain";
     expectAligned();
+    // Those beyond the domain's end have the room those before its start have: equal steps on
+    // both sides, wide enough to tell the dots apart (they were 2.7 px on the right, 8.7 on the left).
+    const std::vector<double>& k = d.model().curve(0).knots();
+    ASSERT_EQ(k, (std::vector<double>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+    for (int i = 0; i < 3; ++i) {
+        const float before = ruler.xOf(k[i + 1]) - ruler.xOf(k[i]);
+        const float beyond = ruler.xOf(k[8 - i]) - ruler.xOf(k[7 - i]);
+        EXPECT_NEAR(beyond, before, 0.01f) << "step " << i;
+        EXPECT_GE(beyond, 6.0f) << "step " << i;
+    }
+    EXPECT_EQ(lecture().basisPanel().plotMarginRight(), ui::BasisPanel::kMarginLeft);
 }
 
 TEST_F(LectureTest, TheRulersPresetsSetUniformAndClampedKnotsAsOneUndoStepEach) {
