@@ -24,7 +24,10 @@ namespace curvedit::core {
 /// The same curve, in its own family, with a joint at t (curve parameter, within domain()).
 ///  - Bezier (single or composite, open or closed): the segment containing t is split by de
 ///    Casteljau; the new anchor gets the mode its handles have (Mirrored only where they are
-///    equal, i.e. the split is at u = 1/2 or p'(t) = 0; Aligned otherwise; existing modes kept).
+///    equal, i.e. the split is at u = 1/2 or p'(t) = 0; Aligned otherwise). Existing modes are
+///    kept, except that a Mirrored joint at either end of the split segment becomes Aligned:
+///    the split shortens its handle on that side (by u, or 1 - u), so it is G1 and no longer
+///    mirrored.
 ///  - BSpline / NURBS: t inserted until its multiplicity is the degree p (a C0 joint with a
 ///    Bézier-like anchor on the curve), domain ends included. The result is always the
 ///    explicit-knot open form, even if nothing needed inserting, so a closed curve always comes
@@ -46,7 +49,8 @@ Result<CurveSpec> splitCurveAsBezier(const Curve& curve, double t);
 ///  - BSpline / NURBS: t inserted to multiplicity p, then each side gets p+1 copies of t
 ///    (explicit knots); both keep the original parameter: domains [t0, t] and [t, t1].
 ///  - Bezier: the segment holding t is split (de Casteljau); the joint modes are shared out
-///    (the joint at t, if t was one, becomes an end and its mode is dropped).
+///    (the joint at t, if t was one, becomes an end and its mode is dropped; a Mirrored joint
+///    next to the cut becomes Aligned, as for splitCurve).
 ///  - Polyline: both parts get the vertex p(t).
 ///  - Hermite and Catmull-Rom: converted to a composite cubic Bézier first (they have no exact
 ///    split of their own, see above), so both parts are Bézier specs.

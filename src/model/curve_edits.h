@@ -25,7 +25,8 @@ struct InsertedPoint {
 /// Inserts a control at curve parameter t, strictly inside the domain:
 ///  - Polyline: the point p(t) between its neighbours (core::splitCurve). Exact.
 ///  - Bézier: de Casteljau split of the segment at t (core::splitCurve): a new anchor at p(t),
-///    its joint aligned (mirrored at u = 1/2, where the handles come out equal). Exact.
+///    its joint aligned (mirrored at u = 1/2, where the handles come out equal); a mirrored
+///    joint at either end of the segment becomes aligned (its handle there is shortened). Exact.
 ///  - Open B-spline/NURBS: Boehm knot insertion at t (core::insertKnot); the knots become
 ///    explicit. Exact. Error when t already has multiplicity p.
 ///  - Hermite: the point p(t) with tangent p'(t)/2 (the two halves of the segment each span

@@ -62,6 +62,71 @@ TEST(SplitCurve, NewJointModeAndExistingModesKept) {
     EXPECT_EQ(third->joints, (std::vector<JointMode>{JointMode::Aligned, JointMode::Free}));
 }
 
+// A mirrored joint at an end of the split segment loses part of a handle on that side: it is
+// G1 now, and its mode says Aligned, which holds (a drag would otherwise throw the other handle
+// to mirror the short one). Every mode holds after the split; joints further away keep theirs.
+TEST(SplitCurve, AMirroredJointNextToTheSplitBecomesAlignedAndHolds) {
+    std::mt19937 rng(206);
+    // Joint j's handles (anchor minus the point before it, the point after it minus the anchor).
+    const auto handles = [](const CurveSpec& s, std::size_t j) {
+        const std::size_t d = static_cast<std::size_t>(s.degree), n = s.points.size();
+        const std::size_t a = s.closed && j + 1 == s.joints.size() ? 0 : (j + 1) * d;
+        return std::pair{s.points[a] - s.points[(a + n - 1) % n], s.points[(a + 1) % n] - s.points[a]};
+    };
+    for (bool closed : {false, true}) {
+        for (int d : {2, 3, 4}) {
+            // A closed quadratic's handles are shared all round: mirroring each joint in turn
+            // undoes the first one, so it cannot start with every joint mirrored.
+            if (closed && d == 2) continue;
+            CurveSpec s = randomSpec(rng, CurveType::Bezier, 4 * d + 1, d, closed);  // 4 segments
+            const std::size_t joints = closed ? 4 : 3;
+            s.joints.assign(joints, JointMode::Mirrored);
+            for (std::size_t j = 0; j < joints; ++j) {
+                const std::size_t a = closed && j + 1 == joints ? 0 : (j + 1) * static_cast<std::size_t>(d);
+                s.points[(a + 1) % s.points.size()] = s.points[a] + handles(s, j).first;
+            }
+            const Curve c = mustMake(s);
+            const double scale = scaleOf(s.points);
+            for (double t : {0.4, 1.3, 3.7}) {
+                SCOPED_TRACE(::testing::Message() << "degree " << d << (closed ? " closed" : " open") << " t " << t);
+                const std::size_t k = static_cast<std::size_t>(t);
+                Result<CurveSpec> r = splitCurve(c, t);
+                ASSERT_TRUE(r.ok()) << r.error().message;
+                ASSERT_EQ(r->joints.size(), joints + 1);
+                EXPECT_LT(maxRelativeDeviation(c, mustMake(*r), splitMap(double(k), t - double(k))), 1e-12);
+                // Neighbours of segment k: the joint before it (the seam of a closed curve at
+                // k = 0) and the one after it (none after an open curve's last segment).
+                std::size_t aligned = 0;
+                for (std::size_t j = 0; j < r->joints.size(); ++j) {
+                    const auto [in, out] = handles(*r, j);
+                    if (r->joints[j] == JointMode::Mirrored) {
+                        EXPECT_LT(glm::length(in - out) / scale, 1e-12) << "joint " << j << " mirrored";
+                    } else {
+                        ASSERT_EQ(r->joints[j], JointMode::Aligned) << "joint " << j;
+                        EXPECT_LT(std::abs(cross(in, out)) / (glm::length(in) * glm::length(out)), 1e-12) << "joint " << j;
+                        EXPECT_GT(glm::dot(in, out), 0.0) << "joint " << j;
+                        if (j != k) ++aligned;
+                    }
+                }
+                const bool hasBefore = k > 0 || closed, hasAfter = closed || k + 1 < 4;
+                EXPECT_EQ(aligned, std::size_t(hasBefore) + std::size_t(hasAfter));
+                if (closed) continue;
+                // Cut in two (Split at t), the joints beside the cut hold in both parts too.
+                auto parts = cutCurve(c, t);
+                ASSERT_TRUE(parts.ok()) << parts.error().message;
+                for (const CurveSpec* part : {&parts->first, &parts->second})
+                    for (std::size_t j = 0; j < part->joints.size(); ++j) {
+                        const auto [in, out] = handles(*part, j);
+                        if (part->joints[j] == JointMode::Mirrored)
+                            EXPECT_LT(glm::length(in - out) / scale, 1e-12) << "cut: joint " << j << " mirrored";
+                        else
+                            EXPECT_EQ(part->joints[j], JointMode::Aligned) << "cut: joint " << j;
+                    }
+            }
+        }
+    }
+}
+
 TEST(SplitCurve, BSplineSplitKeepsCurveAndParameter) {
     std::mt19937 rng(203);
     for (CurveType type : {CurveType::BSpline, CurveType::Nurbs})

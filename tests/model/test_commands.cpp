@@ -29,8 +29,11 @@ TEST(InsertPoint, PolylineAndBezierAreExactSplits) {
         const std::size_t point = ed.selection().controls.at(0).index;
         EXPECT_NEAR(glm::length(ed.entry(c).spec.points[point] - before.point(t)), 0.0, 1e-12);
     }
-    // The Bézier's new joint is aligned (G1: the halves run at different speeds).
-    EXPECT_EQ(ed.entry(kBez).spec.joints, (std::vector<JointMode>{JointMode::Mirrored, JointMode::Aligned}));
+    // The Bézier's new joint is aligned (G1: the halves run at different speeds), and so is the
+    // mirrored joint before the split segment, whose handle on that side is now 0.3 as long:
+    // both modes hold, so the next drag moves nothing it should not.
+    EXPECT_EQ(ed.entry(kBez).spec.joints, (std::vector<JointMode>{JointMode::Aligned, JointMode::Aligned}));
+    for (std::size_t j = 0; j < 2; ++j) EXPECT_TRUE(jointModeHolds(ed.entry(kBez).spec, j)) << "joint " << j;
 }
 
 TEST(InsertPoint, BSplinesKeepShapeAndParameter) {
