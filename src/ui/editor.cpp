@@ -251,14 +251,11 @@ core::Status Editor::setDegree(std::size_t curve, int degree) {
     // A Bézier's degree fixes its point count (d m + 1, or d m closed): a step up that the
     // points do not fit is refused, and the refusal names the lecture's way up.
     const core::CurveSpec& spec = m_model.entry(curve).spec;
-    const bool raisingBezier = spec.type == core::CurveType::Bezier && degree > spec.degree && [&] {
-        core::CurveSpec asked = spec;
-        asked.degree = degree;
-        return model::bezierSegmentCount(asked) == 0;  // the points do not fit that degree
-    }();
+    const bool raisingBezier = spec.type == core::CurveType::Bezier && degree > spec.degree &&
+                               !model::degreeFits(spec, degree);
     core::Status status = m_model.setDegree(curve, degree);
     if (!status && raisingBezier)
-        return core::makeError(status.error().message + "; Lecture > Elevate degree raises it and keeps the shape");
+        return core::makeError(status.error().message + "; " + kElevateDegreeHint);
     return status;
 }
 

@@ -3,6 +3,7 @@
 #include "ui/inspector.h"
 
 #include "core/number_format.h"
+#include "model/curve_edits.h"
 #include "model/joints.h"
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
@@ -59,6 +60,22 @@ bool vec2Field(const char* label, core::Vec2& value, ItemLocator& locator) {
     return changed;
 }
 
+// "0 to 6", "1, 2, 3 or 6": the degrees a curve's points take, up to kMostListed ("and up"
+// when that one fits too).
+constexpr int kMostListed = 12;
+std::string degreesText(const std::vector<int>& degrees) {
+    if (degrees.empty()) return "none";
+    const bool run = degrees.back() - degrees.front() + 1 == static_cast<int>(degrees.size());
+    const std::string more = degrees.back() == kMostListed ? " and up" : "";
+    if (run && degrees.size() > 2) return std::to_string(degrees.front()) + " to " + std::to_string(degrees.back()) + more;
+    std::string out;
+    for (std::size_t i = 0; i < degrees.size(); ++i) {
+        if (i > 0) out += i + 1 == degrees.size() && more.empty() ? " or " : ", ";
+        out += std::to_string(degrees[i]);
+    }
+    return out + more;
+}
+
 void labelColumn(const char* label) {
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted(label);
@@ -113,9 +130,15 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         }
         locator.recordLastItem("Inspector/Degree");
         // The lecture counts B-splines by their order k as often as by degree.
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)",
-                              spec.degree, spec.degree, spec.degree + 1);
+        // And which degrees these points take, so that + and - need no trial.
+        if (ImGui::IsItemHovered()) {
+            const std::string fits = degreesText(model::fittingDegrees(spec, kMostListed));
+            const bool bezier = spec.type == CurveType::Bezier;
+            ImGui::SetTooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
+                              "these %zu points take degree %s%s%s",
+                              spec.degree, spec.degree, spec.degree + 1, spec.points.size(), fits.c_str(),
+                              bezier ? "; " : "", bezier ? kElevateDegreeHint : "");
+        }
     }
 
     bool closed = spec.closed;

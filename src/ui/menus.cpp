@@ -1,6 +1,8 @@
 // The main menu bar of issue 5 section 2, every item recorded for the test driver.
 #include "ui/menus.h"
 
+#include "model/curve_edits.h"
+
 #include <imgui.h>
 
 #include <string>
@@ -92,10 +94,17 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
                                     c.type == core::CurveType::Nurbs);
     if (m.beginSubmenu("Degree", hasDegree)) {
         MenuScope d = m.sub("Degree");
-        // Degree 0 (order 1, piecewise constant) exists for B-splines only.
+        // Degree 0 (order 1, piecewise constant) exists for B-splines only. A degree the points
+        // do not take is greyed, and says why where the mouse rests on it.
         for (int degree = c.type == core::CurveType::Bezier ? 1 : 0; degree <= 7; ++degree) {
             std::string label = std::to_string(degree);
-            if (d.item(label.c_str(), nullptr, c.degree == degree)) choice = {Action::SetDegree, degree};
+            const core::Status fits = model::degreeFits(c, degree);
+            if (d.item(label.c_str(), nullptr, c.degree == degree, fits.ok())) choice = {Action::SetDegree, degree};
+            if (!fits && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+                const bool elevate = c.type == core::CurveType::Bezier && degree > c.degree;
+                ImGui::SetTooltip("%s%s%s", fits.error().message.c_str(), elevate ? "\n" : "",
+                                  elevate ? kElevateDegreeHint : "");
+            }
         }
         ImGui::EndMenu();
     }

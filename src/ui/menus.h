@@ -51,6 +51,8 @@ inline constexpr const char* kTypeKeepsPointsTip =
     "Keeps the control points; the curve becomes this family's curve of them.\n"
     "Lecture > Convert to... keeps the shape instead.";
 inline constexpr const char* kTypeKeepsPointsAside = "the same points; Lecture > Convert to keeps the shape";
+/// Said where a Bézier's points do not take a higher degree (a refusal, a greyed item).
+inline constexpr const char* kElevateDegreeHint = "Lecture > Elevate degree raises it and keeps the shape";
 
 struct MenuBarResult {
     std::optional<MenuChoice> choice;  ///< the item chosen this frame, if any

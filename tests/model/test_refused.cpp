@@ -1,4 +1,5 @@
 // Commands that would make an invalid curve (or make no sense) are refused and change nothing.
+#include "model/curve_edits.h"
 #include "model_fixtures.h"
 
 #include <cmath>
@@ -71,6 +72,47 @@ TEST(Refused, InvalidCurvesAndNonsense) {
         ed.selectControl(pointRef(3));
         expectRefused(ed, c.command, c.what);
     }
+}
+
+// degreeFits, which the menus use to grey degrees out, says yes exactly where a degree change
+// is taken, for every family with a degree, open and closed, 1 to 13 points, degrees -1 to 9;
+// where it says no, its reason is the refusal's.
+TEST(Refused, DegreeFitsAgreesWithSetDegree) {
+    int taken = 0, refused = 0;
+    for (CurveType type : {CurveType::Bezier, CurveType::BSpline, CurveType::Nurbs})
+        for (bool closed : {false, true})
+            for (std::size_t n = closed ? 2 : 1; n <= 13; ++n)  // no closed curve has 1 point
+                for (int degree = -1; degree <= 9; ++degree) {
+                    CurveSpec s;
+                    s.type = type;
+                    s.degree = 1;
+                    s.closed = closed;
+                    if (closed && type != CurveType::Bezier) s.knotKind = KnotKind::Uniform;
+                    for (std::size_t i = 0; i < n; ++i) s.points.push_back({double(i), double(i * i % 7)});
+                    if (type == CurveType::Nurbs) s.weights.assign(n, 1.0);
+                    SCOPED_TRACE(::testing::Message() << core::toString(type) << (closed ? " closed" : " open") << ", "
+                                                      << n << " points, degree " << degree);
+                    auto asked = withDegree(s, degree);
+                    const bool builds = asked && core::makeCurve(*asked).ok();
+                    const core::Status fits = degreeFits(s, degree);
+                    EXPECT_EQ(fits.ok(), builds) << (fits ? "" : fits.error().message);
+                    (builds ? taken : refused) += 1;
+                    if (!fits && !asked) {
+                        EXPECT_EQ(fits.error().message, asked.error().message);
+                    } else if (!fits && type != CurveType::Bezier) {
+                        EXPECT_EQ(fits.error().message, core::makeCurve(*asked).error().message);
+                    }
+                }
+    EXPECT_GT(taken, 100);
+    EXPECT_GT(refused, 100);
+    CurveSpec seven;
+    seven.type = CurveType::Bezier;
+    seven.degree = 3;
+    seven.points.assign(7, Vec2(0.0));
+    EXPECT_EQ(fittingDegrees(seven, 7), (std::vector<int>{1, 2, 3, 6}));
+    seven.type = CurveType::BSpline;
+    EXPECT_EQ(fittingDegrees(seven, 9), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
+    EXPECT_TRUE(fittingDegrees(CurveSpec{}, 7).empty()) << "a polyline has no degree to choose";
 }
 
 TEST(Refused, ClosingNeedsEnoughPoints) {

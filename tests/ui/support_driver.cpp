@@ -137,6 +137,16 @@ void UiDriver::tap(int key, bool ctrl, bool shift) {
     return ::testing::AssertionSuccess();
 }
 
+::testing::AssertionResult UiDriver::clickStepButton(const std::string& path, bool up) {
+    auto rect = editor().locator().find(path);
+    if (!rect) return ::testing::AssertionFailure() << "no widget \"" << path << "\" in the last frame";
+    // InputInt's buttons sit at its right end, "-" then "+", each a frame high and square.
+    const float button = ImGui::GetFrameHeight(), gap = ImGui::GetStyle().ItemInnerSpacing.x;
+    const float plus = rect->max.x - 0.5f * button;
+    click({std::round(up ? plus : plus - button - gap), std::round(rect->center().y)});
+    return ::testing::AssertionSuccess();
+}
+
 ::testing::AssertionResult UiDriver::clickItemAt(const std::string& path, float fraction) {
     auto rect = editor().locator().find(path);
     if (!rect) return ::testing::AssertionFailure() << "no widget \"" << path << "\" in the last frame";

@@ -56,6 +56,8 @@ public:
     ::testing::AssertionResult clickItem(const std::string& path);
     /// A click at this fraction of the widget's width (0 its left edge), on its middle line.
     ::testing::AssertionResult clickItemAt(const std::string& path, float fraction);
+    /// Clicks the "+" (up) or "-" step button of the ImGui::InputInt recorded under this path.
+    ::testing::AssertionResult clickStepButton(const std::string& path, bool up);
 
     /// The last frame's pixels.
     render::Image capture() const { return m_runner->capture(); }

@@ -63,24 +63,17 @@ TEST(Editing, TheDegreeStepButtonsRefuseWithAReasonAtBothEnds) {
     ASSERT_TRUE(d.ok()) << d.error();
     d.load(sampleDocument());  // "arch": a cubic B-spline of 5 points
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
-    const auto field = d.editor().locator().find("Inspector/Degree");
-    ASSERT_TRUE(field);
-    // InputInt's buttons sit at its right end, "-" then "+", each a frame high and square.
-    const float button = ImGui::GetFrameHeight(), gap = ImGui::GetStyle().ItemInnerSpacing.x;
-    const float y = std::round(field->center().y);
-    const Vec2 minus{std::round(field->max.x - button - gap - 0.5f * button), y};
-    const Vec2 plus{std::round(field->max.x - 0.5f * button), y};
-    d.click(plus);
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
     EXPECT_EQ(d.model().entry(0).spec.degree, 4);
-    d.click(plus);
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
     EXPECT_EQ(d.model().entry(0).spec.degree, 4) << "5 points hold degree 4 at most";
     d.frames(2);
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
-    for (int k = 0; k < 4; ++k) d.click(minus);
+    for (int k = 0; k < 4; ++k) ASSERT_TRUE(d.clickStepButton("Inspector/Degree", false));
     EXPECT_EQ(d.model().entry(0).spec.degree, 0) << "order 1, the lecture's step function";
     d.frames(2);
     EXPECT_FALSE(d.editor().statusInfo().messageIsError) << "edits that work dismiss the refusal";
-    d.click(minus);
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", false));
     EXPECT_EQ(d.model().entry(0).spec.degree, 0);
     d.frames(2);
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
@@ -98,7 +91,15 @@ TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
     d.model().selectCurve(0);
     ASSERT_EQ(d.model().entry(0).spec.type, core::CurveType::Bezier);
     const int degree = d.model().entry(0).spec.degree;
+    // The menu greys the degree out: choosing it does nothing and says nothing (its tooltip
+    // gives the reason).
     ASSERT_TRUE(d.chooseMenu("Spline/Degree/" + std::to_string(degree + 1)));
+    d.tap(ui::key::Escape);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.degree, degree);
+    EXPECT_EQ(d.editor().statusInfo().message, "");
+    // The inspector's "+" tries it and is refused with the reason and the way up.
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
     d.frames(2);
     EXPECT_EQ(d.model().entry(0).spec.degree, degree);
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);

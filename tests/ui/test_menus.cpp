@@ -98,8 +98,11 @@ TEST_F(MenuTest, SubmenusChangeDegreeAndKnots) {
 TEST_F(MenuTest, AnEditThatWorksDismissesTheRefusalOfAnEarlierOne) {
     d.model().selectCurve(0);
     ASSERT_EQ(d.model().entry(0).spec.type, CurveType::BSpline);
-    ASSERT_LT(d.model().entry(0).spec.points.size(), 8u) << "too few points for degree 7";
-    ASSERT_TRUE(d.chooseMenu("Spline/Degree/7"));
+    // Degree 4 is the most the 5 points take; the inspector's "+" asks for 5 and is refused.
+    ASSERT_EQ(d.model().entry(0).spec.points.size(), 5u);
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/4"));
+    ASSERT_EQ(d.model().entry(0).spec.degree, 4);
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
     d.moveTo(kAway);
     d.frames(2);
     ASSERT_TRUE(d.editor().statusIsError()) << d.editor().statusMessage();
