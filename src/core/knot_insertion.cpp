@@ -76,10 +76,14 @@ void insertOnce(HomogeneousSpline& s, double t) {
     s.knots.insert(s.knots.begin() + static_cast<std::ptrdiff_t>(k) + 1, t);
 }
 
+// "knot t = 0 has multiplicity 4 already (a clamped end); inserting it once more would make 5,
+// and a knot of a degree-3 curve can have at most 3".
 std::string multiplicityError(double t, int have, int times, int p) {
-    return "inserting t = " + formatNumber(t) + " " + std::to_string(times) +
-           " time(s) would raise its multiplicity from " + std::to_string(have) + " to " +
-           std::to_string(have + times) + ", above the degree " + std::to_string(p);
+    const std::string how = times == 1 ? "once more" : std::to_string(times) + " times more";
+    return "knot t = " + formatNumber(t) + " has multiplicity " + std::to_string(have) + " already" +
+           (have > p ? " (a clamped end)" : "") + "; inserting it " + how + " would make " +
+           std::to_string(have + times) + ", and a knot of a degree-" + std::to_string(p) +
+           " curve can have at most " + std::to_string(p);
 }
 
 }  // namespace

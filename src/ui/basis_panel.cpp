@@ -162,8 +162,13 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::SameLine();
     ImGui::TextDisabled("%s", pointText(*curve, m_t).c_str());
     ImGui::SameLine();
+    ImGui::BeginDisabled(!m_splitRefusal.empty());
     if (ImGui::SmallButton("Split at t")) request = BasisPanelRequest::SplitAtT;
+    ImGui::EndDisabled();
     locator.recordLastItem("Basis/Split at t");
+    if (!m_splitRefusal.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Not at t = %.4f: %s.\nDrag t in the plot, or the diamond on the curve.", m_t,
+                          m_splitRefusal.c_str());
     if (!m_note.empty()) {
         if (m_noteIsError) ImGui::TextColored(ImVec4(0.88f, 0.42f, 0.46f, 1.0f), "%s", m_note.c_str());
         else ImGui::TextDisabled("%s", m_note.c_str());

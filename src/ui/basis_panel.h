@@ -101,6 +101,9 @@ public:
     const std::string& error() const { return m_error; }
     /// A line shown beside the marker's value (what the last lecture action said).
     void setNote(std::string note, bool isError) { m_note = std::move(note); m_noteIsError = isError; }
+    /// Why Split at t would be refused at the panel's t (empty: it would work): the button is
+    /// greyed and its tooltip says why.
+    void setSplitRefusal(std::string why) { m_splitRefusal = std::move(why); }
 
 private:
     struct Gpu;
@@ -112,6 +115,7 @@ private:
     double m_t = 0.0;
     std::vector<double> m_values;
     ItemRect m_plotRect{};
+    std::string m_splitRefusal;  // setSplitRefusal
     float m_marginRight = kMarginRight;  // of the last draw (marginRight)
     double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
     KnotRuler m_ruler;

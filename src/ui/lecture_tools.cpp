@@ -16,11 +16,13 @@
 #include "core/flatten.h"
 #include "core/forward_difference.h"
 #include "core/hull.h"
+#include "core/knot_insertion.h"
 #include "core/nearest.h"
 #include "core/number_format.h"
 #include "core/transform.h"
 #include "render/renderer.h"
 #include "model/curve_edits.h"
+#include "model/split_edits.h"
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
 
@@ -181,6 +183,23 @@ core::Status LectureTools::cutAtT(const std::function<core::Status(std::size_t, 
     keepingTOnItsPoint([&] { return (status = cut(*c, parameter())).ok(); });
     report(status, std::string(verb) + at + note);
     return status;
+}
+
+const LectureTools::RefusalsAtT& LectureTools::refusalsAtT() {
+    const RefusalsKey key{m_model.selection().curve, m_model.revision(), parameter()};
+    if (m_refusals && m_refusals->first == key) return m_refusals->second;
+    RefusalsAtT why;
+    if (const core::Curve* curve = selectedCurve()) {
+        const double t = parameter();
+        const core::CurveType type = curve->type();
+        if (type == core::CurveType::Bezier)
+            if (auto r = model::insertPointAt(*curve, t); !r) why.subdivide = r.error().message;
+        if (auto r = model::cutAt(*curve, t); !r) why.split = r.error().message;
+        if (type == core::CurveType::BSpline || type == core::CurveType::Nurbs)
+            if (auto r = core::insertKnot(*curve, t, 1); !r) why.insertKnot = r.error().message;
+    }
+    m_refusals.emplace(key, std::move(why));
+    return m_refusals->second;
 }
 
 core::Status LectureTools::splitAtT() {
@@ -395,18 +414,34 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         const core::CurveType type = hasCurve ? selectedCurve()->type() : core::CurveType::Polyline;
         const bool knotted = type == core::CurveType::BSpline || type == core::CurveType::Nurbs;
         const bool elevatable = knotted || type == core::CurveType::Bezier;
-        if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier,
-                 "De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
-                 "The same curve, one more segment (double-click on a curve does it where you click).")) {
+        // The actions at t are greyed where t's place refuses them (t = 0 at first, a domain
+        // end; a knot already full), and say why and what to do before they are tried.
+        const RefusalsAtT& refused = refusalsAtT();
+        std::string tipAtT;
+        auto atT = [&](const char* tip, const std::string& why) {
+            tipAtT = tip;
+            if (!why.empty()) {
+                char at[48];
+                std::snprintf(at, sizeof at, "%.4f", parameter());
+                tipAtT += std::string("\n\nNot at t = ") + at + ": " + why +
+                          ".\nDrag t in the basis panel, or the diamond on the curve.";
+            }
+            return tipAtT.c_str();
+        };
+        if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier && refused.subdivide.empty(),
+                 atT("De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
+                     "The same curve, one more segment (double-click on a curve does it where you click).",
+                     refused.subdivide))) {
             subdivideAtT();
         }
-        if (item("Split at t", nullptr, hasCurve,
-                 "Cuts the curve in two at t: two curves, each exactly its part of this one.")) {
+        if (item("Split at t", nullptr, hasCurve && refused.split.empty(),
+                 atT("Cuts the curve in two at t: two curves, each exactly its part of this one.", refused.split))) {
             splitAtT();
         }
-        if (item("Insert knot at t", nullptr, hasCurve && knotted,
-                 "B-splines and NURBS: t joins the knot vector and one control point becomes two\n"
-                 "(Boehm's knot insertion). The same curve.")) {
+        if (item("Insert knot at t", nullptr, hasCurve && knotted && refused.insertKnot.empty(),
+                 atT("B-splines and NURBS: t joins the knot vector and one control point becomes two\n"
+                     "(Boehm's knot insertion). The same curve.",
+                     refused.insertKnot))) {
             insertKnotAtT();
         }
         if (item("Elevate degree", nullptr, hasCurve && elevatable,
@@ -508,6 +543,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
         const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + basisPanelHeight);
         m_panel.followWeight(weightDragPreview());
+        m_panel.setSplitRefusal(refusalsAtT().split);
         switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;

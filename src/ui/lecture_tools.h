@@ -159,6 +159,15 @@ public:
     /// it back where the split was made. Returns what edit returned.
     bool keepingTOnItsPoint(const std::function<bool()>& edit);
 
+    /// Why Subdivide, Split and Insert knot at t would be refused at the panel's t on the
+    /// selected curve (empty: they would work), as their refusals would say it. The menu greys
+    /// them and gives the reason before they are tried. Kept until the curve, its revision or t
+    /// changes.
+    struct RefusalsAtT {
+        std::string subdivide, split, insertKnot;
+    };
+    const RefusalsAtT& refusalsAtT();
+
 private:
     /// Split and Subdivide at t: `cut` on the selected curve at t, reported as "<verb> at t = ..<note>",
     /// t kept on its point.
@@ -175,6 +184,13 @@ private:
     void drawHullOvershoot(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax);
 
     model::Editor& m_model;
+    struct RefusalsKey {
+        std::optional<std::size_t> curve;
+        std::uint64_t revision = 0;
+        double t = 0.0;
+        bool operator==(const RefusalsKey&) const = default;
+    };
+    std::optional<std::pair<RefusalsKey, RefusalsAtT>> m_refusals;  // of refusalsAtT
     BasisPanel m_panel;
     AffineGizmo m_gizmo;
     LectureOptions m_options;

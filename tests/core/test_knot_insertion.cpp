@@ -137,8 +137,14 @@ TEST(KnotInsertion, ErrorWhenMultiplicityWouldExceedDegree) {
     ASSERT_TRUE(insertKnot(c, 1.0, 1).ok());
     Result<CurveSpec> r = insertKnot(c, 1.0, 2);  // 1 is already a knot: 1 + 2 > 2
     ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error().message.find("above the degree 2"), std::string::npos) << r.error().message;
-    EXPECT_FALSE(insertKnot(c, 0.0).ok());  // clamped end: multiplicity 3 already
+    EXPECT_EQ(r.error().message,
+              "knot t = 1 has multiplicity 1 already; inserting it 2 times more would make 3, and a knot of a "
+              "degree-2 curve can have at most 2");
+    Result<CurveSpec> end = insertKnot(c, 0.0);  // clamped end: multiplicity 3 already
+    ASSERT_FALSE(end.ok());
+    EXPECT_EQ(end.error().message,
+              "knot t = 0 has multiplicity 3 already (a clamped end); inserting it once more would make 4, and a "
+              "knot of a degree-2 curve can have at most 2");
 }
 
 TEST(KnotInsertion, ErrorForOtherFamilies) {

@@ -186,20 +186,55 @@ TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden)
     EXPECT_EQ(d.model().entry(1).spec.points, wave.points);
     EXPECT_EQ(d.model().entry(1).spec.type, wave.type);
     EXPECT_EQ(d.editor().statusMessage(), "");
-    // A refusal of an item that does apply says why, on the status bar.
-    ASSERT_TRUE(d.chooseMenu("Lecture/Split at t"));  // t = 0, the curve's start
+    // Split at t = 0, the curve's start, is greyed (its tooltip says why): nothing happens.
+    ASSERT_TRUE(d.chooseMenu("Lecture/Split at t"));
+    d.tap(ui::key::Escape);
     d.frames(2);
-    EXPECT_EQ(d.editor().statusMessage(), "t = 0 is not inside the curve's domain: a curve is cut between its ends");
+    EXPECT_EQ(d.model().curveCount(), 2u);
+    EXPECT_EQ(d.editor().statusMessage(), "");
+    EXPECT_EQ(lecture().refusalsAtT().split, "t = 0 is not inside the curve's domain: a curve is cut between its ends");
+    // A refusal of an item that does apply says why, on the status bar.
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Convert to/Catmull-Rom"));
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusMessage().rfind("not a Catmull-Rom curve", 0), 0u) << d.editor().statusMessage();
     EXPECT_EQ(d.editor().statusInfo().message, d.editor().statusMessage()) << "shown, not only kept";
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
     // A success is a notice like any other: it goes after its time and does not come back.
-    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
     ASSERT_TRUE(d.chooseMenu("Lecture/Elevate degree"));
     d.frames(2);
     EXPECT_EQ(d.editor().statusInfo().message, "degree 4 (the curve is unchanged)");
     d.wait(ui::Editor::kNoticeSeconds + 1.0);
     d.frames(2);
     EXPECT_EQ(d.editor().statusInfo().message, "");
+}
+
+// The actions at t are greyed where t refuses them, the reason ready for their tooltip: at the
+// clamped start t = 0 neither a cut nor a knot fits; once t is inside, both work.
+TEST_F(LectureTest, TheActionsAtTAreGreyedWhereTheirTRefusesThem) {
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    d.frames(1);
+    ASSERT_EQ(lecture().parameter(), 0.0);
+    EXPECT_EQ(lecture().refusalsAtT().insertKnot,
+              "knot t = 0 has multiplicity 4 already (a clamped end); inserting it once more would make 5, and a "
+              "knot of a degree-3 curve can have at most 3");
+    EXPECT_FALSE(lecture().refusalsAtT().split.empty());
+    EXPECT_TRUE(lecture().refusalsAtT().subdivide.empty()) << "not a Bézier: the item is off anyway";
+    const std::vector<double> knots = d.model().curve(0).knots();
+    ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
+    d.tap(ui::key::Escape);
+    d.frames(2);
+    EXPECT_EQ(d.model().curve(0).knots(), knots) << "greyed: nothing inserted";
+    EXPECT_EQ(d.editor().statusMessage(), "");
+
+    const core::Interval dom = d.model().curve(0).domain();
+    d.drag(plotPoint(0.0, dom), plotPoint(0.5, dom));
+    ASSERT_GT(lecture().parameter(), 0.3);
+    EXPECT_EQ(lecture().refusalsAtT().insertKnot, "");
+    EXPECT_EQ(lecture().refusalsAtT().split, "");
+    ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
+    d.frames(2);
+    EXPECT_EQ(d.model().curve(0).knots().size(), knots.size() + 1);
 }
 
 // ---- item 3: construction and split -----------------------------------------------------------
