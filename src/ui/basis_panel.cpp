@@ -445,7 +445,17 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
         for (std::size_t i = 0; i < plots->size(); ++i) {
             if (contains(highlighted, i) != (pass == 1) || (*plots)[i].points.empty()) continue;
             if (all.size() > widths[pass].first) all.push_back(render::breakAfter(all.back())), tints.push_back({});
-            for (const core::Vec2& p : (*plots)[i].points) all.push_back(vertex(p.x, p.y));
+            // A jump (degree 0, a knot of full multiplicity) is drawn apart, not as a riser:
+            // the function has no value between its two sides.
+            const core::Polyline& graph = (*plots)[i];
+            std::size_t nextJump = 0;
+            for (std::size_t j = 0; j < graph.points.size(); ++j) {
+                all.push_back(vertex(graph.points[j].x, graph.points[j].y));
+                if (nextJump < graph.jumps.size() && graph.jumps[nextJump] == j) {
+                    all.push_back(render::breakAfter(all.back()));
+                    ++nextJump;
+                }
+            }
             tints.resize(all.size(), render::toRgba8(basisColour(i, n)));
         }
         widths[pass].count = all.size() - widths[pass].first;

@@ -238,6 +238,17 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
         const bool hovered = o.hoveredCurve == c;
         render::LineStyle style{selected ? pal.curveSelected : pal.curve, hovered ? 3.5f : 2.5f, false};
         if (m_curves[c].range.count >= 2) r.drawLine(m_vertices, m_curves[c].range, style);
+        // Degree 0 (order 1): each piece of the curve is one point, a control point, where a
+        // line of no length would hide under its marker. A soft disc in the curve's colour,
+        // wider than the rings, shows where the curve is.
+        const core::Curve& curve = m_model.curve(c);
+        if (curve.degree() == 0 && curve.segmentCount() > 0) {
+            std::vector<Vertex> pieces;
+            for (std::size_t k = 0; k < curve.segmentCount(); ++k)
+                pieces.push_back(vertexOf(curve.point(curve.segmentInterval(k).t0)));
+            const render::Rgba colour = render::withAlpha(style.colour, 0.45f);
+            r.drawPoints(pieces, render::PointStyle{colour, colour, hovered ? 30.0f : 28.0f, 0.0f});
+        }
         if (o.tessellation && m_curves[c].range.count > 0) {
             r.drawPoints(m_vertices, m_curves[c].range,
                          render::PointStyle{pal.tessellationVertex, pal.pointOutline, 5.0f, 1.0f});

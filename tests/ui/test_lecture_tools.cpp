@@ -1245,6 +1245,53 @@ TEST_F(LectureTest, AltDraggingANurbsPointUpMakesItHeavierAsOneUndoStep) {
     EXPECT_EQ(d.model().entry(0).spec.points, points);
 }
 
+// Degree 0 (order 1): each piece of the curve is one control point, so the canvas shows a disc
+// in the curve's colour around every point; and the basis functions are steps drawn apart, with
+// no riser at the knots where they jump.
+TEST_F(LectureTest, ADegreeZeroCurveShowsItsPiecesAndItsStepsApart) {
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    d.model().setSelection(model::Selection{0, {}});
+    auto amberAround = [&](std::size_t point) {
+        const render::Image shot = d.capture();
+        const Vec2 c = d.screenOf(0, pointRef(point));
+        int amber = 0;
+        for (int k = 0; k < 16; ++k) {
+            const double a = k * 2.0 * 3.14159265358979 / 16.0;
+            const std::uint8_t* px = shot.pixel(static_cast<int>(std::lround(c.x + 12.0 * std::cos(a))),
+                                                static_cast<int>(std::lround(c.y + 12.0 * std::sin(a))));
+            amber += px[0] > px[1] && px[1] > px[2] && px[0] - px[2] > 40;
+        }
+        return amber;
+    };
+    d.moveTo(kAway);
+    d.frames(2);
+    const std::size_t n = d.model().entry(0).spec.points.size();
+    for (std::size_t i = 0; i < n; ++i) EXPECT_LE(amberAround(i), 4) << "degree 3, point " << i;
+    ASSERT_TRUE(d.model().setDegree(0, 0).ok());
+    d.frames(2);
+    for (std::size_t i = 0; i < n; ++i) EXPECT_GE(amberAround(i), 14) << "degree 0, point " << i;
+
+    // The plot at an inner knot, between b = 0.25 and 0.75: no graph crosses there.
+    const core::Curve& curve = d.model().curve(0);
+    const core::Interval dom = curve.domain();
+    const render::Image plot = lecture().basisPanel().readback();
+    const double inner = plot.width - ui::BasisPanel::kMarginLeft - lecture().basisPanel().plotMarginRight();
+    const double plotH = plot.height - ui::BasisPanel::kMarginTop - ui::BasisPanel::kMarginBottom;
+    int coloured = 0, looked = 0;
+    for (double k : curve.knots()) {
+        if (k <= dom.t0 || k >= dom.t1) continue;
+        const int x = static_cast<int>(std::lround(ui::BasisPanel::kMarginLeft + (k - dom.t0) / dom.length() * inner));
+        for (int y = static_cast<int>(ui::BasisPanel::kMarginTop + 0.25 * plotH);
+             y < static_cast<int>(ui::BasisPanel::kMarginTop + 0.75 * plotH); ++y)
+            for (int dx = -1; dx <= 1; ++dx, ++looked) {
+                const std::uint8_t* px = plot.pixel(x + dx, y);
+                coloured += std::max({px[0], px[1], px[2]}) - std::min({px[0], px[1], px[2]}) > 50;
+            }
+    }
+    EXPECT_GT(looked, 100);
+    EXPECT_EQ(coloured, 0) << "a riser at a knot";
+}
+
 // ---- HiDPI ---------------------------------------------------------------------------------------
 
 TEST(LectureHiDpi, ThePanelPlotIsRenderedInDevicePixels) {
