@@ -153,14 +153,18 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         ImGui::PopStyleVar();
         return request;
     }
-    const core::Interval dom = curve->domain();
+    // While a knot or a weight is dragged, the plot, the values and p(t) show the curve as the
+    // drag will leave it; the ruler and the slider work from the curve as it is.
+    const std::optional<core::Curve> previewed = previewedCurve(*curve);
+    const core::Curve& shown = previewed ? *previewed : *curve;
+    const core::Interval dom = shown.domain();
     m_t = std::clamp(m_t, dom.t0, dom.t1);
     m_marginRight = marginRight(*curve);
     const float marginRight = m_marginRight;
 
     ImGui::Text("t = %.4f", m_t);
     ImGui::SameLine();
-    ImGui::TextDisabled("%s", pointText(*curve, m_t).c_str());
+    ImGui::TextDisabled("%s", pointText(shown, m_t).c_str());
     ImGui::SameLine();
     ImGui::BeginDisabled(!m_splitRefusal.empty());
     if (ImGui::SmallButton("Split at t")) request = BasisPanelRequest::SplitAtT;
@@ -189,11 +193,11 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         const double u = (ImGui::GetIO().MousePos.x - pmin.x - kMarginLeft) / inner;
         m_t = dom.t0 + std::clamp(u, 0.0, 1.0) * (dom.t1 - dom.t0);
     }
-    m_values = curve->basis(m_t);
+    m_values = shown.basis(m_t);
 
     const ImGuiIO& io = ImGui::GetIO();
     ImDrawList* list = ImGui::GetWindowDrawList();
-    if (auto status = render(*curve, highlighted, size, io.DisplayFramebufferScale.x); status) {
+    if (auto status = render(shown, highlighted, size, io.DisplayFramebufferScale.x); status) {
         m_error.clear();
         list->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(m_gpu->target->texture())), pmin,
                        m_plotRect.max, ImVec2(0.0f, 1.0f), ImVec2(1.0f, 0.0f));
@@ -207,7 +211,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
         const double inner = size.x - kMarginLeft - marginRight;
-        for (const auto& [k, mult] : knotMarks(*curve)) {
+        for (const auto& [k, mult] : knotMarks(shown)) {
             if (mult < 2) continue;
             char buf[16];
             std::snprintf(buf, sizeof buf, "x%d", mult);
@@ -248,6 +252,24 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::End();
     ImGui::PopStyleVar();
     return request;
+}
+
+std::optional<core::Curve> BasisPanel::previewedCurve(const core::Curve& curve) const {
+    const auto& knots = m_ruler.preview();
+    const auto weight = m_weightPreview ? m_weightPreview : m_followed;
+    const std::vector<double>& weights = curve.spec().weights;
+    const bool reweighted = weight && weight->first < weights.size() && weights[weight->first] != weight->second;
+    if (!knots && !reweighted) return std::nullopt;  // the common case: no copy
+    core::CurveSpec spec = curve.spec();
+    if (knots) {
+        spec.knotKind = core::KnotKind::Explicit;
+        spec.knots = *knots;
+    } else {
+        spec.weights[weight->first] = weight->second;
+    }
+    auto made = core::makeCurve(std::move(spec));
+    if (!made) return std::nullopt;
+    return std::move(made).value();
 }
 
 float BasisPanel::marginRight(const core::Curve& curve) {

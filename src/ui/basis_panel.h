@@ -114,6 +114,10 @@ private:
 
     double m_t = 0.0;
     std::vector<double> m_values;
+    /// The curve with the knots being dragged on the ruler, or the weight being dragged (the
+    /// slider's, or the canvas's Alt+drag that followWeight passes), if either is going on.
+    std::optional<core::Curve> previewedCurve(const core::Curve& curve) const;
+
     ItemRect m_plotRect{};
     std::string m_splitRefusal;  // setSplitRefusal
     float m_marginRight = kMarginRight;  // of the last draw (marginRight)

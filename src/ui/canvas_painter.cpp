@@ -237,6 +237,7 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
         const bool selected = sel.curve == c;
         const bool hovered = o.hoveredCurve == c;
         render::LineStyle style{selected ? pal.curveSelected : pal.curve, hovered ? 3.5f : 2.5f, false};
+        if (selected && o.selectedPreviewed) style = {render::withAlpha(pal.curveSelected, 0.35f), 2.0f, false};
         if (m_curves[c].range.count >= 2) r.drawLine(m_vertices, m_curves[c].range, style);
         // Degree 0 (order 1): each piece of the curve is one point, a control point, where a
         // line of no length would hide under its marker. A soft disc in the curve's colour,

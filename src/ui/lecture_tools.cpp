@@ -376,6 +376,11 @@ std::optional<std::pair<std::size_t, double>> LectureTools::weightPreview(bool b
     return basisPanel ? m_panel.weightPreview() : std::nullopt;
 }
 
+bool LectureTools::previewing(bool basisPanel) const {
+    if (!selectedCurve()) return false;
+    return m_gizmo.preview() || weightPreview(basisPanel) || (basisPanel && m_panel.ruler().preview());
+}
+
 std::size_t LectureTools::uniformSteps(const core::Curve& curve, double tolerance) {
     double steps = 1.0;
     for (const core::BezierSegment& seg : curve.bezierSegments()) {
@@ -842,6 +847,9 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (level > 0) r.drawPoints(v, {colour, pal.pointOutline, level + 1 == c.levels.size() ? 12.0f : 7.0f, 1.0f});
         }
     }
+    // A preview is the curve as the drag will leave it, in the curve's own colour and width;
+    // the canvas draws the curve as it is faint meanwhile (previewing()).
+    const render::LineStyle previewStyle{pal.curveSelected, 2.5f, false};
     if (m_gizmo.preview()) {
         // The curve under the gizmo's map, before the edit is committed on release.
         const std::vector<model::ControlRef> controls = gizmoControls();
@@ -853,7 +861,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (auto made = core::makeCurve(std::move(spec.value()))) moved = std::move(made.value());
         }
         if (moved) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
         }
     }
     // The weight being dragged (Alt+drag on the canvas, or the panel's slider), if any.
@@ -864,7 +872,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         const auto [point, weight] = *weightPreview;
         if (point < spec.weights.size()) spec.weights[point] = weight;
         if (auto moved = core::makeCurve(std::move(spec))) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
         }
     }
     if (basisPanel && m_panel.ruler().preview()) {
@@ -873,7 +881,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         spec.knotKind = core::KnotKind::Explicit;
         spec.knots = *m_panel.ruler().preview();
         if (auto moved = core::makeCurve(std::move(spec))) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), {render::rgb(0xffffff, 0.75f), 1.5f});
+            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
         }
     }
     // Each control ringed in its basis function's colour, and the panel's t on the curve.

@@ -142,6 +142,9 @@ public:
     /// The weight being dragged by either route (Alt+drag on the canvas, or the basis panel's
     /// slider while the panel is shown): what every view of that weight shows until the edit.
     std::optional<std::pair<std::size_t, double>> weightPreview(bool basisPanel) const;
+    /// Whether paintCanvas draws the selected curve as a drag will leave it (the gizmo's map,
+    /// a weight, the ruler's knots), the canvas then drawing the curve as it is faint.
+    bool previewing(bool basisPanel) const;
 
     /// With segment hulls on, where the selected curve strays farthest outside the hull of its
     /// points (a Catmull-Rom can; a Bezier or B-spline cannot), found by drawUi each frame:

@@ -836,14 +836,31 @@ TEST_F(LectureTest, DraggingAKnotOnTheRulerMovesItValidlyAsOneUndoStep) {
     const Vec2 from{std::round(ruler.xOf(1.0)), y};
     const Vec2 to{std::round(ruler.xOf(1.5)), y};
     const double pixelInU = 2.0 / (ruler.xOf(2.0) - ruler.xOf(0.0));
+    lecture().basisPanel().setParameter(1.25);
+    const std::vector<double> valuesBefore = d.model().curve(0).basis(1.25);
     // Mid-drag: the ruler previews, the document is untouched until the release.
     d.moveTo(from);
     d.press();
     for (int i = 1; i <= 6; ++i) d.moveTo(from + (to - from) * (i / 6.0));
-    d.frames(1);
+    d.frames(2);
     ASSERT_TRUE(ruler.preview());
     EXPECT_NEAR((*ruler.preview())[4], 1.5, 2 * pixelInU);
     EXPECT_EQ(d.model().curve(0).knots(), before) << "committed only on release";
+    // The panel shows the basis as the drag will leave it: its values are the previewed
+    // curve's at t, not the curve's as it is.
+    core::CurveSpec previewed = d.model().entry(0).spec;
+    previewed.knotKind = core::KnotKind::Explicit;
+    previewed.knots = *ruler.preview();
+    const std::vector<double> expected = core::makeCurve(previewed).value().basis(1.25);
+    ASSERT_EQ(lecture().basisPanel().values().size(), expected.size());
+    double moved = 0.0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_NEAR(lecture().basisPanel().values()[i], expected[i], 1e-12) << "b_" << i;
+        moved = std::max(moved, std::abs(expected[i] - valuesBefore[i]));
+    }
+    EXPECT_GT(moved, 0.05) << "the drag changes the values at t";
+    lecture().basisPanel().setParameter(0.0);  // as the golden was made
+    d.frames(1);
     EXPECT_TRUE(matchesGolden("lecture", "knot_ruler_drag", d.capture()));
     d.release();
     d.frames(1);
