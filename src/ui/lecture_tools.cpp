@@ -569,7 +569,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
             }
         }
     }
-    if (const auto w = weightDragPreview()) ImGui::SetTooltip("P%zu  w = %.3f  (up: heavier)", w->first, w->second);
+    if (const auto w = weightDragPreview()) ImGui::SetTooltip("P%zu  w = %.3f  (drag up: heavier, down: lighter)", w->first, w->second);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
     drawHullOvershoot(camera, canvasMin, canvasMax);
