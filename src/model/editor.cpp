@@ -507,20 +507,48 @@ Status Editor::rename(std::size_t curve, std::string name) {
 
 // ---- commands on the document ---------------------------------------------------------------------
 
+CurveOp Editor::insertOp(std::size_t index, CurveEntry entry, core::Curve curve) {
+    CurveOp op;
+    op.kind = CurveOp::Kind::Insert;
+    op.index = index;
+    op.id = m_nextId++;
+    op.after = CurveOp::Snapshot{uniqueCurveName(m_doc, entry.name.empty() ? "curve" : entry.name),
+                                 std::move(entry.extraJson), std::move(curve)};
+    return op;
+}
+
 Status Editor::addCurve(CurveEntry entry, std::optional<std::size_t> index) {
     if (auto st = refuseDuringDrag(); !st) return st;
     auto curve = core::makeCurve(entry.spec);
     if (!curve) return curve.error();
     const std::size_t at = std::min(index.value_or(m_doc.curves.size()), m_doc.curves.size());
-    CurveOp op;
-    op.kind = CurveOp::Kind::Insert;
-    op.index = at;
-    op.id = m_nextId++;
-    op.after = CurveOp::Snapshot{uniqueCurveName(m_doc, entry.name.empty() ? "curve" : entry.name),
-                                 std::move(entry.extraJson), std::move(curve.value())};
+    CurveOp op = insertOp(at, std::move(entry), std::move(curve.value()));
     Edit edit{"Add curve", {}, m_selection, curveOnly(at), 0};
     apply(op, true);
     edit.ops.push_back(std::move(op));
+    setSelection(edit.selectionAfter);
+    record(std::move(edit));
+    return core::Ok{};
+}
+
+Status Editor::addCurves(std::vector<CurveEntry> entries, std::string label) {
+    if (auto st = refuseDuringDrag(); !st) return st;
+    if (entries.empty()) return core::makeError("no curves to add");
+    // Every curve is made first, so that a bad one adds nothing.
+    std::vector<core::Curve> curves;
+    curves.reserve(entries.size());
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        auto curve = core::makeCurve(entries[i].spec);
+        if (!curve) return core::makeError("curve \"" + entries[i].name + "\": " + curve.error().message);
+        curves.push_back(std::move(curve.value()));
+    }
+    const std::size_t first = m_doc.curves.size();
+    Edit edit{std::move(label), {}, m_selection, curveOnly(first), 0};
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        CurveOp op = insertOp(m_doc.curves.size(), std::move(entries[i]), std::move(curves[i]));
+        apply(op, true);  // applied one by one: each name is unique among those added before it
+        edit.ops.push_back(std::move(op));
+    }
     setSelection(edit.selectionAfter);
     record(std::move(edit));
     return core::Ok{};

@@ -170,6 +170,10 @@ public:
     /// Inserts a curve at `index` (end if past it) and selects it. An empty or taken name is
     /// made unique ("curve", "curve 2", ...).
     core::Status addCurve(CurveEntry entry, std::optional<std::size_t> index = std::nullopt);
+    /// Appends curves as one undo step named `label` ("Paste 2 curves", "Import SVG") and
+    /// selects the first of them; names are made unique as addCurve does. All or nothing: a
+    /// curve makeCurve refuses adds none (the error names it). Error for an empty list.
+    core::Status addCurves(std::vector<CurveEntry> entries, std::string label);
     core::Status deleteCurve(std::size_t curve);
     /// Maps the curves (indices; duplicates ignored) by an affine map: one undo step.
     /// Exact: points A p + b, Hermite tangents A v, everything else kept (core::transformSpec).
@@ -202,6 +206,8 @@ private:
                             std::optional<Selection> after = std::nullopt);
     /// Applies an op forwards or backwards and tells the observers.
     void apply(const CurveOp& op, bool forward);
+    /// The op that inserts `entry` (its curve made already) at `index`, under a unique name.
+    CurveOp insertOp(std::size_t index, CurveEntry entry, core::Curve curve);
     void record(Edit edit);
     void writeControls(std::size_t i, const std::vector<std::size_t>& controls,
                        const std::vector<core::Vec2>& values);

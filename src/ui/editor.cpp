@@ -9,6 +9,8 @@
 #include "ui/editor.h"
 
 #include "core/bounds.h"
+#include "core/number_format.h"
+#include "core/transform.h"
 #include "io/autosave.h"
 #include "io/json_format.h"
 #include "io/png_writer.h"
@@ -361,6 +363,10 @@ void Editor::perform(const MenuChoice& choice) {
                 message("nothing to redo", false);
             }
             break;
+        case Action::Cut: copySelectedCurve(true); break;
+        case Action::Copy: copySelectedCurve(false); break;
+        case Action::Paste: pasteCurves(); break;
+        case Action::Duplicate: duplicateSelectedCurve(); break;
         case Action::Delete: deleteSelection(); break;
         case Action::SelectAll:
             if (!selected && m_model.curveCount() > 0) m_model.selectCurve(0);
@@ -424,6 +430,10 @@ void Editor::handleShortcuts() {
         if (pressed(key::O)) perform({Action::Open});
         if (pressed(key::N)) perform({Action::New});
         if (pressed(key::A)) perform({Action::SelectAll});
+        if (pressed(key::X)) perform({Action::Cut});
+        if (pressed(key::C)) perform({Action::Copy});
+        if (pressed(key::V)) perform({Action::Paste});
+        if (pressed(key::D)) perform({Action::Duplicate});
         if (pressed('Q')) perform({Action::Quit});
     } else if (!io.KeyAlt) {
         if (pressed(key::F)) perform({Action::ZoomToFit});
@@ -535,16 +545,14 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
                 reopenDialogWithError();
                 break;
             }
-            // Imported curves join the open document, each as an undoable step.
-            std::size_t added = 0;
-            for (model::CurveEntry& entry : doc->curves) {
-                if (auto status = m_model.addCurve(std::move(entry)); !status) {
-                    message(status.error().message, true);
-                    break;
-                }
-                ++added;
+            // Imported curves join the open document, all of them one undo step.
+            const std::size_t n = doc->curves.size();
+            if (n == 0) {
+                message(path.filename().string() + " holds no shapes curvedit reads", true);
+                break;
             }
-            if (added > 0) message("imported " + std::to_string(added) + " curve(s) from " + path.filename().string(), false);
+            report(m_model.addCurves(std::move(doc->curves), "Import SVG"),
+                   "imported " + core::counted(n, "curve") + " from " + path.filename().string());
             break;
         }
         case Dialog::ExportSvg: {
@@ -649,6 +657,81 @@ void Editor::appendPoint(std::size_t curve, core::Vec2 world) {
     entry.spec.points = {*m_firstPoint, world};
     m_firstPoint.reset();
     report(m_model.addCurve(std::move(entry)), "new curve: Ctrl+click to append points");
+}
+
+namespace {
+
+// Curves moved by `steps` times 16 screen pixels down and to the right, in document units.
+core::Status offsetCurves(std::vector<model::CurveEntry>& curves, const render::Camera2D& camera, int steps) {
+    const core::Vec2 from = camera.screenToWorld({0.0, 0.0});
+    const core::Vec2 offset = camera.screenToWorld({16.0 * steps, 16.0 * steps}) - from;
+    for (model::CurveEntry& entry : curves) {
+        auto moved = core::transformSpec(entry.spec, core::Affine2::translation(offset));
+        if (!moved) return moved.error();
+        entry.spec = std::move(moved.value());
+    }
+    return core::Ok{};
+}
+
+}  // namespace
+
+void Editor::copySelectedCurve(bool cut) {
+    const auto c = m_model.selection().curve;
+    if (!c) {
+        message(std::string("select a curve to ") + (cut ? "cut" : "copy"), true);
+        return;
+    }
+    const model::CurveEntry entry = m_model.entry(*c);
+    auto text = io::serializeDocument(model::Document{{entry}, ""});
+    if (!text) {
+        message(text.error().message, true);
+        return;
+    }
+    ImGui::SetClipboardText(text->c_str());
+    m_pastedText.clear();  // the next paste is the first of this text
+    const std::string what = "the curve \"" + entry.name + "\"";
+    if (cut) report(m_model.deleteCurve(*c), "cut " + what);
+    else message("copied " + what, false);
+}
+
+void Editor::pasteCurves() {
+    const char* clip = ImGui::GetClipboardText();
+    const std::string text = clip ? clip : "";
+    auto doc = io::parseDocument(text, "clipboard");
+    if (!doc || doc->curves.empty()) {
+        // Anything else on the clipboard (text from elsewhere) is not ours to guess at.
+        message(text.empty() ? "the clipboard is empty" : "the clipboard holds no curvedit curves (Edit > Copy puts one there)",
+                true);
+        return;
+    }
+    m_pasteCount = text == m_pastedText ? m_pasteCount + 1 : 1;
+    m_pastedText = text;
+    if (core::Status moved = offsetCurves(doc->curves, m_camera, m_pasteCount); !moved) {
+        message(moved.error().message, true);
+        return;
+    }
+    const std::size_t n = doc->curves.size();
+    const std::string label = n == 1 ? "Paste curve" : "Paste " + core::counted(n, "curve");
+    const std::size_t first = m_model.curveCount();
+    const core::Status added = m_model.addCurves(std::move(doc->curves), label);
+    report(added, n == 1 && added ? "pasted the curve \"" + m_model.entry(first).name + "\""
+                                  : "pasted " + core::counted(n, "curve"));
+}
+
+void Editor::duplicateSelectedCurve() {
+    const auto c = m_model.selection().curve;
+    if (!c) {
+        message("select a curve to duplicate", true);
+        return;
+    }
+    std::vector<model::CurveEntry> copy{m_model.entry(*c)};
+    if (core::Status moved = offsetCurves(copy, m_camera, 1); !moved) {
+        message(moved.error().message, true);
+        return;
+    }
+    const std::size_t first = m_model.curveCount();
+    const core::Status added = m_model.addCurves(std::move(copy), "Duplicate curve");
+    report(added, added ? "duplicated as \"" + m_model.entry(first).name + "\"" : "");
 }
 
 void Editor::deleteSelection() {

@@ -163,6 +163,13 @@ private:
     void insertPoint(std::size_t curve, double t) override;
     void appendPoint(std::size_t curve, core::Vec2 world) override;
     void deleteSelection() override;
+    /// Edit > Copy, Cut, Paste, Duplicate: the selected curve (whole) to the clipboard as a
+    /// curvedit document; curves from it (or a copy of the selected one) back into the document,
+    /// one undo step, moved 16 px on screen from where they were each time, so that a copy is
+    /// not hidden under its original.
+    void copySelectedCurve(bool cut);
+    void pasteCurves();
+    void duplicateSelectedCurve();
 
     /// Edit > Undo and Ctrl+Z go to the patch window's own history while the user works there.
     bool patchOwnsUndo() const { return m_showPatchView && m_patchView.ownsUndo(); }
@@ -207,6 +214,9 @@ private:
     PatchView m_patchView;  // declared after the renderer: its GL objects die first
     bool m_showPatchView = false;
     render::Camera2D m_camera;
+    // Pastes of the same clipboard text in a row (each one 16 px further on), and that text.
+    int m_pasteCount = 0;
+    std::string m_pastedText;
     CanvasController m_canvas;
     ItemLocator m_locator;
     FileDialog m_fileDialog;

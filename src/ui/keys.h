@@ -10,7 +10,7 @@ namespace curvedit::ui::key {
 constexpr int Space = 32;
 constexpr int A = 'A', C = 'C', N = 'N', O = 'O', S = 'S', V = 'V', X = 'X', Y = 'Y', Z = 'Z';
 constexpr int Num0 = '0', Equal = '=', Minus = '-';
-constexpr int B = 'B', F = 'F', G = 'G', H = 'H', I = 'I';
+constexpr int B = 'B', D = 'D', F = 'F', G = 'G', H = 'H', I = 'I';
 // Function keys, as GLFW_KEY_*.
 constexpr int Escape = 256, Enter = 257, Tab = 258, Backspace = 259, Insert = 260, Delete = 261;
 constexpr int Right = 262, Left = 263, Down = 264, Up = 265, PageUp = 266, PageDown = 267;

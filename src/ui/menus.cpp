@@ -74,6 +74,12 @@ void editMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice
     if (m.item("Undo", "Ctrl+Z", false, s.canUndo)) choice = {Action::Undo};
     if (m.item("Redo", "Ctrl+Shift+Z", false, s.canRedo)) choice = {Action::Redo};
     ImGui::Separator();
+    // The clipboard holds whole curves, as curvedit JSON (a document of one curve).
+    if (m.item("Cut", "Ctrl+X", false, s.hasSelection)) choice = {Action::Cut};
+    if (m.item("Copy", "Ctrl+C", false, s.hasSelection)) choice = {Action::Copy};
+    if (m.item("Paste", "Ctrl+V")) choice = {Action::Paste};
+    if (m.item("Duplicate", "Ctrl+D", false, s.hasSelection)) choice = {Action::Duplicate};
+    ImGui::Separator();
     if (m.item("Delete", "Del", false, s.hasSelection)) choice = {Action::Delete};
     if (m.item("Select All", "Ctrl+A")) choice = {Action::SelectAll};
     ImGui::EndMenu();

@@ -12,7 +12,7 @@ namespace curvedit::ui {
 
 enum class Action {
     New, Open, OpenRecent, Save, SaveAs, ImportSvg, ExportSvg, ExportPng, Quit,
-    Undo, Redo, Delete, SelectAll,
+    Undo, Redo, Cut, Copy, Paste, Duplicate, Delete, SelectAll,
     SetType, SetDegree, SetKnots, ToggleClosed, SetEndTangents,
     ToggleControlPolygon, ToggleHull, ToggleBasisPanel, ToggleInspector, TogglePanels, ToggleTessellation,
     ToggleGrid, ZoomToFit, TogglePatchView,

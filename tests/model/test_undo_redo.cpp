@@ -71,6 +71,32 @@ TEST(UndoRedo, CurveCommands) {
     expectExactUndoRedo(ed, [](Editor& e) { return e.addCurve({"new", polyline(), "{\"k\":1}"}, 1); }, "add curve");
     expectExactUndoRedo(ed, [](Editor& e) { return e.deleteCurve(kBez); }, "delete curve");
     expectExactUndoRedo(ed, [](Editor& e) { return e.setSpec(0, hermite(), "replace"); }, "replace spec");
+    expectExactUndoRedo(
+        ed, [](Editor& e) { return e.addCurves({{"new", polyline(), ""}, {"new", hermite(), "{\"k\":1}"}}, "Paste 2 curves"); },
+        "add two curves in one step");
+}
+
+// addCurves: one step for all, unique names among themselves too, the first selected; a curve
+// that cannot be made adds none of them.
+TEST(UndoRedo, AddCurvesIsOneStepAndAllOrNothing) {
+    Editor ed = sampleEditor();
+    const std::size_t count = ed.curveCount(), steps = ed.history().undoCount();
+    ASSERT_TRUE(ed.addCurves({{"p", polyline(), ""}, {"p", polyline(), ""}}, "Paste 2 curves").ok());
+    ASSERT_EQ(ed.curveCount(), count + 2);
+    EXPECT_EQ(ed.entry(count).name, "p");
+    EXPECT_EQ(ed.entry(count + 1).name, "p 2");
+    EXPECT_EQ(ed.selection().curve, std::optional<std::size_t>(count));
+    EXPECT_EQ(ed.history().undoCount(), steps + 1);
+    EXPECT_EQ(ed.undoLabel(), "Paste 2 curves");
+    CurveSpec broken = polyline();
+    broken.points.resize(1);
+    const auto refused = ed.addCurves({{"fine", polyline(), ""}, {"broken", broken, ""}}, "Paste 2 curves");
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().message.rfind("curve \"broken\": ", 0), 0u) << refused.error().message;
+    EXPECT_EQ(ed.curveCount(), count + 2) << "nothing added";
+    EXPECT_FALSE(ed.addCurves({}, "Paste").ok());
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(ed.curveCount(), count);
 }
 
 TEST(UndoRedo, LongSequenceUndoesToTheStartAndRedoesToTheEnd) {

@@ -108,6 +108,87 @@ TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
         << d.editor().statusMessage();
 }
 
+// Copy, paste, duplicate and cut work on whole curves through the clipboard, as curvedit JSON:
+// a paste lands 16 px on from where its curve was (32 px the second time), under a unique name,
+// selected, as one undo step; a cut curve pastes back under its own name.
+TEST(Editing, CopyPasteDuplicateAndCutWholeCurves) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());  // "arch" and "wave"
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    const model::CurveEntry arch = d.model().entry(0);
+    const render::Camera2D& camera = d.editor().camera();
+    const Vec2 step = camera.screenToWorld({16.0, 16.0}) - camera.screenToWorld({0.0, 0.0});
+    auto shiftedBy = [&](const model::CurveEntry& entry, Vec2 by, const model::CurveEntry& source) {
+        if (entry.spec.points.size() != source.spec.points.size()) return ::testing::AssertionFailure() << "point count";
+        for (std::size_t i = 0; i < entry.spec.points.size(); ++i)
+            if (glm::length(entry.spec.points[i] - (source.spec.points[i] + by)) > 1e-9)
+                return ::testing::AssertionFailure() << "point " << i << " off";
+        if (entry.spec.type != source.spec.type || entry.spec.degree != source.spec.degree ||
+            entry.spec.knotKind != source.spec.knotKind)
+            return ::testing::AssertionFailure() << "not the same kind of curve";
+        return ::testing::AssertionSuccess();
+    };
+
+    d.tap(ui::key::C, true);
+    d.frames(1);
+    EXPECT_EQ(d.editor().statusInfo().message, "copied the curve \"arch\"");
+    auto clip = io::parseDocument(ImGui::GetClipboardText(), "clipboard");
+    ASSERT_TRUE(clip.ok()) << "the clipboard holds a curvedit document";
+    ASSERT_EQ(clip->curves.size(), 1u);
+    EXPECT_EQ(clip->curves[0], arch);
+
+    const std::size_t steps = d.model().history().undoCount();
+    d.tap(ui::key::V, true);
+    d.frames(1);
+    ASSERT_EQ(d.model().curveCount(), 3u);
+    EXPECT_EQ(d.model().entry(2).name, "arch 2");
+    EXPECT_TRUE(shiftedBy(d.model().entry(2), step, arch));
+    EXPECT_EQ(d.model().selection().curve, std::optional<std::size_t>(2));
+    EXPECT_EQ(d.editor().statusInfo().message, "pasted the curve \"arch 2\"");
+    d.tap(ui::key::V, true);
+    d.frames(1);
+    ASSERT_EQ(d.model().curveCount(), 4u);
+    EXPECT_EQ(d.model().entry(3).name, "arch 3");
+    EXPECT_TRUE(shiftedBy(d.model().entry(3), 2.0 * step, arch)) << "the second paste goes on";
+    EXPECT_EQ(d.model().history().undoCount(), steps + 2) << "one step a paste";
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().curveCount(), 3u);
+
+    // Duplicate (the menu item; Ctrl+D the same) copies the selected curve without the clipboard.
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
+    const model::CurveEntry wave = d.model().entry(1);
+    ASSERT_TRUE(d.chooseMenu("Edit/Duplicate"));
+    ASSERT_EQ(d.model().curveCount(), 4u);
+    EXPECT_EQ(d.model().entry(3).name, "wave 2");
+    EXPECT_TRUE(shiftedBy(d.model().entry(3), step, wave));
+    d.tap(ui::key::D, true);
+    EXPECT_EQ(d.model().curveCount(), 5u);
+    EXPECT_EQ(io::parseDocument(ImGui::GetClipboardText(), "clipboard")->curves[0], arch)
+        << "duplicate leaves the clipboard alone";
+
+    // Cut takes the curve away; a paste brings it back under its own name, 16 px on.
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    d.tap(ui::key::X, true);
+    d.frames(1);
+    EXPECT_EQ(d.model().curveCount(), 4u);
+    EXPECT_EQ(model::findCurve(d.model().document(), "arch"), d.model().curveCount());
+    EXPECT_EQ(d.editor().statusInfo().message, "cut the curve \"arch\"");
+    d.tap(ui::key::V, true);
+    d.frames(1);
+    ASSERT_EQ(d.model().curveCount(), 5u);
+    EXPECT_EQ(d.model().entry(4).name, "arch");
+    EXPECT_TRUE(shiftedBy(d.model().entry(4), step, arch));
+
+    // What is not a curvedit document is not pasted, and says so.
+    ImGui::SetClipboardText("hello");
+    d.tap(ui::key::V, true);
+    d.frames(1);
+    EXPECT_EQ(d.model().curveCount(), 5u);
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
+    EXPECT_NE(d.editor().statusInfo().message.find("no curvedit curves"), std::string::npos);
+}
+
 // A new document shows the page documents are drawn on (0..1000 x 0..700, as the examples and an
 // empty document's SVG): the first Ctrl+clicks land at such coordinates, not about (0, 0).
 TEST(Editing, ANewDocumentShowsThePageFromTheOrigin) {
