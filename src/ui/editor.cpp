@@ -386,7 +386,19 @@ void Editor::perform(const MenuChoice& choice) {
             }
             break;
         case Action::SetDegree:
-            onCurve([&](std::size_t c) { return setDegree(c, choice.argument); });
+            if (!selected) {
+                message("select a curve first", true);
+            } else {
+                // The same points read at another degree: a new curve, which the status line
+                // says, with the way up that keeps the shape.
+                const std::uint64_t before = m_model.revision();
+                const core::Curve old = m_model.curve(*selected);
+                const core::Status done = setDegree(*selected, choice.argument);
+                const bool reshaped = done && !model::tracesAlike(old, m_model.curve(*selected));
+                const std::string aside = std::string(kDegreeKeepsPointsAside) +
+                                          (choice.argument > old.degree() ? std::string("; ") + kElevateDegreeHint : "");
+                reportEdit(done, before, reshaped ? aside.c_str() : nullptr);
+            }
             break;
         case Action::SetKnots:
             onCurve([&](std::size_t c) { return m_model.setKnots(c, static_cast<core::KnotKind>(choice.argument)); });
@@ -745,7 +757,23 @@ void Editor::deleteSelection() {
         const std::string name = m_model.entry(*sel.curve).name;
         report(m_model.deleteCurve(*sel.curve), "deleted the curve \"" + name + "\"");
     } else {
-        report(m_model.deleteSelection(), points == 1 ? "deleted 1 point" : "deleted " + std::to_string(points) + " points");
+        // A Bézier anchor goes with its handles (the segments around it merge): the message
+        // counts what went, as the canvas shows it.
+        const std::size_t curve = *sel.curve;
+        const core::CurveSpec& spec = m_model.entry(curve).spec;
+        const std::size_t before = spec.points.size();
+        const bool bezier = spec.type == core::CurveType::Bezier;
+        const std::size_t anchors = static_cast<std::size_t>(std::count_if(
+            sel.controls.begin(), sel.controls.end(), [&](const model::ControlRef& r) {
+                return r.kind == model::ControlKind::Point && model::isAnchor(spec, r.index);
+            }));
+        const core::Status status = m_model.deleteSelection();
+        const std::size_t removed = status ? before - m_model.entry(curve).spec.points.size() : 0;
+        std::string done = "deleted " + core::counted(points, "point");
+        if (bezier && removed > anchors)
+            done = "deleted " + core::counted(anchors, "anchor") + (anchors == 1 ? " and its " : " and their ") +
+                   core::counted(removed - anchors, "handle");
+        report(status, done);
     }
 }
 
@@ -911,7 +939,7 @@ void Editor::layoutAndPanels(float menuHeight) {
                 case K::SelectCurve: m_model.selectCurve(c); break;
                 case K::Rename: report(m_model.rename(c, edit->text)); break;
                 case K::SetType: perform({Action::SetType, edit->integer}); break;
-                case K::SetDegree: report(setDegree(c, edit->integer)); break;
+                case K::SetDegree: perform({Action::SetDegree, edit->integer}); break;
                 case K::SetKnotKind:
                     report(m_model.setKnots(c, static_cast<core::KnotKind>(edit->integer)));
                     break;

@@ -51,6 +51,8 @@ inline constexpr const char* kTypeKeepsPointsTip =
     "Keeps the control points; the curve becomes this family's curve of them.\n"
     "Lecture > Convert to... keeps the shape instead.";
 inline constexpr const char* kTypeKeepsPointsAside = "the same points; Lecture > Convert to keeps the shape";
+/// After a degree change that changed the curve (the points stay, read at the new degree).
+inline constexpr const char* kDegreeKeepsPointsAside = "the same points, a new curve";
 /// Said where a Bézier's points do not take a higher degree (a refusal, a greyed item).
 inline constexpr const char* kElevateDegreeHint = "Lecture > Elevate degree raises it and keeps the shape";
 

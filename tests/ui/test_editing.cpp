@@ -189,6 +189,21 @@ TEST(Editing, CopyPasteDuplicateAndCutWholeCurves) {
     EXPECT_NE(d.editor().statusInfo().message.find("no curvedit curves"), std::string::npos);
 }
 
+// Deleting a Bézier anchor takes its two handles with it (the segments around it merge): the
+// status line counts all three.
+TEST(Editing, DeletingABezierAnchorSaysItsHandlesWentToo) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(example("bezier.json"));
+    ASSERT_EQ(d.model().entry(0).spec.points.size(), 7u);
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    ASSERT_EQ(d.model().selection().controls.size(), 1u);
+    d.tap(ui::key::Delete);
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.points.size(), 4u);
+    EXPECT_EQ(d.editor().statusInfo().message, "deleted 1 anchor and its 2 handles");
+}
+
 // A new document shows the page documents are drawn on (0..1000 x 0..700, as the examples and an
 // empty document's SVG): the first Ctrl+clicks land at such coordinates, not about (0, 0).
 TEST(Editing, ANewDocumentShowsThePageFromTheOrigin) {

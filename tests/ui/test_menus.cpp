@@ -136,18 +136,26 @@ TEST_F(MenuTest, InspectorAndMenuEditsSayWhatTheyDid) {
     ASSERT_TRUE(d.chooseMenu("Spline/Degree/2"));
     d.moveTo(kAway);
     d.frames(2);
-    EXPECT_EQ(d.editor().statusMessage(), "set degree 2");
+    EXPECT_EQ(d.editor().statusMessage(), "set degree 2 (the same points, a new curve)");
+    // The inspector's "+" the same way, and going up it names the way that keeps the shape.
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusMessage(),
+              "set degree 3 (the same points, a new curve; Lecture > Elevate degree raises it and keeps the shape)");
+    ASSERT_TRUE(d.chooseMenu("Spline/Degree/2"));
     ASSERT_TRUE(d.chooseMenu("Spline/Degree/2"));  // already 2
     d.moveTo(kAway);
     d.frames(2);
-    EXPECT_EQ(d.model().history().undoCount(), 2u) << "no edit";
+    EXPECT_EQ(d.model().history().undoCount(), 4u) << "no edit";
 }
 
 TEST_F(MenuTest, EveryMenuItemOfTheIssueIsThere) {
     const char* items[] = {
         "File/New", "File/Open...", "File/Open Recent", "File/Save", "File/Save As...",
         "File/Import SVG...", "File/Export SVG...", "File/Export PNG...", "File/Quit",
-        "Edit/Undo", "Edit/Redo", "Edit/Delete", "Edit/Select All",
+        "Edit/Undo", "Edit/Redo", "Edit/Cut", "Edit/Copy", "Edit/Paste", "Edit/Duplicate", "Edit/Delete",
+        "Edit/Select All",
         "Spline/Polyline", "Spline/Hermite", "Spline/B\xC3\xA9zier", "Spline/Catmull-Rom",
         "Spline/B-spline", "Spline/NURBS", "Spline/Degree", "Spline/Knots", "Spline/Closed",
         "Spline/End Tangents",
