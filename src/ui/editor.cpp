@@ -930,7 +930,12 @@ void Editor::layoutAndPanels(float menuHeight) {
         input.curves = m_painter->curves();
         input.selection = &m_model.selection();
         input.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
-        if (auto edit = drawInspector(input, m_locator)) {
+        InspectorResult result = drawInspector(input, m_locator);
+        m_inspectorPointed.reset();
+        if (result.pointed && m_model.selection().curve)
+            m_inspectorPointed = Handle{*m_model.selection().curve, *result.pointed,
+                                        m_model.entry(*m_model.selection().curve).spec.points.at(result.pointed->index)};
+        if (auto& edit = result.edit) {
             const std::size_t c = edit->curve;
             const std::uint64_t before = m_model.revision();
             auto report = [&](const core::Status& status) { reportEdit(status, before); };
@@ -1084,7 +1089,8 @@ void Editor::renderCanvas(const FrameTarget& target) {
     options.hull = m_view.hull;
     options.tessellation = m_view.tessellation;
     options.grid = m_view.grid;
-    options.hovered = m_canvas.hovered();
+    // A row of the inspector under the mouse marks what it names (a joint's anchor).
+    options.hovered = m_canvas.hovered() ? m_canvas.hovered() : m_inspectorPointed;
     options.hoveredCurve = m_canvas.hoveredCurve();
     options.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
     options.selectedPreviewed = m_lecture->previewing(m_view.showsBasisPanel());

@@ -214,6 +214,8 @@ private:
     PatchView m_patchView;  // declared after the renderer: its GL objects die first
     bool m_showPatchView = false;
     render::Camera2D m_camera;
+    // The control an inspector row under the mouse names, marked on the canvas as if hovered.
+    std::optional<Handle> m_inspectorPointed;
     // Pastes of the same clipboard text in a row (each one 16 px further on), and that text.
     int m_pasteCount = 0;
     std::string m_pastedText;

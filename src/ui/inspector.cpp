@@ -83,8 +83,10 @@ void labelColumn(const char* label) {
     ImGui::SetNextItemWidth(-FLT_MIN);
 }
 
+// pointed: the control a row under the mouse names (a joint's anchor), if any.
 std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveEntry& entry,
-                                          const core::Curve* curve, ItemLocator& locator) {
+                                          const core::Curve* curve, ItemLocator& locator,
+                                          std::optional<model::ControlRef>& pointed) {
     std::optional<InspectorEdit> edit;
     const core::CurveSpec& spec = entry.spec;
     auto make = [&](InspectorEdit::Kind kind) {
@@ -182,6 +184,14 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             }
             ImGui::PopID();
             locator.recordLastItem(std::string("Inspector/") + label);
+            // Which joint this is: its anchor is marked on the canvas, and named here.
+            if (ImGui::IsItemHovered()) {
+                const std::size_t anchor = model::jointAnchor(spec, j);
+                pointed = model::pointRef(anchor);
+                if (const auto joint = model::bezierJoint(spec, j))
+                    ImGui::SetTooltip("the joint at P%zu (marked on the canvas), between its handles P%zu and P%zu",
+                                      anchor, joint->in, joint->out);
+            }
             if (!model::jointModeHolds(spec, j, extent)) {
                 // As loaded from a file: kept, and said (jointModeWarning) until a drag or a
                 // choice of the mode makes it hold.
@@ -279,9 +289,10 @@ std::optional<InspectorEdit> controlSection(std::size_t curveIndex, const core::
 
 }  // namespace
 
-std::optional<InspectorEdit> drawInspector(const InspectorInput& input, ItemLocator& locator) {
-    std::optional<InspectorEdit> edit;
-    if (!input.doc || !input.selection) return edit;
+InspectorResult drawInspector(const InspectorInput& input, ItemLocator& locator) {
+    InspectorResult out;
+    std::optional<InspectorEdit>& edit = out.edit;
+    if (!input.doc || !input.selection) return out;
     const model::Document& doc = *input.doc;
     const model::Selection& selection = *input.selection;
 
@@ -302,16 +313,16 @@ std::optional<InspectorEdit> drawInspector(const InspectorInput& input, ItemLoca
             ImGui::PopStyleColor();
         }
     }
-    if (!selection.curve || *selection.curve >= doc.curves.size()) return edit;
+    if (!selection.curve || *selection.curve >= doc.curves.size()) return out;
     const std::size_t c = *selection.curve;
     const core::Curve* curve = c < input.curves.size() ? input.curves[c] : nullptr;
     if (ImGui::CollapsingHeader("Curve", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (auto e = curveSection(c, doc.curves[c], curve, locator)) edit = e;
+        if (auto e = curveSection(c, doc.curves[c], curve, locator, out.pointed)) edit = e;
     }
     if (!selection.controls.empty() && ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (auto e = controlSection(c, doc.curves[c].spec, selection, input.weightPreview, locator)) edit = e;
     }
-    return edit;
+    return out;
 }
 
 }  // namespace curvedit::ui

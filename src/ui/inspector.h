@@ -51,6 +51,12 @@ struct InspectorInput {
 
 /// Draws the inspector's content inside the current ImGui window; at most one edit per frame.
 /// Every field is recorded in the locator as "Inspector/<label>".
-std::optional<InspectorEdit> drawInspector(const InspectorInput& input, ItemLocator& locator);
+/// What a frame of the inspector asks for: an edit, and the control a row under the mouse
+/// names (a Bézier joint's anchor), which the canvas marks as if the mouse were on it.
+struct InspectorResult {
+    std::optional<InspectorEdit> edit;
+    std::optional<model::ControlRef> pointed;
+};
+InspectorResult drawInspector(const InspectorInput& input, ItemLocator& locator);
 
 }  // namespace curvedit::ui

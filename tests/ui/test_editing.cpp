@@ -204,6 +204,33 @@ TEST(Editing, DeletingABezierAnchorSaysItsHandlesWentToo) {
     EXPECT_EQ(d.editor().statusInfo().message, "deleted 1 anchor and its 2 handles");
 }
 
+// Hovering a joint's row in the inspector marks its anchor on the canvas as the mouse would
+// (the hovered marker), and only that one.
+TEST(Editing, HoveringAJointRowMarksItsAnchorOnTheCanvas) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(example("bezier.json"));
+    d.model().selectCurve(0);
+    d.moveTo({5, 5});
+    d.frames(2);
+    auto centre = [&](std::size_t point) {
+        const render::Image shot = d.capture();
+        const Vec2 c = rounded(d.screenOf(0, pointRef(point)));
+        const std::uint8_t* px = shot.pixel(static_cast<int>(c.x), static_cast<int>(c.y));
+        return std::array<int, 3>{px[0], px[1], px[2]};
+    };
+    const auto anchorBefore = centre(3), endBefore = centre(0);
+    const auto row = d.editor().locator().find("Inspector/Joint 1");
+    ASSERT_TRUE(row);
+    d.moveTo({std::round(row->center().x), std::round(row->center().y)});
+    d.frames(2);
+    EXPECT_NE(centre(3), anchorBefore) << "P3, joint 1's anchor, is marked";
+    EXPECT_EQ(centre(0), endBefore) << "P0 is not";
+    d.moveTo({5, 5});
+    d.frames(2);
+    EXPECT_EQ(centre(3), anchorBefore) << "and the mark goes with the mouse";
+}
+
 // A new document shows the page documents are drawn on (0..1000 x 0..700, as the examples and an
 // empty document's SVG): the first Ctrl+clicks land at such coordinates, not about (0, 0).
 TEST(Editing, ANewDocumentShowsThePageFromTheOrigin) {
