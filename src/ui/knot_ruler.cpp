@@ -77,13 +77,17 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
 
     KnotRulerRequest request;
     if (editable && ImGui::IsItemActivated()) {
-        // Grab the nearest run within reach.
+        // Grab the nearest run within reach; where runs share a pixel (a knot dragged up to a
+        // clamped end), the one inside the domain, which can move, before the end's stack.
         const auto runs = core::knotRuns(current);
         float best = kPickRadius;
+        bool bestInside = false;
         for (std::size_t r = 0; r < runs.size(); ++r) {
             const float d = std::abs(xOf(runs[r].value) - mouseX);
-            if (d <= best) {
+            const bool inside = runs[r].value > m_t0 && runs[r].value < m_t1;
+            if (d < best - 0.5f || (d <= best + 0.5f && d <= kPickRadius && inside && !bestInside)) {
                 best = d;
+                bestInside = inside;
                 m_dragging = true;
                 m_run = r;
             }
@@ -100,6 +104,7 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
         const double value = run.value + (uOf(mouseX) - uOf(m_pressX));
         // Leaving a run: the copy on the side of the move goes, the others stay.
         const std::size_t index = dx > 0 ? run.first + run.multiplicity - 1 : run.first;
+        m_index = index;
         auto moved = core::moveKnot(m_original, curve.degree(), curve.points().size(), index, value);
         m_preview = moved ? std::optional(std::move(moved).value()) : std::nullopt;
     }
@@ -125,11 +130,11 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
         for (std::size_t k = 0; k < runs[r].multiplicity; ++k)
             list->AddCircleFilled(ImVec2(x, m_lineY - 7.0f - 5.0f * static_cast<float>(k)), 2.0f, c);
     }
-    if (m_preview) {
-        char buf[48];
-        const auto runsNow = core::knotRuns(*m_preview);
-        std::snprintf(buf, sizeof buf, "%zu distinct knots", runsNow.size());
-        list->AddText(ImVec2(m_x1 - ImGui::CalcTextSize(buf).x, min.y), amber, buf);
+    if (m_preview && m_dragging) {
+        // Beside the mouse, where the ruler's stacks of dots cannot run into it.
+        const std::size_t distinct = core::knotRuns(*m_preview).size();
+        if (m_index < m_preview->size())
+            ImGui::SetTooltip("knots[%zu] = %.4g  (%zu distinct knots)", m_index, (*m_preview)[m_index], distinct);
     }
     return request;
 }

@@ -55,6 +55,7 @@ private:
     std::optional<std::vector<double>> m_preview;
     std::vector<double> m_original;   // the knots when the drag began (moves are from them)
     std::size_t m_run = 0;            // the run grabbed (index into knotRuns of m_original)
+    std::size_t m_index = 0;          // the knot of that run the drag moves (knots[m_index])
     bool m_dragging = false;
     float m_pressX = 0.0f;
     // The map of the last draw: knots [m_u0, m_t0] onto [m_left, m_x0], the domain [m_t0, m_t1]

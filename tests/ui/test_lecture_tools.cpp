@@ -828,6 +828,23 @@ TEST_F(LectureTest, TheRulersPresetsSetUniformAndClampedKnotsAsOneUndoStepEach) 
 }
 
 
+// A knot dragged up to a clamped end shares the end stack's pixel: a press there grabs the inner
+// knot, which can move, not the end.
+TEST_F(LectureTest, AKnotNextToTheEndStackIsGrabbedBeforeTheStack) {
+    ASSERT_TRUE(d.model().setKnots(0, core::KnotKind::Explicit, {0, 0, 0, 0, 1.998, 2, 2, 2, 2}).ok());
+    d.frames(2);
+    const ui::KnotRuler& ruler = lecture().basisPanel().ruler();
+    ASSERT_LT(std::abs(ruler.xOf(1.998) - ruler.xOf(2.0)), 1.0f) << "the same pixel";
+    const float y = std::round(ruler.lineY());
+    const Vec2 at{std::round(ruler.xOf(2.0)), y};
+    d.drag(at, at - Vec2(40, 0));
+    const std::vector<double>& knots = d.model().curve(0).knots();
+    ASSERT_EQ(knots.size(), 9u);
+    EXPECT_LT(knots[4], 1.9) << "the inner knot moved";
+    EXPECT_EQ(knots[5], 2.0);
+    EXPECT_EQ(knots[8], 2.0) << "the end stayed";
+}
+
 TEST_F(LectureTest, DraggingAKnotOnTheRulerMovesItValidlyAsOneUndoStep) {
     const std::vector<double> before = d.model().curve(0).knots();
     ASSERT_EQ(before, (std::vector<double>{0, 0, 0, 0, 1, 2, 2, 2, 2}));
