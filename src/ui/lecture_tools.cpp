@@ -246,19 +246,32 @@ core::Status LectureTools::seeBasisFunction() {
     if (!curve) return core::makeError("select a curve first");
     const auto& controls = m_model.selection().controls;
     const std::size_t lifted = controls.empty() ? 0 : model::coreIndex(curve->spec(), controls.front());
-    // Lay the line over the curve's own extent, so the picture stays where the user looks.
-    const core::BoundingBox box = core::boundingBox(*curve);
+    // On the demo it made itself (nothing edited since), the line stays where it is: the same
+    // control again changes nothing, another one is lifted instead.
+    const bool onItsDemo = m_lastDemo && m_lastDemo->curve == *c && m_lastDemo->revision == m_model.revision();
+    if (onItsDemo && m_lastDemo->lifted == lifted) {
+        report(core::Ok{}, "the curve traces the basis function of control " + std::to_string(lifted) +
+                               " already: select another point to see its function");
+        return core::Ok{};
+    }
     core::BasisDemoLayout layout;
-    layout.x0 = box.min.x;
-    layout.width = std::max(box.max.x - box.min.x, 100.0);
-    layout.y0 = box.min.y;
-    layout.lift = 0.5 * layout.width;
+    if (onItsDemo) {
+        layout = m_lastDemo->layout;
+    } else {
+        // Lay the line over the curve's own extent, so the picture stays where the user looks.
+        const core::BoundingBox box = core::boundingBox(*curve);
+        layout.x0 = box.min.x;
+        layout.width = std::max(box.max.x - box.min.x, 100.0);
+        layout.y0 = box.min.y;
+        layout.lift = 0.5 * layout.width;
+    }
     auto spec = core::basisDemoSpec(*curve, lifted, layout);
     if (!spec) {
         report(spec.error(), "");
         return spec.error();
     }
     auto status = m_model.setSpec(*c, std::move(spec).value(), "seeing the basis functions");
+    if (status) m_lastDemo = DemoMemo{*c, m_model.revision(), layout, lifted};
     report(status, "the curve now traces the basis function of control " + std::to_string(lifted));
     return status;
 }

@@ -4,6 +4,7 @@
 // "Lecture" menu (split, knot insertion and degree elevation at t). The editor calls drawUi once
 // a frame and paintCanvas while it draws the canvas.
 #pragma once
+#include "core/basis_demo.h"
 #include "core/continuity.h"
 #include "core/projective.h"
 #include "core/result.h"
@@ -194,6 +195,15 @@ private:
         bool operator==(const RefusalsKey&) const = default;
     };
     std::optional<std::pair<RefusalsKey, RefusalsAtT>> m_refusals;  // of refusalsAtT
+    // The last "Seeing the basis functions": its curve, the revision it left, its layout and
+    // the control it lifted (applied again to the same state, it reuses the line).
+    struct DemoMemo {
+        std::size_t curve = 0;
+        std::uint64_t revision = 0;
+        core::BasisDemoLayout layout;
+        std::size_t lifted = 0;
+    };
+    std::optional<DemoMemo> m_lastDemo;
     BasisPanel m_panel;
     AffineGizmo m_gizmo;
     LectureOptions m_options;

@@ -435,8 +435,25 @@ TEST_F(LectureTest, SeeingTheBasisFunctionsMakesTheCurveTraceTheLiftedPointsFunc
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "seeing_basis_p2", d.capture()));
+    // Again on the same state: nothing moves and no step is added; it says what to do instead.
+    const core::CurveSpec demo = d.model().entry(0).spec;
+    const std::size_t steps = d.model().history().undoCount();
+    ASSERT_TRUE(d.chooseMenu("Lecture/Seeing the basis functions"));
+    EXPECT_TRUE(model::sameSpec(d.model().entry(0).spec, demo));
+    EXPECT_EQ(d.model().history().undoCount(), steps);
+    EXPECT_NE(lecture().message().find("already"), std::string::npos) << lecture().message();
+    // Another point lifted on the same line: only the lifted control changes places.
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    ASSERT_TRUE(d.chooseMenu("Lecture/Seeing the basis functions"));
+    const core::CurveSpec& p3 = d.model().entry(0).spec;
+    for (std::size_t i = 0; i < p3.points.size(); ++i) {
+        if (i == 2) EXPECT_EQ(p3.points[i].y, y0) << "P2 back on the line";
+        else if (i == 3) EXPECT_EQ(p3.points[i].y, y0 + h) << "P3 lifted as high";
+        else EXPECT_EQ(p3.points[i], demo.points[i]) << "P" << i << " stays";
+    }
     d.tap(ui::key::Z, true);
-    EXPECT_EQ(d.model().entry(0).spec.points[2], (Vec2{300, 200})) << "one undo step brings the arch back";
+    d.tap(ui::key::Z, true);
+    EXPECT_EQ(d.model().entry(0).spec.points[2], (Vec2{300, 200})) << "an undo step each brings the arch back";
 }
 
 // ---- item 7: conversion -----------------------------------------------------------------------
