@@ -76,13 +76,17 @@ void insertOnce(HomogeneousSpline& s, double t) {
     s.knots.insert(s.knots.begin() + static_cast<std::ptrdiff_t>(k) + 1, t);
 }
 
-// "knot t = 0 has multiplicity 4 already (a clamped end); inserting it once more would make 5,
-// and a knot of a degree-3 curve can have at most 3".
-std::string multiplicityError(double t, int have, int times, int p) {
+// A knot of a degree-p curve takes copies up to p (the curve stays continuous there); one with
+// p + 1 already (a clamped end, or a jump) takes none. Two wordings, so that neither says "at
+// most 3" right after "has 4".
+std::string multiplicityError(double t, int have, int times, int p, bool domainEnd) {
+    const std::string knot = "knot t = " + formatNumber(t);
+    if (have > p)
+        return knot + " has multiplicity " + std::to_string(have) + " already, degree + 1 (" +
+               (domainEnd ? "a clamped end of the domain" : "a jump in the curve") + "): inserting it adds nothing";
     const std::string how = times == 1 ? "once more" : std::to_string(times) + " times more";
-    return "knot t = " + formatNumber(t) + " has multiplicity " + std::to_string(have) + " already" +
-           (have > p ? " (a clamped end)" : "") + "; inserting it " + how + " would make " +
-           std::to_string(have + times) + ", and a knot of a degree-" + std::to_string(p) +
+    return knot + " has multiplicity " + std::to_string(have) + " already; inserting it " + how + " would make " +
+           std::to_string(have + times) + ", and a knot inside a degree-" + std::to_string(p) +
            " curve can have at most " + std::to_string(p);
 }
 
@@ -99,7 +103,8 @@ Status insertKnot(HomogeneousSpline& spline, double t, int times) {
         return makeError("t = " + formatNumber(t) + " is outside the domain [" +
                          formatNumber(spline.knots[pu]) + ", " + formatNumber(spline.knots[n]) + "]");
     const int have = knotMultiplicity(spline.knots, t);
-    if (have + times > spline.degree) return makeError(multiplicityError(t, have, times, spline.degree));
+    if (have + times > spline.degree)
+        return makeError(multiplicityError(t, have, times, spline.degree, t == spline.knots[pu] || t == spline.knots[n]));
     for (int r = 0; r < times; ++r) insertOnce(spline, t);
     return Ok{};
 }

@@ -14,19 +14,13 @@ namespace {
 
 std::ptrdiff_t at(std::size_t i) { return static_cast<std::ptrdiff_t>(i); }
 
-// De Casteljau shortens the split segment's end handles by u and 1 - u, so a mirrored joint at
-// either end of it keeps opposite handles of unequal length: G1, and C1 no more in the
-// unit-segment parameter. Joint j of s (a Bézier spec of degree >= 2) then says Aligned, which
-// holds, rather than Mirrored, which would throw the other handle on the next drag.
-void settleMirroredJoint(CurveSpec& s, std::size_t j, double eps) {
-    const std::size_t d = static_cast<std::size_t>(s.degree), n = s.points.size();
-    if (d < 2 || j >= s.joints.size() || s.joints[j] != JointMode::Mirrored) return;
-    const std::size_t segments = s.closed ? n / d : (n - 1) / d;
-    const std::size_t anchor = s.closed && j + 1 == segments ? 0 : (j + 1) * d;
-    if (anchor >= n) return;
-    const Vec2 in = s.points[anchor] - s.points[(anchor + n - 1) % n];
-    const Vec2 out = s.points[(anchor + 1) % n] - s.points[anchor];
-    if (jointModeOf(in, out, eps) == JointMode::Aligned) s.joints[j] = JointMode::Aligned;
+// De Casteljau shortens the split segment's end handles by u and 1 - u (never 1: t is inside
+// the segment), so a mirrored joint at either end of it keeps opposite handles of unequal
+// length: G1, and C1 no more in the unit-segment parameter. It is then Aligned, which holds by
+// construction (no measuring, which rounding near a joint could fool), rather than Mirrored,
+// which would throw the other handle on the next drag.
+void settleMirroredJoint(std::vector<JointMode>& joints, std::size_t j) {
+    if (j < joints.size() && joints[j] == JointMode::Mirrored) joints[j] = JointMode::Aligned;
 }
 
 Result<CurveSpec> splitBezier(const Curve& curve, std::size_t k, double u) {
@@ -51,10 +45,10 @@ Result<CurveSpec> splitBezier(const Curve& curve, std::size_t k, double u) {
     out.joints = std::move(joints);
     // The joints at the split segment's ends: the one before it (a closed curve's seam before
     // segment 0 is the last) and the one after it, one place on for the new joint.
-    const std::size_t after = k + 1, total = out.joints.size();
-    if (k > 0) settleMirroredJoint(out, k - 1, eps);
-    else if (spec.closed) settleMirroredJoint(out, total - 1, eps);
-    if (after < total) settleMirroredJoint(out, after, eps);
+    const std::size_t total = out.joints.size();
+    if (k > 0) settleMirroredJoint(out.joints, k - 1);
+    else if (spec.closed) settleMirroredJoint(out.joints, total - 1);
+    settleMirroredJoint(out.joints, k + 1);
     return out;
 }
 
@@ -131,9 +125,8 @@ Parts cutBezier(const Curve& curve, std::size_t k, double u, bool atJoint) {
         left.joints.assign(spec.joints.begin(), spec.joints.begin() + at(k));
         right.joints.assign(spec.joints.begin() + at(k), spec.joints.end());
         // The joints next to the cut lost part of a handle (settleMirroredJoint).
-        const double eps = kExactnessTolerance * controlScale(spec);
-        if (k > 0) settleMirroredJoint(left, k - 1, eps);
-        settleMirroredJoint(right, 0, eps);
+        if (k > 0) settleMirroredJoint(left.joints, k - 1);
+        settleMirroredJoint(right.joints, 0);
     }
     return {left, right};
 }

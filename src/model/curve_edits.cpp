@@ -357,21 +357,11 @@ Result<CurveSpec> withDegree(const CurveSpec& spec, int degree) {
 }
 
 core::Status degreeFits(const CurveSpec& spec, int degree) {
-    if (!hasDegree(spec.type)) return onlyFor("degrees", "Bézier, B-spline and NURBS");
-    const std::size_t n = spec.points.size();
-    if (spec.type == CurveType::Bezier) {
-        if (degree < 1) return core::makeError("degree 1 is the lowest for a Bézier curve: its curve is the control polygon");
-        if (bezierSegmentCount(n, degree, spec.closed) > 0) return core::Ok{};
-        const std::string d = std::to_string(degree);
-        return core::makeError(core::counted(n, "point") + " do not make Bézier segments of degree " + d + " (" +
-                               (spec.closed ? "a closed curve needs " + d + " m" : "an open curve needs " + d + " m + 1") +
-                               " points)");
-    }
-    if (degree < 0) return core::makeError("degree 0 (order 1: each piece a constant, a point) is the lowest");
-    if (n < static_cast<std::size_t>(degree) + 1)
-        return core::makeError(std::string("a ") + (spec.type == CurveType::Nurbs ? "NURBS" : "B-spline") + " of degree " +
-                               std::to_string(degree) + " needs at least " + core::counted(std::size_t(degree) + 1, "point") +
-                               ", got " + std::to_string(n));
+    // What setDegree commits, validated as it would be: explicit knots resampled to the new
+    // degree can refuse it where the point count alone would not.
+    auto asked = withDegree(spec, degree);
+    if (!asked) return asked.error();
+    if (auto made = core::makeCurve(std::move(asked.value())); !made) return made.error();
     return core::Ok{};
 }
 

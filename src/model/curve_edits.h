@@ -75,9 +75,9 @@ core::CurveSpec withType(const core::CurveSpec& spec, core::CurveType type);
 /// ends stay clamped (degree + 1 equal knots) and the interior knots are resampled along their
 /// old spacing (piecewise linearly by index), so hand-spaced knots keep their distribution.
 core::Result<core::CurveSpec> withDegree(const core::CurveSpec& spec, int degree);
-/// Whether spec's points take `degree` (what a degree change commits or refuses), without
-/// building anything: a Bézier needs d m + 1 points (d m closed), d >= 1; a B-spline or NURBS
-/// at least degree + 1, degree >= 0. The error says why not, as the refusal would.
+/// Whether a degree change to `degree` would be taken (withDegree, then the curve's own
+/// validation: a Bézier needs d m + 1 points, a B-spline degree + 1, explicit knots must still
+/// fit); the error is the refusal's. O(points): the menus ask only while they are open.
 core::Status degreeFits(const core::CurveSpec& spec, int degree);
 /// The degrees from the family's lowest up to `most` that degreeFits (empty for families
 /// without a degree).

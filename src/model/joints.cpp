@@ -17,14 +17,10 @@ using core::JointMode;
 using core::Vec2;
 
 std::size_t bezierSegmentCount(const CurveSpec& spec) {
-    if (spec.type != core::CurveType::Bezier) return 0;
-    return bezierSegmentCount(spec.points.size(), spec.degree, spec.closed);
-}
-
-std::size_t bezierSegmentCount(std::size_t n, int degree, bool closed) {
-    if (degree < 1) return 0;
-    const std::size_t d = static_cast<std::size_t>(degree);
-    if (closed) return (n >= d && n % d == 0) ? n / d : 0;
+    if (spec.type != core::CurveType::Bezier || spec.degree < 1) return 0;
+    const std::size_t d = static_cast<std::size_t>(spec.degree);
+    const std::size_t n = spec.points.size();
+    if (spec.closed) return (n >= d && n % d == 0) ? n / d : 0;
     return (n >= d + 1 && (n - 1) % d == 0) ? (n - 1) / d : 0;
 }
 

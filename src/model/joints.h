@@ -24,8 +24,6 @@ struct BezierJoint {
 /// Number of segments of a Bézier spec whose point count fits its degree (else 0):
 /// open d*m+1 points, closed d*m points.
 std::size_t bezierSegmentCount(const core::CurveSpec& spec);
-/// The same rule for `points` points of degree `degree`, open or closed (0: they do not fit).
-std::size_t bezierSegmentCount(std::size_t points, int degree, bool closed);
 /// Number of joint modes a Bézier spec takes (spec.joints.size() when not empty):
 /// open m-1 inner joints, closed m (the last one is the seam at points[0]).
 std::size_t jointCount(const core::CurveSpec& spec);

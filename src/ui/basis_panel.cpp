@@ -268,7 +268,9 @@ std::optional<core::Curve> BasisPanel::previewedCurve(const core::Curve& curve) 
         spec.weights[weight->first] = weight->second;
     }
     auto made = core::makeCurve(std::move(spec));
-    if (!made) return std::nullopt;
+    // A knot moved past a domain end would rescale the plot under the ruler, which maps the
+    // curve's domain: such a drag previews on the canvas only.
+    if (!made || made->domain() != curve.domain()) return std::nullopt;
     return std::move(made).value();
 }
 

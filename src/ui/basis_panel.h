@@ -104,6 +104,12 @@ public:
     /// Why Split at t would be refused at the panel's t (empty: it would work): the button is
     /// greyed and its tooltip says why.
     void setSplitRefusal(std::string why) { m_splitRefusal = std::move(why); }
+    /// Drops a knot or weight drag whose release the panel will not see (it is not drawn, or
+    /// shows another curve now): nothing is committed, no preview stays.
+    void cancelDrags() {
+        m_ruler.cancel();
+        m_weightPreview.reset();
+    }
 
 private:
     struct Gpu;

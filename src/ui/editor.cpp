@@ -673,6 +673,18 @@ void Editor::appendPoint(std::size_t curve, core::Vec2 world) {
 
 namespace {
 
+// A copy of "arch 2" is named on from "arch" ("arch 3"), not "arch 2 2": the number that
+// uniqueCurveName adds is taken off first.
+void nameCopiesOnFromTheirBase(std::vector<model::CurveEntry>& curves) {
+    for (model::CurveEntry& entry : curves) {
+        const std::size_t space = entry.name.find_last_of(' ');
+        if (space == std::string::npos || space == 0 || space + 1 == entry.name.size()) continue;
+        const std::string tail = entry.name.substr(space + 1);
+        if (std::all_of(tail.begin(), tail.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+            entry.name.erase(space);
+    }
+}
+
 // Curves moved by `steps` times 16 screen pixels down and to the right, in document units.
 core::Status offsetCurves(std::vector<model::CurveEntry>& curves, const render::Camera2D& camera, int steps) {
     const core::Vec2 from = camera.screenToWorld({0.0, 0.0});
@@ -722,6 +734,7 @@ void Editor::pasteCurves() {
         message(moved.error().message, true);
         return;
     }
+    nameCopiesOnFromTheirBase(doc->curves);
     const std::size_t n = doc->curves.size();
     const std::string label = n == 1 ? "Paste curve" : "Paste " + core::counted(n, "curve");
     const std::size_t first = m_model.curveCount();
@@ -737,6 +750,7 @@ void Editor::duplicateSelectedCurve() {
         return;
     }
     std::vector<model::CurveEntry> copy{m_model.entry(*c)};
+    nameCopiesOnFromTheirBase(copy);
     if (core::Status moved = offsetCurves(copy, m_camera, 1); !moved) {
         message(moved.error().message, true);
         return;
@@ -879,6 +893,7 @@ void Editor::drawRecoveryOffer() {
 }
 
 void Editor::layoutAndPanels(float menuHeight) {
+    m_inspectorPointed.reset();  // set again below if the inspector is drawn and points at one
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float unit = ImGui::GetFontSize() / 13.0f;  // 1 at the default scale
     const float panelWidth = m_view.showsInspector() ? std::min(320.0f * unit, vp->Size.x * 0.4f) : 0.0f;
@@ -931,7 +946,6 @@ void Editor::layoutAndPanels(float menuHeight) {
         input.selection = &m_model.selection();
         input.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
         InspectorResult result = drawInspector(input, m_locator);
-        m_inspectorPointed.reset();
         if (result.pointed && m_model.selection().curve)
             m_inspectorPointed = Handle{*m_model.selection().curve, *result.pointed,
                                         m_model.entry(*m_model.selection().curve).spec.points.at(result.pointed->index)};

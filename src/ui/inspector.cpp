@@ -60,13 +60,15 @@ bool vec2Field(const char* label, core::Vec2& value, ItemLocator& locator) {
     return changed;
 }
 
-// "0 to 6", "1, 2, 3 or 6": the degrees a curve's points take, up to kMostListed ("and up"
-// when that one fits too).
+// "0 to 6", "1, 2, 3 or 6": the degrees a curve's points take (fittingDegrees up to
+// kMostListed + 1), listed up to kMostListed, "and more" when one above it fits too.
 constexpr int kMostListed = 12;
-std::string degreesText(const std::vector<int>& degrees) {
-    if (degrees.empty()) return "none";
+std::string degreesText(std::vector<int> degrees) {
+    const bool beyond = !degrees.empty() && degrees.back() > kMostListed;
+    if (beyond) degrees.pop_back();
+    if (degrees.empty()) return beyond ? "above " + std::to_string(kMostListed) : "none";
     const bool run = degrees.back() - degrees.front() + 1 == static_cast<int>(degrees.size());
-    const std::string more = degrees.back() == kMostListed ? " and up" : "";
+    const std::string more = beyond ? " and more" : "";
     if (run && degrees.size() > 2) return std::to_string(degrees.front()) + " to " + std::to_string(degrees.back()) + more;
     std::string out;
     for (std::size_t i = 0; i < degrees.size(); ++i) {
@@ -134,7 +136,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         // The lecture counts B-splines by their order k as often as by degree.
         // And which degrees these points take, so that + and - need no trial.
         if (ImGui::IsItemHovered()) {
-            const std::string fits = degreesText(model::fittingDegrees(spec, kMostListed));
+            const std::string fits = degreesText(model::fittingDegrees(spec, kMostListed + 1));
             const bool bezier = spec.type == CurveType::Bezier;
             ImGui::SetTooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
                               "these %zu points take degree %s%s%s",

@@ -80,12 +80,17 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
         // Grab the nearest run within reach; where runs share a pixel (a knot dragged up to a
         // clamped end), the one inside the domain, which can move, before the end's stack.
         const auto runs = core::knotRuns(current);
-        float best = kPickRadius;
+        float best = 0.0f;
         bool bestInside = false;
         for (std::size_t r = 0; r < runs.size(); ++r) {
             const float d = std::abs(xOf(runs[r].value) - mouseX);
+            if (d > kPickRadius) continue;
             const bool inside = runs[r].value > m_t0 && runs[r].value < m_t1;
-            if (d < best - 0.5f || (d <= best + 0.5f && d <= kPickRadius && inside && !bestInside)) {
+            // Within half a pixel of the best so far counts as the same place.
+            const bool samePlace = m_dragging && std::abs(d - best) <= 0.5f;
+            const bool better = !m_dragging || (samePlace ? inside && !bestInside : d < best) ||
+                                (samePlace && inside == bestInside && d < best);
+            if (better) {
                 best = d;
                 bestInside = inside;
                 m_dragging = true;

@@ -43,6 +43,12 @@ public:
     /// closed curve. Returns the preset chosen.
     KnotRulerRequest drawPresets(const core::Curve& curve, float width, ItemLocator& locator);
 
+    /// Drops a drag without asking for anything: the ruler was not drawn (the panel hidden, the
+    /// selection gone or changed), so its release will never be seen.
+    void cancel() {
+        m_dragging = false;
+        m_preview.reset();
+    }
     /// The knots while a drag is going on (the canvas previews the curve with them).
     const std::optional<std::vector<double>>& preview() const { return m_preview; }
     /// Screen x (ImGui units) of knot value u in the last draw, and back.

@@ -185,21 +185,37 @@ core::Status LectureTools::cutAtT(const std::function<core::Status(std::size_t, 
     return status;
 }
 
-const LectureTools::RefusalsAtT& LectureTools::refusalsAtT() {
+const std::string& LectureTools::refusalAtT(ActionAtT action) {
+    // A drag changes the document every frame; the answers from before it stand until it ends
+    // (nothing at t can be chosen during a drag), so a drag costs no trial edits.
+    std::optional<std::string>& known = m_refusals[static_cast<int>(action)];
+    if (m_model.dragging() && known) return *known;
     const RefusalsKey key{m_model.selection().curve, m_model.revision(), parameter()};
-    if (m_refusals && m_refusals->first == key) return m_refusals->second;
-    RefusalsAtT why;
-    if (const core::Curve* curve = selectedCurve()) {
-        const double t = parameter();
-        const core::CurveType type = curve->type();
-        if (type == core::CurveType::Bezier)
-            if (auto r = model::insertPointAt(*curve, t); !r) why.subdivide = r.error().message;
-        if (auto r = model::cutAt(*curve, t); !r) why.split = r.error().message;
-        if (type == core::CurveType::BSpline || type == core::CurveType::Nurbs)
-            if (auto r = core::insertKnot(*curve, t, 1); !r) why.insertKnot = r.error().message;
+    if (!(key == m_refusalsKey)) {
+        m_refusalsKey = key;
+        for (auto& known : m_refusals) known.reset();
     }
-    m_refusals.emplace(key, std::move(why));
-    return m_refusals->second;
+    std::optional<std::string>& why = m_refusals[static_cast<int>(action)];
+    if (why) return *why;
+    why.emplace();
+    const core::Curve* curve = selectedCurve();
+    if (!curve) return *why;
+    const double t = parameter();
+    const core::CurveType type = curve->type();
+    const bool knotted = type == core::CurveType::BSpline || type == core::CurveType::Nurbs;
+    auto keep = [&](const auto& result) {
+        if (!result) *why = result.error().message;
+    };
+    switch (action) {
+        case ActionAtT::Subdivide:
+            if (type == core::CurveType::Bezier) keep(model::insertPointAt(*curve, t));
+            break;
+        case ActionAtT::Split: keep(model::cutAt(*curve, t)); break;
+        case ActionAtT::InsertKnot:
+            if (knotted) keep(core::insertKnot(*curve, t, 1));
+            break;
+    }
+    return *why;
 }
 
 core::Status LectureTools::splitAtT() {
@@ -434,7 +450,6 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         const bool elevatable = knotted || type == core::CurveType::Bezier;
         // The actions at t are greyed where t's place refuses them (t = 0 at first, a domain
         // end; a knot already full), and say why and what to do before they are tried.
-        const RefusalsAtT& refused = refusalsAtT();
         std::string tipAtT;
         auto atT = [&](const char* tip, const std::string& why) {
             tipAtT = tip;
@@ -446,20 +461,23 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             }
             return tipAtT.c_str();
         };
-        if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier && refused.subdivide.empty(),
+        const std::string& noSubdivide = refusalAtT(ActionAtT::Subdivide);
+        if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier && noSubdivide.empty(),
                  atT("De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
                      "The same curve, one more segment (double-click on a curve does it where you click).",
-                     refused.subdivide))) {
+                     noSubdivide))) {
             subdivideAtT();
         }
-        if (item("Split at t", nullptr, hasCurve && refused.split.empty(),
-                 atT("Cuts the curve in two at t: two curves, each exactly its part of this one.", refused.split))) {
+        const std::string& noSplit = refusalAtT(ActionAtT::Split);
+        if (item("Split at t", nullptr, hasCurve && noSplit.empty(),
+                 atT("Cuts the curve in two at t: two curves, each exactly its part of this one.", noSplit))) {
             splitAtT();
         }
-        if (item("Insert knot at t", nullptr, hasCurve && knotted && refused.insertKnot.empty(),
+        const std::string& noKnot = refusalAtT(ActionAtT::InsertKnot);
+        if (item("Insert knot at t", nullptr, hasCurve && knotted && noKnot.empty(),
                  atT("B-splines and NURBS: t joins the knot vector and one control point becomes two\n"
                      "(Boehm's knot insertion). The same curve.",
-                     refused.insertKnot))) {
+                     noKnot))) {
             insertKnotAtT();
         }
         if (item("Elevate degree", nullptr, hasCurve && elevatable,
@@ -551,6 +569,11 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     } else {
         m_panel.setNote({}, false);
     }
+    // A drag in the panel belongs to the curve it began on, while the panel is drawn.
+    const std::optional<model::CurveId> shownCurve =
+        selectedCurve() ? std::optional(m_model.curveId(*m_model.selection().curve)) : std::nullopt;
+    if (!basisPanel || shownCurve != m_panelCurve) m_panel.cancelDrags();
+    m_panelCurve = shownCurve;
     if (basisPanel) {
         std::vector<std::size_t> highlighted;
         const auto c = m_model.selection().curve;
@@ -561,7 +584,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         const ImVec2 min(static_cast<float>(canvasMin.x), static_cast<float>(canvasMax.y));
         const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + basisPanelHeight);
         m_panel.followWeight(weightDragPreview());
-        m_panel.setSplitRefusal(refusalsAtT().split);
+        m_panel.setSplitRefusal(refusalAtT(ActionAtT::Split));
         switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;

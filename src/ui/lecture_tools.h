@@ -163,14 +163,13 @@ public:
     /// it back where the split was made. Returns what edit returned.
     bool keepingTOnItsPoint(const std::function<bool()>& edit);
 
-    /// Why Subdivide, Split and Insert knot at t would be refused at the panel's t on the
-    /// selected curve (empty: they would work), as their refusals would say it. The menu greys
-    /// them and gives the reason before they are tried. Kept until the curve, its revision or t
-    /// changes.
-    struct RefusalsAtT {
-        std::string subdivide, split, insertKnot;
-    };
-    const RefusalsAtT& refusalsAtT();
+    /// Why an action at t would be refused at the panel's t on the selected curve (empty: it
+    /// would work), as its refusal would say it. The menu greys it and gives the reason before
+    /// it is tried. Each is worked out when first asked for, and kept until the selected curve,
+    /// the document's revision or t changes (the panel asks for Split every frame), and through
+    /// a drag of points (which changes the revision every frame).
+    enum class ActionAtT { Subdivide, Split, InsertKnot };
+    const std::string& refusalAtT(ActionAtT action);
 
 private:
     /// Split and Subdivide at t: `cut` on the selected curve at t, reported as "<verb> at t = ..<note>",
@@ -194,7 +193,8 @@ private:
         double t = 0.0;
         bool operator==(const RefusalsKey&) const = default;
     };
-    std::optional<std::pair<RefusalsKey, RefusalsAtT>> m_refusals;  // of refusalsAtT
+    RefusalsKey m_refusalsKey;                    // of refusalAtT: what the answers are for
+    std::optional<std::string> m_refusals[3];     // by ActionAtT; none: not asked yet
     // The last "Seeing the basis functions": its curve, the revision it left, its layout and
     // the control it lifted (applied again to the same state, it reuses the line).
     struct DemoMemo {
@@ -204,6 +204,7 @@ private:
         std::size_t lifted = 0;
     };
     std::optional<DemoMemo> m_lastDemo;
+    std::optional<model::CurveId> m_panelCurve;  // the curve the basis panel showed last frame
     BasisPanel m_panel;
     AffineGizmo m_gizmo;
     LectureOptions m_options;

@@ -138,13 +138,13 @@ TEST(KnotInsertion, ErrorWhenMultiplicityWouldExceedDegree) {
     Result<CurveSpec> r = insertKnot(c, 1.0, 2);  // 1 is already a knot: 1 + 2 > 2
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().message,
-              "knot t = 1 has multiplicity 1 already; inserting it 2 times more would make 3, and a knot of a "
+              "knot t = 1 has multiplicity 1 already; inserting it 2 times more would make 3, and a knot inside a "
               "degree-2 curve can have at most 2");
     Result<CurveSpec> end = insertKnot(c, 0.0);  // clamped end: multiplicity 3 already
     ASSERT_FALSE(end.ok());
     EXPECT_EQ(end.error().message,
-              "knot t = 0 has multiplicity 3 already (a clamped end); inserting it once more would make 4, and a "
-              "knot of a degree-2 curve can have at most 2");
+              "knot t = 0 has multiplicity 3 already, degree + 1 (a clamped end of the domain): inserting it adds "
+              "nothing");
 }
 
 TEST(KnotInsertion, ErrorForOtherFamilies) {

@@ -110,6 +110,16 @@ TEST(SplitCurve, AMirroredJointNextToTheSplitBecomesAlignedAndHolds) {
                 }
                 const bool hasBefore = k > 0 || closed, hasAfter = closed || k + 1 < 4;
                 EXPECT_EQ(aligned, std::size_t(hasBefore) + std::size_t(hasAfter));
+                // So close to a joint that a measurement of the handles could not tell them
+                // apart: the neighbours are Aligned all the same.
+                Result<CurveSpec> near = splitCurve(c, double(k) + 1.0 - 1e-9);
+                ASSERT_TRUE(near.ok());
+                if (hasBefore) {
+                    EXPECT_EQ(near->joints[k > 0 ? k - 1 : joints], JointMode::Aligned) << "before, near";
+                }
+                if (hasAfter) {
+                    EXPECT_EQ(near->joints[k + 1], JointMode::Aligned) << "after, near";
+                }
                 if (closed) continue;
                 // Cut in two (Split at t), the joints beside the cut hold in both parts too.
                 auto parts = cutCurve(c, t);
@@ -302,7 +312,8 @@ TEST(CutCurve, BezierAndPolylineParts) {
         Result<std::pair<CurveSpec, CurveSpec>> mid = cutCurve(c, 1.5);
         ASSERT_TRUE(mid.ok());
         EXPECT_EQ(mid->first.joints, std::vector<JointMode>{JointMode::Aligned});
-        EXPECT_EQ(mid->second.joints, std::vector<JointMode>{JointMode::Mirrored});
+        // Joint 1 ends the cut segment: its handle there is shortened, so it is aligned now.
+        EXPECT_EQ(mid->second.joints, std::vector<JointMode>{JointMode::Aligned});
         Result<std::pair<CurveSpec, CurveSpec>> atJoint = cutCurve(c, 1.0);
         ASSERT_TRUE(atJoint.ok());
         EXPECT_TRUE(atJoint->first.joints.empty());

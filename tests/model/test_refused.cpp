@@ -74,6 +74,18 @@ TEST(Refused, InvalidCurvesAndNonsense) {
     }
 }
 
+// degreeFits answers as setDegree does: the same yes, the same reason for a no.
+void expectFitsAsSetDegree(const CurveSpec& s, int degree) {
+    Editor ed;
+    if (!ed.setDocument(Document{{{"c", s, ""}}, ""}).ok()) return;  // no such curve to start from
+    const core::Status set = ed.setDegree(0, degree);
+    const core::Status fits = degreeFits(s, degree);
+    EXPECT_EQ(fits.ok(), set.ok()) << "degree " << degree << ": " << (fits ? "" : fits.error().message);
+    if (!fits && !set) {
+        EXPECT_EQ(fits.error().message, set.error().message) << "degree " << degree;
+    }
+}
+
 // degreeFits, which the menus use to grey degrees out, says yes exactly where a degree change
 // is taken, for every family with a degree, open and closed, 1 to 13 points, degrees -1 to 9;
 // where it says no, its reason is the refusal's.
@@ -92,19 +104,20 @@ TEST(Refused, DegreeFitsAgreesWithSetDegree) {
                     if (type == CurveType::Nurbs) s.weights.assign(n, 1.0);
                     SCOPED_TRACE(::testing::Message() << core::toString(type) << (closed ? " closed" : " open") << ", "
                                                       << n << " points, degree " << degree);
-                    auto asked = withDegree(s, degree);
-                    const bool builds = asked && core::makeCurve(*asked).ok();
-                    const core::Status fits = degreeFits(s, degree);
-                    EXPECT_EQ(fits.ok(), builds) << (fits ? "" : fits.error().message);
-                    (builds ? taken : refused) += 1;
-                    if (!fits && !asked) {
-                        EXPECT_EQ(fits.error().message, asked.error().message);
-                    } else if (!fits && type != CurveType::Bezier) {
-                        EXPECT_EQ(fits.error().message, core::makeCurve(*asked).error().message);
-                    }
+                    expectFitsAsSetDegree(s, degree);
+                    (degreeFits(s, degree) ? taken : refused) += 1;
                 }
     EXPECT_GT(taken, 100);
     EXPECT_GT(refused, 100);
+    // Explicit knots as a split or a knot insertion leave them: resampled to a lower degree,
+    // the triple knot at 1 would be a run longer than the new degree + 1 allows.
+    CurveSpec cut;
+    cut.type = CurveType::BSpline;
+    cut.degree = 3;
+    cut.knotKind = KnotKind::Explicit;
+    cut.knots = {0, 0, 0, 0, 1, 1, 1, 1.5, 2, 2, 2, 2};
+    for (std::size_t i = 0; i < 8; ++i) cut.points.push_back({double(i), double(i % 3)});
+    for (int degree = 0; degree <= 8; ++degree) expectFitsAsSetDegree(cut, degree);
     CurveSpec seven;
     seven.type = CurveType::Bezier;
     seven.degree = 3;

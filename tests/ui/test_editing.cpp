@@ -162,8 +162,10 @@ TEST(Editing, CopyPasteDuplicateAndCutWholeCurves) {
     ASSERT_EQ(d.model().curveCount(), 4u);
     EXPECT_EQ(d.model().entry(3).name, "wave 2");
     EXPECT_TRUE(shiftedBy(d.model().entry(3), step, wave));
-    d.tap(ui::key::D, true);
-    EXPECT_EQ(d.model().curveCount(), 5u);
+    d.tap(ui::key::D, true);  // of "wave 2", now selected: named on from "wave", 16 px further
+    ASSERT_EQ(d.model().curveCount(), 5u);
+    EXPECT_EQ(d.model().entry(4).name, "wave 3");
+    EXPECT_TRUE(shiftedBy(d.model().entry(4), 2.0 * step, wave));
     EXPECT_EQ(io::parseDocument(ImGui::GetClipboardText(), "clipboard")->curves[0], arch)
         << "duplicate leaves the clipboard alone";
 
@@ -226,6 +228,11 @@ TEST(Editing, HoveringAJointRowMarksItsAnchorOnTheCanvas) {
     d.frames(2);
     EXPECT_NE(centre(3), anchorBefore) << "P3, joint 1's anchor, is marked";
     EXPECT_EQ(centre(0), endBefore) << "P0 is not";
+    d.tap(ui::key::I);  // the inspector goes, the mouse still where its row was
+    d.frames(2);
+    EXPECT_EQ(centre(3), anchorBefore) << "no row, no mark";
+    d.tap(ui::key::I);
+    d.frames(2);
     d.moveTo({5, 5});
     d.frames(2);
     EXPECT_EQ(centre(3), anchorBefore) << "and the mark goes with the mouse";

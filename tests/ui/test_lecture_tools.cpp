@@ -192,7 +192,7 @@ TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden)
     d.frames(2);
     EXPECT_EQ(d.model().curveCount(), 2u);
     EXPECT_EQ(d.editor().statusMessage(), "");
-    EXPECT_EQ(lecture().refusalsAtT().split, "t = 0 is not inside the curve's domain: a curve is cut between its ends");
+    EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::Split), "t = 0 is not inside the curve's domain: a curve is cut between its ends");
     // A refusal of an item that does apply says why, on the status bar.
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
     ASSERT_TRUE(d.chooseMenu("Lecture/Convert to/Catmull-Rom"));
@@ -215,11 +215,11 @@ TEST_F(LectureTest, TheActionsAtTAreGreyedWhereTheirTRefusesThem) {
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
     d.frames(1);
     ASSERT_EQ(lecture().parameter(), 0.0);
-    EXPECT_EQ(lecture().refusalsAtT().insertKnot,
-              "knot t = 0 has multiplicity 4 already (a clamped end); inserting it once more would make 5, and a "
-              "knot of a degree-3 curve can have at most 3");
-    EXPECT_FALSE(lecture().refusalsAtT().split.empty());
-    EXPECT_TRUE(lecture().refusalsAtT().subdivide.empty()) << "not a Bézier: the item is off anyway";
+    EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::InsertKnot),
+              "knot t = 0 has multiplicity 4 already, degree + 1 (a clamped end of the domain): inserting it adds "
+              "nothing");
+    EXPECT_FALSE(lecture().refusalAtT(ui::LectureTools::ActionAtT::Split).empty());
+    EXPECT_TRUE(lecture().refusalAtT(ui::LectureTools::ActionAtT::Subdivide).empty()) << "not a Bézier: the item is off anyway";
     const std::vector<double> knots = d.model().curve(0).knots();
     ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
     d.tap(ui::key::Escape);
@@ -230,8 +230,8 @@ TEST_F(LectureTest, TheActionsAtTAreGreyedWhereTheirTRefusesThem) {
     const core::Interval dom = d.model().curve(0).domain();
     d.drag(plotPoint(0.0, dom), plotPoint(0.5, dom));
     ASSERT_GT(lecture().parameter(), 0.3);
-    EXPECT_EQ(lecture().refusalsAtT().insertKnot, "");
-    EXPECT_EQ(lecture().refusalsAtT().split, "");
+    EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::InsertKnot), "");
+    EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::Split), "");
     ASSERT_TRUE(d.chooseMenu("Lecture/Insert knot at t"));
     d.frames(2);
     EXPECT_EQ(d.model().curve(0).knots().size(), knots.size() + 1);
@@ -860,6 +860,29 @@ TEST_F(LectureTest, AKnotNextToTheEndStackIsGrabbedBeforeTheStack) {
     EXPECT_LT(knots[4], 1.9) << "the inner knot moved";
     EXPECT_EQ(knots[5], 2.0);
     EXPECT_EQ(knots[8], 2.0) << "the end stayed";
+}
+
+// A ruler drag whose release the panel never sees (B hides the panel mid-drag) is dropped:
+// no preview stays, and nothing is committed when the panel comes back.
+TEST_F(LectureTest, ARulerDragIsDroppedWhenThePanelGoesAwayMidDrag) {
+    const std::vector<double> before = d.model().curve(0).knots();
+    const ui::KnotRuler& ruler = lecture().basisPanel().ruler();
+    const float y = std::round(ruler.lineY());
+    const Vec2 from{std::round(ruler.xOf(1.0)), y};
+    d.moveTo(from);
+    d.press();
+    for (int i = 1; i <= 4; ++i) d.moveTo(from + Vec2(10.0 * i, 0.0));
+    ASSERT_TRUE(ruler.preview());
+    d.tap(ui::key::B);
+    d.frames(2);
+    EXPECT_FALSE(ruler.preview()) << "dropped with the panel";
+    EXPECT_FALSE(lecture().previewing(false));
+    d.release();
+    d.tap(ui::key::B);
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_FALSE(ruler.preview());
+    EXPECT_EQ(d.model().curve(0).knots(), before);
 }
 
 TEST_F(LectureTest, DraggingAKnotOnTheRulerMovesItValidlyAsOneUndoStep) {
