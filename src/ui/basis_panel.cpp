@@ -160,7 +160,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     const core::Interval dom = shown.domain();
     m_t = std::clamp(m_t, dom.t0, dom.t1);
     m_marginRight = marginRight(*curve);
-    const float marginRight = m_marginRight;
+    const float rightMargin = m_marginRight;
 
     ImGui::Text("t = %.4f", m_t);
     ImGui::SameLine();
@@ -189,7 +189,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     m_plotRect = {pmin, ImGui::GetItemRectMax()};
     // Drag (or click) the marker: x maps linearly onto the domain between the margins.
     if (ImGui::IsItemActive()) {
-        const double inner = std::max(1.0f, size.x - kMarginLeft - marginRight);
+        const double inner = std::max(1.0f, size.x - kMarginLeft - rightMargin);
         const double u = (ImGui::GetIO().MousePos.x - pmin.x - kMarginLeft) / inner;
         m_t = dom.t0 + std::clamp(u, 0.0, 1.0) * (dom.t1 - dom.t0);
     }
@@ -210,7 +210,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         const ImU32 grey = IM_COL32(141, 150, 168, 255);
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
-        const double inner = size.x - kMarginLeft - marginRight;
+        const double inner = size.x - kMarginLeft - rightMargin;
         for (const auto& [k, mult] : knotMarks(shown)) {
             if (mult < 2) continue;
             char buf[16];
@@ -229,7 +229,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     }
 
     // The ruler shares the plot's x axis: its domain spans the plot's, between the margins.
-    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, pmin.x + kMarginLeft, pmin.x + size.x - marginRight, locator);
+    if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, pmin.x + kMarginLeft, pmin.x + size.x - rightMargin, locator);
         asked.knots) {
         m_requestedKnots = std::move(*asked.knots);
         request = BasisPanelRequest::MoveKnots;

@@ -38,6 +38,17 @@
 
 namespace curvedit::ui {
 
+namespace {
+
+// An undo label ("Move point") as the status line says it, inside a sentence: "undid move
+// point", "set degree 4", the way every message reads.
+std::string asInSentence(std::string label) {
+    if (!label.empty()) label[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(label[0])));
+    return label;
+}
+
+}  // namespace
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -90,6 +101,7 @@ void Editor::setDocument(model::Document doc, std::optional<fs::path> path) {
     }
     m_path = std::move(path);
     m_fitPending = true;
+    m_pastedText.clear();  // a paste into the new document starts 16 px on again
     if (m_model.curveCount() > 0) m_model.selectCurve(0);
 }
 
@@ -269,8 +281,7 @@ void Editor::reportEdit(const core::Status& status, std::uint64_t revisionBefore
     const bool standingError = m_messageIsError && !m_messageIsRefusal && !m_messageDismissed;
     std::string done;
     if (status && m_model.revision() != revisionBefore && !standingError) {
-        done = m_model.undoLabel();
-        if (!done.empty()) done[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(done[0])));
+        done = asInSentence(m_model.undoLabel());
         if (!done.empty() && aside) done += std::string(" (") + aside + ")";
     }
     report(status, done);
@@ -345,20 +356,20 @@ void Editor::perform(const MenuChoice& choice) {
         // have happened again.
         case Action::Undo:
             if (patchOwnsUndo()) {
-                if (std::string label = m_patchView.undoLabel(); m_patchView.undo()) message("undid " + label + " (patch)", false);
+                if (std::string label = m_patchView.undoLabel(); m_patchView.undo()) message("undid " + asInSentence(label) + " (patch)", false);
                 else message("nothing to undo (patch)", false);
             } else if (std::string label = m_model.undoLabel(); m_lecture->keepingTOnItsPoint([&] { return m_model.undo(); })) {
-                message("undid " + label, false);
+                message("undid " + asInSentence(label), false);
             } else {
                 message("nothing to undo", false);
             }
             break;
         case Action::Redo:
             if (patchOwnsUndo()) {
-                if (std::string label = m_patchView.redoLabel(); m_patchView.redo()) message("redid " + label + " (patch)", false);
+                if (std::string label = m_patchView.redoLabel(); m_patchView.redo()) message("redid " + asInSentence(label) + " (patch)", false);
                 else message("nothing to redo (patch)", false);
             } else if (std::string label = m_model.redoLabel(); m_lecture->keepingTOnItsPoint([&] { return m_model.redo(); })) {
-                message("redid " + label, false);
+                message("redid " + asInSentence(label), false);
             } else {
                 message("nothing to redo", false);
             }
