@@ -903,11 +903,28 @@ void Editor::drawRecoveryOffer() {
     ImGui::EndPopup();
 }
 
+Editor::WidthRange Editor::inspectorWidthRange(float windowWidth, float unit) {
+    // Never so narrow that its fields are cut, nor so wide that the canvas goes.
+    const float least = std::min(180.0f * unit, windowWidth * 0.5f);
+    return {least, std::max(least, windowWidth * 0.5f)};
+}
+
+float Editor::inspectorWidth(float windowWidth, float unit) const {
+    const WidthRange range = inspectorWidthRange(windowWidth, unit);
+    // The default takes a third of the window, from 220 to 320 units: at 800 px the canvas
+    // keeps 533 px (it had 480 with 0.4 of the width, and the inspector was mostly empty).
+    const float chosen = m_view.inspectorWidth > 0.0f
+                             ? m_view.inspectorWidth * unit
+                             : std::clamp(windowWidth / 3.0f, 220.0f * unit, 320.0f * unit);
+    return std::clamp(chosen, range.least, range.most);
+}
+
 void Editor::layoutAndPanels(float menuHeight) {
     m_inspectorPointed.reset();  // set again below if the inspector is drawn and points at one
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float unit = ImGui::GetFontSize() / 13.0f;  // 1 at the default scale
-    const float panelWidth = m_view.showsInspector() ? std::min(320.0f * unit, vp->Size.x * 0.4f) : 0.0f;
+    // Whole units, as ImGui keeps window sizes: then a width read back that differs was dragged.
+    const float panelWidth = m_view.showsInspector() ? std::floor(inspectorWidth(vp->Size.x, unit)) : 0.0f;
 
     StatusInfo info;
     const ImVec2 mouse = ImGui::GetIO().MousePos;
@@ -944,13 +961,24 @@ void Editor::layoutAndPanels(float menuHeight) {
     m_canvasRect.max.y -= m_basisPanelHeight;  // the panel lies below
     if (!m_view.showsInspector()) return;
 
-    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    // Docked at the right; its left edge drags (ImGui's own edge resize, read back below), and
+    // the canvas takes the rest from the next frame on.
+    const ImGuiWindowFlags docked = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::SetNextWindowPos(ImVec2(right - panelWidth, top));
     ImGui::SetNextWindowSize(ImVec2(panelWidth, bottom - top));
+    const WidthRange range = inspectorWidthRange(vp->Size.x, unit);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(range.least, bottom - top), ImVec2(range.most, bottom - top));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
-    if (ImGui::Begin("Inspector", nullptr, fixed)) {
+    // No corner grips drawn: the edge is the handle (its hover shows the resize cursor), and a
+    // grip in the status bar's corner would only suggest a height that the column fixes.
+    for (ImGuiCol grip : {ImGuiCol_ResizeGrip, ImGuiCol_ResizeGripHovered, ImGuiCol_ResizeGripActive})
+        ImGui::PushStyleColor(grip, ImVec4(0, 0, 0, 0));
+    const bool open = ImGui::Begin("Inspector", nullptr, docked);
+    ImGui::PopStyleColor(3);
+    if (const float dragged = ImGui::GetWindowWidth(); std::abs(dragged - panelWidth) > 0.5f)
+        m_view.inspectorWidth = dragged / unit;
+    if (open) {
         InspectorInput input;
         input.doc = &m_model.document();
         input.curves = m_painter->curves();

@@ -43,6 +43,9 @@ struct ViewOptions {
     bool tessellation = false;
     bool grid = true;
     bool canvasOnly = false;  ///< no menus or panels: the canvas fills the frame
+    /// The inspector's width as the user dragged its left edge to, in ImGui units at scale 1;
+    /// 0: the default for the window's width (Editor::inspectorWidth).
+    float inspectorWidth = 0.0f;
 
     bool showsBasisPanel() const { return basisPanel && !panelsHidden && !canvasOnly; }
     bool showsInspector() const { return inspector && !panelsHidden && !canvasOnly; }
@@ -190,6 +193,13 @@ private:
     MenuState menuState() const;
     void handleShortcuts();
     void layoutAndPanels(float menuHeight);
+    /// The inspector's width in a window windowWidth wide (ImGui units; unit: 1 at scale 1), and
+    /// the range its left edge can be dragged over.
+    struct WidthRange {
+        float least = 0.0f, most = 0.0f;
+    };
+    static WidthRange inspectorWidthRange(float windowWidth, float unit);
+    float inspectorWidth(float windowWidth, float unit) const;
     void canvasInput();
     void drawDialogs();
     void drawConfirmUnsaved();

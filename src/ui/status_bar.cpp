@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace curvedit::ui {
 namespace {
@@ -65,22 +66,25 @@ struct CurveField {
     }
 };
 
-// Which of the fields beside the message fit: dropped in the order tolerance, cursor, curve.
+// Which fields fit beside the message (if any): the tolerance goes to its short form first
+// (the zoom alone), then the fields go in the order tolerance, cursor, curve. A field is shown
+// whole or not at all: cut at the window's edge, "zoom 0.23 px/unit" read "zoom 0.23".
 struct Layout {
-    bool cursor = true, curve = true, tolerance = true;
+    bool cursor = true, curve = true, tolerance = true, shortTolerance = false;
 };
-Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, float messageW) {
+Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, float shortToleranceW, float messageW) {
     Layout l;
-    if (messageW <= 0.0f) return l;  // no message: everything, cut at the edge as it comes
     auto need = [&] {
         float w = messageW;
-        for (auto [shown, width] : {std::pair{l.cursor, cursorW}, {l.curve, curveW}, {l.tolerance, toleranceW}})
+        const float tolerance = l.shortTolerance ? shortToleranceW : toleranceW;
+        for (auto [shown, width] : {std::pair{l.cursor, cursorW}, {l.curve, curveW}, {l.tolerance, tolerance}})
             if (shown) w += width + kGap;
-        return w;
+        return w - (messageW > 0.0f ? 0.0f : kGap);  // no gap after the last field
     };
+    if (need() > avail) l.shortTolerance = true;
     if (need() > avail) l.tolerance = false;
     if (need() > avail) l.cursor = false;
-    if (need() > avail) l.curve = false;
+    if (need() > avail && messageW > 0.0f) l.curve = false;  // the curve's field stays if alone
     return l;
 }
 
@@ -119,10 +123,12 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         // "units": the Lecture's tessellation view has a tolerance of its own, in pixels, shown
         // beside this one; the two must not read as one number.
         std::snprintf(tolerance, sizeof tolerance, "tolerance %.3g units  zoom %.3g px/unit", info.tolerance, info.zoom);
+        const char* zoomOnly = std::strstr(tolerance, "zoom");
         const CurveField curve(info);
         const float messageW = info.message.empty() ? 0.0f : ImGui::CalcTextSize(info.message.c_str()).x;
-        const Layout layout = layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x, curve.width(),
-                                        ImGui::CalcTextSize(tolerance).x, messageW);
+        const Layout layout =
+            layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x, curve.width(),
+                      ImGui::CalcTextSize(tolerance).x, ImGui::CalcTextSize(zoomOnly).x, messageW);
         bool first = true;
         auto next = [&] {
             if (!first) ImGui::SameLine(0, kGap);
@@ -142,7 +148,7 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         }
         if (layout.tolerance) {
             next();
-            ImGui::TextUnformatted(tolerance);
+            ImGui::TextUnformatted(layout.shortTolerance ? zoomOnly : tolerance);
             locator.recordLastItem("Status/Tolerance");
         }
         if (!info.message.empty()) {

@@ -152,5 +152,39 @@ TEST(SmallWindow, AFittedViewFollowsTheCanvasSizeAndAZoomedOneStaysPut) {
     EXPECT_EQ(d.editor().camera().zoom, chosen) << "the user's zoom is kept";
 }
 
+// The inspector takes a third of a small window (it took 0.4, mostly empty), and its left edge
+// drags: the canvas gives or takes the difference, and the width stays chosen through a resize
+// of nothing else (the next frames).
+TEST(SmallWindow, TheInspectorTakesAThirdOfASmallWindowAndItsLeftEdgeDrags) {
+    UiDriver d({800, 500, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    const ui::Rect canvas = d.editor().canvasRect();
+    const float inspector = 800.0f - static_cast<float>(canvas.max.x);
+    EXPECT_NEAR(inspector, 800.0f / 3.0f, 1.0f);  // ImGui rounds window sizes
+
+    // The edge, on the canvas's right border, half way down the column.
+    const core::Vec2 edge(canvas.max.x + 1.0, 0.5 * (canvas.min.y + canvas.max.y));
+    d.drag(edge, edge + core::Vec2(-90.0, 0.0), 6);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    const ui::Rect wider = d.editor().canvasRect();
+    EXPECT_NEAR(800.0f - static_cast<float>(wider.max.x), inspector + 90.0f, 1.5f) << "the inspector grew";
+    EXPECT_NEAR(d.editor().viewOptions().inspectorWidth, inspector + 90.0f, 1.5f);
+    EXPECT_EQ(d.model().document().curves.size(), 1u);
+    EXPECT_FALSE(d.model().canUndo()) << "a layout drag edits nothing";
+
+    // Not past half the window, nor below its smallest width.
+    d.drag({wider.max.x + 1.0, edge.y}, {50.0, edge.y}, 6);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), 0.5f * 800.0f, 1.5f);
+    const ui::Rect widest = d.editor().canvasRect();
+    d.drag({widest.max.x + 1.0, edge.y}, {790.0, edge.y}, 6);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), 180.0f, 1.5f);
+}
+
 }  // namespace
 }  // namespace curvedit::testing

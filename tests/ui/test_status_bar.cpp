@@ -1,5 +1,6 @@
 // The status bar's message through the real frame loop: it takes the room of the other fields
 // while it is shown, a notice goes after a few seconds (fading), an error stays until clicked.
+#include "io/json_format.h"
 #include "ui/status_bar.h"
 #include "ui/support_driver.h"
 
@@ -51,15 +52,54 @@ TEST(StatusBar, ANoticeInANarrowWindowTakesTheToleranceFieldsRoomAndIsReadWhole)
     UiDriver d(kNarrow);
     ASSERT_TRUE(d.ok()) << d.error();
     d.frames(2);
-    EXPECT_TRUE(shown(d, "Status/Tolerance")) << "no message: every field";
+    const auto before = d.editor().locator().find("Status/Tolerance");
+    ASSERT_TRUE(before) << "no message: every field";
     openShortNamed(d);
     const auto message = d.editor().locator().find("Status/Message");
     ASSERT_TRUE(message);
     EXPECT_LE(message->max.x, static_cast<float>(kNarrow.width)) << "the whole message is inside the bar";
-    EXPECT_FALSE(shown(d, "Status/Tolerance")) << "the first field to make room";
+    // The first field to make room: down to the zoom alone, or gone.
+    if (const auto after = d.editor().locator().find("Status/Tolerance")) {
+        EXPECT_LT(after->max.x - after->min.x, 0.6f * (before->max.x - before->min.x));
+    }
     EXPECT_TRUE(shown(d, "Status/Cursor"));
     EXPECT_TRUE(shown(d, "Status/Curve")) << "only as much room as the message needs";
     EXPECT_GT(message->min.x, d.editor().locator().find("Status/Curve")->max.x);
+}
+
+// Without a message too, a field is shown whole or not at all: at 640 px the tolerance gives
+// way to the zoom alone ("zoom 0.23" was all that was left of it), and the rest stay whole.
+TEST(StatusBar, InASmallWindowEveryFieldShownIsWholeAndTheZoomStays) {
+    const fs::path example = fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/catmull-rom.json";
+    auto open = [&](UiDriver& d) {
+        auto doc = io::loadDocument(example);
+        ASSERT_TRUE(doc.ok()) << doc.error().message;
+        d.load(doc.value());
+        d.moveTo({-500, -500});
+        d.frames(2);
+        ASSERT_EQ(d.editor().statusInfo().message, "");
+    };
+    float fullWidth = 0.0f;
+    {
+        // In a wide window the field says both (one editor at a time: ImGui is global).
+        UiDriver wide(kWide);
+        ASSERT_TRUE(wide.ok()) << wide.error();
+        open(wide);
+        const auto full = wide.editor().locator().find("Status/Tolerance");
+        ASSERT_TRUE(full);
+        fullWidth = full->max.x - full->min.x;
+    }
+    const ui::HeadlessOptions small{640, 400, 1.0f, 1};
+    UiDriver d(small);
+    ASSERT_TRUE(d.ok()) << d.error();
+    open(d);
+    for (const char* item : {"Status/Cursor", "Status/Curve", "Status/Tolerance"}) {
+        const auto r = d.editor().locator().find(item);
+        ASSERT_TRUE(r) << item << " is shown";
+        EXPECT_LE(r->max.x, static_cast<float>(small.width) - 4.0f) << item << " ends inside the bar";
+    }
+    const auto tolerance = d.editor().locator().find("Status/Tolerance");
+    EXPECT_LT(tolerance->max.x - tolerance->min.x, 0.6f * fullWidth) << "the short form: the zoom alone";
 }
 
 TEST(StatusBar, ALongMessageTakesEveryFieldsRoomInTurnAndIsThenCutWithATooltip) {
