@@ -1011,6 +1011,14 @@ void Editor::layoutAndPanels(float menuHeight) {
                     break;
                 case K::SetControl: report(m_model.setControl(c, edit->control, edit->value)); break;
                 case K::SetWeight: report(m_model.setWeight(c, edit->index, edit->values.at(0))); break;
+                case K::MoveSelection: {
+                    // The points only: a translation leaves a Hermite tangent as it is.
+                    std::vector<model::ControlRef> points;
+                    for (const model::ControlRef& ref : m_model.selection().controls)
+                        if (ref.kind == model::ControlKind::Point) points.push_back(ref);
+                    report(m_model.moveControls(c, std::move(points), edit->value));
+                    break;
+                }
             }
         }
     }

@@ -11,6 +11,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -246,15 +247,37 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
     return edit;
 }
 
+// Several points selected: the centre of their bounding box, typed to move them all (as a drag
+// of them would, handles following their anchors), and the box's size.
+std::optional<InspectorEdit> groupSection(std::size_t curveIndex, const core::CurveSpec& spec,
+                                          const model::Selection& selection, ItemLocator& locator) {
+    std::optional<InspectorEdit> edit;
+    ImGui::Text("%s selected", core::counted(selection.controls.size(), "control").c_str());
+    core::Vec2 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const model::ControlRef& ref : selection.controls) {
+        if (ref.kind != model::ControlKind::Point || !model::isValid(spec, ref)) continue;
+        lo = glm::min(lo, spec.points[ref.index]);
+        hi = glm::max(hi, spec.points[ref.index]);
+    }
+    if (!(lo.x <= hi.x)) return edit;  // no point among them (tangent handles only)
+    const core::Vec2 centre = 0.5 * (lo + hi);
+    core::Vec2 typed = centre;
+    if (vec2Field("Centre", typed, locator)) {
+        edit = InspectorEdit{InspectorEdit::Kind::MoveSelection, curveIndex, 0, 0, {}, typed - centre, {}, {}};
+    }
+    const core::Vec2 size = hi - lo;
+    ImGui::TextDisabled("centre of their bounding box, %s x %s", core::formatReadable(size.x).c_str(),
+                        core::formatReadable(size.y).c_str());
+    return edit;
+}
+
 std::optional<InspectorEdit> controlSection(std::size_t curveIndex, const core::CurveSpec& spec,
                                             const model::Selection& selection,
                                             const std::optional<std::pair<std::size_t, double>>& weightPreview,
                                             ItemLocator& locator) {
     std::optional<InspectorEdit> edit;
-    if (selection.controls.size() != 1) {
-        if (selection.controls.size() > 1) ImGui::TextDisabled("%zu controls selected", selection.controls.size());
-        return edit;
-    }
+    if (selection.controls.size() > 1) return groupSection(curveIndex, spec, selection, locator);
+    if (selection.controls.size() != 1) return edit;
     model::ControlRef ref = selection.controls.front();
     if (!model::isValid(spec, ref)) return edit;
     const std::size_t i = ref.index;

@@ -28,6 +28,7 @@ struct InspectorEdit {
         SetJointMode,   ///< curve, index (joint), integer (JointMode)
         SetControl,     ///< curve, control, value
         SetWeight,      ///< curve, index (point), values[0]
+        MoveSelection,  ///< curve, value (offset): the selected points together, one step
     };
     Kind kind = Kind::SelectCurve;
     std::size_t curve = 0;

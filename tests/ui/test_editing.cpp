@@ -463,6 +463,73 @@ TEST(Editing, AfterACrashTheRecoveredDocumentIsOffered) {
 namespace curvedit::testing {
 namespace {
 
+// Several points selected: the inspector gives the centre of their bounding box, and a typed
+// centre moves them all by the difference (as a drag of them would), as one undo step.
+TEST(Editing, TypingTheCentreOfSeveralSelectedPointsMovesThemTogether) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.click(rounded(d.screenOf(0, pointRef(1))));  // arch: (100, 200), then (400, 0), (520, 120)
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    d.click(rounded(d.screenOf(0, pointRef(4))));
+    d.keyUp(ui::key::LeftShift);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    ASSERT_EQ(d.model().selection().controls.size(), 3u);
+    // The box is [100, 520] x [0, 200]: its centre (310, 100), shown.
+    ASSERT_TRUE(d.editor().locator().find("Inspector/Centre/x"));
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    ASSERT_TRUE(d.clickItem("Inspector/Centre/x"));
+    d.tap(ui::key::A, true);
+    typeText(d, "300");
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    ASSERT_TRUE(d.clickItem("Inspector/Centre/y"));
+    d.tap(ui::key::A, true);
+    typeText(d, "125");
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    const std::vector<Vec2> after = d.model().entry(0).spec.points;
+    ASSERT_EQ(after.size(), before.size());
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        const Vec2 expected = i == 1 || i == 3 || i == 4 ? before[i] + Vec2(-10, 25) : before[i];
+        EXPECT_NEAR(after[i].x, expected.x, 1e-9) << "point " << i << " " << d.editor().statusMessage();
+        EXPECT_NEAR(after[i].y, expected.y, 1e-9) << "point " << i;
+    }
+    EXPECT_EQ(d.model().history().undoCount(), 2u) << "one undo step per typed number";
+    EXPECT_EQ(d.model().selection().controls.size(), 3u) << "the selection stays";
+    d.tap(ui::key::Z, true);
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.points[1], before[1] + Vec2(-10, 0)) << "undo takes back the y only";
+}
+
+// A Bézier's anchors drag their handles along; with the handles selected too, each still moves
+// once: typing the centre of all of them translates the curve.
+TEST(Editing, TypingTheCentreOfAWholeBezierTranslatesIt) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(cubicBezierDocument("s", {{0, 0}, {50, 100}, {150, 100}, {200, 0}, {250, -100}, {350, -100}, {400, 0}}));
+    d.model().selectCurve(0);
+    d.frames(1);
+    d.tap(ui::key::A, true);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    ASSERT_EQ(d.model().selection().controls.size(), 7u);
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    ASSERT_TRUE(d.clickItem("Inspector/Centre/x"));  // the box's centre is (200, 0)
+    d.tap(ui::key::A, true);
+    typeText(d, "260.5");
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    const std::vector<Vec2> after = d.model().entry(0).spec.points;
+    ASSERT_EQ(after.size(), before.size());
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        EXPECT_NEAR(after[i].x, before[i].x + 60.5, 1e-9) << "point " << i << " " << d.editor().statusMessage();
+        EXPECT_NEAR(after[i].y, before[i].y, 1e-9) << "point " << i;
+    }
+}
+
 TEST(Editing, TypingACoordinateInTheInspectorMovesThePoint) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();
