@@ -46,6 +46,16 @@ void typeText(UiDriver& d, const std::string& text) {
     }
 }
 
+// Clicks the inspector field `item`, types `text` over what it holds and confirms with Enter.
+::testing::AssertionResult typeIntoField(UiDriver& d, const std::string& item, const std::string& text) {
+    if (auto clicked = d.clickItem(item); !clicked) return clicked;
+    d.tap(ui::key::A, true);
+    typeText(d, text);
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    return ::testing::AssertionSuccess();
+}
+
 // Types `path` over the file dialog's path field and confirms it with Enter.
 ::testing::AssertionResult enterPath(UiDriver& d, const std::string& path) {
     if (auto clicked = d.clickItem("File dialog/Path"); !clicked) return clicked;
@@ -480,16 +490,8 @@ TEST(Editing, TypingTheCentreOfSeveralSelectedPointsMovesThemTogether) {
     // The box is [100, 520] x [0, 200]: its centre (310, 100), shown.
     ASSERT_TRUE(d.editor().locator().find("Inspector/Centre/x"));
     const std::vector<Vec2> before = d.model().entry(0).spec.points;
-    ASSERT_TRUE(d.clickItem("Inspector/Centre/x"));
-    d.tap(ui::key::A, true);
-    typeText(d, "300");
-    d.tap(ui::key::Enter);
-    d.frames(1);
-    ASSERT_TRUE(d.clickItem("Inspector/Centre/y"));
-    d.tap(ui::key::A, true);
-    typeText(d, "125");
-    d.tap(ui::key::Enter);
-    d.frames(1);
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Centre/x", "300"));
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Centre/y", "125"));
     const std::vector<Vec2> after = d.model().entry(0).spec.points;
     ASSERT_EQ(after.size(), before.size());
     for (std::size_t i = 0; i < before.size(); ++i) {
@@ -517,11 +519,7 @@ TEST(Editing, TypingTheCentreOfAWholeBezierTranslatesIt) {
     d.frames(2);
     ASSERT_EQ(d.model().selection().controls.size(), 7u);
     const std::vector<Vec2> before = d.model().entry(0).spec.points;
-    ASSERT_TRUE(d.clickItem("Inspector/Centre/x"));  // the box's centre is (200, 0)
-    d.tap(ui::key::A, true);
-    typeText(d, "260.5");
-    d.tap(ui::key::Enter);
-    d.frames(1);
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Centre/x", "260.5"));  // the box's centre is (200, 0)
     const std::vector<Vec2> after = d.model().entry(0).spec.points;
     ASSERT_EQ(after.size(), before.size());
     for (std::size_t i = 0; i < before.size(); ++i) {
