@@ -91,7 +91,7 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
     const CurveSpec& spec = curve.spec();
     const std::size_t k = curve.segmentAt(t);
     const bool onJoint = curve.segmentInterval(k).t0 == t;
-    InsertedPoint out{spec, 0, false};
+    InsertedPoint out{spec, 0, false, {}};
     CurveSpec& s = out.spec;
 
     if (hasKnots(spec.type) && !spec.closed) {
@@ -113,6 +113,7 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
             s.weights.insert(s.weights.begin() + static_cast<std::ptrdiff_t>(j + 1), w);
         }
         out.point = j + 1;
+        out.change = "the curve changes near it: a closed B-spline keeps its uniform knots, so this is no knot insertion";
         return out;
     }
     if (onJoint)
@@ -132,14 +133,24 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
         out.exact = true;
         return out;
     }
-    case CurveType::CatmullRom:
+    case CurveType::CatmullRom: {
         s.points.insert(s.points.begin() + at(k + 1), curve.point(t));
         out.point = k + 1;
+        // The tangents at the new point and at both neighbours change, so the segments from two
+        // points before it to two after it do (closed curves wrap round).
+        const std::size_t n = s.points.size(), m = out.point;
+        const std::size_t from = spec.closed ? (m + n - 2) % n : (m >= 2 ? m - 2 : 0);
+        const std::size_t to = spec.closed ? (m + 2) % n : std::min(m + 2, n - 1);
+        out.change = "the curve changes from P" + std::to_string(from) + " to P" + std::to_string(to) +
+                     ": a Catmull-Rom's tangents come from the neighbours";
         return out;
+    }
     case CurveType::Hermite:
         s.points.insert(s.points.begin() + at(k + 1), curve.point(t));
         s.tangents.insert(s.tangents.begin() + at(k + 1), curve.derivative(t, 1) * 0.5);
         out.point = k + 1;
+        out.change = "the two segments beside it change a little (P" + std::to_string(k) + " and P" +
+                     std::to_string(k + 2) + " keep their tangents)";
         return out;
     default:
         return core::makeError("cannot insert a point into this curve");

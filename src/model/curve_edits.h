@@ -21,6 +21,9 @@ struct InsertedPoint {
     core::CurveSpec spec;
     std::size_t point = 0;  ///< index of the new point (B-splines: the control nearest to t)
     bool exact = false;     ///< whether the curve's shape is unchanged
+    /// Where not exact: what changes and why, as a clause ("the curve changes from P1 to P5:
+    /// a Catmull-Rom's tangents come from the neighbours").
+    std::string change;
 };
 /// Inserts a control at curve parameter t, strictly inside the domain:
 ///  - Polyline: the point p(t) between its neighbours (core::splitCurve). Exact.

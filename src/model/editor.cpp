@@ -369,11 +369,13 @@ Status Editor::setControl(std::size_t curve, ControlRef ref, Vec2 value) {
 
 // ---- commands on one curve ------------------------------------------------------------------------
 
-Status Editor::insertPointAt(std::size_t curve, double t, bool* exact) {
+Status Editor::insertPointAt(std::size_t curve, double t, std::string* change) {
     if (auto st = checkCurve(curve); !st) return st;
     auto inserted = model::insertPointAt(m_slots[curve].curve, t);
     if (!inserted) return inserted.error();
-    if (exact) *exact = inserted->exact;
+    if (change)
+        *change = inserted->exact ? std::string()
+                  : inserted->change.empty() ? "the shape changes near it" : inserted->change;
     const std::size_t point = inserted->point;
     return commitSpec(curve, std::move(inserted.value().spec), "Insert point",
                       Selection{curve, {pointRef(point)}});

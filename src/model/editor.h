@@ -137,9 +137,9 @@ public:
     core::Status setControl(std::size_t curve, ControlRef ref, core::Vec2 value);
 
     // ---- commands on one curve (see curve_edits.h for what each does per family) ------------
-    /// Inserts a control at curve parameter t and selects it; `exact` (if given) tells whether
-    /// the shape stayed the same.
-    core::Status insertPointAt(std::size_t curve, double t, bool* exact = nullptr);
+    /// Inserts a control at curve parameter t and selects it; `change` (if given) gets what
+    /// changed of the shape (InsertedPoint::change), empty where it stayed the same.
+    core::Status insertPointAt(std::size_t curve, double t, std::string* change = nullptr);
     core::Status appendPoint(std::size_t curve, core::Vec2 p);
     core::Status deletePoints(std::size_t curve, std::vector<std::size_t> points);
     /// Deletes the selected points (Hermite tangents and Bézier handles are not deletable).

@@ -656,9 +656,10 @@ void Editor::showLectureReport() {
 void Editor::cancelWeightDrag() { m_lecture->cancelWeightDrag(); }
 
 void Editor::insertPoint(std::size_t curve, double t) {
-    bool exact = false;
-    auto status = m_model.insertPointAt(curve, t, &exact);
-    report(status, exact ? "inserted a point (the curve is unchanged)" : "inserted a point on the curve");
+    std::string change;
+    auto status = m_model.insertPointAt(curve, t, &change);
+    report(status, change.empty() ? "inserted a point (the curve is unchanged)"
+                                  : "inserted a point on the curve; " + change);
 }
 
 void Editor::appendPoint(std::size_t curve, core::Vec2 world) {

@@ -18,9 +18,9 @@ TEST(InsertPoint, PolylineAndBezierAreExactSplits) {
     for (std::size_t c : {kPoly, kBez}) {
         const core::Curve before = ed.curve(c);
         const double t = 1.3;  // segment 1, u = 0.3
-        bool exact = false;
-        ASSERT_TRUE(ed.insertPointAt(c, t, &exact).ok());
-        EXPECT_TRUE(exact);
+        std::string change = "?";
+        ASSERT_TRUE(ed.insertPointAt(c, t, &change).ok());
+        EXPECT_EQ(change, "") << "exact: nothing changed";
         const core::Curve& after = ed.curve(c);
         EXPECT_EQ(after.segmentCount(), before.segmentCount() + 1);
         expectSameTrace(before, 0.0, 1.0, after, 0.0, 1.0);
@@ -40,9 +40,9 @@ TEST(InsertPoint, BSplinesKeepShapeAndParameter) {
     Editor ed = sampleEditor();
     for (std::size_t c : {kBsp, kNrb}) {
         const core::Curve before = ed.curve(c);
-        bool exact = false;
-        ASSERT_TRUE(ed.insertPointAt(c, 1.7, &exact).ok());
-        EXPECT_TRUE(exact);
+        std::string change = "?";
+        ASSERT_TRUE(ed.insertPointAt(c, 1.7, &change).ok());
+        EXPECT_EQ(change, "") << "exact: nothing changed";
         EXPECT_EQ(ed.entry(c).spec.points.size(), before.points().size() + 1);
         EXPECT_EQ(ed.entry(c).spec.knotKind, KnotKind::Explicit);
         expectSameTrace(before, before.domain().t0, before.domain().t1, ed.curve(c),
@@ -55,12 +55,25 @@ TEST(InsertPoint, HermiteAndCatmullRomPassThroughTheCurvePoint) {
     const core::Curve hermite = ed.curve(kHerm);
     for (std::size_t c : {kHerm, kCr}) {
         const core::Curve before = ed.curve(c);
-        bool exact = true;
-        ASSERT_TRUE(ed.insertPointAt(c, 0.4, &exact).ok());
-        EXPECT_FALSE(exact);
+        std::string change;
+        ASSERT_TRUE(ed.insertPointAt(c, 0.4, &change).ok());
+        // Said where it changes: a Catmull-Rom from two points before the new one (P1) to two
+        // after it, a Hermite in the two segments beside it.
+        EXPECT_EQ(change, c == kCr ? "the curve changes from P0 to P3: a Catmull-Rom's tangents come from the neighbours"
+                                   : "the two segments beside it change a little (P0 and P2 keep their tangents)");
         EXPECT_EQ(ed.entry(c).spec.points[1], before.point(0.4));
         EXPECT_EQ(ed.curve(c).point(1.0), before.point(0.4));
     }
+    // Further in, and closed (wrapping round): the Catmull-Rom's change spans five points.
+    CurveSpec loop = ed.entry(kCr).spec;
+    loop.closed = true;
+    ASSERT_TRUE(ed.setSpec(kCr, loop, "close").ok());
+    std::string change;
+    ASSERT_TRUE(ed.insertPointAt(kCr, ed.curve(kCr).domain().t1 - 0.5, &change).ok());
+    const std::size_t n = ed.entry(kCr).spec.points.size();
+    EXPECT_EQ(change, "the curve changes from P" + std::to_string(n - 3) +
+                          " to P1: a Catmull-Rom's tangents come from the neighbours")
+        << "the new point is the last, P" << n - 1;
     // The new tangent: the curve's direction there, at half speed (each half spans about half).
     EXPECT_EQ(ed.entry(kHerm).spec.tangents[1], hermite.derivative(0.4, 1) * 0.5);
 }
@@ -73,9 +86,9 @@ TEST(InsertPoint, ClosedBSplineStaysClosed) {
     ASSERT_TRUE(ed.setDocument(Document{{{"loop", s, ""}}, ""}).ok());
     const core::Curve before = ed.curve(0);
     const double t = before.domain().t0 + 2.5;
-    bool exact = true;
-    ASSERT_TRUE(ed.insertPointAt(0, t, &exact).ok());
-    EXPECT_FALSE(exact);
+    std::string change;
+    ASSERT_TRUE(ed.insertPointAt(0, t, &change).ok());
+    EXPECT_EQ(change, "the curve changes near it: a closed B-spline keeps its uniform knots, so this is no knot insertion");
     EXPECT_TRUE(ed.entry(0).spec.closed);
     EXPECT_EQ(ed.entry(0).spec.points.size(), 7u);
 }

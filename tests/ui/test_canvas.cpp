@@ -315,6 +315,9 @@ TEST_F(CanvasTest, DoubleClickOnTheCurveInsertsAPointOnIt) {
     EXPECT_LT(nearNew->distance, 1e-9) << "and on the curve it is now part of";
     EXPECT_LT(glm::length(d.editor().camera().worldToScreen(inserted) - clickAt), 6.0)
         << "where the user double-clicked";
+    // A Catmull-Rom's insertion is not exact, and the status bar says where the shape changes.
+    EXPECT_EQ(d.editor().statusMessage(), "inserted a point on the curve; the curve changes from P0 to P4: a "
+                                          "Catmull-Rom's tangents come from the neighbours");
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("ui", "double_click_insert", d.capture()));
