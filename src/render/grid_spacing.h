@@ -2,6 +2,7 @@
 // than a minimum on screen. Pure math: the renderer draws it, the ui snaps to it.
 #pragma once
 #include <cmath>
+#include <initializer_list>
 
 namespace curvedit::render {
 

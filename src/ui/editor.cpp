@@ -24,6 +24,7 @@
 #include "render/renderer.h"
 #include "render/view.h"
 #include "ui/canvas_painter.h"
+#include "ui/grid_labels.h"
 #include "ui/inspector.h"
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
@@ -839,6 +840,9 @@ void Editor::buildUi() {
         m_fitPending = false;
     }
     canvasInput();
+    // After the input: labels of the grid as the renderer draws it this frame (zoom and pan
+    // included). Not on a canvas-only picture (curvedit render), a figure of its own.
+    if (m_view.grid && !m_view.canvasOnly) drawGridLabels(m_camera, m_canvasRect.min, m_canvasRect.max);
     if (!m_view.canvasOnly) {
         handleShortcuts();
         drawDialogs();

@@ -1,0 +1,97 @@
+// Grid coordinates at the canvas edges (see grid_labels.h).
+#include "ui/grid_labels.h"
+
+#include "render/grid_spacing.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace curvedit::ui {
+
+namespace {
+
+constexpr float kInset = 4.0f;    // from the canvas edge
+constexpr float kLabelGap = 12.0f;  // between neighbouring labels, at least
+
+// The smallest of 1, 2, 5, 10, 20, 50, ... lines per label that spaces labels `need` pixels
+// apart when lines are `spacing` pixels apart: labelled lines stay on round values.
+long long linesPerLabel(double spacing, double need) {
+    if (!(spacing > 0.0)) return 0;
+    for (long long decade = 1; decade <= 1000000000LL; decade *= 10)
+        for (long long m : {1LL, 2LL, 5LL})
+            if (static_cast<double>(m * decade) * spacing >= need) return m * decade;
+    return 0;
+}
+
+bool labelled(long long k, long long every) { return every > 0 && ((k % every) + every) % every == 0; }
+
+}  // namespace
+
+std::string gridValueText(double value, double step) {
+    const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 12);
+    if (std::abs(value) < 1e-9 * step) value = 0.0;  // no "-0"
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+    return buf;
+}
+
+std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi, double major,
+                                  TextWidth width, float lineHeight) {
+    std::vector<GridLabel> out;
+    const double spacing = major * camera.zoom;
+    if (!(major > 0.0) || !(spacing >= 1.0) || !(hi.x > lo.x) || !(hi.y > lo.y)) return out;
+    const core::Vec2 bottomLeft = camera.screenToWorld({lo.x, hi.y}), topRight = camera.screenToWorld({hi.x, lo.y});
+    const double k0x = std::ceil(bottomLeft.x / major), k1x = std::floor(topRight.x / major);
+    const double k0y = std::ceil(bottomLeft.y / major), k1y = std::floor(topRight.y / major);
+    // A line count this large means a zoom far past any grid on screen: nothing to label.
+    if (!(k1x - k0x < 1e5 && k1y - k0y < 1e5)) return out;
+    const double h = lineHeight;
+
+    // y values along the left edge, above their lines, clear of the bottom row.
+    const long long everyY = linesPerLabel(spacing, h + 6.0);
+    float widestY = 0.0f;
+    for (long long k = static_cast<long long>(k0y); k <= static_cast<long long>(k1y); ++k) {
+        if (!labelled(k, everyY)) continue;
+        const double sy = camera.worldToScreen({0.0, static_cast<double>(k) * major}).y;
+        const double top = sy - h - 1.0;
+        if (top < lo.y || sy > hi.y - 2.0 * h - kInset) continue;
+        GridLabel label{{lo.x + kInset, top}, gridValueText(static_cast<double>(k) * major, major), false};
+        widestY = std::max(widestY, width(label.text));
+        out.push_back(std::move(label));
+    }
+
+    // x values along the bottom, right of their lines, every line whose label the widest fits.
+    float widestX = 0.0f;
+    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)
+        widestX = std::max(widestX, width(gridValueText(static_cast<double>(k) * major, major)));
+    const long long everyX = linesPerLabel(spacing, widestX + kLabelGap);
+    const double left = lo.x + (widestY > 0.0f ? kInset + widestY + kLabelGap : kInset);
+    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k) {
+        if (!labelled(k, everyX)) continue;
+        std::string text = gridValueText(static_cast<double>(k) * major, major);
+        const double x = camera.worldToScreen({static_cast<double>(k) * major, 0.0}).x + 3.0;
+        if (x < left || x + width(text) > hi.x - kInset) continue;
+        out.push_back({{x, hi.y - h - kInset}, std::move(text), true});
+    }
+    return out;
+}
+
+void drawGridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi) {
+    const double major = render::gridSpacing(camera.zoom).major;
+    auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
+    const std::vector<GridLabel> labels = gridLabels(camera, lo, hi, major, measure, ImGui::GetTextLineHeight());
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    list->PushClipRect(ImVec2(static_cast<float>(lo.x), static_cast<float>(lo.y)),
+                       ImVec2(static_cast<float>(hi.x), static_cast<float>(hi.y)));
+    // The grid's own grey, a little lighter than its major lines: read when looked for, quiet
+    // beside the curves.
+    const ImU32 colour = IM_COL32(112, 122, 140, 200);
+    for (const GridLabel& label : labels)
+        list->AddText(ImVec2(static_cast<float>(label.at.x), static_cast<float>(label.at.y)), colour, label.text.c_str());
+    list->PopClipRect();
+}
+
+}  // namespace curvedit::ui

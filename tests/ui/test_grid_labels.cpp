@@ -1,0 +1,123 @@
+// The grid's coordinate labels: each names the line it sits by, none overlaps another or leaves
+// the canvas, and crowded lines are labelled on round steps.
+#include "render/grid_spacing.h"
+#include "ui/grid_labels.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+namespace curvedit::testing {
+namespace {
+
+using core::Vec2;
+
+constexpr float kAdvance = 7.0f;  // the built-in font's advance, per character
+constexpr float kLine = 13.0f;
+float fixedWidth(const std::string& text) { return kAdvance * static_cast<float>(text.size()); }
+
+render::Camera2D cameraAt(Vec2 center, double zoom, Vec2 lo, Vec2 hi) {
+    render::Camera2D c;
+    c.center = center;
+    c.zoom = zoom;
+    c.viewportOrigin = lo;
+    c.viewportSize = hi - lo;
+    return c;
+}
+
+// Checks every label against the camera: its text is its line's coordinate, a multiple of a
+// round number of major steps, it lies inside the canvas, and it overlaps no other label.
+void expectSound(const render::Camera2D& camera, Vec2 lo, Vec2 hi, double major,
+                 const std::vector<ui::GridLabel>& labels) {
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const ui::GridLabel& l = labels[i];
+        const double value = std::stod(l.text);
+        const double steps = value / major;
+        ASSERT_NEAR(steps, std::round(steps), 1e-6) << l.text << " is on a major line";
+        if (l.vertical) {
+            EXPECT_NEAR(camera.worldToScreen({value, 0.0}).x + 3.0, l.at.x, 1e-6 * (1.0 + std::abs(l.at.x))) << l.text;
+        } else {
+            EXPECT_NEAR(camera.worldToScreen({0.0, value}).y - kLine - 1.0, l.at.y, 1e-6 * (1.0 + std::abs(l.at.y)))
+                << l.text;
+        }
+        const Vec2 a = l.at, b = l.at + Vec2(fixedWidth(l.text), kLine);
+        EXPECT_GE(a.x, lo.x) << l.text;
+        EXPECT_GE(a.y, lo.y) << l.text;
+        EXPECT_LE(b.x, hi.x) << l.text;
+        EXPECT_LE(b.y, hi.y) << l.text;
+        for (std::size_t j = 0; j < i; ++j) {
+            const ui::GridLabel& m = labels[j];
+            const Vec2 c = m.at, d = m.at + Vec2(fixedWidth(m.text), kLine);
+            const bool apart = b.x <= c.x || d.x <= a.x || b.y <= c.y || d.y <= a.y;
+            EXPECT_TRUE(apart) << "'" << l.text << "' overlaps '" << m.text << "'";
+        }
+    }
+}
+
+TEST(GridLabels, AValueReadsWithTheDecimalsOfItsStepAndNeverAsMinusZero) {
+    EXPECT_EQ(ui::gridValueText(-250.0, 50.0), "-250");
+    EXPECT_EQ(ui::gridValueText(1.5, 0.5), "1.5");
+    EXPECT_EQ(ui::gridValueText(-0.05, 0.05), "-0.05");
+    EXPECT_EQ(ui::gridValueText(-1e-17, 0.5), "0.0");
+    EXPECT_EQ(ui::gridValueText(0.30000000000000004, 0.1), "0.3");
+    EXPECT_EQ(ui::gridValueText(2000000.0, 1000000.0), "2000000");
+}
+
+TEST(GridLabels, AtTheDefaultViewEveryMajorLineIsLabelledOnBothEdges) {
+    const Vec2 lo(0, 20), hi(640, 540);
+    const render::Camera2D camera = cameraAt({300, 250}, 1.0, lo, hi);
+    const double major = render::gridSpacing(camera.zoom).major;  // 100 units, 100 px apart
+    ASSERT_EQ(major, 100.0);
+    const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
+    std::vector<std::string> xs, ys;
+    for (const auto& l : labels) (l.vertical ? xs : ys).push_back(l.text);
+    // Lines at x = 0 ... 600 and y = 0 ... 500, but each label stays whole and clear of the
+    // others: x = 0 sits in the corner of the y labels, "600" would run past the right edge
+    // (its line is 20 px from it), "500" past the top (10 px below it), and y = 0 is 10 px
+    // above the bottom, in the row of the x labels.
+    EXPECT_EQ(xs, (std::vector<std::string>{"100", "200", "300", "400", "500"}));
+    EXPECT_EQ(ys, (std::vector<std::string>{"100", "200", "300", "400"}));
+    expectSound(camera, lo, hi, major, labels);
+}
+
+TEST(GridLabels, LinesTooCloseForTheirLabelsAreLabelledOnRoundSteps) {
+    // Far from the origin, seven-digit values 60 px apart: a label and its gap need 61 px, so
+    // every second line is labelled, on even multiples of the step.
+    const Vec2 lo(0, 0), hi(800, 400);
+    const double major = 100.0;
+    const render::Camera2D camera = cameraAt({5000000, 0}, 0.6, lo, hi);
+    const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
+    int vertical = 0;
+    for (const auto& l : labels) {
+        if (!l.vertical) continue;
+        ++vertical;
+        EXPECT_EQ(std::llround(std::stod(l.text) / major) % 2, 0) << l.text;
+    }
+    EXPECT_GE(vertical, 5);
+    expectSound(camera, lo, hi, major, labels);
+}
+
+TEST(GridLabels, AnyViewGivesSoundLabels) {
+    std::mt19937 rng(4711);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int trial = 0; trial < 300; ++trial) {
+        const Vec2 lo(unit(rng) * 100.0, 20.0 + unit(rng) * 100.0);
+        const Vec2 hi = lo + Vec2(80.0 + unit(rng) * 900.0, 60.0 + unit(rng) * 600.0);
+        const double zoom = std::pow(10.0, -4.0 + 8.0 * unit(rng));
+        const Vec2 center(std::pow(10.0, 6.0 * unit(rng)) * (unit(rng) - 0.5),
+                          std::pow(10.0, 6.0 * unit(rng)) * (unit(rng) - 0.5));
+        const render::Camera2D camera = cameraAt(center, zoom, lo, hi);
+        const double major = render::gridSpacing(zoom).major;
+        const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
+        expectSound(camera, lo, hi, major, labels);
+        if (::testing::Test::HasFailure()) {
+            ADD_FAILURE() << "trial " << trial << " zoom " << zoom << " centre (" << center.x << ", " << center.y << ")";
+            return;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace curvedit::testing
