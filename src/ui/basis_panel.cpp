@@ -133,8 +133,9 @@ render::Image BasisPanel::readback() const {
     return m_gpu->target->read();
 }
 
-BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<std::size_t>& highlighted,
-                                   ImVec2 min, ImVec2 max, ItemLocator& locator) {
+BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* previewed,
+                                   const std::vector<std::size_t>& highlighted, ImVec2 min, ImVec2 max,
+                                   ItemLocator& locator) {
     BasisPanelRequest request = BasisPanelRequest::None;
     ImGui::SetNextWindowPos(min);
     ImGui::SetNextWindowSize(ImVec2(max.x - min.x, max.y - min.y));
@@ -154,9 +155,10 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
         return request;
     }
     // While a knot or a weight is dragged, the plot, the values and p(t) show the curve as the
-    // drag will leave it; the ruler and the slider work from the curve as it is.
-    const std::optional<core::Curve> previewed = previewedCurve(*curve);
-    const core::Curve& shown = previewed ? *previewed : *curve;
+    // drag will leave it; the ruler and the slider work from the curve as it is. A knot moved
+    // past a domain end would rescale the plot under the ruler: such a drag previews on the
+    // canvas only.
+    const core::Curve& shown = previewed && previewed->domain() == curve->domain() ? *previewed : *curve;
     const core::Interval dom = shown.domain();
     m_t = std::clamp(m_t, dom.t0, dom.t1);
     m_marginRight = marginRight(*curve);
@@ -252,26 +254,6 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const std::vector<s
     ImGui::End();
     ImGui::PopStyleVar();
     return request;
-}
-
-std::optional<core::Curve> BasisPanel::previewedCurve(const core::Curve& curve) const {
-    const auto& knots = m_ruler.preview();
-    const auto weight = m_weightPreview ? m_weightPreview : m_followed;
-    const std::vector<double>& weights = curve.spec().weights;
-    const bool reweighted = weight && weight->first < weights.size() && weights[weight->first] != weight->second;
-    if (!knots && !reweighted) return std::nullopt;  // the common case: no copy
-    core::CurveSpec spec = curve.spec();
-    if (knots) {
-        spec.knotKind = core::KnotKind::Explicit;
-        spec.knots = *knots;
-    } else {
-        spec.weights[weight->first] = weight->second;
-    }
-    auto made = core::makeCurve(std::move(spec));
-    // A knot moved past a domain end would rescale the plot under the ruler, which maps the
-    // curve's domain: such a drag previews on the canvas only.
-    if (!made || made->domain() != curve.domain()) return std::nullopt;
-    return std::move(made).value();
 }
 
 float BasisPanel::marginRight(const core::Curve& curve) {

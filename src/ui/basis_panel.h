@@ -51,9 +51,13 @@ public:
     BasisPanel& operator=(const BasisPanel&) = delete;
 
     /// The panel as an ImGui window at [min, max] (ImGui units). `curve` is the selected curve
-    /// (none: the panel says so); `highlighted` its selected controls (core indices). Needs GL.
-    BasisPanelRequest draw(const core::Curve* curve, const std::vector<std::size_t>& highlighted,
-                           ImVec2 min, ImVec2 max, ItemLocator& locator);
+    /// (none: the panel says so); `highlighted` its selected controls (core indices). While a
+    /// knot or a weight is dragged, `previewed` is the curve as the drag will leave it
+    /// (LectureTools::draggedCurve): the plot, the values and p(t) show it where its domain is
+    /// the curve's (the ruler maps the curve's), and the ruler and the slider work from the
+    /// curve as it is. Needs GL.
+    BasisPanelRequest draw(const core::Curve* curve, const core::Curve* previewed,
+                           const std::vector<std::size_t>& highlighted, ImVec2 min, ImVec2 max, ItemLocator& locator);
 
     /// "p(t) = (x, y)", with as many decimals as the curve's size needs (two from 100 units up).
     static std::string pointText(const core::Curve& curve, double t);
@@ -120,9 +124,6 @@ private:
 
     double m_t = 0.0;
     std::vector<double> m_values;
-    /// The curve with the knots being dragged on the ruler, or the weight being dragged (the
-    /// slider's, or the canvas's Alt+drag that followWeight passes), if either is going on.
-    std::optional<core::Curve> previewedCurve(const core::Curve& curve) const;
 
     ItemRect m_plotRect{};
     std::string m_splitRefusal;  // setSplitRefusal

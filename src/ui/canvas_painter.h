@@ -31,8 +31,9 @@ struct PaintOptions {
     /// A weight of the selected curve being dragged (point, weight): its ring, and so the
     /// selection halo around it, grows before the edit is made.
     std::optional<std::pair<std::size_t, double>> weightPreview;
-    /// The lecture draws the selected curve as an edit being dragged will leave it (a gizmo map,
-    /// a weight, knots on the ruler): the curve as it is is drawn faint, the state before.
+    /// The lecture draws something in the selected curve's place: the curve as an edit being
+    /// dragged will leave it (a gizmo map, a weight, knots on the ruler), or the chords of the
+    /// flattening view. The curve as it is is drawn faint, under it.
     bool selectedPreviewed = false;
 };
 

@@ -1159,7 +1159,7 @@ void Editor::renderCanvas(const FrameTarget& target) {
     options.hovered = m_canvas.hovered() ? m_canvas.hovered() : m_inspectorPointed;
     options.hoveredCurve = m_canvas.hoveredCurve();
     options.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
-    options.selectedPreviewed = m_lecture->previewing(m_view.showsBasisPanel());
+    options.selectedPreviewed = m_lecture->previewing(m_view.showsBasisPanel()) || m_lecture->options().tessellation;
     m_painter->paint(*m_renderer, options);
     m_lecture->paintCanvas(*m_renderer, m_camera, m_view.showsBasisPanel(),
                            m_canvas.dragging() ? m_canvas.hovered() : std::nullopt);

@@ -405,6 +405,29 @@ std::optional<std::pair<std::size_t, double>> LectureTools::weightPreview(bool b
     return basisPanel ? m_panel.weightPreview() : std::nullopt;
 }
 
+const core::Curve* LectureTools::draggedCurve(bool basisPanel) const {
+    const core::Curve* curve = selectedCurve();
+    if (!curve) return nullptr;
+    std::optional<std::vector<double>> knots;
+    if (basisPanel && m_panel.ruler().preview()) knots = *m_panel.ruler().preview();
+    const auto weight = weightPreview(basisPanel);
+    if (!knots && !weight) return nullptr;
+    const std::size_t c = *m_model.selection().curve;
+    if (!m_dragged || m_dragged->curve != c || m_dragged->revision != m_model.revision() || m_dragged->knots != knots ||
+        m_dragged->weight != weight) {
+        DraggedMemo memo{c, m_model.revision(), knots, weight, std::nullopt};
+        core::CurveSpec spec = curve->spec();
+        if (knots) {
+            spec.knotKind = core::KnotKind::Explicit;
+            spec.knots = *knots;
+        }
+        if (weight && weight->first < spec.weights.size()) spec.weights[weight->first] = weight->second;
+        if (auto made = core::makeCurve(std::move(spec))) memo.made = std::move(made.value());
+        m_dragged = std::move(memo);
+    }
+    return m_dragged->made ? &*m_dragged->made : nullptr;
+}
+
 bool LectureTools::previewing(bool basisPanel) const {
     if (!selectedCurve()) return false;
     return m_gizmo.preview() || weightPreview(basisPanel) || (basisPanel && m_panel.ruler().preview());
@@ -585,7 +608,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + basisPanelHeight);
         m_panel.followWeight(weightDragPreview());
         m_panel.setSplitRefusal(refusalAtT(ActionAtT::Split));
-        switch (m_panel.draw(selectedCurve(), highlighted, min, max, locator)) {
+        switch (m_panel.draw(selectedCurve(), draggedCurve(true), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;
             case BasisPanelRequest::SetWeight: {
@@ -859,15 +882,24 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         // Both methods at the same tolerance, for the counts; the chosen one drawn.
         const double tol = std::max(0.01f, m_options.tolerancePx) / (camera.zoom * r.view().pixelScale);
         m_flatteningTolerance = tol;
-        auto adaptive = core::flatten(*curve, tol);
-        auto uniform = core::sampleCurve(*curve, uniformSteps(*curve, tol));
-        if (adaptive) m_adaptiveChords = adaptive->points.size() - 1;
+        const std::size_t c = *m_model.selection().curve;
+        if (!m_tessellation || m_tessellation->curve != c || m_tessellation->revision != m_model.revision() ||
+            m_tessellation->tolerance != tol) {
+            TessellationMemo memo{c, m_model.revision(), tol, std::nullopt, std::nullopt};
+            if (auto adaptive = core::flatten(*curve, tol)) memo.adaptive = std::move(adaptive->points);
+            if (auto uniform = core::sampleCurve(*curve, uniformSteps(*curve, tol))) memo.uniform = std::move(uniform.value());
+            m_tessellation = std::move(memo);
+        }
+        const auto& adaptive = m_tessellation->adaptive;
+        const auto& uniform = m_tessellation->uniform;
+        if (adaptive) m_adaptiveChords = adaptive->size() - 1;
         if (uniform) m_uniformChords = uniform->size() - 1;
-        const std::vector<core::Vec2>* shown = m_options.uniform ? (uniform ? &uniform.value() : nullptr)
-                                                                 : (adaptive ? &adaptive->points : nullptr);
+        const std::optional<std::vector<core::Vec2>>& shown = m_options.uniform ? uniform : adaptive;
         if (shown) {
             const auto v = vertices(*shown, o);
-            r.drawLine(v, {render::rgb(0x98c379), 1.25f});
+            // 2 px over the curve, which the canvas draws faint meanwhile (flattening()): the
+            // chords lie within the tolerance of it, and at 1.25 px they hid in its stroke.
+            r.drawLine(v, {render::rgb(0x98c379), 2.0f});
             // Outlined in the dark of the point outlines, so they stand out on any curve colour.
             r.drawPoints(v, {pal.tessellationVertex, pal.pointOutline, 6.0f, 1.25f});
         }
@@ -900,26 +932,12 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
         }
     }
-    // The weight being dragged (Alt+drag on the canvas, or the panel's slider), if any.
+    // A weight (Alt+drag on the canvas, or the panel's slider) or knots on the ruler being
+    // dragged: the curve as the drag will leave it, before the edit is committed.
+    if (const core::Curve* moved = draggedCurve(basisPanel)) {
+        if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
+    }
     const auto weightPreview = this->weightPreview(basisPanel);
-    if (weightPreview) {
-        // The curve with the weight being dragged, before the edit is committed.
-        core::CurveSpec spec = curve->spec();
-        const auto [point, weight] = *weightPreview;
-        if (point < spec.weights.size()) spec.weights[point] = weight;
-        if (auto moved = core::makeCurve(std::move(spec))) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
-        }
-    }
-    if (basisPanel && m_panel.ruler().preview()) {
-        // The curve with the knots being dragged on the ruler, before the edit is committed.
-        core::CurveSpec spec = curve->spec();
-        spec.knotKind = core::KnotKind::Explicit;
-        spec.knots = *m_panel.ruler().preview();
-        if (auto moved = core::makeCurve(std::move(spec))) {
-            if (auto line = core::flatten(*moved, tolerance)) r.drawLine(vertices(line->points, o), previewStyle);
-        }
-    }
     // Each control ringed in its basis function's colour, and the panel's t on the curve.
     // Without the panel the colours key nothing, but a NURBS weight still shows in the ring's
     // size: then the points of weight other than 1 are ringed, in the control polygon's grey,

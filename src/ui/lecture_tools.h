@@ -176,6 +176,11 @@ private:
     /// t kept on its point.
     core::Status cutAtT(const std::function<core::Status(std::size_t, double)>& cut, const char* verb, const char* note);
     const core::Curve* selectedCurve() const;
+    /// The selected curve as the drag in progress will leave it (a weight: Alt+drag or the
+    /// panel's slider; knots on the ruler while the panel is shown), for the panel and the
+    /// canvas alike: made once per change of the drag and kept while it holds still. Null when
+    /// nothing is dragged or the drag's state is no valid curve.
+    const core::Curve* draggedCurve(bool basisPanel) const;
     void report(const core::Status& status, const std::string& success);
     void drawMenu(ItemLocator& locator);
     /// The marker p(t) on the canvas as a handle: dragging it slides t along the curve.
@@ -224,6 +229,24 @@ private:
         std::vector<core::Vec2> line;
     };
     std::optional<PerspectiveGhost> m_ghost;
+    // The flattening view's two polylines of the selected curve, kept while the document, the
+    // curve and the tolerance stay (the view would otherwise flatten twice every frame).
+    struct TessellationMemo {
+        std::size_t curve = 0;
+        std::uint64_t revision = 0;
+        double tolerance = 0.0;
+        std::optional<std::vector<core::Vec2>> adaptive, uniform;
+    };
+    mutable std::optional<TessellationMemo> m_tessellation;
+    // draggedCurve's: what it was made from, and the curve (none: no valid curve).
+    struct DraggedMemo {
+        std::size_t curve = 0;
+        std::uint64_t revision = 0;
+        std::optional<std::vector<double>> knots;
+        std::optional<std::pair<std::size_t, double>> weight;
+        std::optional<core::Curve> made;
+    };
+    mutable std::optional<DraggedMemo> m_dragged;
     mutable std::size_t m_adaptiveChords = 0, m_uniformChords = 0;
     mutable double m_flatteningTolerance = 0.0;
     // The rings round the controls, uploaded once a frame and drawn a run of equal sizes a call

@@ -4,6 +4,7 @@
 // document, on pixels at computed positions and against goldens in tests/golden/lecture/.
 #include "core/construction.h"
 #include "core/continuity.h"
+#include "core/flatten.h"
 #include "core/hull.h"
 #include "core/knot_insertion.h"
 #include "core/nearest.h"
@@ -698,6 +699,19 @@ TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlide
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "tessellation_uniform", d.capture()));
+
+    // The polylines are kept between frames, and made again after an edit: the counts are those
+    // of the curve as it is now (a point pulled far out needs more chords).
+    const double shownTol = lecture().flatteningToleranceUnits();
+    ASSERT_TRUE(d.model().moveControls(0, {model::pointRef(1)}, Vec2(0.0, 400.0)).ok());
+    d.frames(2);
+    const core::Curve& edited = d.model().curve(0);
+    auto fresh = core::flatten(edited, shownTol);
+    ASSERT_TRUE(fresh.ok());
+    EXPECT_EQ(lecture().adaptiveChords(), fresh->points.size() - 1);
+    EXPECT_EQ(lecture().uniformChords(), edited.segmentCount() * ui::LectureTools::uniformSteps(edited, shownTol));
+    ASSERT_TRUE(d.model().undo());
+    d.frames(2);
 
     // The uniform step count keeps every chord within the tolerance (checked at chord middles).
     const core::Curve& c = d.model().curve(0);
