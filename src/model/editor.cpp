@@ -401,13 +401,28 @@ Status Editor::deletePoints(std::size_t curve, std::vector<std::size_t> points) 
                       "Delete " + plural(count, "point", "points"), curveOnly(curve));
 }
 
-Status Editor::deleteSelection() {
+Status Editor::deleteSelection(Deleted* deleted) {
     if (!m_selection.curve) return core::makeError("nothing to delete: no curve selected");
+    const std::size_t curve = *m_selection.curve;
+    if (auto st = checkCurve(curve); !st) return st;
+    const CurveSpec& spec = m_doc.curves[curve].spec;
+    const bool bezier = spec.type == core::CurveType::Bezier;
     std::vector<std::size_t> points;
-    for (const ControlRef& ref : m_selection.controls)
-        if (ref.kind == ControlKind::Point) points.push_back(ref.index);
+    std::size_t anchors = 0;
+    for (const ControlRef& ref : m_selection.controls) {
+        if (ref.kind != ControlKind::Point) continue;
+        points.push_back(ref.index);
+        if (bezier && isAnchor(spec, ref.index)) ++anchors;
+    }
     if (points.empty()) return core::makeError("nothing to delete: no point selected");
-    return deletePoints(*m_selection.curve, std::move(points));
+    const std::size_t asked = points.size(), before = spec.points.size();
+    Status status = deletePoints(curve, std::move(points));
+    if (status && deleted) {
+        const std::size_t removed = before - m_doc.curves[curve].spec.points.size();
+        *deleted = Deleted{asked, anchors, removed > anchors ? removed - anchors : 0};
+        if (!bezier) deleted->handles = 0;
+    }
+    return status;
 }
 
 Status Editor::changeType(std::size_t curve, core::CurveType type, TypeChange how) {

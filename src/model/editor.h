@@ -142,8 +142,14 @@ public:
     core::Status insertPointAt(std::size_t curve, double t, std::string* change = nullptr);
     core::Status appendPoint(std::size_t curve, core::Vec2 p);
     core::Status deletePoints(std::size_t curve, std::vector<std::size_t> points);
-    /// Deletes the selected points (Hermite tangents and Bézier handles are not deletable).
-    core::Status deleteSelection();
+    /// What a deletion took: the points asked for and, of a Bézier, the anchors among them and
+    /// the handles that went with them (the segments around an anchor merge).
+    struct Deleted {
+        std::size_t points = 0, anchors = 0, handles = 0;
+    };
+    /// Deletes the selected points (Hermite tangents and Bézier handles are not deletable);
+    /// `deleted` (if given) gets what went.
+    core::Status deleteSelection(Deleted* deleted = nullptr);
     core::Status changeType(std::size_t curve, core::CurveType type, TypeChange how);
     core::Status setDegree(std::size_t curve, int degree);
     /// Explicit with no values starts from the knots in use.

@@ -784,22 +784,14 @@ void Editor::deleteSelection() {
         const std::string name = m_model.entry(*sel.curve).name;
         report(m_model.deleteCurve(*sel.curve), "deleted the curve \"" + name + "\"");
     } else {
-        // A Bézier anchor goes with its handles (the segments around it merge): the message
-        // counts what went, as the canvas shows it.
-        const std::size_t curve = *sel.curve;
-        const core::CurveSpec& spec = m_model.entry(curve).spec;
-        const std::size_t before = spec.points.size();
-        const bool bezier = spec.type == core::CurveType::Bezier;
-        const std::size_t anchors = static_cast<std::size_t>(std::count_if(
-            sel.controls.begin(), sel.controls.end(), [&](const model::ControlRef& r) {
-                return r.kind == model::ControlKind::Point && model::isAnchor(spec, r.index);
-            }));
-        const core::Status status = m_model.deleteSelection();
-        const std::size_t removed = status ? before - m_model.entry(curve).spec.points.size() : 0;
+        // A Bézier anchor goes with its handles: the message counts what went, as the canvas
+        // shows it.
+        model::Editor::Deleted gone;
+        const core::Status status = m_model.deleteSelection(&gone);
         std::string done = "deleted " + core::counted(points, "point");
-        if (bezier && removed > anchors)
-            done = "deleted " + core::counted(anchors, "anchor") + (anchors == 1 ? " and its " : " and their ") +
-                   core::counted(removed - anchors, "handle");
+        if (gone.anchors > 0 && gone.handles > 0)
+            done = "deleted " + core::counted(gone.anchors, "anchor") + (gone.anchors == 1 ? " and its " : " and their ") +
+                   core::counted(gone.handles, "handle");
         report(status, done);
     }
 }

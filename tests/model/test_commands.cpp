@@ -111,6 +111,35 @@ TEST(DeletePoints, BezierAnchorsMergeSegments) {
     EXPECT_FALSE(ed.deletePoints(0, {3}).ok());     // the last segment stays
 }
 
+// deleteSelection says what went: a Bézier anchor takes its two handles along (the selected
+// handle beside it is one of them), other families lose just the points asked for.
+TEST(DeletePoints, DeleteSelectionCountsWhatWent) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.points = {{0, 0}, {1, 1}, {2, 1}, {3, 0}, {4, -1}, {5, -1}, {6, 0}, {7, 1}, {8, 1}, {9, 0}};
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(Document{{{"b", s, ""}, {"p", bspline(), ""}}, ""}).ok());
+    ed.setSelection(Selection{0, {pointRef(3), pointRef(4)}});
+    Editor::Deleted gone{9, 9, 9};
+    ASSERT_TRUE(ed.deleteSelection(&gone).ok());
+    EXPECT_EQ(gone.points, 2u);
+    EXPECT_EQ(gone.anchors, 1u);
+    EXPECT_EQ(gone.handles, 2u);
+    EXPECT_EQ(ed.entry(0).spec.points.size(), 7u);
+
+    ed.setSelection(Selection{1, {pointRef(1), pointRef(2)}});
+    ASSERT_TRUE(ed.deleteSelection(&gone).ok());
+    EXPECT_EQ(gone.points, 2u);
+    EXPECT_EQ(gone.anchors, 0u);
+    EXPECT_EQ(gone.handles, 0u);
+
+    // A refusal leaves the counts as they were.
+    gone = Editor::Deleted{9, 9, 9};
+    ed.setSelection(Selection{0, {pointRef(1)}});  // a handle alone
+    EXPECT_FALSE(ed.deleteSelection(&gone).ok());
+    EXPECT_EQ(gone.points, 9u);
+}
+
 TEST(DeletePoints, ClosedBezierSeamMovesToTheNextAnchor) {
     CurveSpec s;
     s.type = CurveType::Bezier;
