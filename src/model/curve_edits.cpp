@@ -113,7 +113,9 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
             s.weights.insert(s.weights.begin() + static_cast<std::ptrdiff_t>(j + 1), w);
         }
         out.point = j + 1;
-        out.change = "the curve changes near it: a closed B-spline keeps its uniform knots, so this is no knot insertion";
+        // The new control reshapes the spans it supports: degree + 1 of them around it.
+        const std::size_t m = s.points.size(), p = static_cast<std::size_t>(std::max(spec.degree, 0));
+        out.change = p + 1 >= m ? ShapeChange{0, 0, true} : ShapeChange{(j + 1 + m - p) % m, (j + 1 + p) % m, false};
         return out;
     }
     if (onJoint)
@@ -136,21 +138,23 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
     case CurveType::CatmullRom: {
         s.points.insert(s.points.begin() + at(k + 1), curve.point(t));
         out.point = k + 1;
-        // The tangents at the new point and at both neighbours change, so the segments from two
-        // points before it to two after it do (closed curves wrap round).
+        // The tangents at the new point and at both neighbours change, so the four segments
+        // from two points before it to two after it do (closed curves wrap round): all of a
+        // closed curve of up to 4 points, or an open one whose ends they reach.
         const std::size_t n = s.points.size(), m = out.point;
-        const std::size_t from = spec.closed ? (m + n - 2) % n : (m >= 2 ? m - 2 : 0);
-        const std::size_t to = spec.closed ? (m + 2) % n : std::min(m + 2, n - 1);
-        out.change = "the curve changes from P" + std::to_string(from) + " to P" + std::to_string(to) +
-                     ": a Catmull-Rom's tangents come from the neighbours";
+        if (spec.closed) {
+            out.change = n <= 4 ? ShapeChange{0, 0, true} : ShapeChange{(m + n - 2) % n, (m + 2) % n, false};
+        } else {
+            const std::size_t from = m >= 2 ? m - 2 : 0, to = std::min(m + 2, n - 1);
+            out.change = ShapeChange{from, to, from == 0 && to == n - 1};
+        }
         return out;
     }
     case CurveType::Hermite:
         s.points.insert(s.points.begin() + at(k + 1), curve.point(t));
         s.tangents.insert(s.tangents.begin() + at(k + 1), curve.derivative(t, 1) * 0.5);
         out.point = k + 1;
-        out.change = "the two segments beside it change a little (P" + std::to_string(k) + " and P" +
-                     std::to_string(k + 2) + " keep their tangents)";
+        out.change = ShapeChange{k, (k + 2) % s.points.size(), false};  // its neighbours, round the seam
         return out;
     default:
         return core::makeError("cannot insert a point into this curve");

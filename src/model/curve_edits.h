@@ -16,14 +16,21 @@ namespace curvedit::model {
 /// joints of a non-Bézier, ...), so that what is edited is what a save and load give back.
 core::CurveSpec normalized(core::CurveSpec spec);
 
+/// Where an insertion cannot keep the shape: the curve changes between points `from` and `to`
+/// of the new curve (going forward, round the seam of a closed one), or all of it. For a
+/// Hermite they are the new point's neighbours, which keep their tangents.
+struct ShapeChange {
+    std::size_t from = 0, to = 0;
+    bool whole = false;
+    bool operator==(const ShapeChange&) const = default;
+};
+
 /// A point put on the curve at parameter t.
 struct InsertedPoint {
     core::CurveSpec spec;
     std::size_t point = 0;  ///< index of the new point (B-splines: the control nearest to t)
     bool exact = false;     ///< whether the curve's shape is unchanged
-    /// Where not exact: what changes and why, as a clause ("the curve changes from P1 to P5:
-    /// a Catmull-Rom's tangents come from the neighbours").
-    std::string change;
+    ShapeChange change;     ///< where not exact: what changes
 };
 /// Inserts a control at curve parameter t, strictly inside the domain:
 ///  - Polyline: the point p(t) between its neighbours (core::splitCurve). Exact.

@@ -369,13 +369,11 @@ Status Editor::setControl(std::size_t curve, ControlRef ref, Vec2 value) {
 
 // ---- commands on one curve ------------------------------------------------------------------------
 
-Status Editor::insertPointAt(std::size_t curve, double t, std::string* change) {
+Status Editor::insertPointAt(std::size_t curve, double t, std::optional<ShapeChange>* change) {
     if (auto st = checkCurve(curve); !st) return st;
     auto inserted = model::insertPointAt(m_slots[curve].curve, t);
     if (!inserted) return inserted.error();
-    if (change)
-        *change = inserted->exact ? std::string()
-                  : inserted->change.empty() ? "the shape changes near it" : inserted->change;
+    if (change) *change = inserted->exact ? std::nullopt : std::optional(inserted->change);
     const std::size_t point = inserted->point;
     return commitSpec(curve, std::move(inserted.value().spec), "Insert point",
                       Selection{curve, {pointRef(point)}});

@@ -6,6 +6,7 @@
 #include "core/curve.h"
 #include "core/result.h"
 #include "model/document.h"
+#include "model/curve_edits.h"
 #include "model/history.h"
 #include "model/joints.h"
 #include "model/selection.h"
@@ -138,8 +139,8 @@ public:
 
     // ---- commands on one curve (see curve_edits.h for what each does per family) ------------
     /// Inserts a control at curve parameter t and selects it; `change` (if given) gets what
-    /// changed of the shape (InsertedPoint::change), empty where it stayed the same.
-    core::Status insertPointAt(std::size_t curve, double t, std::string* change = nullptr);
+    /// changed of the shape (InsertedPoint::change), none where it stayed the same.
+    core::Status insertPointAt(std::size_t curve, double t, std::optional<ShapeChange>* change = nullptr);
     core::Status appendPoint(std::size_t curve, core::Vec2 p);
     core::Status deletePoints(std::size_t curve, std::vector<std::size_t> points);
     /// What a deletion took: the points asked for and, of a Bézier, the anchors among them and

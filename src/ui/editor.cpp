@@ -657,10 +657,30 @@ void Editor::showLectureReport() {
 void Editor::cancelWeightDrag() { m_lecture->cancelWeightDrag(); }
 
 void Editor::insertPoint(std::size_t curve, double t) {
-    std::string change;
+    std::optional<model::ShapeChange> change;
     auto status = m_model.insertPointAt(curve, t, &change);
-    report(status, change.empty() ? "inserted a point (the curve is unchanged)"
-                                  : "inserted a point on the curve; " + change);
+    if (!change) {
+        report(status, "inserted a point (the curve is unchanged)");
+        return;
+    }
+    // Where the shape changes, and why, in the family's terms.
+    const auto P = [](std::size_t i) { return "P" + std::to_string(i); };
+    std::string where;
+    switch (m_model.entry(curve).spec.type) {
+        case core::CurveType::CatmullRom:
+            where = (change->whole ? std::string("the whole curve changes")
+                                   : "the curve changes from " + P(change->from) + " to " + P(change->to)) +
+                    ": a Catmull-Rom's tangents come from the neighbours";
+            break;
+        case core::CurveType::Hermite:
+            where = "the two segments beside it change a little (" + P(change->from) + " and " + P(change->to) +
+                    " keep their tangents)";
+            break;
+        default:
+            where = "the curve changes near it: a closed B-spline keeps its uniform knots, so this is no knot insertion";
+            break;
+    }
+    report(status, "inserted a point on the curve; " + where);
 }
 
 void Editor::appendPoint(std::size_t curve, core::Vec2 world) {
@@ -788,7 +808,7 @@ void Editor::deleteSelection() {
         // shows it.
         model::Editor::Deleted gone;
         const core::Status status = m_model.deleteSelection(&gone);
-        std::string done = "deleted " + core::counted(points, "point");
+        std::string done = "deleted " + core::counted(gone.points, "point");
         if (gone.anchors > 0 && gone.handles > 0)
             done = "deleted " + core::counted(gone.anchors, "anchor") + (gone.anchors == 1 ? " and its " : " and their ") +
                    core::counted(gone.handles, "handle");
@@ -902,7 +922,7 @@ void Editor::drawRecoveryOffer() {
 
 Editor::WidthRange Editor::inspectorWidthRange(float windowWidth, float unit) {
     // Never so narrow that its fields are cut, nor so wide that the canvas goes.
-    const float least = std::min(180.0f * unit, windowWidth * 0.5f);
+    const float least = std::min(220.0f * unit, windowWidth * 0.5f);  // combos and fields read whole
     return {least, std::max(least, windowWidth * 0.5f)};
 }
 
@@ -920,8 +940,8 @@ void Editor::layoutAndPanels(float menuHeight) {
     m_inspectorPointed.reset();  // set again below if the inspector is drawn and points at one
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float unit = ImGui::GetFontSize() / 13.0f;  // 1 at the default scale
-    // Whole units, as ImGui keeps window sizes: then a width read back that differs was dragged.
-    const float panelWidth = m_view.showsInspector() ? std::floor(inspectorWidth(vp->Size.x, unit)) : 0.0f;
+    // Whole units, as ImGui keeps window sizes.
+    const float panelWidth = m_view.showsInspector() ? std::round(inspectorWidth(vp->Size.x, unit)) : 0.0f;
 
     StatusInfo info;
     const ImVec2 mouse = ImGui::GetIO().MousePos;
@@ -958,23 +978,15 @@ void Editor::layoutAndPanels(float menuHeight) {
     m_canvasRect.max.y -= m_basisPanelHeight;  // the panel lies below
     if (!m_view.showsInspector()) return;
 
-    // Docked at the right; its left edge drags (ImGui's own edge resize, read back below), and
-    // the canvas takes the rest from the next frame on.
-    const ImGuiWindowFlags docked = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+    // Docked at the right, fixed: only its left edge drags, on a strip of its own (ImGui's edge
+    // resize would take every edge and corner, and the right one ran away as it re-docked).
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::SetNextWindowPos(ImVec2(right - panelWidth, top));
     ImGui::SetNextWindowSize(ImVec2(panelWidth, bottom - top));
-    const WidthRange range = inspectorWidthRange(vp->Size.x, unit);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(range.least, bottom - top), ImVec2(range.most, bottom - top));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
-    // No corner grips drawn: the edge is the handle (its hover shows the resize cursor), and a
-    // grip in the status bar's corner would only suggest a height that the column fixes.
-    for (ImGuiCol grip : {ImGuiCol_ResizeGrip, ImGuiCol_ResizeGripHovered, ImGuiCol_ResizeGripActive})
-        ImGui::PushStyleColor(grip, ImVec4(0, 0, 0, 0));
-    const bool open = ImGui::Begin("Inspector", nullptr, docked);
-    ImGui::PopStyleColor(3);
-    if (const float dragged = ImGui::GetWindowWidth(); std::abs(dragged - panelWidth) > 0.5f)
-        m_view.inspectorWidth = dragged / unit;
+    const bool open = ImGui::Begin("Inspector", nullptr, fixed);
     if (open) {
         InspectorInput input;
         input.doc = &m_model.document();
@@ -1021,6 +1033,39 @@ void Editor::layoutAndPanels(float menuHeight) {
     }
     ImGui::End();
     ImGui::PopStyleVar();
+    inspectorEdge(right - panelWidth, top, bottom, vp->Size.x, unit);
+}
+
+void Editor::inspectorEdge(float x, float top, float bottom, float windowWidth, float unit) {
+    // A window of its own, 6 px over the border and drawn after the inspector (so above it),
+    // without decoration or background: an invisible button that the mouse takes from the
+    // canvas and the inspector alike.
+    constexpr float kHalf = 3.0f;
+    ImGui::SetNextWindowPos(ImVec2(x - kHalf, top));
+    ImGui::SetNextWindowSize(ImVec2(2.0f * kHalf, bottom - top));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    const ImGuiWindowFlags strip = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+    if (ImGui::Begin("##inspector edge", nullptr, strip)) {
+        ImGui::InvisibleButton("##edge", ImVec2(2.0f * kHalf, bottom - top));
+        m_locator.recordLastItem("Inspector/edge");
+        if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+        if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+            m_view.inspectorWidth = 0.0f;  // back to the default for the window
+        } else if (ImGui::IsItemActive()) {
+            // The edge follows the mouse, within the range; the canvas takes the rest from the
+            // next frame on.
+            const WidthRange range = inspectorWidthRange(windowWidth, unit);
+            const float right = ImGui::GetMainViewport()->Pos.x + windowWidth;
+            const float wanted = std::clamp(right - ImGui::GetIO().MousePos.x, range.least, range.most);
+            m_view.inspectorWidth = wanted / unit;
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(3);
 }
 
 void Editor::canvasInput() {
@@ -1151,7 +1196,7 @@ void Editor::renderCanvas(const FrameTarget& target) {
     options.hovered = m_canvas.hovered() ? m_canvas.hovered() : m_inspectorPointed;
     options.hoveredCurve = m_canvas.hoveredCurve();
     options.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
-    options.selectedPreviewed = m_lecture->previewing(m_view.showsBasisPanel()) || m_lecture->options().tessellation;
+    options.selectedPreviewed = m_lecture->drawsOverSelected(m_view.showsBasisPanel());
     m_painter->paint(*m_renderer, options);
     m_lecture->paintCanvas(*m_renderer, m_camera, m_view.showsBasisPanel(),
                            m_canvas.dragging() ? m_canvas.hovered() : std::nullopt);

@@ -200,6 +200,9 @@ private:
     };
     static WidthRange inspectorWidthRange(float windowWidth, float unit);
     float inspectorWidth(float windowWidth, float unit) const;
+    /// The inspector's left edge at x from top to bottom: its drag sets the width, a double
+    /// click gives back the default.
+    void inspectorEdge(float x, float top, float bottom, float windowWidth, float unit);
     void canvasInput();
     void drawDialogs();
     void drawConfirmUnsaved();

@@ -1,6 +1,7 @@
 // Grid coordinates at the canvas edges (see grid_labels.h).
 #include "ui/grid_labels.h"
 
+#include "render/grid_pass.h"
 #include "render/grid_spacing.h"
 
 #include <imgui.h>
@@ -59,11 +60,15 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
         const double top = sy - h - 1.0;
         if (top < lo.y || sy > hi.y - 2.0 * h - kInset) continue;
         GridLabel label{{lo.x + kInset, top}, gridValueText(static_cast<double>(k) * major, major), false};
-        widestY = std::max(widestY, width(label.text));
+        const float w = width(label.text);
+        if (lo.x + kInset + w > hi.x - kInset) continue;  // a canvas narrower than the label
+        widestY = std::max(widestY, w);
         out.push_back(std::move(label));
     }
 
-    // x values along the bottom, right of their lines, every line whose label the widest fits.
+    // x values along the bottom, right of their lines, every line whose label the widest fits;
+    // none in a canvas lower than their row.
+    if (hi.y - h - kInset < lo.y) return out;
     float widestX = 0.0f;
     for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)
         widestX = std::max(widestX, width(gridValueText(static_cast<double>(k) * major, major)));
@@ -80,7 +85,9 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
 }
 
 void drawGridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi) {
-    const double major = render::gridSpacing(camera.zoom).major;
+    // The renderer's own spacing (GridPass draws with its style's), so that every label names a
+    // line that is drawn.
+    const double major = render::gridSpacing(camera.zoom, render::GridStyle{}.minMinorSpacingPx).major;
     auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
     const std::vector<GridLabel> labels = gridLabels(camera, lo, hi, major, measure, ImGui::GetTextLineHeight());
     ImDrawList* list = ImGui::GetBackgroundDrawList();

@@ -71,10 +71,6 @@ void createImGui(UiScale scale) {
     // No keyboard navigation: Space pans the canvas and arrows are free for the editor; text
     // fields still take keys while they are active.
     key::installKeyMap(io);
-    // Windows resize from their edges (the inspector from its left one) only where the backend
-    // says it shows resize cursors; the GLFW backend does, and the headless runner, which shows
-    // none, must still take the same drags as the window does.
-    io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;
     applyUiScale(scale);
 }
 

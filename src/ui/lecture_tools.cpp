@@ -428,6 +428,17 @@ const core::Curve* LectureTools::draggedCurve(bool basisPanel) const {
     return m_dragged->made ? &*m_dragged->made : nullptr;
 }
 
+bool LectureTools::drawsOverSelected(bool basisPanel) const {
+    if (previewing(basisPanel)) return true;
+    if (!m_options.tessellation || !selectedCurve()) return false;
+    // The canvas paints before the lecture flattens this frame's state: going by the last
+    // polylines of this curve, whatever revision (a drag changes it every frame), only a
+    // flattening that failed leaves the curve as it is.
+    if (!m_tessellation || m_tessellation->curve != *m_model.selection().curve) return true;
+    const auto& shown = m_options.uniform ? m_tessellation->uniform : m_tessellation->adaptive;
+    return shown.has_value();
+}
+
 bool LectureTools::previewing(bool basisPanel) const {
     if (!selectedCurve()) return false;
     return m_gizmo.preview() || weightPreview(basisPanel) || (basisPanel && m_panel.ruler().preview());
@@ -897,8 +908,8 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         const std::optional<std::vector<core::Vec2>>& shown = m_options.uniform ? uniform : adaptive;
         if (shown) {
             const auto v = vertices(*shown, o);
-            // 2 px over the curve, which the canvas draws faint meanwhile (flattening()): the
-            // chords lie within the tolerance of it, and at 1.25 px they hid in its stroke.
+            // 2 px over the curve, which the canvas draws faint meanwhile (drawsOverSelected):
+            // the chords lie within the tolerance of it, and at 1.25 px they hid in its stroke.
             r.drawLine(v, {render::rgb(0x98c379), 2.0f});
             // Outlined in the dark of the point outlines, so they stand out on any curve colour.
             r.drawPoints(v, {pal.tessellationVertex, pal.pointOutline, 6.0f, 1.25f});

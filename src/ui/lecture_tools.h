@@ -144,8 +144,12 @@ public:
     /// slider while the panel is shown): what every view of that weight shows until the edit.
     std::optional<std::pair<std::size_t, double>> weightPreview(bool basisPanel) const;
     /// Whether paintCanvas draws the selected curve as a drag will leave it (the gizmo's map,
-    /// a weight, the ruler's knots), the canvas then drawing the curve as it is faint.
+    /// a weight, the ruler's knots).
     bool previewing(bool basisPanel) const;
+    /// Whether paintCanvas draws something in the selected curve's place (a preview, or the
+    /// flattening view's chords as the last paint drew them): the canvas then draws the curve
+    /// as it is faint.
+    bool drawsOverSelected(bool basisPanel) const;
 
     /// With segment hulls on, where the selected curve strays farthest outside the hull of its
     /// points (a Catmull-Rom can; a Bezier or B-spline cannot), found by drawUi each frame:
@@ -179,7 +183,8 @@ private:
     /// The selected curve as the drag in progress will leave it (a weight: Alt+drag or the
     /// panel's slider; knots on the ruler while the panel is shown), for the panel and the
     /// canvas alike: made once per change of the drag and kept while it holds still. Null when
-    /// nothing is dragged or the drag's state is no valid curve.
+    /// nothing is dragged or the drag's state is no valid curve. The curve lives in a memo that
+    /// the next call may replace: valid until then.
     const core::Curve* draggedCurve(bool basisPanel) const;
     void report(const core::Status& status, const std::string& success);
     void drawMenu(ItemLocator& locator);

@@ -67,8 +67,9 @@ struct CurveField {
 };
 
 // Which fields fit beside the message (if any): the tolerance goes to its short form first
-// (the zoom alone), then the fields go in the order tolerance, cursor, curve. A field is shown
-// whole or not at all: cut at the window's edge, "zoom 0.23 px/unit" read "zoom 0.23".
+// (the zoom alone), then the fields go in the order tolerance, cursor (whose room may take the
+// zoom back), curve. A field is shown whole or not at all: cut at the window's edge,
+// "zoom 0.23 px/unit" read "zoom 0.23".
 struct Layout {
     bool cursor = true, curve = true, tolerance = true, shortTolerance = false;
 };
@@ -83,7 +84,12 @@ Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, flo
     };
     if (need() > avail) l.shortTolerance = true;
     if (need() > avail) l.tolerance = false;
-    if (need() > avail) l.cursor = false;
+    if (need() > avail) {
+        l.cursor = false;
+        // The cursor's room may take the zoom again.
+        l.tolerance = true;
+        if (need() > avail) l.tolerance = false;
+    }
     if (need() > avail && messageW > 0.0f) l.curve = false;  // the curve's field stays if alone
     return l;
 }

@@ -18,9 +18,9 @@ TEST(InsertPoint, PolylineAndBezierAreExactSplits) {
     for (std::size_t c : {kPoly, kBez}) {
         const core::Curve before = ed.curve(c);
         const double t = 1.3;  // segment 1, u = 0.3
-        std::string change = "?";
+        std::optional<ShapeChange> change = ShapeChange{};
         ASSERT_TRUE(ed.insertPointAt(c, t, &change).ok());
-        EXPECT_EQ(change, "") << "exact: nothing changed";
+        EXPECT_FALSE(change) << "exact: nothing changed";
         const core::Curve& after = ed.curve(c);
         EXPECT_EQ(after.segmentCount(), before.segmentCount() + 1);
         expectSameTrace(before, 0.0, 1.0, after, 0.0, 1.0);
@@ -40,9 +40,9 @@ TEST(InsertPoint, BSplinesKeepShapeAndParameter) {
     Editor ed = sampleEditor();
     for (std::size_t c : {kBsp, kNrb}) {
         const core::Curve before = ed.curve(c);
-        std::string change = "?";
+        std::optional<ShapeChange> change = ShapeChange{};
         ASSERT_TRUE(ed.insertPointAt(c, 1.7, &change).ok());
-        EXPECT_EQ(change, "") << "exact: nothing changed";
+        EXPECT_FALSE(change) << "exact: nothing changed";
         EXPECT_EQ(ed.entry(c).spec.points.size(), before.points().size() + 1);
         EXPECT_EQ(ed.entry(c).spec.knotKind, KnotKind::Explicit);
         expectSameTrace(before, before.domain().t0, before.domain().t1, ed.curve(c),
@@ -55,12 +55,12 @@ TEST(InsertPoint, HermiteAndCatmullRomPassThroughTheCurvePoint) {
     const core::Curve hermite = ed.curve(kHerm);
     for (std::size_t c : {kHerm, kCr}) {
         const core::Curve before = ed.curve(c);
-        std::string change;
+        std::optional<ShapeChange> change;
         ASSERT_TRUE(ed.insertPointAt(c, 0.4, &change).ok());
-        // Said where it changes: a Catmull-Rom from two points before the new one (P1) to two
-        // after it, a Hermite in the two segments beside it.
-        EXPECT_EQ(change, c == kCr ? "the curve changes from P0 to P3: a Catmull-Rom's tangents come from the neighbours"
-                                   : "the two segments beside it change a little (P0 and P2 keep their tangents)");
+        // Where it changes: a Catmull-Rom from two points before the new one (P1) to two after
+        // it, a Hermite in the two segments between its neighbours P0 and P2.
+        ASSERT_TRUE(change);
+        EXPECT_EQ(*change, (c == kCr ? ShapeChange{0, 3, false} : ShapeChange{0, 2, false}));
         EXPECT_EQ(ed.entry(c).spec.points[1], before.point(0.4));
         EXPECT_EQ(ed.curve(c).point(1.0), before.point(0.4));
     }
@@ -68,14 +68,40 @@ TEST(InsertPoint, HermiteAndCatmullRomPassThroughTheCurvePoint) {
     CurveSpec loop = ed.entry(kCr).spec;
     loop.closed = true;
     ASSERT_TRUE(ed.setSpec(kCr, loop, "close").ok());
-    std::string change;
+    std::optional<ShapeChange> change;
     ASSERT_TRUE(ed.insertPointAt(kCr, ed.curve(kCr).domain().t1 - 0.5, &change).ok());
     const std::size_t n = ed.entry(kCr).spec.points.size();
-    EXPECT_EQ(change, "the curve changes from P" + std::to_string(n - 3) +
-                          " to P1: a Catmull-Rom's tangents come from the neighbours")
-        << "the new point is the last, P" << n - 1;
+    ASSERT_TRUE(change);
+    EXPECT_EQ(*change, (ShapeChange{n - 3, 1, false})) << "the new point is the last, P" << n - 1;
     // The new tangent: the curve's direction there, at half speed (each half spans about half).
     EXPECT_EQ(ed.entry(kHerm).spec.tangents[1], hermite.derivative(0.4, 1) * 0.5);
+}
+
+// The smallest closed curves: a Catmull-Rom of 4 points after the insertion changes whole (its
+// 4 changed segments are all of them); a Hermite's neighbours wrap round the seam.
+TEST(InsertPoint, SmallClosedCurvesSayWhatChangesRoundTheSeam) {
+    CurveSpec cr;
+    cr.type = CurveType::CatmullRom;
+    cr.closed = true;
+    cr.points = {{0, 0}, {100, 0}, {50, 80}};
+    CurveSpec herm;
+    herm.type = CurveType::Hermite;
+    herm.closed = true;
+    herm.points = {{0, 0}, {100, 0}, {50, 80}};
+    herm.tangents = {{50, -20}, {20, 60}, {-60, 0}};
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(Document{{{"cr", cr, ""}, {"herm", herm, ""}}, ""}).ok());
+    for (double t : {0.5, 1.5, 2.5}) {
+        Editor e = ed;
+        std::optional<ShapeChange> change;
+        ASSERT_TRUE(e.insertPointAt(0, t, &change).ok()) << t;
+        ASSERT_TRUE(change);
+        EXPECT_TRUE(change->whole) << "t " << t;
+    }
+    std::optional<ShapeChange> change;
+    ASSERT_TRUE(ed.insertPointAt(1, 2.5, &change).ok());  // the closing segment: the new point is P3
+    ASSERT_TRUE(change);
+    EXPECT_EQ(*change, (ShapeChange{2, 0, false})) << "its neighbours are P2 and P0, round the seam";
 }
 
 TEST(InsertPoint, ClosedBSplineStaysClosed) {
@@ -86,9 +112,10 @@ TEST(InsertPoint, ClosedBSplineStaysClosed) {
     ASSERT_TRUE(ed.setDocument(Document{{{"loop", s, ""}}, ""}).ok());
     const core::Curve before = ed.curve(0);
     const double t = before.domain().t0 + 2.5;
-    std::string change;
+    std::optional<ShapeChange> change;
     ASSERT_TRUE(ed.insertPointAt(0, t, &change).ok());
-    EXPECT_EQ(change, "the curve changes near it: a closed B-spline keeps its uniform knots, so this is no knot insertion");
+    ASSERT_TRUE(change) << "not a knot insertion: the spans about the new control change";
+    EXPECT_FALSE(change->whole);
     EXPECT_TRUE(ed.entry(0).spec.closed);
     EXPECT_EQ(ed.entry(0).spec.points.size(), 7u);
 }

@@ -102,9 +102,13 @@ TEST(GridLabels, LinesTooCloseForTheirLabelsAreLabelledOnRoundSteps) {
 TEST(GridLabels, AnyViewGivesSoundLabels) {
     std::mt19937 rng(4711);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int trial = 0; trial < 300; ++trial) {
+    int labelled = 0;
+    for (int trial = 0; trial < 400; ++trial) {
         const Vec2 lo(unit(rng) * 100.0, 20.0 + unit(rng) * 100.0);
-        const Vec2 hi = lo + Vec2(80.0 + unit(rng) * 900.0, 60.0 + unit(rng) * 600.0);
+        // A quarter of the canvases tiny (a short window with the basis panel, a narrow one).
+        const bool tiny = trial % 4 == 0;
+        const Vec2 hi = lo + (tiny ? Vec2(5.0 + unit(rng) * 60.0, 5.0 + unit(rng) * 40.0)
+                                   : Vec2(80.0 + unit(rng) * 900.0, 60.0 + unit(rng) * 600.0));
         const double zoom = std::pow(10.0, -4.0 + 8.0 * unit(rng));
         const Vec2 center(std::pow(10.0, 6.0 * unit(rng)) * (unit(rng) - 0.5),
                           std::pow(10.0, 6.0 * unit(rng)) * (unit(rng) - 0.5));
@@ -112,11 +116,32 @@ TEST(GridLabels, AnyViewGivesSoundLabels) {
         const double major = render::gridSpacing(zoom).major;
         const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
         expectSound(camera, lo, hi, major, labels);
+        // A canvas of 300 x 200 px or more always has major lines (at most 120 px apart) with
+        // room for their labels, unless the values are very long (far out).
+        if (!tiny && hi.x - lo.x >= 300.0 && hi.y - lo.y >= 200.0 && std::abs(center.x) < 1e4 && std::abs(center.y) < 1e4) {
+            EXPECT_FALSE(labels.empty()) << "trial " << trial;
+        }
+        labelled += labels.empty() ? 0 : 1;
         if (::testing::Test::HasFailure()) {
             ADD_FAILURE() << "trial " << trial << " zoom " << zoom << " centre (" << center.x << ", " << center.y << ")";
             return;
         }
     }
+    EXPECT_GT(labelled, 200) << "most views have labels";
+}
+
+// A canvas too low for the row of x labels, or too narrow for a y label, gets none of them
+// rather than labels that leave it.
+TEST(GridLabels, ATinyCanvasGetsNoLabelThatLeavesIt) {
+    const Vec2 lo(0, 100), low(640, 112);
+    const render::Camera2D flat = cameraAt({300, 0}, 1.0, lo, low);
+    const double major = render::gridSpacing(1.0).major;
+    const auto none = ui::gridLabels(flat, lo, low, major, &fixedWidth, kLine);
+    EXPECT_TRUE(none.empty()) << none.size() << " labels in a canvas 12 px high, the first at y " << none.front().at.y;
+    const Vec2 narrow(40, 600);
+    const render::Camera2D far = cameraAt({0, -250000}, 0.002, lo, narrow);
+    for (const auto& l : ui::gridLabels(far, lo, narrow, render::gridSpacing(0.002).major, &fixedWidth, kLine))
+        EXPECT_LE(l.at.x + fixedWidth(l.text), narrow.x) << l.text;
 }
 
 }  // namespace

@@ -183,7 +183,45 @@ TEST(SmallWindow, TheInspectorTakesAThirdOfASmallWindowAndItsLeftEdgeDrags) {
     d.drag({widest.max.x + 1.0, edge.y}, {790.0, edge.y}, 6);
     d.moveTo({-500, -500});
     d.frames(2);
-    EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), 180.0f, 1.5f);
+    EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), 220.0f, 1.5f);
+
+    // A double click on the edge gives back the default.
+    const core::Vec2 narrowEdge(d.editor().canvasRect().max.x + 1.0, edge.y);
+    d.doubleClick(narrowEdge);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    EXPECT_EQ(d.editor().viewOptions().inspectorWidth, 0.0f);
+    EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), inspector, 1.0f);
+
+    // Nothing else drags it: its right edge (over the scrollbar, at the window's edge), its
+    // bottom corners, its top.
+    const float before = 800.0f - static_cast<float>(d.editor().canvasRect().max.x);
+    const ui::Rect now = d.editor().canvasRect();
+    for (const auto& [from, to] : {std::pair{core::Vec2(798.0, edge.y), core::Vec2(700.0, edge.y)},
+                                   std::pair{core::Vec2(797.0, now.max.y - 3.0), core::Vec2(650.0, now.max.y - 3.0)},
+                                   std::pair{core::Vec2(now.max.x + 3.0, now.max.y - 3.0), core::Vec2(now.max.x - 80.0, now.max.y - 3.0)},
+                                   std::pair{core::Vec2(700.0, now.min.y + 1.0), core::Vec2(600.0, now.min.y + 1.0)}}) {
+        d.moveTo(from);
+        d.press();
+        for (int k = 0; k < 6; ++k) d.moveTo(from + (to - from) * ((k + 1) / 6.0));
+        d.frames(4);  // held still: nothing creeps either
+        d.release();
+        d.moveTo({-500, -500});
+        d.frames(2);
+        EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), before, 0.5f)
+            << "a drag from (" << from.x << ", " << from.y << ")";
+    }
+    EXPECT_EQ(d.editor().viewOptions().inspectorWidth, 0.0f) << "no width was chosen";
+}
+
+// A window too small for the inspector's least width chooses nothing: widened again, the
+// inspector takes its default third.
+TEST(SmallWindow, ATinyWindowChoosesNoInspectorWidth) {
+    UiDriver d({50, 300, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    d.frames(3);
+    EXPECT_EQ(d.editor().viewOptions().inspectorWidth, 0.0f);
 }
 
 }  // namespace

@@ -58,10 +58,10 @@ TEST(StatusBar, ANoticeInANarrowWindowTakesTheToleranceFieldsRoomAndIsReadWhole)
     const auto message = d.editor().locator().find("Status/Message");
     ASSERT_TRUE(message);
     EXPECT_LE(message->max.x, static_cast<float>(kNarrow.width)) << "the whole message is inside the bar";
-    // The first field to make room: down to the zoom alone, or gone.
-    if (const auto after = d.editor().locator().find("Status/Tolerance")) {
-        EXPECT_LT(after->max.x - after->min.x, 0.6f * (before->max.x - before->min.x));
-    }
+    // The first field to make room: at this width, down to the zoom alone.
+    const auto after = d.editor().locator().find("Status/Tolerance");
+    ASSERT_TRUE(after) << "the zoom stays";
+    EXPECT_LT(after->max.x - after->min.x, 0.6f * (before->max.x - before->min.x));
     EXPECT_TRUE(shown(d, "Status/Cursor"));
     EXPECT_TRUE(shown(d, "Status/Curve")) << "only as much room as the message needs";
     EXPECT_GT(message->min.x, d.editor().locator().find("Status/Curve")->max.x);
