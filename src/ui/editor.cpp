@@ -25,6 +25,7 @@
 #include "render/view.h"
 #include "ui/canvas_painter.h"
 #include "ui/grid_labels.h"
+#include "ui/handle_window.h"
 #include "ui/inspector.h"
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
@@ -1037,20 +1038,10 @@ void Editor::layoutAndPanels(float menuHeight) {
 }
 
 void Editor::inspectorEdge(float x, float top, float bottom, float windowWidth, float unit) {
-    // A window of its own, 6 px over the border and drawn after the inspector (so above it),
-    // without decoration or background: an invisible button that the mouse takes from the
-    // canvas and the inspector alike.
+    // A handle window (handle_window.h) 6 px over the border, made after the inspector and so
+    // above it: the mouse takes it from the canvas and the inspector alike.
     constexpr float kHalf = 3.0f;
-    ImGui::SetNextWindowPos(ImVec2(x - kHalf, top));
-    ImGui::SetNextWindowSize(ImVec2(2.0f * kHalf, bottom - top));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
-    const ImGuiWindowFlags strip = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
-                                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
-    if (ImGui::Begin("##inspector edge", nullptr, strip)) {
-        ImGui::InvisibleButton("##edge", ImVec2(2.0f * kHalf, bottom - top));
+    if (beginHandle("##inspector edge", ImVec2(x - kHalf, top), ImVec2(2.0f * kHalf, bottom - top))) {
         m_locator.recordLastItem("Inspector/edge");
         if (ImGui::IsItemHovered() || ImGui::IsItemActive()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
         if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
@@ -1064,8 +1055,7 @@ void Editor::inspectorEdge(float x, float top, float bottom, float windowWidth, 
             m_view.inspectorWidth = wanted / unit;
         }
     }
-    ImGui::End();
-    ImGui::PopStyleVar(3);
+    endHandle();
 }
 
 void Editor::canvasInput() {

@@ -2,6 +2,8 @@
 // presses), maps built from where the drag started and where the mouse is now.
 #include "ui/lecture_gizmo.h"
 
+#include "ui/handle_window.h"
+
 #include <imgui.h>
 
 #include <cmath>
@@ -74,18 +76,9 @@ std::optional<core::Affine2> AffineGizmo::draw(core::Vec2 centre, const render::
     const core::Vec2 mouse{io.MousePos.x, io.MousePos.y};
     std::optional<core::Affine2> commit;
 
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
     for (const PartInfo& info : kParts) {
         const core::Vec2 at = c + handleOffset(info.part);
-        ImGui::SetNextWindowPos(im(at - core::Vec2(kHandle * 0.5)));
-        ImGui::SetNextWindowSize(ImVec2(kHandle, kHandle));
-        if (ImGui::Begin(info.id, nullptr, flags)) {
-            ImGui::InvisibleButton("handle", ImVec2(kHandle, kHandle));
+        if (beginHandle(info.id, im(at - core::Vec2(kHandle * 0.5)), ImVec2(kHandle, kHandle))) {
             locator.recordLastItem(info.label);
             if (ImGui::IsItemActivated()) {
                 m_active = info.part;
@@ -102,9 +95,8 @@ std::optional<core::Affine2> AffineGizmo::draw(core::Vec2 centre, const render::
                 m_active = GizmoPart::None;
             }
         }
-        ImGui::End();
+        endHandle();
     }
-    ImGui::PopStyleVar(3);
 
     // The look: a ring for rotation, a square for scale, a bar for shear, a cross for moving.
     ImDrawList* list = ImGui::GetBackgroundDrawList();
