@@ -1,6 +1,7 @@
 // Shortest round-trip formatting via std::to_chars.
 #include "core/number_format.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,26 @@ std::string formatReadable(double value) {
     if (a >= 1e4 && a < 1e15) std::snprintf(buffer, sizeof buffer, "%.0f", value);
     else std::snprintf(buffer, sizeof buffer, "%.4g", value == 0.0 ? 0.0 : value);  // no "-0"
     return buffer;
+}
+
+std::string formatFieldValue(double value) {
+    if (!std::isfinite(value)) return formatNumber(value);
+    constexpr int kSignificant = 7;
+    const double a = std::abs(value);
+    char buffer[64];
+    if (a == 0.0) return "0";  // and not "-0"
+    if (a < 1e-4 || a >= 1e15) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", kSignificant, value);
+        return buffer;
+    }
+    const int whole = static_cast<int>(std::floor(std::log10(a))) + 1;  // digits before the point
+    std::snprintf(buffer, sizeof buffer, "%.*f", std::max(0, kSignificant - whole), value);
+    std::string text = buffer;
+    if (text.find('.') != std::string::npos) {
+        text.erase(text.find_last_not_of('0') + 1);
+        if (text.back() == '.') text.pop_back();
+    }
+    return text;
 }
 
 std::string formatReadablePoint(Vec2 p) { return "(" + formatReadable(p.x) + ", " + formatReadable(p.y) + ")"; }

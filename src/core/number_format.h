@@ -19,6 +19,11 @@ std::string formatPoint(Vec2 p);
 std::string formatReadable(double value);
 /// "(x, y)" in formatReadable form.
 std::string formatReadablePoint(Vec2 p);
+/// A coordinate shown in an edit field: 7 significant digits with the whole part always in
+/// full ("412.3457", "1234.5", "-1234400", "12345"), no trailing zeros, no "-0"; exponent form
+/// only below 1e-4 and from 1e15. Precise enough to read a typed value back; the field edits
+/// the exact value (formatNumber).
+std::string formatFieldValue(double value);
 /// "1 segment", "0 segments", "3 segments": n and the noun, with an s unless n is 1 (regular
 /// nouns only).
 std::string counted(std::size_t n, std::string_view noun);

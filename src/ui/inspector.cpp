@@ -1,5 +1,6 @@
 // The inspector's widgets. Numbers are edited in place and committed when the field is left or
-// Enter is pressed, so that typing "12.5" is one undo step and not four.
+// Enter is pressed, so that typing "12.5" is one undo step and not four; each field shows 7
+// digits and edits the exact value (number_field.h).
 #include "ui/inspector.h"
 
 #include "core/number_format.h"
@@ -7,6 +8,7 @@
 #include "model/joints.h"
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
+#include "ui/number_field.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -25,17 +27,11 @@ constexpr CurveType kTypes[] = {CurveType::Polyline, CurveType::Hermite, CurveTy
                                 CurveType::CatmullRom, CurveType::BSpline, CurveType::Nurbs};
 
 // An editable double: returns true when the edit is finished with a new value.
-bool numberField(const char* label, double& value, ItemLocator& locator, const char* format = "%.4g") {
-    double v = value;
+bool numberField(const char* label, double& value, ItemLocator& locator) {
     ImGui::SetNextItemWidth(-FLT_MIN);
-    ImGui::InputDouble(label, &v, 0.0, 0.0, format);
+    const bool changed = exactNumberField(label, value);
     locator.recordLastItem(std::string("Inspector/") + label);
-    // Commit on deactivation (Enter, Tab, click elsewhere); ImGui keeps the text while typing.
-    if (ImGui::IsItemDeactivatedAfterEdit() && v != value) {
-        value = v;
-        return true;
-    }
-    return false;
+    return changed;
 }
 
 bool vec2Field(const char* label, core::Vec2& value, ItemLocator& locator) {
@@ -50,9 +46,9 @@ bool vec2Field(const char* label, core::Vec2& value, ItemLocator& locator) {
         if (k > 0) ImGui::SameLine();
         ImGui::SetNextItemWidth(w);
         double v = value[k];
-        ImGui::InputDouble(k == 0 ? "##x" : "##y", &v, 0.0, 0.0, "%.4g");
+        const bool typed = exactNumberField(k == 0 ? "##x" : "##y", v);
         locator.recordLastItem(std::string("Inspector/") + label + "/" + names[k]);
-        if (ImGui::IsItemDeactivatedAfterEdit() && v != value[k]) {
+        if (typed) {
             value[k] = v;
             changed = true;
         }

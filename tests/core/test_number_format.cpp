@@ -45,6 +45,25 @@ TEST(FormatReadable, FourDigitsOrTheWholeNumber) {
     EXPECT_EQ(formatReadablePoint(Vec2(135.27777777777774, -41.111111111111086)), "(135.3, -41.11)");
 }
 
+// What an edit field shows: enough to read a typed value back (the issue: "%.4g" showed a typed
+// 1234.5 as 1234 and 12345 as 1.234e+04), the whole part never in exponent form.
+TEST(FormatFieldValue, SevenDigitsAndTheWholePartInFull) {
+    EXPECT_EQ(formatFieldValue(1234.5), "1234.5");
+    EXPECT_EQ(formatFieldValue(12345.0), "12345");
+    EXPECT_EQ(formatFieldValue(-1234400.0), "-1234400");
+    EXPECT_EQ(formatFieldValue(-1234400.125), "-1234400");
+    EXPECT_EQ(formatFieldValue(412.34567890123), "412.3457");
+    EXPECT_EQ(formatFieldValue(100.30000000000001), "100.3");
+    EXPECT_EQ(formatFieldValue(999.99996), "1000");
+    EXPECT_EQ(formatFieldValue(0.00012345), "0.00012345");
+    EXPECT_EQ(formatFieldValue(1.0 / 3.0), "0.3333333");
+    EXPECT_EQ(formatFieldValue(2.5e-7), "2.5e-07");
+    EXPECT_EQ(formatFieldValue(3e15), "3e+15");
+    EXPECT_EQ(formatFieldValue(-0.0), "0");
+    EXPECT_EQ(formatFieldValue(-4e-8), "-4e-08");
+    EXPECT_EQ(formatFieldValue(HUGE_VAL), "inf");
+}
+
 TEST(Counted, OneIsSingularAndEveryOtherCountPlural) {
     EXPECT_EQ(counted(0, "segment"), "0 segments");
     EXPECT_EQ(counted(1, "segment"), "1 segment");

@@ -543,6 +543,59 @@ TEST(Editing, TypingACoordinateInTheInspectorMovesThePoint) {
     EXPECT_EQ(d.model().history().undoCount(), 1u) << "the typed number is one undo step";
 }
 
+// A field shows 7 digits but edits the exact value: a digit typed at the end of 412.34567890123
+// extends it (a field that edited its shown "412.3" made 412.39), and Escape, leaving the field
+// untouched or text that is no number change nothing.
+TEST(Editing, ACoordinateFieldEditsTheExactValueItDoesNotShowInFull) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(cubicBezierDocument("s", {{0, 0}, {412.34567890123, 100}, {150, 100}, {200, 0}}));
+    d.model().selectCurve(0);
+    d.frames(1);
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    ASSERT_EQ(d.model().selection().controls.size(), 1u);
+    auto x = [&] { return d.model().entry(0).spec.points[1].x; };
+
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));  // in, on to y and out: no edit
+    ASSERT_TRUE(d.clickItem("Inspector/Position/y"));
+    d.tap(ui::key::Escape);
+    d.frames(1);
+    EXPECT_EQ(x(), 412.34567890123);
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));  // typed, then Escape
+    typeText(d, "5");
+    d.tap(ui::key::Escape);
+    d.frames(1);
+    EXPECT_EQ(x(), 412.34567890123);
+    EXPECT_EQ(d.model().history().undoCount(), 0u) << "Escape gives the value back";
+
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));  // no number
+    typeText(d, "1e");
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    EXPECT_EQ(x(), 412.34567890123);
+    EXPECT_EQ(d.model().history().undoCount(), 0u) << "\"1e\" is no number";
+
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));  // one digit more at the end
+    d.tap(ui::key::End);
+    typeText(d, "9");
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    EXPECT_EQ(x(), 412.345678901239) << d.editor().statusMessage();
+    EXPECT_EQ(d.model().entry(0).spec.points[1].y, 100.0);
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+
+    // Typed and left by a click on the canvas (which takes the mouse before the inspector is
+    // drawn): the typed value, not the shown one.
+    ASSERT_TRUE(d.clickItem("Inspector/Position/y"));
+    typeText(d, "-7.25");
+    d.click({5, 300});
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.points[1].y, -7.25) << d.editor().statusMessage();
+    EXPECT_EQ(x(), 412.345678901239);
+}
+
 }  // namespace
 }  // namespace curvedit::testing
 

@@ -1,0 +1,15 @@
+// A field for one number that shows it briefly and edits it exactly. ImGui's InputDouble edits
+// the text it shows, so a field showing "412.3" for 412.3456 edited 412.3: a typed digit or a
+// Tab through it lost the rest. Here the field shows formatFieldValue (7 digits) and, once the
+// user clicks or tabs into it, holds the exact value (formatNumber), all selected, so typing
+// replaces it and the arrow keys edit it whole.
+#pragma once
+
+namespace curvedit::ui {
+
+/// The field `id` (an ImGui label) for `value`, in the next item's width. Returns true, with
+/// value set, when an edit ends (Enter, Tab, a click elsewhere) with text that reads as another
+/// finite number. Escape, an empty field or text that is no number keep the value.
+bool exactNumberField(const char* id, double& value);
+
+}  // namespace curvedit::ui
