@@ -93,11 +93,13 @@ public:
     /// [kMinWeight, kMaxWeight], which may move the weight off its middle), so that a pixel
     /// changes it by a few percent, not by 20, and each drag goes on from where the last ended.
     static constexpr float kSliderSpan = 4.0f;
-    /// How the last frame laid out the list of basis values: in one or two columns, and
-    /// whether all of it fitted above the sum line without scrolling.
+    /// How the last frame laid out the list of basis values: in one or two columns, whether all
+    /// of it fitted above the sum line without scrolling, and whether every line of it (the
+    /// values and the sum) ended inside the list's width.
     struct LegendLayout {
         std::size_t columns = 1;
         bool fits = true;
+        bool whole = true;
     };
     LegendLayout legendLayout() const { return m_legend; }
     /// The last rendered plot, top row first (for tests).

@@ -53,7 +53,14 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
         m_dragging = false;
         m_preview.reset();
         ImGui::Dummy(ImVec2(width, kHeight * 0.5f));
-        ImGui::TextDisabled("knot ruler: B-spline and NURBS curves have knots");
+        // The longest form that fits under the plot: a wider line would widen the plot's group
+        // and push the basis values beside it out of the panel.
+        for (const char* hint : {"knot ruler: B-spline and NURBS curves have knots", "knots: B-spline and NURBS only"}) {
+            if (ImGui::CalcTextSize(hint).x <= width) {
+                ImGui::TextDisabled("%s", hint);
+                break;
+            }
+        }
         return {};
     }
     // A closed curve's knots are uniform by rule (curve.h): shown, not editable.

@@ -58,6 +58,37 @@ TEST(SmallWindow, At640x480TheCanvasKeepsTheLargerPartOfTheColumn) {
     expectPlotDrawn(d);
 }
 
+// The basis values beside the plot stay whole in small windows and beside a wide inspector: the
+// knot ruler's hint under a Catmull-Rom's plot (wider than the plot) widened the plot's group
+// and pushed them out of the panel ("partit", values cut or in a scrolled sliver at 640x400).
+TEST(SmallWindow, TheBasisValuesStayWholeBesideTheirPlot) {
+    for (const char* name : {"catmull-rom", "hermite", "bspline", "nurbs-circle"}) {
+        for (const core::Vec2 window : {core::Vec2(800, 500), core::Vec2(640, 400)}) {
+            for (const float inspector : {0.0f, 400.0f}) {
+                UiDriver d({static_cast<int>(window.x), static_cast<int>(window.y), 1.0f, 1});
+                ASSERT_TRUE(d.ok()) << d.error();
+                auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples" / (std::string(name) + ".json"));
+                ASSERT_TRUE(doc.ok()) << doc.error().message;
+                d.editor().viewOptions().inspectorWidth = inspector;  // 0: the default; else clamped to half
+                d.load(doc.value());
+                d.model().selectCurve(0);
+                d.moveTo({-500, -500});
+                d.frames(3);
+                const auto legend = d.editor().lecture().basisPanel().legendLayout();
+                const std::string where = std::string(name) + " at " + std::to_string(int(window.x)) + "x" +
+                                          std::to_string(int(window.y)) + ", inspector " + std::to_string(inspector);
+                EXPECT_TRUE(legend.whole) << where;
+                // Six or eight values fit beside the plot at 640x400, in two columns.
+                const bool few = std::string(name) == "catmull-rom" || std::string(name) == "hermite";
+                if (few) {
+                    EXPECT_TRUE(legend.fits) << where;
+                }
+                expectPlotDrawn(d);
+            }
+        }
+    }
+}
+
 // Below the panel's smallest height the panel takes the whole column and no more: the menu bar
 // stays where it is, whole.
 TEST(SmallWindow, At200x150ThePanelStaysBelowTheMenuBar) {
