@@ -25,6 +25,8 @@ struct CurveField {
     char adaptive[48] = "";
     char uniform[48] = "";
     bool disabled = false;
+    // The short form, for narrow windows: the two counts alone, or the family alone.
+    bool brief = false;
 
     explicit CurveField(const StatusInfo& info) {
         const std::string segments = core::counted(info.segments, "segment");
@@ -43,9 +45,9 @@ struct CurveField {
             disabled = true;
         }
     }
-    float width() const {
-        float w = ImGui::CalcTextSize(head).x;
+    float width(bool shortForm, const StatusInfo& info) const {
         const float spacing = ImGui::GetStyle().ItemSpacing.x;
+        float w = shortForm && adaptive[0] ? -spacing : ImGui::CalcTextSize(shortForm ? info.curveType.c_str() : head).x;
         if (adaptive[0]) w += spacing + ImGui::CalcTextSize(adaptive).x + spacing + ImGui::CalcTextSize(uniform).x;
         return w;
     }
@@ -54,10 +56,15 @@ struct CurveField {
             ImGui::TextDisabled("%s", head);
             return;
         }
-        ImGui::TextUnformatted(head);
-        if (!adaptive[0]) return;
+        if (!adaptive[0]) {
+            ImGui::TextUnformatted(brief ? info.curveType.c_str() : head);
+            return;
+        }
+        if (!brief) {
+            ImGui::TextUnformatted(head);
+            ImGui::SameLine();
+        }
         const bool uniformShown = info.tessellation->uniformShown;
-        ImGui::SameLine();
         if (uniformShown) ImGui::TextUnformatted(adaptive);
         else ImGui::TextColored(kDrawnColour, "%s", adaptive);
         ImGui::SameLine();
@@ -68,17 +75,19 @@ struct CurveField {
 
 // Which fields fit beside the message (if any): the tolerance goes to its short form first
 // (the zoom alone), then the fields go in the order tolerance, cursor (whose room may take the
-// zoom back), curve. A field is shown whole or not at all: cut at the window's edge,
-// "zoom 0.23 px/unit" read "zoom 0.23".
+// zoom back), then the curve's goes to its short form, then it goes. A field is shown whole or
+// not at all: cut at the window's edge, "zoom 0.23 px/unit" read "zoom 0.23".
 struct Layout {
-    bool cursor = true, curve = true, tolerance = true, shortTolerance = false;
+    bool cursor = true, curve = true, tolerance = true, shortTolerance = false, shortCurve = false;
 };
-Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, float shortToleranceW, float messageW) {
+Layout layoutFor(float avail, float cursorW, float curveW, float shortCurveW, float toleranceW, float shortToleranceW,
+                 float messageW) {
     Layout l;
     auto need = [&] {
         float w = messageW;
         const float tolerance = l.shortTolerance ? shortToleranceW : toleranceW;
-        for (auto [shown, width] : {std::pair{l.cursor, cursorW}, {l.curve, curveW}, {l.tolerance, tolerance}})
+        const float curve = l.shortCurve ? shortCurveW : curveW;
+        for (auto [shown, width] : {std::pair{l.cursor, cursorW}, {l.curve, curve}, {l.tolerance, tolerance}})
             if (shown) w += width + kGap;
         return w - (messageW > 0.0f ? 0.0f : kGap);  // no gap after the last field
     };
@@ -90,6 +99,7 @@ Layout layoutFor(float avail, float cursorW, float curveW, float toleranceW, flo
         l.tolerance = true;
         if (need() > avail) l.tolerance = false;
     }
+    if (need() > avail) l.shortCurve = true;
     if (need() > avail && messageW > 0.0f) l.curve = false;  // the curve's field stays if alone
     return l;
 }
@@ -130,11 +140,12 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         // beside this one; the two must not read as one number.
         std::snprintf(tolerance, sizeof tolerance, "tolerance %.3g units  zoom %.3g px/unit", info.tolerance, info.zoom);
         const char* zoomOnly = std::strstr(tolerance, "zoom");
-        const CurveField curve(info);
+        CurveField curve(info);
         const float messageW = info.message.empty() ? 0.0f : ImGui::CalcTextSize(info.message.c_str()).x;
-        const Layout layout =
-            layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x, curve.width(),
-                      ImGui::CalcTextSize(tolerance).x, ImGui::CalcTextSize(zoomOnly).x, messageW);
+        const Layout layout = layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x,
+                                        curve.width(false, info), curve.width(true, info), ImGui::CalcTextSize(tolerance).x,
+                                        ImGui::CalcTextSize(zoomOnly).x, messageW);
+        curve.brief = layout.shortCurve;
         bool first = true;
         auto next = [&] {
             if (!first) ImGui::SameLine(0, kGap);

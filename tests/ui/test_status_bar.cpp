@@ -102,6 +102,35 @@ TEST(StatusBar, InASmallWindowEveryFieldShownIsWholeAndTheZoomStays) {
     EXPECT_LT(tolerance->max.x - tolerance->min.x, 0.6f * fullWidth) << "the short form: the zoom alone";
 }
 
+// With the flattening view on, the curve's field (both counts, the tolerance in px and units)
+// is wider than a 480 px bar: there it keeps the two counts alone, whole ("...: adapt" before).
+TEST(StatusBar, TheFlatteningCountsStayWholeInANarrowWindow) {
+    for (const int width : {1280, 480, 400}) {
+        UiDriver d({width, 400, 1.0f, 1});
+        ASSERT_TRUE(d.ok()) << d.error();
+        auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/catmull-rom.json");
+        ASSERT_TRUE(doc.ok()) << doc.error().message;
+        d.load(doc.value());
+        d.model().selectCurve(0);
+        d.moveTo({-500, -500});
+        d.frames(2);
+        ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
+        d.moveTo({-500, -500});
+        d.frames(2);
+        ASSERT_TRUE(d.editor().statusInfo().tessellation);
+        ASSERT_EQ(d.editor().statusInfo().message, "");
+        const auto curve = d.editor().locator().find("Status/Curve");
+        ASSERT_TRUE(curve) << width;
+        EXPECT_LE(curve->max.x, static_cast<float>(width) - 4.0f) << width << ": the field ends inside the bar";
+        const float w = curve->max.x - curve->min.x;
+        if (width == 1280) {
+            EXPECT_GT(w, 400.0f) << "the whole form";
+        } else {
+            EXPECT_LT(w, 200.0f) << width << ": the counts alone";
+        }
+    }
+}
+
 TEST(StatusBar, ALongMessageTakesEveryFieldsRoomInTurnAndIsThenCutWithATooltip) {
     UiDriver d(kNarrow);
     ASSERT_TRUE(d.ok()) << d.error();
