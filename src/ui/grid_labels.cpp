@@ -3,6 +3,7 @@
 
 #include "render/grid_pass.h"
 #include "render/grid_spacing.h"
+#include "render/palette.h"
 
 #include <imgui.h>
 
@@ -32,34 +33,38 @@ bool labelled(long long k, long long every) { return every > 0 && ((k % every) +
 }  // namespace
 
 std::string gridValueText(double value, double step) {
-    const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 12);
+    // The fewest decimals that write the step's multiples exactly: 0.2 and 2.5 need one.
+    int decimals = 0;
+    for (double scaled = step; decimals < 12 && std::abs(scaled - std::round(scaled)) > 1e-6 * scaled; scaled *= 10.0)
+        ++decimals;
     if (std::abs(value) < 1e-9 * step) value = 0.0;  // no "-0"
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
     return buf;
 }
 
-std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi, double major,
-                                  TextWidth width, float lineHeight) {
+std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi, double step,
+                                  TextWidth width, float lineHeight, double leastSpacing) {
     std::vector<GridLabel> out;
-    const double spacing = major * camera.zoom;
-    if (!(major > 0.0) || !(spacing >= 1.0) || !(hi.x > lo.x) || !(hi.y > lo.y)) return out;
+    const double spacing = step * camera.zoom;
+    if (!(step > 0.0) || !(spacing >= 1.0) || !(hi.x > lo.x) || !(hi.y > lo.y)) return out;
     const core::Vec2 bottomLeft = camera.screenToWorld({lo.x, hi.y}), topRight = camera.screenToWorld({hi.x, lo.y});
-    const double k0x = std::ceil(bottomLeft.x / major), k1x = std::floor(topRight.x / major);
-    const double k0y = std::ceil(bottomLeft.y / major), k1y = std::floor(topRight.y / major);
+    const double k0x = std::ceil(bottomLeft.x / step), k1x = std::floor(topRight.x / step);
+    const double k0y = std::ceil(bottomLeft.y / step), k1y = std::floor(topRight.y / step);
     // A line count this large means a zoom far past any grid on screen: nothing to label.
     if (!(k1x - k0x < 1e5 && k1y - k0y < 1e5)) return out;
     const double h = lineHeight;
 
     // y values along the left edge, above their lines, clear of the bottom row.
-    const long long everyY = linesPerLabel(spacing, h + 6.0);
+    const long long everyY = linesPerLabel(spacing, std::max(h + 6.0, leastSpacing));
     float widestY = 0.0f;
     for (long long k = static_cast<long long>(k0y); k <= static_cast<long long>(k1y); ++k) {
         if (!labelled(k, everyY)) continue;
-        const double sy = camera.worldToScreen({0.0, static_cast<double>(k) * major}).y;
+        const double sy = camera.worldToScreen({0.0, static_cast<double>(k) * step}).y;
         const double top = sy - h - 1.0;
         if (top < lo.y || sy > hi.y - 2.0 * h - kInset) continue;
-        GridLabel label{{lo.x + kInset, top}, gridValueText(static_cast<double>(k) * major, major), false};
+        // The decimals of the labelled step: every 5th line of 0.2 reads "1", not "1.0".
+        GridLabel label{{lo.x + kInset, top}, gridValueText(static_cast<double>(k) * step, step * everyY), false};
         const float w = width(label.text);
         if (lo.x + kInset + w > hi.x - kInset) continue;  // a canvas narrower than the label
         widestY = std::max(widestY, w);
@@ -70,32 +75,44 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
     // none in a canvas lower than their row.
     if (hi.y - h - kInset < lo.y) return out;
     float widestX = 0.0f;
-    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)
-        widestX = std::max(widestX, width(gridValueText(static_cast<double>(k) * major, major)));
-    const long long everyX = linesPerLabel(spacing, widestX + kLabelGap);
+    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)  // (at most the decimals below)
+        widestX = std::max(widestX, width(gridValueText(static_cast<double>(k) * step, step)));
+    const long long everyX = linesPerLabel(spacing, std::max(static_cast<double>(widestX + kLabelGap), leastSpacing));
     const double left = lo.x + (widestY > 0.0f ? kInset + widestY + kLabelGap : kInset);
     for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k) {
         if (!labelled(k, everyX)) continue;
-        std::string text = gridValueText(static_cast<double>(k) * major, major);
-        const double x = camera.worldToScreen({static_cast<double>(k) * major, 0.0}).x + 3.0;
+        std::string text = gridValueText(static_cast<double>(k) * step, step * everyX);
+        const double x = camera.worldToScreen({static_cast<double>(k) * step, 0.0}).x + 3.0;
         if (x < left || x + width(text) > hi.x - kInset) continue;
         out.push_back({{x, hi.y - h - kInset}, std::move(text), true});
     }
     return out;
 }
 
+std::vector<GridLabel> canvasGridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi, TextWidth width,
+                                        float lineHeight) {
+    // The renderer's own spacing (GridPass draws with its style's).
+    const double minor = render::gridSpacing(camera.zoom, render::GridStyle{}.minMinorSpacingPx).minor;
+    return gridLabels(camera, lo, hi, minor, width, lineHeight, kLeastLabelSpacing);
+}
+
 void drawGridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi) {
-    // The renderer's own spacing (GridPass draws with its style's), so that every label names a
-    // line that is drawn.
-    const double major = render::gridSpacing(camera.zoom, render::GridStyle{}.minMinorSpacingPx).major;
     auto measure = [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; };
-    const std::vector<GridLabel> labels = gridLabels(camera, lo, hi, major, measure, ImGui::GetTextLineHeight());
+    const float h = ImGui::GetTextLineHeight();
+    const std::vector<GridLabel> labels = canvasGridLabels(camera, lo, hi, measure, h);
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     list->PushClipRect(ImVec2(static_cast<float>(lo.x), static_cast<float>(lo.y)),
                        ImVec2(static_cast<float>(hi.x), static_cast<float>(hi.y)));
-    // The grid's own grey, a little lighter than its major lines: read when looked for, quiet
-    // beside the curves.
-    const ImU32 colour = IM_COL32(112, 122, 140, 200);
+    // Backings of the canvas's colour, mostly opaque: the axes, curves and points under a label
+    // show through faintly instead of running through its digits.
+    const render::Rgba bg = render::kDarkPalette.background;
+    const ImU32 backing = ImGui::ColorConvertFloat4ToU32(ImVec4(bg.r, bg.g, bg.b, 0.8f));
+    for (const GridLabel& label : labels) {
+        const ImVec2 a(static_cast<float>(label.at.x) - 2.0f, static_cast<float>(label.at.y));
+        list->AddRectFilled(a, ImVec2(a.x + measure(label.text) + 4.0f, a.y + h), backing, 2.0f);
+    }
+    // Lighter than the grid's lines, about 5.5:1 against the canvas, and quieter than the curves.
+    const ImU32 colour = IM_COL32(140, 150, 168, 255);
     for (const GridLabel& label : labels)
         list->AddText(ImVec2(static_cast<float>(label.at.x), static_cast<float>(label.at.y)), colour, label.text.c_str());
     list->PopClipRect();

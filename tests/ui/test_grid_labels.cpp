@@ -27,15 +27,15 @@ render::Camera2D cameraAt(Vec2 center, double zoom, Vec2 lo, Vec2 hi) {
     return c;
 }
 
-// Checks every label against the camera: its text is its line's coordinate, a multiple of a
-// round number of major steps, it lies inside the canvas, and it overlaps no other label.
-void expectSound(const render::Camera2D& camera, Vec2 lo, Vec2 hi, double major,
+// Checks every label against the camera: its text is its line's coordinate, a multiple of the
+// lines' step, it lies inside the canvas, and it overlaps no other label.
+void expectSound(const render::Camera2D& camera, Vec2 lo, Vec2 hi, double step,
                  const std::vector<ui::GridLabel>& labels) {
     for (std::size_t i = 0; i < labels.size(); ++i) {
         const ui::GridLabel& l = labels[i];
         const double value = std::stod(l.text);
-        const double steps = value / major;
-        ASSERT_NEAR(steps, std::round(steps), 1e-6) << l.text << " is on a major line";
+        const double steps = value / step;
+        ASSERT_NEAR(steps, std::round(steps), 1e-6) << l.text << " is on a grid line";
         if (l.vertical) {
             EXPECT_NEAR(camera.worldToScreen({value, 0.0}).x + 3.0, l.at.x, 1e-6 * (1.0 + std::abs(l.at.x))) << l.text;
         } else {
@@ -63,6 +63,9 @@ TEST(GridLabels, AValueReadsWithTheDecimalsOfItsStepAndNeverAsMinusZero) {
     EXPECT_EQ(ui::gridValueText(-1e-17, 0.5), "0.0");
     EXPECT_EQ(ui::gridValueText(0.30000000000000004, 0.1), "0.3");
     EXPECT_EQ(ui::gridValueText(2000000.0, 1000000.0), "2000000");
+    EXPECT_EQ(ui::gridValueText(7.5, 2.5), "7.5");  // every 5th line of 0.5
+    EXPECT_EQ(ui::gridValueText(0.75, 0.25), "0.75");
+    EXPECT_EQ(ui::gridValueText(3.0, 1.0), "3");
 }
 
 TEST(GridLabels, AtTheDefaultViewEveryMajorLineIsLabelledOnBothEdges) {
@@ -70,7 +73,8 @@ TEST(GridLabels, AtTheDefaultViewEveryMajorLineIsLabelledOnBothEdges) {
     const render::Camera2D camera = cameraAt({300, 250}, 1.0, lo, hi);
     const double major = render::gridSpacing(camera.zoom).major;  // 100 units, 100 px apart
     ASSERT_EQ(major, 100.0);
-    const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
+    // Minor lines 20 px apart: every 5th (the major ones) is the first round step 50 px apart.
+    const auto labels = ui::canvasGridLabels(camera, lo, hi, &fixedWidth, kLine);
     std::vector<std::string> xs, ys;
     for (const auto& l : labels) (l.vertical ? xs : ys).push_back(l.text);
     // Lines at x = 0 ... 600 and y = 0 ... 500, but each label stays whole and clear of the
@@ -88,7 +92,7 @@ TEST(GridLabels, LinesTooCloseForTheirLabelsAreLabelledOnRoundSteps) {
     const Vec2 lo(0, 0), hi(800, 400);
     const double major = 100.0;
     const render::Camera2D camera = cameraAt({5000000, 0}, 0.6, lo, hi);
-    const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
+    const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine, 0.0);
     int vertical = 0;
     for (const auto& l : labels) {
         if (!l.vertical) continue;
@@ -113,9 +117,9 @@ TEST(GridLabels, AnyViewGivesSoundLabels) {
         const Vec2 center(std::pow(10.0, 6.0 * unit(rng)) * (unit(rng) - 0.5),
                           std::pow(10.0, 6.0 * unit(rng)) * (unit(rng) - 0.5));
         const render::Camera2D camera = cameraAt(center, zoom, lo, hi);
-        const double major = render::gridSpacing(zoom).major;
-        const auto labels = ui::gridLabels(camera, lo, hi, major, &fixedWidth, kLine);
-        expectSound(camera, lo, hi, major, labels);
+        const double minor = render::gridSpacing(zoom).minor;
+        const auto labels = ui::canvasGridLabels(camera, lo, hi, &fixedWidth, kLine);
+        expectSound(camera, lo, hi, minor, labels);
         // A canvas of 300 x 200 px or more always has major lines (at most 120 px apart) with
         // room for their labels, unless the values are very long (far out).
         if (!tiny && hi.x - lo.x >= 300.0 && hi.y - lo.y >= 200.0 && std::abs(center.x) < 1e4 && std::abs(center.y) < 1e4) {
@@ -130,17 +134,45 @@ TEST(GridLabels, AnyViewGivesSoundLabels) {
     EXPECT_GT(labelled, 200) << "most views have labels";
 }
 
+// Labels come no closer than kLeastLabelSpacing where the lines allow, and no farther than a
+// round step above it needs: at 5.72 px/unit (minor lines 5 units, 28.6 px apart) every 10
+// units, 57 px apart, where only the major lines, 286 px apart, had labels.
+TEST(GridLabels, LabelsAreSpacedEvenlyAtEveryZoom) {
+    const Vec2 lo(0, 20), hi(900, 620);
+    {
+        const render::Camera2D camera = cameraAt({300, 250}, 5.72, lo, hi);
+        std::vector<double> ys;
+        for (const auto& l : ui::canvasGridLabels(camera, lo, hi, &fixedWidth, kLine))
+            if (!l.vertical) ys.push_back(std::stod(l.text));
+        ASSERT_GE(ys.size(), 5u);
+        for (std::size_t i = 1; i < ys.size(); ++i) EXPECT_NEAR(std::abs(ys[i] - ys[i - 1]), 10.0, 1e-9);
+    }
+    for (double zoom = 1e-3; zoom < 1e3; zoom *= 1.37) {
+        const render::Camera2D camera = cameraAt({0.37 / zoom, 0.11 / zoom}, zoom, lo, hi);
+        std::vector<double> ys;
+        for (const auto& l : ui::canvasGridLabels(camera, lo, hi, &fixedWidth, kLine))
+            if (!l.vertical) ys.push_back(l.at.y);
+        ASSERT_GE(ys.size(), 3u) << "zoom " << zoom;
+        for (std::size_t i = 1; i < ys.size(); ++i) {
+            const double apart = std::abs(ys[i] - ys[i - 1]);
+            EXPECT_GE(apart, ui::kLeastLabelSpacing - 1e-6) << "zoom " << zoom;
+            // The next round step (x2 or x2.5) above the least spacing, from minor lines 12 px
+            // apart at least.
+            EXPECT_LE(apart, 2.5 * ui::kLeastLabelSpacing + 1e-6) << "zoom " << zoom;
+        }
+    }
+}
+
 // A canvas too low for the row of x labels, or too narrow for a y label, gets none of them
 // rather than labels that leave it.
 TEST(GridLabels, ATinyCanvasGetsNoLabelThatLeavesIt) {
     const Vec2 lo(0, 100), low(640, 112);
     const render::Camera2D flat = cameraAt({300, 0}, 1.0, lo, low);
-    const double major = render::gridSpacing(1.0).major;
-    const auto none = ui::gridLabels(flat, lo, low, major, &fixedWidth, kLine);
+    const auto none = ui::canvasGridLabels(flat, lo, low, &fixedWidth, kLine);
     EXPECT_TRUE(none.empty()) << none.size() << " labels in a canvas 12 px high, the first at y " << none.front().at.y;
     const Vec2 narrow(40, 600);
     const render::Camera2D far = cameraAt({0, -250000}, 0.002, lo, narrow);
-    for (const auto& l : ui::gridLabels(far, lo, narrow, render::gridSpacing(0.002).major, &fixedWidth, kLine))
+    for (const auto& l : ui::canvasGridLabels(far, lo, narrow, &fixedWidth, kLine))
         EXPECT_LE(l.at.x + fixedWidth(l.text), narrow.x) << l.text;
 }
 
