@@ -9,6 +9,7 @@
 #include "ui/editor.h"
 #include "ui/frame.h"
 #include "ui/imgui_setup.h"
+#include "ui/move_cursor.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -125,6 +126,11 @@ int runWindow(const WindowOptions& options) {
     input.install(window);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
+    // The pan cursor (move_cursor.h), made for the content scale the window opened at.
+    const ui::CursorImage moveImage = ui::moveCursorImage(scale.content);
+    GLFWimage moveGlfw{moveImage.size, moveImage.size, const_cast<unsigned char*>(moveImage.rgba.data())};
+    GLFWcursor* moveCursor = glfwCreateCursor(&moveGlfw, moveImage.hot, moveImage.hot);
+
     int exitCode = 0;
     {
         ui::Editor editor;
@@ -193,6 +199,10 @@ int runWindow(const WindowOptions& options) {
             if (fbWidth == 0 || fbHeight == 0) continue;  // minimised: nothing to draw
 
             ImGui_ImplGlfw_NewFrame();
+            // The backend has just set the cursor the last frame asked for, the arrow for
+            // "resize all" under GLFW 3.3: ours replaces it (glfwSetCursor is the backend's
+            // way too, each frame, so nothing flickers between them).
+            if (moveCursor && ImGui::GetMouseCursor() == ImGuiMouseCursor_ResizeAll) glfwSetCursor(window, moveCursor);
             input.apply(ImGui::GetIO());
             if (input.pending()) framesLeft = kFramesAfterEvent;
             ui::runFrame(editor, {fbWidth, fbHeight, ImGui::GetIO().DisplayFramebufferScale.x, 0});
@@ -207,6 +217,7 @@ int runWindow(const WindowOptions& options) {
 
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
+    if (moveCursor) glfwDestroyCursor(moveCursor);
     ui::destroyImGui();
     glfwDestroyWindow(window);
     glfwTerminate();
