@@ -100,8 +100,10 @@ void Editor::toggleControl(ControlRef ref) {
 void Editor::selectAll() {
     if (!m_selection.curve) return;
     const CurveSpec& spec = m_doc.curves[*m_selection.curve].spec;
+    // Every point (a Bézier's handles are points too), as the rubber band takes them; a
+    // Hermite's tangent handles are selected and moved alone.
     Selection s{m_selection.curve, {}};
-    for (std::size_t i = 0; i < controlCount(spec); ++i) s.controls.push_back(refOfCoreIndex(spec, i));
+    for (std::size_t i = 0; i < spec.points.size(); ++i) s.controls.push_back(pointRef(i));
     setSelection(std::move(s));
 }
 

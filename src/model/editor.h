@@ -85,7 +85,8 @@ public:
     void selectControl(ControlRef ref, bool add = false);
     /// Toggles one control of the selected curve (ctrl-click).
     void toggleControl(ControlRef ref);
-    /// Every control of the selected curve (points and, for Hermite, tangents).
+    /// Every point of the selected curve (a Bézier's handles too; not a Hermite's tangent
+    /// handles, which are selected alone), as a rubber band over the whole curve.
     void selectAll();
     void clearSelection();
 

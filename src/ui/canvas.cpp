@@ -99,6 +99,16 @@ bool CanvasController::startPress(const CanvasInput& input, const CanvasScene& s
                             : input.shift ? ClickOnSelected::Deselect
                             : selection.controls.size() > 1 ? ClickOnSelected::SelectOnly
                                                             : ClickOnSelected::Nothing;
+        const bool pointsSelected =
+            sameCurve && std::any_of(selection.controls.begin(), selection.controls.end(),
+                                     [](const model::ControlRef& r) { return r.kind == model::ControlKind::Point; });
+        if (input.shift && !isPoint && pointsSelected) {
+            // A tangent handle joins no group (it moves alone, and a group's centre and moves
+            // are of points): Shift keeps the points selected rather than trade them for it.
+            m_clickOnSelected = ClickOnSelected::Nothing;
+            target.explain("a tangent handle is selected alone: click it without Shift to move it");
+            return false;
+        }
         model::Selection grabbing = selection;
         if (input.shift && sameCurve && !inSelection && isPoint) {
             // Shift+click adds a point to the selection (and a drag then moves them all).

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <utility>
+#include <string>
 #include <vector>
 
 namespace curvedit::ui {
@@ -68,6 +69,8 @@ public:
     /// the point starts a new curve).
     virtual void appendPoint(std::size_t curve, core::Vec2 world) = 0;
     virtual void deleteSelection() = 0;
+    /// A gesture that changes nothing, and why, for the status bar.
+    virtual void explain(const std::string& notice) = 0;
 };
 
 /// Tuning, in logical pixels so that picking feels the same at every zoom.

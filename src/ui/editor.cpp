@@ -624,6 +624,8 @@ core::Result<render::Image> Editor::renderCanvasImage() {
 
 void Editor::select(const model::Selection& selection) { m_model.setSelection(selection); }
 
+void Editor::explain(const std::string& notice) { message(notice, false); }
+
 void Editor::beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) {
     m_dragTangent = controls.size() == 1 && controls.front().kind == model::ControlKind::Tangent;
     report(m_model.beginDrag(curve, controls));

@@ -155,6 +155,7 @@ private:
 
     // CanvasTarget
     void select(const model::Selection& selection) override;
+    void explain(const std::string& notice) override;
     void beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) override;
     void updateDrag(core::Vec2 offset) override;
     void endDrag() override;

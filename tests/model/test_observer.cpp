@@ -97,9 +97,10 @@ TEST(Observer, SelectionChangesAreReported) {
     ed.addObserver(&rec);
     ed.selectCurve(1);
     ed.selectAll();
-    EXPECT_EQ(ed.selection().controls.size(), 6u);  // 3 points, 3 tangents
-    ed.toggleControl(tangentRef(0));
+    EXPECT_EQ(ed.selection().controls.size(), 3u);  // the 3 points; the tangents go alone
     EXPECT_FALSE(ed.selection().contains(tangentRef(0)));
+    ed.toggleControl(pointRef(0));
+    EXPECT_FALSE(ed.selection().contains(pointRef(0)));
     ed.selectControl(pointRef(9));  // does not exist: dropped
     EXPECT_TRUE(ed.selection().controls.empty());
     ed.clearSelection();

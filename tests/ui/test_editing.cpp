@@ -305,6 +305,41 @@ TEST(Editing, DraggingAHermiteTangentHandleChangesTheTangent) {
     EXPECT_NEAR(d.model().entry(0).spec.tangents[1].y, tangent.y, 1e-9);
 }
 
+// A Hermite's tangent handles move alone and join no group: Ctrl+A takes the points (as a
+// rubber band over the curve does, and the group's centre acts on them), and Shift+click on a
+// handle keeps the selected points (it traded them for the handle) and says why.
+TEST(Editing, AHermitesTangentHandlesJoinNoGroup) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.editor().viewOptions().basisPanel = false;
+    d.load(example("hermite.json"));
+    d.model().selectCurve(0);
+    d.frames(1);
+    const std::size_t points = d.model().entry(0).spec.points.size();
+    d.tap(ui::key::A, true);
+    d.frames(1);
+    const model::Selection all = d.model().selection();
+    ASSERT_EQ(all.controls.size(), points) << "the points alone";
+    for (const model::ControlRef& r : all.controls) EXPECT_EQ(r.kind, model::ControlKind::Point);
+
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    ASSERT_EQ(d.model().selection().controls.size(), 2u);
+    const Vec2 tangent = d.model().entry(0).spec.tangents[0];
+    d.click(rounded(d.screenOf(0, model::tangentRef(0))));
+    d.keyUp(ui::key::LeftShift);
+    d.frames(1);
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(1), pointRef(2)}))
+        << "the points stay selected";
+    EXPECT_NE(d.editor().statusMessage().find("tangent handle is selected alone"), std::string::npos)
+        << d.editor().statusMessage();
+    EXPECT_EQ(d.model().entry(0).spec.tangents[0], tangent);
+    // Without Shift the handle is taken alone, as before.
+    d.click(rounded(d.screenOf(0, model::tangentRef(0))));
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{model::tangentRef(0)}));
+}
+
 TEST(Editing, SaveAsThroughTheFileDialogWritesTheDocument) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();
