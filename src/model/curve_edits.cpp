@@ -113,9 +113,13 @@ Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
             s.weights.insert(s.weights.begin() + static_cast<std::ptrdiff_t>(j + 1), w);
         }
         out.point = j + 1;
-        // The new control reshapes the spans it supports: degree + 1 of them around it.
+        // The new control c reshapes the spans it supports, degree + 1 of them around it; a
+        // uniform span runs near the middle of its controls, so together they run from near
+        // P(c - h) to near P(c + h), h = (degree + 2) / 2 (the linear one from P(c - 1) to
+        // P(c + 1) exactly).
         const std::size_t m = s.points.size(), p = static_cast<std::size_t>(std::max(spec.degree, 0));
-        out.change = p + 1 >= m ? ShapeChange{0, 0, true} : ShapeChange{(j + 1 + m - p) % m, (j + 1 + p) % m, false};
+        const std::size_t c = j + 1, h = (p + 2) / 2;
+        out.change = 2 * h + 1 >= m ? ShapeChange{0, 0, true} : ShapeChange{(c + m - h) % m, (c + h) % m, false};
         return out;
     }
     if (onJoint)

@@ -5,8 +5,8 @@
 #pragma once
 #include "core/curve.h"
 #include "core/result.h"
-#include "model/document.h"
 #include "model/curve_edits.h"
+#include "model/document.h"
 #include "model/history.h"
 #include "model/joints.h"
 #include "model/selection.h"

@@ -680,7 +680,10 @@ void Editor::insertPoint(std::size_t curve, double t) {
                     " keep their tangents)";
             break;
         default:
-            where = "the curve changes near it: a closed B-spline keeps its uniform knots, so this is no knot insertion";
+            // The spans the new control shapes, degree + 1 of them about it.
+            where = (change->whole ? std::string("the whole curve changes")
+                                   : "the curve changes between " + P(change->from) + " and " + P(change->to)) +
+                    ": a closed B-spline keeps its uniform knots, so this is no knot insertion";
             break;
     }
     report(status, "inserted a point on the curve; " + where);
@@ -989,8 +992,7 @@ void Editor::layoutAndPanels(float menuHeight) {
     ImGui::SetNextWindowPos(ImVec2(right - panelWidth, top));
     ImGui::SetNextWindowSize(ImVec2(panelWidth, bottom - top));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
-    const bool open = ImGui::Begin("Inspector", nullptr, fixed);
-    if (open) {
+    if (ImGui::Begin("Inspector", nullptr, fixed)) {
         InspectorInput input;
         input.doc = &m_model.document();
         input.curves = m_painter->curves();

@@ -118,6 +118,23 @@ TEST(InsertPoint, ClosedBSplineStaysClosed) {
     EXPECT_FALSE(change->whole);
     EXPECT_TRUE(ed.entry(0).spec.closed);
     EXPECT_EQ(ed.entry(0).spec.points.size(), 7u);
+    // The 4 spans that hold the new control change: they run from near P(c - 2) to near
+    // P(c + 2). The rest keep their controls, so the old curve's spans are still there, point
+    // for point.
+    const std::size_t c = 4;  // the new control, between the middle two of span 2's
+    EXPECT_EQ(ed.entry(0).spec.points[c], before.point(t));
+    EXPECT_EQ(*change, (ShapeChange{2, 6, false}));
+    const core::Curve after = ed.curve(0);
+    for (double u = 0.05; u < 1.0; u += 0.1) {
+        // Old span 5 (controls 5, 0, 1, 2) is new span 6 (controls 6, 0, 1, 2), old span 0
+        // new span 0; the changed spans 1 to 4 lie between P2 and P6's ends of them.
+        for (const auto& [from, to] : {std::pair{5.0, 6.0}, std::pair{0.0, 0.0}}) {
+            const Vec2 a = before.point(before.domain().t0 + from + u);
+            const Vec2 b = after.point(after.domain().t0 + to + u);
+            EXPECT_NEAR(a.x, b.x, 1e-9) << from << " + " << u;
+            EXPECT_NEAR(a.y, b.y, 1e-9) << from << " + " << u;
+        }
+    }
 }
 
 TEST(DeletePoints, BezierAnchorsMergeSegments) {
