@@ -961,6 +961,10 @@ void Editor::layoutAndPanels(float menuHeight) {
         info.tolerance = CanvasPainter::toleranceForZoom(m_camera.zoom * m_pixelScale);
     }
     info.zoom = m_camera.zoom;
+    for (const core::Vec2 corner : {m_canvasRect.min, m_canvasRect.max}) {
+        const core::Vec2 w = m_camera.screenToWorld(corner);
+        info.reach = std::max({info.reach, std::abs(w.x), std::abs(w.y)});
+    }
     if (const LectureOptions& lecture = m_lecture->options(); lecture.tessellation && info.segments > 0) {
         info.tessellation = StatusInfo::Tessellation{lecture.tolerancePx, m_lecture->flatteningToleranceUnits(),
                                                      m_lecture->adaptiveChords(), m_lecture->uniformChords(), lecture.uniform};

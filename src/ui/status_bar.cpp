@@ -106,17 +106,18 @@ Layout layoutFor(float avail, float cursorW, float curveW, float shortCurveW, fl
 
 }  // namespace
 
-std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom) {
-    char buf[96];
+std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom, double reach) {
+    const int decimals = std::isfinite(zoom) && zoom > 1.0 ? std::min(9, static_cast<int>(std::ceil(std::log10(zoom)))) : 0;
+    char buf[160];
+    const int width = std::clamp(std::isfinite(reach) ? std::snprintf(buf, sizeof buf, "%.*f", decimals, -std::abs(reach)) : 0, 9, 40);
     if (!cursor) {
-        std::snprintf(buf, sizeof buf, "x %9s  y %9s", "-", "-");  // as wide: nothing shifts
+        std::snprintf(buf, sizeof buf, "x %*s  y %*s", width, "-", width, "-");  // as wide: nothing shifts
         return buf;
     }
-    const int decimals = std::isfinite(zoom) && zoom > 1.0 ? std::min(9, static_cast<int>(std::ceil(std::log10(zoom)))) : 0;
     // A coordinate that rounds to zero reads 0, not -0.
     const double unit = std::pow(10.0, -decimals);
     const auto shown = [&](double v) { return std::abs(v) < 0.5 * unit ? 0.0 : v; };
-    std::snprintf(buf, sizeof buf, "x %9.*f  y %9.*f", decimals, shown(cursor->x), decimals, shown(cursor->y));
+    std::snprintf(buf, sizeof buf, "x %*.*f  y %*.*f", width, decimals, shown(cursor->x), width, decimals, shown(cursor->y));
     return buf;
 }
 
@@ -133,7 +134,7 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoNav;
     if (ImGui::Begin("##status", nullptr, flags)) {
         ImGui::AlignTextToFramePadding();
-        const std::string cursorField = cursorText(info.cursor, info.zoom);
+        const std::string cursorField = cursorText(info.cursor, info.zoom, info.reach);
         const char* cursor = cursorField.c_str();
         char tolerance[96];
         // "units": the Lecture's tessellation view has a tolerance of its own, in pixels, shown

@@ -24,6 +24,9 @@ struct StatusInfo {
     std::size_t chords = 0;            ///< chords of its tessellation
     double tolerance = 0.0;            ///< document units
     double zoom = 1.0;                 ///< pixels per unit
+    /// The largest |coordinate| on the canvas (its corners), document units: the cursor field is
+    /// as wide as its values anywhere in view, so that nothing shifts as the mouse moves.
+    double reach = 0.0;
     /// The Lecture tessellation view (when on): its tolerance and the chords of each method.
     struct Tessellation {
         float tolerancePx = 0.0f;
@@ -43,9 +46,10 @@ struct StatusBarResult {
 };
 
 /// The cursor field: "x 123.45  y -6.78", with the decimals that tell one pixel from the next at
-/// `zoom` px per unit (none at 1 px per unit or less, up to 9), each coordinate at least 9 wide so
-/// that the field keeps its width as the mouse moves; "-" without a cursor.
-std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom);
+/// `zoom` px per unit (none at 1 px per unit or less, up to 9), each coordinate as wide as -reach
+/// with those decimals and at least 9, so that the field keeps its width as the mouse moves over
+/// a view whose coordinates reach `reach`; "-" without a cursor, as wide.
+std::string cursorText(const std::optional<core::Vec2>& cursor, double zoom, double reach = 0.0);
 
 /// Draws the bar as a window docked at the bottom of the viewport. Records the items it draws
 /// in the locator: Status/Cursor, Status/Curve, Status/Tolerance, Status/Message and, while its

@@ -44,6 +44,13 @@ TEST(StatusBar, TheCursorHasTheDecimalsItsZoomResolves) {
     EXPECT_EQ(ui::cursorText(core::Vec2(-0.153, -0.04), 8.0), "x      -0.2  y       0.0") << "no -0";
     EXPECT_EQ(ui::cursorText(core::Vec2(-0.153, 0.4), 0.8), "x         0  y         0");
     EXPECT_EQ(ui::cursorText(std::nullopt, 8.0), "x         -  y         -");
+    // Far out, as wide as the widest value in view, with or without a cursor: the field kept
+    // 9 places and lost its gap ("x -1234301.2  y"), and the fields after it shifted.
+    const double reach = 2345678.9;
+    EXPECT_EQ(ui::cursorText(core::Vec2(-1234301.23, 5.0), 8.0, reach), "x -1234301.2  y        5.0");
+    EXPECT_EQ(ui::cursorText(std::nullopt, 8.0, reach), "x          -  y          -");
+    EXPECT_EQ(ui::cursorText(core::Vec2(-2345678.9, -2345678.9), 8.0, reach).size(),
+              ui::cursorText(std::nullopt, 8.0, reach).size());
     EXPECT_EQ(ui::cursorText(std::nullopt, 8.0).size(), ui::cursorText(core::Vec2(1, 2), 0.5).size())
         << "as wide with the cursor as without, at the usual zooms";
 }
