@@ -323,7 +323,8 @@ Status Editor::endDrag() {
     CurveOp op;
     op.kind = CurveOp::Kind::MoveControls;
     op.index = drag.curve;
-    std::size_t points = 0, tangents = 0;
+    std::size_t points = 0, tangents = 0, anchors = 0;
+    const bool bezier = spec.type == core::CurveType::Bezier;
     for (std::size_t k = 0; k < drag.controls.size(); ++k) {
         const Vec2 now = controlValue(spec, refOfCoreIndex(spec, drag.controls[k]));
         if (now == drag.start[k]) continue;  // e.g. a follower whose leader did not turn
@@ -331,12 +332,24 @@ Status Editor::endDrag() {
         op.from.push_back(drag.start[k]);
         op.to.push_back(now);
         (drag.controls[k] < spec.points.size() ? points : tangents) += 1;
+        if (bezier && drag.controls[k] < spec.points.size() && isAnchor(spec, drag.controls[k])) ++anchors;
     }
     if (op.controls.empty()) return core::Ok{};
     std::string label = "Move ";
-    if (tangents == 0) label += plural(points, "point", "points");
-    else if (points == 0) label += plural(tangents, "tangent", "tangents");
-    else label += std::to_string(points + tangents) + " controls";
+    if (bezier) {
+        // Anchors take their handles along: "Move 2 anchors and 3 handles" for two selected
+        // anchors (a bare "5 points" surprised the user who selected 2).
+        const std::size_t handles = points - anchors;
+        if (anchors > 0) label += plural(anchors, "anchor", "anchors");
+        if (anchors > 0 && handles > 0) label += " and ";
+        if (handles > 0) label += plural(handles, "handle", "handles");
+    } else if (tangents == 0) {
+        label += plural(points, "point", "points");
+    } else if (points == 0) {
+        label += plural(tangents, "tangent", "tangents");
+    } else {
+        label += std::to_string(points + tangents) + " controls";
+    }
     record(Edit{std::move(label), {std::move(op)}, drag.selection, m_selection, 0});
     return core::Ok{};
 }

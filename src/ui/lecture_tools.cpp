@@ -562,7 +562,8 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
         ImGui::SliderFloat("Tolerance (px)", &m_options.tolerancePx, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         locator.recordLastItem("Lecture/Tolerance (px)");
-        if (ImGui::IsItemHovered())
+        // Not while it is dragged: the tooltip, at the mouse, covered the slider's own label.
+        if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
             ImGui::SetTooltip("The flattening view's tolerance, in screen pixels: how far its chords may\n"
                               "stray from the curve. (The canvas itself draws to a quarter pixel: the\n"
                               "status bar's \"tolerance\", in document units.)");

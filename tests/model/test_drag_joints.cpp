@@ -67,6 +67,21 @@ TEST(Drag, AWholeDragIsOneUndoStep) {
     expectConsistent(ed);
 }
 
+// A Bézier's undo step names what moved: anchors take their handles along.
+TEST(Drag, ABezierMoveNamesItsAnchorsAndHandles) {
+    CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.points = {{0, 0}, {1, 1}, {2, 1}, {3, 0}, {4, -1}, {5, -1}, {6, 0}};
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(Document{{{"b", s, ""}}, ""}).ok());
+    ASSERT_TRUE(ed.moveControls(0, {pointRef(3)}, {0.5, 0.5}).ok());
+    EXPECT_EQ(ed.undoLabel(), "Move anchor and 2 handles");
+    ASSERT_TRUE(ed.moveControls(0, {pointRef(0), pointRef(6)}, {0.5, 0.5}).ok());
+    EXPECT_EQ(ed.undoLabel(), "Move 2 anchors and 2 handles");
+    ASSERT_TRUE(ed.moveControls(0, {pointRef(2)}, {0.0, 0.5}).ok());
+    EXPECT_EQ(ed.undoLabel().rfind("Move handle", 0), 0u) << ed.undoLabel();
+}
+
 TEST(Drag, OffsetsAreTotalsSoNothingDrifts) {
     Editor ed = sampleEditor();
     const Vec2 start = ed.entry(0).spec.points[1];
