@@ -6,6 +6,7 @@
 
 #include "io/autosave.h"
 #include "io/recent_files.h"
+#include "io/view_preferences.h"
 #include "ui/editor.h"
 #include "ui/frame.h"
 #include "ui/imgui_setup.h"
@@ -136,6 +137,8 @@ int runWindow(const WindowOptions& options) {
         ui::Editor editor;
         if (auto status = editor.keepRecentFilesIn(io::recentFilesPath()); !status)
             std::fprintf(stderr, "curvedit: recent files: %s\n", status.error().message.c_str());
+        if (auto status = editor.keepViewPreferencesIn(io::viewPreferencesPath()); !status)
+            std::fprintf(stderr, "curvedit: view preferences: %s\n", status.error().message.c_str());
         if (options.file) {
             if (auto status = editor.openFile(*options.file); !status) {
                 std::fprintf(stderr, "curvedit: %s\n", status.error().message.c_str());

@@ -3,10 +3,10 @@
 
 #include "io/autosave.h"
 #include "io/file_io.h"
+#include "io/state_file.h"
 
 #include <nlohmann/json.hpp>
 
-#include <system_error>
 
 namespace curvedit::io {
 namespace {
@@ -22,12 +22,10 @@ constexpr std::uintmax_t kMaxBytes = 1 << 20;
 fs::path recentFilesPath() { return stateDirectory() / "recent.json"; }
 
 core::Result<std::vector<std::string>> readRecentFiles(const fs::path& file) {
-    std::error_code ec;
-    if (!fs::exists(file, ec)) return std::vector<std::string>{};
-    auto text = readFileLimited(file, kMaxBytes);
-    if (!text) return text.error();
-    const json doc = json::parse(*text, nullptr, false);
-    if (doc.is_discarded()) return core::makeError(file.string() + ": not JSON");
+    auto read = readStateFile(file, kMaxBytes);
+    if (!read) return read.error();
+    if (!*read) return std::vector<std::string>{};
+    const json& doc = **read;
     if (!doc.is_object() || !doc.contains("recent") || !doc["recent"].is_array())
         return core::makeError(file.string() + ": expected {\"recent\": [paths]}");
     std::vector<std::string> out;

@@ -232,6 +232,44 @@ void Editor::storeRecent() {
     if (auto status = io::writeRecentFiles(*m_recentStore, m_recent); !status) message(status.error().message, true);
 }
 
+namespace {
+
+// The stored form of the view: every switch, so that a file says all of it.
+io::ViewPreferences preferencesOf(const ViewOptions& v) {
+    io::ViewPreferences p;
+    p.controlPolygon = v.controlPolygon, p.hull = v.hull, p.basisPanel = v.basisPanel, p.inspector = v.inspector;
+    p.grid = v.grid, p.tessellation = v.tessellation;
+    p.inspectorWidth = v.inspectorWidth;
+    return p;
+}
+
+}  // namespace
+
+core::Status Editor::keepViewPreferencesIn(const fs::path& file) {
+    m_viewStore = file;
+    auto prefs = io::readViewPreferences(file);
+    if (!prefs) {
+        message("view preferences: " + prefs.error().message, true);
+        m_viewStored = preferencesOf(m_view);  // left as it is until the view changes
+        return prefs.error();
+    }
+    for (auto [stored, field] : {std::pair{prefs->controlPolygon, &ViewOptions::controlPolygon}, {prefs->hull, &ViewOptions::hull},
+                                 {prefs->basisPanel, &ViewOptions::basisPanel}, {prefs->inspector, &ViewOptions::inspector},
+                                 {prefs->grid, &ViewOptions::grid}, {prefs->tessellation, &ViewOptions::tessellation}})
+        if (stored) m_view.*field = *stored;
+    if (prefs->inspectorWidth) m_view.inspectorWidth = static_cast<float>(*prefs->inspectorWidth);
+    m_viewStored = preferencesOf(m_view);
+    return core::Ok{};
+}
+
+void Editor::storeView() {
+    if (!m_viewStore || ImGui::IsAnyMouseDown()) return;
+    const io::ViewPreferences now = preferencesOf(m_view);
+    if (now == m_viewStored) return;
+    m_viewStored = now;  // tried once: a folder that cannot be written is said once, not each frame
+    if (auto status = io::writeViewPreferences(*m_viewStore, now); !status) message(status.error().message, true);
+}
+
 std::string Editor::windowTitle() const {
     std::string name = m_path ? m_path->filename().string() : std::string("untitled");
     return name + (m_model.isDirty() ? " *" : "") + " - curvedit";
@@ -868,6 +906,7 @@ void Editor::buildUi() {
         drawRecoveryOffer();
     }
     autosave();
+    storeView();
 }
 
 void Editor::drawRecoveryOffer() {

@@ -5,6 +5,7 @@
 #pragma once
 #include "core/result.h"
 #include "io/autosave.h"
+#include "io/view_preferences.h"
 #include "model/editor.h"
 #include "render/camera.h"
 #include "render/offscreen.h"
@@ -105,6 +106,12 @@ public:
     /// returned error, and the status bar) and the list starts empty. Without this call the list
     /// lasts as long as the editor: `curvedit render` and most tests leave no trace.
     core::Status keepRecentFilesIn(const std::filesystem::path& file);
+    /// Keeps the view's panels, overlays and dragged inspector width in `file` between sessions
+    /// (the app: io::viewPreferencesPath()): applies it now and rewrites it when they change,
+    /// not while a mouse button is held (a drag of the inspector's edge is written once, let
+    /// go). A broken file is reported (the returned error, and the status bar) and the defaults
+    /// stay. Without this call nothing is kept: `curvedit render` and tests leave no trace.
+    core::Status keepViewPreferencesIn(const std::filesystem::path& file);
     /// File > Open Recent's entries, newest first (absolute paths).
     const std::vector<std::string>& recentFiles() const { return m_recent; }
     /// At a start without a file: offers the newest recovered untitled document, if any.
@@ -263,6 +270,9 @@ private:
     double m_sinceAutosave = 0.0;  // seconds of ImGui time since the last autosave
     std::vector<std::string> m_recent;
     std::optional<std::filesystem::path> m_recentStore;  // where m_recent is kept, if anywhere
+    std::optional<std::filesystem::path> m_viewStore;    // where m_view is kept, if anywhere
+    io::ViewPreferences m_viewStored;                    // what m_viewStore holds (or was tried)
+    void storeView();
     std::string m_message;
     bool m_messageIsError = false;
     double m_messageAge = 0.0;       // seconds of ImGui time since it was set

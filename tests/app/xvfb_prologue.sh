@@ -1,7 +1,7 @@
 # Shared by the Xvfb tests (sourced at their start). xvfb_prologue OUT [TOOL...]: skips the test
 # (exit 77) when xvfb-run, xdotool, import or another TOOL is missing, makes OUT, and gives every
 # run of the editor software GL and a state directory of the test's own (recovery files, recent
-# files), so that a test never sees or leaves the user's.
+# files, view preferences), so that a test never sees or leaves the user's.
 xvfb_prologue() {
     local out=$1 tool
     shift
@@ -10,6 +10,8 @@ xvfb_prologue() {
     done
     mkdir -p "$out"
     export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe XDG_STATE_HOME="$out/state"
+    # Each test starts from the default view, whatever an earlier run of it left.
+    rm -f "$out/state/curvedit/view.json"
 }
 
 # rerun_under_xvfb SCRIPT SECONDS INSIDE_VAR ARGS...: runs SCRIPT again with ARGS under its own

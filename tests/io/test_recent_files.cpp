@@ -14,11 +14,7 @@ namespace curvedit::io {
 namespace {
 
 using test::TempDir;
-
-void writeText(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
+using test::writeText;
 
 TEST(RecentFiles, LiveInTheStateDirectory) {
     EXPECT_EQ(recentFilesPath(), stateDirectory() / "recent.json");

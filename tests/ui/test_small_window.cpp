@@ -1,6 +1,7 @@
 // Small windows: the basis panel gives the canvas the larger part, its plot keeps a usable
 // size, and zoom to fit does not spend a small canvas on margins.
 #include "io/json_format.h"
+#include "io/view_preferences.h"
 #include "ui/basis_panel.h"
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 namespace curvedit::testing {
 namespace {
@@ -247,6 +249,61 @@ TEST(SmallWindow, TheInspectorTakesAThirdOfASmallWindowAndItsLeftEdgeDrags) {
 
 // A window too small for the inspector's least width chooses nothing: widened again, the
 // inspector takes its default third.
+// The view is kept between sessions: a stored file sets it up, a toggled panel and a dragged
+// inspector width are written (the width once, when the drag is let go), and a broken file is
+// named while the defaults stay.
+TEST(SmallWindow, TheViewIsKeptBetweenSessions) {
+    const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_view_preferences";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path file = dir / "view.json";
+    {
+        std::ofstream(file) << R"({"view": {"hull": true, "grid": false, "inspectorWidth": 300}})";
+    }
+    {
+        UiDriver d({800, 500, 1.0f, 1});
+        ASSERT_TRUE(d.ok()) << d.error();
+        ASSERT_TRUE(d.editor().keepViewPreferencesIn(file).ok());
+        EXPECT_TRUE(d.editor().viewOptions().hull);
+        EXPECT_FALSE(d.editor().viewOptions().grid);
+        EXPECT_EQ(d.editor().viewOptions().inspectorWidth, 300.0f);
+        openArch(d);
+        EXPECT_NEAR(800.0f - static_cast<float>(d.editor().canvasRect().max.x), 300.0f, 1.0f);
+        ASSERT_TRUE(d.chooseMenu("View/Convex Hull"));
+        d.frames(2);
+        auto stored = io::readViewPreferences(file);
+        ASSERT_TRUE(stored.ok()) << stored.error().message;
+        EXPECT_EQ(stored->hull, std::optional<bool>(false)) << "the toggle is written";
+        EXPECT_EQ(stored->grid, std::optional<bool>(false));
+        // A drag of the inspector's edge: nothing written while held, its end when let go.
+        const ui::Rect canvas = d.editor().canvasRect();
+        const core::Vec2 edge(canvas.max.x + 1.0, 0.5 * (canvas.min.y + canvas.max.y));
+        d.moveTo(edge);
+        d.press();
+        for (int k = 1; k <= 4; ++k) d.moveTo(edge + core::Vec2(-10.0 * k, 0.0));
+        EXPECT_EQ(io::readViewPreferences(file)->inspectorWidth, std::optional<double>(300.0)) << "held: not yet";
+        d.release();
+        d.frames(2);
+        EXPECT_NEAR(io::readViewPreferences(file)->inspectorWidth.value_or(0.0), 340.0, 1.5);
+    }
+    {
+        UiDriver d({800, 500, 1.0f, 1});  // the next session starts as the last one ended
+        ASSERT_TRUE(d.ok()) << d.error();
+        ASSERT_TRUE(d.editor().keepViewPreferencesIn(file).ok());
+        EXPECT_FALSE(d.editor().viewOptions().hull);
+        EXPECT_NEAR(d.editor().viewOptions().inspectorWidth, 340.0f, 1.5f);
+    }
+    {
+        std::ofstream(file) << R"({"view": {"hull": "yes"}})";
+        UiDriver d({800, 500, 1.0f, 1});
+        ASSERT_TRUE(d.ok()) << d.error();
+        EXPECT_FALSE(d.editor().keepViewPreferencesIn(file).ok());
+        EXPECT_FALSE(d.editor().viewOptions().hull) << "the default stays";
+        EXPECT_NE(d.editor().statusMessage().find(file.string() + ": view.hull is not true or false"), std::string::npos)
+            << d.editor().statusMessage();
+    }
+}
+
 TEST(SmallWindow, ATinyWindowChoosesNoInspectorWidth) {
     UiDriver d({50, 300, 1.0f, 1});
     ASSERT_TRUE(d.ok()) << d.error();
