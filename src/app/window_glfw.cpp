@@ -127,10 +127,14 @@ int runWindow(const WindowOptions& options) {
     input.install(window);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
-    // The pan cursor (move_cursor.h), made for the content scale the window opened at.
-    const ui::CursorImage moveImage = ui::moveCursorImage(scale.content);
-    GLFWimage moveGlfw{moveImage.size, moveImage.size, const_cast<unsigned char*>(moveImage.rgba.data())};
-    GLFWcursor* moveCursor = glfwCreateCursor(&moveGlfw, moveImage.hot, moveImage.hot);
+    // The pan cursor (move_cursor.h), made for the window's content scale (again when it moves
+    // to a screen of another scale).
+    auto makeMoveCursor = [](float contentScale) {
+        const ui::CursorImage image = ui::moveCursorImage(contentScale);
+        GLFWimage pixels{image.size, image.size, const_cast<unsigned char*>(image.rgba.data())};
+        return glfwCreateCursor(&pixels, image.hot, image.hot);  // GLFW copies the pixels
+    };
+    GLFWcursor* moveCursor = makeMoveCursor(scale.content);
 
     int exitCode = 0;
     {
@@ -196,6 +200,10 @@ int runWindow(const WindowOptions& options) {
                 ui::applyUiScale(scale);
                 ImGui_ImplOpenGL3_DestroyFontsTexture();
                 ImGui_ImplOpenGL3_CreateFontsTexture();
+                if (GLFWcursor* rescaled = makeMoveCursor(scale.content)) {
+                    if (moveCursor) glfwDestroyCursor(moveCursor);  // (the window falls back to the arrow)
+                    moveCursor = rescaled;
+                }
             }
             int fbWidth = 0, fbHeight = 0;
             glfwGetFramebufferSize(window, &fbWidth, &fbHeight);

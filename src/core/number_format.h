@@ -21,8 +21,8 @@ std::string formatReadable(double value);
 std::string formatReadablePoint(Vec2 p);
 /// A coordinate shown in an edit field: 7 significant digits with the whole part always in
 /// full ("412.3457", "1234.5", "-1234400", "12345"), no trailing zeros, no "-0"; exponent form
-/// only below 1e-4 and from 1e15. Precise enough to read a typed value back; the field edits
-/// the exact value (formatNumber).
+/// only below 1e-4 and from 1e15. A typed value of up to 7 significant digits reads back as
+/// typed; the field edits the exact value (formatNumber).
 std::string formatFieldValue(double value);
 /// "1 segment", "0 segments", "3 segments": n and the noun, with an s unless n is 1 (regular
 /// nouns only).

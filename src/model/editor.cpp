@@ -69,6 +69,10 @@ void Editor::removeObserver(DocumentObserver* observer) { std::erase(m_observers
 // ---- selection ------------------------------------------------------------------------------
 
 void Editor::setSelection(Selection selection) {
+    // A Hermite's tangent handle is selected and moved alone: among other controls only the
+    // points stay (a group's centre and moves are of points).
+    if (selection.controls.size() > 1)
+        std::erase_if(selection.controls, [](const ControlRef& r) { return r.kind != ControlKind::Point; });
     normalize(selection);
     restrictTo(selection, m_doc);
     if (selection == m_selection) return;
@@ -379,7 +383,20 @@ Status Editor::setControl(std::size_t curve, ControlRef ref, Vec2 value) {
     if (auto st = checkCurve(curve); !st) return st;
     if (!isValid(m_doc.curves[curve].spec, ref)) return beginDrag(curve, {ref});  // its error
     if (!core::isFinite(value)) return core::makeError("coordinates must be finite numbers");
-    return moveControls(curve, {ref}, value - controlValue(m_doc.curves[curve].spec, ref));
+    // A drag by the difference, so that the joint rules move what follows the control, and then
+    // the control itself exactly as typed: old + (typed - old) is not the typed value in
+    // floating point (1.1 came back 1.1000000000000227, 1e-12 next to 380 came back 0).
+    if (auto st = beginDrag(curve, {ref}); !st) return st;
+    if (auto st = updateDrag(value - controlValue(m_doc.curves[curve].spec, ref)); !st) {
+        cancelDrag();
+        return st;
+    }
+    if (!core::withinCoordinateLimit(value)) {
+        cancelDrag();
+        return core::makeError("a control would move to " + core::formatPoint(value) + ": " + core::kCoordinateLimitRule);
+    }
+    writeControls(curve, {coreIndex(m_doc.curves[curve].spec, ref)}, {value});
+    return endDrag();
 }
 
 // ---- commands on one curve ------------------------------------------------------------------------

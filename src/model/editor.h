@@ -78,7 +78,8 @@ public:
 
     // ---- selection (not undo steps, but every undo step restores its selection) --------
     const Selection& selection() const { return m_selection; }
-    /// Replaces the selection (normalized; what does not exist is dropped).
+    /// Replaces the selection (normalized; what does not exist is dropped, and so is a tangent
+    /// handle among other controls: it is selected alone).
     void setSelection(Selection selection);
     void selectCurve(std::optional<std::size_t> curve);
     /// Selects one control of the selected curve; `add` keeps the others (shift-click).

@@ -19,8 +19,10 @@ namespace curvedit::ui {
 
 namespace {
 
-// The label of the basis values' sum, which affine invariance needs to be 1.
+// The label of the basis values' sum, which affine invariance needs to be 1, and its width
+// with a value.
 constexpr const char* kSumPrefix = "partition of unity";
+float sumLineWidth() { return ImGui::CalcTextSize(kSumPrefix).x + ImGui::CalcTextSize(" 1.0000").x; }
 
 // The slider works in float, and its value is shown beside it to 4 significant digits ("w =
 // 2.225", "0.7071"): the document gets that decimal, not the float's tail (2.2250630855...).
@@ -186,8 +188,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float unit = ImGui::GetFontSize() / 13.0f;
     // The list as wide as its sum line and a scroll bar need, and never narrower than kListWidth.
-    const float listWidth = std::max(kListWidth * unit, ImGui::CalcTextSize(kSumPrefix).x +
-                                                            ImGui::CalcTextSize(" 1.0000").x + ImGui::GetStyle().ScrollbarSize);
+    const float listWidth = std::max(kListWidth * unit, sumLineWidth() + ImGui::GetStyle().ScrollbarSize);
     const ImVec2 size(std::max(kMinPlotWidth, avail.x - listWidth - ImGui::GetStyle().ItemSpacing.x),
                       std::max(kMinPlotHeight, avail.y - KnotRuler::kHeight * unit - ImGui::GetStyle().ItemSpacing.y));
     ImGui::BeginGroup();
@@ -341,8 +342,10 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     const bool table = twoColumns && ImGui::BeginTable("##legend", 2, ImGuiTableFlags_SizingStretchSame);
     const std::size_t columns = table ? 2 : 1, rows = (count + columns - 1) / columns;
     m_legend = {columns, static_cast<float>(rows) * line <= room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing()};
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;  // inside the scroll bar
-    float widest = -HUGE_VALF;  // the right end of the widest line
+    // Every line ends inside its room: the list's, inside the scroll bar, or a table cell's
+    // (GetContentRegionMax is the cell's inside a table).
+    bool whole = true;
+    auto endsInside = [&] { whole = whole && ImGui::GetItemRectMax().x <= ImGui::GetWindowPos().x + ImGui::GetContentRegionMax().x + 0.5f; };
     for (std::size_t row = 0; row < rows; ++row) {
         for (std::size_t column = 0; column < columns; ++column) {
             const std::size_t i = row + column * rows;
@@ -355,9 +358,11 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
             const std::string name = controlName(curve, i);
             const bool hi = contains(highlighted, i);
             const ImVec4 colour = hi ? ImVec4(0.95f, 0.71f, 0.31f, 1.0f) : style.Colors[ImGuiCol_Text];
-            if (table) ImGui::TextColored(colour, "%s %.3f", name.c_str(), m_values[i]);
-            else ImGui::TextColored(colour, "%s  %.4f%s", name.c_str(), m_values[i], hi ? "  <" : "");
-            widest = std::max(widest, ImGui::GetItemRectMax().x);
+            // A value within rounding of 0 reads 0, not "-0.0000".
+            const double v = std::abs(m_values[i]) < 5e-5 ? 0.0 : m_values[i];
+            if (table) ImGui::TextColored(colour, "%s %.3f", name.c_str(), std::abs(v) < 5e-4 ? 0.0 : v);
+            else ImGui::TextColored(colour, "%s  %.4f%s", name.c_str(), v, hi ? "  <" : "");
+            endsInside();
             if (i < n) sum += m_values[i];
         }
     }
@@ -367,14 +372,14 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     // Affine invariance needs the points' basis values to sum to 1 (Hermite tangents are
     // vectors). Not "weights": a NURBS has weights of its own, shown just above.
     // Shortened where the list is narrow (a wide inspector): the tooltip says what it is.
-    const bool fits = ImGui::CalcTextSize(kSumPrefix).x + ImGui::CalcTextSize(" 1.0000").x <= ImGui::GetContentRegionAvail().x;
+    const bool fits = sumLineWidth() <= ImGui::GetContentRegionAvail().x;
     ImGui::TextDisabled("%s %.4f", fits ? kSumPrefix : "sum", sum);
-    widest = std::max(widest, ImGui::GetItemRectMax().x);
-    m_legend.whole = widest <= right + 0.5f;
+    endsInside();
+    m_legend.whole = whole;
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("partition of unity: the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
+        ImGui::SetTooltip("%s: the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
                           "by the same affine map moves the curve by it%s",
-                          curve.type() == core::CurveType::Hermite ? " (the tangents are vectors, not counted)" : "");
+                          kSumPrefix, curve.type() == core::CurveType::Hermite ? " (the tangents are vectors, not counted)" : "");
     return request;
 }
 

@@ -717,12 +717,17 @@ void Editor::insertPoint(std::size_t curve, double t) {
             where = "the two segments beside it change a little (" + P(change->from) + " and " + P(change->to) +
                     " keep their tangents)";
             break;
-        default:
-            // The spans the new control shapes, degree + 1 of them about it.
+        default: {
+            // The spans the new control shapes, degree + 1 of them about it: the arc of a closed
+            // curve from `from` forward through the new point, the middle of the range, to `to`.
+            const std::size_t m = m_model.entry(curve).spec.points.size();
+            const std::size_t c = m > 0 ? (change->from + (change->to + m - change->from) % m / 2) % m : 0;
             where = (change->whole ? std::string("the whole curve changes")
-                                   : "the curve changes between " + P(change->from) + " and " + P(change->to)) +
+                                   : "the curve changes from " + P(change->from) + " through the new " + P(c) + " to " +
+                                         P(change->to)) +
                     ": a closed B-spline keeps its uniform knots, so this is no knot insertion";
             break;
+        }
     }
     report(status, "inserted a point on the curve; " + where);
 }

@@ -18,13 +18,19 @@ namespace {
 constexpr float kInset = 4.0f;    // from the canvas edge
 constexpr float kLabelGap = 12.0f;  // between neighbouring labels, at least
 
-// The smallest of 1, 2, 5, 10, 20, 50, ... lines per label that spaces labels `need` pixels
-// apart when lines are `spacing` pixels apart: labelled lines stay on round values.
-long long linesPerLabel(double spacing, double need) {
-    if (!(spacing > 0.0)) return 0;
-    for (long long decade = 1; decade <= 1000000000LL; decade *= 10)
-        for (long long m : {1LL, 2LL, 5LL})
-            if (static_cast<double>(m * decade) * spacing >= need) return m * decade;
+// The fewest lines per label that space labels `need` pixels apart when lines `step` units
+// apart are `spacing` pixels apart, such that the labelled step is round: 1, 2, 2.5 or 5 times
+// a power of ten (on lines 2 apart, every 5th: 10, not every 2nd: 4). 0 when none is in reach.
+long long linesPerLabel(double step, double spacing, double need) {
+    if (!(spacing > 0.0) || !(step > 0.0)) return 0;
+    for (double decade = std::pow(10.0, std::floor(std::log10(step))); decade <= step * 1e9; decade *= 10.0) {
+        for (double b : {1.0, 2.0, 2.5, 5.0}) {
+            const double every = b * decade / step;
+            const double whole = std::round(every);
+            if (whole < 1.0 || std::abs(every - whole) > 1e-9 * every) continue;  // not a multiple of the step
+            if (whole * spacing >= need) return static_cast<long long>(whole);
+        }
+    }
     return 0;
 }
 
@@ -56,7 +62,7 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
     const double h = lineHeight;
 
     // y values along the left edge, above their lines, clear of the bottom row.
-    const long long everyY = linesPerLabel(spacing, std::max(h + 6.0, leastSpacing));
+    const long long everyY = linesPerLabel(step, spacing, std::max(h + 6.0, leastSpacing));
     float widestY = 0.0f;
     for (long long k = static_cast<long long>(k0y); k <= static_cast<long long>(k1y); ++k) {
         if (!labelled(k, everyY)) continue;
@@ -75,9 +81,11 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
     // none in a canvas lower than their row.
     if (hi.y - h - kInset < lo.y) return out;
     float widestX = 0.0f;
-    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)  // (at most the decimals below)
+    // Measured with the decimals of the lines' step, at least those of the labelled step: a
+    // little wide at worst, never too narrow.
+    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)
         widestX = std::max(widestX, width(gridValueText(static_cast<double>(k) * step, step)));
-    const long long everyX = linesPerLabel(spacing, std::max(static_cast<double>(widestX + kLabelGap), leastSpacing));
+    const long long everyX = linesPerLabel(step, spacing, std::max(static_cast<double>(widestX + kLabelGap), leastSpacing));
     const double left = lo.x + (widestY > 0.0f ? kInset + widestY + kLabelGap : kInset);
     for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k) {
         if (!labelled(k, everyX)) continue;

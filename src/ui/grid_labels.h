@@ -27,8 +27,9 @@ inline constexpr double kLeastLabelSpacing = 50.0;
 /// The labels of the grid lines `step` units apart visible in the canvas [lo, hi] (screen
 /// pixels, y down). x values sit right of their line, just above the bottom edge; y values
 /// above their line, at the left edge. Lines closer than `leastSpacing` pixels, or too close
-/// for their labels, are labelled every 2nd, 5th, 10th, ... (always one of the same round
-/// steps), none sits in the corner where the two rows meet, and no two labels overlap.
+/// for their labels, are labelled every so many that the labelled step is round (1, 2, 2.5 or
+/// 5 times a power of ten), none sits in the corner where the two rows meet, and no two labels
+/// overlap.
 /// lineHeight: the text's height in pixels.
 std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo, core::Vec2 hi, double step,
                                   TextWidth width, float lineHeight, double leastSpacing);

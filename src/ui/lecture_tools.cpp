@@ -661,7 +661,12 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
 std::vector<model::ControlRef> LectureTools::gizmoControls() const {
     const core::Curve* curve = selectedCurve();
     const std::vector<model::ControlRef>& controls = m_model.selection().controls;
-    if (!curve || controls.size() >= curve->controlCount()) return {};
+    if (!curve) return {};
+    // Every point selected (a Hermite's tangents go alone, so Ctrl+A takes its points only):
+    // the whole curve.
+    const std::size_t points = static_cast<std::size_t>(std::count_if(
+        controls.begin(), controls.end(), [](const model::ControlRef& r) { return r.kind == model::ControlKind::Point; }));
+    if (controls.size() >= curve->controlCount() || points >= curve->points().size()) return {};
     return controls;
 }
 

@@ -8,55 +8,69 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <unordered_map>
 
 namespace curvedit::ui {
 
 namespace {
 
-// The field being edited and its text as of the last frame. The first frame of an edit swaps
-// the shown text for the exact one. ImGui calls the callback every frame while a field is
-// active, so a gap of a frame means the field was left (also when it vanished while active, and
-// so never reported leaving). The text is kept because a field left by a click on another
-// widget (the canvas takes the mouse first) is no longer active when it is drawn, and ImGui
-// then hands back the shown text, not the typed one.
+// Each field being edited, by its ImGui id, with its text as of the last frame. The first frame
+// of an edit swaps the shown text for the exact one. ImGui calls the callback every frame while
+// a field is active, so a gap of a frame means the field was left (also when it vanished while
+// active, and so never reported leaving). The text is kept because a field left for another one
+// is no longer active when it is drawn: by Tab (ImGui takes the focus away before the field is
+// drawn) or by a click on, or Shift+Tab to, a field drawn before it; ImGui then hands back the
+// shown text, not the typed one. Two fields are edited in one frame when the focus moves.
 struct Editing {
-    ImGuiID id = 0;
     int lastFrame = -2;
     std::string text;
 };
-Editing g_editing;
+std::unordered_map<ImGuiID, Editing> g_editing;
 
 struct FieldText {
     ImGuiID id;
-    std::string exact;
+    const double* value;
 };
 
-int swapInExact(ImGuiInputTextCallbackData* data) {
+int editCallback(ImGuiInputTextCallbackData* data) {
+    if (data->EventFlag == ImGuiInputTextFlags_CallbackCharFilter) {
+        // ImGui's CharsScientific set, and a decimal comma (as many keyboards type it) as a point:
+        // that flag would drop the comma before this callback sees it ("1,5" read 15).
+        if (data->EventChar == ',') data->EventChar = '.';
+        const ImWchar c = data->EventChar;
+        const bool kept = (c >= '0' && c <= '9') || c == '.' || c == '+' || c == '-' || c == '*' || c == '/' ||
+                          c == 'e' || c == 'E';
+        return kept ? 0 : 1;
+    }
     const FieldText& field = *static_cast<const FieldText*>(data->UserData);
     const int frame = ImGui::GetFrameCount();
-    const bool begins = g_editing.id != field.id || g_editing.lastFrame + 1 < frame;
-    if (begins) {
+    Editing& e = g_editing[field.id];
+    if (e.lastFrame + 1 < frame) {
+        // The edit begins: the exact value, all selected, so that typing replaces it.
+        const std::string exact = core::formatNumber(*field.value);
         data->DeleteChars(0, data->BufTextLen);
-        data->InsertChars(0, field.exact.c_str());
+        data->InsertChars(0, exact.c_str());
         data->SelectAll();
     }
-    g_editing.id = field.id;
-    g_editing.lastFrame = frame;
-    g_editing.text.assign(data->Buf, static_cast<std::size_t>(data->BufTextLen));
+    e.lastFrame = frame;
+    e.text.assign(data->Buf, static_cast<std::size_t>(data->BufTextLen));
     return 0;
 }
 
-// The number the text names, if it is all one finite number (spaces around it allowed).
-bool parse(const std::string& text, double& out) {
-    const std::size_t first = text.find_first_not_of(' ');
-    if (first == std::string::npos) return false;
-    const std::size_t last = text.find_last_not_of(' ');
-    const char* begin = text.data() + first;
-    const char* end = text.data() + last + 1;
-    if (*begin == '+') ++begin;  // from_chars reads no plus sign; a typed one is harmless
+// The value the text names: a number, or as ImGui's InputDouble read it, "+10", "*2" or "/4"
+// applied to the value as it was (any other leading character is the number's own sign).
+bool parse(const std::string& text, double value, double& out) {
+    if (text.empty()) return false;
+    const char op = text[0] == '+' || text[0] == '*' || text[0] == '/' ? text[0] : 0;
+    const char* begin = text.data() + (op ? 1 : 0);
+    const char* end = text.data() + text.size();
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(begin, end, v);
-    if (ec != std::errc() || ptr != end || !std::isfinite(v)) return false;
+    if (ec != std::errc() || ptr != end) return false;
+    if (op == '+') v = value + v;
+    if (op == '*') v = value * v;
+    if (op == '/') v = v != 0.0 ? value / v : HUGE_VAL;
+    if (!std::isfinite(v)) return false;
     out = v;
     return true;
 }
@@ -64,21 +78,24 @@ bool parse(const std::string& text, double& out) {
 }  // namespace
 
 bool exactNumberField(const char* id, double& value) {
-    FieldText field{ImGui::GetID(id), core::formatNumber(value)};
+    const FieldText field{ImGui::GetID(id), &value};
     // Shown while the field is idle; while it is edited ImGui keeps its own text and writes it
     // back here every frame.
     std::string text = core::formatFieldValue(value);
-    ImGui::InputText(id, &text, ImGuiInputTextFlags_CharsScientific | ImGuiInputTextFlags_CallbackAlways, swapInExact,
-                     &field);
+    ImGui::InputText(id, &text,
+                     ImGuiInputTextFlags_CallbackAlways | ImGuiInputTextFlags_CallbackCharFilter,
+                     editCallback, const_cast<FieldText*>(&field));
     if (!ImGui::IsItemDeactivated()) return false;
-    const bool ours = g_editing.id == field.id && g_editing.lastFrame + 1 >= ImGui::GetFrameCount();
-    const std::string typedText = ours ? g_editing.text : text;
-    g_editing = {};
+    std::string typed = text;
+    if (auto it = g_editing.find(field.id); it != g_editing.end()) {
+        if (it->second.lastFrame + 1 >= ImGui::GetFrameCount()) typed = std::move(it->second.text);
+        g_editing.erase(it);  // this field's only: another may be the one just entered
+    }
     // Escape: ImGui gives back the text shown when the edit began, and nothing is committed.
     if (!ImGui::IsItemDeactivatedAfterEdit() || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) return false;
-    double typed = 0.0;
-    if (!parse(typedText, typed) || typed == value) return false;
-    value = typed;
+    double v = 0.0;
+    if (!parse(typed, value, v) || v == value) return false;
+    value = v;
     return true;
 }
 

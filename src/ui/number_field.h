@@ -8,8 +8,10 @@
 namespace curvedit::ui {
 
 /// The field `id` (an ImGui label) for `value`, in the next item's width. Returns true, with
-/// value set, when an edit ends (Enter, Tab, a click elsewhere) with text that reads as another
-/// finite number. Escape, an empty field or text that is no number keep the value.
+/// value set, when an edit ends (Enter, Tab, Shift+Tab, a click elsewhere) with text that reads
+/// as another finite number; as in ImGui's InputDouble, "+10", "*2" and "/4" change the value
+/// by that, and a typed comma is a decimal point. Escape, an empty field or text that is no
+/// number keep the value.
 bool exactNumberField(const char* id, double& value);
 
 }  // namespace curvedit::ui

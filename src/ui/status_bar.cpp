@@ -25,11 +25,14 @@ struct CurveField {
     char adaptive[48] = "";
     char uniform[48] = "";
     bool disabled = false;
-    // The short form, for narrow windows: the two counts alone, or the family alone.
+    // The short form, for narrow windows: the two counts alone, or the family alone ("no curve
+    // selected" has none).
+    std::string shortHead;
     bool brief = false;
 
     explicit CurveField(const StatusInfo& info) {
         const std::string segments = core::counted(info.segments, "segment");
+        shortHead = info.curveType;
         if (!info.curveType.empty() && info.tessellation) {
             const StatusInfo::Tessellation& t = *info.tessellation;
             // In units too, as the canvas's own tolerance beside it is: 0.25 px is not 0.25 units.
@@ -42,12 +45,13 @@ struct CurveField {
                           core::counted(info.chords, "chord").c_str());
         } else {
             std::snprintf(head, sizeof head, "no curve selected");
+            shortHead = head;
             disabled = true;
         }
     }
-    float width(bool shortForm, const StatusInfo& info) const {
+    float width(bool shortForm) const {
         const float spacing = ImGui::GetStyle().ItemSpacing.x;
-        float w = shortForm && adaptive[0] ? -spacing : ImGui::CalcTextSize(shortForm ? info.curveType.c_str() : head).x;
+        float w = shortForm && adaptive[0] ? -spacing : ImGui::CalcTextSize(shortForm ? shortHead.c_str() : head).x;
         if (adaptive[0]) w += spacing + ImGui::CalcTextSize(adaptive).x + spacing + ImGui::CalcTextSize(uniform).x;
         return w;
     }
@@ -57,7 +61,7 @@ struct CurveField {
             return;
         }
         if (!adaptive[0]) {
-            ImGui::TextUnformatted(brief ? info.curveType.c_str() : head);
+            ImGui::TextUnformatted(brief ? shortHead.c_str() : head);
             return;
         }
         if (!brief) {
@@ -144,7 +148,7 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         CurveField curve(info);
         const float messageW = info.message.empty() ? 0.0f : ImGui::CalcTextSize(info.message.c_str()).x;
         const Layout layout = layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x,
-                                        curve.width(false, info), curve.width(true, info), ImGui::CalcTextSize(tolerance).x,
+                                        curve.width(false), curve.width(true), ImGui::CalcTextSize(tolerance).x,
                                         ImGui::CalcTextSize(zoomOnly).x, messageW);
         curve.brief = layout.shortCurve;
         bool first = true;

@@ -101,6 +101,9 @@ TEST(Observer, SelectionChangesAreReported) {
     EXPECT_FALSE(ed.selection().contains(tangentRef(0)));
     ed.toggleControl(pointRef(0));
     EXPECT_FALSE(ed.selection().contains(pointRef(0)));
+    ed.toggleControl(tangentRef(1));  // a tangent among points: dropped, it goes alone
+    EXPECT_FALSE(ed.selection().contains(tangentRef(1)));
+    EXPECT_EQ(ed.selection().controls.size(), 2u);
     ed.selectControl(pointRef(9));  // does not exist: dropped
     EXPECT_TRUE(ed.selection().controls.empty());
     ed.clearSelection();

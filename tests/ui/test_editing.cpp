@@ -621,14 +621,72 @@ TEST(Editing, ACoordinateFieldEditsTheExactValueItDoesNotShowInFull) {
     EXPECT_EQ(d.model().entry(0).spec.points[1].y, 100.0);
     EXPECT_EQ(d.model().history().undoCount(), 1u);
 
-    // Typed and left by a click on the canvas (which takes the mouse before the inspector is
-    // drawn): the typed value, not the shown one.
+    // Typed and left by a click on the canvas: the typed value.
     ASSERT_TRUE(d.clickItem("Inspector/Position/y"));
     typeText(d, "-7.25");
     d.click({5, 300});
     d.frames(1);
     EXPECT_EQ(d.model().entry(0).spec.points[1].y, -7.25) << d.editor().statusMessage();
     EXPECT_EQ(x(), 412.345678901239);
+}
+
+// Moving between fields keeps what was typed and rounds nothing: Tab takes the focus before the
+// field left is drawn, and a click on (or Shift+Tab to) a field drawn before it is handled first;
+// in both cases ImGui hands back the shown 7 digits (which were committed: 100.123456789 became
+// 100.1235 by a click on x after y).
+TEST(Editing, MovingBetweenNumberFieldsKeepsTheTypedAndTheUntypedValues) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(cubicBezierDocument("s", {{0, 0}, {412.34567890123, 100.123456789}, {150, 100}, {200, 0}}));
+    d.model().selectCurve(0);
+    d.frames(1);
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    auto p = [&] { return d.model().entry(0).spec.points[1]; };
+
+    ASSERT_TRUE(d.clickItem("Inspector/Position/y"));  // y, then a click on x: nothing typed
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));
+    d.tap(ui::key::Escape);
+    d.frames(1);
+    EXPECT_EQ(p(), (Vec2{412.34567890123, 100.123456789}));
+    EXPECT_EQ(d.model().history().undoCount(), 0u) << "no step for a visit";
+
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));  // typed, then Tab to y
+    typeText(d, "-7.25");
+    d.tap(ui::key::Tab);
+    d.frames(1);
+    EXPECT_EQ(p().x, -7.25) << d.editor().statusMessage();
+    typeText(d, "3");  // y holds its exact value, all selected: the first key replaces it
+    d.tap(ui::key::Tab, false, true);  // Shift+Tab back to x
+    d.frames(1);
+    EXPECT_EQ(p(), (Vec2{-7.25, 3.0})) << d.editor().statusMessage();
+    typeText(d, "+10");  // relative, as ImGui's InputDouble read it, from the exact value
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    EXPECT_EQ(p().x, 2.75);
+    ASSERT_TRUE(d.clickItem("Inspector/Position/y"));
+    typeText(d, "*2");
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    EXPECT_EQ(p().y, 6.0);
+    ASSERT_TRUE(d.clickItem("Inspector/Position/y"));
+    typeText(d, "1,5");  // a decimal comma
+    d.tap(ui::key::Enter);
+    d.frames(1);
+    EXPECT_EQ(p().y, 1.5);
+    EXPECT_EQ(d.model().history().undoCount(), 5u);
+}
+
+// A typed coordinate is stored as typed, not as the old value moved by the difference
+// (1.1 came back 1.1000000000000227 next to 380, and 1e-12 came back 0).
+TEST(Editing, ATypedCoordinateIsStoredExactly) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Position/x", "1.1"));
+    EXPECT_EQ(d.model().entry(0).spec.points[1].x, 1.1);
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Position/y", "1e-12"));
+    EXPECT_EQ(d.model().entry(0).spec.points[1].y, 1e-12);
 }
 
 }  // namespace

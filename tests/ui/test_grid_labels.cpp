@@ -49,6 +49,16 @@ void expectSound(const render::Camera2D& camera, Vec2 lo, Vec2 hi, double step,
         EXPECT_LE(b.y, hi.y) << l.text;
         for (std::size_t j = 0; j < i; ++j) {
             const ui::GridLabel& m = labels[j];
+            if (j + 1 == i && m.vertical == l.vertical) {
+                // Consecutive labels of a row are a round step apart: 1, 2, 2.5 or 5 times ten
+                // to a power (every 20th line of 2 was 40 apart).
+                const double apart = std::abs(value - std::stod(m.text));
+                const double mantissa = apart / std::pow(10.0, std::floor(std::log10(apart) + 1e-9));
+                const bool round = std::abs(mantissa - 1.0) < 1e-6 || std::abs(mantissa - 2.0) < 1e-6 ||
+                                   std::abs(mantissa - 2.5) < 1e-6 || std::abs(mantissa - 5.0) < 1e-6 ||
+                                   std::abs(mantissa - 10.0) < 1e-5;
+                EXPECT_TRUE(round) << "'" << m.text << "' to '" << l.text << "': " << apart;
+            }
             const Vec2 c = m.at, d = m.at + Vec2(fixedWidth(m.text), kLine);
             const bool apart = b.x <= c.x || d.x <= a.x || b.y <= c.y || d.y <= a.y;
             EXPECT_TRUE(apart) << "'" << l.text << "' overlaps '" << m.text << "'";

@@ -55,6 +55,25 @@ TEST(StatusBar, TheCursorHasTheDecimalsItsZoomResolves) {
         << "as wide with the cursor as without, at the usual zooms";
 }
 
+// "no curve selected" has no short form: beside a message it goes whole (measured as the
+// empty family name, it stayed and pushed the message off a 720 px bar).
+TEST(StatusBar, NoCurveSelectedGivesWayToAMessageWhole) {
+    for (const std::string& name : {std::string(70, 'n') + ".json", std::string(78, 'n') + ".json"}) {
+        UiDriver d(kNarrow);
+        ASSERT_TRUE(d.ok()) << d.error();
+        openNamed(d, name);
+        d.model().selectCurve(std::nullopt);
+        d.frames(2);
+        ASSERT_EQ(d.editor().statusInfo().curveType, "");
+        const auto message = d.editor().locator().find("Status/Message");
+        ASSERT_TRUE(message);
+        EXPECT_LE(message->max.x, static_cast<float>(kNarrow.width)) << name.size() << ": the message is whole";
+        if (const auto curve = d.editor().locator().find("Status/Curve")) {
+            EXPECT_LE(curve->max.x, message->min.x) << "the field, if shown, is whole and before the message";
+        }
+    }
+}
+
 TEST(StatusBar, ANoticeInANarrowWindowTakesTheToleranceFieldsRoomAndIsReadWhole) {
     UiDriver d(kNarrow);
     ASSERT_TRUE(d.ok()) << d.error();
