@@ -87,6 +87,13 @@ void CanvasPainter::controlsMoved(std::size_t index, std::span<const std::size_t
     if (index >= m_curves.size()) return;
     CurveGeometry& g = m_curves[index];
     if (g.dirty || !g.tess) return;  // rebuilt whole at the next update anyway
+    // Made coarser than the zoom asks (coordinates far from the origin, past what float32
+    // resolves): rebuilt whole, which finds the tolerance afresh, so that a point moved back
+    // near the others does not leave the curve drawn coarse until the zoom changes.
+    if (g.tess->tolerance() > m_tolerance) {
+        g.dirty = true;
+        return;
+    }
     const core::CurveSpec& spec = m_model.entry(index).spec;
     for (std::size_t c : controls) {
         const core::Vec2 value = model::controlValue(spec, model::refOfCoreIndex(spec, c));

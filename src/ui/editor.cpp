@@ -483,6 +483,11 @@ void Editor::perform(const MenuChoice& choice) {
 
 void Editor::handleShortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
+    if (m_saveAfterField) {
+        perform({*m_saveAfterField});
+        m_saveAfterField.reset();
+        return;
+    }
     // Text fields keep their own Ctrl+Z and Ctrl+A; a modal dialog owns the keyboard.
     if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     auto pressed = [](int k) { return ImGui::IsKeyPressed(k, false); };
@@ -875,6 +880,14 @@ void Editor::buildUi() {
     if (m_view.canvasOnly) {
         m_canvasRect = {{vp->Pos.x, vp->Pos.y}, {vp->Pos.x + vp->Size.x, vp->Pos.y + vp->Size.y}};
     } else {
+        // Ctrl+S in a field (the inspector's numbers, a curve's name) saves what it holds: the
+        // field is left here, before it is drawn, so that it commits this frame.
+        const ImGuiIO& io = ImGui::GetIO();
+        if (io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed(key::S, false) &&
+            !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+            ImGui::ClearActiveID();
+            m_saveAfterField = io.KeyShift ? Action::SaveAs : Action::Save;
+        }
         // Keyboard navigation is off (Space pans), so ImGui would not close a menu on Escape.
         m_escapeClosedPopup = false;
         if (ImGui::IsKeyPressed(key::Escape, false)) {

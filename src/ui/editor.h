@@ -278,6 +278,9 @@ private:
     double m_messageAge = 0.0;       // seconds of ImGui time since it was set
     bool m_messageDismissed = false; // clicked away
     bool m_escapeClosedPopup = false; // this frame's Escape closed a menu (it clears nothing else)
+    /// Ctrl+S (or Ctrl+Shift+S) pressed in a text field: the field is left first, so that what
+    /// it holds is committed, and the save follows in the same frame.
+    std::optional<Action> m_saveAfterField;
     bool m_messageIsRefusal = false; // an edit's error (report()), which the next edit that works dismisses
 };
 

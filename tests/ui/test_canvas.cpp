@@ -163,6 +163,28 @@ TEST_F(CanvasTest, ACurveEditedFarOutWhileZoomedInStaysDrawn) {
               core::TessellatedCurve::smallestTolerance(d.model().curve(1)));
 }
 
+// A point typed far out and back: the curve is drawn at the zoom's tolerance again (its
+// tessellation, made coarse for the far coordinate, was then only updated in place, and stayed
+// at 3.28e4 units, 3 chords, until the zoom changed).
+TEST_F(CanvasTest, APointMovedFarOutAndBackLeavesTheCurveDrawnFine) {
+    d.model().selectCurve(0);
+    d.frames(2);
+    const double before = d.editor().statusInfo().tolerance;
+    const std::size_t chords = d.editor().statusInfo().chords;
+    const Vec2 p = d.model().entry(0).spec.points[1];
+    ASSERT_TRUE(d.model().setControl(0, pointRef(1), {123456789012.0, p.y}).ok());
+    d.frames(2);
+    EXPECT_GT(d.editor().statusInfo().tolerance, 1e3 * before) << "coarse while it is far out";
+    ASSERT_TRUE(d.model().setControl(0, pointRef(1), p).ok());
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusInfo().tolerance, before);
+    EXPECT_EQ(d.editor().statusInfo().chords, chords);
+    d.tap(ui::key::Z, true);  // undo, twice: the same
+    d.tap(ui::key::Z, true);
+    d.frames(2);
+    EXPECT_EQ(d.editor().statusInfo().tolerance, before);
+}
+
 TEST_F(CanvasTest, DraggingControlPointTwoMovesItByThePixelOffset) {
     const Vec2 before = d.model().entry(0).spec.points[2];
     const double zoom = d.editor().camera().zoom;

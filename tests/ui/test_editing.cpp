@@ -676,6 +676,26 @@ TEST(Editing, MovingBetweenNumberFieldsKeepsTheTypedAndTheUntypedValues) {
     EXPECT_EQ(d.model().history().undoCount(), 5u);
 }
 
+// Ctrl+S while a number is being typed saves it: the field is left first (it did nothing, and
+// said nothing, until the field was left).
+TEST(Editing, CtrlSInANumberFieldSavesWhatItHolds) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    const fs::path file = freshFolder("ctrl_s_in_field") / "doc.json";
+    ASSERT_TRUE(d.editor().saveFile(file).ok());
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    ASSERT_TRUE(d.clickItem("Inspector/Position/x"));
+    typeText(d, "333");
+    d.tap(ui::key::S, true);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.points[1].x, 333.0) << d.editor().statusMessage();
+    EXPECT_FALSE(d.model().isDirty()) << d.editor().statusMessage();
+    auto saved = io::loadDocument(file);
+    ASSERT_TRUE(saved.ok());
+    EXPECT_EQ(saved.value().curves[0].spec.points[1].x, 333.0);
+}
+
 // A typed coordinate is stored as typed, not as the old value moved by the difference
 // (1.1 came back 1.1000000000000227 next to 380, and 1e-12 came back 0).
 TEST(Editing, ATypedCoordinateIsStoredExactly) {
