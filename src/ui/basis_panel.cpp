@@ -170,8 +170,18 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     const float rightMargin = m_marginRight;
 
     ImGui::Text("t = %.4f", m_t);
-    ImGui::SameLine();
-    ImGui::TextDisabled("%s", pointText(shown, m_t).c_str());
+    // p(t) where the row has room for it beside the button (the canvas marks the point too): in
+    // a narrow panel it pushed "Split at t" out of it.
+    const std::string at = pointText(shown, m_t);
+    const ImGuiStyle& rowStyle = ImGui::GetStyle();
+    const float button = ImGui::CalcTextSize("Split at t").x + 2.0f * rowStyle.FramePadding.x;
+    if (ImGui::CalcTextSize(at.c_str()).x + 2.0f * rowStyle.ItemSpacing.x + button <= ImGui::GetContentRegionAvail().x -
+                                                                                         ImGui::GetItemRectSize().x) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s", at.c_str());
+    } else if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s", at.c_str());
+    }
     ImGui::SameLine();
     ImGui::BeginDisabled(!m_splitRefusal.empty());
     if (ImGui::SmallButton("Split at t")) request = BasisPanelRequest::SplitAtT;

@@ -80,6 +80,10 @@ TEST(SmallWindow, TheBasisValuesStayWholeBesideTheirPlot) {
                 const std::string where = std::string(name) + " at " + std::to_string(int(window.x)) + "x" +
                                           std::to_string(int(window.y)) + ", inspector " + std::to_string(inspector);
                 EXPECT_TRUE(legend.whole) << where;
+                // The row above the plot keeps its button inside the panel (p(t) gives way).
+                const auto split = d.editor().locator().find("Basis/Split at t");
+                ASSERT_TRUE(split) << where;
+                EXPECT_LE(split->max.x, d.editor().canvasRect().max.x) << where;
                 // Six or eight values fit beside the plot at 640x400, in two columns.
                 const bool few = std::string(name) == "catmull-rom" || std::string(name) == "hermite";
                 if (few) {
