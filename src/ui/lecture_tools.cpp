@@ -666,7 +666,7 @@ std::vector<model::ControlRef> LectureTools::gizmoControls() const {
     // the whole curve.
     const std::size_t points = static_cast<std::size_t>(std::count_if(
         controls.begin(), controls.end(), [](const model::ControlRef& r) { return r.kind == model::ControlKind::Point; }));
-    if (controls.size() >= curve->controlCount() || points >= curve->points().size()) return {};
+    if (points >= curve->points().size()) return {};
     return controls;
 }
 
