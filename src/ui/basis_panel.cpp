@@ -352,6 +352,18 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     const bool table = twoColumns && ImGui::BeginTable("##legend", 2, ImGuiTableFlags_SizingStretchSame);
     const std::size_t columns = table ? 2 : 1, rows = (count + columns - 1) / columns;
     m_legend = {columns, static_cast<float>(rows) * line <= room.y - 2.0f * ImGui::GetTextLineHeightWithSpacing()};
+    // Short of room for the sum line under two columns with a cell to spare (an odd count: a
+    // B-spline's 7 values at 640x400), the sum takes that cell rather than the list scroll.
+    const bool sumInCell = table && count % 2 == 1 && !m_legend.fits && static_cast<float>(rows) * line <= room.y;
+    if (sumInCell) m_legend.fits = true;
+    // Affine invariance needs the points' basis values to sum to 1 (Hermite tangents are
+    // vectors). Not "weights": a NURBS has weights of its own, shown just above.
+    auto sumTooltip = [&] {
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s: the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
+                              "by the same affine map moves the curve by it%s",
+                              kSumPrefix, curve.type() == core::CurveType::Hermite ? " (the tangents are vectors, not counted)" : "");
+    };
     // Every line ends inside its room: the list's, inside the scroll bar, or a table cell's
     // (GetContentRegionMax is the cell's inside a table).
     bool whole = true;
@@ -360,7 +372,14 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
         for (std::size_t column = 0; column < columns; ++column) {
             const std::size_t i = row + column * rows;
             if (table) ImGui::TableNextColumn();
-            if (i >= count) continue;
+            if (i >= count) {
+                if (sumInCell) {  // the last cell: every value is summed by now
+                    ImGui::TextDisabled("sum %.3f", sum);
+                    endsInside();
+                    sumTooltip();
+                }
+                continue;
+            }
             const ImVec2 at = ImGui::GetCursorScreenPos();
             list->AddRectFilled(ImVec2(at.x, at.y + 2.0f), ImVec2(at.x + h - 4.0f, at.y + h - 2.0f), imColour(basisColour(i, n)));
             ImGui::Dummy(ImVec2(h, h));
@@ -378,18 +397,15 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     }
     if (table) ImGui::EndTable();
     ImGui::PopStyleVar(2);
-    ImGui::Separator();
-    // Affine invariance needs the points' basis values to sum to 1 (Hermite tangents are
-    // vectors). Not "weights": a NURBS has weights of its own, shown just above.
-    // Shortened where the list is narrow (a wide inspector): the tooltip says what it is.
-    const bool fits = sumLineWidth() <= ImGui::GetContentRegionAvail().x;
-    ImGui::TextDisabled("%s %.4f", fits ? kSumPrefix : "sum", sum);
-    endsInside();
+    if (!sumInCell) {
+        ImGui::Separator();
+        // Shortened where the list is narrow (a wide inspector): the tooltip says what it is.
+        const bool fits = sumLineWidth() <= ImGui::GetContentRegionAvail().x;
+        ImGui::TextDisabled("%s %.4f", fits ? kSumPrefix : "sum", sum);
+        endsInside();
+        sumTooltip();
+    }
     m_legend.whole = whole;
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s: the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
-                          "by the same affine map moves the curve by it%s",
-                          kSumPrefix, curve.type() == core::CurveType::Hermite ? " (the tangents are vectors, not counted)" : "");
     return request;
 }
 

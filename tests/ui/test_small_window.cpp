@@ -84,10 +84,10 @@ TEST(SmallWindow, TheBasisValuesStayWholeBesideTheirPlot) {
                 const auto split = d.editor().locator().find("Basis/Split at t");
                 ASSERT_TRUE(split) << where;
                 EXPECT_LE(split->max.x, d.editor().canvasRect().max.x) << where;
-                // Six or eight values fit beside the plot at 640x400, in two columns.
-                const bool few = std::string(name) == "catmull-rom" || std::string(name) == "hermite";
-                if (few) {
-                    EXPECT_TRUE(legend.fits) << where;
+                // Six or eight values fit beside the plot at 640x400 in two columns, and a
+                // B-spline's seven with the sum in the cell they leave; the circle's nine do not.
+                if (std::string(name) != "nurbs-circle" || window.y > 400.0) {
+                    EXPECT_TRUE(legend.fits) << where << ": " << legend.columns << " columns";
                 }
                 expectPlotDrawn(d);
             }
