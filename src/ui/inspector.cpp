@@ -9,9 +9,9 @@
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
 #include "ui/number_field.h"
+#include "ui/text_field.h"
 
 #include <imgui.h>
-#include <imgui_stdlib.h>
 
 #include <cmath>
 #include <cstdio>
@@ -97,8 +97,8 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
 
     std::string name = entry.name;
     labelColumn("Name");
-    if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) || ImGui::IsItemDeactivatedAfterEdit()) {
-        if (name != entry.name && !name.empty()) {
+    if (textField("##name", name)) {
+        if (!name.empty()) {
             edit = make(InspectorEdit::Kind::Rename);
             edit->text = name;
         }

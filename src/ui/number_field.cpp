@@ -1,6 +1,7 @@
 #include "ui/number_field.h"
 
 #include "core/number_format.h"
+#include "ui/text_field.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -8,24 +9,10 @@
 #include <charconv>
 #include <cmath>
 #include <string>
-#include <unordered_map>
 
 namespace curvedit::ui {
 
 namespace {
-
-// Each field being edited, by its ImGui id, with its text as of the last frame. The first frame
-// of an edit swaps the shown text for the exact one. ImGui calls the callback every frame while
-// a field is active, so a gap of a frame means the field was left (also when it vanished while
-// active, and so never reported leaving). The text is kept because a field left for another one
-// is no longer active when it is drawn: by Tab (ImGui takes the focus away before the field is
-// drawn) or by a click on, or Shift+Tab to, a field drawn before it; ImGui then hands back the
-// shown text, not the typed one. Two fields are edited in one frame when the focus moves.
-struct Editing {
-    int lastFrame = -2;
-    std::string text;
-};
-std::unordered_map<ImGuiID, Editing> g_editing;
 
 struct FieldText {
     ImGuiID id;
@@ -43,17 +30,14 @@ int editCallback(ImGuiInputTextCallbackData* data) {
         return kept ? 0 : 1;
     }
     const FieldText& field = *static_cast<const FieldText*>(data->UserData);
-    const int frame = ImGui::GetFrameCount();
-    Editing& e = g_editing[field.id];
-    if (e.lastFrame + 1 < frame) {
+    if (editBegins(field.id)) {
         // The edit begins: the exact value, all selected, so that typing replaces it.
         const std::string exact = core::formatNumber(*field.value);
         data->DeleteChars(0, data->BufTextLen);
         data->InsertChars(0, exact.c_str());
         data->SelectAll();
     }
-    e.lastFrame = frame;
-    e.text.assign(data->Buf, static_cast<std::size_t>(data->BufTextLen));
+    rememberLiveText(field.id, *data);
     return 0;
 }
 
@@ -86,11 +70,8 @@ bool exactNumberField(const char* id, double& value) {
                      ImGuiInputTextFlags_CallbackAlways | ImGuiInputTextFlags_CallbackCharFilter,
                      editCallback, const_cast<FieldText*>(&field));
     if (!ImGui::IsItemDeactivated()) return false;
-    std::string typed = text;
-    if (auto it = g_editing.find(field.id); it != g_editing.end()) {
-        if (it->second.lastFrame + 1 >= ImGui::GetFrameCount()) typed = std::move(it->second.text);
-        g_editing.erase(it);  // this field's only: another may be the one just entered
-    }
+    // The typed text, also where the field was left before it was drawn (text_field.h).
+    const std::string typed = takeLiveText(field.id).value_or(text);
     // Escape: ImGui gives back the text shown when the edit began, and nothing is committed.
     if (!ImGui::IsItemDeactivatedAfterEdit() || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) return false;
     double v = 0.0;

@@ -768,3 +768,52 @@ TEST(Editing, CtrlClicksOnAnEmptyDocumentDrawANewCurve) {
 
 }  // namespace
 }  // namespace curvedit::testing
+
+namespace curvedit::testing {
+namespace {
+
+// A name typed into the inspector is kept however the field is left: Enter, Tab, a click on the
+// canvas, or Ctrl+S (which saves the new name). Escape keeps the old one.
+TEST(Editing, ATypedNameIsKeptHoweverTheFieldIsLeft) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    const fs::path file = freshFolder("rename") / "doc.json";
+    ASSERT_TRUE(d.editor().saveFile(file).ok());
+    d.model().selectCurve(0);
+    d.frames(2);
+    auto typeName = [&](const std::string& text) {
+        EXPECT_TRUE(d.clickItem("Inspector/Name"));
+        d.tap(ui::key::A, true);
+        typeText(d, text);
+    };
+    typeName("by enter");
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).name, "by enter");
+    typeName("by tab");
+    d.tap(ui::key::Tab);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).name, "by tab");
+    typeName("by click");
+    d.click(rounded(d.screenOf(0, pointRef(1)) + Vec2(0.0, 40.0)));
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).name, "by click");
+    d.model().selectCurve(0);  // the click on the canvas selected nothing
+    d.frames(2);
+    typeName("by escape");
+    d.tap(ui::key::Escape);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).name, "by click");
+    typeName("by save");
+    d.tap(ui::key::S, true);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).name, "by save") << d.editor().statusMessage();
+    EXPECT_FALSE(d.model().isDirty()) << d.editor().statusMessage();
+    auto saved = io::loadDocument(file);
+    ASSERT_TRUE(saved.ok());
+    EXPECT_EQ(saved.value().curves[0].name, "by save");
+}
+
+}  // namespace
+}  // namespace curvedit::testing
