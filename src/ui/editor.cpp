@@ -285,6 +285,7 @@ void Editor::message(std::string text, bool error) {
     m_messageAge = 0.0;
     m_messageDismissed = false;
     m_messageIsRefusal = false;
+    m_messageExplainsClick = false;
 }
 
 void Editor::report(const core::Status& status, const std::string& success) {
@@ -665,9 +666,17 @@ core::Result<render::Image> Editor::renderCanvasImage() {
 // [SECTION] canvas gestures (CanvasTarget)
 // ---------------------------------------------------------------------------------------------
 
-void Editor::select(const model::Selection& selection) { m_model.setSelection(selection); }
+void Editor::select(const model::Selection& selection) {
+    // Why a click did not select ("a tangent handle is selected alone") is answered once the
+    // user selects as it says; it should not stay there for its seconds beside the new state.
+    if (m_messageExplainsClick && !(selection == m_model.selection())) m_messageDismissed = true;
+    m_model.setSelection(selection);
+}
 
-void Editor::explain(const std::string& notice) { message(notice, false); }
+void Editor::explain(const std::string& notice) {
+    message(notice, false);
+    m_messageExplainsClick = true;
+}
 
 void Editor::beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) {
     m_dragTangent = controls.size() == 1 && controls.front().kind == model::ControlKind::Tangent;

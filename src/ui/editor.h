@@ -145,6 +145,8 @@ public:
     /// The latest message, shown or not (a notice goes after kNoticeSeconds, an error when
     /// clicked; statusInfo().message is what the bar showed).
     const std::string& statusMessage() const { return m_message; }
+    /// Whether the status bar shows statusMessage() now (notices fade, and some give way).
+    bool messageShown() const;
     /// A notice stays this long in the status bar, its last second fading out; an error stays
     /// until it is clicked or another message replaces it (it may be the only word of what failed).
     static constexpr double kNoticeSeconds = 6.0;
@@ -197,7 +199,6 @@ private:
     void showLectureReport();
     /// Whether the status bar shows the message now (a notice until kNoticeSeconds, an error
     /// until clicked).
-    bool messageShown() const;
     MenuState menuState() const;
     void handleShortcuts();
     void layoutAndPanels(float menuHeight);
@@ -282,6 +283,7 @@ private:
     /// it holds is committed, and the save follows in the same frame.
     std::optional<Action> m_saveAfterField;
     bool m_messageIsRefusal = false; // an edit's error (report()), which the next edit that works dismisses
+    bool m_messageExplainsClick = false; // explain()'s answer to a click, which the next selection dismisses
 };
 
 }  // namespace curvedit::ui

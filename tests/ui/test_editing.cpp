@@ -334,10 +334,12 @@ TEST(Editing, AHermitesTangentHandlesJoinNoGroup) {
         << "the points stay selected";
     EXPECT_NE(d.editor().statusMessage().find("tangent handle is selected alone"), std::string::npos)
         << d.editor().statusMessage();
+    EXPECT_TRUE(d.editor().messageShown());
     EXPECT_EQ(d.model().entry(0).spec.tangents[0], tangent);
-    // Without Shift the handle is taken alone, as before.
+    // Without Shift the handle is taken alone, as before, and the explanation has done its work.
     d.click(rounded(d.screenOf(0, model::tangentRef(0))));
     EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{model::tangentRef(0)}));
+    EXPECT_FALSE(d.editor().messageShown()) << d.editor().statusMessage();
 }
 
 TEST(Editing, SaveAsThroughTheFileDialogWritesTheDocument) {
