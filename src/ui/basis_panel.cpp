@@ -6,6 +6,7 @@
 #include "render/gl_objects.h"
 #include "render/renderer.h"
 #include "render/texture_target.h"
+#include "ui/knot_labels.h"
 
 #include <imgui.h>
 
@@ -14,6 +15,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace curvedit::ui {
 
@@ -230,17 +233,19 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
         list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
         const double inner = size.x - kMarginLeft - rightMargin;
-        for (const auto& [k, mult] : knotMarks(shown)) {
-            if (mult < 2) continue;
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "x%d", mult);
+        // Beside each repeated knot's dot, where no other dot or label is (knot_labels.h).
+        const auto knots = knotMarks(shown);
+        std::vector<KnotMark> marks;
+        std::vector<std::string> texts;
+        for (const auto& [k, mult] : knots) {
+            texts.push_back(mult >= 2 ? "x" + std::to_string(mult) : std::string());
             const float x = pmin.x + kMarginLeft + static_cast<float>((k - dom.t0) / (dom.t1 - dom.t0) * inner);
-            // Clear of the knot's dot (knotDotDiameter), and left of it at the domain's end,
-            // where the plot ends.
-            const float clear = 0.5f * knotDotDiameter(mult) + 2.0f;
-            const float left = k == dom.t1 ? x - clear - ImGui::CalcTextSize(buf).x : x + clear;
-            list->AddText(ImVec2(left, pmin.y + size.y - h - 1.0f), grey, buf);
+            marks.push_back({x, 0.5f * knotDotDiameter(mult), mult >= 2 ? ImGui::CalcTextSize(texts.back().c_str()).x : 0.0f,
+                             k == dom.t1});
         }
+        const auto lefts = placeKnotLabels(marks, pmin.x, pmin.x + size.x, 2.0f);
+        for (std::size_t i = 0; i < marks.size(); ++i)
+            if (lefts[i]) list->AddText(ImVec2(*lefts[i], pmin.y + size.y - h - 1.0f), grey, texts[i].c_str());
     } else {
         m_error = status.error().message;
         list->AddRectFilled(pmin, m_plotRect.max, IM_COL32(27, 30, 36, 255));
