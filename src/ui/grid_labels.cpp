@@ -18,17 +18,20 @@ namespace {
 constexpr float kInset = 4.0f;    // from the canvas edge
 constexpr float kLabelGap = 12.0f;  // between neighbouring labels, at least
 
-// The fewest lines per label that space labels `need` pixels apart when lines `step` units
-// apart are `spacing` pixels apart, such that the labelled step is round: 1, 2, 2.5 or 5 times
-// a power of ten (on lines 2 apart, every 5th: 10, not every 2nd: 4). 0 when none is in reach.
-long long linesPerLabel(double step, double spacing, double need) {
+// The fewest lines per label whose labels fit, when lines `step` units apart are `spacing`
+// pixels apart, such that the labelled step is round: 1, 2, 2.5 or 5 times a power of ten (on
+// lines 2 apart, every 5th: 10, not every 2nd: 4). need(every) gives the pixels labels on every
+// `every`th line need between them. 0 when none is in reach.
+template <class Need>
+long long linesPerLabel(double step, double spacing, Need need) {
     if (!(spacing > 0.0) || !(step > 0.0)) return 0;
     for (double decade = std::pow(10.0, std::floor(std::log10(step))); decade <= step * 1e9; decade *= 10.0) {
         for (double b : {1.0, 2.0, 2.5, 5.0}) {
             const double every = b * decade / step;
             const double whole = std::round(every);
             if (whole < 1.0 || std::abs(every - whole) > 1e-9 * every) continue;  // not a multiple of the step
-            if (whole * spacing >= need) return static_cast<long long>(whole);
+            const auto lines = static_cast<long long>(whole);
+            if (whole * spacing >= need(lines)) return lines;
         }
     }
     return 0;
@@ -62,7 +65,7 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
     const double h = lineHeight;
 
     // y values along the left edge, above their lines, clear of the bottom row.
-    const long long everyY = linesPerLabel(step, spacing, std::max(h + 6.0, leastSpacing));
+    const long long everyY = linesPerLabel(step, spacing, [&](long long) { return std::max(h + 6.0, leastSpacing); });
     float widestY = 0.0f;
     for (long long k = static_cast<long long>(k0y); k <= static_cast<long long>(k1y); ++k) {
         if (!labelled(k, everyY)) continue;
@@ -80,14 +83,17 @@ std::vector<GridLabel> gridLabels(const render::Camera2D& camera, core::Vec2 lo,
     // x values along the bottom, right of their lines, every line whose label the widest fits;
     // none in a canvas lower than their row.
     if (hi.y - h - kInset < lo.y) return out;
-    float widestX = 0.0f;
-    // Measured with the decimals of the lines' step, at least those of the labelled step: a
-    // little wide at worst, never too narrow.
-    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k)
-        widestX = std::max(widestX, width(gridValueText(static_cast<double>(k) * step, step)));
-    const long long everyX = linesPerLabel(step, spacing, std::max(static_cast<double>(widestX + kLabelGap), leastSpacing));
+    // Each candidate step measured by its own labels, with its own decimals: the widest of
+    // "-50499.8" (every 0.2) is narrower than of "-50499.75" (the lines' 0.05).
+    const auto k0 = static_cast<long long>(k0x), k1 = static_cast<long long>(k1x);
+    const long long everyX = linesPerLabel(step, spacing, [&](long long every) {
+        float widest = 0.0f;
+        for (long long k = k0 + ((every - k0 % every) % every); k <= k1; k += every)
+            widest = std::max(widest, width(gridValueText(static_cast<double>(k) * step, step * static_cast<double>(every))));
+        return std::max(static_cast<double>(widest + kLabelGap), leastSpacing);
+    });
     const double left = lo.x + (widestY > 0.0f ? kInset + widestY + kLabelGap : kInset);
-    for (long long k = static_cast<long long>(k0x); k <= static_cast<long long>(k1x); ++k) {
+    for (long long k = k0; k <= k1; ++k) {
         if (!labelled(k, everyX)) continue;
         std::string text = gridValueText(static_cast<double>(k) * step, step * everyX);
         const double x = camera.worldToScreen({static_cast<double>(k) * step, 0.0}).x + 3.0;

@@ -173,6 +173,22 @@ TEST(GridLabels, LabelsAreSpacedEvenlyAtEveryZoom) {
     }
 }
 
+// A labelled step is measured by its own labels: far out, every 0.2 reads "-50499.8" and fits
+// 70 px apart, where the lines' 0.05 ("-50499.95") would not, so the labels are not spread to
+// every 0.25 (87.5 px).
+TEST(GridLabels, EachStepIsMeasuredByItsOwnLabels) {
+    const Vec2 lo(0, 20), hi(1000, 700);
+    const render::Camera2D camera = cameraAt({-50500.3, -50400}, 350.0, lo, hi);
+    ASSERT_DOUBLE_EQ(render::gridSpacing(camera.zoom).minor, 0.05);
+    const auto labels = ui::canvasGridLabels(camera, lo, hi, &fixedWidth, kLine);
+    std::vector<double> xs;
+    for (const auto& l : labels)
+        if (l.vertical) xs.push_back(std::stod(l.text));
+    ASSERT_GE(xs.size(), 5u);
+    for (std::size_t i = 1; i < xs.size(); ++i) EXPECT_NEAR(xs[i] - xs[i - 1], 0.2, 1e-9);
+    expectSound(camera, lo, hi, 0.05, labels);
+}
+
 // A canvas too low for the row of x labels, or too narrow for a y label, gets none of them
 // rather than labels that leave it.
 TEST(GridLabels, ATinyCanvasGetsNoLabelThatLeavesIt) {
