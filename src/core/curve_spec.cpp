@@ -1,7 +1,15 @@
-// Names of the enumerations of a curve spec, as shown to users and written to documents.
+// Names of the enumerations of a curve spec, as shown to users and written to documents, and
+// which parts of a spec its basis functions depend on.
 #include "core/curve_spec.h"
 
 namespace curvedit::core {
+
+bool sameBasisFunctions(const CurveSpec& a, const CurveSpec& b) {
+    // Joint modes only constrain later edits of the points; they do not enter b_i.
+    return a.type == b.type && a.points.size() == b.points.size() && a.tangents.size() == b.tangents.size() &&
+           a.degree == b.degree && a.knotKind == b.knotKind && a.knots == b.knots && a.weights == b.weights &&
+           a.closed == b.closed && a.endTangents == b.endTangents;
+}
 
 const char* toString(CurveType t) {
     switch (t) {

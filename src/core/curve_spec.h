@@ -63,6 +63,11 @@ struct CurveSpec {
     EndTangents endTangents = EndTangents::Extrapolate;  ///< Catmull-Rom, open curves only
 };
 
+/// Whether a and b have the same basis functions b_i(t). Everything in a spec but the control
+/// positions (points, Hermite tangents) shapes them: a curve is sum_i b_i(t) P_i, so moving a
+/// control leaves every b_i as it was (what lets a plot of them skip a drag's frames).
+bool sameBasisFunctions(const CurveSpec& a, const CurveSpec& b);
+
 const char* toString(CurveType);
 /// The family's name for people (messages, labels): "Bézier", "B-spline", "polyline", ...;
 /// toString gives the document's spelling ("bezier", "bspline").

@@ -425,6 +425,11 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     const double s = pixelScale > 0.0f ? pixelScale : 1.0;
     const int w = std::max(1, static_cast<int>(std::lround(size.x * s)));
     const int h = std::max(1, static_cast<int>(std::lround(size.y * s)));
+    if (m_gpu->target && m_rendered && core::sameBasisFunctions(m_rendered->spec, curve.spec()) &&
+        m_rendered->highlighted == highlighted && m_rendered->width == w && m_rendered->height == h &&
+        m_rendered->t == m_t && m_rendered->pixelScale == s && m_rendered->marginRight == m_marginRight)
+        return core::Ok{};
+    m_rendered.reset();
     if (!m_gpu->target || m_gpu->target->width() != w || m_gpu->target->height() != h) {
         m_gpu->target.reset();
         auto target = render::TextureTarget::create(w, h, 4);
@@ -540,6 +545,8 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     }
     r.endFrame();
     m_gpu->target->resolve();
+    m_rendered = Rendered{curve.spec(), highlighted, w, h, m_t, s, m_marginRight};
+    ++m_plotRenders;
     return core::Ok{};
 }
 

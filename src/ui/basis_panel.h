@@ -104,6 +104,9 @@ public:
     LegendLayout legendLayout() const { return m_legend; }
     /// The last rendered plot, top row first (for tests).
     render::Image readback() const;
+    /// How many times the plot image was drawn (for tests: it is drawn again only when the
+    /// basis functions, the marker, the highlight or the size changed).
+    std::size_t plotRenders() const { return m_plotRenders; }
     const std::string& error() const { return m_error; }
     /// A line shown beside the marker's value (what the last lecture action said).
     void setNote(std::string note, bool isError) { m_note = std::move(note); m_noteIsError = isError; }
@@ -131,6 +134,18 @@ private:
     std::string m_splitRefusal;  // setSplitRefusal
     float m_marginRight = kMarginRight;  // of the last draw (marginRight)
     double m_yMin = 0.0, m_yMax = 1.0;  // the plot's b range, of the last render
+    /// What the plot image shows: it is drawn again only when one of these changed, so that
+    /// idle frames and drags of control points (which leave every b_i as it was) cost nothing
+    /// here; a 20,000-point B-spline took half a second a frame in software rendering.
+    struct Rendered {
+        core::CurveSpec spec;  // compared by core::sameBasisFunctions
+        std::vector<std::size_t> highlighted;
+        int width = 0, height = 0;
+        double t = 0.0, pixelScale = 0.0;
+        float marginRight = 0.0f;
+    };
+    std::optional<Rendered> m_rendered;
+    std::size_t m_plotRenders = 0;
     KnotRuler m_ruler;
     std::vector<double> m_requestedKnots;
     core::KnotKind m_requestedKnotKind = core::KnotKind::Clamped;

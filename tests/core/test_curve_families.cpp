@@ -50,6 +50,48 @@ TEST(CurveFamilies, BasisReproducesTheCurveForEveryFamily) {
             }
 }
 
+// What sameBasisFunctions claims, checked: moving every point and tangent leaves each b_i(t)
+// as it was (so a plot of them may skip a drag), and a change of anything else is seen.
+TEST(CurveFamilies, TheBasisFunctionsDoNotDependOnWhereTheControlsAre) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> move(-300.0, 300.0);
+    for (CurveType type : kAllTypes)
+        for (bool closed : {false, true}) {
+            const CurveSpec spec = randomSpec(rng, type, 8, 3, closed);
+            CurveSpec moved = spec;
+            for (Vec2& p : moved.points) p += Vec2(move(rng), move(rng));
+            for (Vec2& m : moved.tangents) m += Vec2(move(rng), move(rng));
+            ASSERT_TRUE(sameBasisFunctions(spec, moved)) << toString(type);
+            const Curve a = mustMake(spec), b = mustMake(moved);
+            for (double t : samples(a, 61)) ASSERT_EQ(a.basis(t), b.basis(t)) << toString(type) << " t=" << t;
+
+            CurveSpec fewer = spec;
+            fewer.points.pop_back();
+            EXPECT_FALSE(sameBasisFunctions(spec, fewer)) << toString(type);
+            CurveSpec other = spec;
+            other.closed = !closed;
+            EXPECT_FALSE(sameBasisFunctions(spec, other)) << toString(type);
+            other = spec;
+            other.degree += 1;
+            EXPECT_FALSE(sameBasisFunctions(spec, other)) << toString(type);
+            if (type == CurveType::Nurbs) {
+                other = spec;
+                other.weights[2] *= 2.0;
+                EXPECT_FALSE(sameBasisFunctions(spec, other));
+            }
+            if (type == CurveType::CatmullRom) {
+                other = spec;
+                other.endTangents = other.endTangents == EndTangents::Zero ? EndTangents::Extrapolate : EndTangents::Zero;
+                EXPECT_FALSE(sameBasisFunctions(spec, other));
+            }
+            if (type == CurveType::BSpline) {
+                other = spec;
+                other.knotKind = other.knotKind == KnotKind::Uniform ? KnotKind::Clamped : KnotKind::Uniform;
+                EXPECT_FALSE(sameBasisFunctions(spec, other));
+            }
+        }
+}
+
 TEST(CurveFamilies, PointBasesSumToOne) {
     std::mt19937 rng(11);
     for (CurveType type : kAllTypes)

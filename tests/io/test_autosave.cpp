@@ -113,7 +113,7 @@ TEST_F(Autosave, TheOfferNamesTheDocumentAndTheTime) {
     ::tzset();
     EXPECT_EQ(savedAtText(1700000000), "2023-11-14 22:13:20");
     EXPECT_EQ(savedAtText(0), "an unknown time");
-    const RecoveryFile untitled{m_dir / "state" / "untitled-1.recovery", std::nullopt, 1700000000};
+    const RecoveryFile untitled{m_dir / "state" / "untitled-1.recovery", std::nullopt, 1700000000, std::nullopt};
     EXPECT_EQ(describeRecovery(untitled), "unsaved changes to an untitled document from 2023-11-14 22:13:20 in " +
                                               (m_dir / "state" / "untitled-1.recovery").string());
     if (savedTz) ::setenv("TZ", savedTz->c_str(), 1);

@@ -1395,5 +1395,41 @@ TEST(LectureHiDpi, ThePanelPlotIsRenderedInDevicePixels) {
     EXPECT_TRUE(matchesGolden("lecture", "basis_plot_hidpi2", plot));
 }
 
+// The plot image is drawn again only when what it shows changes: not on idle frames, and not
+// while a control point is dragged (b_i do not depend on where the controls are), but when the
+// marker moves or the knots change.
+TEST(BasisPlot, IsDrawnAgainOnlyWhenWhatItShowsChanges) {
+    UiDriver d({960, 600, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    const Vec2 from = d.screenOf(0, model::pointRef(3));
+    d.click(from);  // selected, so its function is drawn highlighted before and during the drag
+    d.moveTo(kAway);
+    d.frames(2);
+    const ui::BasisPanel& panel = d.editor().lecture().basisPanel();
+    const std::size_t drawn = panel.plotRenders();
+    const render::Image before = panel.readback();
+    d.frames(3);
+    EXPECT_EQ(panel.plotRenders(), drawn) << "idle frames";
+    d.drag(from, from + Vec2(40, 25));
+    d.moveTo(kAway);
+    d.frames(1);
+    ASSERT_NE(d.model().entry(0).spec.points[3], sampleDocument().curves[0].spec.points[3]) << "the point moved";
+    EXPECT_EQ(panel.plotRenders(), drawn) << "a point drag";
+    EXPECT_EQ(panel.readback().rgba, before.rgba);
+
+    const ui::ItemRect r = panel.plotRect();
+    d.click({std::round(0.5 * (r.min.x + r.max.x)), std::round(0.5 * (r.min.y + r.max.y))});
+    d.moveTo(kAway);
+    d.frames(1);
+    const std::size_t afterMarker = panel.plotRenders();
+    EXPECT_GT(afterMarker, drawn) << "the marker moved";
+    ASSERT_TRUE(d.clickItem("Basis/Uniform"));
+    d.moveTo(kAway);
+    d.frames(1);
+    ASSERT_EQ(d.model().entry(0).spec.knotKind, core::KnotKind::Uniform);
+    EXPECT_GT(panel.plotRenders(), afterMarker) << "new knots";
+}
+
 }  // namespace
 }  // namespace curvedit::testing
