@@ -341,7 +341,14 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     const float h = ImGui::GetTextLineHeight();
     double sum = 0.0;
     const std::size_t n = curve.points().size();
-    const std::size_t count = m_values.size();
+    // With many functions, the ones not 0 at t (degree + 1 at most, by local support) and the
+    // highlighted ones, as the plot's dots: a list of thousands of zeros says nothing.
+    std::vector<std::size_t> listed;
+    const bool many = m_values.size() > kManyFunctions;
+    for (std::size_t i = 0; i < m_values.size(); ++i)
+        if (!many || m_values[i] != 0.0 || contains(highlighted, i)) listed.push_back(i);
+    const std::size_t count = listed.size();
+    for (std::size_t i = 0; i < std::min(n, m_values.size()); ++i) sum += m_values[i];
     // The entries close together (2 px apart), in one column while they fit above the sum
     // line; then in two, read down (P0 .. P4, then P5 ..), with three decimals and the colour
     // alone marking the highlighted ones, so that both fit; past that the list scrolls.
@@ -375,16 +382,17 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     auto endsInside = [&] { whole = whole && ImGui::GetItemRectMax().x <= ImGui::GetWindowPos().x + ImGui::GetContentRegionMax().x + 0.5f; };
     for (std::size_t row = 0; row < rows; ++row) {
         for (std::size_t column = 0; column < columns; ++column) {
-            const std::size_t i = row + column * rows;
+            const std::size_t k = row + column * rows;
             if (table) ImGui::TableNextColumn();
-            if (i >= count) {
-                if (sumInCell) {  // the last cell: every value is summed by now
+            if (k >= count) {
+                if (sumInCell) {  // the last cell
                     ImGui::TextDisabled("sum %.3f", sum);
                     endsInside();
                     sumTooltip();
                 }
                 continue;
             }
+            const std::size_t i = listed[k];
             const ImVec2 at = ImGui::GetCursorScreenPos();
             list->AddRectFilled(ImVec2(at.x, at.y + 2.0f), ImVec2(at.x + h - 4.0f, at.y + h - 2.0f), imColour(basisColour(i, n)));
             ImGui::Dummy(ImVec2(h, h));
@@ -397,11 +405,11 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
             if (table) ImGui::TextColored(colour, "%s %.3f", name.c_str(), std::abs(v) < 5e-4 ? 0.0 : v);
             else ImGui::TextColored(colour, "%s  %.4f%s", name.c_str(), v, hi ? "  <" : "");
             endsInside();
-            if (i < n) sum += m_values[i];
         }
     }
     if (table) ImGui::EndTable();
     ImGui::PopStyleVar(2);
+    if (count < m_values.size()) ImGui::TextDisabled("%zu more are 0 at t", m_values.size() - count);
     if (!sumInCell) {
         ImGui::Separator();
         // Shortened where the list is narrow (a wide inspector): the tooltip says what it is.

@@ -134,9 +134,16 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
     list->AddLine(ImVec2(xOf(m_u0), m_lineY), ImVec2(xOf(m_u1), m_lineY), dim, 1.0f);
     list->AddLine(ImVec2(m_x0, m_lineY), ImVec2(m_x1, m_lineY), bright, 2.0f);
     const auto runs = core::knotRuns(shown);
+    float lastX = -HUGE_VALF;
+    std::size_t lastMultiplicity = 0;
     for (std::size_t r = 0; r < runs.size(); ++r) {
         const float x = std::round(xOf(runs[r].value));
         const bool grabbed = m_dragging && r == m_run;
+        // A run on the pixel of the one before, no taller, would be drawn over it exactly:
+        // skipped, so that thousands of knots (a long imported curve) cost a tick per pixel.
+        if (!grabbed && x == lastX && runs[r].multiplicity <= lastMultiplicity) continue;
+        lastX = x;
+        lastMultiplicity = runs[r].multiplicity;
         const ImU32 c = grabbed ? amber : bright;
         list->AddLine(ImVec2(x, m_lineY - 3.0f), ImVec2(x, m_lineY + 3.0f), c, 1.0f);
         for (std::size_t k = 0; k < runs[r].multiplicity; ++k)
