@@ -360,7 +360,8 @@ bool LectureTools::keepingTOnItsPoint(const std::function<bool()>& edit) {
     std::optional<core::Curve> before;
     if (const core::Curve* curve = selectedCurve()) before = *curve;
     const bool done = edit();
-    if (const core::Curve* after = selectedCurve(); done && before)
+    // After an undo of the curve's own making there is no selected curve to follow it on.
+    if (const core::Curve* after = selectedCurve(); done && before && after)
         m_panel.setParameter(core::followParameter(*before, parameter(), *after));
     return done;
 }

@@ -819,3 +819,66 @@ TEST(Editing, ATypedNameIsKeptHoweverTheFieldIsLeft) {
 
 }  // namespace
 }  // namespace curvedit::testing
+
+namespace curvedit::testing {
+namespace {
+
+// Undo after drawing a curve with Ctrl+clicks takes the new curve away (it crashed the editor),
+// also beside another curve and at the end of a longer chain; redo brings it back.
+TEST(Editing, UndoTakesAwayACurveDrawnWithCtrlClicks) {
+    for (int extra = 0; extra < 2; ++extra) {
+        UiDriver d(kSmall);
+        ASSERT_TRUE(d.ok()) << d.error();
+        d.load(sampleDocument());
+        d.frames(2);
+        const core::Vec2 o = d.editor().canvasRect().min;
+        d.click(o + core::Vec2(20, 20));  // nothing selected
+        ASSERT_FALSE(d.model().selection().curve.has_value());
+        const std::size_t before = d.model().curveCount();
+        d.keyDown(ui::key::LeftControl);
+        d.click(o + core::Vec2(60, 40));
+        d.click(o + core::Vec2(200, 60));
+        for (int i = 0; i < extra; ++i) d.click(o + core::Vec2(260 + 40 * i, 100));
+        d.keyUp(ui::key::LeftControl);
+        ASSERT_EQ(d.model().curveCount(), before + 1) << d.editor().statusMessage();
+        for (int i = 0; i <= extra; ++i) {
+            d.tap(ui::key::Z, true);
+            d.frames(2);
+        }
+        EXPECT_EQ(d.model().curveCount(), before) << d.editor().statusMessage();
+        d.tap(ui::key::Z, true, true);
+        d.frames(2);
+        EXPECT_EQ(d.model().curveCount(), before + 1) << d.editor().statusMessage();
+    }
+    // The same for the other edits that take the selected curve away: a redo of its deletion,
+    // and an undo of a duplicate.
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    const std::size_t count = d.model().curveCount();
+    d.model().selectCurve(0);
+    d.frames(2);
+    d.tap(ui::key::Delete);
+    d.frames(2);
+    ASSERT_EQ(d.model().curveCount(), count - 1) << d.editor().statusMessage();
+    d.tap(ui::key::Z, true);
+    d.frames(2);
+    ASSERT_EQ(d.model().curveCount(), count) << d.editor().statusMessage();
+    d.model().selectCurve(0);
+    d.frames(2);
+    d.tap(ui::key::Z, true, true);
+    d.frames(2);
+    EXPECT_EQ(d.model().curveCount(), count - 1) << d.editor().statusMessage();
+    d.tap(ui::key::Z, true);
+    d.frames(2);
+    d.model().selectCurve(0);
+    d.tap(ui::key::D, true);
+    d.frames(2);
+    ASSERT_EQ(d.model().curveCount(), count + 1) << d.editor().statusMessage();
+    d.tap(ui::key::Z, true);
+    d.frames(2);
+    EXPECT_EQ(d.model().curveCount(), count) << d.editor().statusMessage();
+}
+
+}  // namespace
+}  // namespace curvedit::testing
