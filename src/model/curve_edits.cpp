@@ -86,8 +86,9 @@ CurveSpec normalized(CurveSpec spec) {
 Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
     const core::Interval dom = curve.domain();
     if (!std::isfinite(t) || t <= dom.t0 || t >= dom.t1)
-        return core::makeError("t = " + num(t) + " is not inside the curve's domain [" +
-                               num(dom.t0) + ", " + num(dom.t1) + "]");
+        return core::makeError("t = " + num(t) + (t == dom.t0 || t == dom.t1 ? " is an end" : " is outside") +
+                               " of the curve's domain [" + num(dom.t0) + ", " + num(dom.t1) +
+                               "]: a new point goes strictly between its ends");
     const CurveSpec& spec = curve.spec();
     const std::size_t k = curve.segmentAt(t);
     const bool onJoint = curve.segmentInterval(k).t0 == t;

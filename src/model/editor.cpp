@@ -407,7 +407,9 @@ Status Editor::insertPointAt(std::size_t curve, double t, std::optional<ShapeCha
     if (!inserted) return inserted.error();
     if (change) *change = inserted->exact ? std::nullopt : std::optional(inserted->change);
     const std::size_t point = inserted->point;
-    return commitSpec(curve, std::move(inserted.value().spec), "Insert point",
+    // On a Bézier the same curve with a new joint: de Casteljau's subdivision, named as such.
+    const bool subdivision = inserted->exact && inserted->spec.type == core::CurveType::Bezier;
+    return commitSpec(curve, std::move(inserted.value().spec), subdivision ? "Subdivide at t" : "Insert point",
                       Selection{curve, {pointRef(point)}});
 }
 

@@ -40,8 +40,9 @@ CutPieces openAt(const CurveSpec& s, std::size_t a) {
 Result<CutPieces> cutAt(const core::Curve& curve, double t) {
     const core::Interval dom = curve.domain();
     if (!std::isfinite(t) || t <= dom.t0 || t >= dom.t1)
-        return core::makeError("t = " + core::formatNumber(t) + " is not inside the curve's domain: " +
-                               "a curve is cut between its ends");
+        return core::makeError("t = " + core::formatNumber(t) + (t == dom.t0 || t == dom.t1 ? " is an end" : " is outside") +
+                               " of the curve's domain [" + core::formatNumber(dom.t0) + ", " +
+                               core::formatNumber(dom.t1) + "]: a curve is cut strictly between its ends");
     const CurveSpec& spec = curve.spec();
     if (!spec.closed) {
         auto parts = core::cutCurve(curve, t);

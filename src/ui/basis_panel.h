@@ -110,6 +110,7 @@ public:
     const std::string& error() const { return m_error; }
     /// A line shown beside the marker's value (what the last lecture action said).
     void setNote(std::string note, bool isError) { m_note = std::move(note); m_noteIsError = isError; }
+    const std::string& note() const { return m_note; }
     /// Why Split at t would be refused at the panel's t (empty: it would work): the button is
     /// greyed and its tooltip says why.
     void setSplitRefusal(std::string why) { m_splitRefusal = std::move(why); }

@@ -98,10 +98,9 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
     std::string name = entry.name;
     labelColumn("Name");
     if (textField("##name", name)) {
-        if (!name.empty()) {
-            edit = make(InspectorEdit::Kind::Rename);
-            edit->text = name;
-        }
+        // An empty name too: the model refuses it with its reason, and the old name stays.
+        edit = make(InspectorEdit::Kind::Rename);
+        edit->text = name;
     }
     locator.recordLastItem("Inspector/Name");
 

@@ -143,6 +143,8 @@ ImVec2 badgeCorner(core::Vec2 joint, core::Vec2 away, ImVec2 size, const std::ve
 // The perspective demo's contrast curve (points projected, weights kept): a light grey, apart
 // from the control polygon's darker one.
 constexpr std::uint32_t kPerspectiveGhostColour = 0xc8ccd4;
+constexpr const char* kPerspectiveNote =
+    "grey: the points projected alone, weights kept; dim: the box and its trapezoid";
 
 // Hull fills alternate between two tints so that neighbouring segments' hulls are told apart.
 constexpr render::Rgba kSegmentHullFill[2] = {render::rgb(0x61afef, 0.12f), render::rgb(0xc678dd, 0.12f)};
@@ -223,8 +225,26 @@ core::Status LectureTools::splitAtT() {
 }
 
 core::Status LectureTools::subdivideAtT() {
-    return cutAtT([&](std::size_t c, double t) { return m_model.insertPointAt(c, t); }, "subdivided",
-                  " (the same curve, a new joint)");
+    // A mirrored (C1) joint at an end of the subdivided segment cannot stay mirrored: the half
+    // beside it runs at another speed, so its handle is shorter. The curve is the same; its
+    // parameter is not, and C1 is about the parameter (G1, the geometry, holds). Said, since
+    // the joint's label changes under the user's eyes.
+    std::size_t mirroredBefore = 0;
+    if (const core::Curve* curve = selectedCurve())
+        mirroredBefore = static_cast<std::size_t>(std::count(curve->spec().joints.begin(), curve->spec().joints.end(),
+                                                             core::JointMode::Mirrored));
+    const core::Status status = cutAtT([&](std::size_t c, double t) { return m_model.insertPointAt(c, t); },
+                                       "subdivided", " (the same curve, a new joint)");
+    const core::Curve* after = selectedCurve();
+    if (!status || !after) return status;
+    const auto mirroredAfter = static_cast<std::size_t>(
+        std::count(after->spec().joints.begin(), after->spec().joints.end(), core::JointMode::Mirrored));
+    if (mirroredAfter < mirroredBefore) {
+        report(status, m_message + "; " + (mirroredBefore - mirroredAfter == 1 ? "a mirrored (C1) joint beside it is"
+                                                                                  : "the mirrored (C1) joints beside it are") +
+                           " aligned (G1) now: the new half runs at another speed, so the handles' lengths differ");
+    }
+    return status;
 }
 
 double LectureTools::constructionParameter(const core::Curve& curve, double t) {
@@ -292,20 +312,27 @@ core::Status LectureTools::seeBasisFunction() {
     return status;
 }
 
+LectureTools::PerspectiveFrame LectureTools::perspectiveFrame(const core::Curve& curve) {
+    // The box of the control points, which holds the curve too (positive weights): every point
+    // then maps inside the trapezoid, none past the map's vanishing line or off the view.
+    core::Vec2 lo = curve.points().front(), hi = lo;
+    for (const core::Vec2& p : curve.points()) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    hi = glm::max(hi, lo + core::Vec2(1.0));
+    const double inset = 0.225 * (hi.x - lo.x);  // each side: the top keeps 55% of the width
+    return {{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}, {lo, {hi.x, lo.y}, {hi.x - inset, hi.y}, {lo.x + inset, hi.y}}};
+}
+
 core::Result<core::Homography> LectureTools::perspectiveFor(const core::Curve& curve) {
-    const core::BoundingBox box = core::boundingBox(curve);
-    const core::Vec2 size = glm::max(box.max - box.min, core::Vec2(1.0));
-    const double inset = 0.225 * size.x;  // each side: the top keeps 55% of the width
-    const core::Vec2 corners[4] = {box.min, {box.max.x, box.min.y}, {box.max.x - inset, box.max.y},
-                                   {box.min.x + inset, box.max.y}};
-    auto square = core::homographyFromSquare(corners);
+    const PerspectiveFrame frame = perspectiveFrame(curve);
+    const core::Vec2 min = frame.box[0], size = frame.box[2] - frame.box[0];
+    auto square = core::homographyFromSquare(frame.trapezoid.data());
     if (!square) return square.error();
     // H = (unit square -> trapezoid) after (box -> unit square).
     core::Homography toUnit;
     toUnit.h[0][0] = 1.0 / size.x;
-    toUnit.h[0][2] = -box.min.x / size.x;
+    toUnit.h[0][2] = -min.x / size.x;
     toUnit.h[1][1] = 1.0 / size.y;
-    toUnit.h[1][2] = -box.min.y / size.y;
+    toUnit.h[1][2] = -min.y / size.y;
     core::Homography h;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
@@ -342,7 +369,7 @@ core::Status LectureTools::perspectiveDemo() {
     report(status, "seen in perspective: an exact NURBS (weights times w of the map); grey: the points projected "
                    "with their weights kept, another curve");
     m_ghost.reset();
-    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive)};
+    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive), perspectiveFrame(*curve)};
     return status;
 }
 
@@ -521,13 +548,15 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             elevateDegree();
         }
         if (item("Seeing the basis functions", nullptr, hasCurve,
-                 "Replaces the curve by one whose points lie on a line, all at height 0 but the selected one\n"
-                 "(or P0), lifted: the curve then draws that point's basis function. Ctrl+Z brings it back.")) {
+                 "Replaces the curve by one whose points lie evenly on a level line along its lower edge,\n"
+                 "all but the selected one (or P0), lifted above it: the curve's height over that line then\n"
+                 "draws that point's basis function (times the lift). Ctrl+Z brings it back.")) {
             seeBasisFunction();
         }
         if (item("Perspective demo", nullptr, hasCurve,
-                 "Projects the curve through a perspective map (its box onto a trapezoid) and writes the\n"
-                 "image as a NURBS: projected points with new weights, exactly the projected curve.\n"
+                 "Projects the curve through a perspective map (the box of its points onto a trapezoid,\n"
+                 "both drawn) and writes the image as a NURBS: projected points with new weights,\n"
+                 "exactly the projected curve.\n"
                  "Projecting the points alone (weights kept) would not be: that curve is drawn in grey.\n"
                  "Ctrl+Z brings the curve back.")) {
             perspectiveDemo();
@@ -558,8 +587,10 @@ void LectureTools::drawMenu(ItemLocator& locator) {
              "Purple: each segment's controls as a Bezier curve (P1 = M1^-1 M2 P2).");
         item("Flattening: adaptive vs uniform", &m_options.tessellation, true,
              "The chords the curve is drawn with at the tolerance below: adaptive, or uniform steps.");
-        item("Uniform steps (forward differencing)", &m_options.uniform, true,
-             "Show uniform steps in t (forward differencing) instead of the adaptive chords.");
+        // A choice within the flattening view, and off without it (it changed nothing then).
+        item("Uniform steps (forward differencing)", &m_options.uniform, m_options.tessellation,
+             m_options.tessellation ? "Show uniform steps in t (forward differencing) instead of the adaptive chords."
+                                    : "A choice of the flattening view: turn on \"Flattening: adaptive vs uniform\" first.");
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
         ImGui::SliderFloat("Tolerance (px)", &m_options.tolerancePx, 0.05f, 16.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
         locator.recordLastItem("Lecture/Tolerance (px)");
@@ -602,6 +633,9 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                       m_options.uniform ? "uniform shown" : "adaptive shown", m_adaptiveChords, m_uniformChords,
                       m_options.tolerancePx);
         m_panel.setNote(buf, false);
+    } else if (ghostShown()) {
+        // What the perspective demo's drawing means, while it is drawn (the status line fades).
+        m_panel.setNote(kPerspectiveNote, false);
     } else {
         m_panel.setNote({}, false);
     }
@@ -645,6 +679,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
     drawHullOvershoot(camera, canvasMin, canvasMax);
+    if (!basisPanel) drawPerspectiveLegend(canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         if (auto map = m_gizmo.draw(gizmoCentre(), camera, locator)) {
@@ -822,6 +857,25 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     list->PopClipRect();
 }
 
+bool LectureTools::ghostShown() const {
+    return m_ghost && m_ghost->revision == m_model.revision() && m_model.selection().curve == m_ghost->curve;
+}
+
+void LectureTools::drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax) {
+    // Without the basis panel and its note line, the note goes in the canvas's corner.
+    if (!ghostShown()) return;
+    const char* text = kPerspectiveNote;
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    // Top right: the grid's labels run along the left and bottom edges.
+    const ImVec2 at(std::max(static_cast<float>(canvasMin.x) + 12.0f, static_cast<float>(canvasMax.x) - 12.0f - size.x),
+                    static_cast<float>(canvasMin.y) + 10.0f);
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    list->PushClipRect(ImVec2(static_cast<float>(canvasMin.x), static_cast<float>(canvasMin.y)),
+                       ImVec2(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y)), true);
+    drawLabel(list, at, size, IM_COL32(200, 204, 212, 255), text, false);
+    list->PopClipRect();
+}
+
 // ---------------------------------------------------------------------------------------------
 // [SECTION] canvas overlays
 // ---------------------------------------------------------------------------------------------
@@ -834,8 +888,16 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     const render::Palette& pal = render::kDarkPalette;
     const double tolerance = 0.25 / (camera.zoom * r.view().pixelScale);
 
-    if (m_ghost && m_ghost->revision == m_model.revision() && m_model.selection().curve == m_ghost->curve)
+    if (ghostShown()) {
+        // The map itself: the box (dim) and the trapezoid it goes to, under both curves.
+        for (const auto* corners : {&m_ghost->frame.box, &m_ghost->frame.trapezoid}) {
+            std::vector<core::Vec2> outline(corners->begin(), corners->end());
+            outline.push_back(corners->front());
+            const bool box = corners == &m_ghost->frame.box;
+            r.drawLine(vertices(outline, o), {render::rgb(kPerspectiveGhostColour, box ? 0.3f : 0.55f), 1.0f});
+        }
         r.drawLine(vertices(m_ghost->line, o), {render::rgb(kPerspectiveGhostColour, 0.85f), 2.0f});
+    }
     if (m_options.segmentHulls) {
         const auto hulls = core::segmentControlHulls(*curve);
         for (std::size_t k = 0; k < hulls.size(); ++k) {

@@ -15,6 +15,7 @@
 #include "ui/item_locator.h"
 #include "ui/lecture_gizmo.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -126,7 +127,13 @@ public:
     /// Where Construction at t puts t: t itself, unless every level would collapse there (a
     /// domain end or a joint); then the middle of the segment nearest the domain's middle.
     static double constructionParameter(const core::Curve& curve, double t);
-    /// The map perspectiveDemo uses for a curve: the box's top edge shrunk to 55% about its middle.
+    /// The box of a curve's control points and the trapezoid perspectiveDemo maps it onto (its
+    /// top edge shrunk to 55% about its middle), corners counter-clockwise from the lower left.
+    struct PerspectiveFrame {
+        std::array<core::Vec2, 4> box, trapezoid;
+    };
+    static PerspectiveFrame perspectiveFrame(const core::Curve& curve);
+    /// The map perspectiveDemo uses for a curve: perspectiveFrame's box onto its trapezoid.
     static core::Result<core::Homography> perspectiveFor(const core::Curve& curve);
     /// Convert to...: the same curve in another family, exactly, or an error saying why not.
     core::Status convertTo(core::CurveType type);
@@ -232,8 +239,11 @@ private:
         std::size_t curve = 0;
         std::uint64_t revision = 0;
         std::vector<core::Vec2> line;
+        PerspectiveFrame frame;
     };
     std::optional<PerspectiveGhost> m_ghost;
+    bool ghostShown() const;
+    void drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax);
     // The flattening view's two polylines of the selected curve, kept while the document, the
     // curve and the tolerance stay (the view would otherwise flatten twice every frame).
     struct TessellationMemo {

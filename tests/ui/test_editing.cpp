@@ -803,6 +803,15 @@ TEST(Editing, ATypedNameIsKeptHoweverTheFieldIsLeft) {
     EXPECT_EQ(d.model().entry(0).name, "by click");
     d.model().selectCurve(0);  // the click on the canvas selected nothing
     d.frames(2);
+    // An emptied field keeps the name, and says why.
+    EXPECT_TRUE(d.clickItem("Inspector/Name"));
+    d.tap(ui::key::A, true);
+    d.tap(ui::key::Backspace);
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).name, "by click");
+    EXPECT_EQ(d.editor().statusMessage(), "a curve needs a name");
+    d.frames(2);
     typeName("by escape");
     d.tap(ui::key::Escape);
     d.frames(2);

@@ -8,6 +8,7 @@
 #include "core/hull.h"
 #include "core/knot_insertion.h"
 #include "core/nearest.h"
+#include "io/json_format.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 
 namespace curvedit::testing {
@@ -193,7 +195,7 @@ TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden)
     d.frames(2);
     EXPECT_EQ(d.model().curveCount(), 2u);
     EXPECT_EQ(d.editor().statusMessage(), "");
-    EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::Split), "t = 0 is not inside the curve's domain: a curve is cut between its ends");
+    EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::Split), "t = 0 is an end of the curve's domain [0, 4]: a curve is cut strictly between its ends");
     // A refusal of an item that does apply says why, on the status bar.
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
     ASSERT_TRUE(d.chooseMenu("Lecture/Convert to/Catmull-Rom"));
@@ -298,6 +300,28 @@ TEST_F(LectureTest, SubdivideAtTSplitsTheBezierSegmentUnderTIntoTwo) {
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curve(0).segmentCount(), 1u) << "one undo step";
     EXPECT_NEAR(lecture().parameter(), t, 1e-9) << "undo puts t back on its point";
+    EXPECT_EQ(d.editor().statusMessage(), "undid subdivide at t");
+}
+
+// Subdividing a segment beside a mirrored (C1) joint makes that joint aligned (G1): the new half
+// runs at another speed, so its handle is shorter. The curve is the same; the message says why
+// the joint's label changed.
+TEST_F(LectureTest, SubdivisionSaysWhyAMirroredJointBesideItIsAlignedNow) {
+    auto doc = io::loadDocument(std::filesystem::path(CURVEDIT_SOURCE_DIR) / "assets/examples/bezier.json");
+    ASSERT_TRUE(doc.ok());
+    d.load(doc.value());
+    d.model().selectCurve(0);
+    d.frames(1);
+    ASSERT_EQ(d.model().entry(0).spec.joints, std::vector<core::JointMode>{core::JointMode::Mirrored});
+    const core::Interval dom = d.model().curve(0).domain();
+    d.drag(plotPoint(0.1, dom), plotPoint(0.3, dom));  // inside the first segment
+    ASSERT_TRUE(d.chooseMenu("Lecture/Subdivide at t"));
+    d.frames(1);
+    const auto& joints = d.model().entry(0).spec.joints;
+    ASSERT_EQ(joints.size(), 2u);
+    EXPECT_EQ(joints[1], core::JointMode::Aligned) << "the old joint, now the second";
+    EXPECT_NE(d.editor().statusMessage().find("a mirrored (C1) joint beside it is aligned (G1) now"), std::string::npos)
+        << d.editor().statusMessage();
 }
 
 // At t = t0 every level of the construction collapses onto P0 (at a joint, onto the joint):
@@ -680,6 +704,11 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
 // ---- item 10: tessellation view -----------------------------------------------------------------
 
 TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlider) {
+    // Uniform steps are a choice of the flattening view: off (and so unchanged) without it.
+    d.chooseMenu("Lecture/Uniform steps (forward differencing)");
+    d.tap(ui::key::Escape);
+    d.frames(1);
+    EXPECT_FALSE(lecture().options().uniform);
     ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
     d.moveTo(kAway);
     d.frames(2);
@@ -955,6 +984,9 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     const core::Curve before = d.model().curve(0);
     auto h = ui::LectureTools::perspectiveFor(before);
     ASSERT_TRUE(h) << h.error().message;
+    d.moveTo(kAway);
+    d.frames(2);
+    const render::Image plain = d.capture();
     ASSERT_TRUE(d.chooseMenu("Lecture/Perspective demo"));
     const core::Curve& after = d.model().curve(0);
     ASSERT_EQ(after.type(), core::CurveType::Nurbs) << lecture().message();
@@ -972,6 +1004,9 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     d.frames(2);
     const render::Image shot = d.capture();
     EXPECT_TRUE(matchesGolden("lecture", "perspective_nurbs", shot));
+    // What the grey curve is stays said (the status line fades) while it is drawn.
+    EXPECT_NE(lecture().basisPanel().note().find("grey: the points projected alone"), std::string::npos)
+        << lecture().basisPanel().note();
     // Beside it, in grey, the curve of the projected points with their weights kept: another
     // curve. Where it is farthest from the exact one it is drawn, not the background.
     auto kept = core::projectPointsKeepingWeights(before, *h);
@@ -992,7 +1027,24 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curve(0).type(), core::CurveType::BSpline);
     d.frames(2);
-    EXPECT_LT(distanceTo(d.capture(), pixel, 0x1b1e24), 40) << "gone with the edit it went with";
+    const std::uint8_t* was = plain.pixel(static_cast<int>(pixel.x), static_cast<int>(pixel.y));
+    const std::uint32_t plainColour = (std::uint32_t(was[0]) << 16) | (std::uint32_t(was[1]) << 8) | was[2];
+    EXPECT_LT(distanceTo(d.capture(), pixel, plainColour), 40) << "gone with the edit it went with";
+    EXPECT_EQ(lecture().basisPanel().note(), "");
+    // The box of the curve's points and the trapezoid it maps to are drawn with it, each corner
+    // of the trapezoid an image of the box's (the map's own definition).
+    const auto frame = ui::LectureTools::perspectiveFrame(before);
+    for (int k = 0; k < 4; ++k) {
+        const Vec2 image = h->apply(frame.box[k]);
+        EXPECT_NEAR(image.x, frame.trapezoid[k].x, 1e-9);
+        EXPECT_NEAR(image.y, frame.trapezoid[k].y, 1e-9);
+    }
+    for (const Vec2& p : before.points()) {
+        EXPECT_GE(p.x, frame.box[0].x);
+        EXPECT_GE(p.y, frame.box[0].y);
+        EXPECT_LE(p.x, frame.box[2].x);
+        EXPECT_LE(p.y, frame.box[2].y);
+    }
 }
 
 // ---- item 8: the affine gizmo ---------------------------------------------------------------------
