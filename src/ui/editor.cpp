@@ -625,10 +625,10 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             break;
         }
         case Dialog::ExportSvg: {
-            io::SvgExportOptions options;
-            options.canvasWidth = m_canvasRect.size().x / m_camera.zoom;
-            options.canvasHeight = m_canvasRect.size().y / m_camera.zoom;
-            report(io::exportSvgFile(m_model.document(), path, options), "exported " + path.filename().string());
+            // The page `curvedit export` gives it: a document is one picture whatever the zoom or
+            // the window size (the view's extent made the page, 1228 x 663 at one zoom, 1625 x 877
+            // at the next).
+            report(io::exportSvgFile(m_model.document(), path, io::SvgExportOptions{}), "exported " + path.filename().string());
             if (m_messageIsError) reopenDialogWithError();
             break;
         }

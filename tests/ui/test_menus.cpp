@@ -1,5 +1,6 @@
 // Menus, shortcuts, undo and the whole editor's pixels, driven by the mouse through ImGui's IO.
 #include "io/recent_files.h"
+#include "io/svg_export.h"
 #include "model/curve_edits.h"
 #include "render/support_golden.h"
 #include "ui/keys.h"
@@ -390,6 +391,19 @@ TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
         const std::string svg = readText(dir / "wave.svg");
         EXPECT_NE(svg.find("<svg"), std::string::npos);
         EXPECT_EQ(occurrences(svg, "<path"), 2u) << "one path per curve:\n" << svg;
+        // What `curvedit export` writes for the document, whatever the view's zoom.
+        auto cli = io::exportSvg(d.model().document());
+        ASSERT_TRUE(cli.ok());
+        EXPECT_EQ(svg, *cli);
+        d.wheel(d.editor().canvasRect().min + core::Vec2(200, 150), 2.0f);
+        d.frames(2);
+        ASSERT_TRUE(d.chooseMenu("File/Export SVG..."));
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));
+        d.frames(2);
+        ASSERT_TRUE(d.editor().fileDialog().isOpen()) << "asks before it replaces the file";
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));  // "Replace"
+        d.frames(2);
+        EXPECT_EQ(readText(dir / "wave.svg"), *cli) << "the same file after a zoom";
 
         ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
         ASSERT_TRUE(d.clickItem("File dialog/OK"));
