@@ -449,7 +449,13 @@ void PatchView::drawSelectedControl(const core::PatchGrid& before) {
 }
 
 void PatchView::draw(bool* open) {
-    ImGui::SetNextWindowSize(ImVec2(620.0f, 560.0f), ImGuiCond_FirstUseEver);
+    // Never larger than the main window, nor partly outside it (at 800x500 its help line and
+    // lower part were off the screen): the size is bounded every frame, and the window moved
+    // back inside below.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const ImVec2 most(std::max(240.0f, display.x - 16.0f), std::max(180.0f, display.y - 16.0f));
+    ImGui::SetNextWindowSize(ImVec2(std::min(620.0f, most.x), std::min(560.0f, most.y)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(240.0f, most.x), std::min(180.0f, most.y)), most);
     // No scrolling: the wheel zooms the view, and the view takes whatever room is left.
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
     // The title names the patch's type; "###patch" keeps the window the same one when it changes.
@@ -460,6 +466,10 @@ void PatchView::draw(bool* open) {
         return;
     }
     m_ownsUndo = stillOwnsUndo(m_ownsUndo);
+    const ImVec2 pos = ImGui::GetWindowPos(), extent = ImGui::GetWindowSize();
+    const ImVec2 inside(std::clamp(pos.x, 0.0f, std::max(0.0f, display.x - extent.x)),
+                        std::clamp(pos.y, 0.0f, std::max(0.0f, display.y - extent.y)));
+    if (inside.x != pos.x || inside.y != pos.y) ImGui::SetWindowPos(inside);
     drawControls();
 
     const ImVec2 avail = ImGui::GetContentRegionAvail();

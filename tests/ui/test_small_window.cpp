@@ -316,5 +316,22 @@ TEST(SmallWindow, ATinyWindowChoosesNoInspectorWidth) {
     EXPECT_EQ(d.editor().viewOptions().inspectorWidth, 0.0f);
 }
 
+// The 3D patch window fits a small main window whole, its view and help line on the screen (at
+// 800x500 its lower part ran off the bottom).
+TEST(SmallWindow, ThePatchWindowFitsInside) {
+    UiDriver d({800, 500, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    ASSERT_TRUE(d.chooseMenu("View/B-spline Patch (3D)"));
+    d.frames(3);
+    const ui::PatchView& patch = d.editor().patchView();
+    const glm::dvec2 end = patch.viewOrigin() + patch.camera().viewportSize;
+    EXPECT_GE(patch.viewOrigin().x, 0.0);
+    EXPECT_GE(patch.viewOrigin().y, 0.0);
+    EXPECT_LE(end.x, 800.0);
+    EXPECT_LE(end.y, 500.0);
+    EXPECT_GT(patch.camera().viewportSize.y, 100.0) << "room left for the view";
+}
+
 }  // namespace
 }  // namespace curvedit::testing
