@@ -135,7 +135,15 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
     locator.recordLastItem("File dialog/Path");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
 
-    const float footer = ImGui::GetFrameHeightWithSpacing() * (m_error.empty() && m_replaceAsked.empty() ? 1.0f : 2.0f);
+    // The buttons' row, and above it the question or the error, wrapped to the dialog's width
+    // (a parse error ran out of it at any size): as many lines as it takes.
+    const float wrap = ImGui::GetContentRegionAvail().x;
+    auto noticeHeight = [&](const std::string& text) {
+        return text.empty() ? 0.0f
+                            : ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y + ImGui::GetStyle().ItemSpacing.y;
+    };
+    const float footer = ImGui::GetFrameHeightWithSpacing() +
+                         std::max(noticeHeight(m_error), noticeHeight(m_replaceAsked.empty() ? std::string() : replaceQuestion()));
     if (ImGui::BeginChild("listing", ImVec2(0, -footer), true)) {
         // Copy: clicking a folder re-lists m_entries while we iterate.
         std::vector<Entry> entries = m_entries;
@@ -159,12 +167,14 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
     // The question stands only while the field names the file it is about.
     const bool asking = !m_replaceAsked.empty() && resolved() == m_replaceAsked;
     if (!asking) m_replaceAsked.clear();
+    ImGui::PushTextWrapPos(0.0f);
     if (asking) {
-        ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.35f, 1.0f), "%s already exists. Replace it?",
-                           m_replaceAsked.filename().string().c_str());
+        ImGui::TextColored(ImVec4(0.95f, 0.75f, 0.35f, 1.0f), "%s", replaceQuestion().c_str());
     } else if (!m_error.empty()) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", m_error.c_str());
+        locator.recordLastItem("File dialog/Error");
     }
+    ImGui::PopTextWrapPos();
     bool confirm = ImGui::Button(m_mode == Mode::Open ? "Open" : asking ? "Replace" : "Save", ImVec2(100, 0)) || enter;
     locator.recordLastItem("File dialog/OK");
     ImGui::SameLine();

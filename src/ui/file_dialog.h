@@ -34,6 +34,8 @@ private:
     /// The file the path field names: relative to the listed folder, with the extension a saved
     /// name gets.
     std::filesystem::path resolved() const;
+    /// "<name> already exists. Replace it?" for the file the dialog asks about.
+    std::string replaceQuestion() const { return m_replaceAsked.filename().string() + " already exists. Replace it?"; }
 
     Mode m_mode = Mode::Open;
     bool m_open = false;

@@ -299,6 +299,16 @@ TEST_F(MenuTest, TheStatusBarDropsTheDialogsOldErrorWhenTheDialogHasANewOne) {
     const std::string loadError = d.editor().fileDialog().error();
     EXPECT_NE(loadError.find("broken_twice.json"), std::string::npos) << loadError;
     EXPECT_EQ(d.editor().statusInfo().message, loadError) << "the status bar says it too";
+    // Whole in the dialog, wrapped to its width (the parse error ran out of it), and the
+    // buttons under it inside the dialog.
+    d.frames(1);
+    const auto error = d.editor().locator().find("File dialog/Error");
+    const auto field = d.editor().locator().find("File dialog/Path");
+    const auto ok = d.editor().locator().find("File dialog/OK");
+    ASSERT_TRUE(error && field && ok);
+    EXPECT_LE(error->max.x, field->max.x + 1.0f) << "no wider than the path field, which spans the dialog";
+    EXPECT_GT(error->max.y - error->min.y, 1.5f * ImGui::GetTextLineHeight()) << "wrapped onto more lines";
+    EXPECT_GE(ok->min.y, error->max.y);
 
     enter("/no/such/file.json");
     EXPECT_EQ(d.editor().fileDialog().error(), "/no/such/file.json: No such file or directory");
