@@ -144,7 +144,7 @@ int runWindow(const WindowOptions& options) {
         if (auto status = editor.keepViewPreferencesIn(io::viewPreferencesPath()); !status)
             std::fprintf(stderr, "curvedit: view preferences: %s\n", status.error().message.c_str());
         if (options.file) {
-            if (auto status = editor.openFile(*options.file); !status) {
+            if (auto status = editor.openFileAtStart(*options.file); !status) {
                 std::fprintf(stderr, "curvedit: %s\n", status.error().message.c_str());
             }
         } else {

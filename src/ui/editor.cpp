@@ -128,6 +128,16 @@ core::Status Editor::openFile(const fs::path& path) {
     return core::Ok{};
 }
 
+core::Status Editor::openFileAtStart(const fs::path& path) {
+    core::Status status = openFile(path);
+    if (!status) {
+        m_dialog = Dialog::Open;
+        m_fileDialog.open(FileDialog::Mode::Open, "Open", ".json", path);
+        reopenDialogWithError();
+    }
+    return status;
+}
+
 void Editor::offerUntitledRecovery() {
     if (!m_recoveryEnabled) return;
     auto found = io::findUntitledRecoveries();

@@ -72,6 +72,10 @@ public:
     // ---- documents -------------------------------------------------------------------------
     /// Loads a document; on failure the current document stays and the status bar says why.
     core::Status openFile(const std::filesystem::path& path);
+    /// The file the editor was started with: as openFile, and where it cannot be read, the Open
+    /// dialog comes up on it with the reason (the path there to mend or to choose again), over
+    /// an empty document, rather than the reason in the status bar alone.
+    core::Status openFileAtStart(const std::filesystem::path& path);
     /// A small built-in document (an S-shaped cubic B-spline), for a start without files.
     void openBuiltInSample();
     core::Status saveFile(const std::filesystem::path& path);

@@ -316,6 +316,33 @@ TEST_F(MenuTest, TheStatusBarDropsTheDialogsOldErrorWhenTheDialogHasANewOne) {
     EXPECT_EQ(d.editor().statusInfo().message, "") << "not the first file's error beside the dialog's new one";
 }
 
+// A file the editor was started with that cannot be read: the Open dialog comes up on it with
+// the reason, over an empty document (the reason had been in the status bar alone).
+TEST(StartFile, ABrokenFileOpensTheOpenDialogOnItWithTheReason) {
+    const std::filesystem::path dir = std::filesystem::path(CURVEDIT_BINARY_DIR) / "ui_start_file";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path bad = dir / "broken.json";
+    std::ofstream(bad) << "{\"format\": \"curvedit\", \"version\": 1, \"curves\": [}";
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(model::Document{});
+    EXPECT_FALSE(d.editor().openFileAtStart(bad).ok());
+    d.frames(2);
+    ASSERT_TRUE(d.editor().fileDialog().isOpen());
+    EXPECT_NE(d.editor().fileDialog().error().find("broken.json"), std::string::npos) << d.editor().fileDialog().error();
+    EXPECT_TRUE(d.editor().locator().find("File dialog/Error"));
+    EXPECT_EQ(d.model().curveCount(), 0u);
+    ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
+    d.frames(2);
+    EXPECT_FALSE(d.editor().fileDialog().isOpen());
+    // A good file opens as before, with no dialog.
+    const std::filesystem::path good = dir / "good.json";
+    ASSERT_TRUE(d.editor().saveFile(good).ok());
+    EXPECT_TRUE(d.editor().openFileAtStart(good).ok());
+    d.frames(2);
+    EXPECT_FALSE(d.editor().fileDialog().isOpen());
+}
+
 TEST_F(MenuTest, OpenDialogRefusesABadPathWithAMessage) {
     ASSERT_TRUE(d.chooseMenu("File/Open..."));
     ASSERT_TRUE(d.clickItem("File dialog/Path"));
