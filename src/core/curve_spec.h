@@ -63,9 +63,11 @@ struct CurveSpec {
     EndTangents endTangents = EndTangents::Extrapolate;  ///< Catmull-Rom, open curves only
 };
 
-/// Whether a and b have the same basis functions b_i(t). Everything in a spec but the control
-/// positions (points, Hermite tangents) shapes them: a curve is sum_i b_i(t) P_i, so moving a
-/// control leaves every b_i as it was (what lets a plot of them skip a drag's frames).
+/// Whether a and b have the same basis functions b_i(t), judged from every part of a spec but
+/// the control positions (points, Hermite tangents): a curve is sum_i b_i(t) P_i, so moving a
+/// control leaves every b_i as it was (what lets a plot of them skip a drag's frames). Parts
+/// that do not shape some family's b_i (a Hermite's degree) are compared all the same: a false
+/// "different" costs a redraw, a false "same" would show stale functions.
 bool sameBasisFunctions(const CurveSpec& a, const CurveSpec& b);
 
 const char* toString(CurveType);

@@ -83,12 +83,15 @@ CurveSpec normalized(CurveSpec spec) {
     return spec;
 }
 
+std::string notInsideDomain(double t, core::Interval domain) {
+    return "t = " + num(t) + (t == domain.t0 || t == domain.t1 ? " is an end" : " is outside") +
+           " of the curve's domain [" + num(domain.t0) + ", " + num(domain.t1) + "]";
+}
+
 Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t) {
     const core::Interval dom = curve.domain();
     if (!std::isfinite(t) || t <= dom.t0 || t >= dom.t1)
-        return core::makeError("t = " + num(t) + (t == dom.t0 || t == dom.t1 ? " is an end" : " is outside") +
-                               " of the curve's domain [" + num(dom.t0) + ", " + num(dom.t1) +
-                               "]: a new point goes strictly between its ends");
+        return core::makeError(notInsideDomain(t, dom) + ": a new point goes strictly between its ends");
     const CurveSpec& spec = curve.spec();
     const std::size_t k = curve.segmentAt(t);
     const bool onJoint = curve.segmentInterval(k).t0 == t;

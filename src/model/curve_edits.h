@@ -8,6 +8,7 @@
 #include "model/selection.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace curvedit::model {
@@ -47,6 +48,10 @@ struct InsertedPoint {
 ///    between the two middle controls of the span, weight the mean of theirs. Approximate.
 /// Polylines, Béziers, Hermite and Catmull-Rom curves refuse t on an existing joint.
 core::Result<InsertedPoint> insertPointAt(const core::Curve& curve, double t);
+
+/// Why t is no place to insert at or cut: "t = 0 is an end of the curve's domain [0, 4]" (or
+/// "is outside"); the caller adds what goes strictly inside.
+std::string notInsideDomain(double t, core::Interval domain);
 
 /// Adds p at the end of the point list: Bézier a straight segment to p (closed: p before the
 /// seam, straight on to points[0]), Hermite with tangent p - last point, NURBS weight 1,

@@ -407,9 +407,10 @@ Status Editor::insertPointAt(std::size_t curve, double t, std::optional<ShapeCha
     if (!inserted) return inserted.error();
     if (change) *change = inserted->exact ? std::nullopt : std::optional(inserted->change);
     const std::size_t point = inserted->point;
-    // On a Bézier the same curve with a new joint: de Casteljau's subdivision, named as such.
+    // On a Bézier the same curve with a new joint, from the Lecture menu or a double-click: de
+    // Casteljau's subdivision, named as such.
     const bool subdivision = inserted->exact && inserted->spec.type == core::CurveType::Bezier;
-    return commitSpec(curve, std::move(inserted.value().spec), subdivision ? "Subdivide at t" : "Insert point",
+    return commitSpec(curve, std::move(inserted.value().spec), subdivision ? "Subdivide" : "Insert point",
                       Selection{curve, {pointRef(point)}});
 }
 

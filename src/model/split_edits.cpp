@@ -3,7 +3,7 @@
 #include "model/split_edits.h"
 
 #include "core/split_curve.h"
-#include "core/number_format.h"
+#include "model/curve_edits.h"
 
 #include <algorithm>
 
@@ -40,9 +40,7 @@ CutPieces openAt(const CurveSpec& s, std::size_t a) {
 Result<CutPieces> cutAt(const core::Curve& curve, double t) {
     const core::Interval dom = curve.domain();
     if (!std::isfinite(t) || t <= dom.t0 || t >= dom.t1)
-        return core::makeError("t = " + core::formatNumber(t) + (t == dom.t0 || t == dom.t1 ? " is an end" : " is outside") +
-                               " of the curve's domain [" + core::formatNumber(dom.t0) + ", " +
-                               core::formatNumber(dom.t1) + "]: a curve is cut strictly between its ends");
+        return core::makeError(notInsideDomain(t, dom) + ": a curve is cut strictly between its ends");
     const CurveSpec& spec = curve.spec();
     if (!spec.closed) {
         auto parts = core::cutCurve(curve, t);

@@ -229,20 +229,25 @@ core::Status LectureTools::subdivideAtT() {
     // beside it runs at another speed, so its handle is shorter. The curve is the same; its
     // parameter is not, and C1 is about the parameter (G1, the geometry, holds). Said, since
     // the joint's label changes under the user's eyes.
-    std::size_t mirroredBefore = 0;
-    if (const core::Curve* curve = selectedCurve())
-        mirroredBefore = static_cast<std::size_t>(std::count(curve->spec().joints.begin(), curve->spec().joints.end(),
-                                                             core::JointMode::Mirrored));
+    std::vector<core::JointMode> before;
+    std::size_t k = 0;  // the segment under t; its joints are k - 1 and k, and k + 1 after the edit
+    if (const core::Curve* curve = selectedCurve()) {
+        before = curve->spec().joints;
+        k = curve->segmentAt(parameter());
+    }
     const core::Status status = cutAtT([&](std::size_t c, double t) { return m_model.insertPointAt(c, t); },
                                        "subdivided", " (the same curve, a new joint)");
     const core::Curve* after = selectedCurve();
     if (!status || !after) return status;
-    const auto mirroredAfter = static_cast<std::size_t>(
-        std::count(after->spec().joints.begin(), after->spec().joints.end(), core::JointMode::Mirrored));
-    if (mirroredAfter < mirroredBefore) {
-        report(status, m_message + "; " + (mirroredBefore - mirroredAfter == 1 ? "a mirrored (C1) joint beside it is"
-                                                                                  : "the mirrored (C1) joints beside it are") +
-                           " aligned (G1) now: the new half runs at another speed, so the handles' lengths differ");
+    const std::vector<core::JointMode>& now = after->spec().joints;
+    auto lostMirror = [&](std::size_t old, std::size_t next) {
+        return old < before.size() && next < now.size() && before[old] == core::JointMode::Mirrored &&
+               now[next] != core::JointMode::Mirrored;
+    };
+    const int lost = (k > 0 && lostMirror(k - 1, k - 1) ? 1 : 0) + (lostMirror(k, k + 1) ? 1 : 0);
+    if (lost > 0) {
+        report(status, m_message + "; " + (lost == 1 ? "the mirrored (C1) joint beside it is" : "the mirrored (C1) joints at its ends are") +
+                           " aligned (G1) now: a half runs at another speed, so the handles' lengths differ");
     }
     return status;
 }
@@ -313,9 +318,11 @@ core::Status LectureTools::seeBasisFunction() {
 }
 
 LectureTools::PerspectiveFrame LectureTools::perspectiveFrame(const core::Curve& curve) {
-    // The box of the control points, which holds the curve too (positive weights): every point
-    // then maps inside the trapezoid, none past the map's vanishing line or off the view.
-    core::Vec2 lo = curve.points().front(), hi = lo;
+    // The box of the curve and of its points: every point then maps inside the trapezoid, none
+    // past the map's vanishing line or off the view. (The points' box alone does not hold a
+    // Hermite or Catmull-Rom curve, which may bulge out past its points.)
+    const core::BoundingBox box = core::boundingBox(curve);
+    core::Vec2 lo = box.min, hi = box.max;
     for (const core::Vec2& p : curve.points()) lo = glm::min(lo, p), hi = glm::max(hi, p);
     hi = glm::max(hi, lo + core::Vec2(1.0));
     const double inset = 0.225 * (hi.x - lo.x);  // each side: the top keeps 55% of the width
@@ -351,6 +358,8 @@ core::Status LectureTools::perspectiveDemo() {
         report(h.error(), "");
         return h.error();
     }
+    // Before the edit: `curve` is the model's own, and shows the image after it.
+    const PerspectiveFrame frame = perspectiveFrame(*curve);
     auto spec = core::projectCurve(*curve, *h);
     if (!spec) {
         report(spec.error(), "");
@@ -369,7 +378,7 @@ core::Status LectureTools::perspectiveDemo() {
     report(status, "seen in perspective: an exact NURBS (weights times w of the map); grey: the points projected "
                    "with their weights kept, another curve");
     m_ghost.reset();
-    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive), perspectiveFrame(*curve)};
+    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive), frame};
     return status;
 }
 
@@ -679,7 +688,9 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
     drawHullOvershoot(camera, canvasMin, canvasMax);
-    if (!basisPanel) drawPerspectiveLegend(canvasMin, canvasMax);
+    // On the canvas where the panel's note line cannot say it (no panel, or the flattening
+    // view's counts there).
+    if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         if (auto map = m_gizmo.draw(gizmoCentre(), camera, locator)) {
@@ -859,6 +870,10 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
 
 bool LectureTools::ghostShown() const {
     return m_ghost && m_ghost->revision == m_model.revision() && m_model.selection().curve == m_ghost->curve;
+}
+
+std::optional<LectureTools::PerspectiveFrame> LectureTools::shownPerspectiveFrame() const {
+    return ghostShown() ? std::optional(m_ghost->frame) : std::nullopt;
 }
 
 void LectureTools::drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax) {

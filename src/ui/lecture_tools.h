@@ -127,14 +127,16 @@ public:
     /// Where Construction at t puts t: t itself, unless every level would collapse there (a
     /// domain end or a joint); then the middle of the segment nearest the domain's middle.
     static double constructionParameter(const core::Curve& curve, double t);
-    /// The box of a curve's control points and the trapezoid perspectiveDemo maps it onto (its
-    /// top edge shrunk to 55% about its middle), corners counter-clockwise from the lower left.
+    /// The box of a curve and its control points and the trapezoid perspectiveDemo maps it onto
+    /// (its top edge shrunk to 55% about its middle), corners counter-clockwise from the lower left.
     struct PerspectiveFrame {
         std::array<core::Vec2, 4> box, trapezoid;
     };
     static PerspectiveFrame perspectiveFrame(const core::Curve& curve);
     /// The map perspectiveDemo uses for a curve: perspectiveFrame's box onto its trapezoid.
     static core::Result<core::Homography> perspectiveFor(const core::Curve& curve);
+    /// The box and trapezoid drawn after the perspective demo, while they are drawn (for tests).
+    std::optional<PerspectiveFrame> shownPerspectiveFrame() const;
     /// Convert to...: the same curve in another family, exactly, or an error saying why not.
     core::Status convertTo(core::CurveType type);
 

@@ -449,11 +449,12 @@ void PatchView::drawSelectedControl(const core::PatchGrid& before) {
 }
 
 void PatchView::draw(bool* open) {
-    // Never larger than the main window, nor partly outside it (at 800x500 its help line and
-    // lower part were off the screen): the size is bounded every frame, and the window moved
-    // back inside below.
+    // Never larger than the main window below its menu bar, nor partly outside it (at 800x500
+    // its help line and lower part were off the screen): the size is bounded every frame, and
+    // the window moved back inside below.
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    const ImVec2 most(std::max(240.0f, display.x - 16.0f), std::max(180.0f, display.y - 16.0f));
+    const float top = ImGui::GetFrameHeight();  // the main menu bar
+    const ImVec2 most(std::max(1.0f, display.x), std::max(1.0f, display.y - top));
     ImGui::SetNextWindowSize(ImVec2(std::min(620.0f, most.x), std::min(560.0f, most.y)), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(240.0f, most.x), std::min(180.0f, most.y)), most);
     // No scrolling: the wheel zooms the view, and the view takes whatever room is left.
@@ -468,7 +469,7 @@ void PatchView::draw(bool* open) {
     m_ownsUndo = stillOwnsUndo(m_ownsUndo);
     const ImVec2 pos = ImGui::GetWindowPos(), extent = ImGui::GetWindowSize();
     const ImVec2 inside(std::clamp(pos.x, 0.0f, std::max(0.0f, display.x - extent.x)),
-                        std::clamp(pos.y, 0.0f, std::max(0.0f, display.y - extent.y)));
+                        std::clamp(pos.y, top, std::max(top, display.y - extent.y)));
     if (inside.x != pos.x || inside.y != pos.y) ImGui::SetWindowPos(inside);
     drawControls();
 

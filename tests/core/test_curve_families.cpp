@@ -84,10 +84,20 @@ TEST(CurveFamilies, TheBasisFunctionsDoNotDependOnWhereTheControlsAre) {
                 other.endTangents = other.endTangents == EndTangents::Zero ? EndTangents::Extrapolate : EndTangents::Zero;
                 EXPECT_FALSE(sameBasisFunctions(spec, other));
             }
-            if (type == CurveType::BSpline) {
+            if ((type == CurveType::BSpline || type == CurveType::Nurbs) && !closed) {
                 other = spec;
                 other.knotKind = other.knotKind == KnotKind::Uniform ? KnotKind::Clamped : KnotKind::Uniform;
                 EXPECT_FALSE(sameBasisFunctions(spec, other));
+                // Explicit knots, one of them moved: the same kind, other functions.
+                CurveSpec knotted = spec;
+                knotted.knotKind = KnotKind::Explicit;
+                knotted.knots = mustMake(spec).knots();
+                other = knotted;
+                const std::size_t mid = other.knots.size() / 2;
+                other.knots[mid] = 0.5 * (other.knots[mid] + other.knots[mid + 1]);
+                ASSERT_TRUE(makeCurve(other).ok());
+                EXPECT_FALSE(sameBasisFunctions(knotted, other));
+                EXPECT_NE(mustMake(knotted).basis(other.knots[mid]), mustMake(other).basis(other.knots[mid]));
             }
         }
 }

@@ -2,6 +2,7 @@
 // Lecture menu's construction, split, knot insertion and degree elevation, continuity badges,
 // the curvature comb, the local-control tint of a drag and the segment hulls, checked on the
 // document, on pixels at computed positions and against goldens in tests/golden/lecture/.
+#include "core/bounds.h"
 #include "core/construction.h"
 #include "core/continuity.h"
 #include "core/flatten.h"
@@ -300,7 +301,7 @@ TEST_F(LectureTest, SubdivideAtTSplitsTheBezierSegmentUnderTIntoTwo) {
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curve(0).segmentCount(), 1u) << "one undo step";
     EXPECT_NEAR(lecture().parameter(), t, 1e-9) << "undo puts t back on its point";
-    EXPECT_EQ(d.editor().statusMessage(), "undid subdivide at t");
+    EXPECT_EQ(d.editor().statusMessage(), "undid subdivide");
 }
 
 // Subdividing a segment beside a mirrored (C1) joint makes that joint aligned (G1): the new half
@@ -320,7 +321,21 @@ TEST_F(LectureTest, SubdivisionSaysWhyAMirroredJointBesideItIsAlignedNow) {
     const auto& joints = d.model().entry(0).spec.joints;
     ASSERT_EQ(joints.size(), 2u);
     EXPECT_EQ(joints[1], core::JointMode::Aligned) << "the old joint, now the second";
-    EXPECT_NE(d.editor().statusMessage().find("a mirrored (C1) joint beside it is aligned (G1) now"), std::string::npos)
+    EXPECT_NE(d.editor().statusMessage().find("the mirrored (C1) joint beside it is aligned (G1) now"), std::string::npos)
+        << d.editor().statusMessage();
+    // At the middle of a segment the new joint is mirrored itself (the halves run at one speed)
+    // and its neighbour still loses its mirror: said all the same (a count of mirrored joints
+    // would not see it).
+    d.tap(ui::key::Z, true);
+    d.frames(1);
+    ASSERT_EQ(d.model().entry(0).spec.joints.size(), 1u);
+    lecture().basisPanel().setParameter(0.5);  // the first segment's middle, exactly
+    d.frames(1);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Subdivide at t"));
+    d.frames(1);
+    ASSERT_EQ(d.model().entry(0).spec.joints,
+              (std::vector<core::JointMode>{core::JointMode::Mirrored, core::JointMode::Aligned}));
+    EXPECT_NE(d.editor().statusMessage().find("the mirrored (C1) joint beside it is aligned (G1) now"), std::string::npos)
         << d.editor().statusMessage();
 }
 
@@ -705,7 +720,7 @@ TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
 
 TEST_F(LectureTest, TessellationViewCountsBothMethodsAndFollowsTheToleranceSlider) {
     // Uniform steps are a choice of the flattening view: off (and so unchanged) without it.
-    d.chooseMenu("Lecture/Uniform steps (forward differencing)");
+    EXPECT_TRUE(d.chooseMenu("Lecture/Uniform steps (forward differencing)"));
     d.tap(ui::key::Escape);
     d.frames(1);
     EXPECT_FALSE(lecture().options().uniform);
@@ -1004,6 +1019,8 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     d.frames(2);
     const render::Image shot = d.capture();
     EXPECT_TRUE(matchesGolden("lecture", "perspective_nurbs", shot));
+    ASSERT_TRUE(lecture().shownPerspectiveFrame());
+    const ui::LectureTools::PerspectiveFrame drawnFrame = *lecture().shownPerspectiveFrame();
     // What the grey curve is stays said (the status line fades) while it is drawn.
     EXPECT_NE(lecture().basisPanel().note().find("grey: the points projected alone"), std::string::npos)
         << lecture().basisPanel().note();
@@ -1031,20 +1048,45 @@ TEST_F(LectureTest, PerspectiveDemoGivesTheExactImageAsANurbs) {
     const std::uint32_t plainColour = (std::uint32_t(was[0]) << 16) | (std::uint32_t(was[1]) << 8) | was[2];
     EXPECT_LT(distanceTo(d.capture(), pixel, plainColour), 40) << "gone with the edit it went with";
     EXPECT_EQ(lecture().basisPanel().note(), "");
-    // The box of the curve's points and the trapezoid it maps to are drawn with it, each corner
-    // of the trapezoid an image of the box's (the map's own definition).
-    const auto frame = ui::LectureTools::perspectiveFrame(before);
+    // The box of the curve and its points and the trapezoid it maps to are drawn with it (the
+    // map applied, not one of the image), each corner of the trapezoid an image of the box's.
+    ASSERT_FALSE(lecture().shownPerspectiveFrame()) << "gone with the undo";
+    const auto frame = drawnFrame;
     for (int k = 0; k < 4; ++k) {
         const Vec2 image = h->apply(frame.box[k]);
         EXPECT_NEAR(image.x, frame.trapezoid[k].x, 1e-9);
         EXPECT_NEAR(image.y, frame.trapezoid[k].y, 1e-9);
     }
+    const core::BoundingBox curveBox = core::boundingBox(before);
+    EXPECT_LE(frame.box[0].x, curveBox.min.x);
+    EXPECT_LE(frame.box[0].y, curveBox.min.y);
+    EXPECT_GE(frame.box[2].x, curveBox.max.x);
+    EXPECT_GE(frame.box[2].y, curveBox.max.y);
     for (const Vec2& p : before.points()) {
         EXPECT_GE(p.x, frame.box[0].x);
         EXPECT_GE(p.y, frame.box[0].y);
         EXPECT_LE(p.x, frame.box[2].x);
         EXPECT_LE(p.y, frame.box[2].y);
     }
+}
+
+// A curve that bulges past its points (a Hermite with steep tangents) still projects: the map's
+// box holds the curve as well as its points, so no curve point reaches the map's horizon.
+TEST(PerspectiveFrame, HoldsACurveThatLeavesTheBoxOfItsPoints) {
+    core::CurveSpec spec;
+    spec.type = core::CurveType::Hermite;
+    spec.points = {{0, 0}, {100, 0}};
+    spec.tangents = {{0, -300}, {0, 300}};
+    auto curve = core::makeCurve(spec);
+    ASSERT_TRUE(curve);
+    auto h = ui::LectureTools::perspectiveFor(*curve);
+    ASSERT_TRUE(h) << h.error().message;
+    auto image = core::projectCurve(*curve, *h);
+    EXPECT_TRUE(image) << (image ? "" : image.error().message);
+    const auto frame = ui::LectureTools::perspectiveFrame(*curve);
+    const core::BoundingBox box = core::boundingBox(*curve);
+    EXPECT_LE(frame.box[0].y, box.min.y);
+    EXPECT_LT(box.min.y, -10.0) << "the curve dips below its points";
 }
 
 // ---- item 8: the affine gizmo ---------------------------------------------------------------------

@@ -1,7 +1,9 @@
 // Random sessions through the real input path: seeded sequences of clicks, Ctrl+clicks, drags,
 // shortcuts and menu choices (the Lecture's edits among them), after each of which the editor
-// must still stand and its document be valid. A crash here (an undo that took the selected
-// curve away crashed the editor) or, under the sanitizers, a memory error fails the suite.
+// must still stand. Chiefly a crash test: a crash here (an undo that took the selected curve
+// away crashed the editor) or, under the sanitizers, a memory error fails the suite. It also
+// checks that the selection names a curve there is, and that every curve still makes (which
+// the model ensures for every edit it stores, so that check is a last guard).
 #include "core/curve.h"
 #include "ui/keys.h"
 #include "ui/support_driver.h"

@@ -8,6 +8,7 @@
 #include "ui/support_driver.h"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -327,7 +328,7 @@ TEST(SmallWindow, ThePatchWindowFitsInside) {
     const ui::PatchView& patch = d.editor().patchView();
     const glm::dvec2 end = patch.viewOrigin() + patch.camera().viewportSize;
     EXPECT_GE(patch.viewOrigin().x, 0.0);
-    EXPECT_GE(patch.viewOrigin().y, 0.0);
+    EXPECT_GE(patch.viewOrigin().y, ImGui::GetFrameHeight() * 2.0) << "below the menu bar, under its own title";
     EXPECT_LE(end.x, 800.0);
     EXPECT_LE(end.y, 500.0);
     EXPECT_GT(patch.camera().viewportSize.y, 100.0) << "room left for the view";
