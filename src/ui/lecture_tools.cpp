@@ -563,8 +563,8 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             seeBasisFunction();
         }
         if (item("Perspective demo", nullptr, hasCurve,
-                 "Projects the curve through a perspective map (the box of its points onto a trapezoid,\n"
-                 "both drawn) and writes the image as a NURBS: projected points with new weights,\n"
+                 "Projects the curve through a perspective map (a box around it and its points onto a\n"
+                 "trapezoid, both drawn) and writes the image as a NURBS: projected points with new weights,\n"
                  "exactly the projected curve.\n"
                  "Projecting the points alone (weights kept) would not be: that curve is drawn in grey.\n"
                  "Ctrl+Z brings the curve back.")) {
@@ -877,7 +877,8 @@ std::optional<LectureTools::PerspectiveFrame> LectureTools::shownPerspectiveFram
 }
 
 void LectureTools::drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax) {
-    // Without the basis panel and its note line, the note goes in the canvas's corner.
+    // Where the basis panel's note line cannot say it (no panel, or the flattening counts hold
+    // it), the note goes in the canvas's corner.
     if (!ghostShown()) return;
     const char* text = kPerspectiveNote;
     const ImVec2 size = ImGui::CalcTextSize(text);
