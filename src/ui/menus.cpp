@@ -85,6 +85,11 @@ void editMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice
     ImGui::EndMenu();
 }
 
+// Why the Spline menu is off: it acts on the selected curve, and there is none.
+constexpr const char* kSelectACurveTip =
+    "The Spline menu changes the selected curve: select one first (click it, or its name in the\n"
+    "inspector's list). Two Ctrl+clicks on empty canvas draw a new one.";
+
 void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice>& choice) {
     if (!beginTopMenu(locator, "Spline")) return;
     MenuScope m(locator, "Spline");
@@ -94,6 +99,7 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
             choice = {Action::SetType, static_cast<int>(t)};
         }
         if (s.hasCurve && c.type != t && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTypeKeepsPointsTip);
+        if (!s.hasCurve && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", kSelectACurveTip);
     }
     ImGui::Separator();
     bool hasDegree = s.hasCurve && (c.type == core::CurveType::Bezier || c.type == core::CurveType::BSpline ||
@@ -126,6 +132,7 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
         ImGui::EndMenu();
     }
     if (m.item("Closed", nullptr, s.hasCurve && c.closed, s.hasCurve)) choice = {Action::ToggleClosed};
+    if (!s.hasCurve && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", kSelectACurveTip);
     bool hasEnds = s.hasCurve && c.type == core::CurveType::CatmullRom && !c.closed;
     if (m.beginSubmenu("End Tangents", hasEnds)) {
         MenuScope e = m.sub("End Tangents");

@@ -30,8 +30,13 @@ if [ "${SMALL_INSIDE:-}" != 1 ]; then
     convert "$OUT/before.png" -crop "$canvas" +repage "$OUT/canvas_window.png"
     convert "$OUT/render.png" -alpha off -crop "$canvas" +repage "$OUT/canvas_render.png"
     asRendered=$(count "$OUT/canvas_window.png" "$OUT/canvas_render.png" "$OUT/canvas_diff.png")
-    putAway=$(count "$OUT/before.png" "$OUT/tab.png" "$OUT/tab_diff.png")
-    back=$(count "$OUT/before.png" "$OUT/back.png" "$OUT/back_diff.png")
+    # Without the status bar (its bottom 30 px): its notice fades on a clock of its own ("opened
+    # bspline.json" is gone after 6 s, and a loaded machine takes that long), which is not what
+    # Tab is about.
+    above() { convert "$1" -crop ${W}x$((H - 30))+0+0 +repage "$2"; }
+    for f in before tab back; do above "$OUT/$f.png" "$OUT/${f}_above.png"; done
+    putAway=$(count "$OUT/before_above.png" "$OUT/tab_above.png" "$OUT/tab_diff.png")
+    back=$(count "$OUT/before_above.png" "$OUT/back_above.png" "$OUT/back_diff.png")
     echo "window canvas ($canvas) vs curvedit render: $asRendered pixels differ; Tab: $putAway; Tab again: $back"
     [ "${asRendered%%.*}" -le 50 ] 2>/dev/null || { echo "FAIL: the window's canvas does not look like curvedit render's at ${W}x${H}"; exit 1; }
     # The inspector alone is 300 x 435 px of the window: most of it must change.
@@ -48,12 +53,12 @@ trap '[ -n "$APP" ] && kill $APP 2> /dev/null' EXIT
 start_curvedit "$OUT/app.log" "$EXAMPLE"
 xdotool getwindowgeometry "$WID" > "$OUT/geometry.txt"
 xdotool mousemove $((SW - 1)) $((SH - 1))  # off the window: nothing hovered, no cursor readout
-sleep 2
-import -window root "$OUT/window_before.png"
+sleep 1
+capture_settled "$OUT/window_before.png"
 xdotool key Tab
 sleep 1
-import -window root "$OUT/window_tab.png"
+capture_settled "$OUT/window_tab.png"
 xdotool key Tab
 sleep 1
-import -window root "$OUT/window_back.png"
+capture_settled "$OUT/window_back.png"
 exit 0

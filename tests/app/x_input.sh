@@ -28,3 +28,20 @@ start_curvedit() {
     WID=$(timeout 30 xdotool search --sync --onlyvisible --name 'curvedit' | head -1)
     [ -n "$WID" ] || { echo "FAIL: no curvedit window appeared ($log)"; exit 1; }
 }
+
+# capture_settled FILE: the screen into FILE once it has stopped changing (two captures 0.5 s
+# apart alike), up to about 10 s: a loaded machine (a parallel build, a sanitizer build) may
+# take longer than a fixed pause to draw the frame after an input (under load, Tab's second
+# press was captured half drawn: 611 pixels off). Callers pause after the input first, so that
+# the frame before it cannot pass for settled.
+capture_settled() {
+    local previous="$1.previous.png" i
+    import -window root "$previous"
+    for i in $(seq 1 20); do
+        sleep 0.5
+        import -window root "$1"
+        cmp -s <(convert "$1" rgba:-) <(convert "$previous" rgba:-) && { rm -f "$previous"; return 0; }
+        mv "$1" "$previous"
+    done
+    mv "$previous" "$1"
+}
