@@ -28,7 +28,7 @@ Result<Prepared> prepare(std::span<const BezierSegment> segments) {
     return p;
 }
 
-Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
+Status prepareInto(std::span<const BezierSegment> segments, Prepared& p, bool polynomialClosedForms) {
     p.ctrl.clear();
     p.closed.clear();
     p.hasClosed.clear();
@@ -38,6 +38,16 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
     p.t0.clear();
     p.t1.clear();
     p.scale = 0.0;
+    std::size_t controls = 0;
+    for (const BezierSegment& seg : segments) controls += seg.points.size();
+    p.ctrl.reserve(controls);
+    p.power.reserve(controls);
+    p.closed.reserve(segments.size());
+    p.hasClosed.reserve(segments.size());
+    p.hasPower.reserve(segments.size());
+    p.first.reserve(segments.size() + 1);
+    p.t0.reserve(segments.size());
+    p.t1.reserve(segments.size());
     p.first.push_back(0);
     for (std::size_t s = 0; s < segments.size(); ++s) {
         const BezierSegment& seg = segments[s];
@@ -63,7 +73,7 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
         // Homogeneous power form of the low degrees: from the controls P_i = (w q, w),
         // h_k = C(d,k) sum_i (-1)^(k-i) C(k,i) P_i.
         const std::size_t n = seg.points.size();
-        const bool closed = n >= 2 && (seg.rational() ? n <= 3 : n <= 4);
+        const bool closed = n >= 2 && (seg.rational() ? n <= 3 : n <= 4 && polynomialClosedForms);
         ClosedForm c;
         if (closed) {
             const Vec3* q = p.ctrl.data() + p.first[s];
@@ -84,19 +94,30 @@ Status prepareInto(std::span<const BezierSegment> segments, Prepared& p) {
         const bool power = !seg.rational() && n >= 2 && n <= kMaxPowerDegree + 1;
         p.hasPower.push_back(power ? 1 : 0);
         const std::size_t d = n - 1;
-        for (std::size_t k = 0; k < n; ++k) {
-            Vec2 ck(0.0);
-            if (power) {
-                double binomK = 1.0;  // C(k, i), from i = 0 upwards
-                for (std::size_t i = 0; i <= k; ++i) {
-                    ck += ((k - i) % 2 ? -binomK : binomK) * seg.points[i];
-                    binomK = binomK * static_cast<double>(k - i) / static_cast<double>(i + 1);
+        if (power && n == 4) {
+            // The cubic's: the loop below unrolled, its operations in its order from its zero
+            // start (the same bits, signed zeros too), without its binomials' divisions.
+            const Vec2* q = seg.points.data();
+            const Vec2 zero(0.0);
+            p.power.push_back(zero + q[0]);
+            p.power.push_back(((zero + -q[0]) + q[1]) * 3.0);
+            p.power.push_back((((zero + q[0]) + -2.0 * q[1]) + q[2]) * 3.0);
+            p.power.push_back((((zero + -q[0]) + 3.0 * q[1]) + -3.0 * q[2]) + q[3]);
+        } else {
+            for (std::size_t k = 0; k < n; ++k) {
+                Vec2 ck(0.0);
+                if (power) {
+                    double binomK = 1.0;  // C(k, i), from i = 0 upwards
+                    for (std::size_t i = 0; i <= k; ++i) {
+                        ck += ((k - i) % 2 ? -binomK : binomK) * seg.points[i];
+                        binomK = binomK * static_cast<double>(k - i) / static_cast<double>(i + 1);
+                    }
+                    double binomD = 1.0;  // C(d, k)
+                    for (std::size_t i = 0; i < k; ++i) binomD = binomD * static_cast<double>(d - i) / static_cast<double>(i + 1);
+                    ck *= binomD;
                 }
-                double binomD = 1.0;  // C(d, k)
-                for (std::size_t i = 0; i < k; ++i) binomD = binomD * static_cast<double>(d - i) / static_cast<double>(i + 1);
-                ck *= binomD;
+                p.power.push_back(ck);
             }
-            p.power.push_back(ck);
         }
         p.t0.push_back(seg.t0);
         p.t1.push_back(seg.t1);
@@ -1435,7 +1456,7 @@ Status Flattener::flatten(std::span<const BezierSegment> segments, double tolera
     out.points.clear();
     out.params.clear();
     out.jumps.clear();
-    if (Status ok = prepareInto(segments, m_prep); !ok) return ok;
+    if (Status ok = prepareInto(segments, m_prep, false); !ok) return ok;
     if (m_prep.t0.empty()) return Ok{};
     if (Status ok = checkTolerance(tolerance, m_prep.scale); !ok) return ok;
     computeFormErrors(m_prep);

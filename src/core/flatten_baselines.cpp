@@ -67,13 +67,23 @@ double wangCount(const Vec3* h, std::size_t n, double eps) {
 Result<Polyline> wang(const Prepared& p, double eps) {
     Polyline out;
     if (Status ok = flat::checkTolerance(eps, p.scale); !ok) return ok.error();
-    std::vector<Vec3> scratch(p.maxControls + 1);
+    // The counts first, so that the polyline is allocated once (as the adaptive method's is).
+    thread_local std::vector<std::size_t> counts;
+    counts.resize(p.t0.size());
+    double total = 1.0;
     for (std::size_t s = 0; s < p.t0.size(); ++s) {
-        const Vec3* h = p.ctrl.data() + p.first[s];
-        const std::size_t n = p.first[s + 1] - p.first[s];
-        const double steps = wangCount(h, n, eps);
+        const double steps = wangCount(p.ctrl.data() + p.first[s], p.first[s + 1] - p.first[s], eps);
         if (!(steps <= 1e8)) return makeError("Wang's formula asks for more than 1e8 chords at this tolerance");
-        const std::size_t m = static_cast<std::size_t>(steps);
+        counts[s] = static_cast<std::size_t>(steps);
+        total += steps;
+    }
+    if (!(total <= 1e8)) return makeError("Wang's formula asks for more than 1e8 chords at this tolerance");
+    out.points.reserve(static_cast<std::size_t>(total));
+    out.params.reserve(static_cast<std::size_t>(total));
+    thread_local std::vector<Vec3> scratch;
+    scratch.resize(p.maxControls + 1);
+    for (std::size_t s = 0; s < p.t0.size(); ++s) {
+        const std::size_t m = counts[s];
         appendSegment(p, s, out, [&](Polyline& o) {
             for (std::size_t j = 1; j <= m; ++j) {
                 const double u = static_cast<double>(j) / static_cast<double>(m);
@@ -114,7 +124,8 @@ void subdivide(Vec3* slots, std::size_t n, int depth, double u0, double u1, doub
 Result<Polyline> subdivision(const Prepared& p, double eps) {
     Polyline out;
     if (Status ok = flat::checkTolerance(eps, p.scale); !ok) return ok.error();
-    std::vector<Vec3> slots((kMaxSubdivisionDepth + 2) * 2 * std::max<std::size_t>(p.maxControls, 1));
+    thread_local std::vector<Vec3> slots;  // kept, as the other methods keep their working memory
+    slots.resize((kMaxSubdivisionDepth + 2) * 2 * std::max<std::size_t>(p.maxControls, 1));
     for (std::size_t s = 0; s < p.t0.size(); ++s) {
         const Vec3* h = p.ctrl.data() + p.first[s];
         const std::size_t n = p.first[s + 1] - p.first[s];
@@ -140,10 +151,14 @@ namespace {
 using Method = Result<Polyline> (*)(const Prepared&, double);
 
 Result<Polyline> onSegments(std::span<const BezierSegment> segments, double tolerance, Method method) {
-    Result<Prepared> p = flat::prepare(segments);
-    if (!p) return p.error();
+    // Working memory kept per thread, as the adaptive method keeps its own (flatten.cpp), so
+    // that the methods are compared on their work and not on their allocations.
+    thread_local Prepared p;
+    if (Status ok = flat::prepareInto(segments, p); !ok) return ok.error();
     if (segments.empty()) return Polyline{};
-    return method(*p, tolerance);
+    Result<Polyline> out = method(p, tolerance);
+    if (segments.size() > 4096) p = Prepared();
+    return out;
 }
 
 Result<Polyline> onCurve(const Curve& curve, double tolerance, Method method) {

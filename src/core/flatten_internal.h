@@ -44,7 +44,7 @@ struct Prepared {
     /// ill-conditioned.
     std::vector<Vec2> power;
     std::vector<char> hasPower;
-    std::vector<char> hasClosed;      ///< polynomial of degree 1..3 or rational of degree 1..2
+    std::vector<char> hasClosed;      ///< polynomial of degree 1..3 (unless left out) or rational of degree 1..2
     std::vector<std::size_t> first;  ///< segment s owns ctrl[first[s] .. first[s+1])
     std::vector<double> t0, t1;      ///< parameter interval of each segment
     /// Per segment: how far a point computed through its power form (closed or power above,
@@ -57,8 +57,10 @@ struct Prepared {
 
 /// Checks finiteness, weights > 0 and intervals; returns the homogeneous form.
 Result<Prepared> prepare(std::span<const BezierSegment> segments);
-/// The same into an existing Prepared, reusing its memory.
-Status prepareInto(std::span<const BezierSegment> segments, Prepared& p);
+/// The same into an existing Prepared, reusing its memory. polynomialClosedForms: false leaves
+/// out the closed forms of polynomial segments (hasClosed 0 there), which only pointOf reads
+/// and which the adaptive method, evaluating polynomials on their power form, never needs.
+Status prepareInto(std::span<const BezierSegment> segments, Prepared& p, bool polynomialClosedForms = true);
 /// Fills p.formError.
 void computeFormErrors(Prepared& p);
 /// The smallest tolerance the proofs accept at coordinates up to `scale`: double precision
