@@ -596,6 +596,15 @@ void Editor::openDialog(Dialog dialog) {
             fs::path png = start;
             png.replace_extension(".png");
             m_fileDialog.open(FileDialog::Mode::Save, "Export PNG", ".png", png);
+            // The canvas as on screen, or two or four times as many pixels each way (lines,
+            // points and labels scaled with it, as on a HiDPI screen), for print or slides.
+            std::vector<std::string> sizes;
+            for (double factor : kPngFactors) {
+                const core::Vec2 px = m_canvasRect.size() * (m_pixelScale * factor);
+                sizes.push_back(std::to_string(std::max(1L, std::lround(px.x))) + " x " +
+                                std::to_string(std::max(1L, std::lround(px.y))));
+            }
+            m_fileDialog.setChoices("Size", sizes);
             break;
         }
     }
@@ -643,7 +652,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             break;
         }
         case Dialog::ExportPng: {
-            auto image = renderCanvasImage();
+            auto image = renderCanvasImage(kPngFactors[static_cast<std::size_t>(m_fileDialog.choice())]);
             core::Status status = image ? io::writePng(path, image->width, image->height, image->rgba)
                                         : core::Status(image.error());
             report(status, "exported " + path.filename().string());
@@ -653,9 +662,9 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
     }
 }
 
-core::Result<render::Image> Editor::renderCanvasImage() {
+core::Result<render::Image> Editor::renderCanvasImage(double factor) {
     if (!m_renderer) return core::makeError("the canvas cannot be drawn: " + m_message);
-    const double scale = m_pixelScale;
+    const double scale = m_pixelScale * factor;
     const int w = std::max(1, static_cast<int>(std::lround(m_canvasRect.size().x * scale)));
     const int h = std::max(1, static_cast<int>(std::lround(m_canvasRect.size().y * scale)));
     auto target = render::OffscreenTarget::create(w, h, 4);

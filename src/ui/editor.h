@@ -17,6 +17,7 @@
 #include "ui/patch_view.h"
 #include "ui/status_bar.h"
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <cstdint>
@@ -157,8 +158,10 @@ public:
     /// What the status bar showed in the last frame.
     const StatusInfo& statusInfo() const { return m_status; }
     bool statusIsError() const { return m_messageIsError; }
-    /// The canvas alone as File > Export PNG... writes it: the canvas's size at the screen's scale.
-    core::Result<render::Image> renderCanvasImage();
+    /// The canvas alone as File > Export PNG... writes it: the canvas's size at the screen's
+    /// scale times factor (the dialog offers kPngFactors).
+    core::Result<render::Image> renderCanvasImage(double factor = 1.0);
+    static constexpr std::array<double, 3> kPngFactors{1.0, 2.0, 4.0};
     /// Applies a menu action as if chosen (the menus and the shortcuts call this too).
     void perform(const MenuChoice& choice);
 

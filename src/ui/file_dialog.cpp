@@ -18,6 +18,8 @@ void FileDialog::open(Mode mode, std::string title, std::string extension, const
     m_error.clear();
     m_replaceAsked.clear();
     m_replaceConfirmed.clear();
+    m_choicesLabel.clear();
+    m_choices.clear();
     std::error_code ec;
     fs::path folder = start;
     if (!fs::is_directory(folder, ec)) {
@@ -37,6 +39,12 @@ void FileDialog::reopenWithError(std::string message) {
     m_error = std::move(message);
     m_open = true;
     m_popupRequested = true;
+}
+
+void FileDialog::setChoices(std::string label, std::vector<std::string> options) {
+    m_choicesLabel = std::move(label);
+    m_choices = std::move(options);
+    if (m_choice < 0 || m_choice >= static_cast<int>(m_choices.size())) m_choice = 0;
 }
 
 void FileDialog::list(const fs::path& folder) {
@@ -142,7 +150,8 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
         return text.empty() ? 0.0f
                             : ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap).y + ImGui::GetStyle().ItemSpacing.y;
     };
-    const float footer = ImGui::GetFrameHeightWithSpacing() +
+    const float choicesHeight = m_choices.empty() ? 0.0f : ImGui::GetFrameHeightWithSpacing();
+    const float footer = ImGui::GetFrameHeightWithSpacing() + choicesHeight +
                          std::max(noticeHeight(m_error), noticeHeight(m_replaceAsked.empty() ? std::string() : replaceQuestion()));
     if (ImGui::BeginChild("listing", ImVec2(0, -footer), true)) {
         // Copy: clicking a folder re-lists m_entries while we iterate.
@@ -175,6 +184,15 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
         locator.recordLastItem("File dialog/Error");
     }
     ImGui::PopTextWrapPos();
+    if (!m_choices.empty()) {
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted(m_choicesLabel.c_str());
+        for (std::size_t i = 0; i < m_choices.size(); ++i) {
+            ImGui::SameLine();
+            ImGui::RadioButton(m_choices[i].c_str(), &m_choice, static_cast<int>(i));
+            locator.recordLastItem("File dialog/" + m_choicesLabel + " " + std::to_string(i));
+        }
+    }
     bool confirm = ImGui::Button(m_mode == Mode::Open ? "Open" : asking ? "Replace" : "Save", ImVec2(100, 0)) || enter;
     locator.recordLastItem("File dialog/OK");
     ImGui::SameLine();

@@ -22,6 +22,11 @@ public:
     std::optional<std::filesystem::path> draw(ItemLocator& locator);
     /// Shows a message in the dialog and keeps it open (e.g. the chosen file failed to load).
     void reopenWithError(std::string message);
+    /// A row of choices above the buttons until the next open() (e.g. Export PNG's size):
+    /// its label and one radio button per option, recorded as "File dialog/<label> <i>". The
+    /// choice is kept from one opening to the next while the options are as many.
+    void setChoices(std::string label, std::vector<std::string> options);
+    int choice() const { return m_choice; }
     const std::string& error() const { return m_error; }
 
 private:
@@ -46,6 +51,9 @@ private:
     std::string m_pathField;
     std::string m_error;
     std::vector<Entry> m_entries;
+    std::string m_choicesLabel;
+    std::vector<std::string> m_choices;
+    int m_choice = 0;
     /// Save mode: the existing file the dialog asks about replacing, and the one the user said
     /// to replace (a second confirm on the same path).
     std::filesystem::path m_replaceAsked, m_replaceConfirmed;

@@ -383,6 +383,22 @@ std::string readText(const std::filesystem::path& path) {
     return text.str();
 }
 
+// Each 2x2 block of pixels averaged into one: a 2x export brought back to the canvas's size.
+render::Image downsampled(const render::Image& image) {
+    render::Image out;
+    out.width = image.width / 2;
+    out.height = image.height / 2;
+    out.rgba.resize(static_cast<std::size_t>(out.width) * out.height * 4);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            for (int c = 0; c < 4; ++c) {
+                const int sum = image.pixel(2 * x, 2 * y)[c] + image.pixel(2 * x + 1, 2 * y)[c] +
+                                image.pixel(2 * x, 2 * y + 1)[c] + image.pixel(2 * x + 1, 2 * y + 1)[c];
+                out.rgba[(static_cast<std::size_t>(y) * out.width + x) * 4 + c] = static_cast<std::uint8_t>((sum + 2) / 4);
+            }
+    return out;
+}
+
 std::size_t occurrences(const std::string& text, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -453,6 +469,31 @@ TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
         EXPECT_EQ(png.height, static_cast<int>(d.editor().canvasRect().size().y));
         EXPECT_EQ(compareImages(*canvas, png, 0).pixelsOver, 0u) << "the file holds the canvas as drawn";
         EXPECT_EQ(d.editor().statusMessage(), "exported wave.png");
+
+        // Twice as many pixels each way, as the dialog's size choice says, and the choice is
+        // kept for the next export.
+        ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
+        ASSERT_TRUE(d.clickItem("File dialog/Size 1"));
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));
+        d.frames(2);
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));  // "Replace"
+        d.frames(2);
+        render::Image big;
+        ASSERT_TRUE(readPng((dir / "wave.png").string(), big));
+        EXPECT_EQ(big.width, 2 * png.width);
+        EXPECT_EQ(big.height, 2 * png.height);
+        auto twice = d.editor().renderCanvasImage(2.0);
+        ASSERT_TRUE(twice.ok()) << twice.error().message;
+        EXPECT_EQ(compareImages(*twice, big, 0).pixelsOver, 0u);
+        // The same picture, finer: halved again it is within a few levels of the canvas.
+        const ImageDifference halved = compareImages(downsampled(big), png, 48);
+        std::printf("2x export halved against 1x: %zu of %d pixels over 48 levels, largest %d\n", halved.pixelsOver,
+                    png.width * png.height, halved.largestDelta);
+        EXPECT_LT(halved.pixelsOver, static_cast<std::size_t>(png.width * png.height / 1000));
+        ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
+        EXPECT_EQ(d.editor().fileDialog().choice(), 1) << "the size chosen last time";
+        ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
+        d.frames(2);
     }
     {
         // A later session: an empty editor that keeps its list in the same place.
