@@ -141,14 +141,16 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         const std::string cursorField = cursorText(info.cursor, info.zoom, info.reach);
         const char* cursor = cursorField.c_str();
         char tolerance[96];
-        // "units": the Lecture's tessellation view has a tolerance of its own, in pixels, shown
-        // beside this one; the two must not read as one number.
         std::snprintf(tolerance, sizeof tolerance, "tolerance %.3g units  zoom %.3g px/unit", info.tolerance, info.zoom);
         const char* zoomOnly = std::strstr(tolerance, "zoom");
+        // The Lecture's tessellation view has a tolerance of its own, in pixels, and its chords
+        // are what the canvas shows then (the curve drawn faint): the canvas's tolerance beside
+        // it read as a contradiction ("at 0.25 px (0.332 units)" ... "tolerance 0.25 units").
+        const char* toleranceField = info.tessellation ? zoomOnly : tolerance;
         CurveField curve(info);
         const float messageW = info.message.empty() ? 0.0f : ImGui::CalcTextSize(info.message.c_str()).x;
         const Layout layout = layoutFor(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize(cursor).x,
-                                        curve.width(false), curve.width(true), ImGui::CalcTextSize(tolerance).x,
+                                        curve.width(false), curve.width(true), ImGui::CalcTextSize(toleranceField).x,
                                         ImGui::CalcTextSize(zoomOnly).x, messageW);
         curve.brief = layout.shortCurve;
         bool first = true;
@@ -170,7 +172,7 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
         }
         if (layout.tolerance) {
             next();
-            ImGui::TextUnformatted(layout.shortTolerance ? zoomOnly : tolerance);
+            ImGui::TextUnformatted(layout.shortTolerance ? zoomOnly : toleranceField);
             locator.recordLastItem("Status/Tolerance");
         }
         if (!info.message.empty()) {

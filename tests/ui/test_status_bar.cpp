@@ -157,6 +157,38 @@ TEST(StatusBar, TheFlatteningCountsStayWholeInANarrowWindow) {
     }
 }
 
+// The flattening view has its own tolerance, in px (and units), in the curve's field; the
+// canvas's "tolerance 0.25 units" beside it read as a contradiction, so the zoom is shown alone
+// while the view is on, and the whole field again once it is off.
+TEST(StatusBar, TheFlatteningViewsToleranceIsTheOnlyOneShown) {
+    UiDriver d({1280, 400, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/catmull-rom.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    d.load(doc.value());
+    d.model().selectCurve(0);
+    d.moveTo({-500, -500});
+    d.frames(2);
+    auto width = [&] {
+        const auto r = d.editor().locator().find("Status/Tolerance");
+        return r ? r->max.x - r->min.x : -1.0f;
+    };
+    const float whole = width();
+    ASSERT_GT(whole, 0.0f);
+    for (bool on : {true, false}) {
+        ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
+        d.moveTo({-500, -500});
+        d.frames(2);
+        ASSERT_EQ(d.editor().statusInfo().tessellation.has_value(), on);
+        if (on) {
+            EXPECT_GT(width(), 0.0f) << "the zoom is still shown";
+            EXPECT_LT(width(), 0.6f * whole) << "the zoom alone";
+        } else {
+            EXPECT_EQ(width(), whole) << "the whole field again";
+        }
+    }
+}
+
 TEST(StatusBar, ALongMessageTakesEveryFieldsRoomInTurnAndIsThenCutWithATooltip) {
     UiDriver d(kNarrow);
     ASSERT_TRUE(d.ok()) << d.error();
