@@ -32,6 +32,16 @@ void openNamed(UiDriver& d, const std::string& name) {
 }
 void openShortNamed(UiDriver& d) { openNamed(d, "a.json"); }
 
+// The bundled Catmull-Rom example, its curve selected, the mouse away from the canvas.
+void openCatmullRomExample(UiDriver& d) {
+    auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/catmull-rom.json");
+    ASSERT_TRUE(doc.ok()) << doc.error().message;
+    d.load(doc.value());
+    d.model().selectCurve(0);
+    d.moveTo({-500, -500});
+    d.frames(2);
+}
+
 bool shown(UiDriver& d, const char* item) { return d.editor().locator().find(item).has_value(); }
 
 // The cursor's decimals follow the zoom: enough to tell one pixel from the next, no more.
@@ -134,12 +144,7 @@ TEST(StatusBar, TheFlatteningCountsStayWholeInANarrowWindow) {
     for (const int width : {1280, 480, 400}) {
         UiDriver d({width, 400, 1.0f, 1});
         ASSERT_TRUE(d.ok()) << d.error();
-        auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/catmull-rom.json");
-        ASSERT_TRUE(doc.ok()) << doc.error().message;
-        d.load(doc.value());
-        d.model().selectCurve(0);
-        d.moveTo({-500, -500});
-        d.frames(2);
+        openCatmullRomExample(d);
         ASSERT_TRUE(d.chooseMenu("Lecture/Flattening: adaptive vs uniform"));
         d.moveTo({-500, -500});
         d.frames(2);
@@ -163,12 +168,7 @@ TEST(StatusBar, TheFlatteningCountsStayWholeInANarrowWindow) {
 TEST(StatusBar, TheFlatteningViewsToleranceIsTheOnlyOneShown) {
     UiDriver d({1280, 400, 1.0f, 1});
     ASSERT_TRUE(d.ok()) << d.error();
-    auto doc = io::loadDocument(fs::path(CURVEDIT_SOURCE_DIR) / "assets/examples/catmull-rom.json");
-    ASSERT_TRUE(doc.ok()) << doc.error().message;
-    d.load(doc.value());
-    d.model().selectCurve(0);
-    d.moveTo({-500, -500});
-    d.frames(2);
+    openCatmullRomExample(d);
     auto width = [&] {
         const auto r = d.editor().locator().find("Status/Tolerance");
         return r ? r->max.x - r->min.x : -1.0f;
