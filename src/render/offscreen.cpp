@@ -31,6 +31,12 @@ core::Status checkComplete(const char* which) {
 
 }  // namespace
 
+int OffscreenTarget::largestSize() {
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    return static_cast<int>(maxSize);
+}
+
 core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples) {
     if (width < 1 || height < 1)
         return core::makeError("offscreen target size " + std::to_string(width) + "x" +

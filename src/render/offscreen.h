@@ -25,6 +25,8 @@ public:
     /// width, height in framebuffer pixels (>= 1). samples is a request: clamped to GL_MAX_SAMPLES,
     /// and 1 (or less) means no multisampling. Errors carry the framebuffer status.
     static core::Result<OffscreenTarget> create(int width, int height, int samples = 4);
+    /// The largest width or height create() accepts in the current context (GL_MAX_RENDERBUFFER_SIZE).
+    static int largestSize();
 
     /// Binds the framebuffer to draw into (both read and draw targets) with a full viewport.
     void bind() const;

@@ -598,13 +598,8 @@ void Editor::openDialog(Dialog dialog) {
             m_fileDialog.open(FileDialog::Mode::Save, "Export PNG", ".png", png);
             // The canvas as on screen, or two or four times as many pixels each way (lines,
             // points and labels scaled with it, as on a HiDPI screen), for print or slides.
-            std::vector<std::string> sizes;
-            for (double factor : kPngFactors) {
-                const core::Vec2 px = m_canvasRect.size() * (m_pixelScale * factor);
-                sizes.push_back(std::to_string(std::max(1L, std::lround(px.x))) + " x " +
-                                std::to_string(std::max(1L, std::lround(px.y))));
-            }
-            m_fileDialog.setChoices("Size", sizes);
+            m_fileDialog.setChoices("Size", pngExportSizes(m_canvasRect.size(), m_pixelScale,
+                                                           m_renderer ? render::OffscreenTarget::largestSize() : 0));
             break;
         }
     }
@@ -660,6 +655,17 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             break;
         }
     }
+}
+
+std::vector<std::string> Editor::pngExportSizes(core::Vec2 canvas, double pixelScale, int largest) {
+    std::vector<std::string> sizes;
+    for (double factor : kPngFactors) {
+        const core::Vec2 px = canvas * (pixelScale * factor);
+        const long w = std::max(1L, std::lround(px.x)), h = std::max(1L, std::lround(px.y));
+        if (!sizes.empty() && (w > largest || h > largest)) break;  // the first is always offered
+        sizes.push_back(std::to_string(w) + " x " + std::to_string(h));
+    }
+    return sizes;
 }
 
 core::Result<render::Image> Editor::renderCanvasImage(double factor) {

@@ -162,6 +162,10 @@ public:
     /// scale times factor (the dialog offers kPngFactors).
     core::Result<render::Image> renderCanvasImage(double factor = 1.0);
     static constexpr std::array<double, 3> kPngFactors{1.0, 2.0, 4.0};
+    /// Export PNG's choices for a canvas of that logical size: "W x H" in pixels for each of
+    /// kPngFactors in turn, as long as both fit in `largest` (the GL's limit; the first is always
+    /// offered, and a failure to draw it is reported as any export error is).
+    static std::vector<std::string> pngExportSizes(core::Vec2 canvas, double pixelScale, int largest);
     /// Applies a menu action as if chosen (the menus and the shortcuts call this too).
     void perform(const MenuChoice& choice);
 

@@ -24,7 +24,7 @@ public:
     void reopenWithError(std::string message);
     /// A row of choices above the buttons until the next open() (e.g. Export PNG's size):
     /// its label and one radio button per option, recorded as "File dialog/<label> <i>". The
-    /// choice is kept from one opening to the next while the options are as many.
+    /// choice is kept from one opening to the next where it is still offered (else the first).
     void setChoices(std::string label, std::vector<std::string> options);
     int choice() const { return m_choice; }
     const std::string& error() const { return m_error; }

@@ -405,6 +405,16 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
     return n;
 }
 
+// Export PNG offers the canvas at 1x, 2x and 4x, in pixels, as far as the GL can draw.
+TEST(FileMenu, ExportPngOffersTheSizesTheGlCanDraw) {
+    using Sizes = std::vector<std::string>;
+    EXPECT_EQ(ui::Editor::pngExportSizes({960, 518}, 1.0, 16384), (Sizes{"960 x 518", "1920 x 1036", "3840 x 2072"}));
+    EXPECT_EQ(ui::Editor::pngExportSizes({960, 518}, 2.0, 4096), (Sizes{"1920 x 1036", "3840 x 2072"}))
+        << "a HiDPI canvas: 4x would be 7680 px wide, 2x is the last that fits";
+    EXPECT_EQ(ui::Editor::pngExportSizes({960, 518}, 2.0, 7680), (Sizes{"1920 x 1036", "3840 x 2072", "7680 x 4144"}));
+    EXPECT_EQ(ui::Editor::pngExportSizes({9000, 100}, 1.0, 8192), (Sizes{"9000 x 100"})) << "the first is always offered";
+}
+
 // The File menu's round trip as a person makes it: Save As, Export SVG and Export PNG through
 // the file dialog, then in a later session File > Open Recent brings the document back, and an
 // entry whose file is gone says so and leaves the list.
