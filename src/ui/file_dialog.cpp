@@ -33,6 +33,7 @@ void FileDialog::open(Mode mode, std::string title, std::string extension, const
     m_pathField = (m_folder / m_pathField).string();
     m_open = true;
     m_popupRequested = true;
+    ++m_openings;
 }
 
 void FileDialog::reopenWithError(std::string message) {
@@ -139,7 +140,12 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
     locator.recordLastItem("File dialog/Up");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1);
+    // A field of its own for each opening: ImGui keeps a text field's cursor and selection for
+    // its next activation, and those of the dialog before (the same widget otherwise) made
+    // typed text land inside the new path instead of replacing it.
+    ImGui::PushID(m_openings);
     bool enter = ImGui::InputText("##path", &m_pathField, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::PopID();
     locator.recordLastItem("File dialog/Path");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
 

@@ -54,6 +54,7 @@ private:
     std::string m_choicesLabel;
     std::vector<std::string> m_choices;
     int m_choice = 0;
+    int m_openings = 0;  ///< counts open(): the path field's ImGui id
     /// Save mode: the existing file the dialog asks about replacing, and the one the user said
     /// to replace (a second confirm on the same path).
     std::filesystem::path m_replaceAsked, m_replaceConfirmed;

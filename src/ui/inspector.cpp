@@ -124,7 +124,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         labelColumn("Degree");
         int degree = spec.degree;
         // Below the lowest too: the model refuses it with a reason, where the button would do nothing.
-        if (ImGui::InputInt("##degree", &degree, 1, 1) && degree != spec.degree) {
+        if (integerField("##degree", degree) && degree != spec.degree) {
             edit = make(InspectorEdit::Kind::SetDegree);
             edit->integer = degree;
         }

@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -78,6 +79,26 @@ bool exactNumberField(const char* id, double& value) {
     if (!parse(typed, value, v) || v == value) return false;
     value = v;
     return true;
+}
+
+bool integerField(const char* id, int& value) {
+    ImGui::PushID(id);
+    ImGui::BeginGroup();
+    const float button = ImGui::GetFrameHeight(), gap = ImGui::GetStyle().ItemInnerSpacing.x;
+    ImGui::SetNextItemWidth(std::max(1.0f, ImGui::CalcItemWidth() - 2.0f * (button + gap)));
+    bool changed = false;
+    double typed = value;
+    if (exactNumberField("##value", typed) && typed == std::round(typed) && std::abs(typed) < 1e9) {
+        value = static_cast<int>(typed);
+        changed = true;
+    }
+    ImGui::SameLine(0.0f, gap);
+    if (ImGui::Button("-", ImVec2(button, button))) --value, changed = true;
+    ImGui::SameLine(0.0f, gap);
+    if (ImGui::Button("+", ImVec2(button, button))) ++value, changed = true;
+    ImGui::EndGroup();
+    ImGui::PopID();
+    return changed;
 }
 
 }  // namespace curvedit::ui

@@ -14,4 +14,10 @@ namespace curvedit::ui {
 /// number keep the value.
 bool exactNumberField(const char* id, double& value);
 
+/// A whole number in the next item's width: the field as exactNumberField (an edit counts when
+/// it ends, not at each key: "20" typed is not 2 first), then "-" and "+" buttons that step it
+/// at once, laid out as ImGui's InputInt lays them out, all in one group (the last item).
+/// Returns true, with value set, on a step or on an edit that ends with another whole number.
+bool integerField(const char* id, int& value);
+
 }  // namespace curvedit::ui

@@ -92,6 +92,43 @@ TEST(Editing, TheDegreeStepButtonsRefuseWithAReasonAtBothEnds) {
     EXPECT_EQ(d.model().history().undoCount(), 5u) << "the refused steps are not undo steps";
 }
 
+// A typed degree counts when the edit ends, not at each key: "20" typed had made the curve
+// degree 2 at the "2" (its knots made again), and then refused 20; Escape left it at 2.
+TEST(Editing, ATypedDegreeCountsWhenTheEditEnds) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());  // "arch": a cubic B-spline of 5 points
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    const core::CurveSpec before = d.model().entry(0).spec;
+    ASSERT_EQ(before.degree, 3);
+    auto unchanged = [&] {
+        const core::CurveSpec& now = d.model().entry(0).spec;
+        return now.degree == before.degree && now.knotKind == before.knotKind && now.knots == before.knots &&
+               now.points == before.points;
+    };
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Degree", "20"));
+    d.frames(2);
+    EXPECT_TRUE(unchanged()) << "refused whole";
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
+    EXPECT_NE(d.editor().statusMessage().find("degree 20"), std::string::npos) << d.editor().statusMessage();
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+
+    ASSERT_TRUE(d.clickItem("Inspector/Degree"));
+    d.tap(ui::key::A, true);
+    typeText(d, "2");
+    d.frames(2);
+    EXPECT_TRUE(unchanged()) << "nothing while typing";
+    d.tap(ui::key::Escape);
+    d.frames(2);
+    EXPECT_TRUE(unchanged()) << "nor after Escape";
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Degree", "2"));
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 2);
+    EXPECT_EQ(d.model().history().undoCount(), 1u) << "one step for the typed degree";
+}
+
 // A Bézier's degree fixes its point count, so raising it is refused; the refusal names what does
 // raise it (and keeps the shape).
 TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {

@@ -405,6 +405,43 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
     return n;
 }
 
+// Each opening of a file dialog starts its path field afresh: the whole path selected, so
+// that typed text replaces it. ImGui kept the field's selection from the dialog before (the
+// same widget): after Import SVG (15 characters selected there), "abc" typed into Export PNG
+// made "abcdlg.png", and Enter saved under that name.
+TEST(FileMenu, EachDialogSelectsItsWholePathAgain) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_file_dialog_selection";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(d.chooseMenu("File/Save As..."));
+    typePath(d, (dir / "dlg.json").string());
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    ASSERT_TRUE(fs::exists(dir / "dlg.json"));
+    ASSERT_TRUE(d.chooseMenu("File/Import SVG..."));  // its field: the folder alone
+    d.frames(2);
+    d.tap(ui::key::Escape);
+    d.frames(2);
+    ASSERT_FALSE(d.editor().fileDialog().isOpen());
+    ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));  // its field: the folder and dlg.png
+    d.frames(2);
+    for (char c : std::string("abc")) {
+        ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
+        d.frames(1);
+    }
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    EXPECT_FALSE(d.editor().fileDialog().isOpen()) << d.editor().fileDialog().error();
+    EXPECT_TRUE(fs::exists(dir / "abc.png")) << "the typed name replaced the whole path";
+    EXPECT_FALSE(fs::exists(dir / "abcdlg.png"));
+}
+
 // Export PNG offers the canvas at 1x, 2x and 4x, in pixels, as far as the GL can draw.
 TEST(FileMenu, ExportPngOffersTheSizesTheGlCanDraw) {
     using Sizes = std::vector<std::string>;
