@@ -29,6 +29,7 @@
 #include "ui/inspector.h"
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
+#include "ui/number_field.h"
 #include "ui/status_bar.h"
 
 #include <imgui.h>
@@ -1094,6 +1095,9 @@ void Editor::layoutAndPanels(float menuHeight) {
         input.selection = &m_model.selection();
         input.weightPreview = m_lecture->weightPreview(m_view.showsBasisPanel());
         InspectorResult result = drawInspector(input, m_locator);
+        // A field left with text that is no number keeps its value; the bar says why (1e400
+        // had gone back to the old value without a word, where 1e16 was refused with a reason).
+        if (std::optional<std::string> why = takeUnreadableNumber()) message(*why, true);
         if (result.pointed && m_model.selection().curve)
             m_inspectorPointed = Handle{*m_model.selection().curve, *result.pointed,
                                         m_model.entry(*m_model.selection().curve).spec.points.at(result.pointed->index)};

@@ -10,6 +10,8 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <optional>
 
 namespace curvedit::ui {
 
@@ -42,20 +44,37 @@ int editCallback(ImGuiInputTextCallbackData* data) {
     return 0;
 }
 
+std::optional<std::string>& unreadable() {
+    static std::optional<std::string> why;
+    return why;
+}
+
 // The value the text names: a number, or as ImGui's InputDouble read it, "+10", "*2" or "/4"
 // applied to the value as it was (any other leading character is the number's own sign).
-bool parse(const std::string& text, double value, double& out) {
+// Otherwise false, and `why` says what is wrong with the text (empty for an empty one).
+bool parse(const std::string& text, double value, double& out, std::string& why) {
     if (text.empty()) return false;
     const char op = text[0] == '+' || text[0] == '*' || text[0] == '/' ? text[0] : 0;
     const char* begin = text.data() + (op ? 1 : 0);
     const char* end = text.data() + text.size();
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(begin, end, v);
-    if (ec != std::errc() || ptr != end) return false;
+    const std::string quoted = "\"" + text + "\"";
+    if (ec == std::errc::result_out_of_range && ptr == end) {
+        why = quoted + " is beyond what a number holds here (about 1.8e308 at most)";
+        return false;
+    }
+    if (ec != std::errc() || ptr != end) {
+        why = quoted + " is not a number";
+        return false;
+    }
     if (op == '+') v = value + v;
     if (op == '*') v = value * v;
     if (op == '/') v = v != 0.0 ? value / v : HUGE_VAL;
-    if (!std::isfinite(v)) return false;
+    if (!std::isfinite(v)) {
+        why = quoted + " gives no finite number";
+        return false;
+    }
     out = v;
     return true;
 }
@@ -76,10 +95,17 @@ bool exactNumberField(const char* id, double& value) {
     // Escape: ImGui gives back the text shown when the edit began, and nothing is committed.
     if (!ImGui::IsItemDeactivatedAfterEdit() || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) return false;
     double v = 0.0;
-    if (!parse(typed, value, v) || v == value) return false;
+    std::string why;
+    if (!parse(typed, value, v, why)) {
+        if (!why.empty()) unreadable() = why;
+        return false;
+    }
+    if (v == value) return false;
     value = v;
     return true;
 }
+
+std::optional<std::string> takeUnreadableNumber() { return std::exchange(unreadable(), std::nullopt); }
 
 bool integerField(const char* id, int& value) {
     ImGui::PushID(id);
@@ -88,9 +114,13 @@ bool integerField(const char* id, int& value) {
     ImGui::SetNextItemWidth(std::max(1.0f, ImGui::CalcItemWidth() - 2.0f * (button + gap)));
     bool changed = false;
     double typed = value;
-    if (exactNumberField("##value", typed) && typed == std::round(typed) && std::abs(typed) < 1e9) {
-        value = static_cast<int>(typed);
-        changed = true;
+    if (exactNumberField("##value", typed)) {
+        if (typed == std::round(typed) && std::abs(typed) < 1e9) {
+            value = static_cast<int>(typed);
+            changed = true;
+        } else {
+            unreadable() = core::formatNumber(typed) + " is not a whole number";
+        }
     }
     ImGui::SameLine(0.0f, gap);
     if (ImGui::Button("-", ImVec2(button, button))) --value, changed = true;

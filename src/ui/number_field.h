@@ -5,14 +5,22 @@
 // replaces it and the arrow keys edit it whole.
 #pragma once
 
+#include <optional>
+#include <string>
+
 namespace curvedit::ui {
 
 /// The field `id` (an ImGui label) for `value`, in the next item's width. Returns true, with
 /// value set, when an edit ends (Enter, Tab, Shift+Tab, a click elsewhere) with text that reads
 /// as another finite number; as in ImGui's InputDouble, "+10", "*2" and "/4" change the value
 /// by that, and a typed comma is a decimal point. Escape, an empty field or text that is no
-/// number keep the value.
+/// number keep the value; for text that is no number, takeUnreadableNumber() then says why.
 bool exactNumberField(const char* id, double& value);
+
+/// Why the last field edit that ended with text no number (or, in integerField, no whole
+/// number) was not taken, e.g. "\"1e400\" is beyond what a number holds here": once, for the
+/// caller to show (the fields keep their value without a word otherwise). nullopt if none.
+std::optional<std::string> takeUnreadableNumber();
 
 /// A whole number in the next item's width: the field as exactNumberField (an edit counts when
 /// it ends, not at each key: "20" typed is not 2 first), then "-" and "+" buttons that step it

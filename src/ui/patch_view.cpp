@@ -120,6 +120,13 @@ void PatchView::rebuild() {
     m_sceneStale = true;
 }
 
+double PatchView::controlsRadius() const {
+    const std::vector<core::Vec3d>& controls = m_grid.controls();
+    core::Vec3d lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const core::Vec3d& c : controls) lo = glm::min(lo, c), hi = glm::max(hi, c);
+    return controls.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-6);
+}
+
 void PatchView::resetCamera() {
     const render::OrbitCamera defaults;
     m_camera.yaw = defaults.yaw;
@@ -197,7 +204,7 @@ void PatchView::setControl(int index, const core::Vec3d& position) {
     if (index < 0 || index >= m_grid.rows() * m_grid.cols()) return;
     if (!std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(position.z)) return;
     const int row = index / m_grid.cols(), col = index % m_grid.cols();
-    m_grid.setControl(row, col, position);
+    m_grid.setControl(row, col, glm::clamp(position, core::Vec3d(-kMaxCoordinate), core::Vec3d(kMaxCoordinate)));
     // Local control: only the patches this control weighs on are evaluated again and uploaded.
     const render::VertexRange range = render::updatePatchScene(m_scene, m_grid, row, col);
     if (range.count > 0) {
@@ -281,7 +288,11 @@ bool PatchView::handleInput(const PatchPointer& pointer) {
     }
 
     if (pointer.hovered && pointer.wheel != 0.0 && m_gesture != Gesture::DragPoint) {
+        const double before = m_camera.distance;
         m_camera.zoomBySteps(pointer.wheel);
+        const double radius = controlsRadius();
+        m_camera.distance = std::clamp(m_camera.distance, std::min(before, kNearestZoom * radius),
+                                       std::max(before, kFarthestZoom * radius));
         changed = true;
     }
     // The hovered marker: the dragged one during a drag, else whatever is under the mouse.
@@ -406,7 +417,9 @@ void PatchView::drawControls() {
 
     ImGui::Checkbox("Surface", &m_style.showSurface);
     ImGui::SameLine();
+    ImGui::BeginDisabled(!m_style.showSurface);  // isolines are drawn on the surface
     ImGui::Checkbox("Isolines", &m_style.showIsolines);
+    ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::Checkbox("Control net", &m_style.showNet);
     ImGui::SameLine();
@@ -433,8 +446,9 @@ void PatchView::drawSelectedControl(const core::PatchGrid& before) {
         // As tall as the fields that replace it, so that selecting a control leaves the view's
         // size, and everything on it, where it was.
         ImGui::AlignTextToFramePadding();
+        // Rows by columns, as the size slider gives the grid.
         ImGui::TextDisabled("%d x %d patches, %zu triangles. Drag a control point to move it.",
-                            m_grid.patchesU(), m_grid.patchesV(), m_scene.mesh.indices.size() / 3);
+                            m_grid.patchesV(), m_grid.patchesU(), m_scene.mesh.indices.size() / 3);
         return;
     }
     const int row = m_selected / m_grid.cols(), col = m_selected % m_grid.cols();
@@ -443,7 +457,8 @@ void PatchView::drawSelectedControl(const core::PatchGrid& before) {
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 18.0f);
     char label[48];
     std::snprintf(label, sizeof label, "P[%d][%d]", row, col);
-    if (ImGui::DragScalarN(label, ImGuiDataType_Double, xyz, 3, 0.01f, nullptr, nullptr, "%.3f"))
+    const double lo = -kMaxCoordinate, hi = kMaxCoordinate;
+    if (ImGui::DragScalarN(label, ImGuiDataType_Double, xyz, 3, 0.01f, &lo, &hi, "%.3f", ImGuiSliderFlags_AlwaysClamp))
         setControl(m_selected, {xyz[0], xyz[1], xyz[2]});
     trackWidget("Edit " + controlLabel(m_grid, m_selected), before);
 }

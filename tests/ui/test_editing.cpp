@@ -129,6 +129,33 @@ TEST(Editing, ATypedDegreeCountsWhenTheEditEnds) {
     EXPECT_EQ(d.model().history().undoCount(), 1u) << "one step for the typed degree";
 }
 
+// A field left with text that is no number keeps its value and the status bar says why, as it
+// does for a number out of range (1e400 had gone back without a word, where 1e16 had a reason).
+TEST(Editing, TextThatIsNoNumberIsRefusedWithAReason) {
+    UiDriver d(kSmall);
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.click(rounded(d.screenOf(0, pointRef(1))));  // selects point 1 of "arch"
+    d.frames(2);
+    const core::Vec2 before = d.model().entry(0).spec.points[1];
+    struct Case {
+        const char* field;
+        const char* text;
+        const char* says;
+    };
+    for (const Case& c : {Case{"Inspector/Position/x", "1e400", "\"1e400\" is beyond what a number holds here"},
+                          Case{"Inspector/Position/y", "1e4e4", "\"1e4e4\" is not a number"},
+                          Case{"Inspector/Degree", "2.5", "2.5 is not a whole number"}}) {
+        ASSERT_TRUE(typeIntoField(d, c.field, c.text)) << c.field;
+        d.frames(2);
+        EXPECT_EQ(d.model().entry(0).spec.points[1], before) << c.text;
+        EXPECT_EQ(d.model().entry(0).spec.degree, 3) << c.text;
+        EXPECT_TRUE(d.editor().statusInfo().messageIsError) << c.text;
+        EXPECT_NE(d.editor().statusMessage().find(c.says), std::string::npos) << d.editor().statusMessage();
+    }
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+}
+
 // A Bézier's degree fixes its point count, so raising it is refused; the refusal names what does
 // raise it (and keeps the shape).
 TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {

@@ -122,6 +122,32 @@ TEST(PatchView, WheelZoomsOnlyOverTheView) {
     EXPECT_NEAR(view.camera().distance, distance * 0.85 * 0.85, 1e-12);
 }
 
+// The wheel stops where the patch would be a few pixels or the eye inside the surface (60
+// notches in or 25 out had both), and takes the view back from beyond either limit.
+TEST(PatchView, WheelZoomStaysWithinTheControlsReach) {
+    PatchView view;
+    view.setViewportSize(kViewport);
+    const std::vector<core::Vec3d>& controls = view.grid().controls();
+    core::Vec3d lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const core::Vec3d& c : controls) lo = glm::min(lo, c), hi = glm::max(hi, c);
+    const double radius = 0.5 * glm::length(hi - lo);
+    for (int i = 0; i < 60; ++i) view.handleInput({{200.0, 200.0}, false, false, 1.0, true});
+    EXPECT_NEAR(view.camera().distance, PatchView::kNearestZoom * radius, 1e-9 * radius);
+    for (int i = 0; i < 60; ++i) view.handleInput({{200.0, 200.0}, false, false, -1.0, true});
+    EXPECT_NEAR(view.camera().distance, PatchView::kFarthestZoom * radius, 1e-9 * radius);
+    view.camera().distance = 100.0 * radius;  // e.g. after the controls shrank
+    view.handleInput({{200.0, 200.0}, false, false, 1.0, true});
+    EXPECT_NEAR(view.camera().distance, 85.0 * radius, 1e-9 * radius) << "zooms back in from beyond";
+}
+
+// Controls stay within kMaxCoordinate: at 1e30 (typed into the field) Reset view showed nothing.
+TEST(PatchView, AControlIsKeptWithinReach) {
+    PatchView view;
+    view.setControl(7, {1e30, -1e30, 5.0});
+    const core::Vec3d c = view.grid().controls()[7];
+    EXPECT_EQ(c, core::Vec3d(PatchView::kMaxCoordinate, -PatchView::kMaxCoordinate, 5.0));
+}
+
 TEST(PatchView, PressOutsideThenMovingInDoesNotGrab) {
     PatchView view;
     view.setViewportSize(kViewport);
