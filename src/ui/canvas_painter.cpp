@@ -240,7 +240,13 @@ void CanvasPainter::paint(render::Renderer& r, const PaintOptions& o) const {
     if (!phantomStrokes.empty()) r.drawLine(phantomStrokes, render::LineStyle{phantomGrey, 1.0f, false});
     if (!tangentStrokes.empty()) r.drawLine(tangentStrokes, render::LineStyle{pal.handle, 1.25f, false});
 
-    for (std::size_t c = 0; c < m_curves.size() && c < m_model.curveCount(); ++c) {
+    // The selected curve last, over the others: among many it was drawn under them, only a few
+    // of its rings showing through.
+    std::vector<std::size_t> order;
+    for (std::size_t c = 0; c < m_curves.size() && c < m_model.curveCount(); ++c)
+        if (sel.curve != c) order.push_back(c);
+    if (sel.curve && *sel.curve < m_curves.size() && *sel.curve < m_model.curveCount()) order.push_back(*sel.curve);
+    for (const std::size_t c : order) {
         const bool selected = sel.curve == c;
         const bool hovered = o.hoveredCurve == c;
         render::LineStyle style{selected ? pal.curveSelected : pal.curve, hovered ? 3.5f : 2.5f, false};

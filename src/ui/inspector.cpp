@@ -23,6 +23,9 @@ namespace {
 
 using core::CurveType;
 
+// More curves than this scroll in a list of their own.
+constexpr std::size_t kListedCurves = 10;
+
 constexpr CurveType kTypes[] = {CurveType::Polyline, CurveType::Hermite, CurveType::Bezier,
                                 CurveType::CatmullRom, CurveType::BSpline, CurveType::Nurbs};
 
@@ -317,15 +320,32 @@ InspectorResult drawInspector(const InspectorInput& input, ItemLocator& locator)
     const model::Selection& selection = *input.selection;
 
     if (ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
+        // Many curves scroll in a list of their own, kept on the selected one, so that the
+        // selected curve's fields stay in view (with 300 curves they came after 300 rows).
+        const bool scrolls = doc.curves.size() > kListedCurves;
+        // The selected curve the list was last kept on, in the window's ImGui storage: it
+        // scrolls to a newly selected one only, so that the wheel can move it away.
+        ImGuiStorage* storage = ImGui::GetStateStorage();
+        const ImGuiID keptOn = ImGui::GetID("curve list kept on");
+        const int shown = storage->GetInt(keptOn, -1);
+        const int selected = selection.curve ? static_cast<int>(*selection.curve) : -1;
+        storage->SetInt(keptOn, selected);
+        if (scrolls) {
+            const float rows = static_cast<float>(kListedCurves) + 0.5f;  // half a row shows there is more
+            ImGui::BeginChild("curve list", ImVec2(0.0f, rows * ImGui::GetTextLineHeightWithSpacing()), false);
+        }
         for (std::size_t i = 0; i < doc.curves.size(); ++i) {
             ImGui::PushID(static_cast<int>(i));
             std::string label = doc.curves[i].name + "  (" + typeLabel(doc.curves[i].spec.type) + ")";
             if (ImGui::Selectable(label.c_str(), selection.curve == i)) {
                 edit = InspectorEdit{InspectorEdit::Kind::SelectCurve, i, 0, 0, {}, {}, {}, {}};
             }
-            locator.recordLastItem("Inspector/Curves/" + doc.curves[i].name);
+            if (scrolls && selection.curve == i && selected != shown) ImGui::SetScrollHereY(0.5f);
+            // Only where it can be clicked: a row scrolled out of the list is not there.
+            if (ImGui::IsItemVisible()) locator.recordLastItem("Inspector/Curves/" + doc.curves[i].name);
             ImGui::PopID();
         }
+        if (scrolls) ImGui::EndChild();
         if (doc.curves.empty()) {
             // Wrapped: the inspector is narrower than the line.
             ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));

@@ -132,6 +132,37 @@ TEST_F(CanvasTest, ACurveFarFromTheOriginIsDrawnLikeTheSameCurveNearIt) {
 }
 
 // The origin rule: (0, 0) for documents near it, a point near the document otherwise.
+// The selected curve is drawn over the others: two polylines on the same line, the first one
+// selected, show its colour there (it was drawn first, and so under the second).
+TEST(CanvasOrder, TheSelectedCurveIsDrawnOverTheOthers) {
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    model::Document doc;
+    for (const char* name : {"first", "second"}) {
+        model::CurveEntry line;
+        line.name = name;
+        line.spec.type = core::CurveType::Polyline;
+        line.spec.degree = 1;
+        line.spec.points = {{0, 0}, {400, 100}};
+        doc.curves.push_back(line);
+    }
+    d.load(doc);
+    d.moveTo({-500, -500});
+    for (std::size_t selected : {0u, 1u}) {
+        d.model().selectCurve(selected);
+        d.frames(2);
+        auto image = d.editor().renderCanvasImage();
+        ASSERT_TRUE(image.ok()) << image.error().message;
+        const Vec2 middle = 0.5 * (d.screenOf(0, pointRef(0)) + d.screenOf(0, pointRef(1)));
+        const core::Vec2 at = middle - d.editor().canvasRect().min;
+        const std::uint8_t* px = image->pixel(static_cast<int>(std::lround(at.x)), static_cast<int>(std::lround(at.y)));
+        const render::Rgba amber = render::kDarkPalette.curveSelected;
+        EXPECT_NEAR(px[0], amber.r * 255.0, 40.0) << "curve " << selected << " selected";
+        EXPECT_NEAR(px[1], amber.g * 255.0, 40.0) << "curve " << selected << " selected";
+        EXPECT_NEAR(px[2], amber.b * 255.0, 40.0) << "curve " << selected << " selected";
+    }
+}
+
 TEST(VertexOrigin, IsZeroNearTheOriginAndNearTheDocumentElsewhere) {
     using ui::CanvasPainter;
     EXPECT_EQ(CanvasPainter::vertexOriginFor({}), Vec2(0.0));

@@ -156,6 +156,35 @@ TEST(Editing, TextThatIsNoNumberIsRefusedWithAReason) {
     EXPECT_EQ(d.model().history().undoCount(), 0u);
 }
 
+// Many curves scroll in a list of their own, kept on the selected one: with 300 curves the
+// selected curve's fields had come after 300 rows.
+TEST(Editing, ManyCurvesScrollInTheirOwnListKeptOnTheSelectedOne) {
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    model::Document doc;
+    for (int i = 0; i < 300; ++i) {
+        model::CurveEntry line;
+        line.name = "c" + std::to_string(i);
+        line.spec.type = core::CurveType::Polyline;
+        line.spec.degree = 1;
+        line.spec.points = {{0.0, 2.0 * i}, {400.0, 2.0 * i + 50.0}};
+        doc.curves.push_back(line);
+    }
+    d.load(doc);
+    d.moveTo({-500, -500});
+    d.model().selectCurve(250);
+    d.frames(3);
+    const auto row = d.editor().locator().find("Inspector/Curves/c250");
+    ASSERT_TRUE(row) << "the selected curve's row is in view";
+    EXPECT_FALSE(d.editor().locator().find("Inspector/Curves/c0")) << "rows scrolled away are not clickable";
+    const auto name = d.editor().locator().find("Inspector/Name");
+    ASSERT_TRUE(name);
+    EXPECT_LT(name->max.y, 0.6f * static_cast<float>(UiDriver::defaultOptions().height)) << "the curve's fields stay in view";
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/c251"));  // the row below, where it is drawn
+    d.frames(2);
+    EXPECT_EQ(d.model().selection().curve, std::optional<std::size_t>(251));
+}
+
 // A Bézier's degree fixes its point count, so raising it is refused; the refusal names what does
 // raise it (and keeps the shape).
 TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
