@@ -20,13 +20,18 @@ Renderbuffer makeStorage(GLenum format, int samples, int width, int height) {
     return rb;
 }
 
-core::Status checkComplete(const char* which) {
+// The size goes in the message: an incomplete attachment under the size limit is nearly always
+// one the driver could not allocate (16000 x 16000 at 4 samples is 4 GB), and the user can act
+// on the size, not on the status code.
+core::Status checkComplete(const char* which, int width, int height, int samples) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status == GL_FRAMEBUFFER_COMPLETE) return core::Ok{};
-    char code[16];
-    std::snprintf(code, sizeof code, "0x%04x", status);
-    return core::makeError(std::string("offscreen ") + which + " framebuffer incomplete: status " +
-                           code);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "offscreen %s framebuffer of %d x %d pixels (%d sample%s) could not be made (status 0x%04x%s)",
+                  which, width, height, samples, samples == 1 ? "" : "s", status,
+                  status == GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT ? ": too large for the driver? try a smaller size" : "");
+    return core::makeError(text);
 }
 
 }  // namespace
@@ -61,7 +66,7 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
                               t.m_resolveColor.get());
 
     if (t.m_samples > 1) {
-        if (auto s = checkComplete("resolve"); !s) return s.error();
+        if (auto s = checkComplete("resolve", width, height, 1); !s) return s.error();
         t.m_msaaFbo = makeFramebuffer();
         t.m_msaaColor = makeStorage(GL_RGBA8, t.m_samples, width, height);
         t.m_depthStencil = makeStorage(GL_DEPTH24_STENCIL8, t.m_samples, width, height);
@@ -74,7 +79,8 @@ core::Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int
     // The stencil is what FillPass uses to fill a union of polygons exactly once.
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               t.m_depthStencil.get());
-    if (auto s = checkComplete(t.m_samples > 1 ? "multisampled" : "colour"); !s) return s.error();
+    if (auto s = checkComplete(t.m_samples > 1 ? "multisampled" : "colour", width, height, t.m_samples); !s)
+        return s.error();
     t.bind();
     return t;
 }
