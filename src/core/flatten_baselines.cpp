@@ -70,16 +70,19 @@ Result<Polyline> wang(const Prepared& p, double eps) {
     // The counts first, so that the polyline is allocated once (as the adaptive method's is).
     thread_local std::vector<std::size_t> counts;
     counts.resize(p.t0.size());
-    double total = 1.0;
+    double chords = 0.0;
     for (std::size_t s = 0; s < p.t0.size(); ++s) {
         const double steps = wangCount(p.ctrl.data() + p.first[s], p.first[s + 1] - p.first[s], eps);
         if (!(steps <= 1e8)) return makeError("Wang's formula asks for more than 1e8 chords at this tolerance");
         counts[s] = static_cast<std::size_t>(steps);
-        total += steps;
+        chords += steps;
     }
-    if (!(total <= 1e8)) return makeError("Wang's formula asks for more than 1e8 chords at this tolerance");
-    out.points.reserve(static_cast<std::size_t>(total));
-    out.params.reserve(static_cast<std::size_t>(total));
+    // In all, as the adaptive method counts them (it refuses more than 1e8 chords too).
+    if (!(chords <= 1e8)) return makeError("Wang's formula asks for more than 1e8 chords at this tolerance");
+    // The chords' ends, the first vertex, and one more vertex per segment at most for jumps.
+    const std::size_t most = static_cast<std::size_t>(chords) + 1 + p.t0.size();
+    out.points.reserve(most);
+    out.params.reserve(most);
     thread_local std::vector<Vec3> scratch;
     scratch.resize(p.maxControls + 1);
     for (std::size_t s = 0; s < p.t0.size(); ++s) {
@@ -157,7 +160,7 @@ Result<Polyline> onSegments(std::span<const BezierSegment> segments, double tole
     if (Status ok = flat::prepareInto(segments, p); !ok) return ok.error();
     if (segments.empty()) return Polyline{};
     Result<Polyline> out = method(p, tolerance);
-    if (segments.size() > 4096) p = Prepared();
+    if (segments.size() > 4096 || p.ctrl.capacity() > (1u << 16)) p = Prepared();  // big curves: let go
     return out;
 }
 

@@ -105,6 +105,9 @@ bool subArcWithin(const Vec3* h, std::size_t n, double ua, double ub, Vec2 a, Ve
 /// The point at u of prepared segment s: its end controls exactly at u = 0 and 1, else by
 /// Horner on the closed or power form where there is one, else by de Casteljau (scratch: as
 /// pointAt). Shared by the adaptive method and the baselines, so that they are timed alike.
+/// On a Prepared made without the closed forms of polynomials (polynomialClosedForms false)
+/// their power form answers, which can differ from the closed form in the last bits: callers
+/// that want the baselines' points prepare for them.
 Vec2 pointOf(const Prepared& p, std::size_t s, double u, Vec3* scratch);
 
 /// A maximal G1 stretch of segments [begin, end); jumpAfter: the curve jumps at its end.

@@ -663,7 +663,8 @@ std::vector<std::string> Editor::pngExportSizes(core::Vec2 canvas, double pixelS
     for (double factor : kPngFactors) {
         const core::Vec2 px = canvas * (pixelScale * factor);
         const long w = std::max(1L, std::lround(px.x)), h = std::max(1L, std::lround(px.y));
-        if (!sizes.empty() && (w > largest || h > largest)) break;  // the first is always offered
+        const bool fits = w <= largest && h <= largest && static_cast<double>(w) * static_cast<double>(h) <= kMostPngPixels;
+        if (!sizes.empty() && !fits) break;  // the first is always offered
         sizes.push_back(std::to_string(w) + " x " + std::to_string(h));
     }
     return sizes;
@@ -680,9 +681,14 @@ core::Result<render::Image> Editor::renderCanvasImage(double factor) {
     // framebuffer is bound again by the next frame.
     target->bind();
     const render::Camera2D saved = m_camera;
+    const double savedScale = m_pixelScale;
     m_camera.viewportOrigin = {0.0, 0.0};
     renderCanvas({w, h, static_cast<float>(scale), target->drawFramebuffer()});
+    // renderCanvas keeps its target's scale and tessellates for it: the screen's again, so
+    // that a 4x export leaves the status bar's tolerance and chords as they were.
     m_camera = saved;
+    m_pixelScale = savedScale;
+    if (factor != 1.0) m_painter->update(m_camera.zoom * m_pixelScale);
     render::Image image = target->read();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return image;

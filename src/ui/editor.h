@@ -162,9 +162,13 @@ public:
     /// scale times factor (the dialog offers kPngFactors).
     core::Result<render::Image> renderCanvasImage(double factor = 1.0);
     static constexpr std::array<double, 3> kPngFactors{1.0, 2.0, 4.0};
+    /// The most pixels an export offers beyond the first size (an 8K picture, 7680 x 4320): a
+    /// 4x export of a full-HD HiDPI canvas, 133 million pixels, took a minute and 3.8 GB here.
+    static constexpr double kMostPngPixels = 7680.0 * 4320.0;
     /// Export PNG's choices for a canvas of that logical size: "W x H" in pixels for each of
-    /// kPngFactors in turn, as long as both fit in `largest` (the GL's limit; the first is always
-    /// offered, and a failure to draw it is reported as any export error is).
+    /// kPngFactors in turn, as long as both fit in `largest` (the GL's limit) and the picture
+    /// holds at most kMostPngPixels (the first is always offered, and a failure to draw it is
+    /// reported as any export error is).
     static std::vector<std::string> pngExportSizes(core::Vec2 canvas, double pixelScale, int largest);
     /// Applies a menu action as if chosen (the menus and the shortcuts call this too).
     void perform(const MenuChoice& choice);

@@ -195,7 +195,7 @@ std::optional<fs::path> FileDialog::draw(ItemLocator& locator) {
         ImGui::TextUnformatted(m_choicesLabel.c_str());
         for (std::size_t i = 0; i < m_choices.size(); ++i) {
             ImGui::SameLine();
-            ImGui::RadioButton(m_choices[i].c_str(), &m_choice, static_cast<int>(i));
+            ImGui::RadioButton((m_choices[i] + "##choice" + std::to_string(i)).c_str(), &m_choice, static_cast<int>(i));
             locator.recordLastItem("File dialog/" + m_choicesLabel + " " + std::to_string(i));
         }
     }

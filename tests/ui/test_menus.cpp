@@ -450,6 +450,8 @@ TEST(FileMenu, ExportPngOffersTheSizesTheGlCanDraw) {
         << "a HiDPI canvas: 4x would be 7680 px wide, 2x is the last that fits";
     EXPECT_EQ(ui::Editor::pngExportSizes({960, 518}, 2.0, 7680), (Sizes{"1920 x 1036", "3840 x 2072", "7680 x 4144"}));
     EXPECT_EQ(ui::Editor::pngExportSizes({9000, 100}, 1.0, 8192), (Sizes{"9000 x 100"})) << "the first is always offered";
+    EXPECT_EQ(ui::Editor::pngExportSizes({1920, 1080}, 2.0, 16384), (Sizes{"3840 x 2160", "7680 x 4320"}))
+        << "a full-HD HiDPI canvas: 4x would be 133 million pixels";
 }
 
 // The File menu's round trip as a person makes it: Save As, Export SVG and Export PNG through
@@ -519,6 +521,8 @@ TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
 
         // Twice as many pixels each way, as the dialog's size choice says, and the choice is
         // kept for the next export.
+        const double toleranceBefore = d.editor().statusInfo().tolerance;
+        const std::size_t chordsBefore = d.editor().statusInfo().chords;
         ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
         ASSERT_TRUE(d.clickItem("File dialog/Size 1"));
         ASSERT_TRUE(d.clickItem("File dialog/OK"));
@@ -537,10 +541,21 @@ TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
         std::printf("2x export halved against 1x: %zu of %d pixels over 48 levels, largest %d\n", halved.pixelsOver,
                     png.width * png.height, halved.largestDelta);
         EXPECT_LT(halved.pixelsOver, static_cast<std::size_t>(png.width * png.height / 1000));
+        // The export leaves the editor at the screen's scale: the next frame's status bar has
+        // the screen's tolerance and chords, not the export's.
+        d.frames(1);
+        EXPECT_EQ(d.editor().statusInfo().tolerance, toleranceBefore);
+        EXPECT_EQ(d.editor().statusInfo().chords, chordsBefore);
+        // The size chosen last time is the one the next export writes.
         ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
-        EXPECT_EQ(d.editor().fileDialog().choice(), 1) << "the size chosen last time";
-        ASSERT_TRUE(d.clickItem("File dialog/Cancel"));
+        EXPECT_EQ(d.editor().fileDialog().choice(), 1);
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));
         d.frames(2);
+        ASSERT_TRUE(d.clickItem("File dialog/OK"));  // "Replace"
+        d.frames(2);
+        render::Image again;
+        ASSERT_TRUE(readPng((dir / "wave.png").string(), again));
+        EXPECT_EQ(again.width, 2 * png.width);
     }
     {
         // A later session: an empty editor that keeps its list in the same place.
