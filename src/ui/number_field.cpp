@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
-#include <optional>
 
 namespace curvedit::ui {
 
@@ -115,11 +115,13 @@ bool integerField(const char* id, int& value) {
     bool changed = false;
     double typed = value;
     if (exactNumberField("##value", typed)) {
-        if (typed == std::round(typed) && std::abs(typed) < 1e9) {
+        if (typed != std::round(typed)) {
+            unreadable() = core::formatNumber(typed) + " is not a whole number";
+        } else if (std::abs(typed) >= 1e9) {
+            unreadable() = core::formatNumber(typed) + " is beyond what this field takes (under a billion)";
+        } else {
             value = static_cast<int>(typed);
             changed = true;
-        } else {
-            unreadable() = core::formatNumber(typed) + " is not a whole number";
         }
     }
     ImGui::SameLine(0.0f, gap);
