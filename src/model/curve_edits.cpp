@@ -2,6 +2,7 @@
 #include "model/curve_edits.h"
 
 #include "core/bounds.h"
+#include "core/bspline_basis.h"
 #include "core/convert.h"
 #include "core/knot_insertion.h"
 #include "core/knot_removal.h"
@@ -544,7 +545,16 @@ Result<CurveSpec> withFewestKnots(Result<CurveSpec> spec) {
     if (!raw) return spec;
     core::HomogeneousSpline fewer = std::move(raw).value();
     core::removeRemovableKnots(fewer, core::kExactnessTolerance * core::controlScale(*spec));
-    return core::toSpec(fewer);
+    CurveSpec out = core::toSpec(fewer);
+    // Knots that are the clamped preset are that preset: the inspector then says "clamped" (a
+    // B-spline converted to Bézier and back said "explicit"), and a point added or taken away
+    // keeps them clamped.
+    if (out.knotKind == KnotKind::Explicit && !out.closed &&
+        out.knots == core::clampedKnots(out.points.size(), out.degree)) {
+        out.knotKind = KnotKind::Clamped;
+        out.knots.clear();
+    }
+    return out;
 }
 
 }  // namespace

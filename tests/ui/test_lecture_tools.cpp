@@ -521,6 +521,26 @@ TEST_F(LectureTest, ConvertCatmullRomToBezierKeepsTheCurveAndShowsTheControls) {
     EXPECT_TRUE(matchesGolden("lecture", "equivalent_bezier_catmull_rom", d.capture()));
 }
 
+// A clamped B-spline converted to Bézier and back has its clamped knots again, and the
+// inspector says so: it said "explicit" for the same knot vector.
+TEST_F(LectureTest, ABSplineConvertedToBezierAndBackIsClampedAgain) {
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    const core::CurveSpec original = d.model().entry(0).spec;
+    ASSERT_EQ(original.knotKind, core::KnotKind::Clamped);
+    ASSERT_TRUE(d.chooseMenu(std::string("Lecture/Convert to/") + ui::typeLabel(core::CurveType::Bezier)));
+    ASSERT_EQ(d.model().entry(0).spec.type, core::CurveType::Bezier) << lecture().message();
+    ASSERT_TRUE(d.chooseMenu(std::string("Lecture/Convert to/") + ui::typeLabel(core::CurveType::BSpline)));
+    const core::CurveSpec& back = d.model().entry(0).spec;
+    ASSERT_EQ(back.type, core::CurveType::BSpline) << lecture().message();
+    EXPECT_EQ(back.knotKind, core::KnotKind::Clamped);
+    EXPECT_TRUE(back.knots.empty());
+    ASSERT_EQ(back.points.size(), original.points.size());
+    for (std::size_t i = 0; i < back.points.size(); ++i) {
+        EXPECT_NEAR(back.points[i].x, original.points[i].x, 1e-9) << i;
+        EXPECT_NEAR(back.points[i].y, original.points[i].y, 1e-9) << i;
+    }
+}
+
 TEST_F(LectureTest, ConvertThroughEveryExactFamilyTracesTheSameCurve) {
     // Catmull-Rom -> Hermite -> Bézier -> B-spline, each through the menu, each exactly the same
     // point set (every sample of the original within 1e-9 of the converted curve); one undo each.
