@@ -121,18 +121,30 @@ struct OrbitCamera {
         distance = std::clamp(std::max(radius, 1e-6) / std::sin(halfFov), kMinDistance, kMaxDistance);
     }
 
-    /// Looks at the middle of `points`' bounding box from the current angles, as close as it can
-    /// while every point stays within `fill` (0..1] of the way from the centre to the viewport's
-    /// edges. A tighter fit than frame(): the view fills with what is there, not with its sphere.
-    void fit(std::span<const glm::dvec3> points, double fill = 0.9) {
-        if (points.empty()) return;
+    /// The middle of `points`' bounding box and half its diagonal (at least 1e-6; radius 1 about
+    /// the origin for no points): the sphere fit() starts from, and the scale zoom limits go by.
+    struct Sphere {
+        glm::dvec3 centre{0.0};
+        double radius = 1.0;
+    };
+    static Sphere boxSphere(std::span<const glm::dvec3> points) {
+        if (points.empty()) return {};
         glm::dvec3 lo = points.front(), hi = points.front();
         for (const auto& p : points) {
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
         }
-        const double radius = std::max(0.5 * glm::length(hi - lo), 1e-6);
-        frame(0.5 * (lo + hi), radius);  // everything inside: an upper bound on the distance
+        return {0.5 * (lo + hi), std::max(0.5 * glm::length(hi - lo), 1e-6)};
+    }
+
+    /// Looks at the middle of `points`' bounding box from the current angles, as close as it can
+    /// while every point stays within `fill` (0..1] of the way from the centre to the viewport's
+    /// edges. A tighter fit than frame(): the view fills with what is there, not with its sphere.
+    void fit(std::span<const glm::dvec3> points, double fill = 0.9) {
+        if (points.empty()) return;
+        const Sphere sphere = boxSphere(points);
+        const double radius = sphere.radius;
+        frame(sphere.centre, radius);  // everything inside: an upper bound on the distance
         // The extent on screen shrinks as the eye backs away, so bisect the distance.
         const auto extent = [&](double d) {
             OrbitCamera probe = *this;

@@ -120,13 +120,6 @@ void PatchView::rebuild() {
     m_sceneStale = true;
 }
 
-double PatchView::controlsRadius() const {
-    const std::vector<core::Vec3d>& controls = m_grid.controls();
-    core::Vec3d lo(HUGE_VAL), hi(-HUGE_VAL);
-    for (const core::Vec3d& c : controls) lo = glm::min(lo, c), hi = glm::max(hi, c);
-    return controls.empty() ? 1.0 : std::max(0.5 * glm::length(hi - lo), 1e-6);
-}
-
 void PatchView::resetCamera() {
     const render::OrbitCamera defaults;
     m_camera.yaw = defaults.yaw;
@@ -290,7 +283,7 @@ bool PatchView::handleInput(const PatchPointer& pointer) {
     if (pointer.hovered && pointer.wheel != 0.0 && m_gesture != Gesture::DragPoint) {
         const double before = m_camera.distance;
         m_camera.zoomBySteps(pointer.wheel);
-        const double radius = controlsRadius();
+        const double radius = render::OrbitCamera::boxSphere(m_grid.controls()).radius;
         m_camera.distance = std::clamp(m_camera.distance, std::min(before, kNearestZoom * radius),
                                        std::max(before, kFarthestZoom * radius));
         changed = true;

@@ -44,8 +44,9 @@ public:
     /// across): typed or dragged further, they are clamped. At 1e30 the camera's fit and the
     /// depth range gave out, and Reset view showed nothing at all.
     static constexpr double kMaxCoordinate = 1000.0;
-    /// The wheel zooms between these multiples of the controls' radius (eye to target): out of
-    /// them the patch shrank to a few pixels, or the eye went into the surface.
+    /// The wheel zooms between these multiples of the controls' radius (eye to target; the radius
+    /// of OrbitCamera::boxSphere): out of them the patch shrank to a few pixels, or the eye went
+    /// into the surface.
     static constexpr double kNearestZoom = 0.25, kFarthestZoom = 25.0;
 
     /// The default: a 6x6 B-spline grid over a wave, framed for a 560 x 420 view. No GL needed
@@ -79,8 +80,6 @@ public:
     void setControl(int index, const core::Vec3d& position);
     /// Frames the controls with the default angles.
     void resetCamera();
-    /// Half the diagonal of the controls' bounding box.
-    double controlsRadius() const;
 
     // ---- undo ----------------------------------------------------------------------------------
     /// False (and nothing happens) with nothing to undo or redo, or while a drag or a field edit

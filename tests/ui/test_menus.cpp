@@ -523,14 +523,21 @@ TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
         // kept for the next export.
         const double toleranceBefore = d.editor().statusInfo().tolerance;
         const std::size_t chordsBefore = d.editor().statusInfo().chords;
-        ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
-        ASSERT_TRUE(d.clickItem("File dialog/Size 1"));
-        ASSERT_TRUE(d.clickItem("File dialog/OK"));
-        d.frames(2);
-        ASSERT_TRUE(d.clickItem("File dialog/OK"));  // "Replace"
-        d.frames(2);
+        // Export PNG over wave.png into `image`: the size `size` chosen first, or (null) the one
+        // kept from the last export, which is checked to be the 2x one.
+        auto exportOver = [&](const char* size, render::Image& image) {
+            ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
+            if (size) ASSERT_TRUE(d.clickItem(size));
+            else EXPECT_EQ(d.editor().fileDialog().choice(), 1);
+            ASSERT_TRUE(d.clickItem("File dialog/OK"));
+            d.frames(2);
+            ASSERT_TRUE(d.clickItem("File dialog/OK"));  // "Replace"
+            d.frames(2);
+            ASSERT_TRUE(readPng((dir / "wave.png").string(), image));
+        };
         render::Image big;
-        ASSERT_TRUE(readPng((dir / "wave.png").string(), big));
+        exportOver("File dialog/Size 1", big);
+        if (::testing::Test::HasFatalFailure()) return;
         EXPECT_EQ(big.width, 2 * png.width);
         EXPECT_EQ(big.height, 2 * png.height);
         auto twice = d.editor().renderCanvasImage(2.0);
@@ -547,14 +554,9 @@ TEST(FileMenu, SaveAsExportsAndOpenRecentInALaterSession) {
         EXPECT_EQ(d.editor().statusInfo().tolerance, toleranceBefore);
         EXPECT_EQ(d.editor().statusInfo().chords, chordsBefore);
         // The size chosen last time is the one the next export writes.
-        ASSERT_TRUE(d.chooseMenu("File/Export PNG..."));
-        EXPECT_EQ(d.editor().fileDialog().choice(), 1);
-        ASSERT_TRUE(d.clickItem("File dialog/OK"));
-        d.frames(2);
-        ASSERT_TRUE(d.clickItem("File dialog/OK"));  // "Replace"
-        d.frames(2);
         render::Image again;
-        ASSERT_TRUE(readPng((dir / "wave.png").string(), again));
+        exportOver(nullptr, again);
+        if (::testing::Test::HasFatalFailure()) return;
         EXPECT_EQ(again.width, 2 * png.width);
     }
     {
