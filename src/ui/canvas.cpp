@@ -198,7 +198,16 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
                 m_panButton = input.pressed[kMiddle] ? kMiddle : kLeft;
             } else if (input.mouseInside && input.pressed[kLeft]) {
                 edited = startPress(input, scene, selection, camera, target);
+            } else if (input.nudge != core::Vec2(0.0) && selection.curve && !selection.controls.empty()) {
+                // The arrow keys move the selected controls as a drag would, by whole pixels
+                // at the current zoom, so a nudge means the same on screen at every zoom. The
+                // drag lasts while an arrow is held: a held key's repeats are one undo step.
+                target.beginDrag(*selection.curve, selection.controls);
+                m_nudged = core::Vec2(0.0);
+                m_mode = Mode::Nudging;
             }
+            break;
+        case Mode::Nudging:
             break;
         case Mode::Panning:
             camera.panByPixels(mouseDelta);
@@ -254,6 +263,18 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
                 m_grabbed.reset();
             }
             break;
+        }
+    }
+
+    if (m_mode == Mode::Nudging) {
+        if (input.nudge != core::Vec2(0.0)) {
+            m_nudged += core::Vec2(input.nudge.x, -input.nudge.y) / camera.zoom;
+            target.updateDrag(m_nudged);
+        }
+        // Released, or the mouse takes over: the nudge is done.
+        if (!input.nudgeHeld || input.pressed[0] || input.pressed[1] || input.pressed[2]) {
+            target.endDrag();
+            m_mode = Mode::Idle;
         }
     }
 

@@ -27,6 +27,10 @@ struct CanvasInput {
     bool ctrl = false, shift = false, alt = false;
     bool space = false;           ///< held (Space+drag pans)
     bool deletePressed = false;   ///< Delete or Backspace, and no text field has the keyboard
+    /// The arrow keys' presses this frame (key repeat included) in screen pixels, x right and y
+    /// down: 1 per press, 10 with Shift. Zero while a text field or a widget has the keyboard.
+    core::Vec2 nudge{0, 0};
+    bool nudgeHeld = false;       ///< an arrow key is down (a nudge lasts while one is held)
 };
 
 /// Something that can be grabbed: a point, a Hermite tangent handle, drawn at `screen`.
@@ -108,6 +112,8 @@ public:
     /// An Alt+drag is changing a weight.
     bool weighting() const { return m_mode == Mode::Weighting; }
     bool panning() const { return m_mode == Mode::Panning; }
+    /// Arrow keys are moving the selected controls (one undo step while an arrow is held).
+    bool nudging() const { return m_mode == Mode::Nudging; }
     /// The rubber band being dragged out on empty canvas (screen corners), if any.
     std::optional<std::pair<core::Vec2, core::Vec2>> selectionBox() const;
     CanvasSettings& settings() { return m_settings; }
@@ -123,7 +129,7 @@ public:
     core::Vec2 snap(core::Vec2 world) const;
 
 private:
-    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting, Boxing };
+    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting, Boxing, Nudging };
     /// The press's action; true when it edited the document (inserted or appended a point).
     bool startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
                     const render::Camera2D& camera, CanvasTarget& target);
@@ -145,6 +151,7 @@ private:
     ClickOnSelected m_clickOnSelected = ClickOnSelected::Nothing;
     bool m_additive = false;  // Shift held when the rubber band started: it adds to the selection
     bool m_weightMoved = false;  // the Alt+drag left its press point (else it was a click)
+    core::Vec2 m_nudged{0, 0};   // the arrow keys' move so far, document units
     std::optional<Handle> m_hovered;
     std::optional<std::size_t> m_hoveredCurve;
 };

@@ -157,6 +157,8 @@ double Editor::secondsUntilDue() const {
     if (m_recoveryEnabled && m_model.needsAutosave()) due = std::max(0.0, kAutosaveInterval - m_sinceAutosave);
     // A notice on show: its fade is drawn frame by frame, and the frame after it ends takes it away.
     if (messageShown() && !m_messageIsError) due = std::min(due, std::max(0.0, kNoticeSeconds - 1.0 - m_messageAge));
+    // A held arrow key repeats on ImGui's clock, which only runs in frames.
+    if (m_canvas.nudging()) due = 0.0;
     return due;
 }
 
@@ -1186,6 +1188,13 @@ void Editor::canvasInput() {
     const bool keyboardFree = !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
     in.space = keyboardFree && ImGui::IsKeyDown(key::Space);
     in.deletePressed = keyboardFree && (ImGui::IsKeyPressed(key::Delete, false) || ImGui::IsKeyPressed(key::Backspace, false));
+    if (keyboardFree && !ImGui::IsAnyItemActive() && !io.KeyCtrl && !io.KeyAlt && !io.KeySuper) {
+        const double step = io.KeyShift ? 10.0 : 1.0;
+        auto presses = [](int k) { return ImGui::IsKeyPressed(k, true) ? 1.0 : 0.0; };
+        in.nudge = step * core::Vec2(presses(key::Right) - presses(key::Left), presses(key::Down) - presses(key::Up));
+        in.nudgeHeld = ImGui::IsKeyDown(key::Left) || ImGui::IsKeyDown(key::Right) || ImGui::IsKeyDown(key::Up) ||
+                       ImGui::IsKeyDown(key::Down);
+    }
 
     m_canvas.settings().gridSpacing = render::gridSpacing(m_camera.zoom).minor;
     CanvasScene scene;

@@ -237,6 +237,56 @@ TEST_F(CanvasTest, DraggingControlPointTwoMovesItByThePixelOffset) {
     EXPECT_EQ(d.model().entry(0).spec.points[2], after) << "Ctrl+Shift+Z redoes";
 }
 
+// Arrow keys nudge the selected points by a screen pixel (Shift: ten) at the current zoom; a
+// held key's repeats are one undo step; keys that go to a text field move nothing.
+TEST_F(CanvasTest, ArrowKeysNudgeTheSelectedPointsByWholePixels) {
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(3))));
+    d.keyUp(ui::key::LeftShift);
+    ASSERT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(2), pointRef(3)}));
+    const std::vector<Vec2> start = d.model().entry(0).spec.points;
+    const double zoom = d.editor().camera().zoom;
+    auto moved = [&](std::size_t i) { return d.model().entry(0).spec.points[i] - start[i]; };
+
+    d.tap(ui::key::Right);
+    for (std::size_t i : {2u, 3u}) {
+        EXPECT_NEAR(moved(i).x, 1.0 / zoom, 1e-9) << "point " << i;
+        EXPECT_NEAR(moved(i).y, 0.0, 1e-9) << "point " << i;
+    }
+    EXPECT_EQ(d.model().entry(0).spec.points[1], start[1]) << "unselected points stay";
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+    EXPECT_EQ(d.model().undoLabel(), "Move 2 points");
+
+    d.tap(ui::key::Up, false, true);
+    EXPECT_NEAR(moved(2).y, 10.0 / zoom, 1e-9) << "Shift: ten pixels, and up is up on screen";
+    EXPECT_EQ(d.model().history().undoCount(), 2u);
+    const Vec2 afterTaps = moved(2);
+
+    // Held for a second: the key repeats, and the whole hold is one step.
+    d.keyDown(ui::key::Left);
+    d.frames(60);
+    EXPECT_TRUE(d.model().dragging()) << "the nudge lasts while the key is held";
+    d.keyUp(ui::key::Left);
+    const double steps = (afterTaps.x - moved(2).x) * zoom;
+    EXPECT_GT(steps, 5.0) << "key repeat moves on";
+    EXPECT_NEAR(steps, std::round(steps), 1e-6) << "by whole pixels";
+    EXPECT_FALSE(d.model().dragging());
+    EXPECT_EQ(d.model().history().undoCount(), 3u) << "one undo step for the hold";
+    d.tap(ui::key::Z, true);
+    EXPECT_NEAR(moved(2).x, afterTaps.x, 1e-9);
+    EXPECT_NEAR(moved(2).y, afterTaps.y, 1e-9);
+
+    // In a text field the arrows move its cursor, not the points.
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    ASSERT_TRUE(d.clickItem("Inspector/Name"));
+    d.tap(ui::key::Left);
+    d.tap(ui::key::Up);
+    d.tap(ui::key::Escape);
+    EXPECT_EQ(d.model().entry(0).spec.points, before);
+    EXPECT_EQ(d.model().history().undoCount(), 2u);
+}
+
 TEST_F(CanvasTest, TheCurveFollowsTheDragEveryFrame) {
     const Vec2 start = rounded(d.screenOf(0, pointRef(2)));
     d.moveTo(start);
