@@ -1,4 +1,5 @@
-// SVG export: segments (exact or fitted cubics), the picture's box, and the XML around them.
+// SVG export: segments (exact, elliptical arcs, or fitted cubics), the picture's box, and the XML
+// around them.
 #include "io/svg_export.h"
 
 #include "core/bernstein_poly.h"
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace curvedit::io {
 namespace {
@@ -123,6 +125,77 @@ Status fit(const BezierSegment& s, double a, double b, double tolerance, int dep
 }
 
 // ---------------------------------------------------------------------------------------------
+// [SECTION] Conic arcs
+// ---------------------------------------------------------------------------------------------
+
+// A rational quadratic Bezier segment's shape depends on its weights only through
+// w = w1 / sqrt(w0 w2): an ellipse's arc for w < 1, a parabola's for w = 1, a hyperbola's above.
+double conicWeight(const BezierSegment& s) { return s.weights[1] / std::sqrt(s.weights[0] * s.weights[2]); }
+
+// Below this, w is an ellipse's written as an SVG arc; nearer 1 the centre runs off far away and
+// its radii lose the digits the arc needs, so those are fitted like the hyperbolas.
+constexpr double kMostArcWeight = 1.0 - 1e-6;
+
+bool equalWeights(const std::vector<double>& w) {
+    return std::all_of(w.begin(), w.end(), [&](double x) { return x == w.front(); });
+}
+
+/// An SVG elliptical arc: radii, the x radius's direction and the turning sense.
+struct SvgArc {
+    double rx = 0.0, ry = 0.0, rotationDegrees = 0.0;
+    bool sweep = false;
+};
+
+// The ellipse through the arc P0 P2 whose tangents meet at P1, with shoulder weight w < 1.
+// Its centre is C = (M - w^2 P1) / (1 - w^2), M the chord's middle; the centred conic
+// a x^2 + 2 b x y + c y^2 = 1 through P0, P2 and the shoulder point (u = 1/2) gives the axes as
+// the eigenvectors of [[a, b], [b, c]]: radius 1 / sqrt(lambda) along each. One segment turns by
+// less than half a turn (its tangents meet at P1), so the arc is never the large one.
+// No arc (nullopt) where the triangle is flat or the solve is not an ellipse in rounding.
+std::optional<SvgArc> ellipticArc(Vec2 p0, Vec2 p1, Vec2 p2, double w) {
+    const double turn = core::cross(p1 - p0, p2 - p1);
+    const double size = std::max(glm::length(p1 - p0), glm::length(p2 - p1));
+    if (!(std::abs(turn) > 1e-9 * size * size)) return std::nullopt;
+    const Vec2 centre = (0.5 * (p0 + p2) - w * w * p1) / (1.0 - w * w);
+    const Vec2 q[3] = {p0 - centre, p2 - centre, (p0 + 2.0 * w * p1 + p2) / (2.0 + 2.0 * w) - centre};
+    double m[3][3];
+    for (int i = 0; i < 3; ++i) m[i][0] = q[i].x * q[i].x, m[i][1] = 2.0 * q[i].x * q[i].y, m[i][2] = q[i].y * q[i].y;
+    auto det3 = [](const double (&a)[3][3]) {
+        return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double det = det3(m);
+    if (!(std::abs(det) > 0.0)) return std::nullopt;
+    double abc[3];
+    for (int k = 0; k < 3; ++k) {  // Cramer's rule, the right-hand side all ones
+        double mk[3][3];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? 1.0 : m[i][j];
+        abc[k] = det3(mk) / det;
+    }
+    const double a = abc[0], b = abc[1], c = abc[2];
+    const double mean = 0.5 * (a + c), spread = std::hypot(0.5 * (a - c), b);
+    // An ellipse has both eigenvalues positive; in rounding a thin one can come out otherwise.
+    const double most = mean + spread, least = mean - spread;
+    if (!(least > 0.0) || !std::isfinite(most)) return std::nullopt;
+    SvgArc arc;
+    // The quadratic form is largest, and the radius smallest, at angle atan2(2b, a - c) / 2.
+    arc.rx = 1.0 / std::sqrt(most);
+    arc.ry = 1.0 / std::sqrt(least);
+    arc.rotationDegrees = 0.5 * std::atan2(2.0 * b, a - c) * (180.0 / M_PI);
+    arc.sweep = turn > 0.0;  // the positive-angle sense, from +x towards +y
+    // A circle's axes point anywhere (rounding picks one): written without a turn.
+    if (std::abs(arc.rx - arc.ry) <= 1e-12 * arc.ry) arc.ry = arc.rx, arc.rotationDegrees = 0.0;
+    return arc;
+}
+
+// A segment written as one SVG arc, exactly.
+bool isEllipticArc(const BezierSegment& s) {
+    return s.degree() == 2 && s.rational() && conicWeight(s) < kMostArcWeight &&
+           ellipticArc(s.points[0], s.points[1], s.points[2], conicWeight(s)).has_value();
+}
+
+// ---------------------------------------------------------------------------------------------
 // [SECTION] Text
 // ---------------------------------------------------------------------------------------------
 
@@ -162,6 +235,17 @@ std::string pathData(const std::vector<BezierSegment>& segments, bool closed, co
         switch (s.degree()) {
             case 0: d += " h0"; break;  // a dot (round caps) for piecewise constant B-splines
             case 1: d += " L" + flip(p[1]); break;
+            case 2:
+                if (!s.rational()) {
+                    d += " Q" + flip(p[1]) + " " + flip(p[2]);
+                } else {
+                    // svgSegments keeps only arcs that ellipticArc takes. The flip mirrors the
+                    // arc: its axes turn the other way, and so does the arc.
+                    const SvgArc arc = ellipticArc(p[0], p[1], p[2], conicWeight(s)).value();
+                    d += " A" + num(arc.rx) + "," + num(arc.ry) + " " + num(-arc.rotationDegrees) + " 0 " +
+                         (arc.sweep ? "0 " : "1 ") + flip(p[2]);
+                }
+                break;
             default: d += " C" + flip(p[1]) + " " + flip(p[2]) + " " + flip(p[3]); break;
         }
         pen = p.back();
@@ -178,10 +262,25 @@ core::Result<std::vector<BezierSegment>> svgSegments(const core::Curve& curve, d
     if (!(tolerance > 0.0) || !std::isfinite(tolerance)) return core::makeError("the tolerance must be a finite number > 0");
     const int degree = curve.degree();
     if (degree == 0 || degree == 1) return curve.bezierSegments();
+    std::vector<BezierSegment> out;
+    if (degree == 2) {
+        // Quadratics as they are (SVG's Q), and the arcs of ellipses too (SVG's A): both exact.
+        // Parabolas of unequal weights and hyperbolas are fitted below.
+        std::vector<BezierSegment> segments = curve.bezierSegments();
+        bool allExact = true;
+        for (BezierSegment& s : segments) {
+            if (s.rational() && equalWeights(s.weights)) s.weights.clear();
+            allExact = allExact && (!s.rational() || isEllipticArc(s));
+        }
+        if (allExact) return segments;
+    }
     // The exact route: every polynomial of degree <= 3 is a cubic Bézier (issue: through the core).
     if (auto exact = core::toCubicBezierSegments(curve); exact.ok()) return exact;
-    std::vector<BezierSegment> out;
     for (const BezierSegment& s : curve.bezierSegments()) {
+        if (isEllipticArc(s)) {
+            out.push_back(s);
+            continue;
+        }
         // Below about 1e-12 of the coordinates, rounding is all that is left to fit.
         double size = 0.0;
         for (const Vec2 p : s.points) size = std::max({size, std::abs(p.x), std::abs(p.y)});
@@ -243,7 +342,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
 
     std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
     svg += "<!-- curvedit export: document y points up, so y here is " + num(flip.ySum) +
-           " - y; curves of degree <= 3 are exact, others within " + num(options.tolerance) + " units -->\n";
+           " - y; curves of degree <= 3 and arcs of ellipses are exact, others within " + num(options.tolerance) + " units -->\n";
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"";
     svg += " version=\"1.1\" width=\"" + num(width * display) + "\" height=\"" + num(height * display) + "\" viewBox=\"" + num(lo.x) + " " +
            num(lo.y) + " " + num(width) + " " + num(height) + "\">\n";

@@ -1,5 +1,6 @@
-// SVG 1.1 export: each curve as one <path>, exact (C and L commands through the core conversion)
-// for polynomial curves of degree <= 3, cubic Béziers within a stated tolerance for the others.
+// SVG 1.1 export: each curve as one <path>, exact (L, Q and C commands through the core
+// conversion) for polynomial curves of degree <= 3 and (A commands) for degree-2 NURBS made of
+// arcs of ellipses, cubic Béziers within a stated tolerance for the others.
 #pragma once
 #include "core/bezier_segment.h"
 #include "core/curve.h"
@@ -23,8 +24,10 @@ struct SvgExportOptions {
     double canvasHeight = 700.0;
 };
 
-/// The curve as cubic (or, for polylines and degree 1, linear) polynomial Bézier segments:
-/// exact for polynomial curves of degree <= 3, else within tolerance: each piece is the cubic
+/// The curve as Bézier segments SVG can write: exact for polynomial curves of degree <= 3
+/// (quadratic curves keep their quadratic segments: Q) and for rational quadratic segments that
+/// are arcs of ellipses (kept rational: A), linear for polylines and degree 1; the other
+/// segments are cubics within tolerance: each piece is the cubic
 /// Hermite interpolant of the curve over a parameter interval (halved until it fits), and its
 /// fit is proven, not sampled: the error cubic - curve at the same parameter is E/W with E a
 /// vector polynomial in Bernstein form, so |error| <= max |E_k| / min W_j (convex hulls),

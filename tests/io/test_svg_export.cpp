@@ -2,7 +2,10 @@
 // tolerance for the others, the y flip, the picture's box, and the optional layers.
 #include "io/svg_export.h"
 
+#include "io/svg_import.h"
 #include "io/svg_path.h"
+
+#include "core/nearest.h"
 
 #include "io_test_support.h"
 
@@ -81,11 +84,19 @@ double worstDeviation(const core::Curve& c, const std::string& d, double ySum) {
     std::vector<Vec2> samples;
     for (const auto& sub : paths.value())
         for (const auto& seg : sub.segments) {
-            EXPECT_NE(seg.kind, PathSegment::Kind::Arc);
+            if (seg.kind == PathSegment::Kind::Arc) {
+                for (const core::BezierSegment& piece : arcToRationalQuadratics(seg))
+                    for (int i = 0; i <= 10; ++i) {
+                        const Vec2 q = core::evaluate(piece, i / 10.0);
+                        samples.push_back({q.x, ySum - q.y});
+                    }
+                continue;
+            }
             for (int i = 0; i <= 10; ++i) {
                 const double u = i / 10.0, v = 1 - u;
                 const auto& p = seg.points;
-                Vec2 q = seg.kind == PathSegment::Kind::Line ? v * p[0] + u * p[1]
+                Vec2 q = seg.kind == PathSegment::Kind::Line        ? v * p[0] + u * p[1]
+                         : seg.kind == PathSegment::Kind::Quadratic ? v * v * p[0] + 2 * v * u * p[1] + u * u * p[2]
                          : v * v * v * p[0] + 3 * v * v * u * p[1] + 3 * v * u * u * p[2] + u * u * u * p[3];
                 samples.push_back({q.x, ySum - q.y});
             }
@@ -121,12 +132,23 @@ TEST(SvgExport, EveryCubicFamilyIsExact) {
     bs.points = {{100, 100}, {300, 600}, {500, 100}, {700, 600}, {900, 100}};
     for (const auto& s : {hermite, cr, bs}) {
         const std::string d = pathOf(svgOf(one(s)), "curve-0");
-        EXPECT_EQ(std::count(d.begin(), d.end(), 'C'), static_cast<long>(curveOf(s).segmentCount())) << d;
+        // Quadratics stay quadratics (Q), cubics are cubics (C).
+        const char command = s.degree == 2 && s.type == CurveType::BSpline ? 'Q' : 'C';
+        EXPECT_EQ(std::count(d.begin(), d.end(), command), static_cast<long>(curveOf(s).segmentCount())) << d;
+        EXPECT_EQ(std::count(d.begin(), d.end(), command == 'Q' ? 'C' : 'Q'), 0) << d;
         EXPECT_LE(worstDeviation(curveOf(s), d, 700), 1e-3) << core::toString(s.type);  // sampling-limited
     }
 }
 
-TEST(SvgExport, NurbsCircleWithinTolerance) {
+TEST(SvgExport, AQuadraticBezierIsOneQCommand) {
+    core::CurveSpec s;
+    s.type = CurveType::Bezier;
+    s.degree = 2;
+    s.points = {{100, 100}, {250, 400}, {400, 100}};
+    EXPECT_EQ(pathOf(svgOf(one(s)), "curve-0"), "M100,600 Q250,300 400,600");
+}
+
+core::CurveSpec nurbsCircle() {
     core::CurveSpec circle;
     circle.type = CurveType::Nurbs;
     circle.degree = 2;
@@ -135,28 +157,74 @@ TEST(SvgExport, NurbsCircleWithinTolerance) {
     const double w = std::sqrt(0.5);
     circle.points = {{600, 350}, {600, 450}, {500, 450}, {400, 450}, {400, 350}, {400, 250}, {500, 250}, {600, 250}, {600, 350}};
     circle.weights = {1, w, 1, w, 1, w, 1, w, 1};
-    std::size_t previous = 0;
-    for (const double tolerance : {1.0, 0.01, 1e-4}) {
+    return circle;
+}
+
+// The exact circle is four exact SVG arcs, at any tolerance (it was 32 fitted cubics at 0.01).
+TEST(SvgExport, NurbsCircleIsFourExactArcs) {
+    for (const double tolerance : {1.0, 1e-4}) {
         SvgExportOptions o;
         o.tolerance = tolerance;
-        const std::string d = pathOf(svgOf(one(circle), o), "curve-0");
+        const std::string d = pathOf(svgOf(one(nurbsCircle()), o), "curve-0");
+        EXPECT_EQ(std::count(d.begin(), d.end(), 'A'), 4) << d;
+        EXPECT_EQ(std::count(d.begin(), d.end(), 'C'), 0) << d;
         auto paths = parsePathData(d);
         ASSERT_TRUE(paths.ok());
         double worst = 0;
         for (const auto& seg : paths.value()[0].segments) {
-            ASSERT_EQ(seg.kind, PathSegment::Kind::Cubic);
-            const auto& p = seg.points;
-            for (int i = 0; i <= 50; ++i) {
-                const double u = i / 50.0, v = 1 - u;
-                const Vec2 q = v * v * v * p[0] + 3 * v * v * u * p[1] + 3 * v * u * u * p[2] + u * u * u * p[3];
-                worst = std::max(worst, std::abs(glm::length(q - Vec2(500, 350)) - 100));
-            }
+            ASSERT_EQ(seg.kind, PathSegment::Kind::Arc);
+            EXPECT_NEAR(seg.radii.x, 100.0, 1e-9);
+            EXPECT_NEAR(seg.radii.y, 100.0, 1e-9);
+            for (const core::BezierSegment& piece : arcToRationalQuadratics(seg))
+                for (int i = 0; i <= 50; ++i)
+                    worst = std::max(worst, std::abs(glm::length(core::evaluate(piece, i / 50.0) - Vec2(500, 350)) - 100));
         }
-        EXPECT_LE(worst, tolerance) << tolerance;
-        EXPECT_GE(paths.value()[0].segments.size(), previous);
-        previous = paths.value()[0].segments.size();
+        EXPECT_LE(worst, 1e-9) << "the arcs are the circle (y flipped about 350 in a 700-high picture)";
     }
-    EXPECT_GT(previous, 4u);
+}
+
+// Elliptic arcs of any axes and turn, read back by the SVG import: the same curve, to rounding.
+// Hyperbolic segments (weight above 1) have no SVG form and stay fitted cubics.
+TEST(SvgExport, EllipticArcsImportBackAsTheSameCurve) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> coord(100, 900), weight(0.05, 0.98);
+    for (int trial = 0; trial < 20; ++trial) {
+        core::CurveSpec s;
+        s.type = CurveType::Nurbs;
+        s.degree = 2;
+        for (int i = 0; i < 5; ++i) s.points.push_back({coord(rng), coord(rng)});
+        // Shoulder weights w1 / sqrt(w0 w2) below 1 on both segments: arcs of ellipses.
+        const double middle = 0.5 + weight(rng);
+        s.weights = {1.0, std::sqrt(middle) * weight(rng), middle, std::sqrt(middle) * weight(rng), 1.0};
+        s.knotKind = core::KnotKind::Explicit;
+        s.knots = {0, 0, 0, 1, 1, 2, 2, 2};  // two conic segments meeting at points[2]
+        const core::Curve original = curveOf(s);
+        const std::string svg = svgOf(one(s));
+        const std::string d = pathOf(svg, "curve-0");
+        EXPECT_EQ(std::count(d.begin(), d.end(), 'A'), 2) << d;
+        auto back = importSvg(svg, "round trip");
+        ASSERT_TRUE(back.ok()) << back.error().message;
+        ASSERT_EQ(back->curves.size(), 1u);
+        const core::Curve imported = curveOf(back->curves[0].spec);
+        double worst = 0.0;
+        for (int i = 0; i <= 400; ++i) {
+            const Vec2 p = original.point(2.0 * i / 400.0);
+            const auto near = core::nearestWithin(imported, p, 1.0);
+            ASSERT_TRUE(near.has_value()) << "trial " << trial << " sample " << i;
+            worst = std::max(worst, glm::length(near->point - p));
+        }
+        EXPECT_LE(worst, 1e-8) << "trial " << trial;
+    }
+    // A hyperbola's arc: cubics within the tolerance.
+    core::CurveSpec h;
+    h.type = CurveType::Nurbs;
+    h.degree = 2;
+    h.points = {{100, 100}, {500, 600}, {900, 100}};
+    h.weights = {1, 3, 1};
+    const std::string d = pathOf(svgOf(one(h)), "curve-0");
+    EXPECT_EQ(std::count(d.begin(), d.end(), 'A'), 0) << d;
+    EXPECT_GT(std::count(d.begin(), d.end(), 'C'), 0) << d;
+    EXPECT_LE(worstDeviation(curveOf(h), d, 700), 0.01 + 1e-3);
 }
 
 TEST(SvgExport, HighDegreeBezierWithinTolerance) {
