@@ -44,6 +44,9 @@ void applyTheme(ImGuiStyle& style) {
     c[ImGuiCol_CheckMark] = ImVec4(0.45f, 0.70f, 1.0f, 1.0f);
     c[ImGuiCol_SliderGrab] = ImVec4(0.40f, 0.60f, 0.90f, 1.0f);
     c[ImGuiCol_Separator] = ImVec4(0.28f, 0.30f, 0.34f, 1.0f);
+    // What is off must look off: at ImGui's 0.6 a disabled button ("Split at t" at the domain's
+    // ends) looked nearly like a live one on this dark theme, and greyed menu items nearly white.
+    style.DisabledAlpha = 0.4f;
 }
 
 void buildFont(ImGuiIO& io, UiScale scale) {
