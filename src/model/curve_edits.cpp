@@ -7,6 +7,7 @@
 #include "core/knot_insertion.h"
 #include "core/knot_removal.h"
 #include "core/number_format.h"
+#include "core/rounding_noise.h"
 #include "core/split_curve.h"
 #include "model/joints.h"
 
@@ -545,16 +546,18 @@ Result<CurveSpec> withFewestKnots(Result<CurveSpec> spec) {
     if (!raw) return spec;
     core::HomogeneousSpline fewer = std::move(raw).value();
     core::removeRemovableKnots(fewer, core::kExactnessTolerance * core::controlScale(*spec));
-    CurveSpec out = core::toSpec(fewer);
-    // Knots that are the clamped preset are that preset: the inspector then says "clamped" (a
-    // B-spline converted to Bézier and back said "explicit"), and a point added or taken away
-    // keeps them clamped.
-    if (out.knotKind == KnotKind::Explicit && !out.closed &&
-        out.knots == core::clampedKnots(out.points.size(), out.degree)) {
-        out.knotKind = KnotKind::Clamped;
-        out.knots.clear();
+    return core::toSpec(fewer);
+}
+
+// Knots that are the clamped preset are that preset: the inspector then says "clamped" (a
+// B-spline converted to Bézier and back said "explicit"), and a point added or taken away keeps
+// them clamped.
+void markClampedPreset(CurveSpec& spec) {
+    if (spec.knotKind == KnotKind::Explicit && !spec.closed &&
+        spec.knots == core::clampedKnots(spec.points.size(), spec.degree)) {
+        spec.knotKind = KnotKind::Clamped;
+        spec.knots.clear();
     }
-    return out;
 }
 
 }  // namespace
@@ -621,7 +624,15 @@ Result<CurveSpec> convertedTo(const core::Curve& curve, CurveType type) {
     }
     }
     if (!out) return out.error();
-    return normalized(std::move(out.value()));
+    // A conversion is exact, but in double its numbers come back with a few ulps of rounding
+    // (400.00000000000006 for 400): put back on the decimals they are next to.
+    CurveSpec& converted = out.value();
+    for (auto* values : {&converted.knots, &converted.weights})
+        for (double& v : *values) v = core::withoutRoundingNoise(v);
+    for (auto* points : {&converted.points, &converted.tangents})
+        for (core::Vec2& p : *points) p = {core::withoutRoundingNoise(p.x), core::withoutRoundingNoise(p.y)};
+    if (converted.type == CurveType::BSpline || converted.type == CurveType::Nurbs) markClampedPreset(converted);
+    return normalized(std::move(converted));
 }
 
 }  // namespace curvedit::model

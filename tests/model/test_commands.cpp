@@ -3,6 +3,7 @@
 #include "model/joints.h"
 #include "model_fixtures.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace curvedit::model::test {
@@ -279,6 +280,40 @@ TEST(ChangeType, TracesAlikeTellsAKeptShapeFromANewOne) {
     ASSERT_TRUE(ed.changeType(kBsp, CurveType::Bezier, TypeChange::KeepPoints).ok());
     EXPECT_FALSE(tracesAlike(bspline, ed.curve(kBsp)));
     EXPECT_TRUE(tracesAlike(ed.curve(kBsp), ed.curve(kBsp)));
+}
+
+// Round trips of conversions give back the numbers the user had, not 400.00000000000006 (the
+// rounding of the exact conversions in double; from the UX test's two round trips).
+TEST(ChangeType, RoundTripsGiveBackTheSameNumbers) {
+    Document doc;
+    CurveSpec arch;
+    arch.type = CurveType::BSpline;
+    arch.degree = 3;
+    arch.points = {{100, 120}, {180, 560}, {400, 620}, {500, 250}, {620, 620}, {820, 560}, {900, 120}};
+    CurveSpec wave;
+    wave.type = CurveType::CatmullRom;
+    wave.points = {{100, 200}, {250, 500}, {400, 300}, {550, 560}, {700, 220}, {900, 450}};
+    doc.curves = {{"arch", arch, ""}, {"wave", wave, ""}};
+    Editor ed;
+    ASSERT_TRUE(ed.setDocument(doc).ok());
+    auto convert = [&](std::size_t c, CurveType type) {
+        const core::Status st = ed.changeType(c, type, TypeChange::Convert);
+        ASSERT_TRUE(st.ok()) << st.error().message;
+    };
+    convert(0, CurveType::Bezier);
+    convert(0, CurveType::BSpline);
+    EXPECT_EQ(ed.entry(0).spec.points, arch.points);
+    EXPECT_EQ(ed.entry(0).spec.knotKind, KnotKind::Clamped);
+    for (CurveType type : {CurveType::BSpline, CurveType::Bezier, CurveType::CatmullRom, CurveType::Hermite,
+                           CurveType::CatmullRom})
+        convert(1, type);
+    EXPECT_EQ(ed.entry(1).spec.points, wave.points);
+    // Values that are no short decimal stay exact: the Bezier controls of the arch have thirds.
+    convert(0, CurveType::Bezier);
+    const CurveSpec& bez = ed.entry(0).spec;
+    EXPECT_TRUE(std::any_of(bez.points.begin(), bez.points.end(),
+                            [](core::Vec2 p) { return p.x != std::round(p.x * 1e6) / 1e6; }));
+    expectSameTrace(core::makeCurve(arch).value(), 0, 4, ed.curve(0), 0, 4);
 }
 
 TEST(ChangeType, ConvertIsExact) {
