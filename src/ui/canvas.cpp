@@ -198,13 +198,20 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
                 m_panButton = input.pressed[kMiddle] ? kMiddle : kLeft;
             } else if (input.mouseInside && input.pressed[kLeft]) {
                 edited = startPress(input, scene, selection, camera, target);
-            } else if (input.nudge != core::Vec2(0.0) && selection.curve && !selection.controls.empty()) {
+            } else if (input.nudge != core::Vec2(0.0) && selection.curve) {
                 // The arrow keys move the selected controls as a drag would, by whole pixels
                 // at the current zoom, so a nudge means the same on screen at every zoom. The
-                // drag lasts while an arrow is held: a held key's repeats are one undo step.
-                target.beginDrag(*selection.curve, selection.controls);
-                m_nudged = core::Vec2(0.0);
-                m_mode = Mode::Nudging;
+                // drag lasts while an arrow is held: a held key's repeats are one undo step. A
+                // curve selected without points moves whole, as Delete and the gizmo take it.
+                std::vector<model::ControlRef> moved = selection.controls;
+                if (moved.empty())
+                    for (const Handle& h : scene.handles)
+                        if (h.curve == *selection.curve && h.control.kind == model::ControlKind::Point) moved.push_back(h.control);
+                if (!moved.empty()) {
+                    target.beginDrag(*selection.curve, moved);
+                    m_nudged = core::Vec2(0.0);
+                    m_mode = Mode::Nudging;
+                }
             }
             break;
         case Mode::Nudging:
@@ -271,8 +278,9 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
             m_nudged += core::Vec2(input.nudge.x, -input.nudge.y) / camera.zoom;
             target.updateDrag(m_nudged);
         }
-        // Released, or the mouse takes over: the nudge is done.
-        if (!input.nudgeHeld || input.pressed[0] || input.pressed[1] || input.pressed[2]) {
+        // Done when the arrows are released. Mouse buttons do nothing meanwhile (as keys do
+        // nothing during a mouse drag): a click that ended it split one hold into two steps.
+        if (!input.nudgeHeld) {
             target.endDrag();
             m_mode = Mode::Idle;
         }

@@ -277,6 +277,17 @@ TEST_F(CanvasTest, ArrowKeysNudgeTheSelectedPointsByWholePixels) {
     EXPECT_NEAR(moved(2).x, afterTaps.x, 1e-9);
     EXPECT_NEAR(moved(2).y, afterTaps.y, 1e-9);
 
+    // A click during a hold does nothing, and the hold stays one step (a click that ended the
+    // nudge had split it in two, the key's repeats starting another).
+    d.keyDown(ui::key::Right);
+    d.frames(30);
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.frames(30);
+    d.keyUp(ui::key::Right);
+    EXPECT_EQ(d.model().history().undoCount(), 3u) << "one step for the hold, the click in it";
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(2), pointRef(3)}));
+    d.tap(ui::key::Z, true);
+
     // In a text field the arrows move its cursor, not the points.
     const std::vector<Vec2> before = d.model().entry(0).spec.points;
     ASSERT_TRUE(d.clickItem("Inspector/Name"));
@@ -285,6 +296,18 @@ TEST_F(CanvasTest, ArrowKeysNudgeTheSelectedPointsByWholePixels) {
     d.tap(ui::key::Escape);
     EXPECT_EQ(d.model().entry(0).spec.points, before);
     EXPECT_EQ(d.model().history().undoCount(), 2u);
+
+    // A curve selected without points moves whole, as Delete and the gizmo take it.
+    d.tap(ui::key::Escape);
+    d.model().selectCurve(0);
+    d.frames(1);
+    ASSERT_TRUE(d.model().selection().controls.empty());
+    d.tap(ui::key::Down);
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        EXPECT_NEAR(d.model().entry(0).spec.points[i].x, before[i].x, 1e-9) << i;
+        EXPECT_NEAR(d.model().entry(0).spec.points[i].y, before[i].y - 1.0 / zoom, 1e-9) << i;
+    }
+    EXPECT_EQ(d.model().history().undoCount(), 3u);
 }
 
 TEST_F(CanvasTest, TheCurveFollowsTheDragEveryFrame) {
