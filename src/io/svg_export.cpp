@@ -5,6 +5,7 @@
 #include "core/bernstein_poly.h"
 #include "core/convert.h"
 #include "core/number_format.h"
+#include "core/rounding_noise.h"
 #include "io/file_io.h"
 
 #include <algorithm>
@@ -195,6 +196,31 @@ bool isEllipticArc(const BezierSegment& s) {
            ellipticArc(s.points[0], s.points[1], s.points[2], conicWeight(s)).has_value();
 }
 
+// A rational quadratic with w = 1 is a parabola's arc: the same points as the polynomial
+// quadratic of its controls (at other parameters), so SVG's Q writes it exactly.
+bool isParabolicArc(const BezierSegment& s) {
+    return s.degree() == 2 && s.rational() && std::abs(conicWeight(s) - 1.0) <= 1e-12;
+}
+
+// A segment whose controls lie on the chord from its first to its last, in order, is that chord
+// (a Bézier curve, rational or not, is monotone along a line where its controls are: the
+// variation diminishing property), to within how far they lie off it: 1e-12 of its size.
+bool isStraight(const BezierSegment& s) {
+    const auto& p = s.points;
+    if (p.size() < 3) return false;
+    const Vec2 chord = p.back() - p.front();
+    const double length2 = glm::dot(chord, chord);
+    if (!(length2 > 0.0)) return false;
+    double along = 0.0;
+    for (const Vec2 q : p) {
+        const double here = glm::dot(q - p.front(), chord) / length2;
+        if (here < along || here > 1.0) return false;
+        if (std::abs(core::cross(chord, q - p.front())) > 1e-12 * length2) return false;
+        along = here;
+    }
+    return true;
+}
+
 // ---------------------------------------------------------------------------------------------
 // [SECTION] Text
 // ---------------------------------------------------------------------------------------------
@@ -228,29 +254,44 @@ struct Flip {
 /// eps: a gap up to this (rounding in the conversions) still counts as connected.
 std::string pathData(const std::vector<BezierSegment>& segments, bool closed, const Flip& flip, double eps) {
     std::string d;
-    Vec2 pen{NAN, NAN};
+    Vec2 pen{NAN, NAN}, start{NAN, NAN};
+    std::size_t lastLine = std::string::npos;  // where the last command starts, if it is an L
     for (const BezierSegment& s : segments) {
         const auto& p = s.points;
-        if (!(glm::length(p.front() - pen) <= eps)) d += (d.empty() ? "M" : " M") + flip(p.front());
-        switch (s.degree()) {
-            case 0: d += " h0"; break;  // a dot (round caps) for piecewise constant B-splines
-            case 1: d += " L" + flip(p[1]); break;
-            case 2:
-                if (!s.rational()) {
-                    d += " Q" + flip(p[1]) + " " + flip(p[2]);
-                } else {
-                    // svgSegments keeps only arcs that ellipticArc takes. The flip mirrors the
-                    // arc: its axes turn the other way, and so does the arc.
-                    const SvgArc arc = ellipticArc(p[0], p[1], p[2], conicWeight(s)).value();
-                    d += " A" + num(arc.rx) + "," + num(arc.ry) + " " + num(-arc.rotationDegrees) + " 0 " +
-                         (arc.sweep ? "0 " : "1 ") + flip(p[2]);
-                }
-                break;
-            default: d += " C" + flip(p[1]) + " " + flip(p[2]) + " " + flip(p[3]); break;
+        if (!(glm::length(p.front() - pen) <= eps)) {
+            d += (d.empty() ? "M" : " M") + flip(p.front());
+            start = p.front();
+        }
+        lastLine = std::string::npos;
+        if (s.degree() == 1 || isStraight(s)) {
+            lastLine = d.size();
+            d += " L" + flip(p.back());
+        } else if (s.degree() == 0) {
+            d += " h0";  // a dot (round caps) for piecewise constant B-splines
+        } else if (s.degree() == 2 && (!s.rational() || isParabolicArc(s))) {
+            d += " Q" + flip(p[1]) + " " + flip(p[2]);
+        } else if (s.degree() == 2) {
+            // svgSegments keeps only arcs that ellipticArc takes. The flip mirrors the arc: its
+            // axes turn the other way, and so does the arc. Radii and angle go back on the
+            // decimals their rounding came from (a circle of 250 read 250.00000000000006).
+            const SvgArc arc = ellipticArc(p[0], p[1], p[2], conicWeight(s)).value();
+            auto clean = [](double x) { return num(core::withoutRoundingNoise(x)); };
+            d += " A" + clean(arc.rx) + "," + clean(arc.ry) + " " + clean(-arc.rotationDegrees) + " 0 " +
+                 (arc.sweep ? "0 " : "1 ") + flip(p[2]);
+        } else {
+            d += " C" + flip(p[1]) + " " + flip(p[2]) + " " + flip(p[3]);
         }
         pen = p.back();
     }
-    if (closed) d += " Z";
+    // A path back at its start is closed: Z joins its ends as a corner (no two caps) and says
+    // it is a loop, also for a curve that curvedit keeps open with its ends on one point (a
+    // clamped NURBS circle: Closed there would mean periodic). Z draws the line back to the
+    // start, so a last line there is said once, by Z.
+    const bool backAtStart = !d.empty() && glm::length(pen - start) <= eps && d.find(' ') != std::string::npos;
+    if (closed || backAtStart) {
+        if (lastLine != std::string::npos && backAtStart) d.erase(lastLine);
+        d += " Z";
+    }
     return d;
 }
 
@@ -270,14 +311,14 @@ core::Result<std::vector<BezierSegment>> svgSegments(const core::Curve& curve, d
         bool allExact = true;
         for (BezierSegment& s : segments) {
             if (s.rational() && equalWeights(s.weights)) s.weights.clear();
-            allExact = allExact && (!s.rational() || isEllipticArc(s));
+            allExact = allExact && (!s.rational() || isEllipticArc(s) || isParabolicArc(s));
         }
         if (allExact) return segments;
     }
     // The exact route: every polynomial of degree <= 3 is a cubic Bézier (issue: through the core).
     if (auto exact = core::toCubicBezierSegments(curve); exact.ok()) return exact;
     for (const BezierSegment& s : curve.bezierSegments()) {
-        if (isEllipticArc(s)) {
+        if (isEllipticArc(s) || isParabolicArc(s) || isStraight(s)) {
             out.push_back(s);
             continue;
         }

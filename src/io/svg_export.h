@@ -26,8 +26,9 @@ struct SvgExportOptions {
 
 /// The curve as Bézier segments SVG can write: exact for polynomial curves of degree <= 3
 /// (quadratic curves keep their quadratic segments: Q) and for rational quadratic segments that
-/// are arcs of ellipses (kept rational: A), linear for polylines and degree 1; the other
-/// segments are cubics within tolerance: each piece is the cubic
+/// are arcs of ellipses or parabolas (kept rational: written A and Q), linear for polylines and
+/// degree 1, and segments whose controls lie in order on their chord are kept (written L); the
+/// other segments are cubics within tolerance: each piece is the cubic
 /// Hermite interpolant of the curve over a parameter interval (halved until it fits), and its
 /// fit is proven, not sampled: the error cubic - curve at the same parameter is E/W with E a
 /// vector polynomial in Bernstein form, so |error| <= max |E_k| / min W_j (convex hulls),

@@ -312,7 +312,9 @@ core::Result<core::CurveSpec> specFromPieces(std::vector<BezierSegment> pieces, 
         }
         return spec;
     }
-    for (auto& s : pieces) s = elevatedTo(s, 3);
+    // Polynomial pieces: one composite Bézier of their highest degree, so that a path of
+    // quadratics (Q, T) stays quadratic.
+    for (auto& s : pieces) s = elevatedTo(s, degree);
     return core::compositeBezierFromSegments(pieces, closed, size);
 }
 

@@ -72,7 +72,7 @@ TEST(SvgExport, ClosedCurvesEndWithZ) {
     s.type = CurveType::Polyline;
     s.points = {{0, 0}, {100, 0}, {100, 100}};
     s.closed = true;
-    EXPECT_EQ(pathOf(svgOf(one(s)), "curve-0"), "M0,700 L100,700 L100,600 L0,700 Z");
+    EXPECT_EQ(pathOf(svgOf(one(s)), "curve-0"), "M0,700 L100,700 L100,600 Z") << "Z draws the last line";
 }
 
 /// Checks that the exported path data traces the curve: exact (to rounding) for polynomial
@@ -180,7 +180,42 @@ TEST(SvgExport, NurbsCircleIsFourExactArcs) {
                     worst = std::max(worst, std::abs(glm::length(core::evaluate(piece, i / 50.0) - Vec2(500, 350)) - 100));
         }
         EXPECT_LE(worst, 1e-9) << "the arcs are the circle (y flipped about 350 in a 700-high picture)";
+        EXPECT_EQ(d.find("0000000"), std::string::npos) << "radii without rounding noise: " << d;
+        EXPECT_EQ(d.substr(d.size() - 2), " Z") << "back at its start: a closed path, although the NURBS is open";
     }
+}
+
+// A parabola's arc (shoulder weight 1, whatever the end weights) is one exact Q; a segment whose
+// controls lie in order on its chord is one L; both read back as the same points.
+TEST(SvgExport, ParabolasAreQAndStraightSegmentsAreL) {
+    core::CurveSpec parabola;
+    parabola.type = CurveType::Nurbs;
+    parabola.degree = 2;
+    parabola.points = {{100, 100}, {300, 400}, {500, 100}};
+    parabola.weights = {2, 1, 0.5};
+    const std::string svg = svgOf(one(parabola));
+    EXPECT_EQ(pathOf(svg, "curve-0"), "M100,600 Q300,300 500,600");
+    auto back = importSvg(svg, "parabola");
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    const core::Curve original = curveOf(parabola), imported = curveOf(back->curves.at(0).spec);
+    for (int i = 0; i <= 200; ++i) {
+        const Vec2 p = original.point(i / 200.0);
+        const auto near = core::nearestWithin(imported, p, 1.0);
+        ASSERT_TRUE(near.has_value());
+        EXPECT_LE(glm::length(near->point - p), 1e-9) << i;
+    }
+    core::CurveSpec straight;
+    straight.type = CurveType::Bezier;
+    straight.degree = 3;
+    straight.points = {{100, 100}, {200, 150}, {300, 200}, {500, 300}};
+    EXPECT_EQ(pathOf(svgOf(one(straight)), "curve-0"), "M100,600 L500,400");
+    core::CurveSpec rationalLine = straight;
+    rationalLine.type = CurveType::Nurbs;
+    rationalLine.weights = {1, 5, 0.2, 1};
+    EXPECT_EQ(pathOf(svgOf(one(rationalLine)), "curve-0"), "M100,600 L500,400") << "8 flat C before";
+    // Controls on the line but out of order turn back along it: not one L.
+    straight.points = {{100, 100}, {600, 350}, {300, 200}, {500, 300}};
+    EXPECT_EQ(pathOf(svgOf(one(straight)), "curve-0").find('L'), std::string::npos);
 }
 
 // Elliptic arcs of any axes and turn, read back by the SVG import: the same curve, to rounding.

@@ -75,6 +75,21 @@ TEST(SvgImport, CurvesBecomeCompositeBeziersWithJointModes) {
     EXPECT_NEAR(s.points[10].y, 700 - 2.0 / 3.0 * 100, 1e-12);
 }
 
+// A path of quadratics (Q and T, lines among them) stays quadratic: a degree-2 composite
+// Bezier, not cubics (the export writes quadratics as Q, and they came back degree 3).
+TEST(SvgImport, QuadraticPathsStayQuadratic) {
+    const auto d = imported(svgWith(R"(<path d="M0 0 Q50 100 100 0 T200 0 L300 0 Z"/>)"));
+    ASSERT_EQ(d.curves.size(), 1u);
+    const auto& s = d.curves[0].spec;
+    EXPECT_EQ(s.type, CurveType::Bezier);
+    EXPECT_EQ(s.degree, 2);
+    EXPECT_TRUE(s.closed);
+    // Three quadratics (the T reflects the last control: (150, -100) before the flip) and the
+    // two lines (the L and Z's closing one), degree-elevated.
+    ASSERT_EQ(s.points.size(), 8u);
+    EXPECT_EQ(s.points[3], (Vec2{150, 800})) << "y flipped about 700";
+}
+
 TEST(SvgImport, SeveralSubpathsAreSeveralCurves) {
     const auto d = imported(svgWith(R"(<path id="o" d="M0 0 L10 0 L10 10 Z M20 20 C 30 30 40 30 50 20"/>)"));
     ASSERT_EQ(d.curves.size(), 2u);
