@@ -390,9 +390,10 @@ Result<CurveSpec> toCatmullRom(const Curve& curve, double relativeTolerance) {
         const Vec2 expected = 0.5 * (p[(k + 1) % n] - p[(k + n - 1) % n]);
         const Vec2 have = tangentAt(k);
         if (glm::length(have - expected) > eps)
-            return makeError("not a Catmull-Rom curve: at point " + std::to_string(k) + " (t = " +
-                             formatNumber(k < m ? segs[k].t0 : segs[m - 1].t1) + ") its tangent is " +
-                             formatReadablePoint(have) + " per segment, a Catmull-Rom's (p[k+1] - p[k-1]) / 2 = " +
+            return makeError("not a Catmull-Rom curve: at the joint at t = " +
+                             formatNumber(k < m ? segs[k].t0 : segs[m - 1].t1) + " its tangent is " +
+                             formatReadablePoint(have) +
+                             " per segment, where a Catmull-Rom through the joints has (p[k+1] - p[k-1]) / 2 = " +
                              formatReadablePoint(expected) + ", " + formatReadable(glm::length(have - expected)) +
                              " away");
     }

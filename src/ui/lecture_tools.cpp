@@ -187,6 +187,45 @@ core::Status LectureTools::cutAtT(const std::function<core::Status(std::size_t, 
     return status;
 }
 
+namespace {
+
+constexpr int kBasisDemoRefusal = -1;  // m_curveRefusals' key for the basis demo
+
+// The basis demo's line over the curve's own extent, so the picture stays where the user looks.
+core::BasisDemoLayout freshDemoLayout(const core::Curve& curve) {
+    const core::BoundingBox box = core::boundingBox(curve);
+    core::BasisDemoLayout layout;
+    layout.x0 = box.min.x;
+    layout.width = std::max(box.max.x - box.min.x, 100.0);
+    layout.y0 = box.min.y;
+    layout.lift = 0.5 * layout.width;
+    return layout;
+}
+
+}  // namespace
+
+const std::string& LectureTools::conversionRefusal(core::CurveType type) { return curveRefusal(static_cast<int>(type)); }
+
+const std::string& LectureTools::basisDemoRefusal() { return curveRefusal(kBasisDemoRefusal); }
+
+const std::string& LectureTools::curveRefusal(int slot) {
+    const RefusalsKey key{m_model.selection().curve, m_model.revision(), 0.0};
+    if (!(key == m_curveRefusalsKey)) {
+        m_curveRefusalsKey = key;
+        m_curveRefusals.clear();
+    }
+    if (const auto known = m_curveRefusals.find(slot); known != m_curveRefusals.end()) return known->second;
+    std::string& why = m_curveRefusals[slot];
+    if (const core::Curve* curve = selectedCurve()) {
+        if (slot == kBasisDemoRefusal) {
+            if (auto demo = core::basisDemoSpec(*curve, 0, freshDemoLayout(*curve)); !demo) why = demo.error().message;
+        } else if (auto converted = model::convertedTo(*curve, static_cast<core::CurveType>(slot)); !converted) {
+            why = converted.error().message;
+        }
+    }
+    return why;
+}
+
 const std::string& LectureTools::refusalAtT(ActionAtT action) {
     // A drag changes the document every frame; the answers from before it stand until it ends
     // (nothing at t can be chosen during a drag), so a drag costs no trial edits.
@@ -299,12 +338,7 @@ core::Status LectureTools::seeBasisFunction() {
     if (onItsDemo) {
         layout = m_lastDemo->layout;
     } else {
-        // Lay the line over the curve's own extent, so the picture stays where the user looks.
-        const core::BoundingBox box = core::boundingBox(*curve);
-        layout.x0 = box.min.x;
-        layout.width = std::max(box.max.x - box.min.x, 100.0);
-        layout.y0 = box.min.y;
-        layout.lift = 0.5 * layout.width;
+        layout = freshDemoLayout(*curve);
     }
     auto spec = core::basisDemoSpec(*curve, lifted, layout);
     if (!spec) {
@@ -534,8 +568,12 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         };
         const std::string& noSubdivide = refusalAtT(ActionAtT::Subdivide);
         if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier && noSubdivide.empty(),
-                 atT("De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
-                     "The same curve, one more segment (double-click on a curve does it where you click).",
+                 atT(type == core::CurveType::Bezier || !hasCurve
+                         ? "De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
+                           "The same curve, one more segment (double-click on a curve does it where you click)."
+                         : "De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
+                           "Bezier curves only: Convert to > Bezier first (on a B-spline or NURBS, Insert knot\n"
+                           "at t is its counterpart).",
                      noSubdivide))) {
             subdivideAtT();
         }
@@ -556,10 +594,14 @@ void LectureTools::drawMenu(ItemLocator& locator) {
                  "(and more control points). The Degree field changes the curve instead.")) {
             elevateDegree();
         }
-        if (item("Seeing the basis functions", nullptr, hasCurve,
-                 "Replaces the curve by one whose points lie evenly on a level line along its lower edge,\n"
-                 "all but the selected one (or P0), lifted above it: the curve's height over that line then\n"
-                 "draws that point's basis function (times the lift). Ctrl+Z brings it back.")) {
+        const std::string noDemo = hasCurve ? basisDemoRefusal() : std::string();
+        const std::string demoTip =
+            "Replaces the curve by one whose points lie on a level line along its lower edge, at the\n"
+            "knot averages (Greville abscissae: points there make the curve's x run linearly with t),\n"
+            "all but the selected one (or P0) on the line, that one lifted above it: the curve's height\n"
+            "over the line then draws that point's basis function (times the lift).\n"
+            "Ctrl+Z brings it back." + (noDemo.empty() ? std::string() : "\n\nNot for this curve: " + noDemo + ".");
+        if (item("Seeing the basis functions", nullptr, hasCurve && noDemo.empty(), demoTip.c_str())) {
             seeBasisFunction();
         }
         if (item("Perspective demo", nullptr, hasCurve,
@@ -577,10 +619,17 @@ void LectureTools::drawMenu(ItemLocator& locator) {
                               "or a reason why it cannot be.");
         if (convertOpen) {
             // The curve's own family is ticked and off: converting to it would change nothing.
+            // A family the curve has no exact form in is off, with the reason (from trying).
             for (core::CurveType to : {core::CurveType::Bezier, core::CurveType::BSpline, core::CurveType::CatmullRom,
                                        core::CurveType::Hermite}) {
-                const bool chosen = ImGui::MenuItem(typeLabel(to), nullptr, to == type, to != type);
+                const std::string& why = to == type ? std::string() : conversionRefusal(to);
+                const bool chosen = ImGui::MenuItem(typeLabel(to), nullptr, to == type, to != type && why.empty());
                 locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(to));
+                if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+                    if (to == type) ImGui::SetTooltip("The curve is a %s already.", typeLabel(to));
+                    else if (why.empty()) ImGui::SetTooltip("Exactly the same curve as a %s (P1 = M1^-1 M2 P2).", typeLabel(to));
+                    else ImGui::SetTooltip("No %s is exactly this curve:\n%s.", typeLabel(to), why.c_str());
+                }
                 if (chosen) convertTo(to);
             }
             ImGui::EndMenu();

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -183,8 +184,15 @@ public:
     /// a drag of points (which changes the revision every frame).
     enum class ActionAtT { Subdivide, Split, InsertKnot };
     const std::string& refusalAtT(ActionAtT action);
+    /// Why Convert to `type` would refuse the selected curve ("" when it would not: the
+    /// conversion is exact), found by converting it, once per document revision and selection.
+    const std::string& conversionRefusal(core::CurveType type);
+    /// The same for "Seeing the basis functions".
+    const std::string& basisDemoRefusal();
 
 private:
+    /// conversionRefusal by CurveType, basisDemoRefusal by kBasisDemoRefusal.
+    const std::string& curveRefusal(int slot);
     /// Split and Subdivide at t: `cut` on the selected curve at t, reported as "<verb> at t = ..<note>",
     /// t kept on its point.
     core::Status cutAtT(const std::function<core::Status(std::size_t, double)>& cut, const char* verb, const char* note);
@@ -214,6 +222,9 @@ private:
     };
     RefusalsKey m_refusalsKey;                    // of refusalAtT: what the answers are for
     std::optional<std::string> m_refusals[3];     // by ActionAtT; none: not asked yet
+    // Of conversionRefusal and basisDemoRefusal: the same, for answers that do not depend on t.
+    RefusalsKey m_curveRefusalsKey;
+    std::map<int, std::string> m_curveRefusals;   // by CurveType, and -1 for the basis demo
     // The last "Seeing the basis functions": its curve, the revision it left, its layout and
     // the control it lifted (applied again to the same state, it reuses the line).
     struct DemoMemo {

@@ -334,9 +334,9 @@ TEST(ConvertErrors, WrongTangentRefusesCatmullRom) {
     const Curve source = curveOf(bspline(rng, 3, 7, KnotKind::Uniform));
     Result<CurveSpec> cr = toCatmullRom(source);
     ASSERT_FALSE(cr.ok());
-    // Point 1 is the first inner joint; t is the curve's own parameter there (its domain starts
-    // at knot 3), and the numbers are for reading (4 digits), not 17.
-    const std::string at = "point 1 (t = " + formatNumber(source.joints().front()) + ")";
+    // The first inner joint, named by its t (the curve's own parameter: its domain starts at
+    // knot 3; "point 1" read as control point P1), and the numbers are for reading (4 digits).
+    const std::string at = "at the joint at t = " + formatNumber(source.joints().front()) + " its tangent";
     EXPECT_NE(cr.error().message.find(at), std::string::npos) << cr.error().message;
     EXPECT_EQ(cr.error().message.find("0000000"), std::string::npos) << cr.error().message;
     EXPECT_LT(cr.error().message.size(), 200u) << cr.error().message;

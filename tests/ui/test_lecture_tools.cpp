@@ -197,9 +197,18 @@ TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden)
     EXPECT_EQ(d.model().curveCount(), 2u);
     EXPECT_EQ(d.editor().statusMessage(), "");
     EXPECT_EQ(lecture().refusalAtT(ui::LectureTools::ActionAtT::Split), "t = 0 is an end of the curve's domain [0, 4]: a curve is cut strictly between its ends");
-    // A refusal of an item that does apply says why, on the status bar.
+    // A conversion that cannot be exact is off in the menu, with the reason from trying it
+    // (it was on, and refused when chosen); asked anyway, the refusal goes to the status bar.
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
-    ASSERT_TRUE(d.chooseMenu("Lecture/Convert to/Catmull-Rom"));
+    EXPECT_EQ(lecture().conversionRefusal(core::CurveType::CatmullRom).rfind("not a Catmull-Rom curve: at the joint at t = 1", 0), 0u)
+        << lecture().conversionRefusal(core::CurveType::CatmullRom);
+    EXPECT_EQ(lecture().conversionRefusal(core::CurveType::Bezier), "");
+    const std::size_t undoBefore = d.model().history().undoCount();
+    EXPECT_TRUE(d.chooseMenu("Lecture/Convert to/Catmull-Rom")) << "the item is there";
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.type, core::CurveType::BSpline) << "and off: choosing it does nothing";
+    EXPECT_EQ(d.model().history().undoCount(), undoBefore);
+    EXPECT_FALSE(lecture().convertTo(core::CurveType::CatmullRom).ok());
     d.frames(2);
     EXPECT_EQ(d.editor().statusMessage().rfind("not a Catmull-Rom curve", 0), 0u) << d.editor().statusMessage();
     EXPECT_EQ(d.editor().statusInfo().message, d.editor().statusMessage()) << "shown, not only kept";
@@ -523,6 +532,22 @@ TEST_F(LectureTest, ConvertCatmullRomToBezierKeepsTheCurveAndShowsTheControls) {
 
 // A clamped B-spline converted to Bézier and back has its clamped knots again, and the
 // inspector says so: it said "explicit" for the same knot vector.
+// "Seeing the basis functions" is off for a closed curve, with the reason (it was on, and
+// refused when chosen).
+TEST_F(LectureTest, TheBasisDemoIsOffForAClosedCurveWithTheReason) {
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
+    EXPECT_EQ(lecture().basisDemoRefusal(), "");
+    ASSERT_TRUE(d.model().setClosed(1, true).ok());
+    d.frames(1);
+    EXPECT_NE(lecture().basisDemoRefusal().find("closed"), std::string::npos) << lecture().basisDemoRefusal();
+    const std::size_t undoBefore = d.model().history().undoCount();
+    const std::vector<Vec2> before = d.model().entry(1).spec.points;
+    EXPECT_TRUE(d.chooseMenu("Lecture/Seeing the basis functions"));
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(1).spec.points, before) << "off: choosing it changes nothing";
+    EXPECT_EQ(d.model().history().undoCount(), undoBefore);
+}
+
 TEST_F(LectureTest, ABSplineConvertedToBezierAndBackIsClampedAgain) {
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
     const core::CurveSpec original = d.model().entry(0).spec;
