@@ -582,7 +582,9 @@ void Editor::runPending(Pending pending, int argument) {
 }
 
 void Editor::openDialog(Dialog dialog) {
-    const fs::path start = m_path ? *m_path : fs::current_path();
+    // An untitled document is a file "untitled.json" of the current folder: its dialogs list
+    // that folder (not its parent) and suggest untitled.svg there (not "<folder>.svg" beside it).
+    const fs::path start = m_path ? *m_path : fs::current_path() / "untitled.json";
     m_dialog = dialog;
     switch (dialog) {
         case Dialog::None: break;

@@ -28,6 +28,8 @@ public:
     void setChoices(std::string label, std::vector<std::string> options);
     int choice() const { return m_choice; }
     const std::string& error() const { return m_error; }
+    /// The path field's text as it stands.
+    const std::string& pathField() const { return m_pathField; }
 
 private:
     struct Entry {

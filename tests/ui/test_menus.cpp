@@ -442,6 +442,31 @@ TEST(FileMenu, EachDialogSelectsItsWholePathAgain) {
     EXPECT_FALSE(fs::exists(dir / "abcdlg.png"));
 }
 
+// An untitled document's dialogs start in the current folder: Import SVG listed its parent, and
+// Export SVG suggested "<folder>.svg" beside the folder (from the UX test).
+TEST(FileMenu, AnUntitledDocumentsDialogsStartInTheCurrentFolder) {
+    namespace fs = std::filesystem;
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    ASSERT_FALSE(d.editor().filePath().has_value());
+    d.moveTo(kAway);
+    d.frames(2);
+    const fs::path here = fs::current_path();
+    auto fieldOf = [&](const char* item) {
+        EXPECT_TRUE(d.chooseMenu(item));
+        d.frames(2);
+        const std::string field = d.editor().fileDialog().pathField();
+        d.tap(ui::key::Escape);
+        d.frames(2);
+        return field;
+    };
+    EXPECT_EQ(fieldOf("File/Import SVG..."), (here / "").string());
+    EXPECT_EQ(fieldOf("File/Open..."), (here / "").string());
+    EXPECT_EQ(fieldOf("File/Export SVG..."), (here / "untitled.svg").string());
+    EXPECT_EQ(fieldOf("File/Save As..."), (here / "untitled.json").string());
+}
+
 // Export PNG offers the canvas at 1x, 2x and 4x, in pixels, as far as the GL can draw.
 TEST(FileMenu, ExportPngOffersTheSizesTheGlCanDraw) {
     using Sizes = std::vector<std::string>;
