@@ -903,7 +903,7 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     m_overshoot = std::move(o);
 
     char text[64];
-    std::snprintf(text, sizeof text, "%.3g outside the hull of its points", m_overshoot->distance);
+    std::snprintf(text, sizeof text, "%.3g units outside the hull of its points", m_overshoot->distance);
     // Beyond the curve point, away from the hull, where the label covers neither.
     const core::Vec2 s = camera.worldToScreen(m_overshoot->point), h = camera.worldToScreen(m_overshoot->onHull);
     const core::Vec2 away = glm::length(s - h) > 0.5 ? glm::normalize(s - h) : core::Vec2(0.0, -1.0);
