@@ -210,15 +210,6 @@ DragPlan planDrag(const CurveSpec& spec, const std::vector<ControlRef>& grabbed)
         }
     }
     auto ranked = [&](std::size_t point) { return rank.find(point) != rank.end(); };
-    // Both handles of a constrained joint grabbed without its anchor: the anchor comes too, so
-    // that the three translate together and the joint holds with both handles where the user
-    // put them (the first grabbed leading turned the other one the opposite way).
-    if (bezier)
-        for (std::size_t j = 0; j < jointCount(spec); ++j) {
-            const auto joint = bezierJoint(spec, j);
-            if (!joint || jointMode(spec, j) == JointMode::Free || ranked(joint->anchor)) continue;
-            if (ranked(joint->in) && ranked(joint->out)) grab(joint->anchor, std::min(rank[joint->in], rank[joint->out]));
-        }
 
     if (!bezier) {
         for (std::size_t i : order) planner.translate(i);

@@ -63,8 +63,7 @@ std::string jointModeWarning(const Document& doc);
 ///    relative to its point and so follows it.
 ///  - At an aligned or mirrored joint whose anchor stays, moving one handle turns the other:
 ///    mirrored puts it opposite at the same distance, aligned opposite keeping its own length.
-///    If both handles are grabbed, the anchor comes too: the three translate together. On
-///    quadratic curves a handle is
+///    If both handles are grabbed, the one grabbed first leads. On quadratic curves a handle is
 ///    shared by two joints, so the rule propagates along the curve until a free joint, an end,
 ///    or a control that moves already (grabbed, or reached the other way round a closed loop:
 ///    that one joint then cannot hold too).

@@ -221,27 +221,12 @@ TEST(Joints, AnAnchorCarriesItsHandles) {
     EXPECT_EQ(ed.entry(0).spec.points[8], before.points[8] + Vec2(1, 1));
 }
 
-// Both handles of a constrained joint moved together carry their anchor: all three translate,
-// and the joint holds (the first grabbed leading had turned the other the opposite way: both
-// handles nudged right, one went left; from the UX test).
-TEST(Joints, BothHandlesGrabbedCarryTheirAnchor) {
-    for (JointMode mode : {JointMode::Mirrored, JointMode::Aligned}) {
-        CurveSpec start = threeSegments(mode, JointMode::Free);
-        start.points[4] = {30, 10};  // the joint at (20, 10) mirrored to begin with
-        Editor ed = editorWith(start);
-        ASSERT_TRUE(ed.moveControls(0, {pointRef(4), pointRef(2)}, {3, 6}).ok());
-        const CurveSpec& s = ed.entry(0).spec;
-        for (std::size_t i : {2u, 3u, 4u}) EXPECT_EQ(s.points[i], start.points[i] + Vec2(3, 6)) << i;
-        for (std::size_t i : {0u, 1u, 5u, 6u}) EXPECT_EQ(s.points[i], start.points[i]) << i;
-        if (mode == JointMode::Mirrored) expectMirrored(s, *bezierJoint(s, 0));
-        else expectAligned(s, *bezierJoint(s, 0));
-    }
-    // A free joint's handles move alone, as grabbed.
-    const CurveSpec start = threeSegments(JointMode::Free, JointMode::Free);
-    Editor ed = editorWith(start);
-    ASSERT_TRUE(ed.moveControls(0, {pointRef(4), pointRef(2)}, {3, 6}).ok());
-    EXPECT_EQ(ed.entry(0).spec.points[3], start.points[3]);
-    EXPECT_EQ(ed.entry(0).spec.points[4], start.points[4] + Vec2(3, 6));
+TEST(Joints, BothHandlesGrabbedTheFirstLeads) {
+    Editor ed = editorWith(threeSegments(JointMode::Mirrored, JointMode::Free));
+    ASSERT_TRUE(ed.moveControls(0, {pointRef(4), pointRef(2)}, {0, 6}).ok());
+    const CurveSpec& s = ed.entry(0).spec;
+    EXPECT_EQ(s.points[4], Vec2(25, 16));
+    expectMirrored(s, *bezierJoint(s, 0));
 }
 
 TEST(Joints, QuadraticChainsPropagate) {
