@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <optional>
 
 namespace curvedit::io {
@@ -133,9 +134,11 @@ Status fit(const BezierSegment& s, double a, double b, double tolerance, int dep
 // w = w1 / sqrt(w0 w2): an ellipse's arc for w < 1, a parabola's for w = 1, a hyperbola's above.
 double conicWeight(const BezierSegment& s) { return s.weights[1] / std::sqrt(s.weights[0] * s.weights[2]); }
 
-// Below this, w is an ellipse's written as an SVG arc; nearer 1 the centre runs off far away and
-// its radii lose the digits the arc needs, so those are fitted like the hyperbolas.
-constexpr double kMostArcWeight = 1.0 - 1e-6;
+// Shoulder weights written as SVG arcs. Near 1 the ellipse grows without bound around a short
+// arc (its radii ~ 1 / (1 - w)), and a reader's centre from the endpoints and radii loses the
+// digits the arc needs; near 0 it flattens onto its chord. Outside, the segment is fitted like the
+// hyperbolas (within the tolerance). [0.01, 0.999] takes every arc from about 1 degree to 179.
+constexpr double kLeastArcWeight = 0.01, kMostArcWeight = 0.999;
 
 bool equalWeights(const std::vector<double>& w) {
     return std::all_of(w.begin(), w.end(), [&](double x) { return x == w.front(); });
@@ -147,53 +150,41 @@ struct SvgArc {
     bool sweep = false;
 };
 
-// The ellipse through the arc P0 P2 whose tangents meet at P1, with shoulder weight w < 1.
-// Its centre is C = (M - w^2 P1) / (1 - w^2), M the chord's middle; the centred conic
-// a x^2 + 2 b x y + c y^2 = 1 through P0, P2 and the shoulder point (u = 1/2) gives the axes as
-// the eigenvectors of [[a, b], [b, c]]: radius 1 / sqrt(lambda) along each. One segment turns by
-// less than half a turn (its tangents meet at P1), so the arc is never the large one.
-// No arc (nullopt) where the triangle is flat or the solve is not an ellipse in rounding.
+// The ellipse through the arc P0 P2 whose tangents meet at P1, with shoulder weight w < 1, in
+// closed form (no solve, so no loss of digits near w = 0 or 1). Its centre is
+// C = (M - w^2 P1) / (1 - w^2), M the chord's middle, and the shoulder point S (u = 1/2) and the
+// chord give two conjugate semi-diameters:
+//     f = S - C = w (P1 - M) / (1 - w^2),   g = (P2 - P0) / (2 sqrt(1 - w^2))
+// (P0, P2 = C + w f -+ sqrt(1 - w^2) g). As complex numbers, C + f cos s + g sin s is
+// C + a e^(is) + b e^(-is) with a = (f - i g) / 2, b = (f + i g) / 2: the semi-axes are
+// |a| + |b| and | |a| - |b| | (= |f x g| / (|a| + |b|), the form without cancellation), the major
+// axis at angle (arg a + arg b) / 2. One segment turns by less than half a turn (its tangents
+// meet at P1), so the arc is never the large one. No arc (nullopt) where the triangle is flat.
 std::optional<SvgArc> ellipticArc(Vec2 p0, Vec2 p1, Vec2 p2, double w) {
     const double turn = core::cross(p1 - p0, p2 - p1);
     const double size = std::max(glm::length(p1 - p0), glm::length(p2 - p1));
     if (!(std::abs(turn) > 1e-9 * size * size)) return std::nullopt;
-    const Vec2 centre = (0.5 * (p0 + p2) - w * w * p1) / (1.0 - w * w);
-    const Vec2 q[3] = {p0 - centre, p2 - centre, (p0 + 2.0 * w * p1 + p2) / (2.0 + 2.0 * w) - centre};
-    double m[3][3];
-    for (int i = 0; i < 3; ++i) m[i][0] = q[i].x * q[i].x, m[i][1] = 2.0 * q[i].x * q[i].y, m[i][2] = q[i].y * q[i].y;
-    auto det3 = [](const double (&a)[3][3]) {
-        return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-    };
-    const double det = det3(m);
-    if (!(std::abs(det) > 0.0)) return std::nullopt;
-    double abc[3];
-    for (int k = 0; k < 3; ++k) {  // Cramer's rule, the right-hand side all ones
-        double mk[3][3];
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) mk[i][j] = j == k ? 1.0 : m[i][j];
-        abc[k] = det3(mk) / det;
-    }
-    const double a = abc[0], b = abc[1], c = abc[2];
-    const double mean = 0.5 * (a + c), spread = std::hypot(0.5 * (a - c), b);
-    // An ellipse has both eigenvalues positive; in rounding a thin one can come out otherwise.
-    const double most = mean + spread, least = mean - spread;
-    if (!(least > 0.0) || !std::isfinite(most)) return std::nullopt;
+    const double oneMinus = (1.0 - w) * (1.0 + w);
+    const Vec2 f = w * (p1 - 0.5 * (p0 + p2)) / oneMinus;
+    const Vec2 g = (p2 - p0) / (2.0 * std::sqrt(oneMinus));
+    const std::complex<double> a = 0.5 * std::complex<double>(f.x + g.y, f.y - g.x);  // (f - i g) / 2
+    const std::complex<double> b = 0.5 * std::complex<double>(f.x - g.y, f.y + g.x);  // (f + i g) / 2
     SvgArc arc;
-    // The quadratic form is largest, and the radius smallest, at angle atan2(2b, a - c) / 2.
-    arc.rx = 1.0 / std::sqrt(most);
-    arc.ry = 1.0 / std::sqrt(least);
-    arc.rotationDegrees = 0.5 * std::atan2(2.0 * b, a - c) * (180.0 / M_PI);
+    arc.rx = std::abs(a) + std::abs(b);
+    arc.ry = std::abs(core::cross(f, g)) / arc.rx;
+    arc.rotationDegrees = 0.5 * (std::arg(a) + std::arg(b)) * (180.0 / M_PI);
+    if (!(arc.rx > 0.0 && arc.ry > 0.0) || !std::isfinite(arc.rx) || !std::isfinite(arc.rotationDegrees)) return std::nullopt;
     arc.sweep = turn > 0.0;  // the positive-angle sense, from +x towards +y
     // A circle's axes point anywhere (rounding picks one): written without a turn.
-    if (std::abs(arc.rx - arc.ry) <= 1e-12 * arc.ry) arc.ry = arc.rx, arc.rotationDegrees = 0.0;
+    if (std::abs(arc.rx - arc.ry) <= 1e-9 * arc.rx) arc.ry = arc.rx, arc.rotationDegrees = 0.0;
     return arc;
 }
 
 // A segment written as one SVG arc, exactly.
 bool isEllipticArc(const BezierSegment& s) {
-    return s.degree() == 2 && s.rational() && conicWeight(s) < kMostArcWeight &&
-           ellipticArc(s.points[0], s.points[1], s.points[2], conicWeight(s)).has_value();
+    if (s.degree() != 2 || !s.rational()) return false;
+    const double w = conicWeight(s);
+    return w >= kLeastArcWeight && w <= kMostArcWeight && ellipticArc(s.points[0], s.points[1], s.points[2], w).has_value();
 }
 
 // A rational quadratic with w = 1 is a parabola's arc: the same points as the polynomial
@@ -214,7 +205,7 @@ bool isStraight(const BezierSegment& s) {
     double along = 0.0;
     for (const Vec2 q : p) {
         const double here = glm::dot(q - p.front(), chord) / length2;
-        if (here < along || here > 1.0) return false;
+        if (here < along || here > 1.0 + 1e-12) return false;
         if (std::abs(core::cross(chord, q - p.front())) > 1e-12 * length2) return false;
         along = here;
     }
@@ -283,13 +274,11 @@ std::string pathData(const std::vector<BezierSegment>& segments, bool closed, co
         }
         pen = p.back();
     }
-    // A path back at its start is closed: Z joins its ends as a corner (no two caps) and says
-    // it is a loop, also for a curve that curvedit keeps open with its ends on one point (a
-    // clamped NURBS circle: Closed there would mean periodic). Z draws the line back to the
-    // start, so a last line there is said once, by Z.
-    const bool backAtStart = !d.empty() && glm::length(pen - start) <= eps && d.find(' ') != std::string::npos;
-    if (closed || backAtStart) {
-        if (lastLine != std::string::npos && backAtStart) d.erase(lastLine);
+    // Z draws the line back to the start: a closed curve's last line there is said once, by Z.
+    // (Only closed curves get Z: an open one whose ends meet would import back closed, with a
+    // point fewer.)
+    if (closed) {
+        if (lastLine != std::string::npos && glm::length(pen - start) <= eps) d.erase(lastLine);
         d += " Z";
     }
     return d;
@@ -383,7 +372,7 @@ core::Result<std::string> exportSvg(const model::Document& doc, const SvgExportO
 
     std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
     svg += "<!-- curvedit export: document y points up, so y here is " + num(flip.ySum) +
-           " - y; curves of degree <= 3 and arcs of ellipses are exact, others within " + num(options.tolerance) + " units -->\n";
+           " - y; polynomial curves of degree <= 3 and conic arcs of ellipses and parabolas are exact, others within " + num(options.tolerance) + " units -->\n";
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"";
     svg += " version=\"1.1\" width=\"" + num(width * display) + "\" height=\"" + num(height * display) + "\" viewBox=\"" + num(lo.x) + " " +
            num(lo.y) + " " + num(width) + " " + num(height) + "\">\n";

@@ -627,8 +627,15 @@ Result<CurveSpec> convertedTo(const core::Curve& curve, CurveType type) {
     // A conversion is exact, but in double its numbers come back with a few ulps of rounding
     // (400.00000000000006 for 400): put back on the decimals they are next to.
     CurveSpec& converted = out.value();
-    for (auto* values : {&converted.knots, &converted.weights})
-        for (double& v : *values) v = core::withoutRoundingNoise(v);
+    for (double& v : converted.weights) v = core::withoutRoundingNoise(v);
+    // Knots only where the cleaning keeps which of them are equal: two knots a few ulps apart
+    // that both went to one decimal would change a multiplicity, and so the curve's smoothness.
+    std::vector<double> knots = converted.knots;
+    for (double& k : knots) k = core::withoutRoundingNoise(k);
+    bool sameRuns = true;
+    for (std::size_t i = 1; i < knots.size(); ++i)
+        sameRuns = sameRuns && (knots[i] == knots[i - 1]) == (converted.knots[i] == converted.knots[i - 1]);
+    if (sameRuns) converted.knots = std::move(knots);
     for (auto* points : {&converted.points, &converted.tangents})
         for (core::Vec2& p : *points) p = {core::withoutRoundingNoise(p.x), core::withoutRoundingNoise(p.y)};
     if (converted.type == CurveType::BSpline || converted.type == CurveType::Nurbs) markClampedPreset(converted);

@@ -190,6 +190,8 @@ core::Status LectureTools::cutAtT(const std::function<core::Status(std::size_t, 
 namespace {
 
 constexpr int kBasisDemoRefusal = -1;  // m_curveRefusals' key for the basis demo
+// The most control points of a curve whose conversions the menu tries ahead (a few ms each).
+constexpr std::size_t kMostTriedControls = 1000;
 
 // The basis demo's line over the curve's own extent, so the picture stays where the user looks.
 core::BasisDemoLayout freshDemoLayout(const core::Curve& curve) {
@@ -219,8 +221,12 @@ const std::string& LectureTools::curveRefusal(int slot) {
     if (const core::Curve* curve = selectedCurve()) {
         if (slot == kBasisDemoRefusal) {
             if (auto demo = core::basisDemoSpec(*curve, 0, freshDemoLayout(*curve)); !demo) why = demo.error().message;
-        } else if (auto converted = model::convertedTo(*curve, static_cast<core::CurveType>(slot)); !converted) {
-            why = converted.error().message;
+        } else if (curve->controlCount() <= kMostTriedControls) {
+            // Larger curves are not tried ahead (knot removal took 0.5 s at 10k points, 54 s at
+            // 100k): their items stay on, and a conversion that cannot be exact says why when
+            // chosen.
+            if (auto converted = model::convertedTo(*curve, static_cast<core::CurveType>(slot)); !converted)
+                why = converted.error().message;
         }
     }
     return why;

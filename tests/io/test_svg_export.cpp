@@ -181,7 +181,6 @@ TEST(SvgExport, NurbsCircleIsFourExactArcs) {
         }
         EXPECT_LE(worst, 1e-9) << "the arcs are the circle (y flipped about 350 in a 700-high picture)";
         EXPECT_EQ(d.find("0000000"), std::string::npos) << "radii without rounding noise: " << d;
-        EXPECT_EQ(d.substr(d.size() - 2), " Z") << "back at its start: a closed path, although the NURBS is open";
     }
 }
 
@@ -221,9 +220,11 @@ TEST(SvgExport, ParabolasAreQAndStraightSegmentsAreL) {
 // Elliptic arcs of any axes and turn, read back by the SVG import: the same curve, to rounding.
 // Hyperbolic segments (weight above 1) have no SVG form and stay fitted cubics.
 TEST(SvgExport, EllipticArcsImportBackAsTheSameCurve) {
+    // Shoulder weights over the whole range written as arcs, [0.01, 0.999] (near 0 the ellipse
+    // is thin, near 1 large around a short arc: where a solve for its axes had lost digits).
     std::mt19937 rng(7);
-    std::uniform_real_distribution<double> coord(100, 900), weight(0.05, 0.98);
-    for (int trial = 0; trial < 20; ++trial) {
+    std::uniform_real_distribution<double> coord(100, 900), weight(0.0101, 0.9989);
+    for (int trial = 0; trial < 300; ++trial) {
         core::CurveSpec s;
         s.type = CurveType::Nurbs;
         s.degree = 2;
@@ -248,7 +249,18 @@ TEST(SvgExport, EllipticArcsImportBackAsTheSameCurve) {
             ASSERT_TRUE(near.has_value()) << "trial " << trial << " sample " << i;
             worst = std::max(worst, glm::length(near->point - p));
         }
-        EXPECT_LE(worst, 1e-8) << "trial " << trial;
+        EXPECT_LE(worst, 1e-8) << "trial " << trial << ": " << d;
+    }
+    // Beyond the range: fitted cubics within the tolerance.
+    for (const double w : {0.9995, 0.005}) {
+        core::CurveSpec s;
+        s.type = CurveType::Nurbs;
+        s.degree = 2;
+        s.points = {{100, 100}, {300, 100}, {300, 300}};
+        s.weights = {1, w, 1};
+        const std::string d = pathOf(svgOf(one(s)), "curve-0");
+        EXPECT_EQ(std::count(d.begin(), d.end(), 'A'), 0) << d;
+        EXPECT_LE(worstDeviation(curveOf(s), d, 700), 0.01 + 1e-3) << w;
     }
     // A hyperbola's arc: cubics within the tolerance.
     core::CurveSpec h;

@@ -84,8 +84,8 @@ TEST(SvgImport, QuadraticPathsStayQuadratic) {
     EXPECT_EQ(s.type, CurveType::Bezier);
     EXPECT_EQ(s.degree, 2);
     EXPECT_TRUE(s.closed);
-    // Three quadratics (the T reflects the last control: (150, -100) before the flip) and the
-    // two lines (the L and Z's closing one), degree-elevated.
+    // Two quadratics (the T reflects the last control: (150, -100) before the flip) and two
+    // lines (the L and Z's closing one), degree-elevated: 4 segments, 8 points.
     ASSERT_EQ(s.points.size(), 8u);
     EXPECT_EQ(s.points[3], (Vec2{150, 800})) << "y flipped about 700";
 }

@@ -206,7 +206,7 @@ TEST_F(LectureTest, ALectureActionSaysWhatItDidOnTheStatusBarWithThePanelHidden)
     const std::size_t undoBefore = d.model().history().undoCount();
     EXPECT_TRUE(d.chooseMenu("Lecture/Convert to/Catmull-Rom")) << "the item is there";
     d.frames(2);
-    EXPECT_EQ(d.model().entry(0).spec.type, core::CurveType::BSpline) << "and off: choosing it does nothing";
+    EXPECT_EQ(d.model().entry(0).spec.type, core::CurveType::BSpline) << "choosing it changes nothing";
     EXPECT_EQ(d.model().history().undoCount(), undoBefore);
     EXPECT_FALSE(lecture().convertTo(core::CurveType::CatmullRom).ok());
     d.frames(2);
@@ -530,8 +530,6 @@ TEST_F(LectureTest, ConvertCatmullRomToBezierKeepsTheCurveAndShowsTheControls) {
     EXPECT_TRUE(matchesGolden("lecture", "equivalent_bezier_catmull_rom", d.capture()));
 }
 
-// A clamped B-spline converted to Bézier and back has its clamped knots again, and the
-// inspector says so: it said "explicit" for the same knot vector.
 // "Seeing the basis functions" is off for a closed curve, with the reason (it was on, and
 // refused when chosen).
 TEST_F(LectureTest, TheBasisDemoIsOffForAClosedCurveWithTheReason) {
@@ -544,10 +542,12 @@ TEST_F(LectureTest, TheBasisDemoIsOffForAClosedCurveWithTheReason) {
     const std::vector<Vec2> before = d.model().entry(1).spec.points;
     EXPECT_TRUE(d.chooseMenu("Lecture/Seeing the basis functions"));
     d.frames(2);
-    EXPECT_EQ(d.model().entry(1).spec.points, before) << "off: choosing it changes nothing";
+    EXPECT_EQ(d.model().entry(1).spec.points, before) << "choosing it changes nothing";
     EXPECT_EQ(d.model().history().undoCount(), undoBefore);
 }
 
+// A clamped B-spline converted to Bézier and back has its clamped knots again, and the
+// inspector says so: it said "explicit" for the same knot vector.
 TEST_F(LectureTest, ABSplineConvertedToBezierAndBackIsClampedAgain) {
     ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
     const core::CurveSpec original = d.model().entry(0).spec;
