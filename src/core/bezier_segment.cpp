@@ -77,6 +77,12 @@ BezierSegment fromHomogeneous(const Vec3* h, std::size_t n, bool rational, doubl
 
 }  // namespace
 
+bool equalWeights(const std::vector<double>& w) {
+    if (w.empty()) return true;
+    const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
+    return *hi - *lo <= 1e-14 * *hi;
+}
+
 Vec2 evaluate(const BezierSegment& s, double u) {
     if (s.points.empty()) return Vec2(0.0);
     HomogeneousBuffer h(s.points.size());

@@ -30,6 +30,10 @@ struct BezierSegment {
     double localU(double t) const { return t1 > t0 ? (t - t0) / (t1 - t0) : 0.0; }
 };
 
+/// All weights equal, to rounding (1e-14 of the largest), or none: the segment is a polynomial,
+/// the same curve at the same parameters with its weights dropped.
+bool equalWeights(const std::vector<double>& weights);
+
 /// Point at local u in [0,1], by de Casteljau (stable at any degree; degree 30 included).
 /// Rational segments are evaluated in homogeneous coordinates.
 Vec2 evaluate(const BezierSegment& s, double u);

@@ -19,13 +19,6 @@ bool isUniformCubicBSpline(const Curve& c) {
            c.spec().knotKind == KnotKind::Uniform;
 }
 
-// All weights of a segment equal (to rounding): the segment is a polynomial.
-bool equalWeights(const std::vector<double>& w) {
-    if (w.empty()) return true;
-    const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
-    return *hi - *lo <= 1e-14 * *hi;
-}
-
 BezierSegment cubicFromMatrix(const Curve& curve, std::size_t k, const Controls4& controls) {
     const Interval iv = curve.segmentInterval(k);
     const CubicBasis basis = curve.type() == CurveType::Hermite      ? CubicBasis::Hermite

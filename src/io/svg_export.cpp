@@ -140,10 +140,6 @@ double conicWeight(const BezierSegment& s) { return s.weights[1] / std::sqrt(s.w
 // hyperbolas (within the tolerance). [0.01, 0.999] takes every arc from about 1 degree to 179.
 constexpr double kLeastArcWeight = 0.01, kMostArcWeight = 0.999;
 
-bool equalWeights(const std::vector<double>& w) {
-    return std::all_of(w.begin(), w.end(), [&](double x) { return x == w.front(); });
-}
-
 /// An SVG elliptical arc: radii, the x radius's direction and the turning sense.
 struct SvgArc {
     double rx = 0.0, ry = 0.0, rotationDegrees = 0.0;
@@ -294,12 +290,12 @@ core::Result<std::vector<BezierSegment>> svgSegments(const core::Curve& curve, d
     if (degree == 0 || degree == 1) return curve.bezierSegments();
     std::vector<BezierSegment> out;
     if (degree == 2) {
-        // Quadratics as they are (SVG's Q), and the arcs of ellipses too (SVG's A): both exact.
-        // Parabolas of unequal weights and hyperbolas are fitted below.
+        // Quadratics as they are (SVG's Q), and the arcs of ellipses and parabolas too (SVG's A
+        // and Q): all exact. Hyperbolas, and ellipses outside the arc weights, are fitted below.
         std::vector<BezierSegment> segments = curve.bezierSegments();
         bool allExact = true;
         for (BezierSegment& s : segments) {
-            if (s.rational() && equalWeights(s.weights)) s.weights.clear();
+            if (s.rational() && core::equalWeights(s.weights)) s.weights.clear();
             allExact = allExact && (!s.rational() || isEllipticArc(s) || isParabolicArc(s));
         }
         if (allExact) return segments;

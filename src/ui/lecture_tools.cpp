@@ -574,12 +574,12 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         };
         const std::string& noSubdivide = refusalAtT(ActionAtT::Subdivide);
         if (item("Subdivide at t", nullptr, hasCurve && type == core::CurveType::Bezier && noSubdivide.empty(),
-                 atT(type == core::CurveType::Bezier || !hasCurve
-                         ? "De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
-                           "The same curve, one more segment (double-click on a curve does it where you click)."
-                         : "De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n"
-                           "Bezier curves only: Convert to > Bezier first (on a B-spline or NURBS, Insert knot\n"
-                           "at t is its counterpart).",
+                 atT((std::string("De Casteljau subdivision: the Bezier segment under t becomes two, with a new joint at t.\n") +
+                      (type == core::CurveType::Bezier || !hasCurve
+                           ? "The same curve, one more segment (double-click on a curve does it where you click)."
+                           : "Bezier curves only: Convert to > Bezier first (on a B-spline or NURBS, Insert knot\n"
+                             "at t is its counterpart)."))
+                         .c_str(),
                      noSubdivide))) {
             subdivideAtT();
         }
