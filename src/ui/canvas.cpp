@@ -57,6 +57,34 @@ std::optional<CurveHit> CanvasController::pickCurve(const CanvasScene& scene, co
     return best;
 }
 
+const char* CanvasController::cancelGesture(CanvasTarget& target) {
+    const char* what = nullptr;
+    switch (m_mode) {
+        case Mode::Pressed:
+        case Mode::Dragging:
+        case Mode::Nudging:
+            // A press that has not moved yet is a click to be: cancelled, it does nothing.
+            target.cancelDrag();
+            what = "the move";
+            break;
+        case Mode::Weighting:
+            target.cancelWeightDrag();
+            what = "the weight change";
+            break;
+        case Mode::Boxing:
+            what = "the selection box";
+            break;
+        case Mode::Idle:
+        case Mode::Panning:
+        case Mode::Cancelled:
+            return nullptr;
+    }
+    m_mode = Mode::Cancelled;
+    m_grabbed.reset();
+    m_clickOnSelected = ClickOnSelected::Nothing;
+    return what;
+}
+
 core::Vec2 CanvasController::snap(core::Vec2 world) const {
     const double g = m_settings.gridSpacing;
     if (!(g > 0.0) || !std::isfinite(g)) return world;
@@ -186,6 +214,10 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
     // end replaces its curve in place: the scene's pointers stay good.)
     bool edited = false;
 
+    m_cancelled = input.escapePressed ? cancelGesture(target) : nullptr;
+    m_deleteWaited = input.deletePressed && !selection.empty() &&
+                     (m_mode == Mode::Dragging || m_mode == Mode::Nudging || m_mode == Mode::Weighting);
+
     // Zoom about the cursor: the document point under it stays under it.
     if (input.mouseInside && input.wheel != 0.0f && m_mode != Mode::Dragging && m_mode != Mode::Weighting) {
         camera.zoomAbout(input.mouse, std::pow(m_settings.zoomStep, static_cast<double>(input.wheel)));
@@ -215,6 +247,9 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
             }
             break;
         case Mode::Nudging:
+            break;
+        case Mode::Cancelled:
+            if (!input.down[kLeft] && !input.nudgeHeld) m_mode = Mode::Idle;
             break;
         case Mode::Panning:
             camera.panByPixels(mouseDelta);

@@ -27,6 +27,7 @@ struct CanvasInput {
     bool ctrl = false, shift = false, alt = false;
     bool space = false;           ///< held (Space+drag pans)
     bool deletePressed = false;   ///< Delete or Backspace, and no text field has the keyboard
+    bool escapePressed = false;   ///< Escape, and no text field or popup has the keyboard
     /// The arrow keys' presses this frame (key repeat included) in screen pixels, x right and y
     /// down: 1 per press, 10 with Shift. Zero while a text field or a widget has the keyboard.
     core::Vec2 nudge{0, 0};
@@ -114,6 +115,11 @@ public:
     bool panning() const { return m_mode == Mode::Panning; }
     /// Arrow keys are moving the selected controls (one undo step while an arrow is held).
     bool nudging() const { return m_mode == Mode::Nudging; }
+    /// What Escape cancelled this frame ("the move", "the weight change", "the selection box"),
+    /// if it cancelled a gesture: the editor then says so and does not also clear the selection.
+    const char* cancelled() const { return m_cancelled; }
+    /// Delete was pressed during a gesture this frame, and so did nothing.
+    bool deleteWaited() const { return m_deleteWaited; }
     /// The rubber band being dragged out on empty canvas (screen corners), if any.
     std::optional<std::pair<core::Vec2, core::Vec2>> selectionBox() const;
     CanvasSettings& settings() { return m_settings; }
@@ -129,7 +135,12 @@ public:
     core::Vec2 snap(core::Vec2 world) const;
 
 private:
-    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting, Boxing, Nudging };
+    // Cancelled: Escape ended a gesture; the button or arrows still held start nothing until
+    // they are released.
+    enum class Mode { Idle, Pressed, Dragging, Panning, Weighting, Boxing, Nudging, Cancelled };
+    // Escape during a drag, an Alt+drag, a rubber band or a nudge: everything goes back to how
+    // it was before the gesture. Returns what was cancelled, or nullptr.
+    const char* cancelGesture(CanvasTarget& target);
     /// The press's action; true when it edited the document (inserted or appended a point).
     bool startPress(const CanvasInput& input, const CanvasScene& scene, const model::Selection& selection,
                     const render::Camera2D& camera, CanvasTarget& target);
@@ -152,6 +163,8 @@ private:
     bool m_additive = false;  // Shift held when the rubber band started: it adds to the selection
     bool m_weightMoved = false;  // the Alt+drag left its press point (else it was a click)
     core::Vec2 m_nudged{0, 0};   // the arrow keys' move so far, document units
+    const char* m_cancelled = nullptr;
+    bool m_deleteWaited = false;
     std::optional<Handle> m_hovered;
     std::optional<std::size_t> m_hoveredCurve;
 };

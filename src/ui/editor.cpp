@@ -523,7 +523,8 @@ void Editor::handleShortcuts() {
         if (pressed(key::I)) perform({Action::ToggleInspector});
         if (pressed(key::Tab)) perform({Action::TogglePanels});
         // Escape that closed no menu clears the selection (the curve's and its points').
-        if (pressed(key::Escape) && !m_escapeClosedPopup && !m_model.selection().empty() && !m_model.dragging())
+        if (pressed(key::Escape) && !m_escapeClosedPopup && !m_canvas.cancelled() && !m_model.selection().empty() &&
+            !m_model.dragging())
             m_model.setSelection({});
     }
 }
@@ -1190,6 +1191,7 @@ void Editor::canvasInput() {
     const bool keyboardFree = !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
     in.space = keyboardFree && ImGui::IsKeyDown(key::Space);
     in.deletePressed = keyboardFree && (ImGui::IsKeyPressed(key::Delete, false) || ImGui::IsKeyPressed(key::Backspace, false));
+    in.escapePressed = keyboardFree && ImGui::IsKeyPressed(key::Escape, false);
     if (keyboardFree && !ImGui::IsAnyItemActive() && !io.KeyCtrl && !io.KeyAlt && !io.KeySuper) {
         const double step = io.KeyShift ? 10.0 : 1.0;
         auto presses = [](int k) { return ImGui::IsKeyPressed(k, true) ? 1.0 : 0.0; };
@@ -1204,6 +1206,10 @@ void Editor::canvasInput() {
     m_camera.maxZoom = zoomLimit(scene.handles, m_painter->origin(), m_pixelScale);
     scene.curves = m_painter->curves();
     m_canvas.update(in, scene, m_model.selection(), m_camera, *this);
+    if (const char* what = m_canvas.cancelled())
+        message(std::string("Escape cancelled ") + what + ": nothing changed", false);
+    else if (m_canvas.deleteWaited())
+        message("Delete does nothing while points move: finish the move first (Escape cancels it)", false);
     if (const auto box = m_canvas.selectionBox()) {
         // The rubber band, over the canvas only (ImGui draws after the renderer's canvas).
         ImDrawList* draw = ImGui::GetForegroundDrawList();

@@ -310,6 +310,57 @@ TEST_F(CanvasTest, ArrowKeysNudgeTheSelectedPointsByWholePixels) {
     EXPECT_EQ(d.model().history().undoCount(), 3u);
 }
 
+TEST_F(CanvasTest, EscapeCancelsADragOrANudgeAndNothingChanges) {
+    const std::vector<Vec2> start = d.model().entry(0).spec.points;
+    const Vec2 at = rounded(d.screenOf(0, pointRef(2)));
+
+    // A mouse drag: the point follows, Escape puts it back, and the rest of the drag is ignored.
+    d.moveTo(at);
+    d.press();
+    d.moveTo(at + Vec2(20, 0));
+    d.moveTo(at + Vec2(40, 10));
+    ASSERT_TRUE(d.model().dragging());
+    ASSERT_NE(d.model().entry(0).spec.points[2], start[2]);
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(d.model().dragging());
+    EXPECT_EQ(d.model().entry(0).spec.points, start);
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the move: nothing changed");
+    EXPECT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(2)}))
+        << "the Escape that cancels keeps the selection";
+    d.moveTo(at + Vec2(60, 0));
+    d.release();
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.points, start) << "the held button moves nothing after Escape";
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+
+    // A held arrow: the same, and the key still down starts no new nudge.
+    d.keyDown(ui::key::Right);
+    d.frames(20);
+    ASSERT_TRUE(d.model().dragging());
+    d.tap(ui::key::Escape);
+    EXPECT_EQ(d.model().entry(0).spec.points, start);
+    d.frames(20);
+    EXPECT_EQ(d.model().entry(0).spec.points, start) << "no nudge until the arrow is released";
+    d.keyUp(ui::key::Right);
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+    d.tap(ui::key::Right);
+    EXPECT_NE(d.model().entry(0).spec.points[2], start[2]) << "after the release, the arrows nudge again";
+    EXPECT_EQ(d.model().history().undoCount(), 1u);
+
+    // Delete during a move does nothing, and says why.
+    d.keyDown(ui::key::Left);
+    d.frames(3);
+    d.tap(ui::key::Delete);
+    d.keyUp(ui::key::Left);
+    EXPECT_EQ(d.model().entry(0).spec.points.size(), start.size());
+    EXPECT_NE(d.editor().statusMessage().find("Delete does nothing while points move"), std::string::npos)
+        << d.editor().statusMessage();
+
+    // A plain Escape with nothing in hand still clears the selection.
+    d.tap(ui::key::Escape);
+    EXPECT_TRUE(d.model().selection().empty());
+}
+
 TEST_F(CanvasTest, TheCurveFollowsTheDragEveryFrame) {
     const Vec2 start = rounded(d.screenOf(0, pointRef(2)));
     d.moveTo(start);

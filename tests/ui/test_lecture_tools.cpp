@@ -1401,6 +1401,27 @@ TEST_F(LectureTest, WithoutTheBasisPanelTheHeavyNurbsPointsKeepTheirRings) {
     EXPECT_EQ(ringed(1, 15.75), 0);
 }
 
+TEST_F(LectureTest, EscapeCancelsAnAltDragOfAWeight) {
+    ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));
+    const std::size_t steps = d.model().history().undoCount();
+    const Vec2 at = rounded(d.screenOf(0, pointRef(2)));
+    d.moveTo(at);
+    d.keyDown(ui::key::LeftAlt);
+    d.press();
+    d.moveTo(at + Vec2(0, -40));
+    d.moveTo(at + Vec2(0, -80));
+    ASSERT_TRUE(lecture().weightDragPreview());
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(lecture().weightDragPreview()) << "the preview is gone";
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the weight change: nothing changed");
+    d.moveTo(at + Vec2(0, -120));
+    d.release();
+    d.keyUp(ui::key::LeftAlt);
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
+    EXPECT_EQ(d.model().history().undoCount(), steps);
+}
+
 TEST_F(LectureTest, AltDraggingANurbsPointUpMakesItHeavierAsOneUndoStep) {
     // On a B-spline (no weights) Alt+drag is the ordinary drag: the point moves.
     const Vec2 p1 = d.model().entry(0).spec.points[1];
