@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 #include "render/texture_target.h"
 #include "ui/knot_labels.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -183,7 +184,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         ImGui::SameLine();
         ImGui::TextDisabled("%s", at.c_str());
     } else if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("%s", at.c_str());
+        tooltip("%s", at.c_str());
     }
     ImGui::SameLine();
     ImGui::BeginDisabled(!m_splitRefusal.empty());
@@ -191,7 +192,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     ImGui::EndDisabled();
     locator.recordLastItem("Basis/Split at t");
     if (!m_splitRefusal.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-        ImGui::SetTooltip("Not at t = %.4f: %s.\nDrag t in the plot, or the diamond on the curve.", m_t,
+        tooltip("Not at t = %.4f: %s.\nDrag t in the plot, or the diamond on the curve.", m_t,
                           m_splitRefusal.c_str());
     if (!m_note.empty()) {
         if (m_noteIsError) ImGui::TextColored(ImVec4(0.88f, 0.42f, 0.46f, 1.0f), "%s", m_note.c_str());
@@ -372,7 +373,7 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
     // vectors). Not "weights": a NURBS has weights of its own, shown just above.
     auto sumTooltip = [&] {
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s: the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
+            tooltip("%s: the sum of the points' basis values at t: 1 everywhere, so moving all points\n"
                               "by the same affine map moves the curve by it%s",
                               kSumPrefix, curve.type() == core::CurveType::Hermite ? " (the tangents are vectors, not counted)" : "");
     };

@@ -10,6 +10,7 @@
 #include "ui/menus.h"
 #include "ui/number_field.h"
 #include "ui/text_field.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -114,7 +115,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                 edit = make(InspectorEdit::Kind::SetType);
                 edit->integer = static_cast<int>(t);
             }
-            if (t != spec.type && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTypeKeepsPointsTip);
+            if (t != spec.type && ImGui::IsItemHovered()) tooltip("%s", kTypeKeepsPointsTip);
             locator.recordLastItem(std::string("Inspector/Type/") + typeLabel(t));
         }
         ImGui::EndCombo();
@@ -137,7 +138,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         if (ImGui::IsItemHovered()) {
             const std::string fits = degreesText(model::fittingDegrees(spec, kMostListed + 1));
             const bool bezier = spec.type == CurveType::Bezier;
-            ImGui::SetTooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
+            tooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
                               "these %zu points take degree %s%s%s",
                               spec.degree, spec.degree, spec.degree + 1, spec.points.size(), fits.c_str(),
                               bezier ? "; " : "", bezier ? kElevateDegreeHint : "");
@@ -161,7 +162,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         }
         locator.recordLastItem("Inspector/Ends");
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("The tangent at each end point, where (p[k+1] - p[k-1]) / 2 has no neighbour:\n"
+            tooltip("The tangent at each end point, where (p[k+1] - p[k-1]) / 2 has no neighbour:\n"
                               "zero tangent, or extrapolate from the phantom point 2 p0 - p1 (end: 2 pn - pn-1),\n"
                               "which makes the end tangent p1 - p0. With the control polygon shown, the canvas\n"
                               "draws the phantom points as faint hollow rings beyond the ends.");
@@ -190,7 +191,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                 const std::size_t anchor = model::jointAnchor(spec, j);
                 pointed = model::pointRef(anchor);
                 if (const auto joint = model::bezierJoint(spec, j))
-                    ImGui::SetTooltip("the joint at P%zu (marked on the canvas), between its handles P%zu and P%zu",
+                    tooltip("the joint at P%zu (marked on the canvas), between its handles P%zu and P%zu",
                                       anchor, joint->in, joint->out);
             }
             if (!model::jointModeHolds(spec, j, extent)) {

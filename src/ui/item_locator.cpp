@@ -21,4 +21,11 @@ std::optional<ItemRect> ItemLocator::find(std::string_view path) const {
     return std::nullopt;
 }
 
+std::vector<std::string> ItemLocator::pathsUnder(std::string_view prefix) const {
+    std::vector<std::string> out;
+    for (auto it = m_items.lower_bound(prefix); it != m_items.end() && it->first.starts_with(prefix); ++it)
+        out.push_back(it->first);
+    return out;
+}
+
 }  // namespace curvedit::ui

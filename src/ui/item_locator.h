@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace curvedit::ui {
 
@@ -25,6 +26,8 @@ public:
     void record(std::string_view path, ItemRect rect);
     /// The rect of path in the frame built most recently (so far), if it was drawn.
     std::optional<ItemRect> find(std::string_view path) const;
+    /// The paths recorded so far that start with prefix, in order of their labels.
+    std::vector<std::string> pathsUnder(std::string_view prefix) const;
 
 private:
     std::map<std::string, ItemRect, std::less<>> m_items;

@@ -3,6 +3,7 @@
 #include "ui/knot_ruler.h"
 
 #include "core/knot_edit.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -153,7 +154,7 @@ KnotRulerRequest KnotRuler::draw(const core::Curve& curve, float width, float do
         // Beside the mouse, where the ruler's stacks of dots cannot run into it.
         const std::size_t distinct = core::knotRuns(*m_preview).size();
         if (m_index < m_preview->size())
-            ImGui::SetTooltip("knots[%zu] = %.4g  (%zu distinct knots)", m_index, (*m_preview)[m_index], distinct);
+            tooltip("knots[%zu] = %.4g  (%zu distinct knots)", m_index, (*m_preview)[m_index], distinct);
     }
     return request;
 }
@@ -178,7 +179,7 @@ KnotRulerRequest KnotRuler::drawPresets(const core::Curve& curve, float width, I
         ImGui::EndDisabled();
         locator.recordLastItem(std::string("Basis/") + label);
         if (!editable && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("a closed curve's knots are uniform (periodic) by rule");
+            tooltip("a closed curve's knots are uniform (periodic) by rule");
     }
     return request;
 }

@@ -3,6 +3,7 @@
 #include "ui/lecture_gizmo.h"
 
 #include "ui/handle_window.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -86,7 +87,7 @@ std::optional<core::Affine2> AffineGizmo::draw(core::Vec2 centre, const render::
                 m_pressWorld = camera.screenToWorld(mouse);
             }
             if (m_active == GizmoPart::None && ImGui::IsItemHovered())
-                ImGui::SetTooltip("%s (the curve is mapped exactly: affine invariance)", info.tip);
+                tooltip("%s (the curve is mapped exactly: affine invariance)", info.tip);
             if (m_active == info.part && ImGui::IsItemActive())
                 m_preview = mapFor(info.part, m_pressWorld, camera.screenToWorld(mouse));
             if (m_active == info.part && ImGui::IsItemDeactivated()) {

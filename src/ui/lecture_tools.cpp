@@ -25,6 +25,7 @@
 #include "model/split_edits.h"
 #include "ui/canvas_painter.h"
 #include "ui/menus.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -546,7 +547,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         auto item = [&](const char* label, bool* toggle, bool enabled = true, const char* tip = nullptr) {
             const bool chosen = ImGui::MenuItem(label, nullptr, toggle ? *toggle : false, enabled);
             locator.recordLastItem(std::string("Lecture/") + label);
-            if (tip && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tip);
+            if (tip && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) tooltip("%s", tip);
             if (chosen && toggle) *toggle = !*toggle;
             return chosen;
         };
@@ -621,7 +622,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         const bool convertOpen = ImGui::BeginMenu("Convert to", hasCurve);
         locator.recordLastItem("Lecture/Convert to");
         if (!convertOpen && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("The same curve in another family, exactly (P1 = M1^-1 M2 P2),\n"
+            tooltip("The same curve in another family, exactly (P1 = M1^-1 M2 P2),\n"
                               "or a reason why it cannot be.");
         if (convertOpen) {
             // The curve's own family is ticked and off: converting to it would change nothing.
@@ -632,9 +633,9 @@ void LectureTools::drawMenu(ItemLocator& locator) {
                 const bool chosen = ImGui::MenuItem(typeLabel(to), nullptr, to == type, to != type && why.empty());
                 locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(to));
                 if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-                    if (to == type) ImGui::SetTooltip("The curve is a %s already.", typeLabel(to));
-                    else if (why.empty()) ImGui::SetTooltip("Exactly the same curve as a %s (P1 = M1^-1 M2 P2).", typeLabel(to));
-                    else ImGui::SetTooltip("No %s is exactly this curve:\n%s.", typeLabel(to), why.c_str());
+                    if (to == type) tooltip("The curve is a %s already.", typeLabel(to));
+                    else if (why.empty()) tooltip("Exactly the same curve as a %s (P1 = M1^-1 M2 P2).", typeLabel(to));
+                    else tooltip("No %s is exactly this curve:\n%s.", typeLabel(to), why.c_str());
                 }
                 if (chosen) convertTo(to);
             }
@@ -660,7 +661,7 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         locator.recordLastItem("Lecture/Tolerance (px)");
         // Not while it is dragged: the tooltip, at the mouse, covered the slider's own label.
         if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
-            ImGui::SetTooltip("The flattening view's tolerance, in screen pixels: how far its chords may\n"
+            tooltip("The flattening view's tolerance, in screen pixels: how far its chords may\n"
                               "stray from the curve. (The canvas itself draws to a quarter pixel: the\n"
                               "status bar's \"tolerance\", in document units.)");
         item("Continuity badges", &m_options.continuity, true,
@@ -739,7 +740,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
             }
         }
     }
-    if (const auto w = weightDragPreview()) ImGui::SetTooltip("P%zu  w = %.3f  (drag up: heavier, down: lighter)", w->first, w->second);
+    if (const auto w = weightDragPreview()) tooltip("P%zu  w = %.3f  (drag up: heavier, down: lighter)", w->first, w->second);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
     drawHullOvershoot(camera, canvasMin, canvasMax);
@@ -824,7 +825,7 @@ void LectureTools::drawMarkerHandle(const core::Curve& curve, const render::Came
             const ImVec2 m = ImGui::GetIO().MousePos;
             if (auto nearest = core::nearestPoint(curve, camera.screenToWorld({m.x, m.y}))) m_panel.setParameter(nearest->t);
         } else if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("t = %.4f (drag along the curve)", parameter());
+            tooltip("t = %.4f (drag along the curve)", parameter());
         }
     }
     ImGui::End();

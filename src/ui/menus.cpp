@@ -2,6 +2,7 @@
 #include "ui/menus.h"
 
 #include "model/curve_edits.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -98,8 +99,8 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
         if (m.item(typeLabel(t), nullptr, s.hasCurve && c.type == t, s.hasCurve)) {
             choice = {Action::SetType, static_cast<int>(t)};
         }
-        if (s.hasCurve && c.type != t && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTypeKeepsPointsTip);
-        if (!s.hasCurve && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", kSelectACurveTip);
+        if (s.hasCurve && c.type != t && ImGui::IsItemHovered()) tooltip("%s", kTypeKeepsPointsTip);
+        if (!s.hasCurve && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) tooltip("%s", kSelectACurveTip);
     }
     ImGui::Separator();
     bool hasDegree = s.hasCurve && (c.type == core::CurveType::Bezier || c.type == core::CurveType::BSpline ||
@@ -114,7 +115,7 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
             if (d.item(label.c_str(), nullptr, c.degree == degree, fits.ok())) choice = {Action::SetDegree, degree};
             if (!fits && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
                 const bool elevate = c.type == core::CurveType::Bezier && degree > c.degree;
-                ImGui::SetTooltip("%s%s%s", fits.error().message.c_str(), elevate ? "\n" : "",
+                tooltip("%s%s%s", fits.error().message.c_str(), elevate ? "\n" : "",
                                   elevate ? kElevateDegreeHint : "");
             }
         }
@@ -132,7 +133,7 @@ void splineMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoi
         ImGui::EndMenu();
     }
     if (m.item("Closed", nullptr, s.hasCurve && c.closed, s.hasCurve)) choice = {Action::ToggleClosed};
-    if (!s.hasCurve && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", kSelectACurveTip);
+    if (!s.hasCurve && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) tooltip("%s", kSelectACurveTip);
     bool hasEnds = s.hasCurve && c.type == core::CurveType::CatmullRom && !c.closed;
     if (m.beginSubmenu("End Tangents", hasEnds)) {
         MenuScope e = m.sub("End Tangents");

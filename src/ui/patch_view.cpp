@@ -3,6 +3,7 @@
 #include "ui/patch_view.h"
 
 #include "render/texture_target.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 #include <imgui_internal.h>  // ImGuiContext::NavWindow: which window has the keyboard
@@ -516,7 +517,7 @@ void PatchView::draw(bool* open) {
     // Which control is under the mouse, and where it is: the net alone does not say.
     if (m_hovered >= 0 && (hovered || dragging())) {
         const core::Vec3d p = m_grid.controls()[static_cast<std::size_t>(m_hovered)];
-        ImGui::SetTooltip("P[%d][%d]  (%.3f, %.3f, %.3f)", m_hovered / m_grid.cols(), m_hovered % m_grid.cols(),
+        tooltip("P[%d][%d]  (%.3f, %.3f, %.3f)", m_hovered / m_grid.cols(), m_hovered % m_grid.cols(),
                           p.x, p.y, p.z);
     }
     ImGui::End();

@@ -2,6 +2,7 @@
 #include "ui/status_bar.h"
 
 #include "core/number_format.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 
@@ -190,7 +191,7 @@ StatusBarResult drawStatusBar(const StatusInfo& info, ItemLocator& locator) {
                 // All of a message that is cut at the window's edge, and how to put it away.
                 ImGui::BeginTooltip();
                 if (clipped) {
-                    ImGui::PushTextWrapPos(std::min(vp->Size.x * 0.8f, 640.0f));  // wrapped inside the window
+                    ImGui::PushTextWrapPos(tooltipWrapWidth(vp->Size.x));  // wrapped inside the window
                     ImGui::TextUnformatted(info.message.c_str());
                     ImGui::PopTextWrapPos();
                     locator.recordLastItem("Status/Message in full");

@@ -6,13 +6,16 @@
 #include "ui/keys.h"
 #include "ui/lecture_tools.h"
 #include "ui/support_driver.h"
+#include "ui/tooltip.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // the tooltip's window
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace curvedit::testing {
 namespace {
@@ -40,6 +43,46 @@ void expectPlotDrawn(UiDriver& d) {
     ASSERT_TRUE(plot);
     EXPECT_GE(plot->max.y - plot->min.y, ui::BasisPanel::kMinPlotHeight);
     EXPECT_GE(plot->max.x - plot->min.x, ui::BasisPanel::kMinPlotWidth);
+}
+
+// The tooltip shown in the last frame (ImGui gives it a window of its own), if any.
+std::optional<ImRect> shownTooltip() {
+    for (ImGuiWindow* w : GImGui->Windows)
+        if (w->Active && (w->Flags & ImGuiWindowFlags_Tooltip)) return w->Rect();
+    return std::nullopt;
+}
+
+TEST(SmallWindow, MenuTooltipsWrapInsideASmallWindow) {
+    // 520 units wide: the Lecture menu's explanations (lines of up to about 90 characters, some
+    // 630 units) ran off the window's right edge, cut mid-word.
+    UiDriver d({520, 420, 1.0f, 1});
+    ASSERT_TRUE(d.ok()) << d.error();
+    openArch(d);
+    ASSERT_TRUE(d.clickItem("Lecture"));
+    d.frames(2);
+    const std::vector<std::string> items = d.editor().locator().pathsUnder("Lecture/");
+    ASSERT_GE(items.size(), 8u);
+    int shown = 0;
+    for (const std::string& item : items) {
+        if (item.starts_with("Lecture/Convert to/")) continue;  // a submenu's items, drawn only when it is open
+        const auto rect = d.editor().locator().find(item);
+        ASSERT_TRUE(rect) << item;
+        d.moveTo({rect->center().x, rect->center().y});
+        d.frames(2);
+        const auto tip = shownTooltip();
+        if (!tip) continue;
+        ++shown;
+        EXPECT_GE(tip->Min.x, 0.0f) << item;
+        EXPECT_LE(tip->Max.x, 520.0f) << item << ": the tooltip runs off the window";
+    }
+    EXPECT_GE(shown, 8) << "the Lecture items explain themselves";
+}
+
+TEST(SmallWindow, AWrappedTooltipKeepsOnlyItsSentenceAndListBreaks) {
+    EXPECT_EQ(ui::reflowedForWrapping("Projects the curve (a box around\nit) as a NURBS:\nprojected points, weights,\n"
+                                      "exactly.\nCtrl+Z brings it back\nDrag t:\n- in the panel\n\nDone"),
+              "Projects the curve (a box around it) as a NURBS: projected points, weights, "
+              "exactly.\nCtrl+Z brings it back Drag t:\n- in the panel\n\nDone");
 }
 
 TEST(SmallWindow, TheDefaultWindowKeepsTheBasisPanelsFullHeight) {
