@@ -522,10 +522,15 @@ void Editor::handleShortcuts() {
         if (pressed(key::B)) perform({Action::ToggleBasisPanel});
         if (pressed(key::I)) perform({Action::ToggleInspector});
         if (pressed(key::Tab)) perform({Action::TogglePanels});
-        // Escape that closed no menu clears the selection (the curve's and its points').
+        // Escape that closed no menu and cancelled no gesture steps the selection back: the
+        // points first (the curve stays, and with it the inspector and the Lecture items), then
+        // the curve.
         if (pressed(key::Escape) && !m_escapeClosedPopup && !m_canvas.cancelled() && !m_model.selection().empty() &&
-            !m_model.dragging())
-            m_model.setSelection({});
+            !m_model.dragging()) {
+            model::Selection fewer;
+            if (!m_model.selection().controls.empty()) fewer.curve = m_model.selection().curve;
+            m_model.setSelection(fewer);
+        }
     }
 }
 

@@ -356,9 +356,9 @@ TEST_F(CanvasTest, EscapeCancelsADragOrANudgeAndNothingChanges) {
     EXPECT_NE(d.editor().statusMessage().find("Delete does nothing while points move"), std::string::npos)
         << d.editor().statusMessage();
 
-    // A plain Escape with nothing in hand still clears the selection.
+    // A plain Escape with nothing in hand still steps the selection back.
     d.tap(ui::key::Escape);
-    EXPECT_TRUE(d.model().selection().empty());
+    EXPECT_TRUE(d.model().selection().controls.empty());
 }
 
 TEST_F(CanvasTest, TheCurveFollowsTheDragEveryFrame) {
@@ -683,8 +683,10 @@ TEST_F(CanvasTest, EscapeClearsTheSelectionUnlessItClosesAMenu) {
     EXPECT_EQ(d.model().selection().controls.size(), 1u) << "and the selection stays";
     d.moveTo(kAway);
     d.tap(ui::key::Escape);
-    EXPECT_FALSE(d.model().selection().curve);
+    EXPECT_EQ(d.model().selection().curve, std::optional<std::size_t>(0)) << "first the points go, the curve stays";
     EXPECT_TRUE(d.model().selection().controls.empty());
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(d.model().selection().curve) << "then the curve";
 }
 
 TEST_F(CanvasTest, ShiftSnapsTheDraggedPointToTheGrid) {
