@@ -3,10 +3,12 @@
 #include "ui/basis_panel.h"
 
 #include "core/basis_plot.h"
+#include "core/number_format.h"
 #include "render/gl_objects.h"
 #include "render/renderer.h"
 #include "render/texture_target.h"
 #include "ui/knot_labels.h"
+#include "ui/number_field.h"
 #include "ui/tooltip.h"
 
 #include <imgui.h>
@@ -173,7 +175,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     m_marginRight = marginRight(*curve);
     const float rightMargin = m_marginRight;
 
-    ImGui::Text("t = %.4f", m_t);
+    drawParameter(dom, locator);
     // p(t) where the row has room for it beside the button (the canvas marks the point too): in
     // a narrow panel it pushed "Split at t" out of it.
     const std::string at = pointText(shown, m_t);
@@ -295,6 +297,41 @@ std::string BasisPanel::pointText(const core::Curve& curve, double t) {
     char text[96];
     std::snprintf(text, sizeof text, "p(t) = (%.*f, %.*f)", decimals, at.x, decimals, at.y);
     return text;
+}
+
+void BasisPanel::drawParameter(core::Interval domain, ItemLocator& locator) {
+    // The lecture's exercises are at round values (de Casteljau at t = 0.25), which a drag
+    // across a plot some hundred pixels wide rarely hits: a click on t makes it a field.
+    ImGui::BeginGroup();
+    if (m_typingT) {
+        ImGui::TextUnformatted("t =");
+        ImGui::SameLine(0.0f, ImGui::CalcTextSize(" ").x);
+        // No vertical padding: the row keeps the height of its text, and the plot stays put.
+        ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(ImGui::GetStyle().FramePadding.x, 0.0f));
+        ImGui::SetNextItemWidth(ImGui::CalcTextSize("0.00000000").x + 2.0f * ImGui::GetStyle().FramePadding.x);
+        if (m_focusFrames > 0) ImGui::SetKeyboardFocusHere();
+        double t = m_t;
+        if (exactNumberField("##t", t)) m_t = std::clamp(t, domain.t0, domain.t1);
+        locator.recordLastItem("Basis/t field");
+        const bool active = ImGui::IsItemActive();
+        ImGui::PopStyleVar();
+        if (active) m_focusFrames = 0;
+        else if (m_focusFrames > 0) --m_focusFrames;
+        else m_typingT = false;  // the edit ended: Enter, Tab, Escape or a click elsewhere
+    } else {
+        ImGui::Text("t = %.4f", m_t);
+        locator.recordLastItem("Basis/t");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetMouseCursor(ImGuiMouseCursor_TextInput);
+            tooltip("t in [%s, %s]: click to type it, or drag in the plot (or the diamond on the curve).",
+                    core::formatNumber(domain.t0).c_str(), core::formatNumber(domain.t1).c_str());
+            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+                m_typingT = true;
+                m_focusFrames = 3;
+            }
+        }
+    }
+    ImGui::EndGroup();
 }
 
 BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,

@@ -128,7 +128,12 @@ private:
     BasisPanelRequest drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,
                                ItemLocator& locator);
 
+    // t's row: "t = 0.2500" as text, or (after a click on it) a field to type t in.
+    void drawParameter(core::Interval domain, ItemLocator& locator);
+
     double m_t = 0.0;
+    bool m_typingT = false;  // the t field is shown instead of its text
+    int m_focusFrames = 0;   // frames left to give the new t field the keyboard
     std::vector<double> m_values;
 
     ItemRect m_plotRect{};

@@ -147,6 +147,13 @@ void UiDriver::tap(int key, bool ctrl, bool shift) {
     return ::testing::AssertionSuccess();
 }
 
+void UiDriver::type(const std::string& text) {
+    for (char c : text) {
+        ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
+        frames(1);
+    }
+}
+
 ::testing::AssertionResult UiDriver::clickItemAt(const std::string& path, float fraction) {
     auto rect = editor().locator().find(path);
     if (!rect) return ::testing::AssertionFailure() << "no widget \"" << path << "\" in the last frame";

@@ -48,6 +48,8 @@ public:
     void keyUp(int key);     ///< one frame
     /// Presses and releases key with the given modifiers held (Ctrl+Shift+Z: tap(Z, true, true)).
     void tap(int key, bool ctrl = false, bool shift = false);
+    /// Types text into the widget that has the keyboard, a character a frame.
+    void type(const std::string& text);
 
     // ---- widgets by label ------------------------------------------------------------------
     /// Opens each menu of "Spline/Degree/3" in turn with the mouse and clicks the last item.

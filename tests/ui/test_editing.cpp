@@ -39,12 +39,7 @@ fs::path freshFolder(const std::string& name) {
     return dir;
 }
 
-void typeText(UiDriver& d, const std::string& text) {
-    for (char c : text) {
-        ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
-        d.frames(1);
-    }
-}
+void typeText(UiDriver& d, const std::string& text) { d.type(text); }
 
 // Clicks the inspector field `item`, types `text` over what it holds and confirms with Enter.
 ::testing::AssertionResult typeIntoField(UiDriver& d, const std::string& item, const std::string& text) {

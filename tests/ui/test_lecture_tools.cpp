@@ -17,6 +17,7 @@
 #include "ui/support_driver.h"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <cmath>
 #include <cstdio>
@@ -152,6 +153,42 @@ TEST(BasisColours, TwentyPointsHaveTwentyDifferentColours) {
     for (std::size_t i = 0; i < 20; ++i)
         for (std::size_t j = i + 1; j < 20; ++j) EXPECT_GT(apart(i, j), 0.09f) << "P" << i << " and P" << j;
     for (std::size_t i = 0; i < 10; ++i) EXPECT_GT(apart(i, i + 10), 0.3f) << "P" << i << " and P" << i + 10;
+}
+
+TEST_F(LectureTest, TIsTypedExactlyAfterAClickOnIt) {
+    // The arch: a clamped cubic B-spline of 5 points, t in [0, 2].
+    const auto plotBefore = d.editor().locator().find("Basis/plot");
+    ASSERT_TRUE(plotBefore);
+    ASSERT_TRUE(d.clickItem("Basis/t"));
+    d.frames(2);
+    ASSERT_TRUE(d.editor().locator().find("Basis/t field")) << "a click on t makes it a field";
+    EXPECT_TRUE(ImGui::GetIO().WantTextInput) << "with the keyboard, ready to type";
+    EXPECT_EQ(d.editor().locator().find("Basis/plot")->min.y, plotBefore->min.y) << "the plot stays put";
+    d.tap(ui::key::A, true);
+    d.type("0.25");
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    EXPECT_EQ(lecture().basisPanel().parameter(), 0.25) << "exactly";
+    EXPECT_FALSE(d.editor().locator().find("Basis/t field")) << "Enter ends it";
+    EXPECT_TRUE(d.editor().locator().find("Basis/t"));
+    EXPECT_TRUE(d.model().selection().curve) << "the keys went to the field, not the canvas";
+    EXPECT_EQ(d.model().history().undoCount(), 0u);
+
+    // Typed over what the field holds, and left with Enter or Escape.
+    auto typeT = [&](const std::string& text, int leaveWith) {
+        ASSERT_TRUE(d.clickItem("Basis/t"));
+        d.frames(2);
+        d.tap(ui::key::A, true);
+        d.type(text);
+        d.tap(leaveWith);
+        d.frames(2);
+    };
+    typeT("7", ui::key::Enter);
+    EXPECT_EQ(lecture().basisPanel().parameter(), 2.0) << "beyond the domain: its end";
+    typeT("1.5", ui::key::Escape);
+    EXPECT_EQ(lecture().basisPanel().parameter(), 2.0) << "Escape keeps t as it was";
+    EXPECT_FALSE(d.editor().locator().find("Basis/t field"));
+    EXPECT_TRUE(d.model().selection().curve) << "the Escape that left the field kept the selection";
 }
 
 TEST_F(LectureTest, HermitePanelShowsTheTangentFunctionsToo) {
