@@ -668,7 +668,8 @@ void LectureTools::drawMenu(ItemLocator& locator) {
              "At each joint: the highest C^k (or G1), and the jump of the first derivative that breaks.");
         item("Curvature comb", &m_options.comb, true, "Teeth along the normal, as long as the curvature there.");
         item("Local control tint", &m_options.supportTint, true,
-             "While a point is dragged: the part of the curve that point can change.");
+             "The part of the curve the selected point can change (its support): faint while\n"
+             "it is selected, stronger while it is dragged.");
         item("Segment hulls (and overshoot)", &m_options.segmentHulls, true,
              "Each segment's Bezier controls' hull: the segment lies inside it.\n"
              "Red: where the curve leaves the hull of all its points, and by how much.");
@@ -978,14 +979,19 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             r.drawHull(v, std::span(&range, 1), {kSegmentHullFill[k % 2], kSegmentHullOutline[k % 2], 1.0f});
         }
     }
-    // The support of the dragged control, under the curve's own line: what may change.
-    if (m_options.supportTint && dragged) {
-        const std::size_t control = model::coreIndex(curve->spec(), dragged->control);
+    // The support of the dragged control, under the curve's own line: what may change. Fainter
+    // for a single selected point, before it moves: what moving it would change.
+    const std::vector<model::ControlRef>& selected = m_model.selection().controls;
+    const std::optional<model::ControlRef> tinted = dragged ? std::optional(dragged->control)
+                                                    : selected.size() == 1 ? std::optional(selected.front())
+                                                                           : std::nullopt;
+    if (m_options.supportTint && tinted) {
+        const std::size_t control = model::coreIndex(curve->spec(), *tinted);
         if (control < curve->controlCount()) {
             for (std::size_t k : curve->supportSegments(control)) {
                 const core::BezierSegment seg = curve->bezierSegment(k);
                 if (auto line = core::flatten(std::span(&seg, 1), tolerance))
-                    r.drawLine(vertices(line->points, o), {render::rgb(0xf2b450, 0.35f), 10.0f});
+                    r.drawLine(vertices(line->points, o), {render::rgb(0xf2b450, dragged ? 0.35f : 0.16f), 10.0f});
             }
         }
     }

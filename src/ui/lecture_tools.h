@@ -34,7 +34,7 @@ struct LectureOptions {
     bool construction = false;   ///< de Casteljau / de Boor levels at the panel's t
     bool continuity = false;     ///< a badge at every joint
     bool comb = false;           ///< the curvature comb
-    bool supportTint = true;     ///< tint the part of the curve a dragged control can change
+    bool supportTint = true;     ///< tint the part of the curve the selected or dragged control can change
     bool segmentHulls = false;   ///< the hull of each segment's Bézier controls, and the hull exit
     bool bezierControls = false; ///< the equivalent cubic Bézier controls of every segment
     bool tessellation = false;   ///< the selected curve's tessellation, vertices shown

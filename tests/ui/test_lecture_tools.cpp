@@ -731,7 +731,7 @@ TEST_F(LectureTest, CrowdedBadgesCoverNeitherEachOtherNorThePoints) {
     EXPECT_TRUE(matchesGolden("lecture", "badges_crowded", d.capture()));
 }
 
-TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
+TEST_F(LectureTest, ASelectedOrDraggedPointTintsOnlyItsSupport) {
     // P0 of the clamped cubic arch reaches only the span [0, 1].
     const core::Curve& c = d.model().curve(0);
     ASSERT_EQ(c.supportSegments(0), (std::vector<std::size_t>{0}));
@@ -754,7 +754,22 @@ TEST_F(LectureTest, DraggingAPointTintsOnlyItsSupport) {
     EXPECT_GT(distanceTo(shot, beside(0.5), 0x1b1e24), 30) << "inside the support";
     EXPECT_LE(distanceTo(shot, beside(1.6), 0x1b1e24), 20) << "outside the support";
     EXPECT_TRUE(matchesGolden("lecture", "support_tint_drag", shot));
+    const int dragTint = distanceTo(shot, beside(0.5), 0x1b1e24);
     d.release();
+
+    // Selected, no longer dragged: the same support, fainter (what moving it would change).
+    d.moveTo(kAway);
+    d.frames(2);
+    const render::Image selected = d.capture();
+    ASSERT_EQ(d.model().selection().controls, (std::vector<model::ControlRef>{pointRef(0)}));
+    const int selectedTint = distanceTo(selected, beside(0.5), 0x1b1e24);
+    EXPECT_LT(selectedTint, dragTint) << "fainter than while dragged";
+    EXPECT_LE(distanceTo(selected, beside(1.6), 0x1b1e24), 20) << "outside the support";
+    d.tap(ui::key::Escape);
+    d.frames(1);
+    const int untinted = distanceTo(d.capture(), beside(0.5), 0x1b1e24);
+    EXPECT_GT(selectedTint, untinted + 10) << "the selected point's support is tinted";
+    ASSERT_TRUE(d.model().selection().controls.empty());
 }
 
 TEST_F(LectureTest, SegmentHullsAndTheCatmullRomHullExit) {
