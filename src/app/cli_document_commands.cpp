@@ -149,6 +149,7 @@ int runCheck(const Settings& s, std::ostream& out, std::ostream& err) {
         text += "curve " + std::to_string(i) + " " + quotedName(entry.name) + ": " + core::toString(c.type()) + (c.closed() ? " (closed)" : "") +
                 ", degree " + std::to_string(c.degree()) + ", domain [" + num(c.domain().t0) + ", " + num(c.domain().t1) + "], " +
                 core::counted(segments, "segment") + "\n";
+        if (const std::string idle = core::describeIdleControls(c); !idle.empty()) text += "  " + idle + "\n";
         const auto joints = core::analyzeContinuity(c);
         if (joints.empty()) text += "  joints: none\n";
         for (const auto& j : joints) text += "  joint " + core::describeContinuity(j) + "\n";

@@ -315,6 +315,32 @@ std::vector<std::size_t> Curve::supportSegments(std::size_t control) const {
     return segs;
 }
 
+std::vector<std::size_t> idleControls(const Curve& curve) {
+    std::vector<std::size_t> idle;
+    if (curve.type() != CurveType::BSpline && curve.type() != CurveType::Nurbs) return idle;
+    for (std::size_t i = 0; i < curve.controlCount(); ++i)
+        if (curve.supportSegments(i).empty()) idle.push_back(i);
+    return idle;
+}
+
+std::string describeIdleControls(const Curve& curve) {
+    const std::vector<std::size_t> idle = idleControls(curve);
+    if (idle.empty()) return "";
+    // Runs of consecutive indices as "P4-P6" (a knot vector idles whole runs at an end).
+    std::string names;
+    for (std::size_t k = 0; k < idle.size();) {
+        std::size_t last = k;
+        while (last + 1 < idle.size() && idle[last + 1] == idle[last] + 1) ++last;
+        if (!names.empty()) names += ", ";
+        names += "P" + std::to_string(idle[k]);
+        if (last > k) names += (last == k + 1 ? ", P" : "-P") + std::to_string(idle[last]);
+        k = last + 1;
+    }
+    const bool one = idle.size() == 1;
+    return names + (one ? " has" : " have") + " no effect: " + (one ? "its basis function is" : "their basis functions are") +
+           " zero on the whole domain [" + formatNumber(curve.domain().t0) + ", " + formatNumber(curve.domain().t1) + "]";
+}
+
 Interval Curve::support(std::size_t control) const {
     const auto segs = supportSegments(control);
     if (segs.empty()) return {m_domain.t0, m_domain.t0};

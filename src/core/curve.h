@@ -20,6 +20,7 @@
 #include "core/result.h"
 
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -112,6 +113,16 @@ private:
 ///    first p points wrap around (n >= p+1 and n >= 2).
 ///  - Nurbs: as BSpline, plus exactly n finite weights > 0.
 Result<Curve> makeCurve(CurveSpec spec);
+
+/// Controls that cannot change the curve: their basis function is zero on the whole domain.
+/// Only an explicit knot vector makes such controls, when the domain [u_p, u_n] ends (or
+/// starts) at a knot repeated so often that their spans [u_i, u_(i+p+1)) hold no piece of it,
+/// e.g. 7 points of degree 3 on 0,0,0,0,1,1,1,1,2,2,2: points 4 to 6 lie beyond the domain's
+/// end at 1. Ascending; usually empty.
+std::vector<std::size_t> idleControls(const Curve& curve);
+/// idleControls for a person: "P4-P6 have no effect: their basis functions are zero on the
+/// whole domain [0, 1]" ("P2 has no effect: its ..."), or "" when every control counts.
+std::string describeIdleControls(const Curve& curve);
 
 /// The Cox-de Boor recurrence, straight from the lecture (0/0 taken as 0): N_{i,p}(t) for
 /// i = 0..knots.size()-p-2. Reference implementation (O(n p^2)), also used by tests.

@@ -22,6 +22,11 @@ namespace curvedit::ui {
 
 namespace {
 
+// Amber: something about the curve that is legal but probably not meant (a joint off its mode,
+// points that do nothing).
+const ImVec4 kWarningColour(1.0f, 0.7f, 0.3f, 1.0f);
+
+
 using core::CurveType;
 
 // More curves than this scroll in a list of their own.
@@ -198,7 +203,7 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                 // As loaded from a file: kept, and said (jointModeWarning) until a drag or a
                 // choice of the mode makes it hold.
                 ImGui::SetCursorPosX(90);
-                ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f), "not held: off by %s",
+                ImGui::TextColored(kWarningColour, "not held: off by %s",
                                    core::formatReadable(model::jointModeMiss(spec, j)).c_str());
                 locator.recordLastItem(std::string("Inspector/") + label + " not held");
             }
@@ -243,6 +248,15 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
     }
     const std::size_t points = spec.points.size(), segments = curve ? curve->segmentCount() : 0u;
     ImGui::TextDisabled("%s, %s", core::counted(points, "point").c_str(), core::counted(segments, "segment").c_str());
+    // Knots typed by hand can leave points that do nothing when dragged: say which, and why.
+    if (curve) {
+        if (const std::string idle = core::describeIdleControls(*curve); !idle.empty()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(kWarningColour, "%s.", idle.c_str());
+            ImGui::PopTextWrapPos();
+            locator.recordLastItem("Inspector/Idle controls");
+        }
+    }
     return edit;
 }
 

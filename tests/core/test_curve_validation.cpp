@@ -180,5 +180,51 @@ TEST(CurveValidation, MoveControlRefusesNonFiniteAndMissingControls) {
     EXPECT_EQ(c->points()[1], Vec2(3, 4));
 }
 
+
+// Legal, but probably not meant: an explicit knot vector whose domain ends at a knot of full
+// multiplicity leaves the points after it with nothing to shape.
+TEST(CurveValidation, PointsBeyondTheDomainHaveNoEffectAndAreNamed) {
+    CurveSpec s = bspline(7, 3);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2};
+    auto c = makeCurve(s);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_EQ(idleControls(*c), (std::vector<std::size_t>{4, 5, 6}));
+    EXPECT_EQ(describeIdleControls(*c), "P4-P6 have no effect: their basis functions are zero on the whole domain [0, 1]");
+    // They really do nothing: moving one leaves every point of the curve where it was.
+    const Vec2 mid = c->point(0.5);
+    ASSERT_TRUE(c->moveControl(5, Vec2(900, -900)).ok());
+    EXPECT_EQ(c->point(0.5), mid);
+
+    // At the start too (the domain [u2, u5] = [0, 1] starts at a triple knot), two of them.
+    s = bspline(5, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {-2, -1, 0, 0, 0, 1, 1, 1};
+    ASSERT_TRUE(makeCurve(s).ok()) << makeCurve(s).error().message;
+    EXPECT_EQ(describeIdleControls(*makeCurve(s)), "P0, P1 have no effect: their basis functions are zero on the whole domain [0, 1]");
+    // And one alone.
+    s = bspline(4, 2);
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {-1, 0, 0, 0, 1, 1, 1};
+    ASSERT_TRUE(makeCurve(s).ok()) << makeCurve(s).error().message;
+    EXPECT_EQ(describeIdleControls(*makeCurve(s)), "P0 has no effect: its basis function is zero on the whole domain [0, 1]");
+
+    // Every preset and every other family: none.
+    for (KnotKind kind : {KnotKind::Clamped, KnotKind::Uniform}) {
+        CurveSpec t = bspline(7, 3);
+        t.knotKind = kind;
+        EXPECT_TRUE(idleControls(*makeCurve(t)).empty());
+    }
+    CurveSpec closed = bspline(6, 3);
+    closed.knotKind = KnotKind::Uniform;
+    closed.closed = true;
+    EXPECT_TRUE(idleControls(*makeCurve(closed)).empty());
+    CurveSpec bezier;
+    bezier.type = CurveType::Bezier;
+    bezier.degree = 3;
+    bezier.points = {{0, 0}, {1, 1}, {2, 1}, {3, 0}};
+    EXPECT_EQ(describeIdleControls(*makeCurve(bezier)), "");
+}
+
 }  // namespace
 }  // namespace curvedit::core

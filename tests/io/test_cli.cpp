@@ -211,6 +211,18 @@ TEST_F(Cli, CheckNamesJointsByTheirExactKnot) {
     EXPECT_NE(r.out.find("  joint t=0.1234567892 "), std::string::npos) << r.out;
 }
 
+TEST_F(Cli, CheckNamesPointsThatHaveNoEffect) {
+    io::test::writeText(m_dir / "idle.json", R"({"format": "curvedit", "version": 1, "curves": [
+      {"name": "k", "type": "bspline", "degree": 3, "knots": [0,0,0,0,1,1,1,1,2,2,2],
+       "points": [[0,0],[100,200],[200,250],[300,200],[400,100],[500,0],[600,50]]}]})");
+    const Outcome r = run({"check", (m_dir / "idle.json").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto rows = lines(r.out);
+    ASSERT_GE(rows.size(), 3u) << r.out;
+    EXPECT_EQ(rows[1], "curve 0 \"k\": bspline, degree 3, domain [0, 1], 1 segment");
+    EXPECT_EQ(rows[2], "  P4-P6 have no effect: their basis functions are zero on the whole domain [0, 1]");
+}
+
 TEST_F(Cli, CheckReportsJointsWhoseHandlesDoNotObeyTheirModeAndStillSucceeds) {
     // Joint 1 (at (20, 10)) says mirrored; its handles are 10 and 13 long: 5 units off.
     io::test::writeText(m_dir / "loose.json", R"({"format": "curvedit", "version": 1, "curves": [

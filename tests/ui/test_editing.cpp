@@ -977,5 +977,23 @@ TEST(Editing, UndoTakesAwayACurveDrawnWithCtrlClicks) {
     EXPECT_EQ(d.model().curveCount(), count) << d.editor().statusMessage();
 }
 
+// Knots typed so that the domain ends at a knot of full multiplicity: the inspector says which
+// points now do nothing, where the student typing them looks.
+TEST(EditingKnots, TheInspectorNamesPointsThatHaveNoEffect) {
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());  // the arch: 5 points of degree 3, clamped on [0, 2]
+    EXPECT_FALSE(d.editor().locator().find("Inspector/Idle controls"));
+    ASSERT_TRUE(d.model().setKnots(0, core::KnotKind::Explicit, {0, 0, 0, 0, 1, 1, 1, 1, 2}).ok());
+    d.frames(2);
+    const auto line = d.editor().locator().find("Inspector/Idle controls");
+    ASSERT_TRUE(line) << "no word of P4";
+    EXPECT_EQ(core::describeIdleControls(d.model().curve(0)),
+              "P4 has no effect: its basis function is zero on the whole domain [0, 1]");
+    d.tap(ui::key::Z, true);
+    d.frames(2);
+    EXPECT_FALSE(d.editor().locator().find("Inspector/Idle controls")) << "gone with the knots that made it";
+}
+
 }  // namespace
 }  // namespace curvedit::testing
