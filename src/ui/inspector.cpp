@@ -131,9 +131,21 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
                            spec.type == CurveType::Nurbs;
     if (hasDegree) {
         labelColumn("Degree");
-        int degree = spec.degree;
+        int degree = spec.degree, step = 0;
         // Below the lowest too: the model refuses it with a reason, where the button would do nothing.
-        if (integerField("##degree", degree) && degree != spec.degree) {
+        if (integerField("##degree", degree, &step) && degree != spec.degree) {
+            // A Bézier's points take only some degrees (d m + 1 of them): + and - go on to the
+            // next that they take, where there is one (typed degrees are taken as typed).
+            if (step != 0 && spec.type == CurveType::Bezier && !model::degreeFits(spec, degree)) {
+                // Ascending: the first above, or the last below, the degree it has.
+                for (int d : model::fittingDegrees(spec, static_cast<int>(spec.points.size()))) {
+                    if (step > 0 && d > spec.degree) {
+                        degree = d;
+                        break;
+                    }
+                    if (step < 0 && d < spec.degree) degree = d;
+                }
+            }
             edit = make(InspectorEdit::Kind::SetDegree);
             edit->integer = degree;
         }
@@ -143,10 +155,14 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
         if (ImGui::IsItemHovered()) {
             const std::string fits = degreesText(model::fittingDegrees(spec, kMostListed + 1));
             const bool bezier = spec.type == CurveType::Bezier;
-            tooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
-                              "these %zu points take degree %s%s%s",
-                              spec.degree, spec.degree, spec.degree + 1, spec.points.size(), fits.c_str(),
-                              bezier ? "; " : "", bezier ? kElevateDegreeHint : "");
+            if (bezier)
+                tooltip("degree p = %d: each segment weighs its %d points by the Bernstein polynomials of degree %d\n"
+                        "these %zu points take degree %s (+ and - step to the next of them); %s",
+                        spec.degree, spec.degree + 1, spec.degree, spec.points.size(), fits.c_str(), kElevateDegreeHint);
+            else
+                tooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
+                        "these %zu points take degree %s",
+                        spec.degree, spec.degree, spec.degree + 1, spec.points.size(), fits.c_str());
         }
     }
 

@@ -107,7 +107,8 @@ bool exactNumberField(const char* id, double& value) {
 
 std::optional<std::string> takeUnreadableNumber() { return std::exchange(unreadable(), std::nullopt); }
 
-bool integerField(const char* id, int& value) {
+bool integerField(const char* id, int& value, int* step) {
+    if (step) *step = 0;
     ImGui::PushID(id);
     ImGui::BeginGroup();
     const float button = ImGui::GetFrameHeight(), gap = ImGui::GetStyle().ItemInnerSpacing.x;
@@ -125,9 +126,15 @@ bool integerField(const char* id, int& value) {
         }
     }
     ImGui::SameLine(0.0f, gap);
-    if (ImGui::Button("-", ImVec2(button, button))) --value, changed = true;
+    if (ImGui::Button("-", ImVec2(button, button))) {
+        --value, changed = true;
+        if (step) *step = -1;
+    }
     ImGui::SameLine(0.0f, gap);
-    if (ImGui::Button("+", ImVec2(button, button))) ++value, changed = true;
+    if (ImGui::Button("+", ImVec2(button, button))) {
+        ++value, changed = true;
+        if (step) *step = 1;
+    }
     ImGui::EndGroup();
     ImGui::PopID();
     return changed;

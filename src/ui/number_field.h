@@ -26,6 +26,7 @@ std::optional<std::string> takeUnreadableNumber();
 /// it ends, not at each key: "20" typed is not 2 first), then "-" and "+" buttons that step it
 /// at once, laid out as ImGui's InputInt lays them out, all in one group (the last item).
 /// Returns true, with value set, on a step or on an edit that ends with another whole number.
-bool integerField(const char* id, int& value);
+/// step, if given: -1 or +1 when a button stepped the value, 0 when it was typed.
+bool integerField(const char* id, int& value, int* step = nullptr);
 
 }  // namespace curvedit::ui

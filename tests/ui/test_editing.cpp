@@ -180,8 +180,9 @@ TEST(Editing, ManyCurvesScrollInTheirOwnListKeptOnTheSelectedOne) {
     EXPECT_EQ(d.model().selection().curve, std::optional<std::size_t>(251));
 }
 
-// A Bézier's degree fixes its point count, so raising it is refused; the refusal names what does
-// raise it (and keeps the shape).
+// A Bézier's degree fixes its point count: + and - go on to the next degree the points take, and
+// where none is above, raising it is refused with a refusal that names what does raise it (and
+// keeps the shape).
 TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
     UiDriver d(kSmall);
     ASSERT_TRUE(d.ok()) << d.error();
@@ -196,14 +197,30 @@ TEST(Editing, RaisingABezierDegreePointsToElevateDegree) {
     d.frames(2);
     EXPECT_EQ(d.model().entry(0).spec.degree, degree);
     EXPECT_EQ(d.editor().statusInfo().message, "");
-    // The inspector's "+" tries it and is refused with the reason and the way up.
+    // The inspector's "+" goes on to the next degree these 18 points take (a closed Bézier of
+    // degree d has d m points: 6, not 4 or 5), and "-" back.
+    ASSERT_EQ(degree, 3);
+    ASSERT_EQ(d.model().entry(0).spec.points.size(), 18u);
     ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
     d.frames(2);
-    EXPECT_EQ(d.model().entry(0).spec.degree, degree);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 6);
+    EXPECT_FALSE(d.editor().statusInfo().messageIsError) << d.editor().statusMessage();
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", false));
+    EXPECT_EQ(d.model().entry(0).spec.degree, 3);
+    // Where no degree above fits (one cubic segment: 4 points take 1 and 3), "+" is refused with
+    // the reason and the way up.
+    d.load(cubicBezierDocument("c", {{0, 0}, {100, 200}, {300, 200}, {400, 0}}));
+    ASSERT_TRUE(d.clickStepButton("Inspector/Degree", true));
+    d.frames(2);
+    EXPECT_EQ(d.model().entry(0).spec.degree, 3);
     EXPECT_TRUE(d.editor().statusInfo().messageIsError);
     EXPECT_NE(d.editor().statusMessage().find("Lecture > Elevate degree raises it and keeps the shape"),
               std::string::npos)
         << d.editor().statusMessage();
+    // A typed degree is taken as typed: refused, not moved on.
+    ASSERT_TRUE(typeIntoField(d, "Inspector/Degree", "2"));
+    EXPECT_EQ(d.model().entry(0).spec.degree, 3) << "4 points take no degree 2";
+    EXPECT_TRUE(d.editor().statusInfo().messageIsError);
 }
 
 // Copy, paste, duplicate and cut work on whole curves through the clipboard, as curvedit JSON:
