@@ -91,6 +91,12 @@ JointContinuity measure(const Curve& c, std::size_t left, std::size_t right, dou
     j.c1 = j.c0 && j.firstDerivativeJump <= d1Tol;
     j.c2 = j.c1 && j.secondDerivativeJump <= d2Tol;
     j.g1 = j.c0 && j.tangentDefined && j.tangentAngle <= tol.angle;
+    if (!j.halts) {
+        auto curvature = [](Vec2 d1, Vec2 d2) { return cross(d1, d2) / std::pow(glm::length(d1), 3.0); };
+        const double kLeft = curvature(sides.d1Left, sides.d2Left), kRight = curvature(sides.d1Right, sides.d2Right);
+        j.curvatureJump = std::abs(kRight - kLeft);
+        j.g2 = j.g1 && j.curvatureJump <= tol.relative * std::max({std::abs(kLeft), std::abs(kRight), 1.0 / size});
+    }
     return j;
 }
 
@@ -125,7 +131,8 @@ std::vector<JointContinuity> analyzeContinuity(const Curve& curve, ContinuityTol
 
 std::string continuityLabel(const JointContinuity& j) {
     if (!j.c0) return "gap";
-    std::string label = j.c2 ? "C2" : j.c1 ? "C1" : j.g1 ? "G1" : "C0";
+    std::string label = j.c2 ? "C2" : j.c1 ? "C1" : j.g2 ? "G2" : j.g1 ? "G1" : "C0";
+    if (j.c1 && !j.c2 && j.g2) label += " G2";
     if (j.c1 && !j.g1) label += " !G1";
     if (j.g1 && j.halts) label += " halt";
     return label;
@@ -136,8 +143,9 @@ std::string describeContinuity(const JointContinuity& j) {
     // Without a direction on a side (p' = 0 there) there is no angle to speak of, and the ratio
     // only says that one side halts: "angle=none" rather than a made-up pi.
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%s %s: dp=%.3g dp'=%.3g dp''=%.3g", j.seam ? " (seam)" : "",
-                  continuityLabel(j).c_str(), j.positionJump, j.firstDerivativeJump, j.secondDerivativeJump);
+    std::snprintf(buf, sizeof buf, "%s %s: dp=%.3g dp'=%.3g dp''=%.3g dk=%.3g", j.seam ? " (seam)" : "",
+                  continuityLabel(j).c_str(), j.positionJump, j.firstDerivativeJump, j.secondDerivativeJump,
+                  j.curvatureJump);
     std::string out = "t=" + formatNumber(j.t) + buf;
     if (j.halts) {
         out += " angle=none (halts)";

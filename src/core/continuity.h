@@ -2,8 +2,10 @@
 // from the one-sided derivatives: C0, C1, C2 (parametric) and G1 (geometric).
 //
 // Parametric continuity Cn compares the derivatives p^(k)(t-) and p^(k)(t+), k <= n, as vectors.
-// Geometric continuity G1 compares only the direction of travel. The lecture's point is that
-// neither implies the other:
+// Geometric continuity G1 compares only the direction of travel, and G2 the curvature too
+// (cross(p', p'') / |p'|^3, which does not depend on the speed: an exact NURBS circle is C1 at
+// its joints but G2, curvature 1/r on both sides). The lecture's point is that neither kind
+// implies the other:
 //  - C1 but not G1: p'(t) = 0 on both sides. The derivatives agree (both vanish) but the curve
 //    halts, and it may leave in another direction than it came (a cusp). The direction of travel
 //    is then that of the first non-vanishing derivative; on a Bézier segment this is the
@@ -21,7 +23,8 @@
 //     relative * max(S / h^2, |p''(t-)|, |p''(t+)|)    for second derivatives
 // (the derivatives' own size enters so that rounding in a huge p' cannot break C1); the curve
 // "halts" on a side where |p'| <= relative * S / h; and two directions of travel count as equal
-// when they differ by at most `angle` radians.
+// when they differ by at most `angle` radians; curvatures count as equal when they differ by at
+// most relative * max(|kappa(t-)|, |kappa(t+)|, 1 / S).
 #pragma once
 #include "core/curve.h"
 #include "core/vec.h"
@@ -64,6 +67,10 @@ struct JointContinuity {
     bool c1 = false;  ///< C0 and first derivatives agree
     bool c2 = false;  ///< C1 and second derivatives agree
     bool g1 = false;  ///< C0 and the directions of travel agree
+    /// |kappa(t+) - kappa(t-)|, the jump of the signed curvature cross(p', p'') / |p'|^3
+    /// (1 / document units); 0 where a side halts (no curvature to speak of).
+    double curvatureJump = 0.0;
+    bool g2 = false;  ///< G1, neither side halts, and the curvatures agree
 };
 
 /// The joints in order of t (curve.joints()), then the seam if the curve is closed. Polylines,
@@ -73,13 +80,14 @@ struct JointContinuity {
 /// although its derivatives (all zero) agree.
 std::vector<JointContinuity> analyzeContinuity(const Curve& curve, ContinuityTolerances tol = {});
 
-/// A compact badge: "C2", "C1", "G1" (G1 not C1), "C0" (a corner), "gap" (not even C0), with
+/// A compact badge: "C2", "C1", "G2" or "G1" (G2/G1 not C1), "C0" (a corner), "gap" (not even
+/// C0), with " G2" appended to C1 when the curvature agrees too (C1 G2: the circle's joints),
 /// " !G1" appended when C1 or C2 holds but the direction flips or is undefined (the curve halts
 /// at a cusp), and " halt" when it holds G1 while halting (p' = 0, the curve stops and goes on).
 std::string continuityLabel(const JointContinuity& j);
 
 /// One line for `curvedit check`, e.g.
-/// "t=2 C1 !G1: dp=0 dp'=0 dp''=12 angle=3.14159 ratio=1 (halts)".
+/// "t=2 C1 !G1: dp=0 dp'=0 dp''=12 dk=0 angle=none (halts)".
 std::string describeContinuity(const JointContinuity& j);
 
 }  // namespace curvedit::core

@@ -665,7 +665,8 @@ void LectureTools::drawMenu(ItemLocator& locator) {
                               "stray from the curve. (The canvas itself draws to a quarter pixel: the\n"
                               "status bar's \"tolerance\", in document units.)");
         item("Continuity badges", &m_options.continuity, true,
-             "At each joint: the highest C^k (or G1), and the jump of the first derivative that breaks.");
+             "At each joint: the highest C^k, and G2 or G1 (curvature, or only the direction, agrees),\n"
+             "with the jump of the first derivative that breaks; !G1: the curve halts there.");
         item("Curvature comb", &m_options.comb, true, "Teeth along the normal, as long as the curvature there.");
         item("Local control tint", &m_options.supportTint, true,
              "The part of the curve the selected point can change (its support): faint while\n"

@@ -99,7 +99,12 @@ TEST(Continuity, HermiteTangentsFarLongerThanTheDrawingStayC1) {
     std::mt19937 rng(78);
     CurveSpec s = randomSpec(rng, CurveType::Hermite, 6);
     for (Vec2& v : s.tangents) v *= 1e9;
-    for (const JointContinuity& j : analyze(s)) EXPECT_EQ(continuityLabel(j), "C1") << describeContinuity(j);
+    // (Their curvature is about 1e-9 per unit on both sides, a jump far below 1e-9 / S: some
+    // joints read "C1 G2", which is not what this test is about.)
+    for (const JointContinuity& j : analyze(s)) {
+        EXPECT_TRUE(j.c1) << describeContinuity(j);
+        EXPECT_FALSE(j.c2) << describeContinuity(j);
+    }
 }
 
 TEST(Continuity, MirroredBezierJointIsC1) {
@@ -175,6 +180,45 @@ TEST(Continuity, FreeJointsAreCorners) {
     EXPECT_EQ(continuityLabel(p[2]), "C2");  // straight on at equal spacing
 }
 
+// G2: the curvature agrees across the joint, whatever the speeds. Arriving at (0, 0) along +x
+// with a handle of length 1 and leaving with one of length 2 (G1, not C1): the curvature of a
+// cubic's end is (2/3) cross(handle, next leg) / |handle|^3, so the second segment's next control
+// must sit 4 times as far off the line, on the same side of the turn.
+TEST(Continuity, CurvatureContinuityIsG2WhateverTheSpeeds) {
+    auto joint = [](double b) {
+        return analyze(bezierSpec({{-3, 1}, {-2, 1}, {-1, 0}, {0, 0}, {2, 0}, {4, b}, {6, b}}, 3)).at(0);
+    };
+    const JointContinuity g2 = joint(4.0);
+    EXPECT_EQ(continuityLabel(g2), "G2") << describeContinuity(g2);
+    EXPECT_NEAR(g2.curvatureJump, 0.0, 1e-12);
+    EXPECT_EQ(continuityLabel(joint(3.0)), "G1") << "the curvature jumps by 1/6";
+    EXPECT_NEAR(joint(3.0).curvatureJump, 1.0 / 6.0, 1e-12);
+    EXPECT_EQ(continuityLabel(joint(-4.0)), "G1") << "the same size, turning the other way";
+
+    // The exact NURBS circle: p'' jumps at every joint (C1 only), the curvature 1/r does not.
+    CurveSpec circle;
+    circle.type = CurveType::Nurbs;
+    circle.degree = 2;
+    circle.closed = false;
+    circle.points = {{250, 0}, {250, 250}, {0, 250}, {-250, 250}, {-250, 0}, {-250, -250}, {0, -250}, {250, -250}, {250, 0}};
+    const double h = std::numbers::sqrt2 / 2.0;
+    circle.weights = {1, h, 1, h, 1, h, 1, h, 1};
+    circle.knotKind = KnotKind::Explicit;
+    circle.knots = {0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4};
+    const auto joints = analyze(circle);
+    ASSERT_EQ(joints.size(), 3u);
+    for (const JointContinuity& j : joints) {
+        EXPECT_EQ(continuityLabel(j), "C1 G2") << describeContinuity(j);
+        EXPECT_GT(j.secondDerivativeJump, 100.0);
+    }
+    // C2 joints say C2 alone, and a halting joint has no curvature to compare.
+    std::mt19937 rng(79);
+    for (const JointContinuity& j : analyze(randomSpec(rng, CurveType::BSpline, 8, 3))) EXPECT_EQ(continuityLabel(j), "C2");
+    const JointContinuity halt = analyze(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3)).at(0);
+    EXPECT_TRUE(halt.halts);
+    EXPECT_FALSE(halt.g2);
+}
+
 TEST(Continuity, VerdictsDoNotChangeWhenTheDrawingIsScaled) {
     std::mt19937 rng(77);
     std::vector<CurveSpec> specs;
@@ -186,6 +230,7 @@ TEST(Continuity, VerdictsDoNotChangeWhenTheDrawingIsScaled) {
     specs.push_back(aligned);
     specs.push_back(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3));
     specs.push_back(twoCubics(rng));
+    specs.push_back(bezierSpec({{-3, 1}, {-2, 1}, {-1, 0}, {0, 0}, {2, 0}, {4, 4}, {6, 4}}, 3));  // G2
     specs.push_back(randomSpec(rng, CurveType::BSpline, 8, 3));
     specs.push_back(randomSpec(rng, CurveType::CatmullRom, 6, 3, true));
     for (const CurveSpec& s : specs) {
