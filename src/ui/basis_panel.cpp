@@ -175,18 +175,20 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     m_marginRight = marginRight(*curve);
     const float rightMargin = m_marginRight;
 
-    drawParameter(dom, locator);
     // p(t) where the row has room for it beside the button (the canvas marks the point too): in
-    // a narrow panel it pushed "Split at t" out of it.
+    // a narrow panel it pushed "Split at t" out of it, and t's tooltip gives it instead.
     const std::string at = pointText(shown, m_t);
     const ImGuiStyle& rowStyle = ImGui::GetStyle();
     const float button = ImGui::CalcTextSize("Split at t").x + 2.0f * rowStyle.FramePadding.x;
-    if (ImGui::CalcTextSize(at.c_str()).x + 2.0f * rowStyle.ItemSpacing.x + button <= ImGui::GetContentRegionAvail().x -
-                                                                                         ImGui::GetItemRectSize().x) {
+    char tText[48];
+    std::snprintf(tText, sizeof tText, "t = %.4f", m_t);
+    const float tWidth = ImGui::CalcTextSize(tText).x;  // as the text is drawn (the field is there briefly)
+    const bool pointFits = ImGui::CalcTextSize(at.c_str()).x + 2.0f * rowStyle.ItemSpacing.x + button <=
+                           ImGui::GetContentRegionAvail().x - tWidth;
+    drawParameter(dom, pointFits ? std::string() : at, locator);
+    if (pointFits) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s", at.c_str());
-    } else if (ImGui::IsItemHovered()) {
-        tooltip("%s", at.c_str());
     }
     ImGui::SameLine();
     ImGui::BeginDisabled(!m_splitRefusal.empty());
@@ -299,9 +301,16 @@ std::string BasisPanel::pointText(const core::Curve& curve, double t) {
     return text;
 }
 
-void BasisPanel::drawParameter(core::Interval domain, ItemLocator& locator) {
+void BasisPanel::drawParameter(core::Interval domain, const std::string& pointTip, ItemLocator& locator) {
     // The lecture's exercises are at round values (de Casteljau at t = 0.25), which a drag
-    // across a plot some hundred pixels wide rarely hits: a click on t makes it a field.
+    // across a plot some hundred pixels wide rarely hits: a click on t makes it a field. The
+    // click is taken before the row is drawn, so that the field has the keyboard in the frame
+    // of the click (keys typed right after it are not lost).
+    if (!m_typingT && ImGui::IsWindowHovered() && ImGui::IsMouseHoveringRect(m_tTextMin, m_tTextMax) &&
+        ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        m_typingT = true;
+        m_focusFrames = 3;
+    }
     ImGui::BeginGroup();
     if (m_typingT) {
         ImGui::TextUnformatted("t =");
@@ -319,16 +328,15 @@ void BasisPanel::drawParameter(core::Interval domain, ItemLocator& locator) {
         else if (m_focusFrames > 0) --m_focusFrames;
         else m_typingT = false;  // the edit ended: Enter, Tab, Escape or a click elsewhere
     } else {
-        ImGui::Text("t = %.4f", m_t);
+        ImGui::Text("t = %.4f", m_t);  // as tText in draw
         locator.recordLastItem("Basis/t");
+        m_tTextMin = ImGui::GetItemRectMin();
+        m_tTextMax = ImGui::GetItemRectMax();
         if (ImGui::IsItemHovered()) {
             ImGui::SetMouseCursor(ImGuiMouseCursor_TextInput);
-            tooltip("t in [%s, %s]: click to type it, or drag in the plot (or the diamond on the curve).",
-                    core::formatNumber(domain.t0).c_str(), core::formatNumber(domain.t1).c_str());
-            if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-                m_typingT = true;
-                m_focusFrames = 3;
-            }
+            tooltip("t in [%s, %s]: click to type it, or drag in the plot (or the diamond on the curve).%s%s",
+                    core::formatNumber(domain.t0).c_str(), core::formatNumber(domain.t1).c_str(),
+                    pointTip.empty() ? "" : "\n", pointTip.c_str());
         }
     }
     ImGui::EndGroup();

@@ -119,6 +119,8 @@ public:
     void cancelDrags() {
         m_ruler.cancel();
         m_weightPreview.reset();
+        m_typingT = false;  // a t field left open would come back later and take the keyboard
+        m_focusFrames = 0;
     }
 
 private:
@@ -128,11 +130,13 @@ private:
     BasisPanelRequest drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,
                                ItemLocator& locator);
 
-    // t's row: "t = 0.2500" as text, or (after a click on it) a field to type t in.
-    void drawParameter(core::Interval domain, ItemLocator& locator);
+    // t's row: "t = 0.2500" as text, or (after a click on it) a field to type t in. pointTip:
+    // p(t), for the text's tooltip where the row has no room to show it.
+    void drawParameter(core::Interval domain, const std::string& pointTip, ItemLocator& locator);
 
     double m_t = 0.0;
     bool m_typingT = false;  // the t field is shown instead of its text
+    ImVec2 m_tTextMin{}, m_tTextMax{};  // where the text was drawn last (a click there opens the field)
     int m_focusFrames = 0;   // frames left to give the new t field the keyboard
     std::vector<double> m_values;
 

@@ -63,7 +63,8 @@ const char* CanvasController::cancelGesture(CanvasTarget& target) {
         case Mode::Pressed:
         case Mode::Dragging:
         case Mode::Nudging:
-            // A press that has not moved yet is a click to be: cancelled, it does nothing.
+            // A press that has not moved yet is a click to be: cancelled, it moves nothing (what
+            // the press selected stays selected).
             target.cancelDrag();
             what = "the move";
             break;
@@ -215,8 +216,7 @@ void CanvasController::update(const CanvasInput& input, const CanvasScene& scene
     bool edited = false;
 
     m_cancelled = input.escapePressed ? cancelGesture(target) : nullptr;
-    m_deleteWaited = input.deletePressed && !selection.empty() &&
-                     (m_mode == Mode::Dragging || m_mode == Mode::Nudging || m_mode == Mode::Weighting);
+    m_deleteWaited = input.deletePressed && !selection.empty() && m_mode != Mode::Idle && m_mode != Mode::Panning;
 
     // Zoom about the cursor: the document point under it stays under it.
     if (input.mouseInside && input.wheel != 0.0f && m_mode != Mode::Dragging && m_mode != Mode::Weighting) {

@@ -113,12 +113,15 @@ public:
     /// An Alt+drag is changing a weight.
     bool weighting() const { return m_mode == Mode::Weighting; }
     bool panning() const { return m_mode == Mode::Panning; }
+    /// No gesture in hand: no drag, pan, rubber band or nudge, and no button held after a cancel.
+    bool idle() const { return m_mode == Mode::Idle; }
     /// Arrow keys are moving the selected controls (one undo step while an arrow is held).
     bool nudging() const { return m_mode == Mode::Nudging; }
     /// What Escape cancelled this frame ("the move", "the weight change", "the selection box"),
     /// if it cancelled a gesture: the editor then says so and does not also clear the selection.
     const char* cancelled() const { return m_cancelled; }
-    /// Delete was pressed during a gesture this frame, and so did nothing.
+    /// Delete was pressed during a gesture (a press, drag, rubber band or nudge, or with the
+    /// button still held after a cancel) this frame, and so did nothing.
     bool deleteWaited() const { return m_deleteWaited; }
     /// The rubber band being dragged out on empty canvas (screen corners), if any.
     std::optional<std::pair<core::Vec2, core::Vec2>> selectionBox() const;

@@ -525,7 +525,10 @@ void Editor::handleShortcuts() {
         // Escape that closed no menu and cancelled no gesture steps the selection back: the
         // points first (the curve stays, and with it the inspector and the Lecture items), then
         // the curve.
-        if (pressed(key::Escape) && !m_escapeClosedPopup && !m_canvas.cancelled() && !m_model.selection().empty() &&
+        // Not while a gesture is in hand (a slider, the knot ruler, t or the gizmo dragged, a
+        // pan, a button still held after a cancel): the gesture would lose what it works on.
+        const bool gesture = ImGui::IsAnyItemActive() || !m_canvas.idle() || m_canvas.cancelled() || m_lecture->tookEscape();
+        if (pressed(key::Escape) && !m_escapeClosedPopup && !gesture && !m_model.selection().empty() &&
             !m_model.dragging()) {
             model::Selection fewer;
             if (!m_model.selection().controls.empty()) fewer.curve = m_model.selection().curve;
@@ -1214,7 +1217,8 @@ void Editor::canvasInput() {
     if (const char* what = m_canvas.cancelled())
         message(std::string("Escape cancelled ") + what + ": nothing changed", false);
     else if (m_canvas.deleteWaited())
-        message("Delete does nothing while points move: finish the move first (Escape cancels it)", false);
+        message("Delete does nothing while a mouse button or an arrow key is held: release it first (Escape cancels a move)",
+                false);
     if (const auto box = m_canvas.selectionBox()) {
         // The rubber band, over the canvas only (ImGui draws after the renderer's canvas).
         ImDrawList* draw = ImGui::GetForegroundDrawList();

@@ -157,11 +157,11 @@ std::optional<InspectorEdit> curveSection(std::size_t index, const model::CurveE
             const bool bezier = spec.type == CurveType::Bezier;
             if (bezier)
                 tooltip("degree p = %d: each segment weighs its %d points by the Bernstein polynomials of degree %d\n"
-                        "these %zu points take degree %s (+ and - step to the next of them); %s",
+                        "These %zu points take degree %s (+ and - step to the next of them); %s.",
                         spec.degree, spec.degree + 1, spec.degree, spec.points.size(), fits.c_str(), kElevateDegreeHint);
             else
                 tooltip("degree p = %d: pieces of degree %d, order k = p + 1 = %d (the Cox-de Boor recurrence's k)\n"
-                        "these %zu points take degree %s",
+                        "These %zu points take degree %s.",
                         spec.degree, spec.degree, spec.degree + 1, spec.points.size(), fits.c_str());
         }
     }

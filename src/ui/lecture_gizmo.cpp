@@ -6,6 +6,7 @@
 #include "ui/tooltip.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID: a cancelled handle lets go of the mouse
 
 #include <cmath>
 
@@ -69,8 +70,17 @@ core::Affine2 AffineGizmo::mapFor(GizmoPart part, core::Vec2 p0, core::Vec2 p1) 
     return {};
 }
 
+void AffineGizmo::cancel() {
+    if (m_active == GizmoPart::None) return;
+    m_active = GizmoPart::None;
+    m_preview.reset();
+    ImGui::ClearActiveID();  // the handle's release then ends nothing
+}
+
 std::optional<core::Affine2> AffineGizmo::draw(core::Vec2 centre, const render::Camera2D& camera,
                                                ItemLocator& locator) {
+    m_cancelledByEscape = m_active != GizmoPart::None && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
+    if (m_cancelledByEscape) cancel();
     if (m_active == GizmoPart::None) m_centre = centre;
     const core::Vec2 c = camera.worldToScreen(m_centre);
     const ImGuiIO& io = ImGui::GetIO();

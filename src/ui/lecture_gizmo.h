@@ -21,6 +21,10 @@ public:
     /// commit when a drag ends. Between NewFrame and Render.
     std::optional<core::Affine2> draw(core::Vec2 centre, const render::Camera2D& camera, ItemLocator& locator);
 
+    /// Drops the drag going on, if any: nothing is committed (its release is not seen either).
+    void cancel();
+    /// Escape cancelled a drag in the last draw.
+    bool cancelledByEscape() const { return m_cancelledByEscape; }
     /// The map of the drag going on, if any (document units).
     const std::optional<core::Affine2>& preview() const { return m_preview; }
     GizmoPart active() const { return m_active; }
@@ -34,6 +38,7 @@ private:
     core::Vec2 m_centre{0.0};      // document units, fixed for the drag
     core::Vec2 m_pressWorld{0.0};
     std::optional<core::Affine2> m_preview;
+    bool m_cancelledByEscape = false;
 };
 
 }  // namespace curvedit::ui

@@ -749,9 +749,15 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     // On the canvas where the panel's note line cannot say it (no panel, or the flattening
     // view's counts there).
     if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
+    m_escapeTaken = false;
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
-        if (auto map = m_gizmo.draw(gizmoCentre(), camera, locator)) {
+        const auto map = m_gizmo.draw(gizmoCentre(), camera, locator);
+        if (m_gizmo.cancelledByEscape()) {
+            m_report = Report{"Escape cancelled the map: nothing changed", false};
+            m_escapeTaken = true;
+        }
+        if (map) {
             const std::vector<model::ControlRef> controls = gizmoControls();
             if (controls.empty()) {
                 report(m_model.transformCurves({*c}, *map), "transformed the curve (one affine map, exact)");
@@ -760,6 +766,8 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                        "transformed " + std::to_string(controls.size()) + " selected controls");
             }
         }
+    } else {
+        m_gizmo.cancel();  // not drawn (no curve, or the gizmo put away): it would never see its release
     }
 }
 
@@ -986,13 +994,14 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     const std::optional<model::ControlRef> tinted = dragged ? std::optional(dragged->control)
                                                     : selected.size() == 1 ? std::optional(selected.front())
                                                                            : std::nullopt;
+    const bool moving = dragged || m_model.dragging();  // by the mouse or the arrow keys
     if (m_options.supportTint && tinted) {
         const std::size_t control = model::coreIndex(curve->spec(), *tinted);
         if (control < curve->controlCount()) {
             for (std::size_t k : curve->supportSegments(control)) {
                 const core::BezierSegment seg = curve->bezierSegment(k);
                 if (auto line = core::flatten(std::span(&seg, 1), tolerance))
-                    r.drawLine(vertices(line->points, o), {render::rgb(0xf2b450, dragged ? 0.35f : 0.16f), 10.0f});
+                    r.drawLine(vertices(line->points, o), {render::rgb(0xf2b450, moving ? 0.35f : 0.16f), 10.0f});
             }
         }
     }

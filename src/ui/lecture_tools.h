@@ -112,6 +112,8 @@ public:
         bool error = false;
     };
     std::optional<Report> takeReport() { return std::exchange(m_report, std::nullopt); }
+    /// Escape cancelled one of the lecture's gestures (the gizmo's drag) this frame.
+    bool tookEscape() const { return m_escapeTaken; }
 
     /// The menu's actions at the panel's t, on the selected curve.
     /// Bézier: the segment under t split by de Casteljau, a new joint at t (one curve).
@@ -240,6 +242,7 @@ private:
     LectureOptions m_options;
     std::string m_message;
     std::optional<Report> m_report;
+    bool m_escapeTaken = false;
     struct WeightDrag {
         std::size_t curve = 0, point = 0;
         double start = 1.0, weight = 1.0;

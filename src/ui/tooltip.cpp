@@ -11,12 +11,11 @@ namespace curvedit::ui {
 float tooltipWrapWidth(float windowWidth) { return std::clamp(windowWidth * 0.8f, 120.0f, 800.0f); }
 
 std::string reflowedForWrapping(std::string text) {
+    // Only a line that goes on in lower case goes on the same sentence: a capital after a line
+    // without a full stop is as often a new line of its own ("got 4\nLecture > ...").
     for (std::size_t i = 1; i + 1 < text.size(); ++i) {
-        if (text[i] != '\n') continue;
-        const char before = text[i - 1], after = text[i + 1];
-        const bool sentenceEnds = before == '.' || before == ':' || before == '!' || before == '?';
-        const bool listItem = after == '-' || after == '*' || after == '\n' || before == '\n';
-        if (std::islower(static_cast<unsigned char>(after)) || (!sentenceEnds && !listItem)) text[i] = ' ';
+        if (text[i] != '\n' || text[i - 1] == '\n') continue;
+        if (std::islower(static_cast<unsigned char>(text[i + 1]))) text[i] = ' ';
     }
     return text;
 }

@@ -15,9 +15,9 @@ void tooltip(const char* format, ...) IM_FMTARGS(1);
 /// The width at which tooltip text wraps in a window of this width.
 float tooltipWrapWidth(float windowWidth);
 
-/// text with its hand-made line breaks inside sentences turned into spaces: a break stays
-/// after a sentence's end (. : ! ?), before a list item (-, *) and at a blank line, and goes
-/// where the next line starts in lower case (a sentence going on).
+/// text with its hand-made line breaks inside sentences turned into spaces: a break goes where
+/// the next line starts in lower case (the sentence goes on), and stays everywhere else (a new
+/// sentence or line, a list item, a blank line).
 std::string reflowedForWrapping(std::string text);
 
 }  // namespace curvedit::ui

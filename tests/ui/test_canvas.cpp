@@ -353,7 +353,7 @@ TEST_F(CanvasTest, EscapeCancelsADragOrANudgeAndNothingChanges) {
     d.tap(ui::key::Delete);
     d.keyUp(ui::key::Left);
     EXPECT_EQ(d.model().entry(0).spec.points.size(), start.size());
-    EXPECT_NE(d.editor().statusMessage().find("Delete does nothing while points move"), std::string::npos)
+    EXPECT_NE(d.editor().statusMessage().find("Delete does nothing while a mouse button or an arrow key is held"), std::string::npos)
         << d.editor().statusMessage();
 
     // A plain Escape with nothing in hand still steps the selection back.

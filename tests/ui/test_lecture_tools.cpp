@@ -159,6 +159,7 @@ TEST_F(LectureTest, TIsTypedExactlyAfterAClickOnIt) {
     // The arch: a clamped cubic B-spline of 5 points, t in [0, 2].
     const auto plotBefore = d.editor().locator().find("Basis/plot");
     ASSERT_TRUE(plotBefore);
+    const model::Selection selectedBefore = d.model().selection();
     ASSERT_TRUE(d.clickItem("Basis/t"));
     d.frames(2);
     ASSERT_TRUE(d.editor().locator().find("Basis/t field")) << "a click on t makes it a field";
@@ -171,8 +172,16 @@ TEST_F(LectureTest, TIsTypedExactlyAfterAClickOnIt) {
     EXPECT_EQ(lecture().basisPanel().parameter(), 0.25) << "exactly";
     EXPECT_FALSE(d.editor().locator().find("Basis/t field")) << "Enter ends it";
     EXPECT_TRUE(d.editor().locator().find("Basis/t"));
-    EXPECT_TRUE(d.model().selection().curve) << "the keys went to the field, not the canvas";
+    EXPECT_EQ(d.model().selection(), selectedBefore) << "Ctrl+A went to the field, not the canvas";
     EXPECT_EQ(d.model().history().undoCount(), 0u);
+
+    // Typed at once after the click, no frame between (the field holds t all selected, so the
+    // typing replaces it): every key counts, the first too (it was lost: ".25").
+    ASSERT_TRUE(d.clickItem("Basis/t"));
+    d.type("1.25");
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    EXPECT_EQ(lecture().basisPanel().parameter(), 1.25);
 
     // Typed over what the field holds, and left with Enter or Escape.
     auto typeT = [&](const std::string& text, int leaveWith) {
@@ -1356,6 +1365,42 @@ TEST_F(LectureTest, GizmoOnSelectedPointsScalesOnlyThemAboutTheirCentre) {
     EXPECT_EQ(d.model().history().undoCount(), 1u);
     d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().entry(0).spec.points, before);
+}
+
+// Escape in the middle of a gizmo drag cancels it: nothing moves, the selection stays. (Escape
+// had stepped the selection back under the drag: the points went, and the release then mapped
+// the whole curve.)
+TEST_F(LectureTest, EscapeCancelsAGizmoDrag) {
+    d.click(rounded(d.screenOf(0, pointRef(1))));
+    d.keyDown(ui::key::LeftShift);
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.keyUp(ui::key::LeftShift);
+    ASSERT_TRUE(d.chooseMenu("Lecture/Affine gizmo"));
+    d.frames(1);
+    const std::vector<Vec2> before = d.model().entry(0).spec.points;
+    const model::Selection selected = d.model().selection();
+    for (const char* part : {"Gizmo/Move", "Gizmo/Scale"}) {
+        const auto r = d.editor().locator().find(part);
+        ASSERT_TRUE(r) << part;
+        const Vec2 from = rounded({r->center().x, r->center().y});
+        d.moveTo(from);
+        d.press();
+        for (int i = 1; i <= 6; ++i) d.moveTo(from + Vec2(10.0 * i, 8.0 * i));
+        ASSERT_TRUE(lecture().gizmo().preview()) << part;
+        d.tap(ui::key::Escape);
+        EXPECT_FALSE(lecture().gizmo().preview()) << part << ": the preview is gone";
+        EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the map: nothing changed");
+        EXPECT_EQ(d.model().selection(), selected) << part << ": the selection stays";
+        d.moveTo(from + Vec2(80, 60));
+        d.release();
+        d.frames(2);
+        EXPECT_EQ(d.model().entry(0).spec.points, before) << part << ": nothing moved";
+        EXPECT_EQ(d.model().history().undoCount(), 0u) << part;
+        EXPECT_FALSE(lecture().gizmo().preview());
+    }
+    // With nothing in hand, Escape steps the selection back as ever.
+    d.tap(ui::key::Escape);
+    EXPECT_TRUE(d.model().selection().controls.empty());
 }
 
 // ---- item 9: weights -------------------------------------------------------------------------------

@@ -80,9 +80,9 @@ TEST(SmallWindow, MenuTooltipsWrapInsideASmallWindow) {
 
 TEST(SmallWindow, AWrappedTooltipKeepsOnlyItsSentenceAndListBreaks) {
     EXPECT_EQ(ui::reflowedForWrapping("Projects the curve (a box around\nit) as a NURBS:\nprojected points, weights,\n"
-                                      "exactly.\nCtrl+Z brings it back\nDrag t:\n- in the panel\n\nDone"),
+                                      "exactly.\nCtrl+Z brings it back\nDrag t:\n- in the panel\n\nthen more\ngot 4\nLecture > x"),
               "Projects the curve (a box around it) as a NURBS: projected points, weights, "
-              "exactly.\nCtrl+Z brings it back Drag t:\n- in the panel\n\nDone");
+              "exactly.\nCtrl+Z brings it back\nDrag t:\n- in the panel\n\nthen more got 4\nLecture > x");
 }
 
 TEST(SmallWindow, TheDefaultWindowKeepsTheBasisPanelsFullHeight) {
