@@ -138,6 +138,31 @@ std::string continuityLabel(const JointContinuity& j) {
     return label;
 }
 
+std::string explainContinuity(const JointContinuity& j) {
+    const std::string where = (j.seam ? "The seam at t = " : "The joint at t = ") + formatNumber(j.t) + " (segments " +
+                              std::to_string(j.leftSegment) + " and " + std::to_string(j.rightSegment) + ").\n";
+    auto num = [](double v) { return formatReadable(v); };
+    std::string text = where;
+    if (!j.c0) return text + "gap: the two segments do not meet; p jumps by " + num(j.positionJump) + ".";
+    if (j.c2) text += "C2: p, p' and p'' all agree: the curve is as smooth here as inside a segment.";
+    else if (j.c1) text += "C1: p and p' agree; p'' jumps by " + num(j.secondDerivativeJump) + ", so not C2.";
+    else if (j.g1) text += "G1: the direction of travel agrees, but p' jumps by " + num(j.firstDerivativeJump) +
+                           " (the speed changes by a factor " + num(j.tangentLengthRatio) + "), so not C1.";
+    else text += "C0: the segments meet at a corner; the direction turns by " +
+                 num(j.tangentAngle * 180.0 / std::numbers::pi) + " degrees.";
+    if (j.g2 && !j.c2)
+        text += "\nG2: the curvature agrees on both sides: only the speed along the curve changes, the shape is "
+                "curvature-continuous.";
+    else if (j.g1 && !j.c2 && !j.halts)
+        text += "\nNot G2: the curvature jumps by " + num(j.curvatureJump) + " (1/units).";
+    if (j.c1 && !j.g1)
+        text += "\n!G1: p' vanishes here, so the curve halts and its direction of travel is not defined: "
+                "C1 though not G1 (a cusp can hide at such a point).";
+    else if (j.g1 && j.halts)
+        text += "\nhalt: p' vanishes on one side; the curve stops and goes on in the same direction.";
+    return text;
+}
+
 std::string describeContinuity(const JointContinuity& j) {
     // t names the joint (a knot value), so it is exact; the measures are magnitudes.
     // Without a direction on a side (p' = 0 there) there is no angle to speak of, and the ratio

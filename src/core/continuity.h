@@ -86,6 +86,12 @@ std::vector<JointContinuity> analyzeContinuity(const Curve& curve, ContinuityTol
 /// at a cusp), and " halt" when it holds G1 while halting (p' = 0, the curve stops and goes on).
 std::string continuityLabel(const JointContinuity& j);
 
+/// What the badge means at this joint, in the lecture's words, a few lines for a tooltip: which
+/// derivatives agree, what jumps and by how much, and for G1/G2 and !G1 what that says about
+/// the shape (e.g. "C1: p and p' agree at the joint; p'' jumps by 414, so not C2.\nG2: the
+/// curvature agrees on both sides (1/r = 0.004): only the speed changes.").
+std::string explainContinuity(const JointContinuity& j);
+
 /// One line for `curvedit check`, e.g.
 /// "t=2 C1 !G1: dp=0 dp'=0 dp''=12 dk=0 angle=none (halts)".
 std::string describeContinuity(const JointContinuity& j);

@@ -898,6 +898,10 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
             list->AddLine(ImVec2(float(from.x), float(from.y)), ImVec2(float(nearest.x), float(nearest.y)), colour, 1.0f);
         }
         drawLabel(list, at, size, colour, text.c_str(), true);
+        // What the badge says, in words, on hover (over the canvas, not over a window on it).
+        if (ImGui::IsMouseHoveringRect(box.min, box.max) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
+            !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+            tooltip("%s", core::explainContinuity(j).c_str());
         placed.push_back(box);
         locator.record("Canvas/badge " + std::to_string(&j - joints.data()), box);
     }

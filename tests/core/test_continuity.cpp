@@ -217,6 +217,16 @@ TEST(Continuity, CurvatureContinuityIsG2WhateverTheSpeeds) {
     const JointContinuity halt = analyze(bezierSpec({{0, 0}, {1, 2}, {3, 3}, {3, 3}, {3, 3}, {5, 3}, {6, 0}}, 3)).at(0);
     EXPECT_TRUE(halt.halts);
     EXPECT_FALSE(halt.g2);
+
+    // The badges' explanations say it in words, with the figures.
+    EXPECT_EQ(explainContinuity(g2), "The joint at t = 1 (segments 0 and 1).\n"
+                                     "G1: the direction of travel agrees, but p' jumps by 3 (the speed changes by a "
+                                     "factor 2), so not C1.\n"
+                                     "G2: the curvature agrees on both sides: only the speed along the curve changes, "
+                                     "the shape is curvature-continuous.");
+    EXPECT_NE(explainContinuity(joint(3.0)).find("Not G2: the curvature jumps by 0.1667"), std::string::npos);
+    EXPECT_NE(explainContinuity(joints[0]).find("C1: p and p' agree; p'' jumps by"), std::string::npos);
+    EXPECT_NE(explainContinuity(halt).find("!G1: p' vanishes here"), std::string::npos) << explainContinuity(halt);
 }
 
 TEST(Continuity, VerdictsDoNotChangeWhenTheDrawingIsScaled) {

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // the tooltip's window
 
 #include <cmath>
 #include <cstdio>
@@ -675,6 +676,21 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     EXPECT_NE(smooth.find(": p'' jumps by "), std::string::npos) << smooth;
     EXPECT_EQ(corner.rfind("C0", 0), 0u) << corner;
     EXPECT_NE(corner.find(": p' jumps by "), std::string::npos) << corner;
+
+    // Hovered, a badge says what it means in words (its tooltip, ImGui's window of its own).
+    auto tooltipShown = [] {
+        for (ImGuiWindow* w : GImGui->Windows)
+            if (w->Active && (w->Flags & ImGuiWindowFlags_Tooltip)) return true;
+        return false;
+    };
+    const auto badge = d.editor().locator().find("Canvas/badge 1");
+    ASSERT_TRUE(badge);
+    d.moveTo(rounded({badge->center().x, badge->center().y}));
+    d.frames(2);
+    EXPECT_TRUE(tooltipShown()) << "over the corner's badge";
+    d.moveTo(kAway);
+    d.frames(2);
+    EXPECT_FALSE(tooltipShown());
 }
 
 // A badge covers neither branch at its joint: at a corner whose leaving branch runs up and to the
