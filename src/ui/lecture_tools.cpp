@@ -627,8 +627,9 @@ void LectureTools::drawMenu(ItemLocator& locator) {
         if (convertOpen) {
             // The curve's own family is ticked and off: converting to it would change nothing.
             // A family the curve has no exact form in is off, with the reason (from trying).
-            for (core::CurveType to : {core::CurveType::Bezier, core::CurveType::BSpline, core::CurveType::CatmullRom,
-                                       core::CurveType::Hermite}) {
+            // NURBS: weights all 1 on the B-spline form; Polyline: only what is degree 1 already.
+            for (core::CurveType to : {core::CurveType::Bezier, core::CurveType::BSpline, core::CurveType::Nurbs,
+                                       core::CurveType::CatmullRom, core::CurveType::Hermite, core::CurveType::Polyline}) {
                 const std::string& why = to == type ? std::string() : conversionRefusal(to);
                 const bool chosen = ImGui::MenuItem(typeLabel(to), nullptr, to == type, to != type && why.empty());
                 locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(to));

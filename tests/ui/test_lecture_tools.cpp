@@ -645,6 +645,17 @@ TEST_F(LectureTest, ConvertThroughEveryExactFamilyTracesTheSameCurve) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("lecture", "convert_to_bspline", d.capture()));
+    // On to a NURBS: the same knots and points, every weight 1. A polyline it is not (degree 3):
+    // that item is off, with the reason.
+    const core::CurveSpec asBSpline = d.model().entry(1).spec;
+    ASSERT_TRUE(d.chooseMenu(std::string("Lecture/Convert to/") + ui::typeLabel(core::CurveType::Nurbs)));
+    ASSERT_EQ(d.model().curve(1).type(), core::CurveType::Nurbs) << lecture().message();
+    ++steps;
+    EXPECT_EQ(d.model().entry(1).spec.points, asBSpline.points);
+    EXPECT_EQ(d.model().entry(1).spec.weights, std::vector<double>(asBSpline.points.size(), 1.0));
+    EXPECT_EQ(d.model().curve(1).knots(), core::Curve(*core::makeCurve(asBSpline)).knots());
+    EXPECT_NE(lecture().conversionRefusal(core::CurveType::Polyline).find("degree 1"), std::string::npos)
+        << lecture().conversionRefusal(core::CurveType::Polyline);
     for (std::size_t i = 0; i < steps; ++i) d.tap(ui::key::Z, true);
     EXPECT_EQ(d.model().curve(1).type(), core::CurveType::CatmullRom);
     EXPECT_EQ(d.model().curve(1).points(), original.points());

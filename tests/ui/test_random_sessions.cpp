@@ -26,7 +26,8 @@ const char* const kMenuChoices[] = {
     "Spline/Closed", "Lecture/Construction at t", "Lecture/Subdivide at t", "Lecture/Split at t",
     "Lecture/Insert knot at t", "Lecture/Elevate degree", "Lecture/Seeing the basis functions",
     "Lecture/Perspective demo", "Lecture/Convert to/B-spline", "Lecture/Convert to/Bézier",
-    "Lecture/Convert to/Hermite", "Lecture/Convert to/Catmull-Rom", "Lecture/Affine gizmo",
+    "Lecture/Convert to/Hermite", "Lecture/Convert to/Catmull-Rom", "Lecture/Convert to/NURBS",
+    "Lecture/Convert to/Polyline", "Lecture/Affine gizmo",
     "Lecture/Flattening: adaptive vs uniform", "Lecture/Continuity badges", "Lecture/Segment hulls (and overshoot)",
 };
 
