@@ -9,6 +9,7 @@
 #include "ui/editor.h"
 
 #include "core/bounds.h"
+#include "core/convert.h"
 #include "core/number_format.h"
 #include "core/transform.h"
 #include "io/autosave.h"
@@ -31,6 +32,7 @@
 #include "ui/lecture_tools.h"
 #include "ui/number_field.h"
 #include "ui/status_bar.h"
+#include "ui/tooltip.h"
 
 #include <imgui.h>
 #include <imgui_internal.h>  // ClosePopupsExceptModals: Escape closes menus (no keyboard nav)
@@ -1230,9 +1232,36 @@ void Editor::canvasInput() {
         draw->AddRect(a, b, IM_COL32(97, 175, 239, 220));
         draw->PopClipRect();
     }
+    explainPhantomUnderMouse(in);
     if (m_canvas.panning()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
     else if (m_canvas.weighting()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
     else if (m_canvas.hovered() || m_canvas.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+}
+
+void Editor::explainPhantomUnderMouse(const CanvasInput& in) {
+    // The faint rings past an open Catmull-Rom's ends are no controls (nothing grabs them):
+    // hovered, they say what they are, where a student would otherwise try to drag them.
+    if (!in.mouseInside || !m_canvas.idle() || m_canvas.hovered() || !m_view.controlPolygon) return;
+    for (std::size_t c = 0; c < m_model.curveCount(); ++c) {
+        const core::CurveSpec& spec = m_model.entry(c).spec;
+        const auto phantom = core::catmullRomPhantoms(spec);
+        if (!phantom || spec.endTangents != core::EndTangents::Extrapolate) continue;
+        const std::size_t n = spec.points.size();
+        for (int end = 0; end < 2; ++end) {
+            const core::Vec2 at = m_camera.worldToScreen(end == 0 ? phantom->first : phantom->second);
+            if (glm::length(at - in.mouse) > kPhantomHoverPixels) continue;
+            if (end == 0)
+                tooltip("Phantom point P-1 = 2 P0 - P1, not a control point: the end tangent at P0 is\n"
+                        "(P1 - P-1) / 2 = P1 - P0, as at every other point. Move P0 or P1 to move it; the\n"
+                        "inspector's Ends chooses zero end tangents instead.");
+            else
+                tooltip("Phantom point P%zu = 2 P%zu - P%zu, not a control point: the end tangent at P%zu is\n"
+                        "(P%zu - P%zu) / 2 = P%zu - P%zu, as at every other point. Move P%zu or P%zu to move it; the\n"
+                        "inspector's Ends chooses zero end tangents instead.",
+                        n, n - 1, n - 2, n - 1, n, n - 2, n - 1, n - 2, n - 2, n - 1);
+            return;
+        }
+    }
 }
 
 void Editor::reopenDialogWithError() {
