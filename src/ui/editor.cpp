@@ -370,6 +370,8 @@ MenuState Editor::menuState() const {
     MenuState s;
     s.canUndo = patchOwnsUndo() ? m_patchView.canUndo() : m_model.canUndo();
     s.canRedo = patchOwnsUndo() ? m_patchView.canRedo() : m_model.canRedo();
+    if (s.canUndo) s.undoLabel = asInSentence(patchOwnsUndo() ? m_patchView.undoLabel() : m_model.undoLabel());
+    if (s.canRedo) s.redoLabel = asInSentence(patchOwnsUndo() ? m_patchView.redoLabel() : m_model.redoLabel());
     s.hasSelection = !m_model.selection().empty();
     const auto& curve = m_model.selection().curve;
     s.hasCurve = curve && *curve < m_model.curveCount();

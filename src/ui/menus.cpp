@@ -27,6 +27,14 @@ public:
         m_locator.recordLastItem(m_path + "/" + label);
         return chosen;
     }
+    /// An item that shows more than its name ("Undo move tangent"), recorded and identified by
+    /// the name alone, so that its place in the menu is the same whatever it shows.
+    bool item(const char* name, const std::string& shown, const char* shortcut, bool enabled) {
+        const std::string label = shown + "###" + name;
+        bool chosen = ImGui::MenuItem(label.c_str(), shortcut, false, enabled);
+        m_locator.recordLastItem(m_path + "/" + name);
+        return chosen;
+    }
     bool beginSubmenu(const char* label, bool enabled = true) {
         bool open = ImGui::BeginMenu(label, enabled);
         m_locator.recordLastItem(m_path + "/" + label);
@@ -72,8 +80,10 @@ void fileMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice
 void editMenu(const MenuState& s, ItemLocator& locator, std::optional<MenuChoice>& choice) {
     if (!beginTopMenu(locator, "Edit")) return;
     MenuScope m(locator, "Edit");
-    if (m.item("Undo", "Ctrl+Z", false, s.canUndo)) choice = {Action::Undo};
-    if (m.item("Redo", "Ctrl+Shift+Z", false, s.canRedo)) choice = {Action::Redo};
+    // Named by what they would take back, as the status bar names what they did.
+    auto named = [](const char* verb, const std::string& what) { return what.empty() ? std::string(verb) : std::string(verb) + " " + what; };
+    if (m.item("Undo", named("Undo", s.undoLabel), "Ctrl+Z", s.canUndo)) choice = {Action::Undo};
+    if (m.item("Redo", named("Redo", s.redoLabel), "Ctrl+Shift+Z", s.canRedo)) choice = {Action::Redo};
     ImGui::Separator();
     // The clipboard holds whole curves, as curvedit JSON (a document of one curve).
     if (m.item("Cut", "Ctrl+X", false, s.hasSelection)) choice = {Action::Cut};

@@ -29,6 +29,7 @@ struct MenuChoice {
 struct MenuState {
     bool canUndo = false;
     bool canRedo = false;
+    std::string undoLabel, redoLabel;  ///< what Undo and Redo would take back ("move tangent"), if anything
     bool hasSelection = false;
     bool hasCurve = false;      ///< a curve is selected: the Spline menu applies to it
     core::CurveSpec curve;      ///< the selected curve's spec (valid when hasCurve)

@@ -44,6 +44,17 @@ TEST_F(MenuTest, SplineBSplineChangesTheTypeAndUndoBringsBackThePicture) {
     const render::Image before = d.capture();
     EXPECT_TRUE(matchesGolden("ui", "menu_before_bspline", before));
 
+    // The Edit menu names what Undo would take back: the menu widens for "Undo change type to
+    // B-spline" (its items span the menu), where it held a bare "Undo" before.
+    auto undoItemWidth = [&] {
+        EXPECT_TRUE(d.clickItem("Edit"));
+        d.frames(1);
+        const auto r = d.editor().locator().find("Edit/Undo");
+        d.tap(ui::key::Escape);
+        d.frames(1);
+        return r ? r->max.x - r->min.x : 0.0f;
+    };
+    const float plainWidth = undoItemWidth();
     ASSERT_TRUE(d.chooseMenu("Spline/B-spline"));
     EXPECT_EQ(d.model().entry(1).spec.type, CurveType::BSpline);
     EXPECT_EQ(d.model().entry(1).spec.points.size(), 5u) << "the control points are kept";
@@ -53,6 +64,9 @@ TEST_F(MenuTest, SplineBSplineChangesTheTypeAndUndoBringsBackThePicture) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_TRUE(matchesGolden("ui", "menu_bspline", d.capture()));
+
+    EXPECT_GT(undoItemWidth(), ImGui::CalcTextSize("Undo change type to B-spline").x) << "the item holds the edit's name";
+    EXPECT_LT(plainWidth, ImGui::CalcTextSize("Undo change type to B-spline").x) << "before the edit: a bare \"Undo\"";
 
     ASSERT_TRUE(d.chooseMenu("Edit/Undo"));
     EXPECT_EQ(d.model().entry(1).spec.type, CurveType::CatmullRom);
