@@ -91,6 +91,44 @@ std::string syntaxDetail(std::string what) {
     return printable(what);
 }
 
+/// The first byte of the token whose last byte is at `last`: a string back to its opening quote,
+/// a literal or a number back over its letters and digits, else the byte itself.
+std::size_t tokenStart(std::string_view text, std::size_t last) {
+    if (last >= text.size()) return last;
+    if (text[last] == '"') {
+        for (std::size_t i = last; i-- > 0;)
+            if (text[i] == '"' && (i == 0 || text[i - 1] != '\\')) return i;
+        return last;
+    }
+    auto inToken = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.'; };
+    if (!inToken(text[last])) return last;
+    std::size_t i = last;
+    while (i > 0 && inToken(text[i - 1])) --i;
+    return i;
+}
+
+/// The commonest slips in a document edited by hand, as a hint after the parser's words: a value
+/// that follows another with only blanks between (a missing comma, where the parser says only
+/// "unexpected string literal; expected '}'"), or a closing bracket right after a comma (one too
+/// many). offset: the first byte of the token the parser did not expect. Empty where neither is
+/// the case.
+std::string commaHint(std::string_view text, std::size_t offset) {
+    if (offset >= text.size()) return "";
+    std::size_t end = offset;  // one past the last byte before the blanks
+    while (end > 0 && std::isspace(static_cast<unsigned char>(text[end - 1]))) --end;
+    if (end == 0) return "";
+    const char before = text[end - 1], here = text[offset];
+    const TextPosition p = positionOf(text, end - 1);
+    const std::string place = "line " + std::to_string(p.line) + ", column " + std::to_string(p.column);
+    if ((here == '}' || here == ']') && before == ',') return " (one ',' too many, at " + place + "?)";
+    const bool valueEnds = before == '"' || before == ']' || before == '}' || std::isdigit(static_cast<unsigned char>(before)) ||
+                           before == 'e' || before == 'l';  // true, false, null
+    const bool valueStarts = here == '"' || here == '[' || here == '{' || here == '-' ||
+                             std::isdigit(static_cast<unsigned char>(here)) || here == 't' || here == 'f' || here == 'n';
+    if (valueEnds && valueStarts && offset > end) return " (a ',' missing after " + place + "?)";
+    return "";
+}
+
 bool startsWithAny(std::string_view s, std::initializer_list<std::string_view> prefixes) {
     return std::any_of(prefixes.begin(), prefixes.end(), [&](std::string_view p) { return s.substr(0, p.size()) == p; });
 }
@@ -259,7 +297,10 @@ std::string checkSyntax(std::string_view text, const std::string& source, const 
     if (position > text.size())
         return at(source, text, text.size()) + "the file ends too early (truncated?): " +
                syntaxDetail(checker.what());
-    return at(source, text, offset) + syntaxDetail(checker.what());
+    // Named at the unexpected token's first byte (the parser stops at its last: the closing quote
+    // of a string), where the eye looks for it, and the hint looks before it.
+    const std::size_t start = tokenStart(text, offset);
+    return at(source, text, start) + syntaxDetail(checker.what()) + commaHint(text, start);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -236,6 +236,23 @@ TEST(JsonFormatRefuses, SyntaxErrorPointsAtTheOffendingByte) {
     EXPECT_CONTAINS(m, "doc.json:2:16:");
 }
 
+// Hand-edited documents: a missing comma is named where it is missing (the parser only says what
+// it did not expect at the next line), and a comma too many where it is.
+TEST(JsonFormatRefuses, AMissingOrExtraCommaIsPointedOut) {
+    const std::string missing = errorOf("{\"format\": \"curvedit\",\n  \"version\": 1\n  \"curves\": []}");
+    EXPECT_CONTAINS(missing, "doc.json:3:3:");
+    EXPECT_CONTAINS(missing, "(a ',' missing after line 2, column 14?)");
+    const std::string afterArray = errorOf("{\"format\": \"curvedit\", \"version\": 1, \"curves\": [{\"type\": \"polyline\",\n"
+                                           "  \"points\": [[0, 0], [1, 1]]\n  \"name\": \"a\"}]}");
+    EXPECT_CONTAINS(afterArray, "doc.json:3:3:");
+    EXPECT_CONTAINS(afterArray, "(a ',' missing after line 2, column 28?)");
+    const std::string extra = errorOf("{\"format\": \"curvedit\", \"version\": 1, \"curves\": [],\n}");
+    EXPECT_CONTAINS(extra, "doc.json:2:1:");
+    EXPECT_CONTAINS(extra, "(one ',' too many, at line 1, column 50?)");
+    // Other slips get no such hint.
+    EXPECT_EQ(errorOf("{\"format\": \"curvedit\",\n  \"version\": 1,,\n}").find("missing"), std::string::npos);
+}
+
 TEST(JsonFormatRefuses, NonObjectRoot) {
     EXPECT_CONTAINS(errorOf("[1, 2]"), "the top level is an array of 2 values; expected an object");
     EXPECT_CONTAINS(errorOf("\"curvedit\""), "the top level is the string \"curvedit\"");
