@@ -174,6 +174,9 @@ public:
     void perform(const MenuChoice& choice);
 
 private:
+    // The tooltip of a Catmull-Rom's phantom end point under the mouse, if one is there.
+    void explainPhantomUnderMouse(const CanvasInput& in);
+    static constexpr double kPhantomHoverPixels = 6.0;
     enum class Dialog { None, Open, SaveAs, ImportSvg, ExportSvg, ExportPng };
     enum class Pending { None, Quit, New, Open, OpenRecent };
 
@@ -181,9 +184,6 @@ private:
     void select(const model::Selection& selection) override;
     void explain(const std::string& notice) override;
     void beginDrag(std::size_t curve, const std::vector<model::ControlRef>& controls) override;
-    // The tooltip of a Catmull-Rom's phantom end point under the mouse, if one is there.
-    void explainPhantomUnderMouse(const CanvasInput& in);
-    static constexpr double kPhantomHoverPixels = 6.0;
     void updateDrag(core::Vec2 offset) override;
     void endDrag() override;
     void cancelDrag() override;
