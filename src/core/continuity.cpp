@@ -143,11 +143,15 @@ std::string explainContinuity(const JointContinuity& j) {
                               std::to_string(j.leftSegment) + " and " + std::to_string(j.rightSegment) + ").\n";
     auto num = [](double v) { return formatReadable(v); };
     std::string text = where;
-    if (!j.c0) return text + "gap: the two segments do not meet; p jumps by " + num(j.positionJump) + ".";
-    if (j.c2) text += "C2: p, p' and p'' all agree: the curve is as smooth here as inside a segment.";
+    if (!j.c0) return text + "Gap: the two segments do not meet; p jumps by " + num(j.positionJump) + ".";
+    if (j.c2) text += j.g1 ? "C2: p, p' and p'' all agree: the curve is as smooth here as inside a segment."
+                           : "C2: p, p' and p'' all agree.";
     else if (j.c1) text += "C1: p and p' agree; p'' jumps by " + num(j.secondDerivativeJump) + ", so not C2.";
     else if (j.g1) text += "G1: the direction of travel agrees, but p' jumps by " + num(j.firstDerivativeJump) +
-                           " (the speed changes by a factor " + num(j.tangentLengthRatio) + "), so not C1.";
+                           (j.halts ? "" : " (the speed changes by a factor " + num(j.tangentLengthRatio) + ")") +
+                           ", so not C1.";
+    else if (!j.tangentDefined) text += "C0: the segments meet, but one side has no direction of travel (a piece of "
+                                        "no length): p' jumps by " + num(j.firstDerivativeJump) + ".";
     else text += "C0: the segments meet at a corner; the direction turns by " +
                  num(j.tangentAngle * 180.0 / std::numbers::pi) + " degrees.";
     if (j.g2 && !j.c2)
@@ -159,7 +163,7 @@ std::string explainContinuity(const JointContinuity& j) {
         text += "\n!G1: p' vanishes here, so the curve halts and its direction of travel is not defined: "
                 "C1 though not G1 (a cusp can hide at such a point).";
     else if (j.g1 && j.halts)
-        text += "\nhalt: p' vanishes on one side; the curve stops and goes on in the same direction.";
+        text += "\nHalt: p' vanishes on one side; the curve stops and goes on in the same direction.";
     return text;
 }
 

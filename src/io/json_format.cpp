@@ -110,9 +110,9 @@ std::size_t tokenStart(std::string_view text, std::size_t last) {
 /// The commonest slips in a document edited by hand, as a hint after the parser's words: a value
 /// that follows another with only blanks between (a missing comma, where the parser says only
 /// "unexpected string literal; expected '}'"), or a closing bracket right after a comma (one too
-/// many). offset: the first byte of the token the parser did not expect. Empty where neither is
-/// the case.
-std::string commaHint(std::string_view text, std::size_t offset) {
+/// many). offset: the first byte of the token the parser did not expect; detail: what the parser
+/// said. Empty where neither is the case.
+std::string commaHint(std::string_view text, std::size_t offset, std::string_view detail) {
     if (offset >= text.size()) return "";
     std::size_t end = offset;  // one past the last byte before the blanks
     while (end > 0 && std::isspace(static_cast<unsigned char>(text[end - 1]))) --end;
@@ -125,7 +125,10 @@ std::string commaHint(std::string_view text, std::size_t offset) {
                            before == 'e' || before == 'l';  // true, false, null
     const bool valueStarts = here == '"' || here == '[' || here == '{' || here == '-' ||
                              std::isdigit(static_cast<unsigned char>(here)) || here == 't' || here == 'f' || here == 'n';
-    if (valueEnds && valueStarts && offset > end) return " (a ',' missing after " + place + "?)";
+    // Only where the parser wanted the object or array to end there (not a ':' or the end of
+    // the input: a missing colon, a second document after the first).
+    const bool wantedClose = detail.ends_with("expected '}'") || detail.ends_with("expected ']'");
+    if (valueEnds && valueStarts && offset > end && wantedClose) return " (a ',' missing after " + place + "?)";
     return "";
 }
 
@@ -300,7 +303,8 @@ std::string checkSyntax(std::string_view text, const std::string& source, const 
     // Named at the unexpected token's first byte (the parser stops at its last: the closing quote
     // of a string), where the eye looks for it, and the hint looks before it.
     const std::size_t start = tokenStart(text, offset);
-    return at(source, text, start) + syntaxDetail(checker.what()) + commaHint(text, start);
+    const std::string detail = syntaxDetail(checker.what());
+    return at(source, text, start) + detail + commaHint(text, start, detail);
 }
 
 // ---------------------------------------------------------------------------------------------

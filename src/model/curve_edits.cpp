@@ -610,11 +610,20 @@ Result<CurveSpec> convertedTo(const core::Curve& curve, CurveType type) {
             return core::makeError(std::string("only curves of degree 1 are polylines exactly; this ") +
                                    core::displayName(spec.type) + " curve has degree " +
                                    std::to_string(curve.degree()));
+        if (rationalSource)
+            return core::makeError("the NURBS curve has unequal weights: its straight pieces are run through at "
+                                   "another speed than a polyline's, so no polyline is exactly the same curve");
         CurveSpec s;
         s.type = CurveType::Polyline;
         const auto segments = curve.bezierSegments();
         if (!segments.empty()) s.points.push_back(segments.front().points.front());
-        for (const core::BezierSegment& seg : segments) s.points.push_back(seg.points.back());
+        for (std::size_t k = 0; k < segments.size(); ++k) {
+            // A jump (a knot of full multiplicity) would be bridged by a line that is no part of the curve.
+            if (k > 0 && segments[k].points.front() != segments[k - 1].points.back())
+                return core::makeError("the curve jumps at t = " + core::formatNumber(segments[k].interval().t0) +
+                                       ": a polyline has no gaps");
+            s.points.push_back(segments[k].points.back());
+        }
         if (curve.closed() && s.points.size() > 1 && s.points.back() == s.points.front()) {
             s.points.pop_back();
             s.closed = true;

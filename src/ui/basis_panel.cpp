@@ -336,7 +336,7 @@ void BasisPanel::drawParameter(core::Interval domain, const std::string& pointTi
             ImGui::SetMouseCursor(ImGuiMouseCursor_TextInput);
             tooltip("t in [%s, %s]: click to type it, or drag in the plot (or the diamond on the curve).%s%s",
                     core::formatNumber(domain.t0).c_str(), core::formatNumber(domain.t1).c_str(),
-                    pointTip.empty() ? "" : "\n", pointTip.c_str());
+                    pointTip.empty() ? "" : "\nThe point there: ", pointTip.c_str());
         }
     }
     ImGui::EndGroup();

@@ -635,6 +635,10 @@ void LectureTools::drawMenu(ItemLocator& locator) {
                 locator.recordLastItem(std::string("Lecture/Convert to/") + typeLabel(to));
                 if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
                     if (to == type) tooltip("The curve is a %s already.", typeLabel(to));
+                    else if (why.empty() && to == core::CurveType::Nurbs)
+                        tooltip("Exactly the same curve as a NURBS: its B-spline form, every weight 1.");
+                    else if (why.empty() && to == core::CurveType::Polyline)
+                        tooltip("Exactly the same curve as a polyline: the ends of its straight segments.");
                     else if (why.empty()) tooltip("Exactly the same curve as a %s (P1 = M1^-1 M2 P2).", typeLabel(to));
                     else tooltip("No %s is exactly this curve:\n%s.", typeLabel(to), why.c_str());
                 }
@@ -900,8 +904,11 @@ void LectureTools::drawBadges(const render::Camera2D& camera, core::Vec2 canvasM
         }
         drawLabel(list, at, size, colour, text.c_str(), true);
         // What the badge says, in words, on hover (over the canvas, not over a window on it).
-        if (ImGui::IsMouseHoveringRect(box.min, box.max) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
-            !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+        // (Not clipped to the current window: drawn after every panel, that is ImGui's hidden
+        // fallback window, whose rectangle covers only a corner of the screen.) Not while a
+        // button is held: a drag, a pan or a rubber band going over it.
+        if (ImGui::IsMouseHoveringRect(box.min, box.max, false) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
+            !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) && !ImGui::IsAnyMouseDown() && !ImGui::IsAnyItemActive())
             tooltip("%s", core::explainContinuity(j).c_str());
         placed.push_back(box);
         locator.record("Canvas/badge " + std::to_string(&j - joints.data()), box);

@@ -227,6 +227,18 @@ TEST(Continuity, CurvatureContinuityIsG2WhateverTheSpeeds) {
     EXPECT_NE(explainContinuity(joint(3.0)).find("Not G2: the curvature jumps by 0.1667"), std::string::npos);
     EXPECT_NE(explainContinuity(joints[0]).find("C1: p and p' agree; p'' jumps by"), std::string::npos);
     EXPECT_NE(explainContinuity(halt).find("!G1: p' vanishes here"), std::string::npos) << explainContinuity(halt);
+    // Words that fit: a C2 joint that halts is not called as smooth as a segment's inside, and a
+    // side with no direction gets no made-up angle.
+    JointContinuity c2halt;
+    c2halt.c0 = c2halt.c1 = c2halt.c2 = true;
+    c2halt.halts = true;
+    EXPECT_EQ(explainContinuity(c2halt).find("as smooth"), std::string::npos) << explainContinuity(c2halt);
+    JointContinuity undirected;
+    undirected.c0 = true;
+    undirected.tangentDefined = false;
+    undirected.tangentAngle = std::numbers::pi;
+    EXPECT_NE(explainContinuity(undirected).find("no direction of travel"), std::string::npos);
+    EXPECT_EQ(explainContinuity(undirected).find("degrees"), std::string::npos);
 }
 
 TEST(Continuity, VerdictsDoNotChangeWhenTheDrawingIsScaled) {

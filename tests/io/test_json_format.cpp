@@ -249,8 +249,12 @@ TEST(JsonFormatRefuses, AMissingOrExtraCommaIsPointedOut) {
     const std::string extra = errorOf("{\"format\": \"curvedit\", \"version\": 1, \"curves\": [],\n}");
     EXPECT_CONTAINS(extra, "doc.json:2:1:");
     EXPECT_CONTAINS(extra, "(one ',' too many, at line 1, column 50?)");
-    // Other slips get no such hint.
+    EXPECT_CONTAINS(errorOf("{\"format\": \"curvedit\", \"version\": 1, \"curves\": [[1, 2] [3, 4]]}"),
+                    "(a ',' missing after line 1, column 54?)");
+    // Other slips get no such hint: a doubled comma, a missing colon, a second document.
     EXPECT_EQ(errorOf("{\"format\": \"curvedit\",\n  \"version\": 1,,\n}").find("missing"), std::string::npos);
+    EXPECT_EQ(errorOf("{\"format\" \"curvedit\"}").find("missing"), std::string::npos) << errorOf("{\"format\" \"curvedit\"}");
+    EXPECT_EQ(errorOf("{\"format\": \"curvedit\"} {}").find("missing"), std::string::npos);
 }
 
 TEST(JsonFormatRefuses, NonObjectRoot) {

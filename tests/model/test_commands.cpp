@@ -282,6 +282,30 @@ TEST(ChangeType, TracesAlikeTellsAKeptShapeFromANewOne) {
     EXPECT_TRUE(tracesAlike(ed.curve(kBsp), ed.curve(kBsp)));
 }
 
+// To a polyline: only what is straight and in one piece. A degree-1 B-spline with a knot of full
+// multiplicity jumps: a polyline would bridge the jump with a line no part of the curve (and lost
+// the point after it); a rational one runs its lines at another speed.
+TEST(ChangeType, APolylineIsRefusedAcrossAJumpAndForUnequalWeights) {
+    CurveSpec s;
+    s.type = CurveType::BSpline;
+    s.degree = 1;
+    s.points = {{0, 0}, {1, 0}, {2, 1}, {3, 1}};
+    s.knotKind = KnotKind::Explicit;
+    s.knots = {0, 0, 1, 1, 2, 2};
+    auto gap = convertedTo(*core::makeCurve(s), CurveType::Polyline);
+    ASSERT_FALSE(gap.ok());
+    EXPECT_EQ(gap.error().message, "the curve jumps at t = 1: a polyline has no gaps");
+    s.knots = {0, 0, 1, 2, 3, 3};
+    auto whole = convertedTo(*core::makeCurve(s), CurveType::Polyline);
+    ASSERT_TRUE(whole.ok()) << whole.error().message;
+    EXPECT_EQ(whole->points, s.points);
+    s.type = CurveType::Nurbs;
+    s.weights = {1, 2, 1, 1};
+    auto rational = convertedTo(*core::makeCurve(s), CurveType::Polyline);
+    ASSERT_FALSE(rational.ok());
+    EXPECT_NE(rational.error().message.find("unequal weights"), std::string::npos);
+}
+
 // Round trips of conversions give back the numbers the user had, not 400.00000000000006 (the
 // rounding of the exact conversions in double; from the UX test's two round trips).
 TEST(ChangeType, RoundTripsGiveBackTheSameNumbers) {

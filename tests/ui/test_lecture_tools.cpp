@@ -702,6 +702,20 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     d.moveTo(kAway);
     d.frames(2);
     EXPECT_FALSE(tooltipShown());
+    // Anywhere on the canvas (hovering was clipped to ImGui's fallback window, a corner of the
+    // screen), and not while a button is held over it.
+    d.drag({300, 300}, {450, 380}, 5, 2);  // a middle-button pan
+    d.frames(1);
+    const auto panned = d.editor().locator().find("Canvas/badge 1");
+    ASSERT_TRUE(panned);
+    ASSERT_GT(panned->min.x, 456.0f) << "beyond the corner that hovering was clipped to";
+    d.moveTo(rounded({panned->center().x, panned->center().y}));
+    d.frames(2);
+    EXPECT_TRUE(tooltipShown()) << "over the panned badge at " << panned->min.x << ", " << panned->min.y;
+    d.press(2);
+    d.frames(2);
+    EXPECT_FALSE(tooltipShown()) << "a button held (a pan going over it)";
+    d.release(2);
 }
 
 // A badge covers neither branch at its joint: at a corner whose leaving branch runs up and to the
