@@ -4,6 +4,7 @@
 #include "ui/keys.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the tooltip's window
 
 #include <cstdlib>
 #include <sstream>
@@ -212,6 +213,12 @@ model::Document sampleDocument() {
     wave.spec.points = {{0, -100}, {100, -50}, {200, -150}, {300, -60}, {400, -120}};
     doc.curves.push_back(wave);
     return doc;
+}
+
+std::optional<ui::ItemRect> UiDriver::shownTooltip() const {
+    for (ImGuiWindow* w : GImGui->Windows)
+        if (w->Active && (w->Flags & ImGuiWindowFlags_Tooltip)) return ui::ItemRect{w->Pos, ImVec2(w->Pos.x + w->Size.x, w->Pos.y + w->Size.y)};
+    return std::nullopt;
 }
 
 }  // namespace curvedit::testing

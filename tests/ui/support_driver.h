@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ public:
     ::testing::AssertionResult clickItemAt(const std::string& path, float fraction);
     /// Clicks the "+" (up) or "-" step button of the ImGui::InputInt recorded under this path.
     ::testing::AssertionResult clickStepButton(const std::string& path, bool up);
+
+    /// The tooltip shown in the last frame (ImGui gives it a window of its own), if any.
+    std::optional<ui::ItemRect> shownTooltip() const;
 
     /// The last frame's pixels.
     render::Image capture() const { return m_runner->capture(); }

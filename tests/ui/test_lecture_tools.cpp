@@ -18,7 +18,6 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
-#include <imgui_internal.h>  // the tooltip's window
 
 #include <cmath>
 #include <cstdio>
@@ -689,19 +688,14 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     EXPECT_NE(corner.find(": p' jumps by "), std::string::npos) << corner;
 
     // Hovered, a badge says what it means in words (its tooltip, ImGui's window of its own).
-    auto tooltipShown = [] {
-        for (ImGuiWindow* w : GImGui->Windows)
-            if (w->Active && (w->Flags & ImGuiWindowFlags_Tooltip)) return true;
-        return false;
-    };
     const auto badge = d.editor().locator().find("Canvas/badge 1");
     ASSERT_TRUE(badge);
     d.moveTo(rounded({badge->center().x, badge->center().y}));
     d.frames(2);
-    EXPECT_TRUE(tooltipShown()) << "over the corner's badge";
+    EXPECT_TRUE(d.shownTooltip().has_value()) << "over the corner's badge";
     d.moveTo(kAway);
     d.frames(2);
-    EXPECT_FALSE(tooltipShown());
+    EXPECT_FALSE(d.shownTooltip().has_value());
     // Anywhere on the canvas (hovering was clipped to ImGui's fallback window, a corner of the
     // screen), and not while a button is held over it.
     d.drag({300, 300}, {450, 380}, 5, 2);  // a middle-button pan
@@ -711,10 +705,10 @@ TEST_F(LectureTest, ContinuityBadgesAndCurvatureComb) {
     ASSERT_GT(panned->min.x, 456.0f) << "beyond the corner that hovering was clipped to";
     d.moveTo(rounded({panned->center().x, panned->center().y}));
     d.frames(2);
-    EXPECT_TRUE(tooltipShown()) << "over the panned badge at " << panned->min.x << ", " << panned->min.y;
+    EXPECT_TRUE(d.shownTooltip().has_value()) << "over the panned badge at " << panned->min.x << ", " << panned->min.y;
     d.press(2);
     d.frames(2);
-    EXPECT_FALSE(tooltipShown()) << "a button held (a pan going over it)";
+    EXPECT_FALSE(d.shownTooltip().has_value()) << "a button held (a pan going over it)";
     d.release(2);
 }
 

@@ -10,7 +10,6 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
-#include <imgui_internal.h>  // the tooltip's window
 
 #include <algorithm>
 #include <filesystem>
@@ -45,13 +44,6 @@ void expectPlotDrawn(UiDriver& d) {
     EXPECT_GE(plot->max.x - plot->min.x, ui::BasisPanel::kMinPlotWidth);
 }
 
-// The tooltip shown in the last frame (ImGui gives it a window of its own), if any.
-std::optional<ImRect> shownTooltip() {
-    for (ImGuiWindow* w : GImGui->Windows)
-        if (w->Active && (w->Flags & ImGuiWindowFlags_Tooltip)) return w->Rect();
-    return std::nullopt;
-}
-
 TEST(SmallWindow, MenuTooltipsWrapInsideASmallWindow) {
     // 520 units wide: the Lecture menu's explanations (lines of up to about 90 characters, some
     // 630 units) ran off the window's right edge, cut mid-word.
@@ -69,11 +61,11 @@ TEST(SmallWindow, MenuTooltipsWrapInsideASmallWindow) {
         ASSERT_TRUE(rect) << item;
         d.moveTo({rect->center().x, rect->center().y});
         d.frames(2);
-        const auto tip = shownTooltip();
+        const auto tip = d.shownTooltip();
         if (!tip) continue;
         ++shown;
-        EXPECT_GE(tip->Min.x, 0.0f) << item;
-        EXPECT_LE(tip->Max.x, 520.0f) << item << ": the tooltip runs off the window";
+        EXPECT_GE(tip->min.x, 0.0f) << item;
+        EXPECT_LE(tip->max.x, 520.0f) << item << ": the tooltip runs off the window";
     }
     EXPECT_GE(shown, 8) << "the Lecture items explain themselves";
 }

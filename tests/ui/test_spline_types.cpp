@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
-#include <imgui_internal.h>  // the tooltip's window
 
 #include <cmath>
 #include <cstdlib>
@@ -104,20 +103,15 @@ TEST(CatmullRomEnds, ThePhantomPointsOfExtrapolatedEndsAreDrawnAndZeroEndsHaveNo
         EXPECT_LT(distanceFromBackground(extrapolated, beyond), 25) << "nothing beyond phantom " << k;
     }
     // Hovered, a phantom says what it is (no control: nothing grabs it); elsewhere, no tooltip.
-    auto tooltipShown = [] {
-        for (ImGuiWindow* w : GImGui->Windows)
-            if (w->Active && (w->Flags & ImGuiWindowFlags_Tooltip)) return true;
-        return false;
-    };
     for (int k = 0; k < 2; ++k) {
         d.moveTo(glm::round(d.editor().camera().worldToScreen(phantoms[k])));
         d.frames(2);
-        EXPECT_TRUE(tooltipShown()) << "over phantom " << k;
+        EXPECT_TRUE(d.shownTooltip().has_value()) << "over phantom " << k;
         EXPECT_FALSE(d.editor().canvas().hovered()) << "a phantom is no handle";
     }
     d.moveTo({-500, -500});
     d.frames(2);
-    EXPECT_FALSE(tooltipShown());
+    EXPECT_FALSE(d.shownTooltip().has_value());
     ASSERT_TRUE(d.model().setEndTangents(0, core::EndTangents::Zero).ok());
     d.frames(2);
     const render::Image zero = d.capture();
