@@ -60,20 +60,22 @@ void nonZeroBasis(const std::vector<double>& knots, int p, std::size_t j, double
     }
 }
 
+std::optional<std::size_t> boxSpan(const std::vector<double>& knots, double t) {
+    const std::size_t m = knots.size();
+    for (std::size_t i = 0; i + 1 < m; ++i)
+        if (knots[i] <= t && t < knots[i + 1]) return i;
+    for (std::size_t i = m; i-- > 1;)
+        if (knots[i - 1] < knots[i] && t >= knots[i]) return i - 1;
+    return std::nullopt;
+}
+
 std::vector<double> coxDeBoor(const std::vector<double>& knots, int degree, double t) {
     if (degree < 0 || knots.size() < static_cast<std::size_t>(degree) + 2) return {};
     const std::size_t m = knots.size();
     // Order 1 (degree 0): the indicator of the one span holding t. At the very last knot the
     // last non-empty span is used, so that clamped curves reach their end point.
     std::vector<double> n(m - 1, 0.0);
-    std::size_t span = m;  // none
-    for (std::size_t i = 0; i + 1 < m; ++i)
-        if (knots[i] <= t && t < knots[i + 1]) span = i;
-    if (span == m) {
-        for (std::size_t i = m - 1; i-- > 0;)
-            if (knots[i] < knots[i + 1] && t >= knots[i + 1]) { span = i; break; }
-    }
-    if (span < m) n[span] = 1.0;
+    if (const auto span = boxSpan(knots, t)) n[*span] = 1.0;
     // N_{i,k} = (t - u_i)/(u_{i+k} - u_i) N_{i,k-1} + (u_{i+k+1} - t)/(u_{i+k+1} - u_{i+1}) N_{i+1,k-1},
     // with 0/0 taken as 0.
     for (int k = 1; k <= degree; ++k) {

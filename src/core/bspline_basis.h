@@ -7,6 +7,7 @@
 #include "core/vec.h"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace curvedit::core {
@@ -19,6 +20,11 @@ std::vector<double> uniformKnots(std::size_t n, int p);
 /// The span j in [p, n-1] with u_j <= t < u_{j+1}; t at or past the domain's end gives the last
 /// non-empty span, t before its start the first. Requires a valid knot vector.
 std::size_t findSpan(const std::vector<double>& knots, int p, std::size_t n, double t);
+
+/// The box of order 1 that holds t: the span i with u_i <= t < u_{i+1}, or where t is at or past
+/// the last knot, the last non-empty span (so that clamped curves reach their end point); none
+/// for t before the first knot or an empty vector. Any knot vector, no degree needed.
+std::optional<std::size_t> boxSpan(const std::vector<double>& knots, double t);
 
 /// The p+1 non-zero basis functions N_{j-p,p}(t)..N_{j,p}(t) on span j (the triangular form of
 /// Cox-de Boor; no 0/0 arises inside a non-empty span). out must hold p+1 values.
