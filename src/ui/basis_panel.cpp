@@ -7,6 +7,8 @@
 #include "render/gl_objects.h"
 #include "render/renderer.h"
 #include "render/texture_target.h"
+#include "ui/basis_panel_gpu.h"
+#include "ui/basis_plot_support.h"
 #include "ui/knot_labels.h"
 #include "ui/number_field.h"
 #include "ui/tooltip.h"
@@ -70,36 +72,22 @@ private:
     GLint m_draw = 0, m_read = 0, m_viewport[4] = {0, 0, 0, 0};
 };
 
-render::Vertex vertex(double x, double y) { return {static_cast<float>(x), static_cast<float>(y), 0.0f}; }
-
-ImU32 imColour(render::Rgba c) {
-    return IM_COL32(static_cast<int>(c.r * 255.0f + 0.5f), static_cast<int>(c.g * 255.0f + 0.5f),
-                    static_cast<int>(c.b * 255.0f + 0.5f), static_cast<int>(c.a * 255.0f + 0.5f));
-}
-
-bool contains(const std::vector<std::size_t>& v, std::size_t i) { return std::find(v.begin(), v.end(), i) != v.end(); }
+using basis_plot::contains;
+using basis_plot::imColour;
+using basis_plot::knotDotDiameter;
+using basis_plot::vertex;
 
 // Knot values in the domain with their multiplicities (B-spline, NURBS); the segment ends of
 // every other family, each once.
 std::vector<std::pair<double, int>> knotMarks(const core::Curve& curve) {
-    std::vector<std::pair<double, int>> marks;
     const core::Interval d = curve.domain();
-    if (curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs) {
-        for (double k : curve.knots()) {
-            if (k < d.t0 || k > d.t1) continue;
-            if (!marks.empty() && marks.back().first == k) ++marks.back().second;
-            else marks.push_back({k, 1});
-        }
-    } else {
-        marks.push_back({d.t0, 1});
-        for (double j : curve.joints()) marks.push_back({j, 1});
-        marks.push_back({d.t1, 1});
-    }
+    if (curve.type() == core::CurveType::BSpline || curve.type() == core::CurveType::Nurbs)
+        return basis_plot::knotMarks(curve.knots(), d.t0, d.t1);
+    std::vector<std::pair<double, int>> marks{{d.t0, 1}};
+    for (double j : curve.joints()) marks.push_back({j, 1});
+    marks.push_back({d.t1, 1});
     return marks;
 }
-
-// A knot's dot on the plot's bottom line grows with its multiplicity (logical pixels).
-float knotDotDiameter(int multiplicity) { return 5.0f + 2.0f * static_cast<float>(multiplicity - 1); }
 
 std::string controlName(const core::Curve& curve, std::size_t i) {
     const std::size_t n = curve.points().size();
@@ -125,16 +113,6 @@ render::Rgba basisColour(std::size_t control, std::size_t points) {
     return c;
 }
 
-struct BasisPanel::Gpu {
-    render::Renderer renderer;
-    std::optional<render::TextureTarget> target;
-    // Every graph's vertices back to back (a break between two graphs) and their colours,
-    // uploaded once a frame and drawn in one draw per line width; the knot lines, knot marks
-    // and dots likewise uploaded once each, not once per line or dot.
-    render::VertexBuffer graphs, dots, knotLines, knotDots;
-    render::ColourBuffer graphTints;
-};
-
 BasisPanel::BasisPanel() = default;
 BasisPanel::~BasisPanel() = default;
 
@@ -157,8 +135,20 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     // A NURBS plots its rational functions, not the B-spline ones its weights divide (one
     // window whatever the title: "###").
     const bool rational = curve && curve->type() == core::CurveType::Nurbs;
-    const char* title = rational ? "Basis functions: rational, R_i = w_i N_i / sum_j w_j N_j###Basis functions"
-                                 : "Basis functions###Basis functions";
+    m_recurrence.reset();
+    m_triangle.clear();
+    if (curve && m_levels) {
+        if (auto rk = core::recurrenceKnots(*curve)) m_recurrence = std::move(rk).value();
+    }
+    std::string levelsTitle;
+    if (m_recurrence) {
+        levelsTitle = "Basis functions: the Cox-de Boor recurrence, N_i,r of order r = 1 to " +
+                      std::to_string(m_recurrence->order) + (rational ? " (before the weights)" : "") +
+                      "###Basis functions";
+    }
+    const char* title = m_recurrence ? levelsTitle.c_str()
+                        : rational   ? "Basis functions: rational, R_i = w_i N_i / sum_j w_j N_j###Basis functions"
+                                     : "Basis functions###Basis functions";
     if (!ImGui::Begin(title, nullptr, flags) || !curve) {
         if (!curve) ImGui::TextDisabled("Select a curve to see its basis functions.");
         ImGui::End();
@@ -221,6 +211,12 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         m_t = dom.t0 + std::clamp(u, 0.0, 1.0) * (dom.t1 - dom.t0);
     }
     m_values = shown.basis(m_t);
+    if (m_recurrence) {
+        // The preview's knots while a knot is dragged (the plot shows the curve as it will be).
+        if (auto rk = core::recurrenceKnots(shown)) m_recurrence = std::move(rk).value();
+        m_triangle = core::recurrenceTriangle(m_recurrence->knots, m_recurrence->order, m_t);
+    }
+    m_plotHeight = size.y;
 
     const ImGuiIO& io = ImGui::GetIO();
     ImDrawList* list = ImGui::GetWindowDrawList();
@@ -235,11 +231,15 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         };
         const float h = ImGui::GetTextLineHeight();
         const ImU32 grey = IM_COL32(141, 150, 168, 255);
-        list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
-        list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
+        if (m_recurrence) {
+            drawLevelLabels(list, pmin);
+        } else {
+            list->AddText(ImVec2(pmin.x + 6.0f, yOf(1.0) - h * 0.5f), grey, "1");
+            list->AddText(ImVec2(pmin.x + 6.0f, yOf(0.0) - h * 0.5f), grey, "0");
+        }
         const double inner = size.x - kMarginLeft - rightMargin;
         // Beside each repeated knot's dot, where no other dot or label is (knot_labels.h).
-        const auto knots = knotMarks(shown);
+        const auto knots = m_recurrence ? basis_plot::knotMarks(m_recurrence->knots, dom.t0, dom.t1) : knotMarks(shown);
         std::vector<KnotMark> marks;
         std::vector<std::string> texts;
         for (const auto& [k, mult] : knots) {
@@ -269,7 +269,10 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     const bool knots = KnotRuler::appliesTo(*curve);
     ImGui::BeginGroup();
     ImGui::BeginChild("##basis values", ImVec2(0.0f, knots ? size.y : avail.y), false);
-    if (const auto r = drawList(*curve, highlighted, locator); r != BasisPanelRequest::None) request = r;
+    if (m_recurrence) {
+        m_weightPreview.reset();  // the levels are the weights' N_i: no slider
+        drawLevelList(shown, highlighted, locator);
+    } else if (const auto r = drawList(*curve, highlighted, locator); r != BasisPanelRequest::None) request = r;
     ImGui::EndChild();
     if (knots) {
         if (KnotRulerRequest asked = m_ruler.drawPresets(*curve, ImGui::GetContentRegionAvail().x, locator); asked.preset) {
@@ -481,7 +484,8 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     const int h = std::max(1, static_cast<int>(std::lround(size.y * s)));
     if (m_gpu->target && m_rendered && core::sameBasisFunctions(m_rendered->spec, curve.spec()) &&
         m_rendered->highlighted == highlighted && m_rendered->width == w && m_rendered->height == h &&
-        m_rendered->t == m_t && m_rendered->pixelScale == s && m_rendered->marginRight == m_marginRight)
+        m_rendered->t == m_t && m_rendered->pixelScale == s && m_rendered->marginRight == m_marginRight &&
+        m_rendered->levels == m_recurrence.has_value())
         return core::Ok{};
     m_rendered.reset();
     if (!m_gpu->target || m_gpu->target->width() != w || m_gpu->target->height() != h) {
@@ -489,6 +493,18 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
         auto target = render::TextureTarget::create(w, h, 4);
         if (!target) return target.error();
         m_gpu->target.emplace(std::move(target).value());
+    }
+
+    if (m_recurrence) {
+        m_gpu->target->bind();
+        m_gpu->renderer.beginFrame(render::fullView({size.x * 0.5, size.y * 0.5}, 1.0, w, h, s),
+                                   render::kDarkPalette.background);
+        renderLevels(curve, highlighted, size.x, size.y, s);
+        m_gpu->renderer.endFrame();
+        m_gpu->target->resolve();
+        m_rendered = Rendered{curve.spec(), highlighted, w, h, m_t, s, m_marginRight, true};
+        ++m_plotRenders;
+        return core::Ok{};
     }
 
     // The b range: [0, 1] widened to what the functions reach (Hermite tangent functions and
@@ -599,7 +615,7 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     }
     r.endFrame();
     m_gpu->target->resolve();
-    m_rendered = Rendered{curve.spec(), highlighted, w, h, m_t, s, m_marginRight};
+    m_rendered = Rendered{curve.spec(), highlighted, w, h, m_t, s, m_marginRight, m_recurrence.has_value()};
     ++m_plotRenders;
     return core::Ok{};
 }

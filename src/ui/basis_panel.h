@@ -2,6 +2,7 @@
 // renderer into a texture, coloured like its control, with knots marked and a parameter marker t
 // that the user drags; the values b_i(t) are listed beside the plot.
 #pragma once
+#include "core/cox_de_boor_levels.h"
 #include "core/curve.h"
 #include "core/result.h"
 #include "render/offscreen.h"
@@ -58,6 +59,20 @@ public:
     /// curve as it is. Needs GL.
     BasisPanelRequest draw(const core::Curve* curve, const core::Curve* previewed,
                            const std::vector<std::size_t>& highlighted, ImVec2 min, ImVec2 max, ItemLocator& locator);
+
+    /// Lecture > Cox-de Boor levels: the plot shows the recurrence order by order, one strip per
+    /// order (the boxes of order 1 at the top, the curve's own order at the bottom), and the list
+    /// the triangle of values at t, each with its recurrence and its 0/0 terms in a tooltip.
+    /// Only for curves whose basis is a B-spline basis (core::recurrenceKnots); others show
+    /// their basis functions as usual.
+    void setLevels(bool on) { m_levels = on; }
+    /// The last draw showed the levels.
+    bool levelsShown() const { return m_recurrence.has_value(); }
+    /// The levels' strips: order r (1-based) takes [min.y, max.y] of the plot image (ImGui
+    /// units; its value 0 at max.y, 1 at min.y). Empty when the levels are not shown.
+    ItemRect levelStrip(int order) const;
+    /// The triangle at t of the last draw that showed the levels.
+    const std::vector<std::vector<core::RecurrenceValue>>& triangle() const { return m_triangle; }
 
     /// "p(t) = (x, y)", with as many decimals as the curve's size needs (two from 100 units up).
     static std::string pointText(const core::Curve& curve, double t);
@@ -130,11 +145,29 @@ private:
     BasisPanelRequest drawList(const core::Curve& curve, const std::vector<std::size_t>& highlighted,
                                ItemLocator& locator);
 
+    // The levels (basis_panel_levels.cpp): their graphs into the bound target, the order labels
+    // over the image, the triangle's list.
+    void renderLevels(const core::Curve& curve, const std::vector<std::size_t>& highlighted, double width,
+                      double height, double pixelScale);
+    void drawLevelLabels(ImDrawList* list, ImVec2 plotMin) const;
+    void drawLevelList(const core::Curve& curve, const std::vector<std::size_t>& highlighted, ItemLocator& locator);
+    // Strip r of order r (1-based) in plot units, y up from the image's bottom edge: [bottom, bottom + height].
+    struct Strip {
+        double bottom = 0.0, height = 0.0;
+    };
+    Strip strip(int order, double imageHeight) const;
+    // The control whose building the levels highlight: the one selected point, if any.
+    static std::optional<std::size_t> chainOf(const core::Curve& curve, const std::vector<std::size_t>& highlighted);
+
     // t's row: "t = 0.2500" as text, or (after a click on it) a field to type t in. pointTip:
     // p(t), for the text's tooltip where the row has no room to show it.
     void drawParameter(core::Interval domain, const std::string& pointTip, ItemLocator& locator);
 
     double m_t = 0.0;
+    bool m_levels = false;                                  // setLevels
+    std::optional<core::RecurrenceKnots> m_recurrence;      // the levels' knots, while shown
+    std::vector<std::vector<core::RecurrenceValue>> m_triangle;  // at m_t, while the levels are shown
+    float m_plotHeight = 0.0f;                              // of the last draw (levelStrip)
     bool m_typingT = false;  // the t field is shown instead of its text
     ImVec2 m_tTextMin{}, m_tTextMax{};  // where the text was drawn last (a click there opens the field)
     int m_focusFrames = 0;   // frames left to give the new t field the keyboard
@@ -153,6 +186,7 @@ private:
         int width = 0, height = 0;
         double t = 0.0, pixelScale = 0.0;
         float marginRight = 0.0f;
+        bool levels = false;
     };
     std::optional<Rendered> m_rendered;
     std::size_t m_plotRenders = 0;

@@ -5,6 +5,8 @@
 // [SECTION] panel and badges
 // [SECTION] canvas overlays
 #include "ui/lecture_tools.h"
+
+#include "core/cox_de_boor_levels.h"
 #include "ui/point_rings.h"
 
 #include "core/construction.h"
@@ -12,6 +14,7 @@
 #include "core/bounds.h"
 #include "core/continuity.h"
 #include "core/convert.h"
+#include "core/cox_de_boor_levels.h"
 #include "core/curvature.h"
 #include "core/flatten.h"
 #include "core/forward_difference.h"
@@ -536,7 +539,7 @@ std::size_t LectureTools::uniformSteps(const core::Curve& curve, double toleranc
     return static_cast<std::size_t>(std::min(steps, 1e5));
 }
 
-void LectureTools::drawMenu(ItemLocator& locator) {
+void LectureTools::drawMenu(ItemLocator& locator, bool basisPanel) {
     // A second BeginMainMenuBar appends to the bar the editor drew this frame.
     if (!ImGui::BeginMainMenuBar()) return;
     const bool open = ImGui::BeginMenu("Lecture");
@@ -610,6 +613,18 @@ void LectureTools::drawMenu(ItemLocator& locator) {
             "Ctrl+Z brings it back." + (noDemo.empty() ? std::string() : "\n\nNot for this curve: " + noDemo + ".");
         if (item("Seeing the basis functions", nullptr, hasCurve && noDemo.empty(), demoTip.c_str())) {
             seeBasisFunction();
+        }
+        const core::Result<core::RecurrenceKnots> levels =
+            hasCurve ? core::recurrenceKnots(*selectedCurve()) : core::Result<core::RecurrenceKnots>(core::makeError("no curve"));
+        const std::string levelsTip =
+            "The basis panel shows the Cox-de Boor recurrence order by order: the boxes of order 1 at the\n"
+            "top, each order below a blend of two neighbours above it by two ramps, the curve's own basis\n"
+            "at the bottom. The values at t, each with its recurrence, beside it; 0/0 where knots repeat,\n"
+            "taken as 0. Select a point to follow the functions that build its own." +
+            (hasCurve && !levels ? "\n\nNot for this curve: " + levels.error().message + "." : std::string());
+        if (item("Cox-de Boor levels", &m_options.recurrence, true, levelsTip.c_str()) && m_options.recurrence) {
+            if (!basisPanel) report(core::Ok{}, "Cox-de Boor levels: shown in the basis panel (View > Basis Functions, B)");
+            else if (hasCurve && !levels) report(core::makeError("Cox-de Boor levels, not for this curve: " + levels.error().message), "");
         }
         if (item("Perspective demo", nullptr, hasCurve,
                  "Projects the curve through a perspective map (a box around it and its points onto a\n"
@@ -688,17 +703,23 @@ void LectureTools::drawMenu(ItemLocator& locator) {
 // [SECTION] panel and badges
 // ---------------------------------------------------------------------------------------------
 
-float LectureTools::panelHeight(float space) {
+float LectureTools::panelHeight(float space, bool levels) {
     const float unit = ImGui::GetFontSize() / 13.0f;
-    const float wanted = std::min(BasisPanel::kHeight * unit, std::max(BasisPanel::kMinHeight * unit, kPanelShare * space));
+    const float natural = levels ? kLevelsHeight : BasisPanel::kHeight, share = levels ? kLevelsShare : kPanelShare;
+    const float wanted = std::min(natural * unit, std::max(BasisPanel::kMinHeight * unit, share * space));
     // Never taller than the column: in a window too small for even the smallest panel it would
     // reach over the menu bar (at 200x150 only "...ine View" of the menus was left).
     return std::min(wanted, std::max(space, 0.0f));
 }
 
+bool LectureTools::levelsShown() const {
+    const core::Curve* curve = selectedCurve();
+    return m_options.recurrence && curve && core::recurrenceKnots(*curve).ok();
+}
+
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,
                           bool basisPanel, float basisPanelHeight, ItemLocator& locator) {
-    drawMenu(locator);
+    drawMenu(locator, basisPanel);
     if (m_options.tessellation) {
         char buf[128];
         std::snprintf(buf, sizeof buf, "%s: adaptive %zu chords, uniform %zu chords at %.2f px",
@@ -727,6 +748,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         const ImVec2 max(static_cast<float>(canvasMax.x), static_cast<float>(canvasMax.y) + basisPanelHeight);
         m_panel.followWeight(weightDragPreview());
         m_panel.setSplitRefusal(refusalAtT(ActionAtT::Split));
+        m_panel.setLevels(m_options.recurrence);
         switch (m_panel.draw(selectedCurve(), draggedCurve(true), highlighted, min, max, locator)) {
             case BasisPanelRequest::None: break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;

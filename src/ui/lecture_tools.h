@@ -41,6 +41,7 @@ struct LectureOptions {
     bool uniform = false;        ///< ...by forward differencing at uniform steps, not adaptive
     float tolerancePx = 0.25f;   ///< the tessellation view's tolerance, device pixels
     bool gizmo = false;          ///< the affine gizmo around the selected curve
+    bool recurrence = false;     ///< the basis panel shows the Cox-de Boor levels (BasisPanel::setLevels)
 };
 
 class LectureTools {
@@ -75,8 +76,14 @@ public:
     /// what holds the smallest plot), so that in a small window the canvas keeps the larger part
     /// (the plot shrinks with the panel). The editor keeps it free below the canvas and passes
     /// it to drawUi.
-    static float panelHeight(float space);
+    /// With the Cox-de Boor levels shown (levelsShown), a strip per order needs more height:
+    /// kLevelsHeight, at most kLevelsShare of the space.
+    static float panelHeight(float space, bool levels = false);
     static constexpr float kPanelShare = 0.45f;
+    static constexpr float kLevelsShare = 0.6f;
+    static constexpr float kLevelsHeight = 400.0f;
+    /// Lecture > Cox-de Boor levels is on and the selected curve has a B-spline basis to show.
+    bool levelsShown() const;
 
     LectureOptions& options() { return m_options; }
     BasisPanel& basisPanel() { return m_panel; }
@@ -206,7 +213,7 @@ private:
     /// the next call may replace: valid until then.
     const core::Curve* draggedCurve(bool basisPanel) const;
     void report(const core::Status& status, const std::string& success);
-    void drawMenu(ItemLocator& locator);
+    void drawMenu(ItemLocator& locator, bool basisPanel);
     /// The marker p(t) on the canvas as a handle: dragging it slides t along the curve.
     void drawMarkerHandle(const core::Curve& curve, const render::Camera2D& camera, ItemLocator& locator);
     /// The badges; each one's text box recorded as "Canvas/badge k" (joint k of analyzeContinuity).

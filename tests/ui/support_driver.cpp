@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // the tooltip's window
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <vector>
@@ -213,6 +214,19 @@ model::Document sampleDocument() {
     wave.spec.points = {{0, -100}, {100, -50}, {200, -150}, {300, -60}, {400, -120}};
     doc.curves.push_back(wave);
     return doc;
+}
+
+int distanceTo(const render::Image& image, core::Vec2 p, std::uint32_t rgb) {
+    const std::uint8_t* px = image.pixel(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    const int want[3] = {static_cast<int>(rgb >> 16) & 0xff, static_cast<int>(rgb >> 8) & 0xff, static_cast<int>(rgb) & 0xff};
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
+    return worst;
+}
+
+int distanceTo(const render::Image& image, core::Vec2 p, render::Rgba c) {
+    auto channel = [](float v) { return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    return distanceTo(image, p, channel(c.r) << 16 | channel(c.g) << 8 | channel(c.b));
 }
 
 std::optional<ui::ItemRect> UiDriver::shownTooltip() const {

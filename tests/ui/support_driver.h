@@ -2,10 +2,13 @@
 // per frame (ImGui 1.86 has no input queue), with a fixed clock, no imgui.ini and the built-in
 // font, on Mesa's llvmpipe. Menu items and fields are found by label through ui::ItemLocator.
 #pragma once
+#include "render/palette.h"
 #include "ui/headless_runner.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -85,5 +88,14 @@ private:
 model::Document sampleDocument();
 /// A document of one composite cubic Bézier curve (3k + 1 points).
 model::Document cubicBezierDocument(const std::string& name, std::vector<core::Vec2> points);
+
+/// Where the mouse goes to hover nothing (outside the window).
+inline const core::Vec2 kAway{-500, -500};
+/// A screen position on whole ImGui units (a pixel's corner), as a mouse gives.
+inline core::Vec2 rounded(core::Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
+/// The largest channel difference between the pixel at screen position p and the colour
+/// 0xRRGGBB (or c, alpha ignored).
+int distanceTo(const render::Image& image, core::Vec2 p, std::uint32_t rgb);
+int distanceTo(const render::Image& image, core::Vec2 p, render::Rgba c);
 
 }  // namespace curvedit::testing

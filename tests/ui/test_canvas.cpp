@@ -16,10 +16,7 @@ namespace {
 using core::Vec2;
 using model::pointRef;
 
-Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
 // Where the pointer rests for screenshots: outside the window, so nothing is hovered.
-const Vec2 kAway{-500, -500};
-
 // The part of a screenshot inside r (ImGui units are pixels: the driver's scale is 1), to compare
 // two pictures where they should agree: the status bar's message and cursor position change
 // with nearly every action.

@@ -21,8 +21,6 @@ namespace fs = std::filesystem;
 using core::Vec2;
 using model::pointRef;
 
-Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
-
 // No goldens here: a smaller frame without MSAA keeps the many typing and waiting frames quick.
 const ui::HeadlessOptions kSmall{720, 480, 1.0f, 1};
 

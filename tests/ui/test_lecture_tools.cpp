@@ -31,19 +31,6 @@ namespace {
 using core::Vec2;
 using model::pointRef;
 
-const Vec2 kAway{-500, -500};
-
-Vec2 rounded(Vec2 p) { return {std::round(p.x), std::round(p.y)}; }
-
-// The largest channel difference between the pixel at screen position p and `rgb`.
-int distanceTo(const render::Image& image, Vec2 p, std::uint32_t rgb) {
-    const std::uint8_t* px = image.pixel(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-    const int want[3] = {static_cast<int>(rgb >> 16) & 0xff, static_cast<int>(rgb >> 8) & 0xff, static_cast<int>(rgb) & 0xff};
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(px[c] - want[c]));
-    return worst;
-}
-
 // The rows [y0, y1) of an image (the status bar, say), for goldens of one strip of the window.
 render::Image rows(const render::Image& image, int y0, int y1) {
     render::Image strip;

@@ -19,8 +19,6 @@ namespace {
 using core::CurveType;
 using core::Vec2;
 
-const Vec2 kAway{-500, -500};
-
 render::Image topRows(const render::Image& image, int rows) {
     render::Image out{image.width, rows, {}};
     out.rgba.assign(image.rgba.begin(), image.rgba.begin() + static_cast<std::ptrdiff_t>(image.width) * rows * 4);
