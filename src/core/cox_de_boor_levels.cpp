@@ -139,6 +139,15 @@ std::string explainRecurrence(const std::vector<double>& knots, const Recurrence
     const std::size_t i = v.index, r = static_cast<std::size_t>(v.order);
     std::string s = head + " = (t - " + u(i) + ")/(" + u(i + r - 1) + " - " + u(i) + ") " + n(i, v.order - 1) +
                     " + (" + u(i + r) + " - t)/(" + u(i + r) + " - " + u(i + 1) + ") " + n(i + 1, v.order - 1) + "\n";
+    // The knots put in, then the ramps worked out: a student can follow each step.
+    const std::string tt = num(t);
+    auto knot = [&](std::size_t j) { return formatNumber(knots[j]); };
+    auto substituted = [&](const RecurrenceTerm& term, const std::string& top, std::size_t hi, std::size_t lo) {
+        if (term.zeroOverZero) return std::string("0/0");
+        return "(" + top + ")/(" + knot(hi) + " - " + knot(lo) + ") * " + num(term.below);
+    };
+    s += "  = " + substituted(v.left, tt + " - " + knot(i), i + r - 1, i) + " + " +
+         substituted(v.right, knot(i + r) + " - " + tt, i + r, i + 1) + "\n";
     auto term = [&](const RecurrenceTerm& term) {
         return term.zeroOverZero ? std::string("0/0") : num(term.ramp) + " * " + num(term.below);
     };

@@ -75,8 +75,9 @@ Result<Polyline> plotRecurrenceFunction(const std::vector<double>& knots, std::s
                                         double to, PlotFrame frame, double tolerance);
 
 /// The recurrence of one value for a person, with its numbers:
-///   "N_{2,3}(t) = (t - u_2)/(u_4 - u_2) N_{2,2} + (u_5 - t)/(u_5 - u_3) N_{3,2}
-///    = 0.25 * 0.5 + 0.75 * 0.5 = 0.5"
+///   "N_{2,3}(0.5) = (t - u_2)/(u_4 - u_2) N_{2,2} + (u_5 - t)/(u_5 - u_3) N_{3,2}
+///      = (0.5 - 0)/(2 - 0) * 0.5 + (2 - 0.5)/(2 - 0) * 0.5
+///      = 0.25 * 0.5 + 0.75 * 0.5 = 0.5"
 /// and a 0/0 term named as such ("u_3 = u_2: 0/0, taken as 0"). Order 1 names its box.
 std::string explainRecurrence(const std::vector<double>& knots, const RecurrenceValue& v, double t);
 

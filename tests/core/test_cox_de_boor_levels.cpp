@@ -100,6 +100,7 @@ TEST(CoxDeBoorLevels, AClampedEndsRepeatedKnotsAreTheZeroOverZeroTerms) {
     EXPECT_NEAR(rows[3][0].value, 0.125, 1e-15);
     const std::string why = explainRecurrence(u, rows[3][0], 0.5);
     EXPECT_NE(why.find("N_{0,4}(0.5) = (t - u_0)/(u_3 - u_0) N_{0,3} + (u_4 - t)/(u_4 - u_1) N_{1,3}"), std::string::npos) << why;
+    EXPECT_NE(why.find("= 0/0 + (1 - 0.5)/(1 - 0) * 0.25\n"), std::string::npos) << why;
     EXPECT_NE(why.find("= 0/0 + 0.5 * 0.25 = 0.125"), std::string::npos) << why;
     EXPECT_NE(why.find("u_3 = u_0 = 0: N_{0,3} has no support"), std::string::npos) << why;
     EXPECT_NE(explainRecurrence(u, rows[0][0], 0.5).find("the box of the span [u_3, u_4) = [0, 1)"), std::string::npos);
