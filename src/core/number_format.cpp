@@ -49,6 +49,18 @@ std::string formatFieldValue(double value) {
 
 std::string formatReadablePoint(Vec2 p) { return "(" + formatReadable(p.x) + ", " + formatReadable(p.y) + ")"; }
 
+std::string formatFraction(double value) {
+    if (!std::isfinite(value)) return formatNumber(value);
+    for (int q = 1; q <= 12; ++q) {
+        const double p = std::round(value * q);
+        if (std::abs(p) > 1e9 || std::abs(value * q - p) > 1e-9 * std::max(1.0, std::abs(p))) continue;
+        const long long n = static_cast<long long>(p);
+        if (n == 0) return "0";
+        return q == 1 ? std::to_string(n) : std::to_string(n) + "/" + std::to_string(q);
+    }
+    return formatReadable(value);
+}
+
 std::string counted(std::size_t n, std::string_view noun) {
     return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
 }

@@ -670,6 +670,10 @@ void LectureTools::drawMenu(ItemLocator& locator, bool basisPanel) {
         }
         item("Equivalent Bezier controls", &m_options.bezierControls, true,
              "Purple: each segment's controls as a Bezier curve (P1 = M1^-1 M2 P2).");
+        item("Geometry matrices", &m_options.matrices, true,
+             "A window with the segment under t as the lecture writes it, p(u) = [u^3 u^2 u 1] M P: its\n"
+             "matrix and controls as numbers, and the same segment in another basis, P1 = M1^-1 M2 P2,\n"
+             "the converted controls also drawn on the canvas (teal).");
         item("Flattening: adaptive vs uniform", &m_options.tessellation, true,
              "The chords the curve is drawn with at the tolerance below: adaptive, or uniform steps.");
         // A choice within the flattening view, and off without it (it changed nothing then).
@@ -770,6 +774,10 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         }
     }
     if (const auto w = weightDragPreview()) tooltip("P%zu  w = %.3f  (drag up: heavier, down: lighter)", w->first, w->second);
+    // The window appears at the canvas's top left first; the user may move it from there.
+    m_matrices.draw(&m_options.matrices, selectedCurve(), parameter(),
+                    ImVec2(static_cast<float>(canvasMin.x) + 12.0f, static_cast<float>(canvasMin.y) + 12.0f), locator);
+    if (m_options.matrices) m_matrices.label(camera, canvasMin, canvasMax);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
     drawHullOvershoot(camera, canvasMin, canvasMax);
@@ -1068,6 +1076,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
         r.drawLine(gap, {red, 2.0f});
         r.drawPoints(std::span(gap + 1, 1), {render::withAlpha(red, 0.0f), red, 16.0f, 2.5f});
     }
+    if (m_options.matrices) m_matrices.paint(r, o);
     if (m_options.bezierControls) {
         // Polynomial curves of degree <= 3 as cubic Béziers; anything else as its own segments.
         auto cubic = core::toCubicBezierSegments(*curve);

@@ -11,6 +11,7 @@
 #include "model/editor.h"
 #include "render/camera.h"
 #include "ui/basis_panel.h"
+#include "ui/matrix_window.h"
 #include "ui/canvas.h"
 #include "ui/item_locator.h"
 #include "ui/lecture_gizmo.h"
@@ -42,6 +43,7 @@ struct LectureOptions {
     float tolerancePx = 0.25f;   ///< the tessellation view's tolerance, device pixels
     bool gizmo = false;          ///< the affine gizmo around the selected curve
     bool recurrence = false;     ///< the basis panel shows the Cox-de Boor levels (BasisPanel::setLevels)
+    bool matrices = false;       ///< the geometry-matrix window of the segment under t
 };
 
 class LectureTools {
@@ -87,6 +89,7 @@ public:
 
     LectureOptions& options() { return m_options; }
     BasisPanel& basisPanel() { return m_panel; }
+    MatrixWindow& matrixWindow() { return m_matrices; }
     const AffineGizmo& gizmo() const { return m_gizmo; }
     /// Where the gizmo is centred for a curve: the middle of its control points' box.
     static core::Vec2 gizmoCentre(const core::Curve& curve);
@@ -245,6 +248,7 @@ private:
     std::optional<DemoMemo> m_lastDemo;
     std::optional<model::CurveId> m_panelCurve;  // the curve the basis panel showed last frame
     BasisPanel m_panel;
+    MatrixWindow m_matrices;
     AffineGizmo m_gizmo;
     LectureOptions m_options;
     std::string m_message;

@@ -33,6 +33,17 @@ TEST(FormatNumber, NonFiniteValuesHaveNames) {
     EXPECT_EQ(formatPoint(Vec2(1.5, -2.0)), "(1.5, -2)");
 }
 
+TEST(FormatFraction, MatrixEntriesAsTheLectureWritesThem) {
+    EXPECT_EQ(formatFraction(-1.0 / 6.0), "-1/6");
+    EXPECT_EQ(formatFraction(4.0 / 6.0), "2/3") << "lowest terms";
+    EXPECT_EQ(formatFraction(0.5 + 1e-16), "1/2") << "rounding of an inverse";
+    EXPECT_EQ(formatFraction(-3.0), "-3");
+    EXPECT_EQ(formatFraction(-0.0), "0");
+    EXPECT_EQ(formatFraction(7.0 / 12.0), "7/12");
+    EXPECT_EQ(formatFraction(1.0 / 13.0), "0.07692") << "no denominator up to 12: decimals";
+    EXPECT_EQ(formatFraction(std::nan("")), "nan");
+}
+
 TEST(FormatReadable, FourDigitsOrTheWholeNumber) {
     EXPECT_EQ(formatReadable(143.33333333333331), "143.3");
     EXPECT_EQ(formatReadable(-93.333333333333258), "-93.33");
