@@ -9,11 +9,13 @@
 #include "render/texture_target.h"
 #include "ui/basis_panel_gpu.h"
 #include "ui/basis_plot_support.h"
+#include "ui/keys.h"
 #include "ui/knot_labels.h"
 #include "ui/number_field.h"
 #include "ui/tooltip.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID: Escape lets go of a drag in hand
 
 #include <algorithm>
 #include <cstdlib>
@@ -72,6 +74,9 @@ private:
     GLint m_draw = 0, m_read = 0, m_viewport[4] = {0, 0, 0, 0};
 };
 
+// Escape this frame (keyboard navigation is off: ImGui itself gives it no meaning here).
+bool escapePressed() { return ImGui::IsKeyPressed(key::Escape, false); }
+
 using basis_plot::contains;
 using basis_plot::imColour;
 using basis_plot::knotDotDiameter;
@@ -126,6 +131,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
                                    const std::vector<std::size_t>& highlighted, ImVec2 min, ImVec2 max,
                                    ItemLocator& locator) {
     BasisPanelRequest request = BasisPanelRequest::None;
+    m_escaped.clear();
     ImGui::SetNextWindowPos(min);
     ImGui::SetNextWindowSize(ImVec2(max.x - min.x, max.y - min.y));
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
@@ -200,10 +206,20 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     const ImVec2 size(std::max(kMinPlotWidth, avail.x - listWidth - ImGui::GetStyle().ItemSpacing.x),
                       std::max(kMinPlotHeight, avail.y - KnotRuler::kHeight * unit - ImGui::GetStyle().ItemSpacing.y));
     ImGui::BeginGroup();
+    // Escape during a drag of t puts t back where the press found it (before the plot's
+    // button is submitted, so that the held button does not take it up again).
+    if (m_tPress && escapePressed()) {
+        m_t = *m_tPress;
+        m_tPress.reset();
+        ImGui::ClearActiveID();
+        m_escaped = "the move of t";
+    }
     ImGui::InvisibleButton("##basis plot", size);
     locator.recordLastItem("Basis/plot");
     const ImVec2 pmin = ImGui::GetItemRectMin();
     m_plotRect = {pmin, ImGui::GetItemRectMax()};
+    if (ImGui::IsItemActivated()) m_tPress = m_t;
+    if (!ImGui::IsItemActive()) m_tPress.reset();
     // Drag (or click) the marker: x maps linearly onto the domain between the margins.
     if (ImGui::IsItemActive()) {
         const double inner = std::max(1.0f, size.x - kMarginLeft - rightMargin);
@@ -257,6 +273,11 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         list->AddText(ImVec2(pmin.x + 8.0f, pmin.y + 8.0f), IM_COL32(224, 108, 117, 255), m_error.c_str());
     }
 
+    if (m_ruler.dragging() && escapePressed()) {
+        m_ruler.cancel();
+        ImGui::ClearActiveID();
+        m_escaped = "the knot move";
+    }
     // The ruler shares the plot's x axis: its domain spans the plot's, between the margins.
     if (KnotRulerRequest asked = m_ruler.draw(*curve, size.x, pmin.x + kMarginLeft, pmin.x + size.x - rightMargin, locator);
         asked.knots) {
@@ -366,6 +387,12 @@ BasisPanelRequest BasisPanel::drawList(const core::Curve& curve, const std::vect
         const float lo = std::clamp(stored / kSliderSpan, kMinWeight, kMaxWeight / kSliderSpan);
         const float hi = std::clamp(stored * kSliderSpan, kMinWeight * kSliderSpan, kMaxWeight);
         const float low = std::min(lo, stored), high = std::max(hi, stored);
+        if (m_weightPreview && escapePressed()) {  // the weight as stored; no edit
+            m_weightPreview.reset();
+            m_weight = stored;
+            ImGui::ClearActiveID();
+            m_escaped = "the weight change";
+        }
         ImGui::SliderFloat("##weight", &m_weight, low, high, "", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoRoundToFormat);
         locator.recordLastItem("Basis/weight");
         // A click on the grab, without a drag, keeps the weight as it is: ImGui would set it to

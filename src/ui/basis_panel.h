@@ -129,6 +129,9 @@ public:
     /// Why Split at t would be refused at the panel's t (empty: it would work): the button is
     /// greyed and its tooltip says why.
     void setSplitRefusal(std::string why) { m_splitRefusal = std::move(why); }
+    /// What Escape cancelled in the last draw: "the knot move", "the weight change", "the move
+    /// of t", or "" (a drag in hand goes back to where it began, and commits nothing).
+    const std::string& cancelledByEscape() const { return m_escaped; }
     /// Drops a knot or weight drag whose release the panel will not see (it is not drawn, or
     /// shows another curve now): nothing is committed, no preview stays.
     void cancelDrags() {
@@ -136,6 +139,7 @@ public:
         m_weightPreview.reset();
         m_typingT = false;  // a t field left open would come back later and take the keyboard
         m_focusFrames = 0;
+        m_tPress.reset();
     }
 
 private:
@@ -164,6 +168,8 @@ private:
     void drawParameter(core::Interval domain, const std::string& pointTip, ItemLocator& locator);
 
     double m_t = 0.0;
+    std::optional<double> m_tPress;                         // t when the plot was pressed, while t is dragged
+    std::string m_escaped;                                  // cancelledByEscape
     bool m_levels = false;                                  // setLevels
     std::optional<core::RecurrenceKnots> m_recurrence;      // the levels' knots, while shown
     std::vector<std::vector<core::RecurrenceValue>> m_triangle;  // at m_t, while the levels are shown

@@ -49,6 +49,7 @@ public:
         m_dragging = false;
         m_preview.reset();
     }
+    bool dragging() const { return m_dragging; }
     /// The knots while a drag is going on (the canvas previews the curve with them).
     const std::optional<std::vector<double>>& preview() const { return m_preview; }
     /// Screen x (ImGui units) of knot value u in the last draw, and back.

@@ -724,6 +724,7 @@ bool LectureTools::levelsShown() const {
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,
                           bool basisPanel, float basisPanelHeight, ItemLocator& locator) {
     drawMenu(locator, basisPanel);
+    m_escapeTaken = false;
     if (m_options.tessellation) {
         char buf[128];
         std::snprintf(buf, sizeof buf, "%s: adaptive %zu chords, uniform %zu chords at %.2f px",
@@ -754,7 +755,12 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         m_panel.setSplitRefusal(refusalAtT(ActionAtT::Split));
         m_panel.setLevels(m_options.recurrence);
         switch (m_panel.draw(selectedCurve(), draggedCurve(true), highlighted, min, max, locator)) {
-            case BasisPanelRequest::None: break;
+            case BasisPanelRequest::None:
+                if (const std::string& what = m_panel.cancelledByEscape(); !what.empty()) {
+                    m_report = Report{"Escape cancelled " + what + ": nothing changed", false};
+                    m_escapeTaken = true;
+                }
+                break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;
             case BasisPanelRequest::SetWeight: {
                 const auto [point, weight] = m_panel.requestedWeight();
@@ -784,7 +790,6 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     // On the canvas where the panel's note line cannot say it (no panel, or the flattening
     // view's counts there).
     if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
-    m_escapeTaken = false;
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         const auto map = m_gizmo.draw(gizmoCentre(), camera, locator);

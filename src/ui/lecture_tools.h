@@ -122,7 +122,8 @@ public:
         bool error = false;
     };
     std::optional<Report> takeReport() { return std::exchange(m_report, std::nullopt); }
-    /// Escape cancelled one of the lecture's gestures (the gizmo's drag) this frame.
+    /// Escape cancelled one of the lecture's gestures this frame: the gizmo's drag, or a drag in the
+    /// basis panel (a knot, the weight slider, t).
     bool tookEscape() const { return m_escapeTaken; }
 
     /// The menu's actions at the panel's t, on the selected curve.

@@ -1541,6 +1541,70 @@ TEST_F(LectureTest, EscapeCancelsAnAltDragOfAWeight) {
     EXPECT_EQ(d.model().history().undoCount(), steps);
 }
 
+TEST_F(LectureTest, EscapeCancelsADragInTheBasisPanel) {
+    // The arch: knots 0,0,0,0,1,2,2,2,2. A knot grabbed on the ruler, moved, Escape, released.
+    const std::vector<double> knots = d.model().curve(0).knots();
+    const std::size_t steps = d.model().history().undoCount();
+    const ui::KnotRuler& ruler = lecture().basisPanel().ruler();
+    const Vec2 knot = rounded({ruler.xOf(1.0), ruler.lineY()});
+    d.moveTo(knot);
+    d.press();
+    d.moveTo(knot + Vec2(20, 0));
+    d.moveTo(knot + Vec2(40, 0));
+    ASSERT_TRUE(ruler.preview()) << "a knot in hand";
+    const model::Selection selected = d.model().selection();
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(ruler.preview());
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the knot move: nothing changed");
+    EXPECT_EQ(d.model().selection(), selected) << "Escape did one thing: the selection stays";
+    d.moveTo(knot + Vec2(60, 0));
+    d.release();
+    d.frames(1);
+    EXPECT_EQ(d.model().curve(0).knots(), knots);
+    EXPECT_EQ(d.model().history().undoCount(), steps);
+
+    // t dragged in the plot and Escape: t back where the press found it.
+    lecture().basisPanel().setParameter(0.5);
+    d.frames(1);
+    const core::Interval dom = d.model().curve(0).domain();
+    d.moveTo(plotPoint(0.5, dom));
+    d.press();
+    d.moveTo(plotPoint(1.0, dom));
+    d.moveTo(plotPoint(1.5, dom));
+    EXPECT_GT(lecture().parameter(), 1.2);
+    d.tap(ui::key::Escape);
+    EXPECT_NEAR(lecture().parameter(), 0.5, 0.02) << "the press's t (a click moves t to the mouse)";
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the move of t: nothing changed");
+    d.moveTo(plotPoint(1.8, dom));
+    d.release();
+    d.frames(1);
+    EXPECT_NEAR(lecture().parameter(), 0.5, 0.02) << "the held button no longer drags t";
+
+    // The NURBS weight slider of a selected point.
+    ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));
+    d.click(rounded(d.screenOf(0, pointRef(2))));
+    d.moveTo(kAway);
+    d.frames(2);
+    const auto slider = d.editor().locator().find("Basis/weight");
+    ASSERT_TRUE(slider);
+    const std::size_t before = d.model().history().undoCount();
+    const Vec2 grab = rounded({slider->center().x, slider->center().y});
+    d.moveTo(grab);
+    d.press();
+    d.moveTo(grab + Vec2(30, 0));
+    d.moveTo(grab + Vec2(60, 0));
+    ASSERT_TRUE(lecture().basisPanel().weightPreview());
+    d.tap(ui::key::Escape);
+    EXPECT_FALSE(lecture().basisPanel().weightPreview());
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the weight change: nothing changed");
+    d.moveTo(grab + Vec2(80, 0));
+    d.release();
+    d.frames(1);
+    EXPECT_EQ(d.model().entry(0).spec.weights[2], 1.0);
+    EXPECT_EQ(d.model().history().undoCount(), before);
+    EXPECT_EQ(lecture().basisPanel().shownWeight(), 1.0f);
+}
+
 TEST_F(LectureTest, AltDraggingANurbsPointUpMakesItHeavierAsOneUndoStep) {
     // On a B-spline (no weights) Alt+drag is the ordinary drag: the point moves.
     const Vec2 p1 = d.model().entry(0).spec.points[1];
