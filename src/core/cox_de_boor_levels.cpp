@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace curvedit::core {
 namespace {
@@ -49,7 +50,11 @@ std::vector<std::vector<RecurrenceValue>> recurrenceTriangle(const std::vector<d
     if (order < 1 || knots.size() <= static_cast<std::size_t>(order)) return rows;
     const std::size_t m = knots.size() - 1;
     t = std::clamp(t, knots.front(), knots.back());
-    const std::optional<std::size_t> span = boxSpan(knots, t);
+    // Inside the domain of a curve of this order, the span that curve uses (at its end the last
+    // non-empty span of the domain, not one past it); elsewhere the box that holds t.
+    const std::size_t k = static_cast<std::size_t>(order), n = knots.size() - k;
+    const bool inDomain = knots[k - 1] < knots[n] && t >= knots[k - 1] && t <= knots[n];
+    const std::optional<std::size_t> span = inDomain ? std::optional(findSpan(knots, order - 1, n, t)) : boxSpan(knots, t);
     if (!span) return rows;
     const std::size_t j = *span;
     rows.resize(static_cast<std::size_t>(order));
@@ -75,73 +80,153 @@ std::vector<std::vector<RecurrenceValue>> recurrenceTriangle(const std::vector<d
     return rows;
 }
 
+namespace {
+
+using Coefficients = std::vector<double>;  // Bernstein form on one span; empty: zero there
+
+// The Bernstein coefficients on [a, b] (inside the non-empty span s) of every function of
+// every order that is not zero there: row q-1 holds N_{s-q+1,q} .. N_{s,q} (empty where the
+// index is below 0 or its knots run past the vector's end). The boxes are 1 on span s only and
+// each ramp is a linear polynomial on [a, b]: O(order^3) for the whole triangle.
+std::vector<std::vector<Coefficients>> spanTriangle(const std::vector<double>& u, std::size_t k, std::size_t s,
+                                                    double a, double b) {
+    const std::size_t m = u.size() - 1;
+    std::vector<std::vector<Coefficients>> rows(k);
+    rows[0] = {{1.0}};
+    for (std::size_t q = 2; q <= k; ++q) {
+        rows[q - 1].resize(q);
+        for (std::size_t e = 0; e < q; ++e) {
+            if (s + 1 + e < q) continue;  // index below 0
+            const std::size_t i = s + 1 + e - q;
+            if (i + q > m) continue;
+            static const Coefficients kZero;
+            const Coefficients& lower = e >= 1 ? rows[q - 2][e - 1] : kZero;  // N_{i,q-1}
+            const Coefficients& upper = e + 1 < q ? rows[q - 2][e] : kZero;   // N_{i+1,q-1}
+            const double d1 = gapOf(u, i + q - 1, i), d2 = gapOf(u, i + q, i + 1);
+            Coefficients sum;
+            if (d1 != 0.0 && !lower.empty())
+                sum = bernsteinProduct(std::vector<double>{(a - u[i]) / d1, (b - u[i]) / d1}, lower);
+            if (d2 != 0.0 && !upper.empty()) {
+                const Coefficients right =
+                    bernsteinProduct(std::vector<double>{(u[i + q] - a) / d2, (u[i + q] - b) / d2}, upper);
+                if (sum.empty()) sum = right;
+                else for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += right[c];
+            }
+            rows[q - 1][e] = std::move(sum);
+        }
+    }
+    return rows;
+}
+
+// One span's piece of a graph in plot units: a Bézier graph (t_j, c_j), t_j evenly spaced.
+BezierSegment graphPiece(const Coefficients& c, double a, double b, PlotFrame f) {
+    BezierSegment g;
+    g.t0 = a;
+    g.t1 = b;
+    auto px = [&](double x) { return f.origin.x + f.scale.x * x; };
+    auto py = [&](double y) { return f.origin.y + f.scale.y * y; };
+    const std::size_t d = c.size() - 1;
+    if (d == 0) {
+        g.points = {{px(a), py(c[0])}, {px(b), py(c[0])}};
+        return g;
+    }
+    for (std::size_t e = 0; e <= d; ++e)
+        g.points.push_back({px(a + (b - a) * static_cast<double>(e) / static_cast<double>(d)), py(c[e])});
+    return g;
+}
+
+Status checkFrame(PlotFrame frame) {
+    if (!isFinite(frame.origin) || !isFinite(frame.scale) || frame.scale.x == 0.0 || frame.scale.y == 0.0)
+        return makeError("plot frame needs a finite origin and finite, non-zero scales");
+    return Ok{};
+}
+
+}  // namespace
+
 Result<Polyline> plotRecurrenceFunction(const std::vector<double>& knots, std::size_t index, int order, double from,
                                         double to, PlotFrame frame, double tolerance) {
     if (order < 1 || index + static_cast<std::size_t>(order) >= knots.size())
         return makeError("N_{" + std::to_string(index) + "," + std::to_string(order) + "} needs knots u_" +
                          std::to_string(index) + " to u_" + std::to_string(index + static_cast<std::size_t>(std::max(order, 0))) +
                          ", the vector has " + std::to_string(knots.size()));
-    if (!isFinite(frame.origin) || !isFinite(frame.scale) || frame.scale.x == 0.0 || frame.scale.y == 0.0)
-        return makeError("plot frame needs a finite origin and finite, non-zero scales");
+    if (auto ok = checkFrame(frame); !ok) return ok.error();
     const std::size_t k = static_cast<std::size_t>(order);
     std::vector<BezierSegment> graphs;
     for (std::size_t s = index; s < index + k; ++s) {
         const double a = std::max(knots[s], from), b = std::min(knots[s + 1], to);
         if (!(knots[s] < knots[s + 1]) || !(a < b)) continue;
-        // Bernstein coefficients on [a, b] of N_{i,q}, i = index .. index + k - q, order by order:
-        // the boxes are 1 on span s only, and each ramp is a linear polynomial on [a, b].
-        std::vector<std::vector<double>> level(k);
-        for (std::size_t i = 0; i < k; ++i) level[i] = {index + i == s ? 1.0 : 0.0};
-        for (std::size_t q = 2; q <= k; ++q) {
-            for (std::size_t i = 0; i + q <= k; ++i) {
-                const std::size_t g = index + i;
-                const double d1 = gapOf(knots, g + q - 1, g), d2 = gapOf(knots, g + q, g + 1);
-                const std::vector<double> up = d1 != 0.0 ? std::vector<double>{(a - knots[g]) / d1, (b - knots[g]) / d1}
-                                                         : std::vector<double>{0.0, 0.0};
-                const std::vector<double> down = d2 != 0.0
-                                                     ? std::vector<double>{(knots[g + q] - a) / d2, (knots[g + q] - b) / d2}
-                                                     : std::vector<double>{0.0, 0.0};
-                std::vector<double> sum = bernsteinProduct(up, level[i]);
-                const std::vector<double> right = bernsteinProduct(down, level[i + 1]);
-                for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += right[c];
-                level[i] = std::move(sum);
-            }
-        }
-        const std::vector<double>& c = level[0];
-        BezierSegment g;
-        g.t0 = a;
-        g.t1 = b;
-        auto px = [&](double x) { return frame.origin.x + frame.scale.x * x; };
-        auto py = [&](double y) { return frame.origin.y + frame.scale.y * y; };
-        const std::size_t d = c.size() - 1;
-        if (d == 0) {
-            g.points = {{px(a), py(c[0])}, {px(b), py(c[0])}};
-        } else {
-            for (std::size_t e = 0; e <= d; ++e)
-                g.points.push_back({px(a + (b - a) * static_cast<double>(e) / static_cast<double>(d)), py(c[e])});
-        }
-        graphs.push_back(std::move(g));
+        const auto tri = spanTriangle(knots, k, s, a, b);
+        const Coefficients& c = tri[k - 1][index + k - 1 - s];
+        if (!c.empty()) graphs.push_back(graphPiece(c, a, b, frame));
     }
     if (graphs.empty()) return Polyline{};
     return flatten(graphs, tolerance);
+}
+
+Result<std::vector<std::vector<Polyline>>> plotRecurrenceLevels(const std::vector<double>& knots, int order,
+                                                                double from, double to,
+                                                                std::span<const PlotFrame> frames, double tolerance) {
+    if (order < 1 || knots.size() <= static_cast<std::size_t>(order))
+        return makeError("order " + std::to_string(order) + " needs more than " + std::to_string(order) +
+                         " knots, the vector has " + std::to_string(knots.size()));
+    const std::size_t k = static_cast<std::size_t>(order), m = knots.size() - 1;
+    if (frames.size() != k)
+        return makeError("one plot frame per order: " + std::to_string(k) + " needed, " + std::to_string(frames.size()) + " given");
+    for (const PlotFrame& f : frames)
+        if (auto ok = checkFrame(f); !ok) return ok.error();
+    // pieces[q-1][i]: N_{i,q}'s pieces, span by span, in order.
+    std::vector<std::vector<std::vector<BezierSegment>>> pieces(k);
+    for (std::size_t q = 1; q <= k; ++q) pieces[q - 1].resize(m - q + 1);
+    // Only the spans that meet [from, to] (a window near t of a long vector costs what it shows).
+    const std::size_t first = static_cast<std::size_t>(std::upper_bound(knots.begin(), knots.end(), from) - knots.begin());
+    for (std::size_t s = first > 0 ? first - 1 : 0; s < m && knots[s] < to; ++s) {
+        const double a = std::max(knots[s], from), b = std::min(knots[s + 1], to);
+        if (!(knots[s] < knots[s + 1]) || !(a < b)) continue;
+        const auto tri = spanTriangle(knots, k, s, a, b);
+        for (std::size_t q = 1; q <= k; ++q)
+            for (std::size_t e = 0; e < q; ++e)
+                if (!tri[q - 1][e].empty()) pieces[q - 1][s + 1 + e - q].push_back(graphPiece(tri[q - 1][e], a, b, frames[q - 1]));
+    }
+    std::vector<std::vector<Polyline>> graphs(k);
+    for (std::size_t q = 0; q < k; ++q) {
+        graphs[q].resize(pieces[q].size());
+        for (std::size_t i = 0; i < pieces[q].size(); ++i) {
+            if (pieces[q][i].empty()) continue;
+            auto line = flatten(pieces[q][i], tolerance);
+            if (!line) return line.error();
+            graphs[q][i] = std::move(line).value();
+        }
+    }
+    return graphs;
 }
 
 std::string explainRecurrence(const std::vector<double>& knots, const RecurrenceValue& v, double t) {
     auto num = [](double x) { return formatReadable(x); };
     auto u = [](std::size_t i) { return "u_" + std::to_string(i); };
     auto n = [](std::size_t i, int r) { return "N_{" + std::to_string(i) + "," + std::to_string(r) + "}"; };
-    const std::string head = n(v.index, v.order) + "(" + num(t) + ")";
+    // t as the panel shows it (4 decimals, trailing zeros dropped), not to 4 digits: at t =
+    // 5000.37 "5000 - 5000" beside a ramp of 0.37 made no sense.
+    char fixed[64];
+    std::snprintf(fixed, sizeof fixed, "%.4f", t);
+    std::string tt = fixed;
+    while (tt.find('.') != std::string::npos && (tt.back() == '0' || tt.back() == '.')) tt.pop_back();
+    if (tt == "-0") tt = "0";
+    const std::string head = n(v.index, v.order) + "(" + tt + ")";
     if (v.order == 1) {
         const std::size_t i = v.index;
-        return head + " = " + num(v.value) + ": the box of the span [" + u(i) + ", " + u(i + 1) + ") = [" +
-               formatNumber(knots[i]) + ", " + formatNumber(knots[i + 1]) + "), which holds t";
+        const std::string box = "the box of the span [" + u(i) + ", " + u(i + 1) + ") = [" + formatNumber(knots[i]) + ", " +
+                                formatNumber(knots[i + 1]) + ")";
+        if (t >= knots[i + 1])
+            return head + " = " + num(v.value) + ": " + box + ", closed at its right end here: t is the end of the " +
+                   "domain, which the last span takes so that the curve reaches its end point";
+        return head + " = " + num(v.value) + ": " + box + ", which holds t";
     }
     const std::size_t i = v.index, r = static_cast<std::size_t>(v.order);
     std::string s = head + " = (t - " + u(i) + ")/(" + u(i + r - 1) + " - " + u(i) + ") " + n(i, v.order - 1) +
                     " + (" + u(i + r) + " - t)/(" + u(i + r) + " - " + u(i + 1) + ") " + n(i + 1, v.order - 1) + "\n";
     // The knots put in, then the ramps worked out: a student can follow each step.
-    const std::string tt = num(t);
-    auto knot = [&](std::size_t j) { return formatNumber(knots[j]); };
+    // A negative knot in brackets: "(0.5 - (-1))", not "0.5 - -1".
+    auto knot = [&](std::size_t j) { return knots[j] < 0.0 ? "(" + formatNumber(knots[j]) + ")" : formatNumber(knots[j]); };
     auto substituted = [&](const RecurrenceTerm& term, const std::string& top, std::size_t hi, std::size_t lo) {
         if (term.zeroOverZero) return std::string("0/0");
         return "(" + top + ")/(" + knot(hi) + " - " + knot(lo) + ") * " + num(term.below);

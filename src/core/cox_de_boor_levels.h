@@ -17,8 +17,10 @@
 // N_{j-r+1,r} .. N_{j,r}: the triangle below, r values in row r. They sum to 1 (partition of
 // unity) where r knots lie on each side of t, for t in [u_{r-1}, u_{m-r+1}]; a curve of order k
 // lives on [u_{k-1}, u_{m-k+1}], inside that for every r <= k, so each of its rows sums to 1.
-// At the last knot the last non-empty span is used, as coxDeBoor (curve.h) does, so that a
-// clamped curve reaches its end point.
+// Which span holds t where it is a knot: the one starting there, except at the end of the domain
+// of a curve of the top order, [u_{k-1}, u_{m-k+1}], where that curve's last span takes it (so
+// that a clamped curve reaches its end point, and a uniform one's end is not read off a span
+// past its domain).
 #pragma once
 #include "core/basis_plot.h"
 #include "core/curve.h"
@@ -26,6 +28,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -61,7 +64,8 @@ struct RecurrenceValue {
 
 /// The triangle at t: row r-1 (r = 1..order) holds the order-r functions that are not zero at t,
 /// N_{j-r+1,r}(t) .. N_{j,r}(t) for the span j holding t (those with an index below 0 left out,
-/// and those whose knots lie past the end of the vector). t is clamped into [u_0, u_m]. Empty
+/// and those whose knots lie past the end of the vector); j as above, so that at t in a curve's
+/// domain the last row is that curve's basis (Curve::basis). t is clamped into [u_0, u_m]. Empty
 /// for order < 1 or knots.size() <= order.
 std::vector<std::vector<RecurrenceValue>> recurrenceTriangle(const std::vector<double>& knots, int order, double t);
 
@@ -73,6 +77,17 @@ std::vector<std::vector<RecurrenceValue>> recurrenceTriangle(const std::vector<d
 /// 0/0 keeps out) or misses [from, to]. Requires index + order < knots.size().
 Result<Polyline> plotRecurrenceFunction(const std::vector<double>& knots, std::size_t index, int order, double from,
                                         double to, PlotFrame frame, double tolerance);
+
+/// Every function of every order, N_{i,r} for r = 1..order and i = 0..knots.size()-1-r, over
+/// [from, to] in one pass over the spans: graphs[r-1][i] in frames[r-1]'s plot units (one frame
+/// per order, e.g. a strip each), within `tolerance` as plotRecurrenceFunction, empty where
+/// N_{i,r} is zero on all of [from, to]. Each span's Bernstein triangle is built once for all its
+/// functions: O(spans * order^3) before flattening, where a function at a time costs order^4.
+/// Only the spans meeting [from, to] are visited. Errors: order < 1, too few knots, frames.size()
+/// != order, a bad frame.
+Result<std::vector<std::vector<Polyline>>> plotRecurrenceLevels(const std::vector<double>& knots, int order,
+                                                                double from, double to,
+                                                                std::span<const PlotFrame> frames, double tolerance);
 
 /// The recurrence of one value for a person, with its numbers:
 ///   "N_{2,3}(0.5) = (t - u_2)/(u_4 - u_2) N_{2,2} + (u_5 - t)/(u_5 - u_3) N_{3,2}

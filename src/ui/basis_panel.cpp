@@ -43,12 +43,6 @@ double shownDecimal(float value) {
     return std::strtod(text, nullptr);
 }
 
-// Past this many functions the panel cannot tell them apart, and each graph is drawn over its
-// support only (core::PlotExtent::Support): a graph is 0 over the rest of the domain, and n
-// strokes along the b = 0 line (which is drawn anyway) cost n full-width lines of fragments a
-// frame; for 10,000 points, seconds a frame under llvmpipe. The knot lines, as many, go too.
-constexpr std::size_t kManyFunctions = 256;
-
 // Ten hues that stay apart on the dark background; neighbours differ most.
 constexpr std::uint32_t kHues[] = {0xe06c75, 0xe5c07b, 0x98c379, 0x56b6c2, 0x61afef,
                                    0xc678dd, 0xd19a66, 0xff79c6, 0x4fd6be, 0xb8e986};
@@ -78,6 +72,7 @@ private:
 bool escapePressed() { return ImGui::IsKeyPressed(key::Escape, false); }
 
 using basis_plot::contains;
+using basis_plot::kManyFunctions;
 using basis_plot::imColour;
 using basis_plot::knotDotDiameter;
 using basis_plot::vertex;
@@ -229,7 +224,9 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     m_values = shown.basis(m_t);
     if (m_recurrence) {
         // The preview's knots while a knot is dragged (the plot shows the curve as it will be).
-        if (auto rk = core::recurrenceKnots(shown)) m_recurrence = std::move(rk).value();
+        if (&shown != curve) {
+            if (auto rk = core::recurrenceKnots(shown)) m_recurrence = std::move(rk).value();
+        }
         m_triangle = core::recurrenceTriangle(m_recurrence->knots, m_recurrence->order, m_t);
     }
     m_plotHeight = size.y;
@@ -574,23 +571,8 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
         const render::Vertex line[] = {vertex(X(dom.t0), Y(b)), vertex(X(dom.t1), Y(b))};
         r.drawLine(line, {pal.gridMajor, 1.0f});
     }
-    const auto marks = knotMarks(curve);
-    std::vector<render::Vertex> knotLines, knotDots;
-    for (const auto& [k, mult] : marks) {
-        if (!many) {
-            if (!knotLines.empty()) knotLines.push_back(render::breakAfter(knotLines.back()));
-            knotLines.insert(knotLines.end(), {vertex(X(k), Y(m_yMin)), vertex(X(k), Y(m_yMax))});
-        }
-        knotDots.push_back(vertex(X(k), kMarginBottom * 0.5));
-    }
-    m_gpu->knotLines.assign(knotLines);
-    r.drawLine(m_gpu->knotLines, {0, knotLines.size()}, {pal.gridMinor, 1.0f});
-    m_gpu->knotDots.assign(knotDots);
-    render::forEachRun(marks.size(), [&](std::size_t a, std::size_t b) { return marks[a].second == marks[b].second; },
-                       [&](render::Range run) {
-                           const float size = knotDotDiameter(marks[run.first].second);
-                           r.drawPoints(m_gpu->knotDots, run, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
-                       });
+    basis_plot::drawKnots(r, m_gpu->knotLines, m_gpu->knotDots, knotMarks(curve), X, Y(m_yMin), Y(m_yMax),
+                          kMarginBottom * 0.5, !many);
     // The graphs: the highlighted ones last and wider, so they stay on top. Each width is one
     // draw: the graphs back to back with a break between them, coloured by per-vertex tints.
     const std::size_t n = curve.points().size();
@@ -600,19 +582,8 @@ core::Status BasisPanel::render(const core::Curve& curve, const std::vector<std:
     for (int pass = 0; pass < 2; ++pass) {
         widths[pass].first = all.size();
         for (std::size_t i = 0; i < plots->size(); ++i) {
-            if (contains(highlighted, i) != (pass == 1) || (*plots)[i].points.empty()) continue;
-            if (all.size() > widths[pass].first) all.push_back(render::breakAfter(all.back())), tints.push_back({});
-            // A jump (degree 0, a knot of full multiplicity) is drawn apart, not as a riser:
-            // the function has no value between its two sides.
-            const core::Polyline& graph = (*plots)[i];
-            std::size_t nextJump = 0;
-            for (std::size_t j = 0; j < graph.points.size(); ++j) {
-                all.push_back(vertex(graph.points[j].x, graph.points[j].y));
-                if (nextJump < graph.jumps.size() && graph.jumps[nextJump] == j) {
-                    all.push_back(render::breakAfter(all.back()));
-                    ++nextJump;
-                }
-            }
+            if (contains(highlighted, i) != (pass == 1)) continue;
+            basis_plot::appendGraph(all, widths[pass].first, (*plots)[i]);
             tints.resize(all.size(), render::toRgba8(basisColour(i, n)));
         }
         widths[pass].count = all.size() - widths[pass].first;

@@ -71,6 +71,9 @@ public:
     /// The levels' strips: order r (1-based) takes [min.y, max.y] of the plot image (ImGui
     /// units; its value 0 at max.y, 1 at min.y). Empty when the levels are not shown.
     ItemRect levelStrip(int order) const;
+    /// The recurrence of the level value hovered in the list in the last draw (its tooltip), or
+    /// what was hovered before.
+    const std::string& hoveredExplanation() const { return m_hoveredExplanation; }
     /// The triangle at t of the last draw that showed the levels.
     const std::vector<std::vector<core::RecurrenceValue>>& triangle() const { return m_triangle; }
 
@@ -160,8 +163,22 @@ private:
         double bottom = 0.0, height = 0.0;
     };
     Strip strip(int order, double imageHeight) const;
-    // The control whose building the levels highlight: the one selected point, if any.
-    static std::optional<std::size_t> chainOf(const core::Curve& curve, const std::vector<std::size_t>& highlighted);
+    // The top-order functions whose building the levels highlight: the one selected point's
+    // (and on a closed curve its wrapped copy's), or none.
+    static std::vector<std::size_t> chainOf(const core::Curve& curve, const std::vector<std::size_t>& highlighted);
+    // N_{i,order} builds one of the chain's functions: c <= i <= c + k - order.
+    bool inChain(const std::vector<std::size_t>& chain, std::size_t i, int order) const;
+    static render::Rgba levelColour(const core::Curve& curve, std::size_t i);
+    // Every level's graphs for the plot of this size, cached apart from t and the selection.
+    const std::vector<std::vector<core::Polyline>>* levelGraphs(const core::Curve& curve, double width, double height,
+                                                                double pixelScale);
+    struct LevelGraphs {
+        std::vector<double> knots;
+        int order = 0;
+        double from = 0.0, to = 0.0, width = 0.0, height = 0.0, tolerance = 0.0;
+        std::vector<std::vector<core::Polyline>> graphs;
+    };
+    std::optional<LevelGraphs> m_levelGraphs;
 
     // t's row: "t = 0.2500" as text, or (after a click on it) a field to type t in. pointTip:
     // p(t), for the text's tooltip where the row has no room to show it.
@@ -170,6 +187,7 @@ private:
     double m_t = 0.0;
     std::optional<double> m_tPress;                         // t when the plot was pressed, while t is dragged
     std::string m_escaped;                                  // cancelledByEscape
+    std::string m_hoveredExplanation;                       // hoveredExplanation
     bool m_levels = false;                                  // setLevels
     std::optional<core::RecurrenceKnots> m_recurrence;      // the levels' knots, while shown
     std::vector<std::vector<core::RecurrenceValue>> m_triangle;  // at m_t, while the levels are shown

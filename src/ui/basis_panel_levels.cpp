@@ -27,18 +27,12 @@ namespace {
 using basis_plot::imColour;
 using basis_plot::vertex;
 
-// Past this many functions an order cannot tell them apart, and drawing all of them (each
-// order has as many) would cost what the basis plot avoids: only those near t are drawn.
-constexpr std::size_t kManyFunctions = 256;
-constexpr std::size_t kNearT = 12;  // functions on each side of t's span, then
+constexpr std::size_t kNearT = 12;  // spans on each side of t's drawn, past kManyFunctions
 
 // The 0/0 mark: violet, apart from the selection's amber (it is no warning either).
 const ImVec4 kZeroOverZeroColour(0.78f, 0.55f, 0.92f, 1.0f);
 const ImVec4 kChainColour(0.95f, 0.71f, 0.31f, 1.0f);  // the highlighted entries of the main list
-
-// Colours by index at every order: N_{i,r} takes control i's hue (no index is a Hermite
-// tangent here: no point count).
-render::Rgba levelColour(std::size_t i) { return basisColour(i, 0); }
+const ImU32 kLabelGrey = IM_COL32(141, 150, 168, 255);   // as the basis plot's labels
 
 std::string nameOf(std::size_t i, int r) {
     char text[40];
@@ -48,9 +42,27 @@ std::string nameOf(std::size_t i, int r) {
 
 }  // namespace
 
-std::optional<std::size_t> BasisPanel::chainOf(const core::Curve& curve, const std::vector<std::size_t>& highlighted) {
-    if (highlighted.size() != 1 || highlighted.front() >= curve.points().size()) return std::nullopt;
-    return highlighted.front();
+render::Rgba BasisPanel::levelColour(const core::Curve& curve, std::size_t i) {
+    // N_{i,r} takes control i's hue; a closed curve's wrapped functions (past its points) are its
+    // first points' again. No index is a Hermite tangent here: no point count.
+    const std::size_t n = curve.points().size();
+    return basisColour(curve.closed() && n > 0 ? i % n : i, 0);
+}
+
+std::vector<std::size_t> BasisPanel::chainOf(const core::Curve& curve, const std::vector<std::size_t>& highlighted) {
+    if (highlighted.size() != 1 || highlighted.front() >= curve.points().size()) return {};
+    // A closed curve's point c also has the wrapped function c + n at the top order.
+    const std::size_t c = highlighted.front(), n = curve.points().size();
+    std::vector<std::size_t> tops{c};
+    if (curve.closed() && c + n < curve.effectivePoints().size()) tops.push_back(c + n);
+    return tops;
+}
+
+bool BasisPanel::inChain(const std::vector<std::size_t>& chain, std::size_t i, int order) const {
+    const std::size_t reach = static_cast<std::size_t>(m_recurrence->order - order);
+    for (std::size_t c : chain)
+        if (i >= c && i <= c + reach) return true;
+    return false;
 }
 
 BasisPanel::Strip BasisPanel::strip(int order, double imageHeight) const {
@@ -72,11 +84,46 @@ ItemRect BasisPanel::levelStrip(int order) const {
             ImVec2(m_plotRect.max.x, bottom - static_cast<float>(s.bottom))};
 }
 
+const std::vector<std::vector<core::Polyline>>* BasisPanel::levelGraphs(const core::Curve& curve, double width,
+                                                                        double height, double pixelScale) {
+    // The graphs depend on the knots and the plot's size, not on t or the selection: dragging
+    // t redraws the image from them (a degree-7 curve of 256 points took 73 ms to plot).
+    const std::vector<double>& u = m_recurrence->knots;
+    const int k = m_recurrence->order;
+    const core::Interval dom = curve.domain();
+    double from = dom.t0, to = dom.t1;
+    const std::size_t functions = u.size() - static_cast<std::size_t>(k);
+    if (functions > basis_plot::kManyFunctions && !m_triangle.empty() && !m_triangle[0].empty()) {
+        const std::size_t j = m_triangle[0][0].index;
+        from = std::max(from, u[j >= kNearT ? j - kNearT : 0]);
+        to = std::min(to, u[std::min(j + kNearT + 1, u.size() - 1)]);
+    }
+    const double tolerance = 0.2 / pixelScale;
+    LevelGraphs key{u, k, from, to, width, height, tolerance, {}};
+    if (m_levelGraphs && m_levelGraphs->knots == key.knots && m_levelGraphs->order == k && m_levelGraphs->from == from &&
+        m_levelGraphs->to == to && m_levelGraphs->width == width && m_levelGraphs->height == height &&
+        m_levelGraphs->tolerance == tolerance)
+        return &m_levelGraphs->graphs;
+    const double sx = (width - kMarginLeft - m_marginRight) / (dom.t1 - dom.t0);
+    std::vector<core::PlotFrame> frames;
+    for (int order = 1; order <= k; ++order) {
+        const Strip s = strip(order, height);
+        frames.push_back({{kMarginLeft - dom.t0 * sx, s.bottom}, {sx, s.height}});
+    }
+    auto graphs = core::plotRecurrenceLevels(u, k, from, to, frames, tolerance);
+    if (!graphs) {
+        m_levelGraphs.reset();
+        return nullptr;
+    }
+    key.graphs = std::move(graphs).value();
+    m_levelGraphs = std::move(key);
+    return &m_levelGraphs->graphs;
+}
+
 void BasisPanel::renderLevels(const core::Curve& curve, const std::vector<std::size_t>& highlighted, double width,
                               double height, double pixelScale) {
-    const core::RecurrenceKnots& rk = *m_recurrence;
-    const std::vector<double>& u = rk.knots;
-    const int k = rk.order;
+    const std::vector<double>& u = m_recurrence->knots;
+    const int k = m_recurrence->order;
     const core::Interval dom = curve.domain();
     const double sx = (width - kMarginLeft - m_marginRight) / (dom.t1 - dom.t0);
     auto X = [&](double t) { return kMarginLeft + (t - dom.t0) * sx; };
@@ -95,59 +142,28 @@ void BasisPanel::renderLevels(const core::Curve& curve, const std::vector<std::s
         }
     }
     const auto marks = basis_plot::knotMarks(u, dom.t0, dom.t1);
-    std::vector<render::Vertex> knotLines, knotDots;
-    for (const auto& [knot, mult] : marks) {
-        if (marks.size() <= kManyFunctions) {
-            if (!knotLines.empty()) knotLines.push_back(render::breakAfter(knotLines.back()));
-            knotLines.insert(knotLines.end(), {vertex(X(knot), bottom), vertex(X(knot), top)});
-        }
-        knotDots.push_back(vertex(X(knot), kMarginBottom * 0.5));
-    }
-    m_gpu->knotLines.assign(knotLines);
-    r.drawLine(m_gpu->knotLines, {0, knotLines.size()}, {pal.gridMinor, 1.0f});
+    basis_plot::drawKnots(r, m_gpu->knotLines, m_gpu->knotDots, marks, X, bottom, top, kMarginBottom * 0.5,
+                          marks.size() <= basis_plot::kManyFunctions);
     r.drawLine(ones, {pal.gridMinor, 1.0f});
     r.drawLine(zeros, {pal.gridMajor, 1.0f});
-    m_gpu->knotDots.assign(knotDots);
-    render::forEachRun(marks.size(), [&](std::size_t a, std::size_t b) { return marks[a].second == marks[b].second; },
-                       [&](render::Range run) {
-                           const float size = basis_plot::knotDotDiameter(marks[run.first].second);
-                           r.drawPoints(m_gpu->knotDots, run, {pal.controlPolygon, pal.pointOutline, size, 1.0f});
-                       });
 
-    // The graphs, order by order: those that build the selected point's function last and wider.
-    const std::optional<std::size_t> chain = chainOf(curve, highlighted);
-    const std::size_t m = u.size() - 1, functions = m - static_cast<std::size_t>(k) + 1;
-    const std::size_t span = m_triangle.empty() || m_triangle[0].empty() ? 0 : m_triangle[0][0].index;
-    const bool many = functions > kManyFunctions;
+    // The graphs, order by order: those that build the selected point's function last and
+    // wider, the rest receding while there is such a chain.
+    const std::vector<std::size_t> chain = chainOf(curve, highlighted);
+    const auto* graphs = levelGraphs(curve, width, height, pixelScale);
     std::vector<render::Vertex> all;
     std::vector<render::Rgba8> tints;
     render::Range widths[2];
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = 0; pass < 2 && graphs; ++pass) {
         widths[pass].first = all.size();
         for (int order = 1; order <= k; ++order) {
-            const Strip s = strip(order, height);
-            const core::PlotFrame frame{{kMarginLeft - dom.t0 * sx, s.bottom}, {sx, s.height}};
-            const std::size_t count = m - static_cast<std::size_t>(order) + 1;  // N_{0,r} .. N_{m-r,r}
-            const std::size_t last = static_cast<std::size_t>(k - order);
-            for (std::size_t i = 0; i < count; ++i) {
-                const bool inChain = chain && i >= *chain && i <= *chain + last;
-                if (inChain != (pass == 1)) continue;
-                if (many && !inChain && (i + kNearT + static_cast<std::size_t>(k) < span || i > span + kNearT)) continue;
-                auto graph = core::plotRecurrenceFunction(u, i, order, dom.t0, dom.t1, frame, 0.2 / pixelScale);
-                if (!graph || graph->points.empty()) continue;
-                if (all.size() > widths[pass].first) all.push_back(render::breakAfter(all.back())), tints.push_back({});
-                // A jump is drawn apart, not as a riser, as in the basis plot.
-                std::size_t nextJump = 0;
-                for (std::size_t j = 0; j < graph->points.size(); ++j) {
-                    all.push_back(vertex(graph->points[j].x, graph->points[j].y));
-                    if (nextJump < graph->jumps.size() && graph->jumps[nextJump] == j) {
-                        all.push_back(render::breakAfter(all.back()));
-                        ++nextJump;
-                    }
-                }
-                // With a point selected, the rest recede.
-                const render::Rgba c = levelColour(i);
-                tints.resize(all.size(), render::toRgba8(chain && !inChain ? render::withAlpha(c, 0.45f) : c));
+            const auto& level = (*graphs)[static_cast<std::size_t>(order - 1)];
+            for (std::size_t i = 0; i < level.size(); ++i) {
+                const bool wide = inChain(chain, i, order);
+                if (wide != (pass == 1)) continue;
+                basis_plot::appendGraph(all, widths[pass].first, level[i]);
+                const render::Rgba c = levelColour(curve, i);
+                tints.resize(all.size(), render::toRgba8(!chain.empty() && !wide ? render::withAlpha(c, 0.45f) : c));
             }
         }
         widths[pass].count = all.size() - widths[pass].first;
@@ -172,8 +188,8 @@ void BasisPanel::renderLevels(const core::Curve& curve, const std::vector<std::s
     m_gpu->dots.assign(dots);
     for (std::size_t d = 0; d < dots.size(); ++d) {
         const core::RecurrenceValue& v = *dotOf[d];
-        const bool inChain = chain && v.index >= *chain && v.index <= *chain + static_cast<std::size_t>(k - v.order);
-        r.drawPoints(m_gpu->dots, {d, 1}, {levelColour(v.index), pal.pointOutline, inChain ? 8.0f : 6.0f, 1.0f});
+        r.drawPoints(m_gpu->dots, {d, 1},
+                     {levelColour(curve, v.index), pal.pointOutline, inChain(chain, v.index, v.order) ? 8.0f : 6.0f, 1.0f});
     }
 }
 
@@ -182,14 +198,13 @@ void BasisPanel::drawLevelLabels(ImDrawList* list, ImVec2 plotMin) const {
     // than a line of text, the first and the last only (the rest would overlap).
     const int k = m_recurrence->order;
     const float h = ImGui::GetTextLineHeight();
-    const ImU32 grey = IM_COL32(141, 150, 168, 255);
     for (int order = 1; order <= k; ++order) {
         const Strip s = strip(order, m_plotHeight);
         if (s.height < h && order != 1 && order != k) continue;
         char text[16];
         std::snprintf(text, sizeof text, "r=%d", order);
         const float y = plotMin.y + m_plotHeight - static_cast<float>(s.bottom + 0.5 * s.height) - 0.5f * h;
-        list->AddText(ImVec2(plotMin.x + 3.0f, y), grey, text);
+        list->AddText(ImVec2(plotMin.x + 3.0f, y), kLabelGrey, text);
     }
 }
 
@@ -197,7 +212,7 @@ void BasisPanel::drawLevelList(const core::Curve& curve, const std::vector<std::
                                ItemLocator& locator) {
     const std::vector<double>& u = m_recurrence->knots;
     const int k = m_recurrence->order;
-    const std::optional<std::size_t> chain = chainOf(curve, highlighted);
+    const std::vector<std::size_t> chain = chainOf(curve, highlighted);
     ImDrawList* list = ImGui::GetWindowDrawList();
     const float h = ImGui::GetTextLineHeight();
     const ImGuiStyle& style = ImGui::GetStyle();
@@ -216,20 +231,22 @@ void BasisPanel::drawLevelList(const core::Curve& curve, const std::vector<std::
             ImGui::BeginGroup();
             const ImVec2 at = ImGui::GetCursorScreenPos();
             list->AddRectFilled(ImVec2(at.x, at.y + 2.0f), ImVec2(at.x + h - 4.0f, at.y + h - 2.0f),
-                                imColour(levelColour(v.index)));
+                                imColour(levelColour(curve, v.index)));
             ImGui::Dummy(ImVec2(h, h));
             ImGui::SameLine();
-            const bool inChain = chain && v.index >= *chain && v.index <= *chain + static_cast<std::size_t>(k - order);
             const double shown = std::abs(v.value) < 5e-5 ? 0.0 : v.value;
-            ImGui::TextColored(inChain ? kChainColour : style.Colors[ImGuiCol_Text], "%s %.4f", nameOf(v.index, order).c_str(),
-                               shown);
+            ImGui::TextColored(inChain(chain, v.index, order) ? kChainColour : style.Colors[ImGuiCol_Text], "%s %.4f",
+                               nameOf(v.index, order).c_str(), shown);
             if (v.left.zeroOverZero || v.right.zeroOverZero) {
                 ImGui::SameLine();
                 ImGui::TextColored(kZeroOverZeroColour, "0/0");
             }
             ImGui::EndGroup();
             locator.recordLastItem("Basis/" + nameOf(v.index, order));
-            if (ImGui::IsItemHovered()) tooltip("%s", core::explainRecurrence(u, v, m_t).c_str());
+            if (ImGui::IsItemHovered()) {
+                m_hoveredExplanation = core::explainRecurrence(u, v, m_t);
+                tooltip("%s", m_hoveredExplanation.c_str());
+            }
         }
     }
     ImGui::PopStyleVar();

@@ -1099,7 +1099,7 @@ void Editor::layoutAndPanels(float menuHeight) {
     const float bottom = vp->Pos.y + vp->Size.y - statusHeight;
     const float right = vp->Pos.x + vp->Size.x;
     m_canvasRect = {{vp->Pos.x, top}, {right - panelWidth, bottom}};
-    m_basisPanelHeight = m_view.showsBasisPanel() ? LectureTools::panelHeight(bottom - top, m_lecture->levelsShown()) : 0.0f;
+    m_basisPanelHeight = m_view.showsBasisPanel() ? LectureTools::panelHeight(bottom - top, m_lecture->options().recurrence) : 0.0f;
     m_canvasRect.max.y -= m_basisPanelHeight;  // the panel lies below
     if (!m_view.showsInspector()) return;
 

@@ -6,7 +6,6 @@
 // [SECTION] canvas overlays
 #include "ui/lecture_tools.h"
 
-#include "core/cox_de_boor_levels.h"
 #include "ui/point_rings.h"
 
 #include "core/construction.h"
@@ -714,11 +713,6 @@ float LectureTools::panelHeight(float space, bool levels) {
     // Never taller than the column: in a window too small for even the smallest panel it would
     // reach over the menu bar (at 200x150 only "...ine View" of the menus was left).
     return std::min(wanted, std::max(space, 0.0f));
-}
-
-bool LectureTools::levelsShown() const {
-    const core::Curve* curve = selectedCurve();
-    return m_options.recurrence && curve && core::recurrenceKnots(*curve).ok();
 }
 
 void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const render::Camera2D& camera,

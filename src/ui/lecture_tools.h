@@ -78,14 +78,13 @@ public:
     /// what holds the smallest plot), so that in a small window the canvas keeps the larger part
     /// (the plot shrinks with the panel). The editor keeps it free below the canvas and passes
     /// it to drawUi.
-    /// With the Cox-de Boor levels shown (levelsShown), a strip per order needs more height:
-    /// kLevelsHeight, at most kLevelsShare of the space.
+    /// With Lecture > Cox-de Boor levels on, a strip per order needs more height: kLevelsHeight,
+    /// at most kLevelsShare of the space (for every curve, so that selecting a curve with no
+    /// B-spline basis does not resize the canvas).
     static float panelHeight(float space, bool levels = false);
     static constexpr float kPanelShare = 0.45f;
     static constexpr float kLevelsShare = 0.6f;
     static constexpr float kLevelsHeight = 400.0f;
-    /// Lecture > Cox-de Boor levels is on and the selected curve has a B-spline basis to show.
-    bool levelsShown() const;
 
     LectureOptions& options() { return m_options; }
     BasisPanel& basisPanel() { return m_panel; }

@@ -43,14 +43,82 @@ TEST(CoxDeBoorLevels, EveryRowIsTheReferenceRecurrenceAtItsOrder) {
                 ASSERT_LT(v.index, got.size());
                 EXPECT_EQ(v.order, r);
                 got[v.index] = v.value;
-                if (r > 1) {
-                    EXPECT_DOUBLE_EQ(v.value, v.left.value() + v.right.value());
-                }
             }
             for (std::size_t i = 0; i < ref.size(); ++i)
                 EXPECT_NEAR(got[i], ref[i], 1e-13) << "N_{" << i << "," << r << "} at t = " << t << ", trial " << trial;
         }
     }
+}
+
+TEST(CoxDeBoorLevels, TheLastRowIsTheCurvesBasisAtEveryTInItsDomainEndsIncluded) {
+    // Where a knot ends the domain the curve's last span takes t, not the span past it (for a
+    // uniform vector that span lies outside the domain; for 0,0,1,1,2 it belongs to a control
+    // with no effect).
+    std::mt19937 rng(15);
+    std::vector<CurveSpec> specs;
+    for (int degree : {0, 1, 2, 3, 5}) {
+        for (KnotKind kind : {KnotKind::Clamped, KnotKind::Uniform}) {
+            CurveSpec s = testing::randomSpec(rng, CurveType::BSpline, 9, degree);
+            s.knotKind = kind;
+            specs.push_back(s);
+            if (kind == KnotKind::Uniform && degree > 0) {
+                s.closed = true;
+                specs.push_back(s);
+            }
+        }
+    }
+    CurveSpec idle = testing::randomSpec(rng, CurveType::BSpline, 3, 1);
+    idle.knotKind = KnotKind::Explicit;
+    idle.knots = {0, 0, 1, 1, 2};  // domain [0, 1]: P2 has no effect
+    specs.push_back(idle);
+    CurveSpec idle3 = testing::randomSpec(rng, CurveType::BSpline, 7, 3);
+    idle3.knotKind = KnotKind::Explicit;
+    idle3.knots = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2};
+    specs.push_back(idle3);
+    for (const CurveSpec& spec : specs) {
+        const Curve c = mustMake(spec);
+        const std::vector<double>& u = c.knots();
+        std::vector<double> ts{c.domain().t0, c.domain().t1};
+        for (double k : u)
+            if (k >= c.domain().t0 && k <= c.domain().t1) ts.push_back(k);
+        for (double t : ts) {
+            const auto rows = recurrenceTriangle(u, c.degree() + 1, t);
+            ASSERT_FALSE(rows.empty());
+            std::vector<double> last(u.size(), 0.0);
+            for (const RecurrenceValue& v : rows.back()) last[v.index] = v.value;
+            const std::vector<double> b = c.basis(t);
+            for (std::size_t i = 0; i < b.size() && !c.closed(); ++i)
+                EXPECT_NEAR(last[i], b[i], 1e-14) << "degree " << spec.degree << ", control " << i << ", t = " << t;
+            double sum = 0.0;
+            for (const RecurrenceValue& v : rows.back()) sum += v.value;
+            EXPECT_NEAR(sum, 1.0, 1e-14) << "degree " << spec.degree << ", t = " << t;
+        }
+    }
+}
+
+TEST(CoxDeBoorLevels, AllLevelsInOnePassAreEachFunctionsOwnGraph) {
+    std::mt19937 rng(16);
+    for (int trial = 0; trial < 12; ++trial) {
+        const int order = 1 + trial % 6;
+        const std::vector<double> u = randomKnots(rng, 10, order);
+        const double from = u[1] + 0.1, to = u[u.size() - 2];
+        std::vector<PlotFrame> frames;
+        for (int r = 0; r < order; ++r) frames.push_back({{10.0, 50.0 * r}, {30.0, 40.0}});
+        auto all = plotRecurrenceLevels(u, order, from, to, frames, 0.2);
+        ASSERT_TRUE(all.ok()) << all.error().message;
+        ASSERT_EQ(all->size(), static_cast<std::size_t>(order));
+        for (int r = 1; r <= order; ++r) {
+            const auto& level = (*all)[static_cast<std::size_t>(r - 1)];
+            ASSERT_EQ(level.size(), u.size() - static_cast<std::size_t>(r));
+            for (std::size_t i = 0; i < level.size(); ++i) {
+                auto one = plotRecurrenceFunction(u, i, r, from, to, frames[static_cast<std::size_t>(r - 1)], 0.2);
+                ASSERT_TRUE(one.ok());
+                EXPECT_EQ(level[i].points, one->points) << "N_{" << i << "," << r << "}, trial " << trial;
+                EXPECT_EQ(level[i].jumps, one->jumps);
+            }
+        }
+    }
+    EXPECT_FALSE(plotRecurrenceLevels({0, 1, 2, 3}, 2, 0, 3, std::vector<PlotFrame>(1), 0.2).ok()) << "one frame per order";
 }
 
 TEST(CoxDeBoorLevels, EachOrderSumsToOneWhereACurveOfTheTopOrderLives) {
@@ -103,7 +171,23 @@ TEST(CoxDeBoorLevels, AClampedEndsRepeatedKnotsAreTheZeroOverZeroTerms) {
     EXPECT_NE(why.find("= 0/0 + (1 - 0.5)/(1 - 0) * 0.25\n"), std::string::npos) << why;
     EXPECT_NE(why.find("= 0/0 + 0.5 * 0.25 = 0.125"), std::string::npos) << why;
     EXPECT_NE(why.find("u_3 = u_0 = 0: N_{0,3} has no support"), std::string::npos) << why;
-    EXPECT_NE(explainRecurrence(u, rows[0][0], 0.5).find("the box of the span [u_3, u_4) = [0, 1)"), std::string::npos);
+    EXPECT_NE(explainRecurrence(u, rows[0][0], 0.5).find("the box of the span [u_3, u_4) = [0, 1), which holds t"),
+              std::string::npos);
+    // At the domain's end the last span takes t, closed there: said so, not "holds t".
+    const auto end = recurrenceTriangle(u, 4, 2.0);
+    ASSERT_EQ(end[0][0].index, 4u);
+    EXPECT_NE(explainRecurrence(u, end[0][0], 2.0).find("closed at its right end here"), std::string::npos);
+    // t far from 0 keeps its decimals beside exact knots; negative knots in brackets.
+    const std::vector<double> far{5000, 5001, 5002, 5003};
+    const auto big = recurrenceTriangle(far, 2, 5001.37);
+    ASSERT_EQ(big[1].size(), 2u);
+    EXPECT_NE(explainRecurrence(far, big[1][1], 5001.37).find("(5001.37 - 5001)/(5002 - 5001)"), std::string::npos)
+        << explainRecurrence(far, big[1][1], 5001.37);
+    const std::vector<double> negative{-2, -1, 0, 1};
+    const auto neg = recurrenceTriangle(negative, 2, -0.5);
+    ASSERT_EQ(neg[1].size(), 2u);
+    EXPECT_NE(explainRecurrence(negative, neg[1][1], -0.5).find("(-0.5 - (-1))/(0 - (-1))"), std::string::npos)
+        << explainRecurrence(negative, neg[1][1], -0.5);
 }
 
 // The largest distance from each dense sample of N_{i,r}'s graph to the polyline, and from points

@@ -199,6 +199,15 @@ model::Document cubicBezierDocument(const std::string& name, std::vector<core::V
     return doc;
 }
 
+model::Document documentOf(const std::string& name, core::CurveSpec spec) {
+    model::Document doc;
+    model::CurveEntry e;
+    e.name = name;
+    e.spec = std::move(spec);
+    doc.curves.push_back(std::move(e));
+    return doc;
+}
+
 model::Document sampleDocument() {
     model::Document doc;
     model::CurveEntry arch;

@@ -86,6 +86,8 @@ private:
 
 /// A small document for tests: an open cubic B-spline "arch" of 5 points and a Catmull-Rom "wave".
 model::Document sampleDocument();
+/// A document of one curve.
+model::Document documentOf(const std::string& name, core::CurveSpec spec);
 /// A document of one composite cubic Bézier curve (3k + 1 points).
 model::Document cubicBezierDocument(const std::string& name, std::vector<core::Vec2> points);
 

@@ -1,7 +1,7 @@
 // Lecture > Cox-de Boor levels through the real input path: the basis panel shows the recurrence
 // order by order, its values at t are the core's triangle, the selected point's building
 // functions are drawn wide, 0/0 terms are marked and explained, a typed or dragged t and a
-// knot drag move it, and families without a B-spline basis keep their usual plot. Checked on
+// knot drag move it, a closed curve's wrapped functions count as its first points', and families without a B-spline basis keep their usual plot. Checked on
 // pixels at computed positions and against a golden in tests/golden/lecture/.
 #include "core/bspline_basis.h"
 #include "core/cox_de_boor_levels.h"
@@ -116,6 +116,66 @@ TEST_F(LevelsTest, AZeroOverZeroTermIsMarkedAndExplainedOnHover) {
     d.moveTo(rounded({entry->center().x, entry->center().y}));
     d.frames(2);
     EXPECT_TRUE(d.shownTooltip()) << "the recurrence of N_{2,2}, its 0/0 named";
+    const std::string& why = panel().hoveredExplanation();
+    EXPECT_NE(why.find("N_{2,2}(0.5) = (t - u_2)/(u_3 - u_2) N_{2,1} + (u_4 - t)/(u_4 - u_3) N_{3,1}"), std::string::npos) << why;
+    EXPECT_NE(why.find("= 0/0 + (1 - 0.5)/(1 - 0) * 1"), std::string::npos) << why;
+    EXPECT_NE(why.find("u_3 = u_2 = 0: N_{2,1} has no support"), std::string::npos) << why;
+}
+
+TEST_F(LevelsTest, AKnotDraggedOnTheRulerReshapesEveryOrder) {
+    ASSERT_TRUE(toggleLevels());
+    panel().setParameter(1.25);
+    d.frames(2);
+    ASSERT_EQ(panel().triangle()[0][0].index, 4u) << "t in [1, 2)";
+    const std::size_t renders = panel().plotRenders();
+    // The inner knot 1 dragged right, to about 1.5: t = 1.25 now lies in [0, 1.5).
+    const ui::KnotRuler& ruler = panel().ruler();
+    const Vec2 knot = rounded({ruler.xOf(1.0), ruler.lineY()});
+    const float half = ruler.xOf(1.5) - ruler.xOf(1.0);
+    d.moveTo(knot);
+    d.press();
+    d.moveTo(knot + Vec2(std::round(half * 0.5f), 0));
+    d.moveTo(knot + Vec2(std::round(half), 0));
+    d.frames(1);  // the panel draws the preview the ruler made in the frame before
+    ASSERT_TRUE(ruler.preview());
+    EXPECT_EQ(panel().triangle()[0][0].index, 3u) << "the preview's knots: t in [0, 1.5)";
+    EXPECT_GT(panel().plotRenders(), renders) << "the strips follow the drag";
+    d.release();
+    d.frames(2);
+    const std::vector<double> u = d.model().curve(0).knots();
+    ASSERT_NEAR(u[4], 1.5, 0.05);
+    // The bottom order is the curve's basis on the new knots, from the reference recurrence.
+    const std::vector<double> reference = core::coxDeBoor(u, 3, 1.25);
+    ASSERT_EQ(panel().triangle().size(), 4u);
+    for (const auto& v : panel().triangle()[3]) EXPECT_NEAR(v.value, reference[v.index], 1e-14);
+}
+
+TEST_F(LevelsTest, AClosedCurvesWrappedFunctionsAreItsFirstPointsAndBuildTheirFunctions) {
+    core::CurveSpec ring;
+    ring.type = core::CurveType::BSpline;
+    ring.degree = 3;
+    ring.knotKind = core::KnotKind::Uniform;
+    ring.closed = true;
+    ring.points = {{0, 0}, {200, -60}, {400, 0}, {420, 200}, {200, 260}, {-20, 200}};
+    d.load(documentOf("ring", ring));
+    ASSERT_TRUE(toggleLevels());
+    d.click(rounded(d.screenOf(0, pointRef(0))));
+    d.moveTo(kAway);
+    d.frames(2);
+    // Knots 0..12, domain [3, 9]: P0's function is N_{0,4} on [0, 4] and its copy N_{6,4] on [6, 10].
+    const core::Interval dom = d.model().curve(0).domain();
+    ASSERT_EQ(dom.t0, 3.0);
+    ASSERT_EQ(dom.t1, 9.0);
+    const std::vector<double>& u = d.model().curve(0).knots();
+    const double n64 = core::coxDeBoor(u, 3, 8.0)[6];
+    ASSERT_NEAR(n64, 2.0 / 3.0, 1e-12);
+    const render::Image shot = d.capture();
+    const Vec2 peak{plotX(8.0), stripY(4, n64)};
+    EXPECT_LE(distanceTo(shot, peak, ui::basisColour(0, 0)), 25) << "the copy's peak in P0's colour";
+    EXPECT_LT(distanceTo(shot, peak, ui::basisColour(0, 0)), distanceTo(shot, peak, ui::basisColour(6, 0)))
+        << "not in a seventh point's";
+    // Wide: the pixel 1 px off the line is still its colour (the others are 1.5 px wide and faded).
+    EXPECT_LE(distanceTo(shot, peak + Vec2(0, 1), ui::basisColour(0, 0)), 40);
 }
 
 TEST_F(LevelsTest, DraggingTInThePlotMovesTheTriangle) {
@@ -149,14 +209,11 @@ TEST_F(LevelsTest, ACurveWithoutABSplineBasisKeepsItsBasisPlotAndTheMenuSaysWhy)
 }
 
 TEST_F(LevelsTest, ABezierShowsItsBernsteinBasisAsTheTopOrderWithZeroOverZeroBelow) {
-    model::Document doc;
-    model::CurveEntry e;
-    e.name = "bezier";
-    e.spec.type = core::CurveType::Bezier;
-    e.spec.degree = 3;
-    e.spec.points = {{0, 0}, {100, 200}, {300, 200}, {400, 0}};
-    doc.curves.push_back(e);
-    d.load(doc);
+    core::CurveSpec bezier;
+    bezier.type = core::CurveType::Bezier;
+    bezier.degree = 3;
+    bezier.points = {{0, 0}, {100, 200}, {300, 200}, {400, 0}};
+    d.load(documentOf("bezier", bezier));
     ASSERT_TRUE(toggleLevels());
     ASSERT_TRUE(panel().levelsShown());
     panel().setParameter(0.25);
