@@ -105,6 +105,7 @@ void Editor::setDocument(model::Document doc, std::optional<fs::path> path) {
         return;
     }
     m_path = std::move(path);
+    if (m_path) m_lastFolder = m_path->parent_path();
     m_fitPending = true;
     m_pastedText.clear();  // a paste into the new document starts 16 px on again
     if (m_model.curveCount() > 0) m_model.selectCurve(0);
@@ -201,6 +202,7 @@ core::Status Editor::saveFile(const fs::path& path) {
     m_model.markSaved();
     dropRecovery();  // the file itself is newer now
     m_path = path;
+    m_lastFolder = path.parent_path();
     addRecent(path);
     message("saved " + path.filename().string(), false);
     return status;
@@ -595,9 +597,10 @@ void Editor::runPending(Pending pending, int argument) {
 }
 
 void Editor::openDialog(Dialog dialog) {
-    // An untitled document is a file "untitled.json" of the current folder: its dialogs list
+    // An untitled document is a file "untitled.json" of the last folder used (else the current
+    // one): its dialogs list
     // that folder (not its parent) and suggest untitled.svg there (not "<folder>.svg" beside it).
-    const fs::path start = m_path ? *m_path : fs::current_path() / "untitled.json";
+    const fs::path start = m_path ? *m_path : (m_lastFolder ? *m_lastFolder : fs::current_path()) / "untitled.json";
     m_dialog = dialog;
     switch (dialog) {
         case Dialog::None: break;
@@ -654,6 +657,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             }
             report(m_model.addCurves(std::move(doc->curves), "Import SVG"),
                    "imported " + core::counted(n, "curve") + " from " + path.filename().string());
+            if (!m_messageIsError) m_lastFolder = path.parent_path();
             break;
         }
         case Dialog::ExportSvg: {
@@ -662,6 +666,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
             // at the next).
             report(io::exportSvgFile(m_model.document(), path, io::SvgExportOptions{}), "exported " + path.filename().string());
             if (m_messageIsError) reopenDialogWithError();
+            else m_lastFolder = path.parent_path();
             break;
         }
         case Dialog::ExportPng: {
@@ -670,6 +675,7 @@ void Editor::fileChosen(Dialog dialog, const fs::path& path) {
                                         : core::Status(image.error());
             report(status, "exported " + path.filename().string());
             if (m_messageIsError) reopenDialogWithError();
+            else m_lastFolder = path.parent_path();
             break;
         }
     }

@@ -281,6 +281,10 @@ private:
     double m_pixelScale = 1.0;               // device pixels per ImGui unit, of the last frame drawn
     std::optional<core::Vec2> m_firstPoint;  // first Ctrl+click of a new curve
     std::optional<std::filesystem::path> m_path;
+    /// The folder of the last file opened, saved, imported or exported: an untitled document's
+    /// dialogs start there (after File > New they started in the current folder, wherever the
+    /// user had been working).
+    std::optional<std::filesystem::path> m_lastFolder;
     std::optional<std::filesystem::path> m_recoveryPath;  // where autosaves of this document go
     std::optional<io::RecoveryFile> m_recoveryOffer;
     bool m_recoveryRequested = false;

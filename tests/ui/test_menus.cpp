@@ -479,6 +479,36 @@ TEST(FileMenu, AnUntitledDocumentsDialogsStartInTheCurrentFolder) {
     EXPECT_EQ(fieldOf("File/Save As..."), (here / "untitled.json").string());
 }
 
+// After File > New the dialogs start in the folder of the last file used, not the current
+// folder, wherever the user had been working (from the UX test).
+TEST(FileMenu, AfterNewTheDialogsStartInTheLastFolderUsed) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_file_dialog_last_folder";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    UiDriver d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(d.chooseMenu("File/Save As..."));
+    typePath(d, (dir / "work.json").string());
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    ASSERT_TRUE(fs::exists(dir / "work.json"));
+    ASSERT_TRUE(d.chooseMenu("File/New"));
+    d.frames(2);
+    ASSERT_FALSE(d.editor().filePath().has_value());
+    ASSERT_TRUE(d.chooseMenu("File/Open..."));
+    d.frames(2);
+    EXPECT_EQ(d.editor().fileDialog().pathField(), (dir / "").string());
+    d.tap(ui::key::Escape);
+    d.frames(2);
+    ASSERT_TRUE(d.chooseMenu("File/Save As..."));
+    d.frames(2);
+    EXPECT_EQ(d.editor().fileDialog().pathField(), (dir / "untitled.json").string());
+}
+
 // Export PNG offers the canvas at 1x, 2x and 4x, in pixels, as far as the GL can draw.
 TEST(FileMenu, ExportPngOffersTheSizesTheGlCanDraw) {
     using Sizes = std::vector<std::string>;
