@@ -417,6 +417,21 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
     return n;
 }
 
+// The sample document saved by File > Save As as `file`, in a folder made afresh.
+void saveSampleAs(UiDriver& d, const std::filesystem::path& file) {
+    std::filesystem::remove_all(file.parent_path());
+    std::filesystem::create_directories(file.parent_path());
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.load(sampleDocument());
+    d.moveTo(kAway);
+    d.frames(2);
+    ASSERT_TRUE(d.chooseMenu("File/Save As..."));
+    typePath(d, file.string());
+    d.tap(ui::key::Enter);
+    d.frames(2);
+    ASSERT_TRUE(std::filesystem::exists(file));
+}
+
 // Each opening of a file dialog starts its path field afresh: the whole path selected, so
 // that typed text replaces it. ImGui kept the field's selection from the dialog before (the
 // same widget): after Import SVG (15 characters selected there), "abc" typed into Export PNG
@@ -424,18 +439,8 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
 TEST(FileMenu, EachDialogSelectsItsWholePathAgain) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_file_dialog_selection";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     UiDriver d;
-    ASSERT_TRUE(d.ok()) << d.error();
-    d.load(sampleDocument());
-    d.moveTo(kAway);
-    d.frames(2);
-    ASSERT_TRUE(d.chooseMenu("File/Save As..."));
-    typePath(d, (dir / "dlg.json").string());
-    d.tap(ui::key::Enter);
-    d.frames(2);
-    ASSERT_TRUE(fs::exists(dir / "dlg.json"));
+    ASSERT_NO_FATAL_FAILURE(saveSampleAs(d, dir / "dlg.json"));
     ASSERT_TRUE(d.chooseMenu("File/Import SVG..."));  // its field: the folder alone
     d.frames(2);
     d.tap(ui::key::Escape);
@@ -484,18 +489,8 @@ TEST(FileMenu, AnUntitledDocumentsDialogsStartInTheCurrentFolder) {
 TEST(FileMenu, AfterNewTheDialogsStartInTheLastFolderUsed) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(CURVEDIT_BINARY_DIR) / "ui_file_dialog_last_folder";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     UiDriver d;
-    ASSERT_TRUE(d.ok()) << d.error();
-    d.load(sampleDocument());
-    d.moveTo(kAway);
-    d.frames(2);
-    ASSERT_TRUE(d.chooseMenu("File/Save As..."));
-    typePath(d, (dir / "work.json").string());
-    d.tap(ui::key::Enter);
-    d.frames(2);
-    ASSERT_TRUE(fs::exists(dir / "work.json"));
+    ASSERT_NO_FATAL_FAILURE(saveSampleAs(d, dir / "work.json"));
     ASSERT_TRUE(d.chooseMenu("File/New"));
     d.frames(2);
     ASSERT_FALSE(d.editor().filePath().has_value());
