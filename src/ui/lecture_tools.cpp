@@ -373,7 +373,13 @@ LectureTools::PerspectiveFrame LectureTools::perspectiveFrame(const core::Curve&
 }
 
 core::Result<core::Homography> LectureTools::perspectiveFor(const core::Curve& curve) {
-    const PerspectiveFrame frame = perspectiveFrame(curve);
+    return perspectiveMap(perspectiveFrame(curve));
+}
+
+core::Result<core::Homography> LectureTools::perspectiveMap(const PerspectiveFrame& frame) {
+    if (!isConvexQuad(frame.trapezoid))
+        return core::makeError("the trapezoid's corners must make a convex quadrilateral: a perspective image of the box "
+                               "is one");
     const core::Vec2 min = frame.box[0], size = frame.box[2] - frame.box[0];
     auto square = core::homographyFromSquare(frame.trapezoid.data());
     if (!square) return square.error();
@@ -392,37 +398,89 @@ core::Result<core::Homography> LectureTools::perspectiveFor(const core::Curve& c
     return h;
 }
 
+core::Result<LectureTools::PerspectiveImage> LectureTools::perspectiveImage(const core::Curve& original,
+                                                                            const PerspectiveFrame& frame) {
+    auto h = perspectiveMap(frame);
+    if (!h) return h.error();
+    auto spec = core::projectCurve(original, *h);
+    if (!spec) return spec.error();
+    PerspectiveImage image{std::move(spec).value(), {}, std::nullopt};
+    if (auto made = core::makeCurve(image.spec)) image.curve = std::move(made).value();
+    else return made.error();
+    // The contrast: the points alone projected, weights kept, trace another curve.
+    if (auto keep = core::projectPointsKeepingWeights(original, *h)) {
+        if (auto naiveCurve = core::makeCurve(std::move(keep).value())) {
+            const core::BoundingBox box = core::boundingBox(*naiveCurve);
+            if (auto line = core::flatten(*naiveCurve, 1e-4 * std::max(1e-6, glm::length(box.max - box.min))))
+                image.naive = std::move(line->points);
+        }
+    }
+    return image;
+}
+
 core::Status LectureTools::perspectiveDemo() {
     const auto c = m_model.selection().curve;
     const core::Curve* curve = selectedCurve();
     if (!curve) return core::makeError("select a curve first");
-    auto h = perspectiveFor(*curve);
-    if (!h) {
-        report(h.error(), "");
-        return h.error();
-    }
     // Before the edit: `curve` is the model's own, and shows the image after it.
     const PerspectiveFrame frame = perspectiveFrame(*curve);
-    auto spec = core::projectCurve(*curve, *h);
-    if (!spec) {
-        report(spec.error(), "");
-        return spec.error();
+    const core::CurveSpec original = curve->spec();
+    auto image = perspectiveImage(*curve, frame);
+    if (!image) {
+        report(image.error(), "");
+        return image.error();
     }
-    // The contrast: the points alone projected, weights kept, trace another curve.
-    std::vector<core::Vec2> naive;
-    if (auto keep = core::projectPointsKeepingWeights(*curve, *h)) {
-        if (auto naiveCurve = core::makeCurve(std::move(keep).value())) {
-            const core::BoundingBox box = core::boundingBox(*naiveCurve);
-            if (auto line = core::flatten(*naiveCurve, 1e-4 * std::max(1e-6, glm::length(box.max - box.min))))
-                naive = std::move(line->points);
-        }
-    }
-    auto status = m_model.setSpec(*c, std::move(spec).value(), "perspective");
+    std::vector<core::Vec2> naive = std::move(image->naive);
+    auto status = m_model.setSpec(*c, std::move(image->spec), "perspective");
     report(status, "seen in perspective: an exact NURBS (weights times w of the map); grey: the points projected "
-                   "with their weights kept, another curve");
+                   "with their weights kept, another curve. Drag the trapezoid's corners for another perspective");
     m_ghost.reset();
-    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive), frame};
+    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive), frame, original};
     return status;
+}
+
+void LectureTools::dragPerspectiveCorners(const render::Camera2D& camera, ItemLocator& locator) {
+    if (!ghostShown()) {
+        m_corners.cancel();
+        m_perspectiveDrag.reset();
+        return;
+    }
+    PerspectiveFrame frame = m_perspectiveDrag ? m_perspectiveDrag->frame : m_ghost->frame;
+    const PerspectiveCorners::Step step = m_corners.draw(frame.trapezoid, camera, locator);
+    if (m_corners.cancelledByEscape()) {
+        m_perspectiveDrag.reset();
+        m_report = Report{"Escape cancelled the perspective: nothing changed", false};
+        m_escapeTaken = true;
+        return;
+    }
+    if (step.moved || (m_corners.dragging() && !m_perspectiveDrag)) {
+        // The image of the curve as it was before the demo, under the map to the new trapezoid.
+        PerspectiveDrag drag{frame, std::nullopt, {}};
+        auto original = core::makeCurve(m_ghost->original);
+        auto image = original ? perspectiveImage(*original, frame) : core::Result<PerspectiveImage>(original.error());
+        if (image) {
+            drag.image = std::move(image).value();
+        } else {
+            drag.error = image.error().message;
+        }
+        m_perspectiveDrag = std::move(drag);
+    }
+    if (m_perspectiveDrag && !m_perspectiveDrag->image) tooltip("%s", m_perspectiveDrag->error.c_str());
+    if (step.released && m_perspectiveDrag) {
+        const PerspectiveDrag drag = std::move(*m_perspectiveDrag);
+        m_perspectiveDrag.reset();
+        if (drag.frame.trapezoid == m_ghost->frame.trapezoid) return;  // a click: nothing to change
+        if (!drag.image) {
+            report(core::makeError("perspective not changed: " + drag.error), "");
+            return;
+        }
+        const std::size_t c = m_ghost->curve;
+        const core::CurveSpec original = m_ghost->original;
+        auto status = m_model.setSpec(c, drag.image->spec, "perspective");
+        report(status, "another perspective: the exact NURBS image again, of the curve before the demo");
+        if (status) m_ghost = PerspectiveGhost{c, m_model.revision(), drag.image->naive, drag.frame, original};
+    }
+    if (!m_corners.dragging()) m_perspectiveDrag.reset();
 }
 
 core::Status LectureTools::convertTo(core::CurveType type) {
@@ -488,6 +546,8 @@ std::optional<std::pair<std::size_t, double>> LectureTools::weightPreview(bool b
 const core::Curve* LectureTools::draggedCurve(bool basisPanel) const {
     const core::Curve* curve = selectedCurve();
     if (!curve) return nullptr;
+    if (m_perspectiveDrag && m_perspectiveDrag->image && m_perspectiveDrag->image->curve)
+        return &*m_perspectiveDrag->image->curve;
     std::optional<std::vector<double>> knots;
     if (basisPanel && m_panel.ruler().preview()) knots = *m_panel.ruler().preview();
     const auto weight = weightPreview(basisPanel);
@@ -521,7 +581,8 @@ bool LectureTools::drawsOverSelected(bool basisPanel) const {
 
 bool LectureTools::previewing(bool basisPanel) const {
     if (!selectedCurve()) return false;
-    return m_gizmo.preview() || weightPreview(basisPanel) || (basisPanel && m_panel.ruler().preview());
+    return m_gizmo.preview() || weightPreview(basisPanel) || (basisPanel && m_panel.ruler().preview()) ||
+           (m_perspectiveDrag && m_perspectiveDrag->image);
 }
 
 std::size_t LectureTools::uniformSteps(const core::Curve& curve, double tolerance) {
@@ -784,6 +845,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     // On the canvas where the panel's note line cannot say it (no panel, or the flattening
     // view's counts there).
     if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
+    dragPerspectiveCorners(camera, locator);
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         const auto map = m_gizmo.draw(gizmoCentre(), camera, locator);
@@ -1012,14 +1074,18 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     const double tolerance = 0.25 / (camera.zoom * r.view().pixelScale);
 
     if (ghostShown()) {
-        // The map itself: the box (dim) and the trapezoid it goes to, under both curves.
-        for (const auto* corners : {&m_ghost->frame.box, &m_ghost->frame.trapezoid}) {
+        // The map itself: the box (dim) and the trapezoid it goes to, under both curves; while a
+        // corner is dragged, the trapezoid and the points' curve as the drag has them.
+        const PerspectiveFrame& frame = m_perspectiveDrag ? m_perspectiveDrag->frame : m_ghost->frame;
+        for (const auto* corners : {&frame.box, &frame.trapezoid}) {
             std::vector<core::Vec2> outline(corners->begin(), corners->end());
             outline.push_back(corners->front());
-            const bool box = corners == &m_ghost->frame.box;
+            const bool box = corners == &frame.box;
             r.drawLine(vertices(outline, o), {render::rgb(kPerspectiveGhostColour, box ? 0.3f : 0.55f), 1.0f});
         }
-        r.drawLine(vertices(m_ghost->line, o), {render::rgb(kPerspectiveGhostColour, 0.85f), 2.0f});
+        const std::vector<core::Vec2>& naive =
+            m_perspectiveDrag && m_perspectiveDrag->image ? m_perspectiveDrag->image->naive : m_ghost->line;
+        r.drawLine(vertices(naive, o), {render::rgb(kPerspectiveGhostColour, 0.85f), 2.0f});
     }
     if (m_options.segmentHulls) {
         const auto hulls = core::segmentControlHulls(*curve);

@@ -12,6 +12,7 @@
 #include "render/camera.h"
 #include "ui/basis_panel.h"
 #include "ui/matrix_window.h"
+#include "ui/perspective_corners.h"
 #include "ui/canvas.h"
 #include "ui/item_locator.h"
 #include "ui/lecture_gizmo.h"
@@ -148,6 +149,16 @@ public:
     static PerspectiveFrame perspectiveFrame(const core::Curve& curve);
     /// The map perspectiveDemo uses for a curve: perspectiveFrame's box onto its trapezoid.
     static core::Result<core::Homography> perspectiveFor(const core::Curve& curve);
+    /// The map of a frame: its box onto its trapezoid, which must be convex.
+    static core::Result<core::Homography> perspectiveMap(const PerspectiveFrame& frame);
+    /// A curve seen through a frame's map: the exact image (spec, and the curve made of it) and
+    /// the points projected alone, weights kept (flattened finely), the lecture's contrast.
+    struct PerspectiveImage {
+        core::CurveSpec spec;
+        std::vector<core::Vec2> naive;
+        std::optional<core::Curve> curve;
+    };
+    static core::Result<PerspectiveImage> perspectiveImage(const core::Curve& original, const PerspectiveFrame& frame);
     /// The box and trapezoid drawn after the perspective demo, while they are drawn (for tests).
     std::optional<PerspectiveFrame> shownPerspectiveFrame() const;
     /// Convert to...: the same curve in another family, exactly, or an error saying why not.
@@ -267,8 +278,18 @@ private:
         std::uint64_t revision = 0;
         std::vector<core::Vec2> line;
         PerspectiveFrame frame;
+        core::CurveSpec original;  // the curve before the demo: every new trapezoid maps it again
     };
     std::optional<PerspectiveGhost> m_ghost;
+    // The trapezoid's corners as handles while the demo is drawn; a drag previews the image.
+    struct PerspectiveDrag {
+        PerspectiveFrame frame;
+        std::optional<PerspectiveImage> image;  // none: the trapezoid gives no map (error says why)
+        std::string error;
+    };
+    PerspectiveCorners m_corners;
+    std::optional<PerspectiveDrag> m_perspectiveDrag;
+    void dragPerspectiveCorners(const render::Camera2D& camera, ItemLocator& locator);
     bool ghostShown() const;
     void drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax);
     // The flattening view's two polylines of the selected curve, kept while the document, the

@@ -1217,6 +1217,86 @@ TEST(PerspectiveFrame, HoldsACurveThatLeavesTheBoxOfItsPoints) {
     EXPECT_LT(box.min.y, -10.0) << "the curve dips below its points";
 }
 
+// After the demo the trapezoid's corners are handles: a corner dragged is another perspective,
+// the exact image of the curve as it was before the demo (not of the image before it), as one
+// undo step; Escape during the drag keeps the perspective there was.
+TEST_F(LectureTest, ATrapezoidCornerDraggedIsAnotherPerspectiveOfTheCurveBeforeTheDemo) {
+    const core::Curve before = d.model().curve(0);
+    auto sameControls = [](const core::CurveSpec& a, const core::CurveSpec& b) {
+        return a.type == b.type && a.points == b.points && a.weights == b.weights && a.knots == b.knots;
+    };
+    ASSERT_TRUE(d.chooseMenu("Lecture/Perspective demo"));
+    d.moveTo(kAway);
+    d.frames(2);
+    const core::CurveSpec first = d.model().curve(0).spec();
+    ASSERT_TRUE(lecture().shownPerspectiveFrame());
+    const ui::LectureTools::PerspectiveFrame frame = *lecture().shownPerspectiveFrame();
+    const auto corner = d.editor().locator().find("Canvas/perspective corner 2");
+    ASSERT_TRUE(corner) << "the corners are handles";
+    const Vec2 at = rounded({corner->center().x, corner->center().y});
+    const Vec2 cornerOnScreen = d.editor().camera().worldToScreen(frame.trapezoid[2]);
+    EXPECT_NEAR(glm::length(at - cornerOnScreen), ui::PerspectiveCorners::kOffset, 1.0) << "beside its corner";
+
+    const std::size_t steps = d.model().history().undoCount();
+    d.moveTo(at);
+    d.press();
+    d.moveTo(at + Vec2(-20, 10));
+    d.moveTo(at + Vec2(-40, 20));
+    d.frames(1);
+    EXPECT_TRUE(lecture().previewing(true)) << "the image follows the corner";
+    EXPECT_TRUE(sameControls(d.model().curve(0).spec(), first)) << "nothing committed while the corner is held";
+    d.release();
+    d.frames(2);
+    EXPECT_EQ(d.model().history().undoCount(), steps + 1);
+    ASSERT_TRUE(lecture().shownPerspectiveFrame()) << "the demo goes on, in its new frame";
+    const ui::LectureTools::PerspectiveFrame moved = *lecture().shownPerspectiveFrame();
+    const double zoom = d.editor().camera().zoom;
+    EXPECT_NEAR(moved.trapezoid[2].x, frame.trapezoid[2].x - 40.0 / zoom, 1e-6);
+    EXPECT_NEAR(moved.trapezoid[2].y, frame.trapezoid[2].y - 20.0 / zoom, 1e-6) << "screen y grows downwards";
+    EXPECT_EQ(moved.box, frame.box);
+    auto h = ui::LectureTools::perspectiveMap(moved);
+    ASSERT_TRUE(h) << h.error().message;
+    const core::Curve& after = d.model().curve(0);
+    for (int k = 0; k <= 16; ++k) {
+        const double t = before.domain().t0 + before.domain().length() * k / 16.0;
+        const Vec2 want = h->apply(before.point(t)), got = after.point(t);
+        EXPECT_NEAR(got.x, want.x, 1e-9) << "t = " << t;
+        EXPECT_NEAR(got.y, want.y, 1e-9) << "t = " << t;
+    }
+    // Escape during a drag: the perspective stays.
+    const core::CurveSpec second = after.spec();
+    const auto again = d.editor().locator().find("Canvas/perspective corner 3");
+    ASSERT_TRUE(again);
+    const Vec2 at3 = rounded({again->center().x, again->center().y});
+    d.moveTo(at3);
+    d.press();
+    d.moveTo(at3 + Vec2(30, 0));
+    d.moveTo(at3 + Vec2(60, 0));
+    d.tap(ui::key::Escape);
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the perspective: nothing changed");
+    d.moveTo(at3 + Vec2(80, 0));
+    d.release();
+    d.frames(2);
+    EXPECT_TRUE(sameControls(d.model().curve(0).spec(), second));
+    EXPECT_EQ(d.model().history().undoCount(), steps + 1);
+    // A corner dragged across its neighbour (no convex trapezoid) gives no map and changes nothing.
+    const auto c0 = d.editor().locator().find("Canvas/perspective corner 0");
+    ASSERT_TRUE(c0);
+    const Vec2 at0 = rounded({c0->center().x, c0->center().y});
+    const Vec2 across = rounded(d.editor().camera().worldToScreen(moved.trapezoid[2])) + Vec2(40, -40);
+    d.drag(at0, across);
+    d.frames(2);
+    EXPECT_TRUE(sameControls(d.model().curve(0).spec(), second));
+    EXPECT_NE(d.editor().statusMessage().find("convex quadrilateral"), std::string::npos) << d.editor().statusMessage();
+    // The first point is the box's corner, and its handle leaves it free: a click there picks it.
+    d.click(rounded(d.screenOf(0, pointRef(0))));
+    ASSERT_EQ(d.model().selection().controls.size(), 1u);
+    EXPECT_EQ(d.model().selection().controls.front(), pointRef(0));
+    // One undo: the first perspective.
+    d.tap(ui::key::Z, true);
+    EXPECT_TRUE(sameControls(d.model().curve(0).spec(), first));
+}
+
 // ---- item 8: the affine gizmo ---------------------------------------------------------------------
 
 TEST_F(LectureTest, GizmoRotatesAndMovesTheCurveAsOneUndoStepEach) {
