@@ -51,14 +51,18 @@ std::string formatReadablePoint(Vec2 p) { return "(" + formatReadable(p.x) + ", 
 
 std::string formatFraction(double value) {
     if (!std::isfinite(value)) return formatNumber(value);
+    // Small fractions only, to rounding: 0.99999 is no 1, 123456.7 no 1234567/10.
     for (int q = 1; q <= 12; ++q) {
         const double p = std::round(value * q);
-        if (std::abs(p) > 1e9 || std::abs(value * q - p) > 1e-9 * std::max(1.0, std::abs(p))) continue;
+        if (std::abs(p) > 1e4 || std::abs(value * q - p) > 1e-12 * std::max(1.0, std::abs(p))) continue;
         const long long n = static_cast<long long>(p);
         if (n == 0) return "0";
         return q == 1 ? std::to_string(n) : std::to_string(n) + "/" + std::to_string(q);
     }
-    return formatReadable(value);
+    // Six digits: a value that is no small fraction must not read as one ("1" for 1.00004).
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
 }
 
 std::string counted(std::size_t n, std::string_view noun) {

@@ -24,8 +24,9 @@ std::string formatReadablePoint(Vec2 p);
 /// only below 1e-4 and from 1e15. A typed value of up to 7 significant digits reads back as
 /// typed; the field edits the exact value (formatNumber).
 std::string formatFieldValue(double value);
-/// A matrix entry as the lecture writes it: a fraction of denominator at most 12 where the value
-/// is one to rounding ("-1/6", "2/3", "4", "0"), else formatReadable.
+/// A matrix entry as the lecture writes it: a fraction of denominator at most 12 and numerator
+/// at most 10^4 where the value is one to rounding (1e-12: "-1/6", "2/3", "4", "0"), else six
+/// significant digits ("1.00004", "123457").
 std::string formatFraction(double value);
 /// "1 segment", "0 segments", "3 segments": n and the noun, with an s unless n is 1 (regular
 /// nouns only).

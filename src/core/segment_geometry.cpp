@@ -6,6 +6,7 @@
 #include "core/convert.h"
 #include "core/number_format.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace curvedit::core {
@@ -13,27 +14,48 @@ namespace {
 
 std::string pointName(std::size_t i) { return "P" + std::to_string(i); }
 
-// The B-spline segment on span j, if the knots u_{j-2} .. u_{j+3} are equally spaced (to
-// rounding: 1e-12 of the span).
+// An open Catmull-Rom's phantom point by what it is: P-1 = 2P0 - P1 (extrapolated) or P1 (a
+// zero end tangent), and likewise past the last point.
+std::string phantomName(const CurveSpec& s, long i) {
+    const long n = static_cast<long>(s.points.size());
+    const bool before = i < 0;
+    const long end = before ? 0 : n - 1, next = before ? 1 : n - 2;
+    const std::string value = s.endTangents == EndTangents::Zero
+                                  ? "P" + std::to_string(next)
+                                  : "2P" + std::to_string(end) + "-P" + std::to_string(next);
+    return "P" + std::to_string(i) + " = " + value;
+}
+
+// The B-spline segment on span j, if the knots u_{j-2} .. u_{j+3} are equally spaced.
 Result<SegmentGeometry> bsplineGeometry(const Curve& curve, std::size_t k) {
     if (curve.degree() != 3)
         return makeError("a B-spline of degree " + std::to_string(curve.degree()) +
                          " is no cubic: the lecture's 4x4 matrices are for cubic segments");
-    if (curve.type() == CurveType::Nurbs && !equalWeights(curve.spec().weights))
-        return makeError("a NURBS with unequal weights is rational: p(u) = T M (w P) / T M w, a ratio of two "
-                         "such products, not one");
     const std::vector<double>& u = curve.knots();
     const Interval iv = curve.segmentInterval(k);
     const std::size_t n = curve.effectivePoints().size();
-    const std::size_t j = findSpan(u, 3, n, 0.5 * (iv.t0 + iv.t1));
-    const double h = u[j + 1] - u[j];  // j >= 3 and j + 4 <= u.size(): six knots around it
-    for (std::size_t i = j - 2; i < j + 3; ++i) {
-        if (std::abs((u[i + 1] - u[i]) - h) > 1e-12 * h) {
-            return makeError("segment " + std::to_string(k) + "'s knots u_" + std::to_string(j - 2) + " .. u_" +
-                             std::to_string(j + 3) + " are not equally spaced (u_" + std::to_string(i) + " = " +
-                             formatNumber(u[i]) + ", u_" + std::to_string(i + 1) + " = " + formatNumber(u[i + 1]) +
-                             "): its blending functions are not the uniform ones of M_S");
-        }
+    const std::size_t j = findSpan(u, 3, n, 0.5 * (iv.t0 + iv.t1));  // j >= 3, j + 4 <= u.size()
+    if (curve.type() == CurveType::Nurbs) {
+        // Equal weights on the segment's own four controls cancel: it is a B-spline segment then.
+        const std::vector<double> w = curve.effectiveWeights();
+        if (!equalWeights(std::vector<double>(w.begin() + static_cast<long>(j - 3), w.begin() + static_cast<long>(j + 1))))
+            return makeError("segment " + std::to_string(k) + "'s weights differ: it is rational, p(u) = T M (w P) / T M w, "
+                             "a ratio of two such products, not one");
+    }
+    // Equally spaced to rounding, relative to the knots' size (knots near 1e5 apart by 0.1 are
+    // not exactly 0.1 apart in double).
+    const double h = u[j + 1] - u[j];
+    const double slack = 1e-12 * std::max({h, std::abs(u[j - 2]), std::abs(u[j + 3])});
+    bool even = true;
+    for (std::size_t i = j - 2; i < j + 3; ++i) even = even && std::abs((u[i + 1] - u[i]) - h) <= slack;
+    if (!even) {
+        std::string gaps;
+        for (std::size_t i = j - 2; i < j + 3; ++i) gaps += (gaps.empty() ? "" : ", ") + formatReadable(u[i + 1] - u[i]);
+        std::string knots;
+        for (std::size_t i = j - 2; i <= j + 3; ++i) knots += (knots.empty() ? "" : ", ") + formatNumber(u[i]);
+        return makeError("segment " + std::to_string(k) + "'s six knots u_" + std::to_string(j - 2) + " .. u_" +
+                         std::to_string(j + 3) + " = " + knots + " are not equally spaced (steps " + gaps +
+                         "): its blending functions are not the uniform ones of M_S");
     }
     SegmentGeometry g;
     g.basis = CubicBasis::UniformBSpline;
@@ -87,7 +109,7 @@ Result<SegmentGeometry> segmentGeometry(const Curve& curve, std::size_t k) {
             for (long r = 0; r < 4; ++r) {
                 const long i = static_cast<long>(k) - 1 + r;
                 if (s.closed) g.names[static_cast<std::size_t>(r)] = pointName(static_cast<std::size_t>(((i % nn) + nn) % nn));
-                else if (i < 0 || i >= nn) g.names[static_cast<std::size_t>(r)] = "P" + std::to_string(i) + " (phantom)";
+                else if (i < 0 || i >= nn) g.names[static_cast<std::size_t>(r)] = phantomName(s, i);
                 else g.names[static_cast<std::size_t>(r)] = pointName(static_cast<std::size_t>(i));
             }
             return g;
@@ -104,7 +126,7 @@ Result<SegmentGeometry> segmentGeometry(const Curve& curve, std::size_t k) {
 std::array<std::string, 4> controlRowNames(CubicBasis basis) {
     switch (basis) {
         case CubicBasis::Bezier: return {"b0", "b1", "b2", "b3"};
-        case CubicBasis::Hermite: return {"p0", "p1", "v0", "v1"};
+        case CubicBasis::Hermite: return {"p0", "p1", "m0", "m1"};
         case CubicBasis::CatmullRom: return {"c0", "c1", "c2", "c3"};
         case CubicBasis::UniformBSpline: return {"d0", "d1", "d2", "d3"};
     }

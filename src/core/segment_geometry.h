@@ -23,18 +23,19 @@ namespace curvedit::core {
 struct SegmentGeometry {
     CubicBasis basis = CubicBasis::Bezier;
     Controls4 controls{};               ///< P, in the basis's order (matrices.h)
-    std::array<std::string, 4> names;  ///< what each row of P is: "P3", "m3" (a Hermite tangent), "P-1 (phantom)"
+    std::array<std::string, 4> names;  ///< what each row of P is: "P3", "m3" (a Hermite tangent), "P-1 = 2P0-P1" (a phantom)
     Interval interval;                 ///< the segment's t: u = (t - t0) / (t1 - t0)
 };
 
 /// Segment k (< curve.segmentCount()) of a cubic Bézier, Hermite, Catmull-Rom or cubic
-/// B-spline whose span has equally spaced knots around it (see above). NURBS with equal
-/// weights are B-splines. Errors say why a segment has no 4x4 form: the family, the degree, a
+/// B-spline whose span has equally spaced knots around it (see above). A NURBS segment whose four
+/// weights are equal is a B-spline segment (the weights cancel). Errors say why a segment has no 4x4 form: the family, the degree, a
 /// rational segment, or the knots that are not equally spaced.
 Result<SegmentGeometry> segmentGeometry(const Curve& curve, std::size_t k);
 
 /// The row names of P in a basis, for the converted controls (which are points of no curve):
-/// Bézier "b0".."b3", Hermite "p0", "p1", "v0", "v1", Catmull-Rom "c0".."c3", B-spline "d0".."d3".
+/// Bézier "b0".."b3", Hermite "p0", "p1", "m0", "m1" (as the editor names tangents), Catmull-Rom
+/// "c0".."c3", B-spline "d0".."d3".
 std::array<std::string, 4> controlRowNames(CubicBasis basis);
 
 /// The lecture's name of a basis's matrix: "M_B", "M_H", "M_CR", "M_S".

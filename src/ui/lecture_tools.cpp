@@ -26,10 +26,12 @@
 #include "model/curve_edits.h"
 #include "model/split_edits.h"
 #include "ui/canvas_painter.h"
+#include "ui/keys.h"
 #include "ui/menus.h"
 #include "ui/tooltip.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID: Escape lets go of the t marker
 
 #include <algorithm>
 #include <functional>
@@ -835,9 +837,13 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         }
     }
     if (const auto w = weightDragPreview()) tooltip("P%zu  w = %.3f  (drag up: heavier, down: lighter)", w->first, w->second);
-    // The window appears at the canvas's top left first; the user may move it from there.
-    m_matrices.draw(&m_options.matrices, selectedCurve(), parameter(),
-                    ImVec2(static_cast<float>(canvasMin.x) + 12.0f, static_cast<float>(canvasMin.y) + 12.0f), locator);
+    // The window shows the curve as a drag in hand will leave it (knots, a weight), as the
+    // panel does; its steppers move t.
+    const core::Curve* forMatrices = draggedCurve(basisPanel) ? draggedCurve(basisPanel) : selectedCurve();
+    if (const auto t = m_matrices.draw(&m_options.matrices, forMatrices, parameter(),
+                                       ImVec2(static_cast<float>(canvasMax.x) - 12.0f, static_cast<float>(canvasMin.y) + 12.0f),
+                                       locator))
+        m_panel.setParameter(*t);
     if (m_options.matrices) m_matrices.label(camera, canvasMin, canvasMax);
     if (basisPanel && selectedCurve()) drawMarkerHandle(*selectedCurve(), camera, locator);
     if (m_options.continuity) drawBadges(camera, canvasMin, canvasMax, locator);
@@ -846,12 +852,16 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     // view's counts there).
     if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
     dragPerspectiveCorners(camera, locator);
+    // A second Escape while the cancelled drag's button is still held steps nothing back either
+    // (the canvas's own cancel waits for the release the same way).
+    if (m_escapeTaken) m_heldAfterEscape = true;
+    if (!ImGui::IsAnyMouseDown()) m_heldAfterEscape = false;
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         const auto map = m_gizmo.draw(gizmoCentre(), camera, locator);
         if (m_gizmo.cancelledByEscape()) {
             m_report = Report{"Escape cancelled the map: nothing changed", false};
-            m_escapeTaken = true;
+            m_escapeTaken = m_heldAfterEscape = true;
         }
         if (map) {
             const std::vector<model::ControlRef> controls = gizmoControls();
@@ -925,8 +935,19 @@ void LectureTools::drawMarkerHandle(const core::Curve& curve, const render::Came
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
     if (ImGui::Begin("##t marker", nullptr, flags)) {
+        // Escape during the drag: t back where the press found it (before the button, so that
+        // the held button does not take the drag up again).
+        if (m_markerPress && ImGui::IsKeyPressed(key::Escape, false)) {
+            m_panel.setParameter(*m_markerPress);
+            m_markerPress.reset();
+            ImGui::ClearActiveID();
+            m_report = Report{"Escape cancelled the move of t: nothing changed", false};
+            m_escapeTaken = true;
+        }
         ImGui::InvisibleButton("marker", ImVec2(size, size));
         locator.recordLastItem("Canvas/t marker");
+        if (ImGui::IsItemActivated()) m_markerPress = parameter();
+        if (!ImGui::IsItemActive()) m_markerPress.reset();
         if (ImGui::IsItemActive()) {
             const ImVec2 m = ImGui::GetIO().MousePos;
             if (auto nearest = core::nearestPoint(curve, camera.screenToWorld({m.x, m.y}))) m_panel.setParameter(nearest->t);

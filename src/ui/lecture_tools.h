@@ -122,9 +122,10 @@ public:
         bool error = false;
     };
     std::optional<Report> takeReport() { return std::exchange(m_report, std::nullopt); }
-    /// Escape cancelled one of the lecture's gestures this frame: the gizmo's drag, or a drag in the
-    /// basis panel (a knot, the weight slider, t).
-    bool tookEscape() const { return m_escapeTaken; }
+    /// Escape cancelled one of the lecture's gestures this frame (the gizmo's drag, a drag in the
+    /// basis panel: a knot, the weight slider, t; the t marker, a perspective corner), or did so
+    /// earlier and its mouse button is still held.
+    bool tookEscape() const { return m_escapeTaken || m_heldAfterEscape; }
 
     /// The menu's actions at the panel's t, on the selected curve.
     /// Bézier: the segment under t split by de Casteljau, a new joint at t (one curve).
@@ -265,6 +266,8 @@ private:
     std::string m_message;
     std::optional<Report> m_report;
     bool m_escapeTaken = false;
+    bool m_heldAfterEscape = false;              // a cancelled drag's button is still down
+    std::optional<double> m_markerPress;         // t when the canvas's t marker was pressed
     struct WeightDrag {
         std::size_t curve = 0, point = 0;
         double start = 1.0, weight = 1.0;

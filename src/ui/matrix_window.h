@@ -11,6 +11,8 @@
 
 #include <imgui.h>
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -19,17 +21,23 @@ namespace curvedit::ui {
 class MatrixWindow {
 public:
     /// The window while *open (its close button clears it), for `curve` (none: it says so) at
-    /// parameter t; it first appears at firstPos (ImGui units). Items are recorded under
-    /// "Matrices/": "Matrices/to Bezier" and so on for the target's buttons.
-    void draw(bool* open, const core::Curve* curve, double t, ImVec2 firstPos, ItemLocator& locator);
+    /// parameter t (clamped into the curve's domain); its top right corner first appears at
+    /// firstTopRight (ImGui units). Items are recorded under "Matrices/": "Matrices/to Bezier"
+    /// and so on for the target's buttons, "Matrices/previous segment" and "Matrices/next
+    /// segment" for the steppers. Returns the t a stepper asks for (the middle of the segment
+    /// before or after), if one was clicked.
+    std::optional<double> draw(bool* open, const core::Curve* curve, double t, ImVec2 firstTopRight, ItemLocator& locator);
 
-    /// The basis converted to (never the segment's own; the window picks another when it is).
-    core::CubicBasis target() const { return m_target; }
-    void setTarget(core::CubicBasis target) { m_target = target; }
+    /// The basis converted to: the one picked, or where that is the segment's own, another
+    /// (the pick is kept for the next segment that allows it).
+    core::CubicBasis target() const { return m_shownTarget; }
+    void setTarget(core::CubicBasis target) { m_target = m_shownTarget = target; }
     /// The segment of the last draw in its own basis, and converted; or why it has no 4x4 form.
     const std::optional<core::SegmentGeometry>& own() const { return m_own; }
     const std::optional<core::SegmentGeometry>& converted() const { return m_converted; }
     const std::string& refusal() const { return m_refusal; }
+    /// The segment's own parameter u at t in the last draw, in [0, 1].
+    double u() const { return m_u; }
 
     /// The converted controls on the canvas (drawn between beginFrame and endFrame): a polygon
     /// through them, Hermite's tangents a third long (as the Bézier handles they make).
@@ -42,9 +50,15 @@ public:
     static constexpr std::uint32_t kColour = 0x4fd6be;
 
 private:
-    core::CubicBasis m_target = core::CubicBasis::Bezier;
+    // Where the converted controls are drawn and labelled: Hermite's tangents as the tips of
+    // handles a third as long (the Bézier handles they make), the others at the controls.
+    std::array<core::Vec2, 4> markedPoints() const;
+
+    core::CubicBasis m_target = core::CubicBasis::Bezier;       // the user's pick
+    core::CubicBasis m_shownTarget = core::CubicBasis::Bezier;  // what the last draw converted to
     std::optional<core::SegmentGeometry> m_own, m_converted;
     std::string m_refusal;
+    double m_u = 0.0;
 };
 
 }  // namespace curvedit::ui

@@ -40,8 +40,10 @@ TEST(FormatFraction, MatrixEntriesAsTheLectureWritesThem) {
     EXPECT_EQ(formatFraction(-3.0), "-3");
     EXPECT_EQ(formatFraction(-0.0), "0");
     EXPECT_EQ(formatFraction(7.0 / 12.0), "7/12");
-    EXPECT_EQ(formatFraction(1.0 / 13.0), "0.07692") << "no denominator up to 12: decimals";
+    EXPECT_EQ(formatFraction(1.0 / 13.0), "0.0769231") << "no denominator up to 12: decimals";
     EXPECT_EQ(formatFraction(std::nan("")), "nan");
+    EXPECT_EQ(formatFraction(123456.7), "123457") << "not 1234567/10";
+    EXPECT_EQ(formatFraction(1.00004), "1.00004") << "no rounding to a whole number";
 }
 
 TEST(FormatReadable, FourDigitsOrTheWholeNumber) {

@@ -84,10 +84,24 @@ TEST(SegmentGeometry, RowsAreNamedAfterTheControlsAndPhantoms) {
     const Curve cr = mustMake(testing::randomSpec(rng, CurveType::CatmullRom, 4));
     auto first = segmentGeometry(cr, 0);
     ASSERT_TRUE(first.ok());
-    EXPECT_EQ(first->names, (std::array<std::string, 4>{"P-1 (phantom)", "P0", "P1", "P2"}));
+    EXPECT_EQ(first->names, (std::array<std::string, 4>{"P-1 = 2P0-P1", "P0", "P1", "P2"}));
     auto last = segmentGeometry(cr, 2);
     ASSERT_TRUE(last.ok());
-    EXPECT_EQ(last->names[3], "P4 (phantom)");
+    EXPECT_EQ(last->names[3], "P4 = 2P3-P2");
+    CurveSpec zero = cr.spec();
+    zero.endTangents = EndTangents::Zero;
+    auto flat = segmentGeometry(mustMake(zero), 0);
+    ASSERT_TRUE(flat.ok());
+    EXPECT_EQ(flat->names[0], "P-1 = P1") << "a zero end tangent";
+    EXPECT_EQ(flat->controls[0], zero.points[1]);
+    CurveSpec ring = testing::randomSpec(rng, CurveType::CatmullRom, 5, 3, true);
+    auto wrapped = segmentGeometry(mustMake(ring), 4);
+    ASSERT_TRUE(wrapped.ok());
+    EXPECT_EQ(wrapped->names, (std::array<std::string, 4>{"P3", "P4", "P0", "P1"}));
+    CurveSpec loop = testing::randomSpec(rng, CurveType::BSpline, 6, 3, true);
+    auto seam = segmentGeometry(mustMake(loop), 5);
+    ASSERT_TRUE(seam.ok()) << seam.error().message;
+    EXPECT_EQ(seam->names, (std::array<std::string, 4>{"P5", "P0", "P1", "P2"}));
     const Curve h = mustMake(testing::randomSpec(rng, CurveType::Hermite, 3, 3, true));
     auto wrap = segmentGeometry(h, 2);
     ASSERT_TRUE(wrap.ok());
@@ -119,6 +133,29 @@ TEST(SegmentGeometry, SegmentsWithoutA4x4FormSayWhy) {
     EXPECT_NE(why(testing::randomSpec(rng, CurveType::Nurbs, 7, 3)).find("rational"), std::string::npos);
     EXPECT_NE(why(testing::randomSpec(rng, CurveType::Polyline, 4, 1)).find("2x2"), std::string::npos);
     EXPECT_NE(why(testing::randomSpec(rng, CurveType::Hermite, 3), 5).find("does not exist"), std::string::npos);
+    // A NURBS: rational where its segment's own four weights differ, a B-spline segment where
+    // they are equal (8 uniform points: segment k has controls k .. k+3).
+    CurveSpec heavyEnd = testing::randomSpec(rng, CurveType::Nurbs, 8, 3);
+    heavyEnd.knotKind = KnotKind::Uniform;
+    heavyEnd.weights = {1, 1, 1, 1, 1, 1, 1, 5};
+    const Curve heavy = mustMake(heavyEnd);
+    for (std::size_t k = 0; k < heavy.segmentCount(); ++k) {
+        auto g = segmentGeometry(heavy, k);
+        EXPECT_EQ(g.ok(), k + 3 < 7) << "segment " << k;
+        if (g) expectSameSegment(heavy, k, *g);
+        else EXPECT_NE(g.error().message.find("weights differ"), std::string::npos);
+    }
+    // The spacing is named in full, six knots and five steps: the odd one may be the span's own.
+    CurveSpec dragged = testing::randomSpec(rng, CurveType::BSpline, 8, 3);
+    dragged.knotKind = KnotKind::Explicit;
+    dragged.knots = {0, 1, 2, 3, 4.16, 5, 6, 7, 8, 9, 10, 11};
+    EXPECT_NE(why(dragged, 1).find("u_2 .. u_7 = 2, 3, 4.16, 5, 6, 7 are not equally spaced (steps 1, 1.16,"), std::string::npos)
+        << why(dragged, 1);
+    // Far from 0, spacing to the knots' rounding.
+    CurveSpec far = testing::randomSpec(rng, CurveType::BSpline, 6, 3);
+    far.knotKind = KnotKind::Explicit;
+    for (int i = 0; i < 10; ++i) far.knots.push_back(100000.0 + 0.1 * i);
+    EXPECT_EQ(why(far, 1), "");
     CurveSpec equal = testing::randomSpec(rng, CurveType::Nurbs, 8, 3);
     equal.knotKind = KnotKind::Uniform;
     std::fill(equal.weights.begin(), equal.weights.end(), 2.0);

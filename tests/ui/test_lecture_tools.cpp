@@ -1637,6 +1637,8 @@ TEST_F(LectureTest, EscapeCancelsADragInTheBasisPanel) {
     EXPECT_FALSE(ruler.preview());
     EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the knot move: nothing changed");
     EXPECT_EQ(d.model().selection(), selected) << "Escape did one thing: the selection stays";
+    d.tap(ui::key::Escape);
+    EXPECT_EQ(d.model().selection(), selected) << "and a second one, the button still held";
     d.moveTo(knot + Vec2(60, 0));
     d.release();
     d.frames(1);
@@ -1659,6 +1661,25 @@ TEST_F(LectureTest, EscapeCancelsADragInTheBasisPanel) {
     d.release();
     d.frames(1);
     EXPECT_NEAR(lecture().parameter(), 0.5, 0.02) << "the held button no longer drags t";
+
+    // The t marker on the canvas, dragged along the curve, and Escape.
+    lecture().basisPanel().setParameter(0.5);
+    d.frames(2);
+    const auto marker = d.editor().locator().find("Canvas/t marker");
+    ASSERT_TRUE(marker);
+    const Vec2 m0 = rounded({marker->center().x, marker->center().y});
+    const Vec2 further = rounded(d.editor().camera().worldToScreen(d.model().curve(0).point(1.2)));
+    d.moveTo(m0);
+    d.press();
+    d.moveTo(0.5 * (m0 + further));
+    d.moveTo(further);
+    EXPECT_GT(lecture().parameter(), 0.9);
+    d.tap(ui::key::Escape);
+    EXPECT_EQ(lecture().parameter(), 0.5) << "back where the press found it";
+    EXPECT_EQ(d.editor().statusMessage(), "Escape cancelled the move of t: nothing changed");
+    d.release();
+    d.frames(1);
+    EXPECT_EQ(lecture().parameter(), 0.5);
 
     // The NURBS weight slider of a selected point.
     ASSERT_TRUE(d.chooseMenu(std::string("Spline/") + ui::typeLabel(core::CurveType::Nurbs)));

@@ -57,13 +57,15 @@ TEST_F(MatricesTest, ACatmullRomSegmentIsTMPAndConvertsToTheBasisChosen) {
     const core::BezierSegment own = wave.bezierSegment(1);
     for (std::size_t r = 0; r < 4; ++r)
         EXPECT_LT(glm::length(window().converted()->controls[r] - own.points[r]), 1e-9) << "b" << r;
-    // The window first covers the canvas's top left: dragged by its title out of the way.
+    // The window first sits at the canvas's top right, over the wave in this small window:
+    // dragged by its title out of the way, onto the inspector.
     const auto title = d.editor().locator().find("Matrices");
     ASSERT_TRUE(title);
-    d.drag(rounded({title->min.x + 60.0f, title->min.y + 8.0f}), rounded({title->min.x + 460.0f, title->min.y + 8.0f}));
+    EXPECT_NEAR(title->max.x, d.editor().canvasRect().max.x - 12.0, 2.0) << "its top right corner at the canvas's";
+    d.drag(rounded({title->min.x + 60.0f, title->min.y + 8.0f}), rounded({title->min.x + 360.0f, title->min.y + 8.0f}));
     d.moveTo(kAway);
     d.frames(2);
-    EXPECT_GT(d.editor().locator().find("Matrices")->min.x, title->min.x + 390.0f) << "moved";
+    EXPECT_GT(d.editor().locator().find("Matrices")->min.x, title->min.x + 290.0f) << "moved";
     const render::Image shot = d.capture();
     for (std::size_t r : {1u, 2u}) {  // the handles, off the curve's own points
         const Vec2 at = d.editor().camera().worldToScreen(own.points[r]);
@@ -86,11 +88,48 @@ TEST_F(MatricesTest, ACatmullRomSegmentIsTMPAndConvertsToTheBasisChosen) {
     EXPECT_EQ(window().target(), core::CubicBasis::UniformBSpline);
 
     // A point dragged: the window follows the curve.
+    const Vec2 p2 = d.model().curve(1).points()[2];
     const Vec2 from = rounded(d.screenOf(1, pointRef(2)));
     d.drag(from, from + Vec2(0, -30));
     d.frames(2);
+    ASSERT_NE(d.model().curve(1).points()[2], p2) << "the drag moved P2";
     ASSERT_TRUE(window().own());
     EXPECT_EQ(window().own()->controls[2], d.model().curve(1).points()[2]);
+
+    // The steppers go to the next and the previous segment (t to its middle), the panel hidden too.
+    d.tap('B');
+    d.frames(2);
+    ASSERT_TRUE(d.clickItem("Matrices/next segment"));
+    d.frames(2);
+    EXPECT_EQ(d.editor().lecture().parameter(), 2.5);
+    ASSERT_TRUE(window().own());
+    EXPECT_EQ(window().own()->interval, (core::Interval{2.0, 3.0}));
+    ASSERT_TRUE(d.clickItem("Matrices/previous segment"));
+    d.frames(2);
+    EXPECT_EQ(d.editor().lecture().parameter(), 1.5);
+    // The target picked stays picked for the next curve that allows it.
+    EXPECT_EQ(window().target(), core::CubicBasis::UniformBSpline);
+}
+
+TEST_F(MatricesTest, WithThePanelHiddenTIsClampedIntoTheCurveShown) {
+    // t = 0.5 on the wave (domain [0, 4]); the panel hidden, the arch made uniform (domain
+    // [3, 5], and M_S for its segments): the window shows its first segment at u = 0.
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/wave"));
+    ASSERT_TRUE(toggleMatrices());
+    typeT("0.5");
+    d.tap('B');
+    d.frames(2);
+    ASSERT_TRUE(d.clickItem("Inspector/Curves/arch"));
+    d.frames(2);
+    ASSERT_TRUE(d.model().setKnots(0, core::KnotKind::Uniform).ok());
+    d.frames(2);
+    const core::Curve& arch = d.model().curve(0);
+    ASSERT_TRUE(window().own()) << window().refusal();
+    ASSERT_EQ(arch.domain().t0, 3.0);
+    EXPECT_EQ(window().own()->interval.t0, arch.domain().t0) << "the first segment";
+    EXPECT_EQ(window().u(), 0.0) << "t = 0.5 clamped into [3, 5]: u = 0, not -2.5";
+    const Vec2 shown = core::evaluateCubic(window().own()->basis, window().own()->controls, 0.0);
+    EXPECT_LT(glm::length(shown - arch.point(arch.domain().t0)), 1e-9) << "u = 0, on the curve";
 }
 
 TEST_F(MatricesTest, AClampedBSplinesEndSegmentsSayWhyTheyHaveNoMS) {
