@@ -14,6 +14,19 @@ Vec2 Homography::apply(Vec2 p) const {
     return Vec2(X / W, Y / W);
 }
 
+bool isConvexQuad(const Vec2 c[4]) {
+    int sign = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const Vec2 a = c[(i + 1) % 4] - c[i], b = c[(i + 2) % 4] - c[(i + 1) % 4];
+        const double turn = a.x * b.y - a.y * b.x;
+        if (!(std::abs(turn) > 1e-9 * glm::length(a) * glm::length(b))) return false;
+        const int s = turn > 0 ? 1 : -1;
+        if (sign != 0 && s != sign) return false;
+        sign = s;
+    }
+    return true;
+}
+
 Result<Homography> homographyFromSquare(const Vec2 c[4]) {
     // Standard construction (Heckbert): solve for the map of the unit square in closed form.
     const double dx1 = c[1].x - c[2].x, dx2 = c[3].x - c[2].x, sx = c[0].x - c[1].x + c[2].x - c[3].x;

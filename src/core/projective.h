@@ -21,6 +21,11 @@ struct Homography {
     double w(Vec2 p) const { return h[2][0] * p.x + h[2][1] * p.y + h[2][2]; }
 };
 
+/// Whether four corners in order make a convex quadrilateral (every turn the same way, none
+/// straight): the perspective image of a rectangle is one, and a map onto any other shape folds
+/// the plane (part of the rectangle would pass through infinity).
+bool isConvexQuad(const Vec2 corners[4]);
+
 /// The homography that maps the unit square's corners (0,0), (1,0), (1,1), (0,1) to the four
 /// given points (a "perspective frame"); errors if three of them are collinear.
 Result<Homography> homographyFromSquare(const Vec2 corners[4]);

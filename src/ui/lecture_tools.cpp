@@ -369,6 +369,10 @@ LectureTools::PerspectiveFrame LectureTools::perspectiveFrame(const core::Curve&
     const core::BoundingBox box = core::boundingBox(curve);
     core::Vec2 lo = box.min, hi = box.max;
     for (const core::Vec2& p : curve.points()) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    // And the Bézier controls the projection maps (a Hermite's P + T/3 may lie far outside
+    // both): inside the box, every one keeps W > 0 for any convex trapezoid.
+    for (const core::BezierSegment& seg : curve.bezierSegments())
+        for (const core::Vec2& p : seg.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
     hi = glm::max(hi, lo + core::Vec2(1.0));
     const double inset = 0.225 * (hi.x - lo.x);  // each side: the top keeps 55% of the width
     return {{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}, {lo, {hi.x, lo.y}, {hi.x - inset, hi.y}, {lo.x + inset, hi.y}}};
@@ -379,7 +383,7 @@ core::Result<core::Homography> LectureTools::perspectiveFor(const core::Curve& c
 }
 
 core::Result<core::Homography> LectureTools::perspectiveMap(const PerspectiveFrame& frame) {
-    if (!isConvexQuad(frame.trapezoid))
+    if (!core::isConvexQuad(frame.trapezoid.data()))
         return core::makeError("the trapezoid's corners must make a convex quadrilateral: a perspective image of the box "
                                "is one");
     const core::Vec2 min = frame.box[0], size = frame.box[2] - frame.box[0];
@@ -436,19 +440,21 @@ core::Status LectureTools::perspectiveDemo() {
     auto status = m_model.setSpec(*c, std::move(image->spec), "perspective");
     report(status, "seen in perspective: an exact NURBS (weights times w of the map); grey: the points projected "
                    "with their weights kept, another curve. Drag the trapezoid's corners for another perspective");
-    m_ghost.reset();
-    if (status && !naive.empty()) m_ghost = PerspectiveGhost{*c, m_model.revision(), std::move(naive), frame, original};
+    m_ghosts.clear();
+    if (status) rememberGhost(PerspectiveGhost{*c, m_model.entry(*c).spec, std::move(naive), frame, original});
     return status;
 }
 
-void LectureTools::dragPerspectiveCorners(const render::Camera2D& camera, ItemLocator& locator) {
-    if (!ghostShown()) {
+void LectureTools::dragPerspectiveCorners(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax,
+                                          ItemLocator& locator) {
+    const PerspectiveGhost* ghost = shownGhost();
+    if (!ghost) {
         m_corners.cancel();
         m_perspectiveDrag.reset();
         return;
     }
-    PerspectiveFrame frame = m_perspectiveDrag ? m_perspectiveDrag->frame : m_ghost->frame;
-    const PerspectiveCorners::Step step = m_corners.draw(frame.trapezoid, camera, locator);
+    PerspectiveFrame frame = m_perspectiveDrag ? m_perspectiveDrag->frame : ghost->frame;
+    const PerspectiveCorners::Step step = m_corners.draw(frame.trapezoid, camera, canvasMin, canvasMax, locator);
     if (m_corners.cancelledByEscape()) {
         m_perspectiveDrag.reset();
         m_report = Report{"Escape cancelled the perspective: nothing changed", false};
@@ -458,7 +464,7 @@ void LectureTools::dragPerspectiveCorners(const render::Camera2D& camera, ItemLo
     if (step.moved || (m_corners.dragging() && !m_perspectiveDrag)) {
         // The image of the curve as it was before the demo, under the map to the new trapezoid.
         PerspectiveDrag drag{frame, std::nullopt, {}};
-        auto original = core::makeCurve(m_ghost->original);
+        auto original = core::makeCurve(ghost->original);
         auto image = original ? perspectiveImage(*original, frame) : core::Result<PerspectiveImage>(original.error());
         if (image) {
             drag.image = std::move(image).value();
@@ -471,16 +477,16 @@ void LectureTools::dragPerspectiveCorners(const render::Camera2D& camera, ItemLo
     if (step.released && m_perspectiveDrag) {
         const PerspectiveDrag drag = std::move(*m_perspectiveDrag);
         m_perspectiveDrag.reset();
-        if (drag.frame.trapezoid == m_ghost->frame.trapezoid) return;  // a click: nothing to change
+        if (drag.frame.trapezoid == ghost->frame.trapezoid) return;  // a click: nothing to change
         if (!drag.image) {
             report(core::makeError("perspective not changed: " + drag.error), "");
             return;
         }
-        const std::size_t c = m_ghost->curve;
-        const core::CurveSpec original = m_ghost->original;
+        const std::size_t c = ghost->curve;
+        const core::CurveSpec original = ghost->original;  // the ghost may move when the list grows
         auto status = m_model.setSpec(c, drag.image->spec, "perspective");
         report(status, "another perspective: the exact NURBS image again, of the curve before the demo");
-        if (status) m_ghost = PerspectiveGhost{c, m_model.revision(), drag.image->naive, drag.frame, original};
+        if (status) rememberGhost(PerspectiveGhost{c, m_model.entry(c).spec, drag.image->naive, drag.frame, original});
     }
     if (!m_corners.dragging()) m_perspectiveDrag.reset();
 }
@@ -851,7 +857,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     // On the canvas where the panel's note line cannot say it (no panel, or the flattening
     // view's counts there).
     if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
-    dragPerspectiveCorners(camera, locator);
+    dragPerspectiveCorners(camera, canvasMin, canvasMax, locator);
     // A second Escape while the cancelled drag's button is still held steps nothing back either
     // (the canvas's own cancel waits for the release the same way).
     if (m_escapeTaken) m_heldAfterEscape = true;
@@ -1058,12 +1064,23 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     list->PopClipRect();
 }
 
-bool LectureTools::ghostShown() const {
-    return m_ghost && m_ghost->revision == m_model.revision() && m_model.selection().curve == m_ghost->curve;
+const LectureTools::PerspectiveGhost* LectureTools::shownGhost() const {
+    const auto c = m_model.selection().curve;
+    if (!c || *c >= m_model.curveCount()) return nullptr;
+    const core::CurveSpec& now = m_model.entry(*c).spec;
+    for (const PerspectiveGhost& g : m_ghosts)
+        if (g.curve == *c && model::sameSpec(g.image, now)) return &g;
+    return nullptr;
+}
+
+void LectureTools::rememberGhost(PerspectiveGhost ghost) {
+    if (m_ghosts.size() >= kMaxGhosts) m_ghosts.erase(m_ghosts.begin());
+    m_ghosts.push_back(std::move(ghost));
 }
 
 std::optional<LectureTools::PerspectiveFrame> LectureTools::shownPerspectiveFrame() const {
-    return ghostShown() ? std::optional(m_ghost->frame) : std::nullopt;
+    const PerspectiveGhost* ghost = shownGhost();
+    return ghost ? std::optional(ghost->frame) : std::nullopt;
 }
 
 void LectureTools::drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax) {
@@ -1094,10 +1111,10 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
     const render::Palette& pal = render::kDarkPalette;
     const double tolerance = 0.25 / (camera.zoom * r.view().pixelScale);
 
-    if (ghostShown()) {
+    if (const PerspectiveGhost* ghost = shownGhost()) {
         // The map itself: the box (dim) and the trapezoid it goes to, under both curves; while a
         // corner is dragged, the trapezoid and the points' curve as the drag has them.
-        const PerspectiveFrame& frame = m_perspectiveDrag ? m_perspectiveDrag->frame : m_ghost->frame;
+        const PerspectiveFrame& frame = m_perspectiveDrag ? m_perspectiveDrag->frame : ghost->frame;
         for (const auto* corners : {&frame.box, &frame.trapezoid}) {
             std::vector<core::Vec2> outline(corners->begin(), corners->end());
             outline.push_back(corners->front());
@@ -1105,7 +1122,7 @@ void LectureTools::paintCanvas(render::Renderer& r, const render::Camera2D& came
             r.drawLine(vertices(outline, o), {render::rgb(kPerspectiveGhostColour, box ? 0.3f : 0.55f), 1.0f});
         }
         const std::vector<core::Vec2>& naive =
-            m_perspectiveDrag && m_perspectiveDrag->image ? m_perspectiveDrag->image->naive : m_ghost->line;
+            m_perspectiveDrag && m_perspectiveDrag->image ? m_perspectiveDrag->image->naive : ghost->line;
         r.drawLine(vertices(naive, o), {render::rgb(kPerspectiveGhostColour, 0.85f), 2.0f});
     }
     if (m_options.segmentHulls) {

@@ -278,12 +278,19 @@ private:
     // points with their weights kept (not the image), drawn beside the exact one.
     struct PerspectiveGhost {
         std::size_t curve = 0;
-        std::uint64_t revision = 0;
+        core::CurveSpec image;  // what the demo (or a corner's commit) made the curve
         std::vector<core::Vec2> line;
         PerspectiveFrame frame;
         core::CurveSpec original;  // the curve before the demo: every new trapezoid maps it again
     };
-    std::optional<PerspectiveGhost> m_ghost;
+    // One per perspective of the demo going on, so that undo and redo, which bring an earlier
+    // or later one back, find its frame and its handles again (a revision counter would not:
+    // it counts on through undo). A new demo starts the list afresh.
+    std::vector<PerspectiveGhost> m_ghosts;
+    static constexpr std::size_t kMaxGhosts = 64;
+    // The ghost whose image the selected curve is now, if any.
+    const PerspectiveGhost* shownGhost() const;
+    void rememberGhost(PerspectiveGhost ghost);
     // The trapezoid's corners as handles while the demo is drawn; a drag previews the image.
     struct PerspectiveDrag {
         PerspectiveFrame frame;
@@ -292,8 +299,9 @@ private:
     };
     PerspectiveCorners m_corners;
     std::optional<PerspectiveDrag> m_perspectiveDrag;
-    void dragPerspectiveCorners(const render::Camera2D& camera, ItemLocator& locator);
-    bool ghostShown() const;
+    void dragPerspectiveCorners(const render::Camera2D& camera, core::Vec2 canvasMin, core::Vec2 canvasMax,
+                                ItemLocator& locator);
+    bool ghostShown() const { return shownGhost() != nullptr; }
     void drawPerspectiveLegend(core::Vec2 canvasMin, core::Vec2 canvasMax);
     // The flattening view's two polylines of the selected curve, kept while the document, the
     // curve and the tolerance stay (the view would otherwise flatten twice every frame).

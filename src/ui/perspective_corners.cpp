@@ -17,20 +17,6 @@ ImVec2 im(core::Vec2 p) { return {static_cast<float>(p.x), static_cast<float>(p.
 
 }  // namespace
 
-bool isConvexQuad(const std::array<core::Vec2, 4>& c) {
-    int sign = 0;
-    for (std::size_t i = 0; i < 4; ++i) {
-        const core::Vec2 a = c[(i + 1) % 4] - c[i], b = c[(i + 2) % 4] - c[(i + 1) % 4];
-        const double turn = a.x * b.y - a.y * b.x;
-        const double scale = glm::length(a) * glm::length(b);
-        if (!(std::abs(turn) > 1e-9 * scale)) return false;
-        const int s = turn > 0 ? 1 : -1;
-        if (sign != 0 && s != sign) return false;
-        sign = s;
-    }
-    return true;
-}
-
 void PerspectiveCorners::cancel() {
     if (!m_active) return;
     m_active.reset();
@@ -38,7 +24,7 @@ void PerspectiveCorners::cancel() {
 }
 
 PerspectiveCorners::Step PerspectiveCorners::draw(std::array<core::Vec2, 4>& corners, const render::Camera2D& camera,
-                                                  ItemLocator& locator) {
+                                                  core::Vec2 canvasMin, core::Vec2 canvasMax, ItemLocator& locator) {
     Step step;
     m_cancelledByEscape = m_active && ImGui::IsKeyPressed(key::Escape, false);
     if (m_cancelledByEscape) {
@@ -48,7 +34,11 @@ PerspectiveCorners::Step PerspectiveCorners::draw(std::array<core::Vec2, 4>& cor
     const ImGuiIO& io = ImGui::GetIO();
     const core::Vec2 mouse{io.MousePos.x, io.MousePos.y};
     const std::array<core::Vec2, 4> at = handlePositions(corners, camera);
+    auto onCanvas = [&](core::Vec2 p) {
+        return p.x >= canvasMin.x && p.x <= canvasMax.x && p.y >= canvasMin.y && p.y <= canvasMax.y;
+    };
     for (std::size_t k = 0; k < 4; ++k) {
+        if (!onCanvas(at[k]) && m_active != k) continue;
         const std::string id = "##perspective corner " + std::to_string(k);
         if (beginHandle(id.c_str(), im(at[k] - core::Vec2(kHandle * 0.5)), ImVec2(kHandle, kHandle))) {
             locator.recordLastItem("Canvas/perspective corner " + std::to_string(k));
@@ -60,7 +50,8 @@ PerspectiveCorners::Step PerspectiveCorners::draw(std::array<core::Vec2, 4>& cor
             if (!m_active && ImGui::IsItemHovered())
                 tooltip("Drag the corner: another perspective. The curve stays the exact image (a NURBS) of\n"
                         "the curve before the demo; grey, its points projected alone, weights kept.");
-            if (m_active == k && ImGui::IsItemActive()) {
+            // The release frame's motion counts too (the button is no longer active then).
+            if (m_active == k && (ImGui::IsItemActive() || ImGui::IsItemDeactivated())) {
                 const core::Vec2 moved = m_pressCorners[k] + (camera.screenToWorld(mouse) - m_pressWorld);
                 if (moved != corners[k]) step.moved = true;
                 corners[k] = moved;
@@ -74,6 +65,7 @@ PerspectiveCorners::Step PerspectiveCorners::draw(std::array<core::Vec2, 4>& cor
     }
     // Squares in the trapezoid's grey, amber while held, each on a short stalk from its corner.
     ImDrawList* list = ImGui::GetBackgroundDrawList();
+    list->PushClipRect(im(canvasMin), im(canvasMax), true);
     const float h = kHandle * 0.5f;
     const std::array<core::Vec2, 4> now = handlePositions(corners, camera);
     for (std::size_t k = 0; k < 4; ++k) {
@@ -82,6 +74,7 @@ PerspectiveCorners::Step PerspectiveCorners::draw(std::array<core::Vec2, 4>& cor
         list->AddRectFilled(im(now[k] - core::Vec2(h - 1.5)), im(now[k] + core::Vec2(h - 1.5)), fill);
         list->AddRect(im(now[k] - core::Vec2(h - 1.5)), im(now[k] + core::Vec2(h - 1.5)), IM_COL32(20, 22, 26, 255), 0.0f, 0, 1.25f);
     }
+    list->PopClipRect();
     return step;
 }
 

@@ -15,7 +15,7 @@ namespace curvedit::ui {
 class PerspectiveCorners {
 public:
     static constexpr float kHandle = 12.0f;  ///< logical pixels
-    static constexpr float kOffset = 15.0f;  ///< a handle's centre past its corner, outwards (logical pixels)
+    static constexpr float kOffset = 17.0f;  ///< a handle's centre past its corner, outwards (logical pixels)
     /// Where the handles are drawn (screen, ImGui units): each kOffset out from the trapezoid's
     /// middle past its corner.
     static std::array<core::Vec2, 4> handlePositions(const std::array<core::Vec2, 4>& corners,
@@ -29,7 +29,10 @@ public:
     /// A handle by each corner (document units; the trapezoid's order), recorded as
     /// "Canvas/perspective corner 0" .. 3. While one is held it follows the mouse in `corners`.
     /// Escape drops the drag (cancelledByEscape; corners then as they were before it).
-    Step draw(std::array<core::Vec2, 4>& corners, const render::Camera2D& camera, ItemLocator& locator);
+    /// Handles whose place is outside the canvas [canvasMin, canvasMax] are left out: they would
+    /// lie under a panel and take its clicks.
+    Step draw(std::array<core::Vec2, 4>& corners, const render::Camera2D& camera, core::Vec2 canvasMin,
+              core::Vec2 canvasMax, ItemLocator& locator);
     bool dragging() const { return m_active.has_value(); }
     bool cancelledByEscape() const { return m_cancelledByEscape; }
     /// Drops the drag going on: its release will end nothing.
@@ -42,8 +45,5 @@ private:
     bool m_cancelledByEscape = false;
 };
 
-/// Whether four corners in order make a convex quadrilateral (every turn the same way, no three
-/// in a line): a perspective image of a rectangle is one, and no other shape is.
-bool isConvexQuad(const std::array<core::Vec2, 4>& corners);
 
 }  // namespace curvedit::ui

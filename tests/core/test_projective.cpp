@@ -26,6 +26,31 @@ TEST(Projective, FrameMapsTheUnitSquareCorners) {
     EXPECT_FALSE(homographyFromSquare(bad).ok());
 }
 
+TEST(Projective, ConvexQuadsAreTheImagesOfARectangle) {
+    const Vec2 square[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const Vec2 clockwise[4] = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+    const Vec2 trapezoid[4] = {{0, 0}, {4, 0}, {3, 2}, {1, 2}};
+    const Vec2 bowtie[4] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    const Vec2 reflex[4] = {{0, 0}, {4, 0}, {1, 1}, {0, 4}};
+    const Vec2 straight[4] = {{0, 0}, {1, 0}, {2, 0}, {1, 1}};
+    const Vec2 doubled[4] = {{0, 0}, {0, 0}, {1, 1}, {0, 1}};
+    EXPECT_TRUE(isConvexQuad(square));
+    EXPECT_TRUE(isConvexQuad(clockwise)) << "either orientation";
+    EXPECT_TRUE(isConvexQuad(trapezoid));
+    EXPECT_FALSE(isConvexQuad(bowtie)) << "self-intersecting";
+    EXPECT_FALSE(isConvexQuad(reflex)) << "a corner turned inwards";
+    EXPECT_FALSE(isConvexQuad(straight)) << "three in a line";
+    EXPECT_FALSE(isConvexQuad(doubled)) << "two corners on one point";
+    // A convex image keeps W > 0 over the whole square; a folded one does not.
+    auto folded = homographyFromSquare(reflex);
+    if (folded) {
+        bool negative = false;
+        for (int i = 0; i <= 10; ++i)
+            for (int j = 0; j <= 10; ++j) negative |= folded->w({i / 10.0, j / 10.0}) <= 0.0;
+        EXPECT_TRUE(negative);
+    }
+}
+
 TEST(Projective, ProjectedCurveIsTheProjectionOfTheCurve) {
     std::mt19937 rng(53);
     // Map document points into the unit square's neighbourhood first so W stays positive.

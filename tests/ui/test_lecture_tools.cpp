@@ -1279,7 +1279,31 @@ TEST_F(LectureTest, ATrapezoidCornerDraggedIsAnotherPerspectiveOfTheCurveBeforeT
     d.frames(2);
     EXPECT_TRUE(sameControls(d.model().curve(0).spec(), second));
     EXPECT_EQ(d.model().history().undoCount(), steps + 1);
-    // A corner dragged across its neighbour (no convex trapezoid) gives no map and changes nothing.
+    // A second corner committed: still the image of the curve before the demo (not of the
+    // perspective before it).
+    d.drag(at3, at3 + Vec2(-30, 0));
+    d.frames(2);
+    EXPECT_EQ(d.model().history().undoCount(), steps + 2);
+    ASSERT_TRUE(lecture().shownPerspectiveFrame());
+    const ui::LectureTools::PerspectiveFrame third = *lecture().shownPerspectiveFrame();
+    EXPECT_NEAR(third.trapezoid[3].x, moved.trapezoid[3].x - 30.0 / zoom, 1e-6) << "the release's own motion counts";
+    auto h3 = ui::LectureTools::perspectiveMap(third);
+    ASSERT_TRUE(h3);
+    for (int k = 0; k <= 8; ++k) {
+        const double t = before.domain().t0 + before.domain().length() * k / 8.0;
+        EXPECT_LT(glm::length(d.model().curve(0).point(t) - h3->apply(before.point(t))), 1e-9) << "t = " << t;
+    }
+    // Undo and redo bring each perspective back with its own frame and handles.
+    d.tap(ui::key::Z, true);
+    EXPECT_TRUE(sameControls(d.model().curve(0).spec(), second));
+    ASSERT_TRUE(lecture().shownPerspectiveFrame()) << "the demo goes on after an undo";
+    EXPECT_EQ(lecture().shownPerspectiveFrame()->trapezoid, moved.trapezoid);
+    EXPECT_TRUE(d.editor().locator().find("Canvas/perspective corner 3"));
+    d.tap(ui::key::Z, true, true);
+    ASSERT_TRUE(lecture().shownPerspectiveFrame()) << "and after a redo";
+    EXPECT_EQ(lecture().shownPerspectiveFrame()->trapezoid, third.trapezoid);
+    d.tap(ui::key::Z, true);
+    // A corner dragged past the opposite one (no convex trapezoid) gives no map and changes nothing.
     const auto c0 = d.editor().locator().find("Canvas/perspective corner 0");
     ASSERT_TRUE(c0);
     const Vec2 at0 = rounded({c0->center().x, c0->center().y});
@@ -1292,9 +1316,10 @@ TEST_F(LectureTest, ATrapezoidCornerDraggedIsAnotherPerspectiveOfTheCurveBeforeT
     d.click(rounded(d.screenOf(0, pointRef(0))));
     ASSERT_EQ(d.model().selection().controls.size(), 1u);
     EXPECT_EQ(d.model().selection().controls.front(), pointRef(0));
-    // One undo: the first perspective.
+    // One undo more: the first perspective.
     d.tap(ui::key::Z, true);
     EXPECT_TRUE(sameControls(d.model().curve(0).spec(), first));
+    EXPECT_EQ(lecture().shownPerspectiveFrame()->trapezoid, frame.trapezoid);
 }
 
 // ---- item 8: the affine gizmo ---------------------------------------------------------------------
