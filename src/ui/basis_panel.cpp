@@ -136,10 +136,16 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
     // A NURBS plots its rational functions, not the B-spline ones its weights divide (one
     // window whatever the title: "###").
     const bool rational = curve && curve->type() == core::CurveType::Nurbs;
+    // While a knot or a weight is dragged, the plot, the values and p(t) show the curve as the
+    // drag will leave it; the ruler and the slider work from the curve as it is. A knot moved
+    // past a domain end would rescale the plot under the ruler: such a drag previews on the
+    // canvas only.
+    const core::Curve* shownCurve =
+        curve && previewed && previewed->domain() == curve->domain() ? previewed : curve;
     m_recurrence.reset();
     m_triangle.clear();
-    if (curve && m_levels) {
-        if (auto rk = core::recurrenceKnots(*curve)) m_recurrence = std::move(rk).value();
+    if (shownCurve && m_levels) {
+        if (auto rk = core::recurrenceKnots(*shownCurve)) m_recurrence = std::move(rk).value();
     }
     std::string levelsTitle;
     if (m_recurrence) {
@@ -156,11 +162,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         ImGui::PopStyleVar();
         return request;
     }
-    // While a knot or a weight is dragged, the plot, the values and p(t) show the curve as the
-    // drag will leave it; the ruler and the slider work from the curve as it is. A knot moved
-    // past a domain end would rescale the plot under the ruler: such a drag previews on the
-    // canvas only.
-    const core::Curve& shown = previewed && previewed->domain() == curve->domain() ? *previewed : *curve;
+    const core::Curve& shown = *shownCurve;
     const core::Interval dom = shown.domain();
     m_t = std::clamp(m_t, dom.t0, dom.t1);
     m_marginRight = marginRight(*curve);
@@ -222,13 +224,7 @@ BasisPanelRequest BasisPanel::draw(const core::Curve* curve, const core::Curve* 
         m_t = dom.t0 + std::clamp(u, 0.0, 1.0) * (dom.t1 - dom.t0);
     }
     m_values = shown.basis(m_t);
-    if (m_recurrence) {
-        // The preview's knots while a knot is dragged (the plot shows the curve as it will be).
-        if (&shown != curve) {
-            if (auto rk = core::recurrenceKnots(shown)) m_recurrence = std::move(rk).value();
-        }
-        m_triangle = core::recurrenceTriangle(m_recurrence->knots, m_recurrence->order, m_t);
-    }
+    if (m_recurrence) m_triangle = core::recurrenceTriangle(m_recurrence->knots, m_recurrence->order, m_t);
     m_plotHeight = size.y;
 
     const ImGuiIO& io = ImGui::GetIO();

@@ -457,8 +457,7 @@ void LectureTools::dragPerspectiveCorners(const render::Camera2D& camera, core::
     const PerspectiveCorners::Step step = m_corners.draw(frame.trapezoid, camera, canvasMin, canvasMax, locator);
     if (m_corners.cancelledByEscape()) {
         m_perspectiveDrag.reset();
-        m_report = Report{"Escape cancelled the perspective: nothing changed", false};
-        m_escapeTaken = true;
+        tookEscapeFor("the perspective");
         return;
     }
     if (step.moved || (m_corners.dragging() && !m_perspectiveDrag)) {
@@ -788,6 +787,8 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
                           bool basisPanel, float basisPanelHeight, ItemLocator& locator) {
     drawMenu(locator, basisPanel);
     m_escapeTaken = false;
+    // A cancelled drag's button let go: Escape means stepping the selection back again.
+    if (!ImGui::IsAnyMouseDown()) m_heldAfterEscape = false;
     if (m_options.tessellation) {
         char buf[128];
         std::snprintf(buf, sizeof buf, "%s: adaptive %zu chords, uniform %zu chords at %.2f px",
@@ -819,10 +820,7 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
         m_panel.setLevels(m_options.recurrence);
         switch (m_panel.draw(selectedCurve(), draggedCurve(true), highlighted, min, max, locator)) {
             case BasisPanelRequest::None:
-                if (const std::string& what = m_panel.cancelledByEscape(); !what.empty()) {
-                    m_report = Report{"Escape cancelled " + what + ": nothing changed", false};
-                    m_escapeTaken = true;
-                }
+                if (const std::string& what = m_panel.cancelledByEscape(); !what.empty()) tookEscapeFor(what);
                 break;
             case BasisPanelRequest::SplitAtT: splitAtT(); break;
             case BasisPanelRequest::SetWeight: {
@@ -845,7 +843,8 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     if (const auto w = weightDragPreview()) tooltip("P%zu  w = %.3f  (drag up: heavier, down: lighter)", w->first, w->second);
     // The window shows the curve as a drag in hand will leave it (knots, a weight), as the
     // panel does; its steppers move t.
-    const core::Curve* forMatrices = draggedCurve(basisPanel) ? draggedCurve(basisPanel) : selectedCurve();
+    const core::Curve* dragged = draggedCurve(basisPanel);
+    const core::Curve* forMatrices = dragged ? dragged : selectedCurve();
     if (const auto t = m_matrices.draw(&m_options.matrices, forMatrices, parameter(),
                                        ImVec2(static_cast<float>(canvasMax.x) - 12.0f, static_cast<float>(canvasMin.y) + 12.0f),
                                        locator))
@@ -858,17 +857,10 @@ void LectureTools::drawUi(core::Vec2 canvasMin, core::Vec2 canvasMax, const rend
     // view's counts there).
     if (!basisPanel || m_options.tessellation) drawPerspectiveLegend(canvasMin, canvasMax);
     dragPerspectiveCorners(camera, canvasMin, canvasMax, locator);
-    // A second Escape while the cancelled drag's button is still held steps nothing back either
-    // (the canvas's own cancel waits for the release the same way).
-    if (m_escapeTaken) m_heldAfterEscape = true;
-    if (!ImGui::IsAnyMouseDown()) m_heldAfterEscape = false;
     if (m_options.gizmo && selectedCurve()) {
         const auto c = m_model.selection().curve;
         const auto map = m_gizmo.draw(gizmoCentre(), camera, locator);
-        if (m_gizmo.cancelledByEscape()) {
-            m_report = Report{"Escape cancelled the map: nothing changed", false};
-            m_escapeTaken = m_heldAfterEscape = true;
-        }
+        if (m_gizmo.cancelledByEscape()) tookEscapeFor("the map");
         if (map) {
             const std::vector<model::ControlRef> controls = gizmoControls();
             if (controls.empty()) {
@@ -947,8 +939,7 @@ void LectureTools::drawMarkerHandle(const core::Curve& curve, const render::Came
             m_panel.setParameter(*m_markerPress);
             m_markerPress.reset();
             ImGui::ClearActiveID();
-            m_report = Report{"Escape cancelled the move of t: nothing changed", false};
-            m_escapeTaken = true;
+            tookEscapeFor("the move of t");
         }
         ImGui::InvisibleButton("marker", ImVec2(size, size));
         locator.recordLastItem("Canvas/t marker");
@@ -1062,6 +1053,13 @@ void LectureTools::drawHullOvershoot(const render::Camera2D& camera, core::Vec2 
     const ImU32 red = IM_COL32((kHullExitColour >> 16) & 0xff, (kHullExitColour >> 8) & 0xff, kHullExitColour & 0xff, 255);
     drawLabel(list, at, size, red, text, false);
     list->PopClipRect();
+}
+
+void LectureTools::tookEscapeFor(const std::string& what) {
+    m_report = Report{"Escape cancelled " + what + ": nothing changed", false};
+    // A second Escape while the cancelled drag's button is still held steps nothing back either
+    // (the canvas's own cancel waits for the release the same way).
+    m_escapeTaken = m_heldAfterEscape = true;
 }
 
 const LectureTools::PerspectiveGhost* LectureTools::shownGhost() const {

@@ -291,6 +291,9 @@ private:
     // The ghost whose image the selected curve is now, if any.
     const PerspectiveGhost* shownGhost() const;
     void rememberGhost(PerspectiveGhost ghost);
+    // Escape cancelled `what` ("the map"): says so, and keeps Escape's other meaning away until
+    // the drag's button is let go (tookEscape).
+    void tookEscapeFor(const std::string& what);
     // The trapezoid's corners as handles while the demo is drawn; a drag previews the image.
     struct PerspectiveDrag {
         PerspectiveFrame frame;
